@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(obsctl VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(OBSCTL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(OBSCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OBSCTL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+# Our own code builds warning-free; third-party headers are included as SYSTEM so
+# their warnings do not hide ours.
+add_library(obsctl_warnings INTERFACE)
+target_compile_options(obsctl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+if(OBSCTL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(common)
+add_subdirectory(host)
+
+if(OBSCTL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OBSCTL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# Every dependency is a Debian package; scripts/install-deps.sh lists them and why.
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
+
+# CSDP (libsdp-dev) ships no CMake or pkg-config file.
+find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
+find_library(CSDP_LIBRARY sdp REQUIRED)
+add_library(csdp::csdp UNKNOWN IMPORTED)
+set_target_properties(csdp::csdp PROPERTIES
+  IMPORTED_LOCATION "${CSDP_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${CSDP_INCLUDE_DIR}/csdp")
+
+if(OBSCTL_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(OBSCTL_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

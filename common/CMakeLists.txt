@@ -1,0 +1,1 @@
+# common C library (loop step, wire protocol): added with the firmware work

@@ -1,0 +1,1 @@
+# module polytope: sources are added as the module is written

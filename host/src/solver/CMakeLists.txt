@@ -1,0 +1,1 @@
+# module solver: sources are added as the module is written

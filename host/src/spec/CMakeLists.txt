@@ -1,0 +1,1 @@
+# module spec: sources are added as the module is written

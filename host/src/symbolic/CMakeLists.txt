@@ -1,0 +1,1 @@
+# module symbolic: sources are added as the module is written

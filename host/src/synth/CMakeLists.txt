@@ -1,0 +1,1 @@
+# module synth: sources are added as the module is written

@@ -1,0 +1,1 @@
+# module verify: sources are added as the module is written
