@@ -1,0 +1,65 @@
+// A semidefinite program in the LMI ("dual") form, and the solver interface.
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace obsctl::solver {
+
+// One LMI block: F(y) = constant + sum_i y_i * coefficient_i  must be positive semidefinite.
+// Every matrix is symmetric and size x size; coefficients lists only the variables that
+// appear in this block.
+struct LmiBlock {
+  int size = 0;
+  Eigen::MatrixXd constant;
+  std::vector<std::pair<int, Eigen::SparseMatrix<double>>> coefficients;
+};
+
+// minimise objective^T y  subject to  F_b(y) >= 0 for every block b.
+struct SdpProblem {
+  int numVariables = 0;
+  Eigen::VectorXd objective;
+  std::vector<LmiBlock> blocks;
+};
+
+enum class SdpStatus {
+  Optimal,           // solved to the requested tolerances
+  NearOptimal,       // CSDP "partial success": usable but less accurate
+  Infeasible,        // the LMI set is empty (the solver has a certificate of it)
+  Unbounded,         // the objective is unbounded below on the LMI set
+  MaxIterations,
+  NumericalFailure,  // stuck, lack of progress, singular or NaN: no conclusion
+  Crashed,           // the solver process died or called exit(): no conclusion
+};
+std::string toString(SdpStatus status);
+
+struct SdpOptions {
+  bool verbose = false;  // forward the solver's own output to stderr
+  int maxIterations = 100;
+  double tolerance = 1e-8;  // relative primal/dual feasibility and gap
+};
+
+struct SdpResult {
+  SdpStatus status = SdpStatus::NumericalFailure;
+  int solverCode = -1;  // the backend's own return code
+  Eigen::VectorXd y;    // the LMI variables (valid for Optimal and NearOptimal)
+  double primalObjective = 0.0;
+  double dualObjective = 0.0;
+  int iterations = 0;
+  double seconds = 0.0;
+  std::string message;  // one line, for reports
+};
+
+class SdpSolver {
+ public:
+  virtual ~SdpSolver() = default;
+  virtual std::string name() const = 0;
+  virtual SdpResult solve(const SdpProblem& problem, const SdpOptions& options) const = 0;
+};
+
+std::unique_ptr<SdpSolver> makeCsdpSolver();
+
+}  // namespace obsctl::solver

@@ -1,0 +1,73 @@
+// Plant expressions (f_i, g_i) parsed by GiNaC: derivatives, sound interval bounds, C code.
+#pragma once
+
+#include <memory>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace obsctl::symbolic {
+
+// Thrown for text that is not a valid expression over the known symbols. The message is
+// the reason only ("unknown symbol 'q'"); the caller adds the file and field.
+class ExpressionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A closed interval of reals; lo may be -inf and hi +inf.
+struct Interval {
+  double lo;
+  double hi;
+  bool isFinite() const;
+  bool isPoint() const { return lo == hi; }
+};
+
+// The symbols an expression may use: variables by name in a fixed order (x1..xn then
+// u1..um), and named parameters that are replaced by their numeric value when parsing.
+struct SymbolTable {
+  std::vector<std::string> variables;
+  std::map<std::string, double> parameters;
+};
+
+// How toC() spells variables: variable k of the table becomes prefixes[k] (for example
+// "x[0]" or "u[1]").
+struct CodegenOptions {
+  std::vector<std::string> variableNames;
+};
+
+class Expression {
+ public:
+  // Functions: sin cos tan tanh exp sqrt abs; operators + - * / ^; numeric constants.
+  static Expression parse(const std::string& text, const SymbolTable& table);
+
+  Expression derivative(std::size_t variableIndex) const;
+  bool dependsOn(std::size_t variableIndex) const;
+  bool isConstant() const;  // depends on no variable
+
+  double evaluate(const std::vector<double>& values) const;  // values by variable index
+  // A sound enclosure of the expression's range over the box (one interval per variable):
+  // every value the expression takes on the box lies inside the result.
+  Interval bound(const std::vector<Interval>& box) const;
+
+  // C11 source for the expression, valid for float and double builds: numbers are printed
+  // with 9 significant digits and an 'f' suffix; functions go through the macros
+  // OBSCTL_SIN, OBSCTL_COS, OBSCTL_TAN, OBSCTL_TANH, OBSCTL_EXP, OBSCTL_SQRT, OBSCTL_FABS,
+  // OBSCTL_POW; small integer powers are written as products.
+  std::string toC(const CodegenOptions& options) const;
+  std::string toString() const;
+
+  Expression(const Expression&);
+  Expression& operator=(const Expression&);
+  Expression(Expression&&) noexcept;
+  Expression& operator=(Expression&&) noexcept;
+  ~Expression();
+
+ private:
+  struct Impl;
+  explicit Expression(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace obsctl::symbolic
