@@ -7,13 +7,17 @@ find_package(tomlplusplus REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 
-# CSDP (libsdp-dev) ships no CMake or pkg-config file.
+# CSDP (libsdp-dev) ships no CMake or pkg-config file. Its headers include each other as
+# <csdp/...>, so the include directory is the parent of csdp/ (and generic names such as
+# index.h stay out of everyone's include path). Debian's libsdp 6.2.0 needs no ABI defines:
+# the installed header has int constraint indices unconditionally (no NOSHORTS switch) and
+# the library uses 32-bit index arithmetic (built without BIT64, which only changes macros).
 find_path(CSDP_INCLUDE_DIR csdp/declarations.h REQUIRED)
 find_library(CSDP_LIBRARY sdp REQUIRED)
 add_library(csdp::csdp UNKNOWN IMPORTED)
 set_target_properties(csdp::csdp PROPERTIES
   IMPORTED_LOCATION "${CSDP_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${CSDP_INCLUDE_DIR}/csdp")
+  INTERFACE_INCLUDE_DIRECTORIES "${CSDP_INCLUDE_DIR}")
 
 if(OBSCTL_BUILD_TESTS)
   find_package(GTest REQUIRED)

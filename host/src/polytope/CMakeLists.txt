@@ -1,1 +1,1 @@
-# module polytope: sources are added as the module is written
+obsctl_module(obsctl_polytope SOURCES polytope.cpp DEPS obsctl_spec)

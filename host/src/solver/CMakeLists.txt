@@ -1,1 +1,3 @@
-# module solver: sources are added as the module is written
+obsctl_module(obsctl_solver
+  SOURCES sdp.cpp csdp_solver.cpp isolation.cpp
+  DEPS Eigen3::Eigen csdp::csdp)

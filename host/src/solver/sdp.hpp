@@ -45,7 +45,11 @@ struct SdpOptions {
 struct SdpResult {
   SdpStatus status = SdpStatus::NumericalFailure;
   int solverCode = -1;  // the backend's own return code
-  Eigen::VectorXd y;    // the LMI variables (valid for Optimal and NearOptimal)
+  Eigen::VectorXd y;    // the LMI variables (valid for Optimal and NearOptimal; for
+                        // MaxIterations/NumericalFailure the best iterate, no conclusion)
+  // In CSDP's naming, where the LMI problem is the dual: dualObjective = c^T y (what is
+  // minimised), primalObjective = -tr(F0 X) for CSDP's primal X (a lower bound on c^T y
+  // when X is primal feasible). Set together with y.
   double primalObjective = 0.0;
   double dualObjective = 0.0;
   int iterations = 0;
@@ -57,6 +61,8 @@ class SdpSolver {
  public:
   virtual ~SdpSolver() = default;
   virtual std::string name() const = 0;
+  // Throws std::invalid_argument for malformed input (sizes, indices, asymmetry, non-finite
+  // data, an empty problem); every solver outcome, including a crash, is a status.
   virtual SdpResult solve(const SdpProblem& problem, const SdpOptions& options) const = 0;
 };
 

@@ -1,1 +1,2 @@
-# module spec: sources are added as the module is written
+obsctl_module(obsctl_spec SOURCES spec_loader.cpp
+  DEPS obsctl_symbolic obsctl_util Eigen3::Eigen tomlplusplus::tomlplusplus)

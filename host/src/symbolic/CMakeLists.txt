@@ -1,1 +1,3 @@
-# module symbolic: sources are added as the module is written
+obsctl_module(obsctl_symbolic
+  SOURCES expression.cpp parse.cpp bound.cpp print.cpp
+  DEPS PkgConfig::GINAC)

@@ -1,0 +1,303 @@
+/*
+  obsctl_protocol.h - obsctl wire protocol, the one definition shared by the
+  firmware (avr-gcc) and the host tool
+
+  Frame, before stuffing (all integers little-endian):
+
+    offset   size  field
+    0        1     type     OBSCTL_PROTO_MSG_*
+    1        2     seq      u16, per sender, +1 for every frame it sends
+    3        L     payload  layout fixed by type (below)
+    3+L      2     crc      CRC-16/MCRF4XX over bytes [0, 3+L) (obsctl_crc16.h)
+
+  On the wire: COBS(frame) followed by one 0x00 delimiter.
+
+  seq is 16 bits, not 8, so a receiver can count lost frames across a stall of
+  up to 65535 frames (65 s of samples at 1 kHz) rather than 256. Replies carry
+  the seq of the command they answer in their payload; their own header seq
+  stays in the sender's sequence, so gaps in it still mean lost frames.
+
+  Type bit 7 gives the direction: clear host -> firmware, set firmware -> host.
+  A reply to a command that has one has type (command | 0x80).
+
+  Host -> firmware (reply in brackets):
+    PING            0x01  no payload                 [PING_REPLY]
+    START           0x02  no payload                 [ACK]  start the loop
+    STOP            0x03  no payload                 [ACK]  stop the loop
+    RESET           0x04  no payload                 [ACK]  loop back to its initial state
+    SET_SCENARIO    0x05  scenario u8                [ACK, or NAK BAD_ARGUMENT]
+    SET_DECIMATION  0x06  decimation u16 (>= 1)      [ACK, or NAK BAD_ARGUMENT]
+                          one SAMPLE every `decimation` steps
+    STATUS          0x07  no payload                 [STATUS_REPLY]
+  Any command may instead get a NAK (unknown type, bad length, bad CRC).
+
+  Firmware -> host:
+    SAMPLE          0x80  see OBSCTL_SAMPLE_PAYLOAD_BYTES
+    PING_REPLY      0x81  see obsctl_proto_ping_reply_t
+    STATUS_REPLY    0x87  see obsctl_proto_status_reply_t
+    ACK             0xA0  cmd_type u8, cmd_seq u16
+    NAK             0xA1  cmd_type u8, cmd_seq u16, reason u8 (OBSCTL_PROTO_NAK_*)
+
+  A NAK for a bad CRC echoes type and seq as received: a hint, not a fact.
+
+  SAMPLE payload, for a loop with n states, m inputs, p outputs:
+
+    offset               size  field
+    0                    4     step      u32, loop step index
+    4                    4n    x[n]      f32 emulated plant state
+    4+4n                 4n    xhat[n]   f32 observer estimate
+    4+8n                 4m    u[m]      f32 control
+    4+8n+4m              4p    y[p]      f32 measured output
+    4+4(2n+m+p)          4     cycles    u32, CPU cycles of this step
+    8+4(2n+m+p)          2     overruns  u16, low half of the u32 STATUS counter
+    10+4(2n+m+p)         2     drops     u16, low half of the u32 STATUS counter
+
+  The per-sample counters are 16-bit to save 4 bytes a frame (the stream runs
+  near the line rate); the host extends them by the modular difference between
+  consecutive samples, and STATUS gives the full 32-bit totals.
+
+  f32 is IEEE-754 binary32, its bit pattern sent as a little-endian u32.
+
+  n, m, p come from the generated header in the real build; this module takes
+  them as arguments (obsctl_proto_dims_t) so it does not depend on it.
+*/
+#ifndef OBSCTL_PROTOCOL_H
+#define OBSCTL_PROTOCOL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "obsctl_cobs.h"
+#include "obsctl_crc16.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bump on any change to the layout in this file. */
+#define OBSCTL_PROTO_VERSION 1u
+
+/* Message types. */
+#define OBSCTL_PROTO_MSG_PING            0x01u
+#define OBSCTL_PROTO_MSG_START           0x02u
+#define OBSCTL_PROTO_MSG_STOP            0x03u
+#define OBSCTL_PROTO_MSG_RESET           0x04u
+#define OBSCTL_PROTO_MSG_SET_SCENARIO    0x05u
+#define OBSCTL_PROTO_MSG_SET_DECIMATION  0x06u
+#define OBSCTL_PROTO_MSG_STATUS          0x07u
+#define OBSCTL_PROTO_MSG_SAMPLE          0x80u
+#define OBSCTL_PROTO_MSG_PING_REPLY      0x81u
+#define OBSCTL_PROTO_MSG_STATUS_REPLY    0x87u
+#define OBSCTL_PROTO_MSG_ACK             0xA0u
+#define OBSCTL_PROTO_MSG_NAK             0xA1u
+
+#define OBSCTL_PROTO_DIR_TO_HOST_BIT     0x80u
+
+/* NAK reasons (wire values). */
+#define OBSCTL_PROTO_NAK_UNKNOWN_TYPE    1u
+#define OBSCTL_PROTO_NAK_BAD_LENGTH      2u
+#define OBSCTL_PROTO_NAK_BAD_CRC         3u
+#define OBSCTL_PROTO_NAK_BAD_ARGUMENT    4u
+
+/* STATUS_REPLY flags. */
+#define OBSCTL_PROTO_STATUS_RUNNING      0x01u
+
+#define OBSCTL_PROTO_SPEC_HASH_BYTES     32u /* SHA-256 of the spec */
+
+/* Frame geometry. */
+#define OBSCTL_PROTO_HEADER_BYTES        3u
+#define OBSCTL_PROTO_CRC_BYTES           2u
+#define OBSCTL_PROTO_OVERHEAD_BYTES      (OBSCTL_PROTO_HEADER_BYTES + OBSCTL_PROTO_CRC_BYTES)
+#define OBSCTL_PROTO_FRAME_BYTES(payload) ((size_t)(payload) + OBSCTL_PROTO_OVERHEAD_BYTES)
+/* Bytes on the wire: stuffed frame plus the delimiter (exact, see below). */
+#define OBSCTL_PROTO_WIRE_BYTES(payload) \
+  (OBSCTL_COBS_MAX_ENCODED_BYTES(OBSCTL_PROTO_FRAME_BYTES(payload)) + 1u)
+
+/* A frame of at most 254 bytes is stuffed with exactly one byte of overhead,
+   so the wire size is known exactly: frame + 2. */
+#define OBSCTL_PROTO_MAX_FRAME_BYTES     254u
+#define OBSCTL_PROTO_MAX_PAYLOAD_BYTES   (OBSCTL_PROTO_MAX_FRAME_BYTES - OBSCTL_PROTO_OVERHEAD_BYTES)
+#define OBSCTL_PROTO_MAX_WIRE_BYTES      (OBSCTL_PROTO_MAX_FRAME_BYTES + 2u)
+
+/* Payload sizes. Commands not listed have none. */
+#define OBSCTL_PROTO_SET_SCENARIO_PAYLOAD_BYTES   1u
+#define OBSCTL_PROTO_SET_DECIMATION_PAYLOAD_BYTES 2u
+#define OBSCTL_PROTO_ACK_PAYLOAD_BYTES            3u
+#define OBSCTL_PROTO_NAK_PAYLOAD_BYTES            4u
+#define OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES     (6u + OBSCTL_PROTO_SPEC_HASH_BYTES)
+#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   34u
+
+/* Host -> firmware frames are tiny, so the firmware's RX buffer can be too. */
+#define OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES   OBSCTL_PROTO_SET_DECIMATION_PAYLOAD_BYTES
+#define OBSCTL_PROTO_MAX_CMD_FRAME_BYTES     OBSCTL_PROTO_FRAME_BYTES(OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES)
+#define OBSCTL_PROTO_MAX_CMD_WIRE_BYTES      OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES)
+
+/* SAMPLE sizes; constant expressions, for static buffers and static asserts. */
+#define OBSCTL_SAMPLE_PAYLOAD_BYTES(n, m, p) \
+  (12u + 4u * (2u * (size_t)(n) + (size_t)(m) + (size_t)(p)))
+#define OBSCTL_SAMPLE_FRAME_BYTES(n, m, p) OBSCTL_PROTO_FRAME_BYTES(OBSCTL_SAMPLE_PAYLOAD_BYTES(n, m, p))
+#define OBSCTL_SAMPLE_WIRE_BYTES(n, m, p)  OBSCTL_PROTO_WIRE_BYTES(OBSCTL_SAMPLE_PAYLOAD_BYTES(n, m, p))
+#define OBSCTL_SAMPLE_FITS(n, m, p) \
+  (OBSCTL_SAMPLE_PAYLOAD_BYTES(n, m, p) <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES)
+
+/* Result codes of this module. */
+#define OBSCTL_PROTO_OK             0u
+#define OBSCTL_PROTO_ERR_OVERFLOW   1u /* output buffer too small */
+#define OBSCTL_PROTO_ERR_SHORT      2u /* frame shorter than header + CRC */
+#define OBSCTL_PROTO_ERR_CRC        3u
+#define OBSCTL_PROTO_ERR_TYPE       4u /* unknown type, or not the type asked for */
+#define OBSCTL_PROTO_ERR_LENGTH     5u /* payload length wrong for the type */
+#define OBSCTL_PROTO_ERR_ARG        6u /* NULL pointer, dims that do not fit a frame */
+#define OBSCTL_PROTO_ERR_COBS       7u /* wire bytes are not valid COBS */
+
+typedef struct {
+  uint8_t n; /* states */
+  uint8_t m; /* inputs */
+  uint8_t p; /* outputs */
+} obsctl_proto_dims_t;
+
+/* A parsed, CRC-checked frame; payload points into the caller's buffer. */
+typedef struct {
+  uint8_t type;
+  uint16_t seq;
+  const uint8_t *payload;
+  size_t payload_len;
+} obsctl_proto_frame_t;
+
+typedef struct {
+  uint32_t step;
+  float *x;      /* [n] */
+  float *xhat;   /* [n] */
+  float *u;      /* [m] */
+  float *y;      /* [p] */
+  uint32_t cycles;
+  uint16_t overruns;
+  uint16_t drops;
+} obsctl_proto_sample_t;
+
+/* PING_REPLY payload, in wire order:
+     cmd_seq u16, version u8, n u8, m u8, p u8, spec_hash[32]
+   n, m, p let the host check the SAMPLE layout before parsing one. */
+typedef struct {
+  uint16_t cmd_seq;
+  uint8_t version;
+  uint8_t n;
+  uint8_t m;
+  uint8_t p;
+  uint8_t spec_hash[OBSCTL_PROTO_SPEC_HASH_BYTES];
+} obsctl_proto_ping_reply_t;
+
+/* STATUS_REPLY payload, in wire order:
+     cmd_seq u16, flags u8, scenario u8, decimation u16, step u32,
+     overruns u32, drops u32, crc_errors u32, rx_errors u32,
+     min_cycles u32, max_cycles u32
+   rx_errors counts frames the COBS decoder dropped (overlong, truncated);
+   crc_errors those that decoded but failed the CRC. */
+typedef struct {
+  uint16_t cmd_seq;
+  uint8_t flags;
+  uint8_t scenario;
+  uint16_t decimation;
+  uint32_t step;
+  uint32_t overruns;
+  uint32_t drops;
+  uint32_t crc_errors;
+  uint32_t rx_errors;
+  uint32_t min_cycles;
+  uint32_t max_cycles;
+} obsctl_proto_status_reply_t;
+
+typedef struct {
+  uint8_t cmd_type;
+  uint16_t cmd_seq;
+} obsctl_proto_ack_t;
+
+typedef struct {
+  uint8_t cmd_type;
+  uint16_t cmd_seq;
+  uint8_t reason; /* OBSCTL_PROTO_NAK_* */
+} obsctl_proto_nak_t;
+
+/*
+  Frame writer, for any message including ones packed field by field straight
+  from the firmware's state. The unstuffed frame is built at wire + 1, then
+  CRC'd and COBS-stuffed in place by end(): one buffer, and plain byte stores
+  per field (on the AVR this is several times faster than stuffing byte by
+  byte as fields arrive). Errors are sticky and reported by end().
+*/
+typedef struct {
+  uint8_t *wire;
+  uint8_t *p;     /* next unstuffed byte */
+  uint8_t *end;   /* header + payload must stay below, leaving room for the CRC */
+  uint8_t status;
+} obsctl_proto_writer_t;
+
+void obsctl_proto_writer_begin(obsctl_proto_writer_t *w, uint8_t *wire, size_t cap,
+                               uint8_t type, uint16_t seq);
+void obsctl_proto_writer_u8(obsctl_proto_writer_t *w, uint8_t v);
+void obsctl_proto_writer_u16(obsctl_proto_writer_t *w, uint16_t v);
+void obsctl_proto_writer_u32(obsctl_proto_writer_t *w, uint32_t v);
+void obsctl_proto_writer_f32(obsctl_proto_writer_t *w, float v);
+void obsctl_proto_writer_f32_array(obsctl_proto_writer_t *w, const float *v, uint8_t count);
+void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, size_t len);
+/* Appends the CRC, stuffs, appends the delimiter; *wire_len is the number of
+   bytes to transmit from wire[0]. OBSCTL_PROTO_ERR_OVERFLOW if cap was too
+   small, _ERR_ARG if the payload exceeded OBSCTL_PROTO_MAX_PAYLOAD_BYTES. */
+uint8_t obsctl_proto_writer_end(obsctl_proto_writer_t *w, size_t *wire_len);
+
+/* Any message from a raw payload (NULL allowed when payload_len is 0). */
+uint8_t obsctl_proto_encode(uint8_t type, uint16_t seq,
+                            const uint8_t *payload, size_t payload_len,
+                            uint8_t *wire, size_t cap, size_t *wire_len);
+
+uint8_t obsctl_proto_encode_set_scenario(uint16_t seq, uint8_t scenario,
+                                         uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_set_decimation(uint16_t seq, uint16_t decimation,
+                                           uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_ack(uint16_t seq, const obsctl_proto_ack_t *ack,
+                                uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_nak(uint16_t seq, const obsctl_proto_nak_t *nak,
+                                uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_ping_reply(uint16_t seq, const obsctl_proto_ping_reply_t *r,
+                                       uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status_reply_t *r,
+                                         uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                   const obsctl_proto_sample_t *s,
+                                   uint8_t *wire, size_t cap, size_t *wire_len);
+
+/* Checks length and CRC of a decoded (unstuffed) frame, e.g. the buffer of an
+   obsctl_cobs_decoder_t after OBSCTL_COBS_DEC_FRAME. The type is not checked,
+   so a NAK can still name an unknown one. */
+uint8_t obsctl_proto_parse(const uint8_t *frame, size_t len, obsctl_proto_frame_t *out);
+
+/* COBS-decodes wire bytes of one frame (a trailing 0x00 is allowed) into
+   buf, then parses it. */
+uint8_t obsctl_proto_decode_wire(const uint8_t *wire, size_t len,
+                                 uint8_t *buf, size_t cap, obsctl_proto_frame_t *out);
+
+/* Payload length that type requires; dims only matter for SAMPLE and may be
+   NULL otherwise. Returns OBSCTL_PROTO_OK, _ERR_TYPE or _ERR_LENGTH (or _ERR_ARG
+   for a SAMPLE without dims). */
+uint8_t obsctl_proto_check_length(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims);
+
+/* The NAK reason for a parse/check failure; 0 for results that are not the
+   peer's fault (OK, OVERFLOW, ARG). */
+uint8_t obsctl_proto_nak_reason(uint8_t result);
+
+/* Typed decoders: check type and exact payload length, then unpack. */
+uint8_t obsctl_proto_decode_set_scenario(const obsctl_proto_frame_t *f, uint8_t *scenario);
+uint8_t obsctl_proto_decode_set_decimation(const obsctl_proto_frame_t *f, uint16_t *decimation);
+uint8_t obsctl_proto_decode_ack(const obsctl_proto_frame_t *f, obsctl_proto_ack_t *ack);
+uint8_t obsctl_proto_decode_nak(const obsctl_proto_frame_t *f, obsctl_proto_nak_t *nak);
+uint8_t obsctl_proto_decode_ping_reply(const obsctl_proto_frame_t *f, obsctl_proto_ping_reply_t *r);
+uint8_t obsctl_proto_decode_status_reply(const obsctl_proto_frame_t *f, obsctl_proto_status_reply_t *r);
+/* s->x, xhat, u, y must point to arrays of n, n, m, p floats. */
+uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
+                                   obsctl_proto_sample_t *s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

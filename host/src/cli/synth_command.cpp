@@ -1,0 +1,77 @@
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/report.hpp"
+#include "io/gains_file.hpp"
+#include "io/header_writer.hpp"
+#include "util/atomic_file.hpp"
+#include "verify/certificate.hpp"
+
+namespace obsctl::cli {
+namespace {
+
+void makeDirectories(const std::string& dir) {
+  std::string path;
+  for (std::size_t i = 0; i <= dir.size(); ++i) {
+    if (i == dir.size() || dir[i] == '/') {
+      if (!path.empty() && ::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
+        throw std::runtime_error(path + ": cannot create directory: " + std::strerror(errno));
+    }
+    if (i < dir.size()) path += dir[i];
+  }
+}
+
+}  // namespace
+
+int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common) {
+  const Spec spec = loadSpec(specPath);
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  solver::SdpOptions options;
+  options.verbose = common.verbose;
+
+  std::cout << "spec " << spec.path << " (" << spec.name << ", n=" << spec.n() << " m=" << spec.m() << " p=" << spec.p()
+            << ", sha256 " << spec.sha256.substr(0, 16) << "...)\n";
+  printPolytope(std::cout, poly);
+  const synth::Synthesis design = synth::synthesize(spec, poly, *solver, options);
+  printCostWeight(std::cout, design.cost);
+  if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
+  printStep(std::cout, "step 1 (controller K)", design.step1);
+  if (design.step1.ok()) printStep(std::cout, "step 2 (observer L)", design.step2);
+  if (!design.solved()) {
+    const synth::StepOutcome& failed = design.step1.ok() ? design.step2 : design.step1;
+    std::cerr << "obsctl synth: " << spec.path << ": " << (design.step1.ok() ? "step 2 (observer)" : "step 1 (controller)")
+              << " found no gains: " << failed.solve.message << "\n";
+    return exit_code::notCertified;
+  }
+
+  const verify::CostTerms cost{design.cost.M, design.cost.Mplus, spec.design.decayRate};
+  const verify::Certificate augmented =
+      verify::certifyAugmented(poly, cost, design.K, design.L, design.Pc, design.P0, spec.design.verifyMargin);
+  const verify::Certificate controller =
+      verify::certifyController(poly, cost, design.K, design.PcStateFeedback, spec.design.verifyMargin);
+  std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
+  std::cout << "L = " << formatMatrix(design.L) << "  (||L|| = " << design.L.operatorNorm() << ", bound " << spec.design.maxGainL << ")\n";
+  std::cout << "cost bound J <= x0^T Pc x0 + e0^T P0 e0 = " << design.costBound << (poly.regional ? " (regional)" : "") << "\n";
+  printCertificate(std::cout, augmented, common.verbose);
+  if (!augmented.certified) {
+    std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
+    return exit_code::notCertified;
+  }
+
+  makeDirectories(outDir);
+  const std::string json = io::gainsJson(spec, design, augmented, controller);
+  const std::string header = io::gainsHeader(spec, design.K, design.L);
+  writeFileAtomically(outDir + "/obsctl_gains.h", header);
+  writeFileAtomically(outDir + "/gains.json", json);
+  std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
+  return exit_code::ok;
+}
+
+}  // namespace obsctl::cli

@@ -1,0 +1,102 @@
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/report.hpp"
+#include "io/gains_file.hpp"
+#include "verify/certificate.hpp"
+
+namespace obsctl::cli {
+namespace {
+
+bool anyUnstable(const std::vector<verify::VertexModes>& modes) {
+  for (const auto& m : modes)
+    if (m.spectralAbscissa >= 0.0) return true;
+  return false;
+}
+
+}  // namespace
+
+// Audits gains from any source. With Pc and P0 in the file the augmented certificate is
+// checked directly; otherwise each part is searched for and then proven exactly. An
+// unstable vertex is reported as the reason no certificate can exist.
+int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common) {
+  const Spec spec = loadSpec(specPath);
+  const Polytope poly = buildPolytope(spec);
+  const io::Gains gains = io::readGains(gainsPath, spec.n(), spec.m(), spec.p());
+  const auto solver = solver::makeCsdpSolver();
+  solver::SdpOptions options;
+  options.verbose = common.verbose;
+  const synth::CostWeight weight = synth::makeCostWeight(spec.design);
+  const synth::DesignData data = synth::makeDesignData(spec, poly, weight);
+  const verify::CostTerms cost{weight.M, weight.Mplus, spec.design.decayRate};
+  const double required = spec.design.verifyMargin;
+
+  std::cout << "verify " << gainsPath << " against " << spec.path << (gains.source.empty() ? "" : "\n  source: " + gains.source) << "\n";
+  std::cout << "K = " << formatMatrix(gains.K) << "\nL = " << formatMatrix(gains.L) << "\n";
+  printPolytope(std::cout, poly);
+  printCostWeight(std::cout, weight);
+
+  const auto cModes = verify::controllerModes(poly, gains.K);
+  const auto oModes = verify::observerModes(poly, gains.L);
+  std::cout << "controller (state feedback u = -K x):\n";
+  printModes(std::cout, "A(a_c) - B K", cModes);
+  bool controllerOk = false;
+  if (anyUnstable(cModes)) {
+    std::cout << "NOT CERTIFIED: an unstable vertex admits no quadratic certificate\n";
+  } else {
+    const synth::LyapunovSearch found = synth::findControllerLyapunov(data, gains.K, *solver, options);
+    if (!found.outcome.ok()) {
+      std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
+    } else {
+      const verify::Certificate cert = verify::certifyController(poly, cost, gains.K, found.P, required);
+      printCertificate(std::cout, cert, true);
+      controllerOk = cert.certified;
+    }
+  }
+
+  std::cout << "observer (error dynamics e' = (A(a_o) - L G(b)) e):\n";
+  printModes(std::cout, "A(a_o) - L G(b)", oModes);
+  bool observerOk = false;
+  if (anyUnstable(oModes)) {
+    for (const auto& m : oModes)
+      if (m.spectralAbscissa >= 0.0)
+        std::cout << "NOT CERTIFIED: at vertex " << m.label << " A - L G has an eigenvalue with real part "
+                  << m.spectralAbscissa << ", so no common quadratic certificate exists\n";
+  } else {
+    const synth::LyapunovSearch found = synth::findObserverLyapunov(data, gains.L, *solver, options);
+    if (!found.outcome.ok()) {
+      std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
+    } else {
+      const verify::Certificate cert = verify::certifyObserver(poly, spec.design.decayRate, gains.L, found.P, required);
+      printCertificate(std::cout, cert, true);
+      observerOk = cert.certified;
+    }
+  }
+
+  bool augmentedOk = false;
+  if (gains.Pc && gains.P0) {
+    std::cout << "augmented closed loop, with the file's Pc and P0:\n";
+    const verify::Certificate cert = verify::certifyAugmented(poly, cost, gains.K, gains.L, *gains.Pc, *gains.P0, required);
+    printCertificate(std::cout, cert, common.verbose);
+    augmentedOk = cert.certified;
+  } else if (controllerOk && observerOk) {
+    std::cout << "augmented closed loop (guaranteed cost), Lyapunov matrices searched:\n";
+    const synth::ObserverSolution found = synth::findLyapunov(data, gains.K, gains.L, *solver, options);
+    if (!found.outcome.ok()) {
+      std::cout << "NOT CERTIFIED: no certificate found (" << found.outcome.solve.message << ")\n";
+    } else {
+      const verify::Certificate cert = verify::certifyAugmented(poly, cost, gains.K, gains.L, found.Pc, found.P0, required);
+      printCertificate(std::cout, cert, common.verbose);
+      augmentedOk = cert.certified;
+    }
+  } else {
+    std::cout << "augmented closed loop: not attempted, a part above is not certified\n";
+  }
+  std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
+            << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
+            << "\n";
+  return augmentedOk ? exit_code::ok : exit_code::notCertified;
+}
+
+}  // namespace obsctl::cli

@@ -1,0 +1,137 @@
+#include "io/gains_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "spec/input_error.hpp"
+#include "util/atomic_file.hpp"
+
+#ifndef OBSCTL_VERSION
+#define OBSCTL_VERSION "unknown"
+#endif
+
+namespace obsctl::io {
+namespace {
+
+using nlohmann::json;
+
+json rows(const Eigen::MatrixXd& m) {
+  json out = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
+Eigen::MatrixXd readMatrix(const json& doc, const std::string& path, const std::string& key, int rows, int cols) {
+  if (!doc.contains(key)) throw InputError(path, key, "missing");
+  const json& v = doc.at(key);
+  if (!v.is_array() || static_cast<int>(v.size()) != rows)
+    throw InputError(path, key, "must be an array of " + std::to_string(rows) + " rows");
+  Eigen::MatrixXd out(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    const json& row = v[static_cast<std::size_t>(r)];
+    const std::string field = key + "[" + std::to_string(r + 1) + "]";
+    if (!row.is_array() || static_cast<int>(row.size()) != cols)
+      throw InputError(path, field, "must have " + std::to_string(cols) + " entries");
+    for (int c = 0; c < cols; ++c) {
+      const json& e = row[static_cast<std::size_t>(c)];
+      if (!e.is_number()) throw InputError(path, field + "[" + std::to_string(c + 1) + "]", "must be a number");
+      out(r, c) = e.get<double>();
+      if (!std::isfinite(out(r, c))) throw InputError(path, field + "[" + std::to_string(c + 1) + "]", "must be finite");
+    }
+  }
+  return out;
+}
+
+json vertices(const verify::Certificate& cert) {
+  json out = json::array();
+  for (const auto& v : cert.vertices) {
+    json params = json::object();
+    for (const auto& [name, value] : v.parameters) params[name] = value;
+    out.push_back({{"label", v.label},
+                   {"parameters", params},
+                   {"largest_eigenvalue", v.largestEigenvalue},
+                   {"margin", v.margin},
+                   {"relative_margin", v.relativeMargin},
+                   {"ok", v.ok}});
+  }
+  return out;
+}
+
+json solverJson(const std::string& name, const synth::StepOutcome& step) {
+  return {{"name", name},
+          {"status", solver::toString(step.solve.status)},
+          {"code", step.solve.solverCode},
+          {"iterations", step.solve.iterations},
+          {"seconds", step.solve.seconds},
+          {"scaled", step.scaled},
+          {"message", step.solve.message}};
+}
+
+json coordinates(const std::vector<PolytopeCoordinate>& coords) {
+  json out = json::array();
+  for (const auto& c : coords)
+    out.push_back({{"entry", c.label()}, {"derivative", c.derivative}, {"lo", c.lo}, {"hi", c.hi}, {"user_given", c.userGiven}});
+  return out;
+}
+
+}  // namespace
+
+Gains readGains(const std::string& path, int n, int m, int p) {
+  std::string text;
+  try {
+    text = readFile(path);
+  } catch (const std::runtime_error&) {
+    throw InputError(path, "", "cannot read the gains file");
+  }
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "", std::string("malformed JSON: ") + e.what());
+  }
+  if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
+  Gains g;
+  g.K = readMatrix(doc, path, "K", m, n);
+  g.L = readMatrix(doc, path, "L", n, p);
+  if (doc.contains("Pc") || doc.contains("P0")) {
+    g.Pc = readMatrix(doc, path, "Pc", n, n);
+    g.P0 = readMatrix(doc, path, "P0", n, n);
+    if (*g.Pc != g.Pc->transpose()) throw InputError(path, "Pc", "must be symmetric");
+    if (*g.P0 != g.P0->transpose()) throw InputError(path, "P0", "must be symmetric");
+  }
+  if (doc.contains("source") && doc["source"].is_string()) g.source = doc["source"].get<std::string>();
+  return g;
+}
+
+std::string gainsJson(const Spec& spec, const synth::Synthesis& d, const verify::Certificate& augmented,
+                      const verify::Certificate& controller) {
+  json doc;
+  doc["version"] = OBSCTL_VERSION;
+  doc["spec"] = spec.name;
+  doc["spec_sha256"] = spec.sha256;
+  doc["certified"] = augmented.certified;
+  doc["regional"] = d.poly.regional;
+  doc["K"] = rows(d.K);
+  doc["L"] = rows(d.L);
+  doc["Pc"] = rows(d.Pc);
+  doc["P0"] = rows(d.P0);
+  doc["norm_K"] = d.K.operatorNorm();
+  doc["norm_L"] = d.L.operatorNorm();
+  doc["cost_bound"] = d.costBound;
+  doc["min_margin"] = augmented.minRelativeMargin;
+  doc["min_margin_absolute"] = augmented.minMargin;
+  doc["cost_weight"] = {{"indefinite", d.cost.indefinite}, {"min_eigenvalue", d.cost.minEigenvalue}, {"M_plus", rows(d.cost.Mplus)}};
+  doc["polytope"] = {{"f", coordinates(d.poly.fCoords)}, {"g", coordinates(d.poly.gCoords)}, {"A_folded", rows(d.poly.A)}, {"C_folded", rows(d.poly.C)}};
+  doc["scaling"] = {{"applied", d.scaled}, {"reason", d.scalingReason}, {"d", std::vector<double>(d.scaling.d.data(), d.scaling.d.data() + d.scaling.d.size())}, {"tau", d.scaling.tau}};
+  doc["solver"] = {solverJson("csdp", d.step1), solverJson("csdp", d.step2)};
+  doc["solver"][0]["step"] = "controller";
+  doc["solver"][1]["step"] = "observer";
+  doc["vertices"] = vertices(augmented);
+  doc["controller_certificate"] = {{"certified", controller.certified}, {"min_margin", controller.minRelativeMargin}, {"vertices", vertices(controller)}};
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace obsctl::io

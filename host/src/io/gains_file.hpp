@@ -1,0 +1,25 @@
+// gains.json: the certified design (written by synth) or gains to audit (read by verify).
+#pragma once
+
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+
+#include "synth/synthesis.hpp"
+#include "verify/certificate.hpp"
+
+namespace obsctl::io {
+
+struct Gains {
+  Eigen::MatrixXd K, L;
+  std::optional<Eigen::MatrixXd> Pc, P0;  // present when the file carries a certificate
+  std::string source;
+};
+
+// Throws InputError naming the file and field.
+Gains readGains(const std::string& path, int n, int m, int p);
+
+std::string gainsJson(const Spec& spec, const synth::Synthesis& design, const verify::Certificate& augmented,
+                      const verify::Certificate& controller);
+
+}  // namespace obsctl::io

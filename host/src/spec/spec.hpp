@@ -1,0 +1,83 @@
+// The plant and design specification, as read from a TOML file (schema: docs/spec.md).
+#pragma once
+
+#include <Eigen/Dense>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "symbolic/expression.hpp"
+
+namespace obsctl {
+
+// A bound the user asserts for one Jacobian entry d fun_row / d x_col (1-based in the file,
+// 0-based here). It is checked against the expression and refused when provably too narrow.
+struct JacobianBound {
+  char function = 'f';  // 'f' or 'g'
+  int row = 0;
+  int col = 0;
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+// A state box restricts every claim to trajectories that stay inside it.
+struct StateBox {
+  Eigen::VectorXd lo;
+  Eigen::VectorXd hi;
+};
+
+struct PwmChannel {
+  std::string pin;     // board pin name, e.g. "D6"
+  std::string signal;  // x1.., xhat1.., u1.., y1..
+  double min = 0.0;    // signal value mapped to duty 0
+  double max = 1.0;    // signal value mapped to duty 255
+};
+
+struct DesignSettings {
+  Eigen::MatrixXd Q, R, S;
+  Eigen::VectorXd x0, xhat0;
+  double maxGainK = 0.0;  // bound on ||K||_2 (spectral norm)
+  double maxGainL = 0.0;  // bound on ||L||_2
+  double decayRate = 0.0;   // mu: V decreases at least like exp(-2 mu t)
+  double strictness = 0.0;  // eps of "<= -eps I" imposed on the solver
+  double verifyMargin = 0.0;  // relative margin the exact check must prove to certify
+  std::string scaling = "auto";  // auto | on | off
+};
+
+struct FirmwareSettings {
+  double rateHz = 1000.0;
+  std::string integrator = "euler";  // euler | rk4
+  long baud = 1000000;
+  int decimation = 10;
+  std::string scenario = "clean";  // clean | sine140 | sine240 | sweep
+  std::vector<PwmChannel> pwm;
+};
+
+struct Spec {
+  std::string path;     // as given, for messages
+  std::string sha256;   // of the file bytes and any parameter overrides
+  std::string name;
+  std::map<std::string, double> parameters;
+  std::vector<std::string> stateNames, inputNames, outputNames;
+  Eigen::MatrixXd A, B;
+  std::vector<std::string> fText, gText;
+  std::vector<symbolic::Expression> f;  // over x1..xn, u1..um
+  std::vector<symbolic::Expression> g;
+  std::vector<JacobianBound> userBounds;
+  std::optional<StateBox> box;
+  DesignSettings design;
+  FirmwareSettings firmware;
+
+  int n() const { return static_cast<int>(A.rows()); }
+  int m() const { return static_cast<int>(B.cols()); }
+  int p() const { return static_cast<int>(g.size()); }
+};
+
+// Reads and checks a spec. Parameter overrides replace values of [parameters] (used by
+// sweeps) and enter the hash. Throws InputError.
+Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides = {});
+Spec parseSpec(const std::string& text, const std::string& path,
+               const std::map<std::string, double>& overrides = {});
+
+}  // namespace obsctl

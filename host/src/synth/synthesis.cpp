@@ -1,0 +1,316 @@
+#include "synth/synthesis.hpp"
+
+#include "lmi/lmi_builder.hpp"
+
+namespace obsctl::synth {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using lmi::Variables;
+
+MatrixXd he(const MatrixXd& x) { return x + x.transpose(); }
+
+// With the gains fixed, every search below is homogeneous in the Lyapunov matrices (up to
+// the fixed cost term, which scaling P makes negligible), so "<= -I" is as feasible as
+// "< 0" and leaves a margin that survives rounding, unlike a minimal eps.
+constexpr double kAuditMargin = 1.0;
+MatrixXd eye(Eigen::Index n) { return MatrixXd::Identity(n, n); }
+
+// [[l s I_p, X^T], [X, l s I_r]] >= 0  <=>  ||X||_2 <= l s.
+MatrixXd normBound(const MatrixXd& x, double ls) {
+  const Eigen::Index r = x.rows();
+  const Eigen::Index c = x.cols();
+  MatrixXd out(r + c, r + c);
+  out << ls * eye(c), x.transpose(), x, ls * eye(r);
+  return out;
+}
+
+// T = [[I, 0], [-K, K]] maps [x; e] to [x; u] for u = -K xhat = -K x + K e.
+MatrixXd costMap(const MatrixXd& K) {
+  const Eigen::Index n = K.cols();
+  const Eigen::Index m = K.rows();
+  MatrixXd t = MatrixXd::Zero(n + m, 2 * n);
+  t.topLeftCorner(n, n) = eye(n);
+  t.bottomLeftCorner(m, n) = -K;
+  t.bottomRightCorner(m, n) = K;
+  return t;
+}
+
+StepOutcome run(const lmi::LmiBuilder& lmi, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  StepOutcome out;
+  out.solve = solver.solve(lmi.problem(), options);
+  return out;
+}
+
+// Every vertex (a_c, a_o, b) of step 2: the controller's and the observer's mean-value
+// points are different, so they get independent coordinates (DESIGN.md section 2).
+template <class Fn>
+void forEachAugmentedVertex(const Polytope& poly, Fn fn) {
+  for (int ac = 0; ac < poly.fVertexCount(); ++ac)
+    for (int ao = 0; ao < poly.fVertexCount(); ++ao)
+      for (int b = 0; b < poly.gVertexCount(); ++b)
+        fn(poly.vertexA(static_cast<unsigned>(ac)), poly.vertexA(static_cast<unsigned>(ao)),
+           poly.vertexG(static_cast<unsigned>(b)));
+}
+
+MatrixXd augmentedBlock(const MatrixXd& Pc, const MatrixXd& P0, const MatrixXd& PcAcl, const MatrixXd& PcBK,
+                        const MatrixXd& P0Ao, const MatrixXd& Qt, double mu) {
+  const Eigen::Index n = Pc.rows();
+  MatrixXd blk(2 * n, 2 * n);
+  blk << he(PcAcl) + 2 * mu * Pc, PcBK, PcBK.transpose(), he(P0Ao) + 2 * mu * P0;
+  return blk + Qt;
+}
+
+}  // namespace
+
+ControllerSolution solveController(const DesignData& data, const solver::SdpSolver& solver,
+                                   const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  const Eigen::Index m = poly.B.cols();
+  CostWeight weight;
+  weight.Mplus = data.Mplus;
+  const MatrixXd F = weight.factor();
+  const Eigen::Index r = F.rows();
+
+  Variables v;
+  const auto W = v.symmetric(static_cast<int>(n));
+  const auto Y = v.matrix(static_cast<int>(m), static_cast<int>(n));
+  const auto s = v.scalar();
+  const auto t = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  for (int mask = 0; mask < poly.fVertexCount(); ++mask) {
+    const MatrixXd Av = poly.vertexA(static_cast<unsigned>(mask));
+    lmi.requireNegativeDefinite(
+        [&, Av](const VectorXd& y) {
+          const MatrixXd w = Variables::value(y, W);
+          const MatrixXd yk = Variables::value(y, Y);
+          MatrixXd zc(n + m, n);
+          zc << w, -yk;
+          const MatrixXd fz = F * zc;
+          MatrixXd blk(n + r, n + r);
+          blk << he(Av * w - poly.B * yk) + 2 * data.mu * w, fz.transpose(), fz, -eye(r);
+          return blk;
+        },
+        data.eps);
+  }
+  // ||K|| = ||Y W^-1|| <= ||Y|| / s <= k when W >= s I and ||Y|| <= k s.
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, W) - Variables::value(y, s) * eye(n)); }, 0.0);
+  lmi.requirePositiveDefinite(
+      [&](const VectorXd& y) { return normBound(Variables::value(y, Y), data.maxGainK * Variables::value(y, s)); }, 0.0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, s)); }, data.eps);
+  // t >= x0^T W^-1 x0: the state-feedback cost bound from x0.
+  lmi.requirePositiveDefinite(
+      [&](const VectorXd& y) {
+        MatrixXd blk(n + 1, n + 1);
+        blk << Variables::value(y, t), data.x0.transpose(), data.x0, Variables::value(y, W);
+        return blk;
+      },
+      0.0);
+  lmi.minimise([&](const VectorXd& y) { return Variables::value(y, t); });
+
+  ControllerSolution out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) {
+    out.W = Variables::value(out.outcome.solve.y, W);
+    out.K = Variables::value(out.outcome.solve.y, Y) * out.W.inverse();
+  }
+  return out;
+}
+
+ObserverSolution solveObserver(const DesignData& data, const MatrixXd& K, const solver::SdpSolver& solver,
+                               const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  const Eigen::Index p = poly.C.rows();
+  const MatrixXd T = costMap(K);
+  const MatrixXd Qt = T.transpose() * data.Mplus * T;
+  const MatrixXd BK = poly.B * K;
+
+  Variables v;
+  const auto Pc = v.symmetric(static_cast<int>(n));
+  const auto P0 = v.symmetric(static_cast<int>(n));
+  const auto Z = v.matrix(static_cast<int>(n), static_cast<int>(p));
+  const auto s = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  forEachAugmentedVertex(poly, [&](const MatrixXd& Ac, const MatrixXd& Ao, const MatrixXd& G) {
+    const MatrixXd Acl = Ac - BK;
+    lmi.requireNegativeDefinite(
+        [&, Acl, Ao, G](const VectorXd& y) {
+          const MatrixXd pc = Variables::value(y, Pc);
+          const MatrixXd p0 = Variables::value(y, P0);
+          const MatrixXd z = Variables::value(y, Z);
+          return augmentedBlock(pc, p0, pc * Acl, pc * BK, p0 * Ao - z * G, Qt, data.mu);
+        },
+        data.eps);
+  });
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  // ||L|| = ||P0^-1 Z|| <= ||Z|| / s <= l when P0 >= s I and ||Z|| <= l s.
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, P0) - Variables::value(y, s) * eye(n)); }, 0.0);
+  lmi.requirePositiveDefinite(
+      [&](const VectorXd& y) { return normBound(Variables::value(y, Z), data.maxGainL * Variables::value(y, s)); }, 0.0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, s)); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) {
+    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
+  });
+
+  ObserverSolution out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) {
+    out.Pc = Variables::value(out.outcome.solve.y, Pc);
+    out.P0 = Variables::value(out.outcome.solve.y, P0);
+    out.L = out.P0.inverse() * Variables::value(out.outcome.solve.y, Z);
+  }
+  return out;
+}
+
+ObserverSolution findLyapunov(const DesignData& data, const MatrixXd& K, const MatrixXd& L,
+                              const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  const MatrixXd T = costMap(K);
+  const MatrixXd Qt = T.transpose() * data.Mplus * T;
+  const MatrixXd BK = poly.B * K;
+
+  Variables v;
+  const auto Pc = v.symmetric(static_cast<int>(n));
+  const auto P0 = v.symmetric(static_cast<int>(n));
+  lmi::LmiBuilder lmi(v);
+  forEachAugmentedVertex(poly, [&](const MatrixXd& Ac, const MatrixXd& Ao, const MatrixXd& G) {
+    const MatrixXd Acl = Ac - BK;
+    const MatrixXd Aol = Ao - L * G;
+    lmi.requireNegativeDefinite(
+        [&, Acl, Aol](const VectorXd& y) {
+          const MatrixXd pc = Variables::value(y, Pc);
+          const MatrixXd p0 = Variables::value(y, P0);
+          return augmentedBlock(pc, p0, pc * Acl, pc * BK, p0 * Aol, Qt, data.mu);
+        },
+        kAuditMargin);
+  });
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) {
+    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
+  });
+  ObserverSolution out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) {
+    out.Pc = Variables::value(out.outcome.solve.y, Pc);
+    out.P0 = Variables::value(out.outcome.solve.y, P0);
+    out.L = L;
+  }
+  return out;
+}
+
+LyapunovSearch findControllerLyapunov(const DesignData& data, const MatrixXd& K, const solver::SdpSolver& solver,
+                                      const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  const Eigen::Index m = poly.B.cols();
+  MatrixXd ik(n + m, n);
+  ik << eye(n), -K;
+  const MatrixXd cross = ik.transpose() * data.Mplus * ik;
+  Variables v;
+  const auto Pc = v.symmetric(static_cast<int>(n));
+  lmi::LmiBuilder lmi(v);
+  for (int mask = 0; mask < poly.fVertexCount(); ++mask) {
+    const MatrixXd Acl = poly.vertexA(static_cast<unsigned>(mask)) - poly.B * K;
+    lmi.requireNegativeDefinite(
+        [&, Acl](const VectorXd& y) {
+          const MatrixXd pc = Variables::value(y, Pc);
+          return MatrixXd(he(pc * Acl) + 2 * data.mu * pc + cross);
+        },
+        kAuditMargin);
+  }
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) { return Variables::value(y, Pc).trace(); });
+  LyapunovSearch out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) out.P = Variables::value(out.outcome.solve.y, Pc);
+  return out;
+}
+
+LyapunovSearch findObserverLyapunov(const DesignData& data, const MatrixXd& L, const solver::SdpSolver& solver,
+                                    const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  Variables v;
+  const auto P0 = v.symmetric(static_cast<int>(n));
+  lmi::LmiBuilder lmi(v);
+  for (int ao = 0; ao < poly.fVertexCount(); ++ao)
+    for (int b = 0; b < poly.gVertexCount(); ++b) {
+      const MatrixXd Aol = poly.vertexA(static_cast<unsigned>(ao)) - L * poly.vertexG(static_cast<unsigned>(b));
+      lmi.requireNegativeDefinite(
+          [&, Aol](const VectorXd& y) {
+            const MatrixXd p0 = Variables::value(y, P0);
+            return MatrixXd(he(p0 * Aol) + 2 * data.mu * p0);
+          },
+          kAuditMargin);
+    }
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) { return Variables::value(y, P0).trace(); });
+  LyapunovSearch out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) out.P = Variables::value(out.outcome.solve.y, P0);
+  return out;
+}
+
+DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeight& cost) {
+  DesignData d;
+  d.poly = poly;
+  d.Mplus = cost.Mplus;
+  d.x0 = spec.design.x0;
+  d.e0 = spec.design.x0 - spec.design.xhat0;
+  d.mu = spec.design.decayRate;
+  d.maxGainK = spec.design.maxGainK;
+  d.maxGainL = spec.design.maxGainL;
+  d.eps = spec.design.strictness;
+  return d;
+}
+
+Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                     const solver::SdpOptions& options) {
+  Synthesis out;
+  out.poly = poly;
+  out.cost = makeCostWeight(spec.design);
+  const DesignData original = makeDesignData(spec, poly, out.cost);
+  out.scaling.d = Eigen::VectorXd::Ones(poly.A.rows());
+
+  const double spread = Scaling::spread(poly);
+  const std::string& mode = spec.design.scaling;
+  bool scale = mode == "on" || (mode == "auto" && spread > 1e3);
+  if (scale) out.scalingReason = mode == "on" ? "requested" : "entries of A span a ratio of " + std::to_string(spread);
+
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const Scaling scaling = scale ? Scaling::balance(poly) : out.scaling;
+    const DesignData data = scale ? scaling.apply(original) : original;
+    const ControllerSolution c = solveController(data, solver, options);
+    out.step1 = c.outcome;
+    out.step1.scaled = scale;
+    out.step2 = StepOutcome{};
+    if (c.outcome.ok()) {
+      const ObserverSolution o = solveObserver(data, c.K, solver, options);
+      out.step2 = o.outcome;
+      out.step2.scaled = scale;
+      if (o.outcome.ok()) {
+        out.scaling = scaling;
+        out.scaled = scale;
+        out.K = scale ? scaling.gainKBack(c.K) : c.K;
+        out.L = scale ? scaling.gainLBack(o.L) : o.L;
+        out.Pc = scale ? scaling.lyapunovBack(o.Pc) : o.Pc;
+        out.P0 = scale ? scaling.lyapunovBack(o.P0) : o.P0;
+        const Eigen::MatrixXd wInv = 0.5 * (c.W.inverse() + c.W.inverse().transpose());
+        out.PcStateFeedback = scale ? scaling.lyapunovBack(wInv) : wInv;
+        out.costBound = original.x0.dot(out.Pc * original.x0) + original.e0.dot(out.P0 * original.e0);
+        return out;
+      }
+    }
+    if (scale || mode != "auto") break;
+    scale = true;
+    out.scalingReason = "the unscaled solve failed";
+  }
+  return out;
+}
+
+}  // namespace obsctl::synth

@@ -1,0 +1,76 @@
+// The two LMI steps of DESIGN.md section 2: step 1 gives K, step 2 (K fixed) gives L and
+// the Lyapunov matrices of the augmented system [x; e].
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "polytope/polytope.hpp"
+#include "solver/sdp.hpp"
+#include "spec/spec.hpp"
+#include "synth/cost_weight.hpp"
+#include "synth/scaling.hpp"
+
+namespace obsctl::synth {
+
+struct StepOutcome {
+  solver::SdpResult solve;
+  bool scaled = false;
+  bool ok() const {
+    return solve.status == solver::SdpStatus::Optimal || solve.status == solver::SdpStatus::NearOptimal;
+  }
+};
+
+// Step 1 in the given coordinates: K (and W^-1, the state-feedback Lyapunov matrix).
+struct ControllerSolution {
+  StepOutcome outcome;
+  Eigen::MatrixXd K, W;
+};
+ControllerSolution solveController(const DesignData& data, const solver::SdpSolver& solver,
+                                   const solver::SdpOptions& options);
+
+// Step 2 in the given coordinates, for a fixed K.
+struct ObserverSolution {
+  StepOutcome outcome;
+  Eigen::MatrixXd L, Pc, P0;
+};
+ObserverSolution solveObserver(const DesignData& data, const Eigen::MatrixXd& K, const solver::SdpSolver& solver,
+                               const solver::SdpOptions& options);
+
+// Step 2's LMI with K and L fixed, for Pc and P0: finds a certificate for given gains.
+ObserverSolution findLyapunov(const DesignData& data, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const solver::SdpSolver& solver, const solver::SdpOptions& options);
+
+// Lyapunov matrices for given gains, each part alone (for audits of gains that come
+// without a certificate): the state-feedback guaranteed-cost LMI for Pc, and the
+// error-dynamics LMI for P0; each with the vertex blocks normalised to <= -I.
+struct LyapunovSearch {
+  StepOutcome outcome;
+  Eigen::MatrixXd P;
+};
+LyapunovSearch findControllerLyapunov(const DesignData& data, const Eigen::MatrixXd& K, const solver::SdpSolver& solver,
+                                      const solver::SdpOptions& options);
+LyapunovSearch findObserverLyapunov(const DesignData& data, const Eigen::MatrixXd& L, const solver::SdpSolver& solver,
+                                    const solver::SdpOptions& options);
+
+struct Synthesis {
+  Polytope poly;  // original coordinates
+  CostWeight cost;
+  Scaling scaling;
+  bool scaled = false;
+  std::string scalingReason;
+  StepOutcome step1, step2;
+  Eigen::MatrixXd K, L, Pc, P0;  // original coordinates
+  Eigen::MatrixXd PcStateFeedback;  // W^-1 of step 1, original coordinates
+  double costBound = 0.0;        // x0^T Pc x0 + e0^T P0 e0
+  bool solved() const { return step1.ok() && step2.ok(); }
+};
+
+DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeight& cost);
+
+// Runs both steps; with scaling "auto" it scales when the data are badly conditioned or
+// when an unscaled step fails. Does not certify: see verify/certificate.hpp.
+Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                     const solver::SdpOptions& options);
+
+}  // namespace obsctl::synth

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages obsctl needs, when missing. Each package and why:
+set -euo pipefail
+
+packages=(
+  build-essential      # host C/C++ compiler and make
+  cmake                # build system for the host tool and the tests
+  pkg-config           # finds GiNaC, GMP, nettle and simavr
+  libeigen3-dev        # linear algebra on the host
+  libsdp-dev           # CSDP, the SDP solver behind the LMIs (docs/solver.md)
+  libblas-dev          # BLAS/LAPACK used by CSDP
+  liblapack-dev
+  libginac-dev         # symbolic derivatives of the plant's f and g
+  libgmp-dev           # exact rational arithmetic for certificates
+  libtomlplusplus-dev  # the spec format (TOML)
+  nlohmann-json3-dev   # gains.json
+  libcli11-dev         # command-line parsing
+  nettle-dev           # SHA-256 of specs for the generated header
+  libgtest-dev         # unit tests
+  libbenchmark-dev     # bench/
+  gcc-avr              # firmware compiler (ATmega328P)
+  binutils-avr
+  avr-libc
+  avrdude              # flashing a real board (make -f Makefile.avr flash)
+  simavr               # runs the real firmware in tests
+  libsimavr-dev
+  libelf-dev           # simavr harness reads ELF files
+  gnuplot-nox          # plots
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "obsctl needs these Debian packages: ${missing[*]}" >&2
+  echo "run as root:  apt-get update && apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+echo "installing: ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,14 @@
+obsctl_test(common_protocol_test
+  SOURCES crc16_test.cpp cobs_test.cpp protocol_test.cpp
+  DEPS obsctl_common_protocol)
+
+# The same sources built by avr-gcc and run under simavr must produce the same
+# bytes as the host build. Optional: only where the AVR toolchain is installed.
+find_program(OBSCTL_AVR_GCC avr-gcc)
+find_program(OBSCTL_SIMAVR simavr)
+if(OBSCTL_AVR_GCC AND OBSCTL_SIMAVR)
+  add_test(NAME common_protocol_avr_xcheck
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/avr_check.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/avr_xcheck ${CMAKE_C_COMPILER})
+  set_tests_properties(common_protocol_avr_xcheck PROPERTIES TIMEOUT 120)
+endif()

@@ -1,0 +1,217 @@
+/*
+  xcheck.c - prints CRCs and encoded frames computed by the protocol code, so
+  that the avr-gcc build (run under simavr) and the host build can be diffed
+  byte for byte. The AVR side uses avr-libc's _crc_ccitt_update and the AVR's
+  float and integer code generation; any difference shows up as a diff line.
+*/
+#include <stdint.h>
+#include <string.h>
+
+#include "protocol/obsctl_protocol.h"
+
+#ifdef __AVR__
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <avr/sleep.h>
+
+static void out_init(void)
+{
+  UCSR0A = 0;
+  UCSR0C = (uint8_t)((1 << UCSZ01) | (1 << UCSZ00));
+  UBRR0H = 0;
+  UBRR0L = 0;
+  UCSR0B = (uint8_t)(1 << TXEN0);
+}
+
+static void out_char(char c)
+{
+  while (!(UCSR0A & (1 << UDRE0))) {
+  }
+  UDR0 = (uint8_t)c;
+}
+
+static void out_done(void)
+{
+  while (!(UCSR0A & (1 << TXC0))) {
+  }
+  cli();
+  sleep_enable();
+  sleep_cpu(); /* simavr exits on sleep with interrupts off */
+}
+#else
+#include <stdio.h>
+static void out_init(void) {}
+static void out_char(char c) { putchar(c); }
+static void out_done(void) { fflush(stdout); }
+#endif
+
+static void out_str(const char *s)
+{
+  while (*s) {
+    out_char(*s++);
+  }
+}
+
+static void out_hex8(uint8_t v)
+{
+  static const char digits[] = "0123456789abcdef";
+  out_char(digits[v >> 4]);
+  out_char(digits[v & 15u]);
+}
+
+static void out_hex16(uint16_t v) { out_hex8((uint8_t)(v >> 8)); out_hex8((uint8_t)v); }
+static void out_hex32(uint32_t v) { out_hex16((uint16_t)(v >> 16)); out_hex16((uint16_t)v); }
+
+/* Short lines: simavr re-breaks UART output lines longer than its buffer. */
+static void out_bytes(const char *label, const uint8_t *p, size_t n)
+{
+  size_t i;
+  out_str(label);
+  for (i = 0; i < n; i++) {
+    if (i % 32u == 0) {
+      out_str(i == 0 ? " " : "\n  + ");
+    }
+    out_hex8(p[i]);
+  }
+  out_char('\n');
+}
+
+static uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
+static uint8_t frame[OBSCTL_PROTO_MAX_FRAME_BYTES];
+
+/* Decodes the wire bytes back on this target and prints what it parsed. */
+static void out_roundtrip(const char *label, size_t len)
+{
+  obsctl_cobs_decoder_t dec;
+  obsctl_proto_frame_t f;
+  size_t used = 0;
+  uint8_t ev;
+  out_bytes(label, wire, len);
+  obsctl_cobs_decoder_init(&dec, frame, sizeof frame);
+  ev = obsctl_cobs_decoder_feed_buf(&dec, wire, len, &used);
+  out_str(" dec ");
+  out_hex8(ev);
+  out_hex16((uint16_t)used);
+  if (ev == OBSCTL_COBS_DEC_FRAME) {
+    out_hex8(obsctl_proto_parse(frame, dec.len, &f));
+    out_hex8(f.type);
+    out_hex16(f.seq);
+    out_hex16((uint16_t)f.payload_len);
+  }
+  out_char('\n');
+}
+
+int main(void)
+{
+  static const uint8_t check[] = "123456789";
+  static float x[4] = {1.0f, -2.5f, 3.14159265f, 1e-30f};
+  static float xhat[4] = {0.0f, -0.0f, 65504.0f, -1.17549435e-38f};
+  static float u[1] = {0.1f};
+  static float y[2] = {12345.678f, -7.0e10f};
+  size_t len = 0;
+  uint32_t s1 = 0;
+  uint32_t s2 = 0;
+  uint32_t rx = 0;
+  uint16_t crc;
+  uint8_t b;
+
+  out_init();
+  out_str("obsctl xcheck\n");
+
+  out_str("crc check ");
+  out_hex16(obsctl_crc16(check, 9));
+  out_char('\n');
+
+  /* Every (crc, byte) pair. A plain sum would say nothing (for a fixed byte
+     the update is a bijection of crc), nor would rotate-xor (the update is
+     linear, so the xors cancel). Rotate-add maps a different value at any one
+     step to a different end state; Fletcher's second sum catches most pairs. */
+  crc = 0;
+  do {
+    b = 0;
+    do {
+      uint16_t r = obsctl_crc16_update(crc, b);
+      s1 += r;
+      s2 += s1;
+      rx = ((rx << 1) | (rx >> 31)) + r;
+    } while (++b != 0);
+  } while (++crc != 0);
+  out_str("crc all ");
+  out_hex32(s2);
+  out_char(' ');
+  out_hex32(rx);
+  out_char('\n');
+
+  /* Arithmetic on floats, so the AVR's float code is compared too. */
+  x[3] = x[0] / 3.0f + x[2] * x[1];
+  {
+    obsctl_proto_dims_t dims = {4, 1, 2};
+    obsctl_proto_sample_t s;
+    s.step = 0x01020304ul;
+    s.x = x;
+    s.xhat = xhat;
+    s.u = u;
+    s.y = y;
+    s.cycles = 0x00003e80ul;
+    s.overruns = 0xfffe;
+    s.drops = 0x0100;
+    b = obsctl_proto_encode_sample(0xbeef, &dims, &s, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" sample", len);
+  }
+  {
+    obsctl_proto_status_reply_t r;
+    r.cmd_seq = 0x1234;
+    r.flags = OBSCTL_PROTO_STATUS_RUNNING;
+    r.scenario = 3;
+    r.decimation = 10;
+    r.step = 0xdeadbeeful;
+    r.overruns = 1;
+    r.drops = 0x00010000ul;
+    r.crc_errors = 0;
+    r.rx_errors = 0xffffffffUL;
+    r.min_cycles = 10900;
+    r.max_cycles = 16100;
+    b = obsctl_proto_encode_status_reply(0x00ff, &r, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" status", len);
+  }
+  {
+    obsctl_proto_ping_reply_t r;
+    uint8_t i;
+    r.cmd_seq = 7;
+    r.version = OBSCTL_PROTO_VERSION;
+    r.n = 4;
+    r.m = 1;
+    r.p = 2;
+    for (i = 0; i < OBSCTL_PROTO_SPEC_HASH_BYTES; i++) {
+      r.spec_hash[i] = (uint8_t)(i * 37u);
+    }
+    b = obsctl_proto_encode_ping_reply(0, &r, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" ping_reply", len);
+  }
+  {
+    obsctl_proto_nak_t nak = {OBSCTL_PROTO_MSG_SET_DECIMATION, 0x0a0b, OBSCTL_PROTO_NAK_BAD_ARGUMENT};
+    b = obsctl_proto_encode_nak(1, &nak, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" nak", len);
+    b = obsctl_proto_encode_set_decimation(0x0100, 0, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" set_decimation", len);
+  }
+  {
+    /* A payload of the maximum size without zeros exercises the 254-byte block. */
+    uint8_t payload[OBSCTL_PROTO_MAX_PAYLOAD_BYTES];
+    uint8_t i;
+    for (i = 0; i < sizeof payload; i++) {
+      payload[i] = (uint8_t)(i + 1u);
+    }
+    b = obsctl_proto_encode(0x55, 0x0101, payload, sizeof payload, wire, sizeof wire, &len);
+    out_hex8(b);
+    out_roundtrip(" max", len);
+  }
+  out_str("end\n");
+  out_done();
+  return 0;
+}

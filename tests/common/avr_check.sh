@@ -1,0 +1,38 @@
+#!/bin/sh
+# Builds the protocol sources with avr-gcc (warnings are errors), prints their
+# code size, then runs tests/common/avr/xcheck.c under simavr and on the host
+# and diffs the two outputs: CRC (avr-libc's inline asm vs the host loop, for
+# every (crc, byte) pair), frame bytes and parse results must be identical.
+#
+# usage: avr_check.sh SOURCE_DIR WORK_DIR [HOST_CC]
+set -eu
+src=$1
+work=$2
+host_cc=${3:-cc}
+proto=$src/common/protocol
+mkdir -p "$work"
+
+for f in "$proto"/*.c; do
+  o=$work/$(basename "$f" .c).o
+  avr-gcc -mmcu=atmega328p -Os -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Werror -c "$f" -o "$o"
+done
+avr-size "$work"/obsctl_*.o
+
+avr-gcc -mmcu=atmega328p -Os -std=c11 -Wall -Wextra -Werror -I"$src/common" \
+  -o "$work/xcheck.elf" "$src/tests/common/avr/xcheck.c" "$proto"/*.c
+"$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -I"$src/common" \
+  -o "$work/xcheck_host" "$src/tests/common/avr/xcheck.c" "$proto"/*.c
+
+"$work/xcheck_host" > "$work/host.txt"
+# simavr echoes UART lines to stderr, coloured and ending in '.'; it exits when
+# the program sleeps with interrupts off.
+simavr -m atmega328p -f 16000000 "$work/xcheck.elf" 2> "$work/avr.raw" > /dev/null
+sed -e 's/\x1b\[[0-9;]*m//g' "$work/avr.raw" | sed -n '/^obsctl xcheck\.$/,/^end\.$/p' \
+  | sed -e 's/\.$//' > "$work/avr.txt"
+
+if diff -u "$work/host.txt" "$work/avr.txt"; then
+  echo "AVR and host agree ($(wc -l < "$work/host.txt") lines)"
+else
+  echo "AVR and host differ" >&2
+  exit 1
+fi

@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "../test_specs.hpp"
+#include "io/header_writer.hpp"
+#include "spec/spec.hpp"
+
+namespace obsctl {
+namespace {
+
+Eigen::MatrixXd someK() { return (Eigen::MatrixXd(1, 4) << -40.0473, -17.8391, -6.6076, 42.08).finished(); }
+Eigen::MatrixXd someL() {
+  return (Eigen::MatrixXd(4, 2) << 0.0495, -1.8578, 0.0385, 21.3563, -0.0259, -3.0453, -0.0505, -3.0309).finished();
+}
+
+TEST(FloatLiteral, RoundTripsInFloatAndIsValidC) {
+  EXPECT_EQ(io::floatLiteral(2.0), "2.0f");
+  EXPECT_EQ(io::floatLiteral(-0.5), "-0.5f");
+  EXPECT_EQ(io::floatLiteral(3.33), "3.32999992f");
+  EXPECT_EQ(io::floatLiteral(1e-5), "9.99999975e-06f");
+  for (const double v : {3.33, -48.6, 1e-7, 12345.678, 0.1, 1.0 / 3.0}) {
+    const std::string lit = io::floatLiteral(v);
+    EXPECT_EQ(std::strtof(lit.c_str(), nullptr), static_cast<float>(v)) << lit;
+  }
+}
+
+TEST(Header, IsDeterministicAndCarriesTheBanner) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  const std::string a = io::gainsHeader(spec, someK(), someL());
+  const std::string b = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find("do not edit"), std::string::npos);
+  EXPECT_NE(a.find(spec.sha256), std::string::npos);
+  EXPECT_NE(a.find("#define OBSCTL_N 4"), std::string::npos);
+  EXPECT_NE(a.find("OBSCTL_SIN(x[2])"), std::string::npos) << a;
+  EXPECT_NE(a.find("-40.0473022f"), std::string::npos) << a;
+  EXPECT_NE(io::gainsHeader(spec, 2 * someK(), someL()), a) << "different gains, different header";
+}
+
+// Compiles the header with a C compiler into an object: gcc always, avr-gcc when present.
+int compileWith(const std::string& compiler, const std::string& flags, const std::string& header) {
+  const std::string dir = OBSCTL_BINARY_DIR "/header_test_" + compiler;
+  std::system(("mkdir -p " + dir).c_str());
+  std::ofstream(dir + "/obsctl_gains.h") << header;
+  std::ofstream(dir + "/use.c") << "#include \"obsctl_gains.h\"\n"
+                                   "#define OBSCTL_PIN_D3 3\n#define OBSCTL_PIN_D5 5\n#define OBSCTL_PIN_D6 6\n#define OBSCTL_PIN_D11 11\n"
+                                   "typedef struct { int pin, kind, index; float lo, hi; } channel;\n"
+                                   "static const channel channels[OBSCTL_PWM_COUNT] = OBSCTL_PWM_CHANNELS;\n"
+                                   "static const float K[OBSCTL_M][OBSCTL_N] = OBSCTL_K_INIT;\n"
+                                   "static const float L[OBSCTL_N][OBSCTL_P] = OBSCTL_L_INIT;\n"
+                                   "static const float A[OBSCTL_N][OBSCTL_N] = OBSCTL_A_INIT;\n"
+                                   "static const unsigned char hash[32] = OBSCTL_SPEC_HASH_BYTES;\n"
+                                   "float use(void) { obsctl_real x[OBSCTL_N] = OBSCTL_X0_INIT, f[OBSCTL_N], u[OBSCTL_M] = {0}, y[OBSCTL_P];\n"
+                                   "  obsctl_model_f(x, f); obsctl_model_g(x, u, y);\n"
+                                   "  return f[3] + y[1] + K[0][0] + L[0][0] + A[0][0] + channels[0].lo + hash[0]; }\n";
+  const std::string cmd = compiler + " " + flags + " -std=c11 -Wall -Wextra -Werror -I" OBSCTL_SOURCE_DIR "/common -I" + dir +
+                          " -c " + dir + "/use.c -o " + dir + "/use.o";
+  return std::system(cmd.c_str());
+}
+
+TEST(Header, CompilesWithHostGccInFloatAndDouble) {
+  const std::string h = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  EXPECT_EQ(compileWith("gcc", "", h), 0);
+  EXPECT_EQ(compileWith("gcc", "-DOBSCTL_REAL_DOUBLE", h), 0);
+}
+
+TEST(Header, CompilesWithAvrGcc) {
+  if (std::system("avr-gcc --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "avr-gcc not installed";
+  const std::string h = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  EXPECT_EQ(compileWith("avr-gcc", "-mmcu=atmega328p -Os", h), 0);
+}
+
+}  // namespace
+}  // namespace obsctl

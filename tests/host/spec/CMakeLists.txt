@@ -1,0 +1,1 @@
+obsctl_test(spec_test SOURCES spec_test.cpp DEPS obsctl_spec)

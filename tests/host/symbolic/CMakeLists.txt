@@ -1,0 +1,3 @@
+obsctl_test(symbolic_test
+  SOURCES parse_test.cpp bound_test.cpp codegen_test.cpp
+  DEPS obsctl_symbolic)

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include "../test_specs.hpp"
+#include "synth/synthesis.hpp"
+#include "verify/certificate.hpp"
+
+namespace obsctl {
+namespace {
+
+struct Designed {
+  Spec spec;
+  Polytope poly;
+  synth::Synthesis design;
+};
+
+Designed designRobot(const std::string& text) {
+  Spec spec = parseSpec(text, "t.toml");
+  Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  synth::Synthesis design = synth::synthesize(spec, poly, *solver, solver::SdpOptions{});
+  return {std::move(spec), std::move(poly), std::move(design)};
+}
+
+TEST(CostWeight, PaperWeightIsIndefiniteAndReplacedByItsPsdPart) {
+  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
+  const synth::CostWeight w = synth::makeCostWeight(spec.design);
+  EXPECT_TRUE(w.indefinite);
+  EXPECT_NEAR(w.minEigenvalue, -0.1946, 5e-4);  // DESIGN.md section 2
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> plus(w.Mplus);
+  EXPECT_GT(plus.eigenvalues().minCoeff(), 0.0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gap(w.Mplus - w.M);
+  EXPECT_GT(gap.eigenvalues().minCoeff(), 0.0);
+  const Eigen::MatrixXd f = w.factor();
+  EXPECT_LT((f.transpose() * f - w.Mplus).norm(), 1e-12);
+}
+
+TEST(Synthesis, RobotIsCertifiedWithinTheGainBounds) {
+  const Designed d = designRobot(test::robotSpecText());
+  ASSERT_TRUE(d.design.solved()) << d.design.step1.solve.message << " / " << d.design.step2.solve.message;
+  EXPECT_LE(d.design.K.operatorNorm(), 100.0 * (1 + 1e-6));
+  EXPECT_LE(d.design.L.operatorNorm(), 200.0 * (1 + 1e-6));
+  EXPECT_GT(d.design.costBound, 0.0);
+  const synth::CostWeight& w = d.design.cost;
+  const verify::Certificate cert = verify::certifyAugmented(d.poly, {w.M, w.Mplus, 0.0}, d.design.K, d.design.L,
+                                                            d.design.Pc, d.design.P0, d.spec.design.verifyMargin);
+  EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
+  EXPECT_EQ(cert.vertices.size(), 8U) << "independent (a_c, a_o, b): 2 * 2 * 2";
+  const verify::Certificate state = verify::certifyController(d.poly, {w.M, w.Mplus, 0.0}, d.design.K,
+                                                              d.design.PcStateFeedback, d.spec.design.verifyMargin);
+  EXPECT_TRUE(state.certified);
+  // Closed-loop vertices are Hurwitz: a necessary condition the certificate implies.
+  for (const auto& m : verify::controllerModes(d.poly, d.design.K)) EXPECT_LT(m.spectralAbscissa, 0.0);
+  for (const auto& m : verify::observerModes(d.poly, d.design.L)) EXPECT_LT(m.spectralAbscissa, 0.0);
+}
+
+TEST(Synthesis, DecayRateIsHonoured) {
+  const Designed d = designRobot(test::robotWith("L_max = 200.0", "L_max = 200.0\ndecay_rate = 0.5"));
+  ASSERT_TRUE(d.design.solved());
+  for (const auto& m : verify::controllerModes(d.poly, d.design.K)) EXPECT_LT(m.spectralAbscissa, -0.5);
+  for (const auto& m : verify::observerModes(d.poly, d.design.L)) EXPECT_LT(m.spectralAbscissa, -0.5);
+}
+
+TEST(Synthesis, UncontrollableUnstablePlantIsInfeasible) {
+  // x1 is unstable and the input does not reach it: no K exists.
+  const Designed d = designRobot(test::robotWith("[-10.0, 1.0, 0.0, 0.0]", "[1.0, 0.0, 0.0, 0.0]"));
+  EXPECT_FALSE(d.design.step1.ok());
+  EXPECT_EQ(d.design.step1.solve.status, solver::SdpStatus::Infeasible) << d.design.step1.solve.message;
+}
+
+TEST(Synthesis, ForcedScalingGivesACertifiedDesignInOriginalCoordinates) {
+  const Designed d = designRobot(test::robotWith("L_max = 200.0", "L_max = 200.0\nscaling = \"on\""));
+  ASSERT_TRUE(d.design.solved());
+  EXPECT_TRUE(d.design.scaled);
+  const synth::CostWeight& w = d.design.cost;
+  const verify::Certificate cert = verify::certifyAugmented(d.poly, {w.M, w.Mplus, 0.0}, d.design.K, d.design.L,
+                                                            d.design.Pc, d.design.P0, d.spec.design.verifyMargin);
+  EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
+}
+
+TEST(Scaling, RoundTripPreservesTheClosedLoop) {
+  const Spec spec = parseSpec(test::robotWith("gamma = 3.33", "gamma = 3330"), "t.toml");
+  const Polytope poly = buildPolytope(spec);
+  const synth::Scaling s = synth::Scaling::balance(poly);
+  EXPECT_FALSE(s.isIdentity());
+  const synth::CostWeight w = synth::makeCostWeight(spec.design);
+  const synth::DesignData scaled = s.apply(synth::makeDesignData(spec, poly, w));
+  Eigen::MatrixXd K(1, 4);
+  K << 1.0, 2.0, -3.0, 4.0;
+  // eig(As - Bs Ks) = tau * eig(A - B K) at every vertex.
+  for (int v = 0; v < poly.fVertexCount(); ++v) {
+    const Eigen::VectorXcd a = (poly.vertexA(v) - poly.B * K).eigenvalues();
+    const Eigen::VectorXcd b = (scaled.poly.vertexA(v) - scaled.poly.B * s.gainKForward(K)).eigenvalues() / s.tau;
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < a.size(); ++i) {
+      double nearest = 1e300;
+      for (Eigen::Index j = 0; j < b.size(); ++j) nearest = std::min(nearest, std::abs(a(i) - b(j)));
+      worst = std::max(worst, nearest / std::max(1.0, std::abs(a(i))));
+    }
+    EXPECT_LT(worst, 1e-9);
+  }
+  EXPECT_TRUE(s.gainKBack(s.gainKForward(K)).isApprox(K));
+}
+
+}  // namespace
+}  // namespace obsctl

@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include "../test_specs.hpp"
+#include "synth/synthesis.hpp"
+#include "verify/certificate.hpp"
+
+namespace obsctl {
+namespace {
+
+Eigen::MatrixXd paperK() {
+  Eigen::MatrixXd k(1, 4);
+  k << -40.0473, -17.8391, -6.6076, 42.08;
+  return k;
+}
+
+Eigen::MatrixXd paperL() {
+  Eigen::MatrixXd l(4, 2);
+  l << 0.0495, -1.8578, 0.0385, 21.3563, -0.0259, -3.0453, -0.0505, -3.0309;
+  return l;
+}
+
+TEST(Audit, PaperControllerStabilisesEveryVertex) {
+  const Polytope poly = buildPolytope(parseSpec(test::robotSpecText(), "t.toml"));
+  const auto modes = verify::controllerModes(poly, paperK());
+  ASSERT_EQ(modes.size(), 2U);
+  double worst = -1e300;
+  for (const auto& m : modes) worst = std::max(worst, m.spectralAbscissa);
+  EXPECT_NEAR(worst, -0.32, 0.01);  // DESIGN.md: max Re -0.32
+}
+
+TEST(Audit, PaperObserverIsUnstableAtBEqualsMinusTwo) {
+  const Polytope poly = buildPolytope(parseSpec(test::robotSpecText(), "t.toml"));
+  const auto modes = verify::observerModes(poly, paperL());
+  ASSERT_EQ(modes.size(), 4U);
+  for (const auto& m : modes) {
+    const bool atMinusTwo = m.label.find("b=-2") != std::string::npos;
+    if (atMinusTwo) {
+      EXPECT_NEAR(m.spectralAbscissa, 39.2, 0.2) << m.label;
+    } else {
+      EXPECT_LT(m.spectralAbscissa, 0.0) << m.label;
+    }
+  }
+}
+
+TEST(Certificate, AFoundLyapunovMatrixForThePaperControllerIsProvenExactly) {
+  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
+  const Polytope poly = buildPolytope(spec);
+  const synth::CostWeight w = synth::makeCostWeight(spec.design);
+  const auto solver = solver::makeCsdpSolver();
+  const synth::LyapunovSearch found =
+      synth::findControllerLyapunov(synth::makeDesignData(spec, poly, w), paperK(), *solver, {});
+  ASSERT_TRUE(found.outcome.ok()) << found.outcome.solve.message;
+  const verify::Certificate cert = verify::certifyController(poly, {w.M, w.Mplus, 0.0}, paperK(), found.P, 1e-9);
+  EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
+  for (const auto& v : cert.vertices) {
+    EXPECT_GT(v.margin, 0.0);
+    EXPECT_LE(v.margin, -v.largestEigenvalue * (1 + 1e-9)) << "the proven margin cannot beat the eigenvalue";
+  }
+}
+
+TEST(Certificate, ATamperedLyapunovMatrixFails) {
+  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
+  const Polytope poly = buildPolytope(spec);
+  const synth::CostWeight w = synth::makeCostWeight(spec.design);
+  const auto solver = solver::makeCsdpSolver();
+  const synth::LyapunovSearch found =
+      synth::findControllerLyapunov(synth::makeDesignData(spec, poly, w), paperK(), *solver, {});
+  ASSERT_TRUE(found.outcome.ok());
+  Eigen::MatrixXd bad = found.P;
+  bad(0, 0) = -bad(0, 0);
+  const verify::Certificate cert = verify::certifyController(poly, {w.M, w.Mplus, 0.0}, paperK(), bad, 1e-9);
+  EXPECT_FALSE(cert.certified);
+  EXPECT_FALSE(cert.failures.empty());
+}
+
+TEST(Certificate, SingleVertexLinearObserverKnownAnswer) {
+  // A - L C = [[-3, 1], [-2, 0]] has eigenvalues -1 and -2. P0 = I fails (He(A - L C) has
+  // a positive eigenvalue); the Lyapunov solution of He(P0 (A - L C)) = -I passes.
+  Polytope poly;
+  poly.A = (Eigen::MatrixXd(2, 2) << 0, 1, 0, 0).finished();
+  poly.B = (Eigen::MatrixXd(2, 1) << 0, 1).finished();
+  poly.C = (Eigen::MatrixXd(1, 2) << 1, 0).finished();
+  const Eigen::MatrixXd L = (Eigen::MatrixXd(2, 1) << 3, 2).finished();
+  EXPECT_FALSE(verify::certifyObserver(poly, 0.0, L, Eigen::MatrixXd::Identity(2, 2), 1e-9).certified);
+  // P0 solves P0 (A-LC) + (A-LC)^T P0 = -I exactly: P0 = [[1/3, -1/2], [-1/2, 5/4]] / ... :
+  // with p11 = 1/3, p12 = -1/2 ... checked numerically here instead of by hand.
+  const Eigen::MatrixXd M = poly.A - L * poly.C;
+  Eigen::Matrix3d sys;  // unknowns p11, p12, p22 of the symmetric P0
+  sys << 2 * M(0, 0), 2 * M(1, 0), 0, M(0, 1), M(0, 0) + M(1, 1), M(1, 0), 0, 2 * M(0, 1), 2 * M(1, 1);
+  const Eigen::Vector3d p = sys.colPivHouseholderQr().solve(Eigen::Vector3d(-1, 0, -1));
+  const Eigen::MatrixXd P0 = (Eigen::MatrixXd(2, 2) << p(0), p(1), p(1), p(2)).finished();
+  const verify::Certificate cert = verify::certifyObserver(poly, 0.0, L, P0, 1e-9);
+  EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
+  ASSERT_EQ(cert.vertices.size(), 1U);
+  EXPECT_NEAR(cert.vertices[0].largestEigenvalue, -1.0, 1e-12);
+  // decay rate 0.5 still holds (eigenvalues -1, -2), 1.5 does not
+  EXPECT_FALSE(verify::certifyObserver(poly, 1.5, L, P0, 1e-9).certified);
+}
+
+}  // namespace
+}  // namespace obsctl
