@@ -6,7 +6,7 @@
 namespace obsctl::test {
 
 inline std::string robotSpecText() {
-  return R"(name = "robot"
+  return R"spec(name = "robot"
 [parameters]
 gamma = 3.33
 [plant]
@@ -22,7 +22,7 @@ x0 = [0.5, 0.5, 0.5, 0.5]
 xhat0 = [-0.5, -0.5, -0.5, -0.5]
 K_max = 100.0
 L_max = 200.0
-)";
+)spec";
 }
 
 // Replaces the first occurrence of `from` (which must exist) in the robot spec.

@@ -52,7 +52,7 @@ void printStep(std::ostream& out, const std::string& name, const synth::StepOutc
 
 void printCertificate(std::ostream& out, const verify::Certificate& cert, bool listVertices) {
   out << (cert.certified ? "CERTIFIED" : "NOT CERTIFIED") << ": " << cert.claim << "\n";
-  if (listVertices || !cert.certified)
+  if (listVertices)
     for (const auto& v : cert.vertices)
       out << "  vertex " << std::left << std::setw(28) << v.label << std::right << " largest eigenvalue "
           << std::setw(13) << v.largestEigenvalue << "  proven relative margin "
@@ -60,7 +60,9 @@ void printCertificate(std::ostream& out, const verify::Certificate& cert, bool l
   else
     out << "  " << cert.vertices.size() << " vertices, smallest proven relative margin " << cert.minRelativeMargin
         << " (absolute " << cert.minMargin << ")\n";
-  for (const auto& f : cert.failures) out << "  failure: " << f << "\n";
+  constexpr std::size_t kShown = 8;
+  for (std::size_t i = 0; i < cert.failures.size() && i < kShown; ++i) out << "  failure: " << cert.failures[i] << "\n";
+  if (cert.failures.size() > kShown) out << "  ... and " << cert.failures.size() - kShown << " more failures\n";
 }
 
 void printModes(std::ostream& out, const std::string& what, const std::vector<verify::VertexModes>& modes) {

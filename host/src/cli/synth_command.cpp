@@ -11,7 +11,7 @@
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
-#include "verify/certificate.hpp"
+#include "pipeline/design_run.hpp"
 
 namespace obsctl::cli {
 namespace {
@@ -39,9 +39,11 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   std::cout << "spec " << spec.path << " (" << spec.name << ", n=" << spec.n() << " m=" << spec.m() << " p=" << spec.p()
             << ", sha256 " << spec.sha256.substr(0, 16) << "...)\n";
   printPolytope(std::cout, poly);
-  const synth::Synthesis design = synth::synthesize(spec, poly, *solver, options);
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, options);
+  const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
   if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
+  for (const auto& note : run.notes) std::cout << "retry: " << note << "\n";
   printStep(std::cout, "step 1 (controller K)", design.step1);
   if (design.step1.ok()) printStep(std::cout, "step 2 (observer L)", design.step2);
   if (!design.solved()) {
@@ -50,12 +52,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
               << " found no gains: " << failed.solve.message << "\n";
     return exit_code::notCertified;
   }
-
-  const verify::CostTerms cost{design.cost.M, design.cost.Mplus, spec.design.decayRate};
-  const verify::Certificate augmented =
-      verify::certifyAugmented(poly, cost, design.K, design.L, design.Pc, design.P0, spec.design.verifyMargin);
-  const verify::Certificate controller =
-      verify::certifyController(poly, cost, design.K, design.PcStateFeedback, spec.design.verifyMargin);
+  const verify::Certificate& augmented = run.augmented;
   std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
   std::cout << "L = " << formatMatrix(design.L) << "  (||L|| = " << design.L.operatorNorm() << ", bound " << spec.design.maxGainL << ")\n";
   std::cout << "cost bound J <= x0^T Pc x0 + e0^T P0 e0 = " << design.costBound << (poly.regional ? " (regional)" : "") << "\n";
@@ -66,7 +63,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   }
 
   makeDirectories(outDir);
-  const std::string json = io::gainsJson(spec, design, augmented, controller);
+  const std::string json = io::gainsJson(spec, run);
   const std::string header = io::gainsHeader(spec, design.K, design.L);
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);

@@ -106,8 +106,10 @@ Gains readGains(const std::string& path, int n, int m, int p) {
   return g;
 }
 
-std::string gainsJson(const Spec& spec, const synth::Synthesis& d, const verify::Certificate& augmented,
-                      const verify::Certificate& controller) {
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
+  const synth::Synthesis& d = run.design;
+  const verify::Certificate& augmented = run.augmented;
+  const verify::Certificate& controller = run.controller;
   json doc;
   doc["version"] = OBSCTL_VERSION;
   doc["spec"] = spec.name;
@@ -123,6 +125,9 @@ std::string gainsJson(const Spec& spec, const synth::Synthesis& d, const verify:
   doc["cost_bound"] = d.costBound;
   doc["min_margin"] = augmented.minRelativeMargin;
   doc["min_margin_absolute"] = augmented.minMargin;
+  doc["verify_margin"] = spec.design.verifyMargin;
+  doc["strictness"] = run.strictnessUsed;
+  doc["notes"] = run.notes;
   doc["cost_weight"] = {{"indefinite", d.cost.indefinite}, {"min_eigenvalue", d.cost.minEigenvalue}, {"M_plus", rows(d.cost.Mplus)}};
   doc["polytope"] = {{"f", coordinates(d.poly.fCoords)}, {"g", coordinates(d.poly.gCoords)}, {"A_folded", rows(d.poly.A)}, {"C_folded", rows(d.poly.C)}};
   doc["scaling"] = {{"applied", d.scaled}, {"reason", d.scalingReason}, {"d", std::vector<double>(d.scaling.d.data(), d.scaling.d.data() + d.scaling.d.size())}, {"tau", d.scaling.tau}};

@@ -5,8 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "synth/synthesis.hpp"
-#include "verify/certificate.hpp"
+#include "pipeline/design_run.hpp"
 
 namespace obsctl::io {
 
@@ -19,7 +18,6 @@ struct Gains {
 // Throws InputError naming the file and field.
 Gains readGains(const std::string& path, int n, int m, int p);
 
-std::string gainsJson(const Spec& spec, const synth::Synthesis& design, const verify::Certificate& augmented,
-                      const verify::Certificate& controller);
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run);
 
 }  // namespace obsctl::io

@@ -5,10 +5,12 @@
 #include "symbolic/detail.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
-// CLN allocates a string while loading (cl_prin_globals_init_helper) and never frees it, so
-// LeakSanitizer fails every program that links it. The library has no frame pointers, so the
-// report names only libcln; this file is linked into every user of CLN through GiNaC.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libcln.so\n"; }
+// LeakSanitizer would fail every program that uses this module: CLN allocates a string while
+// loading (cl_prin_globals_init_helper) and never frees it, and GiNaC loses the object under
+// construction when evaluation throws (1/0 raises pole_error from power::eval). Neither
+// library has frame pointers, so a report names only the library. Leaks of our own
+// allocations still show our frames and stay reported. This file is linked into every user.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libcln.so\nleak:libginac.so\n"; }
 #endif
 
 namespace obsctl::symbolic {
@@ -55,7 +57,10 @@ bool Expression::dependsOn(std::size_t variableIndex) const {
 bool Expression::isConstant() const { return !detail::hasVariable(impl_->ex, impl_->symbols); }
 
 double Expression::evaluate(const std::vector<double>& values) const {
-  if (values.size() != impl_->symbols.size()) throw std::invalid_argument("evaluate: wrong number of values");
+  // A constant needs no values, so callers may pass none.
+  if (values.size() != impl_->symbols.size() && !(values.empty() && isConstant())) {
+    throw std::invalid_argument("evaluate: wrong number of values");
+  }
   return detail::evaluate(impl_->ex, impl_->symbols, values);
 }
 

@@ -40,15 +40,22 @@ struct CodegenOptions {
 class Expression {
  public:
   // Functions: sin cos tan tanh exp sqrt abs; operators + - * / ^; numeric constants.
+  // Numbers (and parameters, by their shortest decimal) are exact decimals; pi is the
+  // constant unless the table defines that name; exponents must be numbers; a sign after an
+  // operator binds as in C (2*-x1 + 3 is 2*(-x1) + 3).
   static Expression parse(const std::string& text, const SymbolTable& table);
 
+  // Throws ExpressionError if a coefficient leaves the double range.
   Expression derivative(std::size_t variableIndex) const;
   bool dependsOn(std::size_t variableIndex) const;
   bool isConstant() const;  // depends on no variable
 
-  double evaluate(const std::vector<double>& values) const;  // values by variable index
+  // Values by variable index; none are needed for a constant expression.
+  double evaluate(const std::vector<double>& values) const;
   // A sound enclosure of the expression's range over the box (one interval per variable):
-  // every value the expression takes on the box lies inside the result.
+  // every value the expression takes on the box lies inside the result. Points where it is
+  // undefined (sqrt of a negative) are left out; throws ExpressionError if that is all of
+  // the box, std::invalid_argument for a box of the wrong size or a non-interval.
   Interval bound(const std::vector<Interval>& box) const;
 
   // C11 source for the expression, valid for float and double builds: numbers are printed

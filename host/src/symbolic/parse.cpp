@@ -1,10 +1,12 @@
-// Text to GiNaC. A token pass runs before GiNaC's parser for three reasons: GiNaC would read
-// "3.33" as a binary float, and we want the exact decimal so that derivatives, folding and
-// bounds are exact; GiNaC's messages do not name the offending text; and GiNaC's parser
-// crashes on "sin()" and accepts its own literals (I, Pi, ...) whatever the symbol table says.
+// Text to GiNaC. A token pass runs before GiNaC's parser because GiNaC alone would read
+// "3.33" as a binary float (we want the exact decimal, so that derivatives, folding and
+// bounds are exact), would read 2*-x1 + 3 as 2*(-x1 + 3), gives messages that do not name
+// the offending text, crashes on "sin()", and accepts its own literals (I, Pi, ...)
+// whatever the symbol table says.
 //
-// Accepted: numbers, the table's variables and parameters, the constant pi (unless the table
-// defines that name), sin cos tan tanh exp sqrt abs, + - * / ^ and parentheses.
+// Accepted: decimal numbers, the table's variables and parameters, the constant pi (unless
+// the table defines that name), sin cos tan tanh exp sqrt abs of one argument, + - * / ^
+// with numeric exponents, and parentheses.
 
 #include <cctype>
 #include <cmath>
@@ -21,7 +23,8 @@ namespace {
 const std::set<std::string> kFunctions = {"sin", "cos", "tan", "tanh", "exp", "sqrt", "abs"};
 // GiNaC's lexer always turns these into constants, so no table entry could be reached.
 const std::set<std::string> kReserved = {"I", "Pi", "Euler", "Catalan"};
-// Ten-thousand-digit exponents would already make GiNaC compute with huge integers.
+// Decimal exponents past 9999 are far outside the double range, and computing 10^n exactly
+// for them would take long.
 constexpr std::size_t kMaxExponentDigits = 4;
 constexpr long kMaxExponent = 1000000;
 
@@ -159,6 +162,47 @@ std::string toText(const GiNaC::ex& e) {
   return os.str();
 }
 
+bool isSign(const Token& t) { return t.kind == Token::Operator && (t.text == "+" || t.text == "-"); }
+
+// The end of the operand of a unary sign that starts at k: signs, a primary, and any powers
+// (which bind tighter than the sign). Parentheses are balanced (checkTokens).
+std::size_t unaryOperandEnd(const std::vector<Token>& tokens, std::size_t k) {
+  while (k < tokens.size() && isSign(tokens[k])) ++k;
+  if (k >= tokens.size()) return k;
+  if (tokens[k].kind == Token::Call) ++k;
+  if (tokens[k].kind == Token::Open) {
+    for (int depth = 0; k < tokens.size(); ++k) {
+      depth += tokens[k].kind == Token::Open ? 1 : tokens[k].kind == Token::Close ? -1 : 0;
+      if (depth == 0) break;
+    }
+  }
+  ++k;
+  if (k < tokens.size() && tokens[k].text == "^") return unaryOperandEnd(tokens, k + 1);
+  return k;
+}
+
+// GiNaC gives a sign after an operator the lowest precedence: it reads 2*-x1 + 3 as
+// 2*(-x1 + 3) and x1 - -x2 + 1 as x1 - (-x2 + 1). Parentheses around the sign and its
+// operand restore the usual reading. Numbers become exact fractions.
+std::string rewrite(const std::vector<Token>& tokens) {
+  std::vector<int> opens(tokens.size() + 1, 0);
+  std::vector<int> closes(tokens.size() + 1, 0);
+  for (std::size_t k = 1; k < tokens.size(); ++k) {
+    if (isSign(tokens[k]) && tokens[k - 1].kind == Token::Operator) {
+      ++opens[k];
+      ++closes[std::min(unaryOperandEnd(tokens, k + 1), tokens.size())];
+    }
+  }
+  std::string out;
+  for (std::size_t k = 0; k <= tokens.size(); ++k) {
+    out += std::string(static_cast<std::size_t>(closes[k]), ')') + std::string(static_cast<std::size_t>(opens[k]), '(');
+    if (k == tokens.size()) break;
+    out += tokens[k].kind == Token::Number ? "(" + toText(decimalValue(tokens[k].text)) + ")" : tokens[k].text;
+    out += ' ';
+  }
+  return out;
+}
+
 // GiNaC's message is "GiNaC: parse error at line 0, column 0: <reason>\n[<source location>]".
 std::string syntaxReason(const std::string& what) {
   std::string reason = what.substr(0, what.find('\n'));
@@ -261,11 +305,7 @@ GiNaC::ex parseText(const std::string& text, const SymbolTable& table, Symbols& 
   const std::vector<Token> tokens = tokenize(text);
   checkTokens(tokens, syms, table);
 
-  std::string rewritten;
-  for (const Token& t : tokens) {
-    rewritten += t.kind == Token::Number ? "(" + toText(decimalValue(t.text)) + ")" : t.text;
-    rewritten += ' ';
-  }
+  const std::string rewritten = rewrite(tokens);
 
   GiNaC::ex e;
   try {

@@ -13,14 +13,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct Outcome {
   int code = -1;
   std::string output;  // stdout and stderr
 };
 
-Run obsctl(const std::string& args) {
+Outcome obsctl(const std::string& args) {
   const std::string cmd = OBSCTL_BINARY_DIR "/obsctl " + args + " 2>&1";
-  Run r;
+  Outcome r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
   std::array<char, 4096> buf{};
@@ -46,7 +46,7 @@ const std::string kSpec = OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml";
 
 TEST(Cli, SynthWritesCertifiedGainsAndHeader) {
   const fs::path dir = scratch("synth");
-  const Run r = obsctl("synth " + kSpec + " -o " + (dir / "out").string());
+  const Outcome r = obsctl("synth " + kSpec + " -o " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("CERTIFIED"), std::string::npos);
   EXPECT_NE(r.output.find("indefinite"), std::string::npos) << "the paper's M must be flagged";
@@ -58,7 +58,7 @@ TEST(Cli, SynthWritesCertifiedGainsAndHeader) {
                           "\"vertices\"", "\"solver\"", "\"spec_sha256\"", "\"version\"", "\"iterations\""})
     EXPECT_NE(text.find(key), std::string::npos) << key;
   // The synthesised gains pass the independent audit, with their own certificate.
-  const Run v = obsctl("verify " + kSpec + " --gains " + (dir / "out/gains.json").string());
+  const Outcome v = obsctl("verify " + kSpec + " --gains " + (dir / "out/gains.json").string());
   EXPECT_EQ(v.code, 0) << v.output;
 }
 
@@ -73,7 +73,7 @@ TEST(Cli, SynthIsDeterministic) {
 }
 
 TEST(Cli, PaperGainsAuditControllerCertifiedObserverNot) {
-  const Run r = obsctl("verify " + kSpec + " --gains " OBSCTL_SOURCE_DIR "/specs/paper_gains.json");
+  const Outcome r = obsctl("verify " + kSpec + " --gains " OBSCTL_SOURCE_DIR "/specs/paper_gains.json");
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("controller certified"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("observer NOT certified"), std::string::npos) << r.output;
@@ -84,18 +84,18 @@ TEST(Cli, PaperGainsAuditControllerCertifiedObserverNot) {
 TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const fs::path dir = scratch("bad");
   const std::string spec = write(dir, "bad.toml", obsctl::test::robotWith("K_max = 100.0", "K_max = [1"));
-  const Run r = obsctl("synth " + spec + " -o " + (dir / "out").string());
+  const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.toml:"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
   const std::string unbounded = write(dir, "unbounded.toml", obsctl::test::robotWith("gamma*sin(x3)", "x3*x3"));
-  const Run u = obsctl("synth " + unbounded + " -o " + (dir / "out").string());
+  const Outcome u = obsctl("synth " + unbounded + " -o " + (dir / "out").string());
   EXPECT_EQ(u.code, 2) << u.output;
   EXPECT_NE(u.output.find("df4/dx3"), std::string::npos) << u.output;
   EXPECT_EQ(obsctl("synth /nonexistent.toml -o " + (dir / "out").string()).code, 2);
   EXPECT_EQ(obsctl("synth").code, 2) << "usage errors are bad input";
   const std::string gains = write(dir, "gains.json", "{\"K\": [[1, 2, 3]], \"L\": [[0,0],[0,0],[0,0],[0,0]]}");
-  const Run g = obsctl("verify " + kSpec + " --gains " + gains);
+  const Outcome g = obsctl("verify " + kSpec + " --gains " + gains);
   EXPECT_EQ(g.code, 2) << g.output;
   EXPECT_NE(g.output.find("gains.json: K[1]"), std::string::npos) << g.output;
 }
@@ -103,7 +103,7 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {
 TEST(Cli, InfeasibleDesignExitsThreeAndWritesNothing) {
   const fs::path dir = scratch("infeasible");
   const std::string spec = write(dir, "s.toml", obsctl::test::robotWith("[-10.0, 1.0, 0.0, 0.0]", "[1.0, 0.0, 0.0, 0.0]"));
-  const Run r = obsctl("synth " + spec + " -o " + (dir / "out").string());
+  const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("step 1"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));

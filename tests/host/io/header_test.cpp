@@ -36,7 +36,7 @@ TEST(Header, IsDeterministicAndCarriesTheBanner) {
   EXPECT_NE(a.find(spec.sha256), std::string::npos);
   EXPECT_NE(a.find("#define OBSCTL_N 4"), std::string::npos);
   EXPECT_NE(a.find("OBSCTL_SIN(x[2])"), std::string::npos) << a;
-  EXPECT_NE(a.find("-40.0473022f"), std::string::npos) << a;
+  EXPECT_NE(a.find("-40.0472984f"), std::string::npos) << a;
   EXPECT_NE(io::gainsHeader(spec, 2 * someK(), someL()), a) << "different gains, different header";
 }
 

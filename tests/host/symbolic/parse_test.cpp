@@ -90,6 +90,24 @@ TEST(Parse, NumbersAreExactDecimals) {
   EXPECT_EQ(parse("x1/3").toString(), "1/3*x1");
 }
 
+TEST(Parse, SignsAfterAnOperatorBindTightly) {
+  // GiNaC alone reads 2*-x1 + 3 as 2*(-x1 + 3).
+  const std::vector<double> at{0.3, 0.7, -1.1, 0.4, 2.0};
+  const double x1 = at[0], x2 = at[1];
+  auto value = [&](const std::string& text) { return parse(text).evaluate(at); };
+  EXPECT_DOUBLE_EQ(value("2*-x1 + 3"), 2 * -x1 + 3);
+  EXPECT_DOUBLE_EQ(value("x1 - -x2 + 1"), x1 + x2 + 1);
+  EXPECT_DOUBLE_EQ(value("x1/-2 + 1"), x1 / -2 + 1);
+  EXPECT_DOUBLE_EQ(value("x1^-2 + 1"), 1 / (x1 * x1) + 1);
+  EXPECT_DOUBLE_EQ(value("2^-1*x1"), x1 / 2);
+  EXPECT_DOUBLE_EQ(value("2*-x1^2 + 1"), -2 * x1 * x1 + 1);
+  EXPECT_DOUBLE_EQ(value("x2*-sin(x1)^2 - 1"), -x2 * std::sin(x1) * std::sin(x1) - 1);
+  EXPECT_DOUBLE_EQ(value("x2*-(x1 + 1)^-2 - 1"), -x2 / ((x1 + 1) * (x1 + 1)) - 1);
+  EXPECT_DOUBLE_EQ(value("x2 * - - x1 + 1"), x2 * x1 + 1);
+  EXPECT_DOUBLE_EQ(value("-x1^2 + 1"), -x1 * x1 + 1);
+  EXPECT_DOUBLE_EQ(value("-(x1 - 1)*x2 + 1"), -(x1 - 1) * x2 + 1);
+}
+
 TEST(Parse, PiIsAConstantUnlessTheTableDefinesIt) {
   const Expression e = parse("pi");
   EXPECT_TRUE(e.isConstant());
@@ -152,6 +170,8 @@ TEST(Derivative, MatchesFiniteDifferences) {
 
 TEST(Evaluate, ChecksItsInput) {
   EXPECT_THROW(parse("x1").evaluate({1.0}), std::invalid_argument);
+  EXPECT_THROW(parse("x1").evaluate({}), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(parse("2*x1").derivative(0).evaluate({}), 2.0);
   EXPECT_TRUE(std::isnan(parse("sqrt(x1)").evaluate({-1, 0, 0, 0, 0})));
 }
 

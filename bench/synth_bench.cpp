@@ -1,0 +1,58 @@
+// Synthesis time: both LMI steps on the robot, and on chains of N robots to show how the
+// cost grows with the vertex count. The solve runs in a child process, which the CPU
+// column misses: cpu_ms_with_solver adds the children's CPU time.
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "chain_spec.hpp"
+#include "polytope/polytope.hpp"
+#include "synth/synthesis.hpp"
+#include "util/atomic_file.hpp"
+
+namespace {
+
+using namespace obsctl;
+
+// CPU seconds of this process plus its waited-for children (the solver runs in a child).
+double cpuSeconds() {
+  double total = 0.0;
+  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    ::getrusage(who, &u);
+    total += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  return total;
+}
+
+void runSynthesis(benchmark::State& state, const std::string& text) {
+  const Spec spec = parseSpec(text, "bench.toml");
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  double solverSeconds = 0.0;
+  int iterations = 0;
+  const double cpuStart = cpuSeconds();
+  for (auto _ : state) {
+    const synth::Synthesis d = synth::synthesize(spec, poly, *solver, {});
+    if (!d.solved()) state.SkipWithError("synthesis failed");
+    solverSeconds += d.step1.solve.seconds + d.step2.solve.seconds;
+    iterations = d.step1.solve.iterations + d.step2.solve.iterations;
+    benchmark::DoNotOptimize(d.K.data());
+  }
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+  state.counters["vertices"] = static_cast<double>(poly.fVertexCount() * poly.fVertexCount() * poly.gVertexCount());
+  state.counters["states"] = spec.n();
+  state.counters["solver_ms"] = benchmark::Counter(1e3 * solverSeconds, benchmark::Counter::kAvgIterations);
+  state.counters["ipm_iterations"] = iterations;
+}
+
+void BM_SynthRobot(benchmark::State& state) {
+  runSynthesis(state, readFile(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"));
+}
+BENCHMARK(BM_SynthRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SynthChain(benchmark::State& state) { runSynthesis(state, bench::chainSpec(static_cast<int>(state.range(0)))); }
+BENCHMARK(BM_SynthChain)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,7 @@
+# simavr harness: runs a firmware ELF and exposes its UART0 frames and pin edges.
+# simavr's include dirs come in through the imported target, so they are SYSTEM includes.
+pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
+find_library(OBSCTL_LIBELF elf REQUIRED)
+obsctl_module(obsctl_simavr
+  SOURCES frame_decoder.cpp pin_trace.cpp simulator.cpp
+  DEPS obsctl_common_protocol PkgConfig::SIMAVR ${OBSCTL_LIBELF})

@@ -1,0 +1,57 @@
+#include "simavr/frame_decoder.hpp"
+
+namespace obsctl::sim {
+
+obsctl_proto_frame_t Frame::view() const {
+  obsctl_proto_frame_t f{};
+  f.type = type;
+  f.seq = seq;
+  f.payload = payload.data();
+  f.payload_len = payload.size();
+  return f;
+}
+
+FrameDecoder::FrameDecoder() { obsctl_cobs_decoder_init(&dec_, buf_, sizeof buf_); }
+
+void FrameDecoder::resync() { obsctl_cobs_decoder_resync(&dec_); }
+
+std::optional<Frame> FrameDecoder::feed(std::uint8_t byte, std::uint64_t cycle) {
+  ++stats_.bytes;
+  switch (obsctl_cobs_decoder_feed(&dec_, byte)) {
+    case OBSCTL_COBS_DEC_NONE:
+      return std::nullopt;
+    case OBSCTL_COBS_DEC_OVERLONG:
+      ++stats_.overlong;
+      return std::nullopt;
+    case OBSCTL_COBS_DEC_MALFORMED:
+      ++stats_.malformed;
+      return std::nullopt;
+    default:
+      break;
+  }
+  obsctl_proto_frame_t parsed{};
+  const std::uint8_t rc = obsctl_proto_parse(dec_.buf, dec_.len, &parsed);
+  if (rc == OBSCTL_PROTO_ERR_SHORT) {
+    ++stats_.shortFrames;
+    return std::nullopt;
+  }
+  if (rc != OBSCTL_PROTO_OK) {
+    ++stats_.crcErrors;
+    return std::nullopt;
+  }
+  ++stats_.frames;
+  if (lastSeq_) {
+    const auto gap = static_cast<std::uint16_t>(parsed.seq - *lastSeq_ - 1u);
+    stats_.seqGaps += gap;
+  }
+  lastSeq_ = parsed.seq;
+
+  Frame f;
+  f.cycle = cycle;
+  f.type = parsed.type;
+  f.seq = parsed.seq;
+  f.payload.assign(parsed.payload, parsed.payload + parsed.payload_len);
+  return f;
+}
+
+}  // namespace obsctl::sim

@@ -1,0 +1,67 @@
+// Byte stream -> protocol frames, for any byte source (the simulated UART here, a serial
+// port later). Wraps the incremental COBS decoder of common/protocol, checks each frame's
+// CRC, and keeps the counts a test or a run report needs to say whether the link was clean.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "protocol/obsctl_protocol.h"
+
+namespace obsctl::sim {
+
+// One CRC-checked frame. `cycle` is the simulated cycle of its delimiter (0 for byte
+// sources without a clock); header fields are unpacked, the payload is copied out.
+struct Frame {
+  std::uint64_t cycle = 0;
+  std::uint8_t type = 0;
+  std::uint16_t seq = 0;
+  std::vector<std::uint8_t> payload;
+
+  // The protocol's view, pointing into `payload`: valid while this Frame lives unchanged.
+  obsctl_proto_frame_t view() const;
+};
+
+struct FrameStats {
+  std::uint64_t bytes = 0;      // every byte fed, delimiters included
+  std::uint64_t frames = 0;     // passed COBS and CRC
+  std::uint64_t crcErrors = 0;  // decoded, but CRC wrong
+  std::uint64_t shortFrames = 0;  // decoded to fewer bytes than header + CRC
+  std::uint64_t malformed = 0;  // COBS: delimiter inside a block (a truncated frame)
+  std::uint64_t overlong = 0;   // COBS: larger than any protocol frame
+  // Frames missing from the sender's sequence, from gaps in seq between consecutive good
+  // frames (mod 2^16). A lost frame that was also corrupted counts once in each column.
+  std::uint64_t seqGaps = 0;
+
+  std::uint64_t corrupt() const { return crcErrors + shortFrames + malformed + overlong; }
+};
+
+class FrameDecoder {
+ public:
+  FrameDecoder();
+  // The COBS decoder keeps a pointer to buf_: copying would alias it.
+  FrameDecoder(const FrameDecoder&) = delete;
+  FrameDecoder& operator=(const FrameDecoder&) = delete;
+
+  // A frame when this byte completes a good one.
+  std::optional<Frame> feed(std::uint8_t byte, std::uint64_t cycle = 0);
+
+  // Skip to the next delimiter, e.g. after attaching to a stream already running.
+  void resync();
+  // Forget seq continuity (after a firmware reset, say) without touching counters.
+  void resetSequence() { lastSeq_.reset(); }
+
+  const FrameStats& stats() const { return stats_; }
+
+ private:
+  // Largest decoded frame is OBSCTL_PROTO_MAX_FRAME_BYTES; one more byte lets the COBS
+  // decoder tell "exactly max" from "over max".
+  std::uint8_t buf_[OBSCTL_PROTO_MAX_FRAME_BYTES + 1] = {};
+  obsctl_cobs_decoder_t dec_{};
+  FrameStats stats_;
+  std::optional<std::uint16_t> lastSeq_;
+};
+
+}  // namespace obsctl::sim

@@ -1,0 +1,356 @@
+#include "simavr/simulator.hpp"
+
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <unordered_map>
+
+#include "simavr/simavr_c.hpp"
+
+namespace obsctl::sim {
+namespace {
+
+// ---- logging ----
+// simavr has one global logger. While any Simulator exists it is replaced by one that
+// routes each message to the Simulator that owns the core, so messages end up next to the
+// run they belong to instead of on the console of whoever links the library.
+std::mutex gLogMutex;
+std::unordered_map<const avr_t*, Simulator*> gLogTargets;
+avr_logger_p gPreviousLogger = nullptr;
+int gLogUsers = 0;
+
+void routeLog(avr_t* avr, const int level, const char* format, va_list ap) {
+  va_list copy;
+  va_copy(copy, ap);
+  const int n = std::vsnprintf(nullptr, 0, format, copy);
+  va_end(copy);
+  std::string line(n > 0 ? static_cast<std::size_t>(n) : 0u, '\0');
+  if (n > 0) std::vsnprintf(line.data(), line.size() + 1, format, ap);
+
+  Simulator* target = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(gLogMutex);
+    const auto it = gLogTargets.find(avr);
+    if (it != gLogTargets.end()) target = it->second;
+  }
+  if (target) {
+    target->appendLog(level, std::move(line));
+  } else if (level <= LOG_ERROR) {
+    // Messages without a core (ELF loading, MCU lookup) are only worth showing when they
+    // explain a failure; the constructor turns those failures into exceptions anyway.
+    std::fputs(line.c_str(), stderr);
+  }
+}
+
+void acquireLogger() {
+  std::lock_guard<std::mutex> lock(gLogMutex);
+  if (gLogUsers++ == 0) {
+    gPreviousLogger = avr_global_logger_get();
+    avr_global_logger_set(routeLog);
+  }
+}
+
+void releaseLogger() {
+  std::lock_guard<std::mutex> lock(gLogMutex);
+  if (--gLogUsers == 0) avr_global_logger_set(gPreviousLogger);
+}
+
+// ---- ELF ----
+struct FirmwareImage {
+  elf_firmware_t fw{};
+  FirmwareImage() = default;
+  FirmwareImage(const FirmwareImage&) = delete;
+  FirmwareImage& operator=(const FirmwareImage&) = delete;
+  // elf_read_firmware mallocs these and simavr has no function to free them.
+  ~FirmwareImage() {
+    std::free(fw.flash);
+    std::free(fw.eeprom);
+    std::free(fw.fuse);
+    std::free(fw.lockbits);
+    for (std::uint32_t i = 0; i < fw.symbolcount; ++i) std::free(fw.symbol[i]);
+    std::free(fw.symbol);
+  }
+};
+
+void checkElf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SimError("cannot open firmware " + path);
+  char magic[4] = {};
+  in.read(magic, sizeof magic);
+  // elf_read_firmware "succeeds" with an empty image on anything that is not ELF.
+  if (in.gcount() != 4 || std::memcmp(magic, "\x7f" "ELF", 4) != 0) throw SimError(path + " is not an ELF file");
+}
+
+// A SLEEP asks the host to wait out the cycles until the next timer event in wall-clock
+// time; the harness wants the opposite, so the cycles are simply skipped (run_raw adds
+// them to avr->cycle after this returns).
+void sleepUnpaced(avr_t*, avr_cycle_count_t) {}
+
+}  // namespace
+
+const char* toString(StopReason r) {
+  switch (r) {
+    case StopReason::CycleLimit: return "cycle limit";
+    case StopReason::Condition: return "condition";
+    case StopReason::Stopped: return "stopped";
+    case StopReason::Crashed: return "crashed";
+    case StopReason::Done: return "done";
+  }
+  return "?";
+}
+
+PinRef parsePin(const std::string& name) {
+  if (name.size() == 3 && (name[0] == 'P' || name[0] == 'p') && name[2] >= '0' && name[2] <= '7') {
+    const char port = static_cast<char>(name[1] & ~0x20);
+    if (port >= 'A' && port <= 'L') return {port, name[2] - '0'};
+  }
+  if (name.size() >= 2 && (name[0] == 'D' || name[0] == 'd')) {
+    char* end = nullptr;
+    const long d = std::strtol(name.c_str() + 1, &end, 10);
+    if (end && *end == '\0') {
+      // Arduino Uno / Duemilanove (ATmega328P): D0-D7 = PD0-PD7, D8-D13 = PB0-PB5.
+      if (d >= 0 && d <= 7) return {'D', static_cast<int>(d)};
+      if (d >= 8 && d <= 13) return {'B', static_cast<int>(d - 8)};
+    }
+  }
+  throw SimError("unknown pin '" + name + "' (use PD6 or D6)");
+}
+
+void Simulator::AvrDeleter::operator()(avr_t* avr) const {
+  // cpu_Done means run_raw already called avr_terminate (and freed flash and data).
+  if (avr->state != cpu_Done) avr_terminate(avr);
+  std::free(avr);  // avr_core_allocate mallocs the core
+}
+
+Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : options_(options) {
+  checkElf(elfPath);
+  // Held for the object's lifetime (released in ~Simulator), and from here on so that
+  // loading messages are routed too. The destructor does not run for a throwing
+  // constructor, hence the catch.
+  acquireLogger();
+  try {
+    load(elfPath);
+  } catch (...) {
+    unregisterLog();
+    avr_.reset();
+    releaseLogger();
+    throw;
+  }
+}
+
+void Simulator::load(const std::string& elfPath) {
+  FirmwareImage image;
+  if (elf_read_firmware(elfPath.c_str(), &image.fw) != 0) throw SimError("simavr cannot read " + elfPath);
+  if (image.fw.flashsize == 0) throw SimError(elfPath + " has no .text");
+
+  mcu_ = image.fw.mmcu[0] ? std::string(image.fw.mmcu) : options_.mcu;
+  frequency_ = image.fw.frequency ? image.fw.frequency : options_.frequencyHz;
+  if (mcu_.empty()) throw SimError(elfPath + " has no .mmcu section naming the MCU, and no MCU was given");
+  if (frequency_ == 0) throw SimError(elfPath + " has no .mmcu section giving F_CPU, and no frequency was given");
+
+  avr_t* raw = avr_make_mcu_by_name(mcu_.c_str());
+  if (!raw) throw SimError("simavr does not know MCU '" + mcu_ + "'");
+  avr_.reset(raw);
+  {
+    std::lock_guard<std::mutex> lock(gLogMutex);
+    gLogTargets[raw] = this;
+  }
+  avr_init(raw);
+  raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;
+  image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core
+  avr_load_firmware(raw, &image.fw);
+  raw->sleep = sleepUnpaced;
+  wireUart();
+}
+
+void Simulator::unregisterLog() {
+  std::lock_guard<std::mutex> lock(gLogMutex);
+  gLogTargets.erase(avr_.get());
+}
+
+Simulator::~Simulator() {
+  unregisterLog();
+  avr_.reset();
+  releaseLogger();
+}
+
+void Simulator::appendLog(int level, std::string line) {
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  if (level <= LOG_ERROR) ++logErrors_;
+  if (options_.echoLog) std::fprintf(stderr, "simavr: %s\n", line.c_str());
+  log_.push_back(std::move(line));
+}
+
+void Simulator::wireUart() {
+  avr_t* avr = avr_.get();
+  // Default flags make every poll of UCSR0A usleep and echo TX bytes to the console.
+  std::uint32_t flags = 0;
+  if (avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags) != 0) throw SimError(mcu_ + " has no UART0");
+  flags &= ~static_cast<std::uint32_t>(AVR_UART_FLAG_POLL_SLEEP | AVR_UART_FLAG_STDIO);
+  avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+
+  const auto irq = [&](int which) {
+    avr_irq_t* i = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), which);
+    if (!i) throw SimError("simavr gives no UART0 IRQ " + std::to_string(which));
+    return i;
+  };
+  uartIn_ = irq(UART_IRQ_INPUT);
+  avr_irq_register_notify(irq(UART_IRQ_OUTPUT), uartOutHook, this);
+  avr_irq_register_notify(irq(UART_IRQ_OUT_XON), uartXonHook, this);
+  avr_irq_register_notify(irq(UART_IRQ_OUT_XOFF), uartXoffHook, this);
+}
+
+// ---- UART hooks (run inside avr_run) ----
+
+void Simulator::uartOutHook(avr_irq_t*, std::uint32_t value, void* param) {
+  auto* self = static_cast<Simulator*>(param);
+  const UartByte b{self->avr_->cycle, static_cast<std::uint8_t>(value)};
+  ++self->txCount_;
+  if (self->options_.keepTxBytes) self->tx_.push_back(b);
+  if (self->onByte_) self->onByte_(b);
+  if (auto frame = self->decoder_.feed(b.value, b.cycle)) {
+    if (self->onFrame_) self->onFrame_(*frame);
+    if (self->options_.keepFrames) self->frames_.push_back(std::move(*frame));
+  }
+}
+
+// simavr raises XON (repeatedly) whenever the firmware reads UDR0 or UCSR0A with the RX
+// FIFO empty, and XOFF once it is full; bytes raised in between are queued, bytes raised
+// while full are dropped. So: push while XON, stop at XOFF.
+void Simulator::uartXonHook(avr_irq_t*, std::uint32_t, void* param) {
+  auto* self = static_cast<Simulator*>(param);
+  self->xon_ = true;
+  self->pumpInput();
+}
+
+void Simulator::uartXoffHook(avr_irq_t*, std::uint32_t value, void* param) {
+  auto* self = static_cast<Simulator*>(param);
+  if (value) self->xon_ = false;
+}
+
+void Simulator::pumpInput() {
+  // Raising INPUT can raise XOFF (and nothing else re-enters here), but guard anyway: a
+  // nested pump would push bytes out of order.
+  if (inPump_) return;
+  inPump_ = true;
+  while (xon_ && !input_.empty()) {
+    const std::uint8_t b = input_.front();
+    input_.pop_front();
+    ++injected_;
+    avr_raise_irq(uartIn_, b);
+  }
+  inPump_ = false;
+}
+
+void Simulator::send(const std::uint8_t* data, std::size_t len) {
+  input_.insert(input_.end(), data, data + len);
+  if (running()) pumpInput();
+}
+
+std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
+  std::uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
+  std::size_t len = 0;
+  const std::uint16_t seq = hostSeq_++;
+  if (obsctl_proto_encode(type, seq, payload.empty() ? nullptr : payload.data(), payload.size(), wire, sizeof wire,
+                          &len) != OBSCTL_PROTO_OK)
+    throw SimError("command payload too large");
+  send(wire, len);
+  return seq;
+}
+
+std::vector<Frame> Simulator::takeFrames() {
+  std::vector<Frame> out;
+  out.swap(frames_);
+  return out;
+}
+
+// ---- pins ----
+
+PinTrace& Simulator::tracePin(const std::string& name, char port, int bit) {
+  if (done()) throw SimError("the core has terminated");
+  if (bit < 0 || bit > 7) throw SimError("pin bit out of range: " + std::to_string(bit));
+  if (pins_.count(name)) throw SimError("pin '" + name + "' is already traced");
+  avr_irq_t* irq = avr_io_getirq(avr_.get(), AVR_IOCTL_IOPORT_GETIRQ(port), bit);
+  if (!irq) throw SimError(mcu_ + " has no port " + std::string(1, port));
+  auto hook = std::make_unique<PinHook>(PinHook{this, PinTrace(name, port, bit, pinLevel(port, bit), cycle())});
+  avr_irq_register_notify(irq, pinHook, hook.get());
+  return pins_.emplace(name, std::move(hook)).first->second->trace;
+}
+
+void Simulator::pinHook(avr_irq_t*, std::uint32_t value, void* param) {
+  auto* hook = static_cast<PinHook*>(param);
+  // Stamped when simavr delivers the edge: timer-driven edges are processed after the
+  // instruction in progress, so they can lag the exact compare match by up to an
+  // instruction (1-4 cycles). Deterministic, and averaged out over periods.
+  hook->trace.record(hook->sim->avr_->cycle, value != 0);
+}
+
+const PinTrace& Simulator::pin(const std::string& name) const {
+  const auto it = pins_.find(name);
+  if (it == pins_.end()) throw SimError("pin '" + name + "' is not traced");
+  return it->second->trace;
+}
+
+bool Simulator::pinLevel(char port, int bit) const {
+  if (done()) return false;
+  avr_ioport_state_t st{};
+  if (avr_ioctl(avr_.get(), AVR_IOCTL_IOPORT_GETSTATE(port), &st) != 0) throw SimError(mcu_ + " has no port " + std::string(1, port));
+  return ((st.port & st.ddr) >> bit) & 1u;
+}
+
+// ---- running ----
+
+std::uint64_t Simulator::cycle() const { return avr_->cycle; }
+double Simulator::seconds() const { return static_cast<double>(avr_->cycle) / frequency_; }
+std::uint64_t Simulator::cyclesFor(double s) const {
+  return s <= 0 ? 0 : static_cast<std::uint64_t>(s * frequency_ + 0.5);
+}
+
+bool Simulator::crashed() const { return avr_->state == cpu_Crashed; }
+bool Simulator::done() const { return avr_->state == cpu_Done; }
+bool Simulator::running() const { return !crashed() && !done(); }
+
+double Simulator::simulatedMHz() const { return totalWall_ > 0 ? static_cast<double>(totalCycles_) / totalWall_ / 1e6 : 0.0; }
+
+RunResult Simulator::runCycles(std::uint64_t cycles) { return run(cycles, nullptr); }
+RunResult Simulator::runSeconds(double s) { return run(cyclesFor(s), nullptr); }
+RunResult Simulator::runUntil(const std::function<bool()>& until, std::uint64_t maxCycles) {
+  return run(maxCycles, &until);
+}
+
+RunResult Simulator::run(std::uint64_t maxCycles, const std::function<bool()>* until) {
+  RunResult r;
+  avr_t* avr = avr_.get();
+  const std::uint64_t start = avr->cycle;
+  const std::uint64_t target = start + maxCycles;
+  stopRequested_ = false;
+  const auto wall0 = std::chrono::steady_clock::now();
+  r.reason = StopReason::CycleLimit;
+  if (until && (*until)()) {
+    r.reason = StopReason::Condition;
+  } else {
+    while (avr->cycle < target) {
+      const int state = avr_run(avr);
+      if (state == cpu_Done) { r.reason = StopReason::Done; break; }
+      if (state == cpu_Crashed) { r.reason = StopReason::Crashed; break; }
+      // Bytes sent by a callback (or while XON was already up and nothing read UDR0).
+      if (xon_ && !input_.empty()) pumpInput();
+      if (stopRequested_) { r.reason = StopReason::Stopped; break; }
+      if (until && (*until)()) { r.reason = StopReason::Condition; break; }
+    }
+  }
+  if (r.reason == StopReason::CycleLimit && crashed()) r.reason = StopReason::Crashed;
+  if (r.reason == StopReason::CycleLimit && done()) r.reason = StopReason::Done;
+  r.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  r.cycles = avr->cycle - start;
+  totalCycles_ += r.cycles;
+  totalWall_ += r.wallSeconds;
+  stopRequested_ = false;
+  return r;
+}
+
+}  // namespace obsctl::sim

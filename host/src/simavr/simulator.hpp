@@ -1,0 +1,207 @@
+// A firmware ELF running in simavr, as a library: load, wire UART0 and pins, run for a
+// number of simulated cycles, and look at what came out. Everything observable is stamped
+// with the simulated cycle, which simavr makes deterministic; wall-clock time is only
+// reported (for the simulated-MHz figure), never used to decide anything.
+//
+// The simulation is unpaced: a SLEEP in the firmware skips ahead to the next timer event
+// instead of waiting for wall-clock time (simavr's default). One Simulator is one thread's
+// object; callbacks run inside run*() on that thread.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "simavr/frame_decoder.hpp"
+#include "simavr/pin_trace.hpp"
+
+// simavr's types stay out of this header (its headers are not warning-clean C++).
+struct avr_t;
+struct avr_irq_t;
+
+namespace obsctl::sim {
+
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// simavr log levels (LOG_* in sim_avr.h).
+enum class LogLevel : int { None = 0, Output = 1, Error = 2, Warning = 3, Trace = 4, Debug = 5 };
+
+struct SimOptions {
+  // Used only when the ELF has no .mmcu section (AVR_MCU(...) from avr_mcu_section.h).
+  std::string mcu;
+  std::uint32_t frequencyHz = 0;
+  // Keep every TX byte / frame in memory. Off for long runs that only use callbacks.
+  bool keepTxBytes = true;
+  bool keepFrames = true;
+  // simavr messages up to this level are kept in log(); echoLog also prints them.
+  LogLevel logLevel = LogLevel::Error;
+  bool echoLog = false;
+};
+
+struct UartByte {
+  std::uint64_t cycle = 0;  // when the firmware wrote UDR0
+  std::uint8_t value = 0;
+};
+
+enum class StopReason {
+  CycleLimit,  // ran the cycles asked for
+  Condition,   // runUntil's predicate became true
+  Stopped,     // requestStop() from a callback
+  Crashed,     // simavr: cpu_Crashed (invalid access, watchdog without handler...)
+  Done,        // simavr: cpu_Done (SLEEP with interrupts off); the core is torn down
+};
+
+const char* toString(StopReason r);
+
+struct RunResult {
+  std::uint64_t cycles = 0;  // simulated cycles this call advanced
+  double wallSeconds = 0.0;
+  StopReason reason = StopReason::CycleLimit;
+  double simulatedMHz() const { return wallSeconds > 0 ? static_cast<double>(cycles) / wallSeconds / 1e6 : 0.0; }
+};
+
+// A pin as (port letter, bit), from "PD6", or an Arduino Uno/Duemilanove name "D6".
+struct PinRef {
+  char port = 'D';
+  int bit = 0;
+};
+PinRef parsePin(const std::string& name);
+
+class Simulator {
+ public:
+  using FrameCallback = std::function<void(const Frame&)>;
+  using ByteCallback = std::function<void(const UartByte&)>;
+
+  explicit Simulator(const std::string& elfPath, const SimOptions& options = {});
+  ~Simulator();
+  // simavr holds `this` in its IRQ hooks: the object must not move.
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+  Simulator(Simulator&&) = delete;
+  Simulator& operator=(Simulator&&) = delete;
+
+  const std::string& mcu() const { return mcu_; }
+  std::uint32_t frequency() const { return frequency_; }
+
+  // ---- time and running ----
+  std::uint64_t cycle() const;
+  double seconds() const;  // simulated
+  std::uint64_t cyclesFor(double seconds) const;
+
+  RunResult runCycles(std::uint64_t cycles);
+  RunResult runSeconds(double seconds);
+  // Runs until done() is true (checked after every instruction) or maxCycles have passed.
+  RunResult runUntil(const std::function<bool()>& done, std::uint64_t maxCycles);
+  // From a callback: the current run*() returns after the instruction in progress.
+  void requestStop() { stopRequested_ = true; }
+
+  bool running() const;  // neither crashed nor done
+  bool crashed() const;
+  bool done() const;
+  // Over all run*() calls so far.
+  std::uint64_t totalCycles() const { return totalCycles_; }
+  double totalWallSeconds() const { return totalWall_; }
+  double simulatedMHz() const;
+
+  // ---- UART0, firmware -> host ----
+  void onByte(ByteCallback cb) { onByte_ = std::move(cb); }
+  void onFrame(FrameCallback cb) { onFrame_ = std::move(cb); }
+  const std::vector<UartByte>& txBytes() const { return tx_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+  std::vector<Frame> takeFrames();
+  void clearTxBytes() { tx_.clear(); }
+  const FrameStats& frameStats() const { return decoder_.stats(); }
+  FrameDecoder& decoder() { return decoder_; }
+  std::uint64_t txByteCount() const { return txCount_; }
+
+  // ---- UART0, host -> firmware ----
+  // Queued, and handed to simavr only while its RX FIFO signals XON, so none is dropped.
+  void send(const std::uint8_t* data, std::size_t len);
+  void send(const std::vector<std::uint8_t>& data) { send(data.data(), data.size()); }
+  // Encodes one command frame with the host's own sequence counter; returns its seq.
+  std::uint16_t sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload = {});
+  std::uint16_t nextSeq() const { return hostSeq_; }
+  std::size_t pendingInput() const { return input_.size(); }
+  std::uint64_t injectedBytes() const { return injected_; }
+
+  // ---- pins ----
+  // Starts recording edges on a pin; the name is free text, used to look it up again.
+  PinTrace& tracePin(const std::string& name, char port, int bit);
+  PinTrace& tracePin(const std::string& name) {
+    const PinRef p = parsePin(name);
+    return tracePin(name, p.port, p.bit);
+  }
+  const PinTrace& pin(const std::string& name) const;
+  // Current output level from the port registers (PORTx & DDRx), not the trace.
+  bool pinLevel(char port, int bit) const;
+
+  // ---- diagnostics ----
+  const std::vector<std::string>& log() const { return log_; }
+  std::size_t logErrors() const { return logErrors_; }
+
+  // Escape hatch for what this class does not wrap. Null after the core is torn down (Done).
+  avr_t* raw() { return done() ? nullptr : avr_.get(); }
+
+  // Internal: called by the simavr logger trampoline.
+  void appendLog(int level, std::string line);
+
+ private:
+  struct AvrDeleter {
+    void operator()(avr_t* avr) const;
+  };
+  struct PinHook {
+    Simulator* sim;
+    PinTrace trace;
+  };
+
+  static void uartOutHook(avr_irq_t* irq, std::uint32_t value, void* param);
+  static void uartXonHook(avr_irq_t* irq, std::uint32_t value, void* param);
+  static void uartXoffHook(avr_irq_t* irq, std::uint32_t value, void* param);
+  static void pinHook(avr_irq_t* irq, std::uint32_t value, void* param);
+
+  void load(const std::string& elfPath);
+  void unregisterLog();
+  RunResult run(std::uint64_t maxCycles, const std::function<bool()>* until);
+  void pumpInput();
+  void wireUart();
+
+  std::unique_ptr<avr_t, AvrDeleter> avr_;
+  std::string mcu_;
+  std::uint32_t frequency_ = 0;
+  SimOptions options_;
+
+  avr_irq_t* uartIn_ = nullptr;
+  bool xon_ = false;
+  bool inPump_ = false;
+  std::deque<std::uint8_t> input_;
+  std::uint64_t injected_ = 0;
+  std::uint16_t hostSeq_ = 0;
+
+  FrameDecoder decoder_;
+  std::vector<UartByte> tx_;
+  std::vector<Frame> frames_;
+  std::uint64_t txCount_ = 0;
+  ByteCallback onByte_;
+  FrameCallback onFrame_;
+
+  // Heap-held so the address simavr keeps for each hook survives later insertions.
+  std::map<std::string, std::unique_ptr<PinHook>> pins_;
+
+  bool stopRequested_ = false;
+  std::uint64_t totalCycles_ = 0;
+  double totalWall_ = 0.0;
+
+  std::vector<std::string> log_;
+  std::size_t logErrors_ = 0;
+};
+
+}  // namespace obsctl::sim

@@ -1,0 +1,61 @@
+# simavr harness tests (on fixture firmware built here) and tests of the real firmware.
+
+# ---- fixture firmware, built with avr-gcc ----
+find_program(OBSCTL_AVR_GCC avr-gcc)
+set(OBSCTL_SIM_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+set(OBSCTL_SIM_FIXTURES)
+if(OBSCTL_AVR_GCC)
+  pkg_check_modules(SIMAVR_AVR QUIET simavr-avr)
+  set(fixture_src ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/harness_fixture.c)
+  file(GLOB fixture_proto ${PROJECT_SOURCE_DIR}/common/protocol/*.c ${PROJECT_SOURCE_DIR}/common/protocol/*.h)
+  set(fixture_flags -mmcu=atmega328p -DF_CPU=16000000UL -Os -std=c11 -Wall -Wextra -Werror
+      -I${PROJECT_SOURCE_DIR}/common ${SIMAVR_AVR_CFLAGS})
+  # name;extra define;keeps the .mmcu section
+  foreach(variant "harness_fixture;;1" "fixture_done;-DFIXTURE_DONE;1" "fixture_crash;-DFIXTURE_CRASH;1"
+                  "fixture_no_mmcu;-DFIXTURE_NO_MMCU;0")
+    list(GET variant 0 name)
+    list(GET variant 1 define)
+    list(GET variant 2 mmcu)
+    set(elf ${OBSCTL_SIM_FIXTURE_DIR}/${name}.elf)
+    set(ldflags)
+    if(mmcu)
+      set(ldflags ${SIMAVR_AVR_LDFLAGS})
+    endif()
+    add_custom_command(OUTPUT ${elf}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${OBSCTL_SIM_FIXTURE_DIR}
+      COMMAND ${OBSCTL_AVR_GCC} ${fixture_flags} ${define} -o ${elf} ${fixture_src}
+              ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_cobs.c
+              ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_crc16.c
+              ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_protocol.c ${ldflags}
+      DEPENDS ${fixture_src} ${fixture_proto}
+      COMMENT "avr-gcc: simavr fixture ${name}.elf"
+      VERBATIM)
+    list(APPEND OBSCTL_SIM_FIXTURES ${elf})
+  endforeach()
+  add_custom_target(obsctl_sim_fixtures DEPENDS ${OBSCTL_SIM_FIXTURES})
+endif()
+
+obsctl_test(simavr_harness_test
+  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp
+  DEPS obsctl_simavr)
+target_compile_definitions(simavr_harness_test PRIVATE OBSCTL_SIM_FIXTURE_DIR="${OBSCTL_SIM_FIXTURE_DIR}")
+if(TARGET obsctl_sim_fixtures)
+  add_dependencies(simavr_harness_test obsctl_sim_fixtures)
+endif()
+
+# ---- the real firmware ----
+# Built by firmware/CMakeLists.txt as ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf. The
+# tests skip (not fail) while it does not exist, so the harness can land first.
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
+target_compile_definitions(firmware_test PRIVATE
+  OBSCTL_FIRMWARE_ELF="${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf"
+  OBSCTL_FIRMWARE_DIR="${PROJECT_BINARY_DIR}/firmware")
+
+# The firmware directory may be added after tests/, so look for its target once the whole
+# project has been read.
+function(obsctl_firmware_test_depend)
+  if(TARGET obsctl_firmware)
+    add_dependencies(firmware_test obsctl_firmware)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_firmware_test_depend)
