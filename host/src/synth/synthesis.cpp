@@ -54,6 +54,23 @@ void forEachAugmentedVertex(const Polytope& poly, Fn fn) {
            poly.vertexG(static_cast<unsigned>(b)));
 }
 
+// The data every step-2-shaped LMI shares for a fixed K.
+struct FixedController {
+  MatrixXd Qt;  // T^T M+ T
+  MatrixXd BK;
+};
+FixedController fixedController(const DesignData& data, const MatrixXd& K) {
+  const MatrixXd T = costMap(K);
+  return {T.transpose() * data.Mplus * T, data.poly.B * K};
+}
+
+// V(0) = x0^T Pc x0 + e0^T P0 e0: the cost bound both step 2 and the audit minimise.
+lmi::AffineScalar initialCost(const DesignData& data, lmi::SymmetricVar Pc, lmi::SymmetricVar P0) {
+  return [&data, Pc, P0](const VectorXd& y) {
+    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
+  };
+}
+
 MatrixXd augmentedBlock(const MatrixXd& Pc, const MatrixXd& P0, const MatrixXd& PcAcl, const MatrixXd& PcBK,
                         const MatrixXd& P0Ao, const MatrixXd& Qt, double mu) {
   const Eigen::Index n = Pc.rows();
@@ -124,9 +141,9 @@ ObserverSolution solveObserver(const DesignData& data, const MatrixXd& K, const 
   const Polytope& poly = data.poly;
   const Eigen::Index n = poly.A.rows();
   const Eigen::Index p = poly.C.rows();
-  const MatrixXd T = costMap(K);
-  const MatrixXd Qt = T.transpose() * data.Mplus * T;
-  const MatrixXd BK = poly.B * K;
+  const FixedController fixed = fixedController(data, K);
+  const MatrixXd& Qt = fixed.Qt;
+  const MatrixXd& BK = fixed.BK;
 
   Variables v;
   const auto Pc = v.symmetric(static_cast<int>(n));
@@ -151,9 +168,7 @@ ObserverSolution solveObserver(const DesignData& data, const MatrixXd& K, const 
   lmi.requirePositiveDefinite(
       [&](const VectorXd& y) { return normBound(Variables::value(y, Z), data.maxGainL * Variables::value(y, s)); }, 0.0);
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, s)); }, data.eps);
-  lmi.minimise([&](const VectorXd& y) {
-    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
-  });
+  lmi.minimise(initialCost(data, Pc, P0));
 
   ObserverSolution out;
   out.outcome = run(lmi, solver, options);
@@ -169,9 +184,9 @@ ObserverSolution findLyapunov(const DesignData& data, const MatrixXd& K, const M
                               const solver::SdpSolver& solver, const solver::SdpOptions& options) {
   const Polytope& poly = data.poly;
   const Eigen::Index n = poly.A.rows();
-  const MatrixXd T = costMap(K);
-  const MatrixXd Qt = T.transpose() * data.Mplus * T;
-  const MatrixXd BK = poly.B * K;
+  const FixedController fixed = fixedController(data, K);
+  const MatrixXd& Qt = fixed.Qt;
+  const MatrixXd& BK = fixed.BK;
 
   Variables v;
   const auto Pc = v.symmetric(static_cast<int>(n));
@@ -190,9 +205,7 @@ ObserverSolution findLyapunov(const DesignData& data, const MatrixXd& K, const M
   });
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
-  lmi.minimise([&](const VectorXd& y) {
-    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
-  });
+  lmi.minimise(initialCost(data, Pc, P0));
   ObserverSolution out;
   out.outcome = run(lmi, solver, options);
   if (out.outcome.ok()) {

@@ -40,7 +40,7 @@ TEST(Header, IsDeterministicAndCarriesTheBanner) {
   EXPECT_NE(io::gainsHeader(spec, 2 * someK(), someL()), a) << "different gains, different header";
 }
 
-// Compiles the header with a C compiler into an object: gcc always, avr-gcc when present.
+// Compiles the header with a C compiler into an object, as the firmware and the host reference will.
 int compileWith(const std::string& compiler, const std::string& flags, const std::string& header) {
   const std::string dir = OBSCTL_BINARY_DIR "/header_test_" + compiler;
   std::system(("mkdir -p " + dir).c_str());
@@ -68,7 +68,7 @@ TEST(Header, CompilesWithHostGccInFloatAndDouble) {
 }
 
 TEST(Header, CompilesWithAvrGcc) {
-  if (std::system("avr-gcc --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "avr-gcc not installed";
+  ASSERT_EQ(std::system("avr-gcc --version > /dev/null 2>&1"), 0) << "avr-gcc missing: run scripts/install-deps.sh";
   const std::string h = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
   EXPECT_EQ(compileWith("avr-gcc", "-mmcu=atmega328p -Os", h), 0);
 }
