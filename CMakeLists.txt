@@ -30,6 +30,7 @@ include(cmake/Dependencies.cmake)
 
 add_subdirectory(common)
 add_subdirectory(host)
+add_subdirectory(firmware)
 
 if(OBSCTL_BUILD_TESTS)
   enable_testing()

@@ -12,3 +12,11 @@ if(OBSCTL_AVR_GCC AND OBSCTL_SIMAVR)
             ${CMAKE_CURRENT_BINARY_DIR}/avr_xcheck ${CMAKE_C_COMPILER})
   set_tests_properties(common_protocol_avr_xcheck PROPERTIES TIMEOUT 120)
 endif()
+
+# The loop step in float and double against a hand-written Euler step; the table sin
+# against libm. The double test defines OBSCTL_REAL_DOUBLE itself (it is also set by
+# nobody else: obsctl_loop_double keeps it private).
+obsctl_test(common_loop_test
+  SOURCES loop_float_test.cpp loop_double_test.cpp sin_table_test.cpp
+  DEPS obsctl_loop_float obsctl_loop_double)
+target_include_directories(common_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/common/loop)

@@ -32,11 +32,24 @@ if(OBSCTL_AVR_GCC)
       VERBATIM)
     list(APPEND OBSCTL_SIM_FIXTURES ${elf})
   endforeach()
+  # A stand-in firmware speaking the whole protocol, to check firmware_test itself.
+  set(proto_src ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture.c)
+  set(proto_elf ${OBSCTL_SIM_FIXTURE_DIR}/protocol_fixture.elf)
+  add_custom_command(OUTPUT ${proto_elf}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${OBSCTL_SIM_FIXTURE_DIR}
+    COMMAND ${OBSCTL_AVR_GCC} ${fixture_flags} -I${CMAKE_CURRENT_SOURCE_DIR}/fixtures -o ${proto_elf} ${proto_src}
+            ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_cobs.c
+            ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_crc16.c
+            ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_protocol.c ${SIMAVR_AVR_LDFLAGS}
+    DEPENDS ${proto_src} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture_gains.h ${fixture_proto}
+    COMMENT "avr-gcc: simavr fixture protocol_fixture.elf"
+    VERBATIM)
+  list(APPEND OBSCTL_SIM_FIXTURES ${proto_elf})
   add_custom_target(obsctl_sim_fixtures DEPENDS ${OBSCTL_SIM_FIXTURES})
 endif()
 
 obsctl_test(simavr_harness_test
-  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp
+  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp lsan_suppressions.cpp
   DEPS obsctl_simavr)
 target_compile_definitions(simavr_harness_test PRIVATE OBSCTL_SIM_FIXTURE_DIR="${OBSCTL_SIM_FIXTURE_DIR}")
 if(TARGET obsctl_sim_fixtures)
@@ -44,12 +57,26 @@ if(TARGET obsctl_sim_fixtures)
 endif()
 
 # ---- the real firmware ----
-# Built by firmware/CMakeLists.txt as ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf. The
-# tests skip (not fail) while it does not exist, so the harness can land first.
-obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
+# Built by firmware/CMakeLists.txt (Makefile.avr) as OBSCTL_FIRMWARE_ELF, its generated
+# header in gen/ next to it. The tests skip (not fail) while the ELF does not exist.
+if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
+  set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
+endif()
+get_filename_component(obsctl_fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
+obsctl_test(firmware_test SOURCES firmware_test.cpp lsan_suppressions.cpp DEPS obsctl_simavr)
 target_compile_definitions(firmware_test PRIVATE
-  OBSCTL_FIRMWARE_ELF="${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf"
-  OBSCTL_FIRMWARE_DIR="${PROJECT_BINARY_DIR}/firmware")
+  OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
+  OBSCTL_FIRMWARE_DIR="${obsctl_fw_dir}")
+
+# The same tests on the stand-in firmware, so that they are known to pass on a correct
+# implementation of the protocol whether or not the real firmware is built.
+if(TARGET obsctl_sim_fixtures)
+  add_dependencies(firmware_test obsctl_sim_fixtures)
+  add_test(NAME firmware_test_on_protocol_fixture COMMAND firmware_test)
+  set_tests_properties(firmware_test_on_protocol_fixture PROPERTIES
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_SIM_FIXTURE_DIR}/protocol_fixture.elf;OBSCTL_GAINS_HEADER=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture_gains.h"
+    TIMEOUT 300)
+endif()
 
 # The firmware directory may be added after tests/, so look for its target once the whole
 # project has been read.

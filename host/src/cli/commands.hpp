@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace obsctl::cli {
 
@@ -15,5 +16,14 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
 // The main job: synthesis, verification and the audit of published gains, with a summary.
 int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
             const CommonOptions& common);
+
+struct SweepOptions {
+  std::string parameter;
+  std::vector<double> values;
+  std::string csvPath;       // empty: no CSV
+  std::string markdownPath;  // empty: no markdown
+};
+// Every method at every value of one spec parameter; exit 0 whenever the sweep ran.
+int runSweep(const std::string& specPath, const SweepOptions& sweep, const CommonOptions& common);
 
 }  // namespace obsctl::cli

@@ -31,6 +31,14 @@ int main(int argc, char** argv) {
   demo->add_option("--audit", audit, "Published gains to audit")->required();
   demo->add_option("-o,--out", out, "Output directory")->required();
 
+  cli::SweepOptions sweepOptions;
+  CLI::App* sweep = app.add_subcommand("sweep", "Every method (DMVT, classical Lipschitz, S-procedure) over values of one spec parameter");
+  sweep->add_option("spec", spec, "Plant spec (TOML)")->required();
+  sweep->add_option("--param", sweepOptions.parameter, "Name of a [parameters] entry")->required();
+  sweep->add_option("--values", sweepOptions.values, "Comma-separated values")->required()->delimiter(',');
+  sweep->add_option("--csv", sweepOptions.csvPath, "Write one CSV row per value, method and step");
+  sweep->add_option("--md", sweepOptions.markdownPath, "Write a markdown table");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +49,7 @@ int main(int argc, char** argv) {
     if (*synth) return cli::runSynth(spec, out, common);
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*demo) return cli::runDemo(spec, audit, out, common);
+    if (*sweep) return cli::runSweep(spec, sweepOptions, common);
   } catch (const InputError& e) {
     std::cerr << "obsctl: " << e.what() << "\n";
     return exit_code::badInput;

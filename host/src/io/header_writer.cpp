@@ -1,7 +1,10 @@
 #include "io/header_writer.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "util/sha256.hpp"
 
@@ -46,6 +49,211 @@ std::string scenarioMacro(const std::string& s) {
   return "OBSCTL_SCENARIO_CLEAN";
 }
 
+
+// ---- the loop's hot path --------------------------------------------------------
+// The 16 MHz AVR cannot afford dense products at 1 kHz (DESIGN.md section 4), so the
+// header also spells each product out: dt folded into the constants (one rounding of
+// dt*a in double, then to float), zero and sub-resolution entries left out, the diagonal
+// folded into 1 + dt a_ii.
+
+// dt*(expr) as C: parsed again with dt as an exact factor so the constants fold into
+// one literal instead of costing the AVR a multiply per step.
+std::string dtTimes(const Spec& spec, const std::string& text, const std::vector<std::string>& names) {
+  symbolic::SymbolTable table{{}, spec.parameters};
+  for (int i = 1; i <= spec.n(); ++i) table.variables.push_back("x" + std::to_string(i));
+  for (int i = 1; i <= spec.m(); ++i) table.variables.push_back("u" + std::to_string(i));
+  const double rate = spec.firmware.rateHz;
+  char dt[64];
+  if (rate == std::floor(rate) && rate < 1e15) {
+    std::snprintf(dt, sizeof dt, "(1/%.0f)", rate);
+  } else {
+    std::snprintf(dt, sizeof dt, "(%.17g)", 1.0 / rate);
+  }
+  symbolic::CodegenOptions opts;
+  opts.variableNames = names;
+  return symbolic::Expression::parse(std::string(dt) + "*(" + text + ")", table).toC(opts);
+}
+
+bool isZero(const symbolic::Expression& e) { return e.isConstant() && e.evaluate({}) == 0.0; }
+
+std::string joinSum(const std::vector<std::string>& terms) {
+  std::string s;
+  for (std::size_t i = 0; i < terms.size(); ++i) s += (i ? " + " : "") + terms[i];
+  return s;
+}
+
+// An entry below the float resolution of its matrix (2^-24 of the largest magnitude) is
+// left out of the hot path: rounding the matrix to float already moves every entry by up
+// to that much, so such an entry (an SDP solver's 1e-13 in place of a structural zero,
+// say) is noise the float loop cannot represent, yet it costs the AVR a multiply-add and
+// can keep a whole nonlinear output term alive. The *_INIT macros keep it.
+double resolution(const Eigen::MatrixXd& M) { return M.size() ? std::ldexp(M.cwiseAbs().maxCoeff(), -24) : 0.0; }
+
+bool kept(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c) {
+  return M(r, c) != 0.0 && std::fabs(M(r, c)) > resolution(M);
+}
+
+// Appends "(c * name[j])" for every kept entry of row r of M, scaled by s.
+void addProducts(std::vector<std::string>& terms, const Eigen::MatrixXd& M, Eigen::Index r, double s,
+                 const std::string& name) {
+  for (Eigen::Index c = 0; c < M.cols(); ++c)
+    if (kept(M, r, c)) terms.push_back("(" + floatLiteral(s * M(r, c)) + " * " + name + "[" + std::to_string(c) + "])");
+}
+
+// One Euler row, v + dt (A v)_i + extra: the diagonal folds into (1 + dt a_ii) v_i, which
+// saves the AVR an addition per row (~130 cycles) for one rounding of 1 + dt a_ii.
+std::string eulerRow(const Eigen::MatrixXd& A, Eigen::Index i, double dt, const std::string& v,
+                     const std::vector<std::string>& extra) {
+  std::vector<std::string> t;
+  const bool diag = kept(A, i, i);
+  for (Eigen::Index c = 0; c < A.cols(); ++c) {
+    if (c == i && diag) {
+      t.push_back("(" + floatLiteral(1.0 + dt * A(i, c)) + " * " + v + "[" + std::to_string(c) + "])");
+    } else if (kept(A, i, c)) {
+      t.push_back("(" + floatLiteral(dt * A(i, c)) + " * " + v + "[" + std::to_string(c) + "])");
+    }
+  }
+  t.insert(t.end(), extra.begin(), extra.end());
+  const std::string self = v + "[" + std::to_string(i) + "]";
+  if (diag) return joinSum(t);
+  return t.empty() ? self : self + " + (" + joinSum(t) + ")";
+}
+
+bool rowKept(const Eigen::MatrixXd& M, Eigen::Index r) {
+  for (Eigen::Index c = 0; c < M.cols(); ++c)
+    if (kept(M, r, c)) return true;
+  return false;
+}
+
+
+std::vector<std::string> names(const std::string& x, int n, const std::string& u, int m) {
+  std::vector<std::string> v;
+  for (int i = 0; i < n; ++i) v.push_back(x + "[" + std::to_string(i) + "]");
+  for (int i = 0; i < m; ++i) v.push_back(u + "[" + std::to_string(i) + "]");
+  return v;
+}
+
+void hotPath(std::ostringstream& h, const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L) {
+  const int n = spec.n();
+  const int m = spec.m();
+  const double dt = 1.0 / spec.firmware.rateHz;
+  h << "/* The loop's hot path: the products above spelled out with dt folded into the\n"
+       " * constants, exact zeros skipped, and entries below a matrix's float resolution\n"
+       " * (2^-24 of its largest magnitude) skipped too: rounding the matrix to float moves\n"
+       " * every entry by that much already. The same code is the host reference, so both\n"
+       " * run this discrete algorithm. */\n";
+  h << "static inline void obsctl_hot_control(const obsctl_real xhat[OBSCTL_N], obsctl_real u[OBSCTL_M]) {\n  (void)xhat;\n";
+  for (int j = 0; j < m; ++j) {
+    std::vector<std::string> t;
+    addProducts(t, K, j, -1.0, "xhat");
+    h << "  u[" << j << "] = " << (t.empty() ? "0.0f" : joinSum(t)) << ";\n";
+  }
+  h << "}\n\n";
+
+  h << "/* dt B u, shared by the plant and the observer; rows of B that are zero stay unset. */\n";
+  h << "static inline void obsctl_hot_dt_bu(const obsctl_real u[OBSCTL_M], obsctl_real bu[OBSCTL_N]) {\n  (void)u;\n  (void)bu;\n";
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::string> t;
+    addProducts(t, spec.B, i, dt, "u");
+    if (!t.empty()) h << "  bu[" << i << "] = " << joinSum(t) << ";\n";
+  }
+  h << "}\n\n";
+
+  h << "/* Euler step of the plant: out = x + dt (A x + B u + nf f(x)), bu = dt B u; nf scales f (noise).\n"
+       " * Diagonal entries fold into (1 + dt a_ii), saving an addition per row. */\n";
+  h << "static inline void obsctl_hot_euler_plant(const obsctl_real x[OBSCTL_N], const obsctl_real bu[OBSCTL_N], obsctl_real nf, obsctl_real out[OBSCTL_N]) {\n  (void)bu;\n  (void)nf;\n";
+  const auto xs = names("x", n, "u", m);
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::string> t;
+    if (rowKept(spec.B, i)) t.push_back("bu[" + std::to_string(i) + "]");
+    if (!isZero(spec.f[static_cast<std::size_t>(i)]))
+      t.push_back("(nf * " + dtTimes(spec, spec.fText[static_cast<std::size_t>(i)], xs) + ")");
+    h << "  out[" << i << "] = " << eulerRow(spec.A, i, dt, "x", t) << ";\n";
+  }
+  h << "}\n\n";
+
+  h << "/* Euler step of the observer: out = xhat + dt (A xhat + B u + f(xhat) + L e), bu = dt B u,\n"
+       " * e = y - g(xhat, u). */\n";
+  h << "static inline void obsctl_hot_euler_observer(const obsctl_real xhat[OBSCTL_N], const obsctl_real bu[OBSCTL_N], const obsctl_real e[OBSCTL_P], obsctl_real out[OBSCTL_N]) {\n  (void)bu;\n  (void)e;\n";
+  const auto xhs = names("xhat", n, "u", m);
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::string> t;
+    if (rowKept(spec.B, i)) t.push_back("bu[" + std::to_string(i) + "]");
+    if (!isZero(spec.f[static_cast<std::size_t>(i)])) t.push_back(dtTimes(spec, spec.fText[static_cast<std::size_t>(i)], xhs));
+    addProducts(t, L, i, dt, "e");
+    h << "  out[" << i << "] = " << eulerRow(spec.A, i, dt, "xhat", t) << ";\n";
+  }
+  h << "}\n\n";
+}
+
+// ---- noise scenarios (DESIGN.md section 3) ----------------------------------------
+// The paper gives amplitudes and frequencies only; the sweep's schedule is ours: a linear
+// chirp over kSweepSeconds, then again from the start.
+constexpr double kSweepSeconds = 10.0;
+
+std::uint32_t turnsU32(double turns) {
+  const double frac = turns - std::floor(turns);
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(std::llround(std::ldexp(frac, 32))) & 0xFFFFFFFFull);
+}
+
+// The frequency a sine of f Hz shows when sampled at rate: folded into [0, rate/2].
+double aliased(double f, double rate) { return std::fabs(f - rate * std::round(f / rate)); }
+
+void noiseScenarios(std::ostringstream& h, const Spec& spec) {
+  const double rate = spec.firmware.rateHz;
+  struct Scenario {
+    const char* name;
+    double amplitude;
+    bool onF;
+    double f0, f1;
+  };
+  const Scenario sc[] = {{"clean", 0.0, false, 0.0, 0.0},
+                         {"sine140", 0.10, false, 140.0, 140.0},
+                         {"sine240", 0.30, true, 240.0, 240.0},
+                         {"sweep", 0.45, true, 550.0, 3800.0}};
+  const auto steps = static_cast<std::uint32_t>(std::llround(kSweepSeconds * rate));
+  char buf[160];
+  h << "/* Noise scenarios, relative to the signal: y (and f where marked) times\n"
+       " * (1 + a sin(2 pi phase)), the phase a u32 fraction of a turn advanced once per step\n"
+       " * by an increment that itself grows by a fixed step during a sweep. Increments wrap\n"
+       " * modulo one turn exactly as sampling at OBSCTL_RATE_HZ aliases the frequency; what\n"
+       " * the loop applies is the aliased frequency:\n";
+  for (const Scenario& s : sc) {
+    if (s.amplitude == 0.0) continue;
+    if (s.f0 == s.f1) {
+      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% at %g Hz on %s: applied at %g Hz\n", s.name, 100 * s.amplitude, s.f0,
+                    s.onF ? "y and f" : "y", aliased(s.f0, rate));
+    } else {
+      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% on %s, %g -> %g Hz linear over %g s, repeating: applied %g -> %g Hz,\n",
+                    s.name, 100 * s.amplitude, s.onF ? "y and f" : "y", s.f0, s.f1, kSweepSeconds, aliased(s.f0, rate),
+                    aliased(s.f1, rate));
+      h << buf;
+      std::snprintf(buf, sizeof buf, " *            passing 0 Hz at every multiple of %g Hz and %g Hz at every odd multiple of %g Hz\n",
+                    rate, rate / 2, rate / 2);
+    }
+    h << buf;
+  }
+  h << " * Fields: {a, applied to f too, phase increment at step 0, increment added per step\n"
+       " * (whole units, then 2^-32 of a unit), steps before the sweep starts again (0: never)},\n"
+       " * indexed by OBSCTL_SCENARIO_*. */\n";
+  h << "#define OBSCTL_SCENARIO_COUNT 4\n";
+  h << "#define OBSCTL_NOISE_SCENARIOS {";
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Scenario& s = sc[i];
+    const bool sweep = s.f0 != s.f1;
+    const std::uint32_t inc0 = turnsU32(s.f0 / rate);
+    // The increment's own step in 2^-64 turns (whole and fraction), so the chirp's phase
+    // stays within 2^-32 turn a step of the exact one instead of drifting quadratically.
+    const double dturns = sweep ? (s.f1 - s.f0) / rate / steps : 0.0;
+    const double dwhole = std::floor(std::ldexp(dturns, 32));
+    const auto dinc = static_cast<std::uint32_t>(dwhole);
+    const std::uint32_t dfrac = turnsU32(std::ldexp(dturns, 32) - dwhole);
+    h << (i ? ", " : "") << "{" << floatLiteral(s.amplitude) << ", " << (s.onF ? 1 : 0) << ", " << inc0 << "UL, " << dinc
+      << "UL, " << dfrac << "UL, " << (sweep ? steps : 0u) << "UL}";
+  }
+  h << "}\n\n";
+}
+
 std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L) {
   const int n = spec.n();
   const int m = spec.m();
@@ -70,6 +278,7 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   h << "#define OBSCTL_DECIMATION " << fw.decimation << "u\n";
   h << "#define OBSCTL_SCENARIO_CLEAN 0\n#define OBSCTL_SCENARIO_SINE140 1\n#define OBSCTL_SCENARIO_SINE240 2\n#define OBSCTL_SCENARIO_SWEEP 3\n";
   h << "#define OBSCTL_SCENARIO " << scenarioMacro(fw.scenario) << "\n\n";
+  noiseScenarios(h, spec);
 
   h << "/* Model and gains, as initialisers: xdot = A x + B u + f(x), y = g(x, u), u = -K xhat. */\n";
   h << "#define OBSCTL_A_INIT " << matrixInit(spec.A) << "\n";
@@ -89,7 +298,10 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
     h << (i ? ", " : "") << "{OBSCTL_PIN_" << fw.pwm[i].pin << ", " << kind << ", " << index << ", "
       << floatLiteral(fw.pwm[i].min) << ", " << floatLiteral(fw.pwm[i].max) << "}";
   }
-  h << "}\n\n";
+  h << "}\n";
+  h << "/* The same pins one by one, for the board's preprocessor checks (a pin on the tick's timer). */\n";
+  for (std::size_t i = 0; i < fw.pwm.size(); ++i) h << "#define OBSCTL_PWM_PIN_" << i << " OBSCTL_PIN_" << fw.pwm[i].pin << "\n";
+  h << "\n";
 
   symbolic::CodegenOptions xs;
   for (int i = 0; i < n; ++i) xs.variableNames.push_back("x[" + std::to_string(i) + "]");
@@ -103,7 +315,9 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   h << "static inline void obsctl_model_g(const obsctl_real x[OBSCTL_N], const obsctl_real u[OBSCTL_M], obsctl_real out[OBSCTL_P]) {\n  (void)x;\n  (void)u;\n";
   for (int i = 0; i < spec.p(); ++i)
     h << "  out[" << i << "] = " << spec.g[static_cast<std::size_t>(i)].toC(xs) << ";  /* " << spec.gText[static_cast<std::size_t>(i)] << " */\n";
-  h << "}\n\n#endif /* OBSCTL_GAINS_H */\n";
+  h << "}\n\n";
+  hotPath(h, spec, K, L);
+  h << "#endif /* OBSCTL_GAINS_H */\n";
   return h.str();
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 #include <unordered_map>
+#include <utility>
 
 #include "simavr/simavr_c.hpp"
 
@@ -20,6 +21,9 @@ namespace {
 // run they belong to instead of on the console of whoever links the library.
 std::mutex gLogMutex;
 std::unordered_map<const avr_t*, Simulator*> gLogTargets;
+// simavr logs without a core (avr == NULL) while loading; those belong to the Simulator
+// being constructed on this thread.
+thread_local Simulator* tLoading = nullptr;
 avr_logger_p gPreviousLogger = nullptr;
 int gLogUsers = 0;
 
@@ -31,8 +35,8 @@ void routeLog(avr_t* avr, const int level, const char* format, va_list ap) {
   std::string line(n > 0 ? static_cast<std::size_t>(n) : 0u, '\0');
   if (n > 0) std::vsnprintf(line.data(), line.size() + 1, format, ap);
 
-  Simulator* target = nullptr;
-  {
+  Simulator* target = avr ? nullptr : tLoading;
+  if (avr) {
     std::lock_guard<std::mutex> lock(gLogMutex);
     const auto it = gLogTargets.find(avr);
     if (it != gLogTargets.end()) target = it->second;
@@ -40,8 +44,6 @@ void routeLog(avr_t* avr, const int level, const char* format, va_list ap) {
   if (target) {
     target->appendLog(level, std::move(line));
   } else if (level <= LOG_ERROR) {
-    // Messages without a core (ELF loading, MCU lookup) are only worth showing when they
-    // explain a failure; the constructor turns those failures into exceptions anyway.
     std::fputs(line.c_str(), stderr);
   }
 }
@@ -85,6 +87,19 @@ void checkElf(const std::string& path) {
   if (in.gcount() != 4 || std::memcmp(magic, "\x7f" "ELF", 4) != 0) throw SimError(path + " is not an ELF file");
 }
 
+// simavr flags a firmware load or store beyond RAMEND as a crash but performs it anyway,
+// on its ramend+1 byte heap block: a buggy firmware would corrupt the harness's heap.
+// Give the core the whole 16-bit data space instead, so such accesses stay inside memory
+// the core owns. malloc, because avr_terminate frees it with free().
+void guardDataSpace(avr_t* avr) {
+  constexpr std::size_t kDataSpace = 0x10000;  // data addresses are 16-bit
+  auto* data = static_cast<std::uint8_t*>(std::calloc(kDataSpace, 1));
+  if (!data) throw SimError("out of memory");
+  std::memcpy(data, avr->data, static_cast<std::size_t>(avr->ramend) + 1);
+  std::free(avr->data);
+  avr->data = data;
+}
+
 // A SLEEP asks the host to wait out the cycles until the next timer event in wall-clock
 // time; the harness wants the opposite, so the cycles are simply skipped (run_raw adds
 // them to avr->cycle after this returns).
@@ -121,8 +136,9 @@ PinRef parsePin(const std::string& name) {
 }
 
 void Simulator::AvrDeleter::operator()(avr_t* avr) const {
-  // cpu_Done means run_raw already called avr_terminate (and freed flash and data).
-  if (avr->state != cpu_Done) avr_terminate(avr);
+  // simavr 1.6 leaves a core that reached cpu_Done allocated; other versions terminate
+  // it themselves (flash is then NULL), and terminating twice is not safe everywhere.
+  if (avr->flash) avr_terminate(avr);
   std::free(avr);  // avr_core_allocate mallocs the core
 }
 
@@ -132,9 +148,22 @@ Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : op
   // loading messages are routed too. The destructor does not run for a throwing
   // constructor, hence the catch.
   acquireLogger();
+  tLoading = this;
   try {
     load(elfPath);
+    tLoading = nullptr;
+  } catch (const SimError& e) {
+    tLoading = nullptr;
+    unregisterLog();
+    avr_.reset();
+    releaseLogger();
+    // simavr's own explanation, when it gave one, is worth more than ours alone.
+    std::string why = e.what();
+    for (const std::string& line : log_)
+      if (!line.empty()) why += "\n  simavr: " + line;
+    throw SimError(why);
   } catch (...) {
+    tLoading = nullptr;
     unregisterLog();
     avr_.reset();
     releaseLogger();
@@ -160,10 +189,18 @@ void Simulator::load(const std::string& elfPath) {
     gLogTargets[raw] = this;
   }
   avr_init(raw);
-  raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;
+  guardDataSpace(raw);
+  raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
   image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core
   avr_load_firmware(raw, &image.fw);
   raw->sleep = sleepUnpaced;
+  if (!options_.strictLevelInterrupts) {
+    // While INT0/INT1 (PD2/PD3) are low in low-level mode, which is the reset default,
+    // simavr polls them with a cycle timer every cycle, even with the interrupt masked.
+    // PD3 is also OC2B, a PWM output: a low PWM phase would cut every SLEEP to one cycle
+    // and run the whole core at a fraction of its speed.
+    for (std::uint8_t i = 0; i < 2; ++i) avr_extint_set_strict_lvl_trig(raw, i, 0);
+  }
   wireUart();
 }
 
@@ -174,11 +211,14 @@ void Simulator::unregisterLog() {
 
 Simulator::~Simulator() {
   unregisterLog();
+  // Before the members go: simavr's hooks point at them.
   avr_.reset();
   releaseLogger();
 }
 
 void Simulator::appendLog(int level, std::string line) {
+  // simavr's default logger filters by avr->log; a replacement logger gets everything.
+  if (level > static_cast<int>(options_.logLevel)) return;
   while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
   if (level <= LOG_ERROR) ++logErrors_;
   if (options_.echoLog) std::fprintf(stderr, "simavr: %s\n", line.c_str());
@@ -206,16 +246,33 @@ void Simulator::wireUart() {
 
 // ---- UART hooks (run inside avr_run) ----
 
+// Ends simavr's instruction batch after the current instruction, so that host code
+// reacting to an event (a predicate, requestStop, a send from a callback) acts at the
+// instruction where it happened rather than wherever the batch would have ended.
+// The limit too: a timer registered later in the same instruction (the UART's TX clock,
+// on the very UDR0 write that raised the event) re-derives the batch from it.
+void Simulator::endBatch() {
+  avr_->run_cycle_count = 1;
+  avr_->run_cycle_limit = 1;
+}
+
 void Simulator::uartOutHook(avr_irq_t*, std::uint32_t value, void* param) {
   auto* self = static_cast<Simulator*>(param);
+  self->endBatch();
   const UartByte b{self->avr_->cycle, static_cast<std::uint8_t>(value)};
   ++self->txCount_;
   if (self->options_.keepTxBytes) self->tx_.push_back(b);
-  if (self->onByte_) self->onByte_(b);
-  if (auto frame = self->decoder_.feed(b.value, b.cycle)) {
-    if (self->onFrame_) self->onFrame_(*frame);
-    if (self->options_.keepFrames) self->frames_.push_back(std::move(*frame));
+  auto frame = self->decoder_.feed(b.value, b.cycle);
+  // An exception must not unwind through simavr's C frames: park it, stop, and rethrow
+  // from run() once avr_run has returned.
+  try {
+    if (self->onByte_) self->onByte_(b);
+    if (frame && self->onFrame_) self->onFrame_(*frame);
+  } catch (...) {
+    if (!self->callbackError_) self->callbackError_ = std::current_exception();
+    self->stopRequested_ = true;
   }
+  if (frame && self->options_.keepFrames) self->frames_.push_back(std::move(*frame));
 }
 
 // simavr raises XON (repeatedly) whenever the firmware reads UDR0 or UCSR0A with the RX
@@ -248,7 +305,9 @@ void Simulator::pumpInput() {
 
 void Simulator::send(const std::uint8_t* data, std::size_t len) {
   input_.insert(input_.end(), data, data + len);
-  if (running()) pumpInput();
+  // From a callback (inside avr_run) the bytes wait for the end of the instruction in
+  // progress, which the callback's event has made the end of the batch.
+  if (!inRun_ && running()) pumpInput();
 }
 
 std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
@@ -262,6 +321,11 @@ std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::u
   return seq;
 }
 
+void Simulator::requestStop() {
+  stopRequested_ = true;
+  if (!done()) endBatch();
+}
+
 std::vector<Frame> Simulator::takeFrames() {
   std::vector<Frame> out;
   out.swap(frames_);
@@ -271,7 +335,7 @@ std::vector<Frame> Simulator::takeFrames() {
 // ---- pins ----
 
 PinTrace& Simulator::tracePin(const std::string& name, char port, int bit) {
-  if (done()) throw SimError("the core has terminated");
+  if (!avr_->flash) throw SimError("the core has terminated");
   if (bit < 0 || bit > 7) throw SimError("pin bit out of range: " + std::to_string(bit));
   if (pins_.count(name)) throw SimError("pin '" + name + "' is already traced");
   avr_irq_t* irq = avr_io_getirq(avr_.get(), AVR_IOCTL_IOPORT_GETIRQ(port), bit);
@@ -283,6 +347,7 @@ PinTrace& Simulator::tracePin(const std::string& name, char port, int bit) {
 
 void Simulator::pinHook(avr_irq_t*, std::uint32_t value, void* param) {
   auto* hook = static_cast<PinHook*>(param);
+  hook->sim->endBatch();
   // Stamped when simavr delivers the edge: timer-driven edges are processed after the
   // instruction in progress, so they can lag the exact compare match by up to an
   // instruction (1-4 cycles). Deterministic, and averaged out over periods.
@@ -296,7 +361,7 @@ const PinTrace& Simulator::pin(const std::string& name) const {
 }
 
 bool Simulator::pinLevel(char port, int bit) const {
-  if (done()) return false;
+  if (!avr_->flash) return false;
   avr_ioport_state_t st{};
   if (avr_ioctl(avr_.get(), AVR_IOCTL_IOPORT_GETSTATE(port), &st) != 0) throw SimError(mcu_ + " has no port " + std::string(1, port));
   return ((st.port & st.ddr) >> bit) & 1u;
@@ -326,7 +391,7 @@ RunResult Simulator::run(std::uint64_t maxCycles, const std::function<bool()>* u
   RunResult r;
   avr_t* avr = avr_.get();
   const std::uint64_t start = avr->cycle;
-  const std::uint64_t target = start + maxCycles;
+  const std::uint64_t target = maxCycles > UINT64_MAX - start ? UINT64_MAX : start + maxCycles;
   stopRequested_ = false;
   const auto wall0 = std::chrono::steady_clock::now();
   r.reason = StopReason::CycleLimit;
@@ -334,7 +399,18 @@ RunResult Simulator::run(std::uint64_t maxCycles, const std::function<bool()>* u
     r.reason = StopReason::Condition;
   } else {
     while (avr->cycle < target) {
+      // simavr 1.6 runs instructions in batches of up to run_cycle_limit cycles per
+      // avr_run, each batch ending early at the next timer event or pending interrupt, so
+      // batching changes no timing; avr_init's limit of 1 only makes every instruction a
+      // separate call. Batches may run to the target, not past it (run_cycle_count is
+      // the batch in hand, set by the previous call). A sleeping core still jumps to its
+      // next timer event, or 1000 cycles without one, so it can overrun the target.
+      const std::uint64_t left = target - avr->cycle;
+      avr->run_cycle_limit = left;
+      if (avr->run_cycle_count > left) avr->run_cycle_count = left;
+      inRun_ = true;
       const int state = avr_run(avr);
+      inRun_ = false;
       if (state == cpu_Done) { r.reason = StopReason::Done; break; }
       if (state == cpu_Crashed) { r.reason = StopReason::Crashed; break; }
       // Bytes sent by a callback (or while XON was already up and nothing read UDR0).
@@ -350,6 +426,7 @@ RunResult Simulator::run(std::uint64_t maxCycles, const std::function<bool()>* u
   totalCycles_ += r.cycles;
   totalWall_ += r.wallSeconds;
   stopRequested_ = false;
+  if (callbackError_) std::rethrow_exception(std::exchange(callbackError_, nullptr));
   return r;
 }
 

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
@@ -42,6 +43,11 @@ struct SimOptions {
   // Keep every TX byte / frame in memory. Off for long runs that only use callbacks.
   bool keepTxBytes = true;
   bool keepFrames = true;
+  // Low-level INT0/INT1 interrupts re-trigger while the pin stays low (the datasheet's
+  // behaviour) instead of once per falling edge. Costs a timer event per cycle while
+  // PD2/PD3 are low, used as interrupts or not, so off unless a firmware needs it.
+  // (A reset inside the simulation, e.g. by the watchdog, turns simavr's default back on.)
+  bool strictLevelInterrupts = false;
   // simavr messages up to this level are kept in log(); echoLog also prints them.
   LogLevel logLevel = LogLevel::Error;
   bool echoLog = false;
@@ -56,8 +62,8 @@ enum class StopReason {
   CycleLimit,  // ran the cycles asked for
   Condition,   // runUntil's predicate became true
   Stopped,     // requestStop() from a callback
-  Crashed,     // simavr: cpu_Crashed (invalid access, watchdog without handler...)
-  Done,        // simavr: cpu_Done (SLEEP with interrupts off); the core is torn down
+  Crashed,     // simavr: cpu_Crashed (access outside RAM, PC outside flash, ...)
+  Done,        // simavr: cpu_Done (SLEEP with interrupts off); the core stays inspectable
 };
 
 const char* toString(StopReason r);
@@ -97,12 +103,15 @@ class Simulator {
   double seconds() const;  // simulated
   std::uint64_t cyclesFor(double seconds) const;
 
+  // Stops within an instruction of the target while the core runs; a sleeping core may
+  // pass it by up to its next timer event (at most 1000 cycles).
   RunResult runCycles(std::uint64_t cycles);
   RunResult runSeconds(double seconds);
-  // Runs until done() is true (checked after every instruction) or maxCycles have passed.
-  RunResult runUntil(const std::function<bool()>& done, std::uint64_t maxCycles);
+  // Runs until `until` is true or maxCycles have passed. It is checked after every UART
+  // byte and pin edge, and at least every 1000 cycles otherwise.
+  RunResult runUntil(const std::function<bool()>& until, std::uint64_t maxCycles);
   // From a callback: the current run*() returns after the instruction in progress.
-  void requestStop() { stopRequested_ = true; }
+  void requestStop();
 
   bool running() const;  // neither crashed nor done
   bool crashed() const;
@@ -113,6 +122,7 @@ class Simulator {
   double simulatedMHz() const;
 
   // ---- UART0, firmware -> host ----
+  // Callbacks run inside run*(); one that throws stops the run, which rethrows it.
   void onByte(ByteCallback cb) { onByte_ = std::move(cb); }
   void onFrame(FrameCallback cb) { onFrame_ = std::move(cb); }
   const std::vector<UartByte>& txBytes() const { return tx_; }
@@ -148,8 +158,8 @@ class Simulator {
   const std::vector<std::string>& log() const { return log_; }
   std::size_t logErrors() const { return logErrors_; }
 
-  // Escape hatch for what this class does not wrap. Null after the core is torn down (Done).
-  avr_t* raw() { return done() ? nullptr : avr_.get(); }
+  // Escape hatch for what this class does not wrap.
+  avr_t* raw() { return avr_.get(); }
 
   // Internal: called by the simavr logger trampoline.
   void appendLog(int level, std::string line);
@@ -172,6 +182,7 @@ class Simulator {
   void unregisterLog();
   RunResult run(std::uint64_t maxCycles, const std::function<bool()>* until);
   void pumpInput();
+  void endBatch();
   void wireUart();
 
   std::unique_ptr<avr_t, AvrDeleter> avr_;
@@ -197,6 +208,8 @@ class Simulator {
   std::map<std::string, std::unique_ptr<PinHook>> pins_;
 
   bool stopRequested_ = false;
+  bool inRun_ = false;
+  std::exception_ptr callbackError_;
   std::uint64_t totalCycles_ = 0;
   double totalWall_ = 0.0;
 

@@ -73,5 +73,42 @@ TEST(Header, CompilesWithAvrGcc) {
   EXPECT_EQ(compileWith("avr-gcc", "-mmcu=atmega328p -Os", h), 0);
 }
 
+// The firmware's hot path: dt folded in, zeros and sub-resolution entries left out,
+// the diagonal folded into 1 + dt a_ii; the noise scenarios; the PWM pins one by one.
+TEST(Header, SpellsOutTheHotPathWithDtFolded) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  Eigen::MatrixXd L = someL();
+  L(0, 1) = 1e-13;  // like the solver's structural zeros: far below float resolution of L
+  const std::string h = io::gainsHeader(spec, someK(), L);
+  // x1' = x1 + dt (-10 x1 + x2): diagonal folded, dt * 1 = 0.001.
+  EXPECT_NE(h.find("out[0] = (0.99000001f * x[0]) + (0.00100000005f * x[1]);"), std::string::npos) << h;
+  // gamma * sin(x3) with dt folded into one literal; the plant's noise factor on f.
+  EXPECT_NE(h.find("(nf * (0.00333f * OBSCTL_SIN(x[2])))"), std::string::npos) << h;
+  EXPECT_NE(h.find("(0.00333f * OBSCTL_SIN(xhat[2]))"), std::string::npos) << h;
+  // dt L e: 0.0495 * 0.001 kept, the 1e-13 entry of row 1 dropped, the other rows keep e[1].
+  EXPECT_NE(h.find("(0.00100000005f * xhat[1]) + (4.94999986e-05f * e[0]);"), std::string::npos) << h;
+  EXPECT_EQ(h.find("e-16f * e[1]"), std::string::npos) << h;
+  EXPECT_NE(h.find("(0.0213562995f * e[1])"), std::string::npos) << h;
+  // Zero entries of A (x1' has no x3 term) and of B (rows 1 and 3) are skipped.
+  EXPECT_EQ(h.find("* x[2]) + (0.00100000005f * x[1])"), std::string::npos);
+  EXPECT_NE(h.find("bu[1] = (0.00100000005f * u[0]);"), std::string::npos) << h;
+  EXPECT_EQ(h.find("bu[0] ="), std::string::npos) << h;
+  // u = -K xhat with the sign folded in.
+  EXPECT_NE(h.find("u[0] = (40.0472984f * xhat[0])"), std::string::npos) << h;
+}
+
+TEST(Header, CarriesTheNoiseScenariosAndPwmPins) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  const std::string h = io::gainsHeader(spec, someK(), someL());
+  EXPECT_NE(h.find("#define OBSCTL_SCENARIO_COUNT 4"), std::string::npos);
+  // 140 Hz at 1 kHz: 0.14 turn a step; the sweep from 0.55 turn, +3250 Hz over 10000 steps.
+  EXPECT_NE(h.find("{0.100000001f, 0, 601295421UL, 0UL, 0UL, 0UL}"), std::string::npos) << h;
+  EXPECT_NE(h.find("{0.449999988f, 1, 2362232013UL, 1395864UL, "), std::string::npos) << h;
+  EXPECT_NE(h.find("10000UL}}"), std::string::npos) << h;
+  EXPECT_NE(h.find("applied 450 -> 200 Hz"), std::string::npos) << h;
+  EXPECT_NE(h.find("#define OBSCTL_PWM_PIN_0 OBSCTL_PIN_D6"), std::string::npos);
+  EXPECT_NE(h.find("#define OBSCTL_PWM_PIN_3 OBSCTL_PIN_D3"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace obsctl

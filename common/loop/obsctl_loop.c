@@ -1,0 +1,80 @@
+/* obsctl_loop.c - see obsctl_loop.h */
+#include "obsctl_loop.h"
+
+#include "obsctl_integrate.h"
+
+void obsctl_loop_init(obsctl_loop_t *loop)
+{
+  obsctl_noise_start(&loop->noise, OBSCTL_SCENARIO);
+  obsctl_loop_reset(loop);
+}
+
+void obsctl_loop_reset(obsctl_loop_t *loop)
+{
+  static const obsctl_real x0[OBSCTL_N] = OBSCTL_X0_INIT;
+  static const obsctl_real xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
+  obsctl_loop_record_t *r = &loop->rec[0];
+  uint8_t i;
+  loop->cur = 0;
+  r->step = 0;
+  for (i = 0; i < OBSCTL_N; i++) {
+    r->x[i] = x0[i];
+    r->xhat[i] = xhat0[i];
+  }
+  obsctl_noise_start(&loop->noise, loop->noise.scenario);
+}
+
+uint8_t obsctl_loop_set_scenario(obsctl_loop_t *loop, uint8_t s)
+{
+  if (s >= OBSCTL_SCENARIO_COUNT) {
+    return 1;
+  }
+  obsctl_noise_start(&loop->noise, s);
+  return 0;
+}
+
+const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop)
+{
+  return &loop->rec[loop->cur];
+}
+
+const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
+{
+  obsctl_loop_record_t *r = &loop->rec[loop->cur];
+  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  obsctl_real ghat[OBSCTL_P];
+  obsctl_real e[OBSCTL_P];
+  obsctl_real bu[OBSCTL_N];
+  obsctl_real nf = 1.0f;
+  const obsctl_real a = obsctl_noise_amplitude(&loop->noise);
+  uint8_t i;
+
+  obsctl_hot_control(r->xhat, r->u);
+  obsctl_model_g(r->x, r->u, r->y);
+  /* Skipped, not multiplied by 1, when clean: the step is tight on the AVR. */
+  if (a != 0.0f) {
+    const obsctl_real ny = 1.0f + a * obsctl_noise_sine(&loop->noise);
+    for (i = 0; i < OBSCTL_P; i++) {
+      r->y[i] *= ny;
+    }
+    if (obsctl_noise_on_f(&loop->noise)) {
+      nf = ny;
+    }
+  }
+  obsctl_model_g(r->xhat, r->u, ghat);
+  for (i = 0; i < OBSCTL_P; i++) {
+    e[i] = r->y[i] - ghat[i];
+  }
+
+  /* An innovation the observer does not use (its L column is below float
+     resolution) is never read, so g(xhat) of that output is dead code: the table
+     sin is declared pure for that. */
+  obsctl_hot_dt_bu(r->u, bu);
+  obsctl_integrate_plant(r->x, r->u, bu, nf, next->x);
+  obsctl_integrate_observer(r->xhat, r->u, bu, r->y, e, next->xhat);
+
+  next->step = r->step + 1u;
+  obsctl_noise_advance(&loop->noise);
+  loop->cur ^= 1u;
+  return r;
+}

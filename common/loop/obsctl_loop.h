@@ -1,0 +1,69 @@
+/*
+  obsctl_loop.h - one step of the experiment: emulated plant, observer, control law
+
+  The same code runs on the chip (float) and in the host reference (float and double,
+  OBSCTL_REAL_DOUBLE), compiled against the generated obsctl_gains.h. Step k:
+
+    u_k    = -K xhat_k
+    y_k    = g(x_k, u_k) * (1 + a s_k)                 measured output, noisy
+    e_k    = y_k - g(xhat_k, u_k)
+    x_k+1  = plant step of xdot = A x + B u_k + nf_k f(x),  nf_k = 1 + a s_k if the
+             scenario puts noise on f, else 1
+    xhat_k+1 = observer step of A xhat + B u_k + f(xhat) + L e   (e at the held y_k)
+
+  with s_k = sin(2 pi phase_k) of the noise scenario (obsctl_noise.h) and the spec's
+  integrator: Euler through the header's unrolled products (dt folded in), or RK4 with
+  u_k, y_k and nf_k held over the step. In the clean scenario (a = 0) y_k = g(x_k, u_k)
+  exactly: the noise factor is not applied at all.
+*/
+#ifndef OBSCTL_LOOP_H
+#define OBSCTL_LOOP_H
+
+#include <stdint.h>
+
+#include "obsctl_gains.h"
+#include "obsctl_loop_names.h"
+#include "obsctl_noise.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What step k saw and did: state at the start of the step and the u, y it used. */
+typedef struct {
+  uint32_t step;
+  obsctl_real x[OBSCTL_N];
+  obsctl_real xhat[OBSCTL_N];
+  obsctl_real u[OBSCTL_M];
+  obsctl_real y[OBSCTL_P];
+} obsctl_loop_record_t;
+
+typedef struct {
+  /* Two records, swapped each step: the one just finished stays readable (for the
+     sample frame) while the next step writes the other, with no copy. */
+  obsctl_loop_record_t rec[2];
+  uint8_t cur;
+  obsctl_noise_t noise;
+} obsctl_loop_t;
+
+/* Scenario OBSCTL_SCENARIO, then reset. */
+void obsctl_loop_init(obsctl_loop_t *loop);
+
+/* Back to x0, xhat0, step 0, noise phase 0; the scenario stays. */
+void obsctl_loop_reset(obsctl_loop_t *loop);
+
+/* 0 and restarts the noise at phase 0 (the state carries on), or 1 when s is not a
+   scenario (nothing changes). */
+uint8_t obsctl_loop_set_scenario(obsctl_loop_t *loop, uint8_t s);
+
+/* Runs step k; returns its record (valid until the next call). */
+const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop);
+
+/* State the next step starts from (its u and y are not computed yet). */
+const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

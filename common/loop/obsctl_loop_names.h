@@ -1,0 +1,28 @@
+/* The loop library is built twice on the host (float and double) and both may be
+   linked into one program, so every external name carries the number type. Code uses
+   the plain names; these macros add the suffix. */
+#ifndef OBSCTL_LOOP_NAMES_H
+#define OBSCTL_LOOP_NAMES_H
+
+#if defined(OBSCTL_REAL_DOUBLE)
+#define OBSCTL_LOOP_NAME(name) name##_double
+#else
+#define OBSCTL_LOOP_NAME(name) name##_float
+#endif
+
+#define obsctl_loop_t              OBSCTL_LOOP_NAME(obsctl_loop_t)
+#define obsctl_loop_record_t       OBSCTL_LOOP_NAME(obsctl_loop_record_t)
+#define obsctl_loop_init           OBSCTL_LOOP_NAME(obsctl_loop_init)
+#define obsctl_loop_reset          OBSCTL_LOOP_NAME(obsctl_loop_reset)
+#define obsctl_loop_set_scenario   OBSCTL_LOOP_NAME(obsctl_loop_set_scenario)
+#define obsctl_loop_step           OBSCTL_LOOP_NAME(obsctl_loop_step)
+#define obsctl_loop_state          OBSCTL_LOOP_NAME(obsctl_loop_state)
+#define obsctl_noise_t             OBSCTL_LOOP_NAME(obsctl_noise_t)
+#define obsctl_noise_params_t      OBSCTL_LOOP_NAME(obsctl_noise_params_t)
+#define obsctl_noise_start         OBSCTL_LOOP_NAME(obsctl_noise_start)
+#define obsctl_noise_sine          OBSCTL_LOOP_NAME(obsctl_noise_sine)
+#define obsctl_noise_advance       OBSCTL_LOOP_NAME(obsctl_noise_advance)
+#define obsctl_noise_amplitude     OBSCTL_LOOP_NAME(obsctl_noise_amplitude)
+#define obsctl_noise_on_f          OBSCTL_LOOP_NAME(obsctl_noise_on_f)
+
+#endif

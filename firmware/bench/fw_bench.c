@@ -1,0 +1,227 @@
+/*
+  fw_bench.c - measures the firmware under simavr: per noise scenario, RESET,
+  SET_SCENARIO, START, SECONDS simulated seconds of streaming, STOP, STATUS; prints
+  min/median/max cycles per step (from the SAMPLE frames and STATUS), the worst
+  tick-to-end-of-job time (obsctl_fw_busy_max, read from RAM), overruns, drops, seq
+  gaps and the UART load. Host-only; the numbers go in docs/benchmarks.md.
+
+  usage: fw_bench ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION]
+  (BUSY_MAX_ADDR: `avr-nm ELF | grep obsctl_fw_busy_max`; `make -f Makefile.avr bench`
+  does all this.) FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
+
+  Not the project's simavr harness (host/src/simavr), just enough of one to measure.
+*/
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <avr_uart.h>
+#include <sim_avr.h>
+#include <sim_elf.h>
+
+#include "protocol/obsctl_protocol.h"
+
+#define MAX_SAMPLES 200000
+
+static avr_t *avr;
+static avr_irq_t *uart_in;
+static uint8_t frame_buf[OBSCTL_PROTO_MAX_FRAME_BYTES];
+static obsctl_cobs_decoder_t dec;
+static obsctl_proto_dims_t dims;
+static int have_dims;
+
+/* Per run. */
+static uint32_t cycles[MAX_SAMPLES];
+static size_t n_samples;
+static uint32_t seq_gaps, bad_frames, acks, naks, bytes_out;
+static int last_seq = -1;
+static obsctl_proto_status_reply_t status;
+static int got_status;
+static uint32_t last_step;
+static uint16_t last_overruns, last_drops;
+/* FW_BENCH_DUMP=file: every sample's values in C99 hex floats, to diff against the
+   host float build of the same loop (bit-identical with the table sin). */
+static FILE *dump;
+static uint8_t scenario_now;
+
+static void on_frame(void)
+{
+  obsctl_proto_frame_t f;
+  if (obsctl_proto_parse(dec.buf, dec.len, &f) != OBSCTL_PROTO_OK) {
+    bad_frames++;
+    return;
+  }
+  if (last_seq >= 0 && (uint16_t)(last_seq + 1) != f.seq) {
+    seq_gaps += (uint16_t)(f.seq - last_seq - 1);
+  }
+  last_seq = f.seq;
+  switch (f.type) {
+    case OBSCTL_PROTO_MSG_SAMPLE: {
+      float x[8], xh[8], u[8], y[8];
+      obsctl_proto_sample_t s = {0, x, xh, u, y, 0, 0, 0};
+      if (!have_dims || obsctl_proto_decode_sample(&f, &dims, &s) != OBSCTL_PROTO_OK) {
+        bad_frames++;
+        return;
+      }
+      if (n_samples < MAX_SAMPLES) {
+        cycles[n_samples++] = s.cycles;
+      }
+      if (dump != NULL) {
+        uint8_t i;
+        fprintf(dump, "%u %u", (unsigned)scenario_now, s.step);
+        for (i = 0; i < dims.n; i++) fprintf(dump, " %a %a", x[i], xh[i]);
+        for (i = 0; i < dims.m; i++) fprintf(dump, " %a", u[i]);
+        for (i = 0; i < dims.p; i++) fprintf(dump, " %a", y[i]);
+        fprintf(dump, "\n");
+      }
+      last_step = s.step;
+      last_overruns = s.overruns;
+      last_drops = s.drops;
+      break;
+    }
+    case OBSCTL_PROTO_MSG_PING_REPLY: {
+      obsctl_proto_ping_reply_t r;
+      if (obsctl_proto_decode_ping_reply(&f, &r) == OBSCTL_PROTO_OK) {
+        dims.n = r.n;
+        dims.m = r.m;
+        dims.p = r.p;
+        have_dims = 1;
+      }
+      break;
+    }
+    case OBSCTL_PROTO_MSG_STATUS_REPLY:
+      got_status = obsctl_proto_decode_status_reply(&f, &status) == OBSCTL_PROTO_OK;
+      break;
+    case OBSCTL_PROTO_MSG_ACK: acks++; break;
+    case OBSCTL_PROTO_MSG_NAK: naks++; break;
+    default: bad_frames++; break;
+  }
+}
+
+static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+  (void)irq;
+  (void)param;
+  bytes_out++;
+  if (obsctl_cobs_decoder_feed(&dec, (uint8_t)value) == OBSCTL_COBS_DEC_FRAME) {
+    on_frame();
+  }
+}
+
+static void run_cycles(uint64_t n)
+{
+  const avr_cycle_count_t end = avr->cycle + n;
+  while (avr->cycle < end) {
+    int st = avr_run(avr);
+    if (st == cpu_Done || st == cpu_Crashed) {
+      fprintf(stderr, "simavr stopped (state %d)\n", st);
+      exit(1);
+    }
+  }
+}
+
+/* Commands are at most 10 bytes: well inside simavr's 63-byte input FIFO. */
+static void send_cmd(uint8_t type, const uint8_t *payload, size_t len)
+{
+  static uint16_t seq;
+  uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
+  size_t n = 0, i;
+  if (obsctl_proto_encode(type, seq++, payload, len, wire, sizeof wire, &n) != OBSCTL_PROTO_OK) {
+    exit(1);
+  }
+  for (i = 0; i < n; i++) {
+    avr_raise_irq(uart_in, wire[i]);
+  }
+  run_cycles(avr->frequency / 100); /* 10 ms: handled and answered */
+}
+
+static int cmp_u32(const void *a, const void *b)
+{
+  const uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+  return x < y ? -1 : x > y;
+}
+
+static uint32_t read_u32(uint32_t addr)
+{
+  const uint8_t *d = avr->data + addr;
+  return (uint32_t)d[0] | (uint32_t)d[1] << 8 | (uint32_t)d[2] << 16 | (uint32_t)d[3] << 24;
+}
+
+int main(int argc, char **argv)
+{
+  static const char *names[] = {"clean", "sine140", "sine240", "sweep"};
+  elf_firmware_t fw;
+  uint32_t flags = 0;
+  uint32_t busy_addr;
+  double seconds;
+  uint16_t decimation;
+  uint8_t s;
+  if (argc < 3) {
+    fprintf(stderr, "usage: %s ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION]\n", argv[0]);
+    return 2;
+  }
+  busy_addr = (uint32_t)strtoul(argv[2], NULL, 16) & 0xFFFFu;
+  seconds = argc > 3 ? atof(argv[3]) : 10.0;
+  decimation = (uint16_t)(argc > 4 ? atoi(argv[4]) : 0);
+  memset(&fw, 0, sizeof fw);
+  if (elf_read_firmware(argv[1], &fw) != 0 || fw.mmcu[0] == 0) {
+    fprintf(stderr, "cannot read %s (or it has no .mmcu section)\n", argv[1]);
+    return 1;
+  }
+  avr = avr_make_mcu_by_name(fw.mmcu);
+  avr_init(avr);
+  avr_load_firmware(avr, &fw);
+  avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+  flags &= ~(uint32_t)(AVR_UART_FLAG_POLL_SLEEP | AVR_UART_FLAG_STDIO);
+  avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+  avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), on_uart_byte, NULL);
+  uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+  obsctl_cobs_decoder_init(&dec, frame_buf, sizeof frame_buf);
+  if (getenv("FW_BENCH_DUMP") != NULL) {
+    dump = fopen(getenv("FW_BENCH_DUMP"), "w");
+  }
+
+  printf("%s: %s at %u Hz, %.1f s per scenario\n", argv[1], fw.mmcu, (unsigned)fw.frequency, seconds);
+  run_cycles(fw.frequency / 100);
+  send_cmd(OBSCTL_PROTO_MSG_PING, NULL, 0);
+  if (!have_dims) {
+    fprintf(stderr, "no PING_REPLY\n");
+    return 1;
+  }
+  if (decimation) {
+    const uint8_t d[2] = {(uint8_t)decimation, (uint8_t)(decimation >> 8)};
+    send_cmd(OBSCTL_PROTO_MSG_SET_DECIMATION, d, 2);
+  }
+  printf("scenario  samples  min    median max    busy_max  overruns drops gaps bad  bytes/s  line%%  step\n");
+  for (s = 0; s < 4; s++) {
+    avr_cycle_count_t t0;
+    uint32_t bytes0;
+    double rate, line;
+    send_cmd(OBSCTL_PROTO_MSG_STOP, NULL, 0);
+    send_cmd(OBSCTL_PROTO_MSG_SET_SCENARIO, &s, 1);
+    scenario_now = s;
+    send_cmd(OBSCTL_PROTO_MSG_RESET, NULL, 0);
+    n_samples = 0;
+    seq_gaps = bad_frames = 0;
+    bytes0 = bytes_out;
+    t0 = avr->cycle;
+    send_cmd(OBSCTL_PROTO_MSG_START, NULL, 0);
+    run_cycles((uint64_t)(seconds * fw.frequency));
+    rate = (bytes_out - bytes0) / ((double)(avr->cycle - t0) / fw.frequency);
+    line = 100.0 * rate * 11.0 / 1e6; /* simavr: 11 bits a byte at 1 Mbaud */
+    send_cmd(OBSCTL_PROTO_MSG_STOP, NULL, 0);
+    got_status = 0;
+    send_cmd(OBSCTL_PROTO_MSG_STATUS, NULL, 0);
+    qsort(cycles, n_samples, sizeof cycles[0], cmp_u32);
+    printf("%-9s %-8zu %-6u %-6u %-6u %-9u %-8u %-5u %-4u %-4u %-8.0f %-6.1f %u\n", names[s], n_samples,
+           n_samples ? cycles[0] : 0, n_samples ? cycles[n_samples / 2] : 0, n_samples ? cycles[n_samples - 1] : 0,
+           read_u32(busy_addr), got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
+           seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
+    if (got_status) {
+      printf("          STATUS: min %u max %u cycles, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
+             status.min_cycles, status.max_cycles, status.crc_errors, status.rx_errors, last_step, last_overruns, last_drops);
+    }
+  }
+  return 0;
+}

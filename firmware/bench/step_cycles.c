@@ -1,0 +1,53 @@
+/*
+  step_cycles.c - the bare cost of obsctl_loop_step on the AVR, no interrupts: Timer1
+  at prescaler 1 around each of 10,000 steps per scenario, printed on UART0 (simavr
+  echoes it). Also one table sin, one noise sine, a float multiply and add.
+  make -f Makefile.avr step-cycles
+*/
+#include <avr/io.h>
+#include <avr/interrupt.h>
+#include <avr/sleep.h>
+#include <stdio.h>
+#include "loop/obsctl_loop.h"
+static int put(char c, FILE *f)
+{
+  (void)f;
+  while (!(UCSR0A & (1 << UDRE0))) {
+  }
+  UDR0 = (uint8_t)c;
+  return 0;
+}
+static FILE out = FDEV_SETUP_STREAM(put, NULL, _FDEV_SETUP_WRITE);
+static obsctl_loop_t loop;
+volatile float sink;
+int main(void) {
+  UCSR0B = 1 << TXEN0; UCSR0C = 3 << UCSZ00; UBRR0L = 0;
+  stdout = &out;
+  TCCR1A = 0; TCCR1B = 1 << CS10;
+  obsctl_loop_init(&loop);
+  for (uint8_t s = 0; s < 4; s++) {
+    obsctl_loop_set_scenario(&loop, s);
+    obsctl_loop_reset(&loop);
+    uint16_t mn = 65535, mx = 0; uint32_t sum = 0;
+    for (int k = 0; k < 10000; k++) {
+      TCNT1 = 0;
+      obsctl_loop_step(&loop);
+      uint16_t t = TCNT1;
+      if (t < mn) {
+        mn = t;
+      }
+      if (t > mx) {
+        mx = t;
+      }
+      sum += t;
+    }
+    printf("scenario %u min %u max %u mean %lu\n", s, mn, mx, sum / 10000);
+  }
+  TCNT1 = 0; sink = obsctl_sin_table(0.7f); uint16_t t = TCNT1; printf("sin_table %u\n", t);
+  TCNT1 = 0; sink = obsctl_sin_turns24(12345678); t = TCNT1; printf("sin_turns %u\n", t);
+  volatile float a = 1.2345f, b = 2.345f;
+  TCNT1 = 0; sink = a * b; t = TCNT1; printf("mul %u\n", t);
+  TCNT1 = 0; sink = a + b; t = TCNT1; printf("add %u\n", t);
+  while (!(UCSR0A & (1 << TXC0))) {}
+  cli(); sleep_enable(); sleep_cpu();
+}

@@ -1,0 +1,155 @@
+/*
+  main.c - the firmware's schedule
+
+  Interrupts only count ticks and move bytes (obsctl_tick.c, obsctl_uart.c); all the
+  work is here, in one fixed order per tick:
+
+    1. wait for the tick, feeding received bytes to the COBS decoder one at a time
+       (so a step starts at most one byte's work after its tick);
+    2. the loop step (when running), timed from its tick;
+    3. one background job: the SAMPLE of this step if it is due (dropped and counted
+       when no TX slot is free, which leaves the job to the next candidate), else one
+       pending command, else one PWM channel (round robin); a job starts only when its
+       measured worst cost fits before the next tick (a sample that does not fit is
+       dropped, a command waits), so heavy RX traffic cannot turn jobs into overruns;
+    4. grant the UART as many bytes as fit in what is left of the tick.
+
+  A tick that arrives while 2-4 of the previous tick are still running is an overrun:
+  counted, and skipped (the loop does not run twice to catch up; its step index keeps
+  counting steps actually run, so the loop's time stays step * dt).
+
+  Why the step runs here and not in the timer interrupt: with one job per tick after
+  the step, a step always starts right at its tick (no background work can be under
+  way then), the interrupts stay a few dozen cycles, and commands change the loop's
+  state between steps without locking. The figures are in docs/benchmarks.md.
+
+  No sleep in the idle wait: SLEEP would make simavr pace to wall-clock time.
+*/
+#include <avr/interrupt.h>
+#include <stddef.h>
+
+#include "obsctl_app.h"
+#include "obsctl_cmd.h"
+#include "obsctl_fw_config.h"
+#include "obsctl_link.h"
+#include "obsctl_pwm.h"
+#include "obsctl_tick.h"
+#include "obsctl_uart.h"
+
+static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
+/* Decoder event waiting for a job slot; the decoder is not fed meanwhile, so a
+   decoded frame stays in rx_buf. */
+static uint8_t rx_event;
+
+static void feed_one_byte(void)
+{
+  uint8_t b;
+  if (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
+    rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
+  }
+}
+
+static void run_command(void)
+{
+  if (rx_event == OBSCTL_COBS_DEC_FRAME) {
+    obsctl_cmd_frame(rx_buf, obsctl_app.rx.len);
+  } else {
+    obsctl_cmd_dropped(rx_event);
+  }
+  rx_event = OBSCTL_COBS_DEC_NONE;
+}
+
+/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next tick. */
+static uint8_t fits(uint16_t tick, uint32_t cost)
+{
+  return obsctl_tick_cycles_since(tick) + cost + OBSCTL_FW_TAIL_CYCLES <= OBSCTL_TICK_CYCLES;
+}
+
+/* Bytes the UART can send before the next tick, leaving the interrupt time to finish. */
+static uint8_t slack_bytes(uint32_t used)
+{
+  const uint32_t guard = 2u * OBSCTL_FW_CYCLES_PER_BYTE;
+  uint32_t n;
+  if (used + guard >= OBSCTL_TICK_CYCLES) {
+    return 0;
+  }
+  n = (OBSCTL_TICK_CYCLES - used - guard) / OBSCTL_FW_CYCLES_PER_BYTE;
+  return (uint8_t)(n > 255u ? 255u : n);
+}
+
+int main(void)
+{
+  const obsctl_loop_record_t *rec;
+  uint16_t last;
+  uint8_t pwm_next = 0;
+  uint8_t i;
+
+  obsctl_loop_init(&obsctl_app.loop);
+  obsctl_app.decimation = OBSCTL_DECIMATION;
+  obsctl_app_reset_loop();
+  obsctl_app.running = OBSCTL_FW_AUTOSTART;
+  obsctl_cobs_decoder_init(&obsctl_app.rx, rx_buf, sizeof rx_buf);
+
+  obsctl_pwm_init();
+  rec = obsctl_loop_state(&obsctl_app.loop);
+  for (i = 0; i < OBSCTL_PWM_COUNT; i++) {
+    obsctl_pwm_update(i, rec);
+  }
+  obsctl_uart_init();
+  obsctl_tick_init();
+  last = obsctl_tick_count();
+  sei();
+
+  for (;;) {
+    uint16_t now;
+    uint8_t sample_due = 0;
+    uint8_t job_done;
+    uint32_t cycles = 0;
+
+    while ((now = obsctl_tick_count()) == last) {
+      feed_one_byte();
+    }
+    obsctl_app.overruns += (uint16_t)(now - last - 1u);
+    last = now;
+
+    if (obsctl_app.running) {
+      rec = obsctl_loop_step(&obsctl_app.loop);
+      cycles = obsctl_tick_cycles_since(now);
+      if (cycles < obsctl_app.min_cycles) {
+        obsctl_app.min_cycles = cycles;
+      }
+      if (cycles > obsctl_app.max_cycles) {
+        obsctl_app.max_cycles = cycles;
+      }
+      if (--obsctl_app.until_sample == 0) {
+        obsctl_app.until_sample = obsctl_app.decimation;
+        sample_due = 1;
+      }
+    }
+
+    job_done = 0;
+    if (sample_due) {
+      if (fits(now, OBSCTL_FW_SAMPLE_JOB_CYCLES)) {
+        job_done = obsctl_link_sample(rec, cycles);
+      } else {
+        obsctl_link_drop();
+      }
+    }
+    if (!job_done && rx_event != OBSCTL_COBS_DEC_NONE && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
+      run_command();
+      job_done = 1;
+    }
+    if (!job_done && obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+      obsctl_pwm_update(pwm_next, rec);
+      if (++pwm_next >= OBSCTL_PWM_COUNT) {
+        pwm_next = 0;
+      }
+    }
+
+    cycles = obsctl_tick_cycles_since(now);
+    if (cycles > obsctl_fw_busy_max) {
+      obsctl_fw_busy_max = cycles;
+    }
+    obsctl_uart_tx_grant(slack_bytes(cycles));
+  }
+}

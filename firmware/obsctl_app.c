@@ -1,0 +1,20 @@
+/* obsctl_app.c - see obsctl_app.h */
+#include "obsctl_app.h"
+
+obsctl_app_t obsctl_app;
+volatile uint32_t obsctl_fw_busy_max;
+
+uint16_t obsctl_app_until_sample(uint32_t k, uint16_t decimation)
+{
+  const uint16_t r = (uint16_t)(k % decimation);
+  return (uint16_t)((r == 0 ? 0u : (uint16_t)(decimation - r)) + 1u);
+}
+
+void obsctl_app_reset_loop(void)
+{
+  obsctl_loop_reset(&obsctl_app.loop);
+  obsctl_app.until_sample = 1;
+  obsctl_app.min_cycles = UINT32_MAX;
+  obsctl_app.max_cycles = 0;
+  obsctl_fw_busy_max = 0;
+}

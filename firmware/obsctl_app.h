@@ -1,0 +1,44 @@
+/*
+  obsctl_app.h - the firmware's state, shared by the main loop (main.c), the command
+  handler (obsctl_cmd.c) and the frame builders (obsctl_link.c). Main-loop context
+  only: no interrupt touches it.
+*/
+#ifndef OBSCTL_APP_H
+#define OBSCTL_APP_H
+
+#include <stdint.h>
+
+#include "loop/obsctl_loop.h"
+#include "protocol/obsctl_cobs.h"
+
+typedef struct {
+  obsctl_loop_t loop;
+  uint8_t running;
+  uint16_t decimation;
+  uint16_t until_sample;  /* steps until the next sampled one, counting it: 1 = the next */
+  uint16_t tx_seq;
+  /* Totals since power-up (RESET keeps them; the host extends the 16-bit copies in
+     each SAMPLE by their differences). */
+  uint32_t overruns;
+  uint32_t drops;         /* frames of any type not sent: no free TX slot */
+  uint32_t crc_errors;
+  /* Since power-up or RESET. */
+  uint32_t min_cycles;
+  uint32_t max_cycles;
+  obsctl_cobs_decoder_t rx;
+} obsctl_app_t;
+
+extern obsctl_app_t obsctl_app;
+
+/* Worst cycles from a tick to the end of its background job, since power-up or RESET.
+   Not on the wire: firmware/bench reads it from RAM (address from avr-nm). */
+extern volatile uint32_t obsctl_fw_busy_max;
+
+/* Steps until step k is next sampled, when step k is the next to run: sample step k
+   iff k % decimation == 0, whatever the decimation was before. */
+uint16_t obsctl_app_until_sample(uint32_t k, uint16_t decimation);
+
+/* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared. */
+void obsctl_app_reset_loop(void);
+
+#endif

@@ -1,0 +1,84 @@
+/* obsctl_cmd.c - see obsctl_cmd.h */
+#include "obsctl_cmd.h"
+
+#include "obsctl_app.h"
+#include "obsctl_fw_config.h"
+#include "obsctl_link.h"
+
+void obsctl_cmd_dropped(uint8_t event)
+{
+  obsctl_link_nak(0, 0,
+                  event == OBSCTL_COBS_DEC_OVERLONG ? OBSCTL_PROTO_NAK_BAD_LENGTH : OBSCTL_PROTO_NAK_BAD_CRC);
+}
+
+static void nak(const obsctl_proto_frame_t *f, uint8_t rc)
+{
+  obsctl_link_nak(f->type, f->seq, obsctl_proto_nak_reason(rc));
+}
+
+void obsctl_cmd_frame(const uint8_t *frame, size_t len)
+{
+  obsctl_proto_frame_t f;
+  uint8_t rc = obsctl_proto_parse(frame, len, &f);
+  if (rc != OBSCTL_PROTO_OK) {
+    /* Echo type and seq as received, when there are any: a hint for the host. */
+    const uint8_t type = len >= 1 ? frame[0] : 0u;
+    const uint16_t seq = len >= 3 ? (uint16_t)(frame[1] | ((uint16_t)frame[2] << 8)) : 0u;
+    if (rc == OBSCTL_PROTO_ERR_CRC) {
+      obsctl_app.crc_errors++;
+    }
+    obsctl_link_nak(type, seq, obsctl_proto_nak_reason(rc));
+    return;
+  }
+  if (f.type & OBSCTL_PROTO_DIR_TO_HOST_BIT) {
+    /* A firmware-to-host type sent to the firmware is not a command. */
+    obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
+    return;
+  }
+  rc = obsctl_proto_check_length(&f, NULL);
+  if (rc != OBSCTL_PROTO_OK) {
+    nak(&f, rc);
+    return;
+  }
+  switch (f.type) {
+    case OBSCTL_PROTO_MSG_PING:
+      obsctl_link_ping_reply(f.seq);
+      return;
+    case OBSCTL_PROTO_MSG_START:
+      obsctl_app.running = 1;
+      break;
+    case OBSCTL_PROTO_MSG_STOP:
+      obsctl_app.running = 0;
+      break;
+    case OBSCTL_PROTO_MSG_RESET:
+      obsctl_app_reset_loop();
+      break;
+    case OBSCTL_PROTO_MSG_SET_SCENARIO: {
+      uint8_t s = 0;
+      (void)obsctl_proto_decode_set_scenario(&f, &s);
+      if (obsctl_loop_set_scenario(&obsctl_app.loop, s) != 0) {
+        obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
+        return;
+      }
+      break;
+    }
+    case OBSCTL_PROTO_MSG_SET_DECIMATION: {
+      uint16_t d = 0;
+      (void)obsctl_proto_decode_set_decimation(&f, &d);
+      if (d == 0) {
+        obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
+        return;
+      }
+      obsctl_app.decimation = d;
+      obsctl_app.until_sample = obsctl_app_until_sample(obsctl_loop_state(&obsctl_app.loop)->step, d);
+      break;
+    }
+    case OBSCTL_PROTO_MSG_STATUS:
+      obsctl_link_status_reply(f.seq);
+      return;
+    default:
+      obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
+      return;
+  }
+  obsctl_link_ack(f.type, f.seq);
+}

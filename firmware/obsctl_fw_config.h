@@ -1,0 +1,58 @@
+/*
+  obsctl_fw_config.h - what every firmware module builds from: the board header
+  (OBSCTL_BOARD_HEADER, set by Makefile.avr), the generated obsctl_gains.h, the
+  board checks, and the sizes derived from them. No number of the experiment is
+  written here: they all come from those headers.
+*/
+#ifndef OBSCTL_FW_CONFIG_H
+#define OBSCTL_FW_CONFIG_H
+
+#include <stdint.h>
+
+#ifndef OBSCTL_BOARD_HEADER
+#error "OBSCTL_BOARD_HEADER must name the board header (Makefile.avr sets it)"
+#endif
+#include OBSCTL_BOARD_HEADER
+
+#include "obsctl_gains.h"
+#include "obsctl_board_check.h"
+#include "protocol/obsctl_protocol.h"
+
+#if !defined(F_CPU) || F_CPU != OBSCTL_BOARD_F_CPU
+#error "F_CPU must be the board's clock"
+#endif
+
+_Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of this plant does not fit one frame");
+
+/* A TX slot holds the largest frame the firmware sends: a SAMPLE or a PING_REPLY. */
+#define OBSCTL_FW_MAX2(a, b) ((a) > (b) ? (a) : (b))
+#define OBSCTL_FW_SLOT_BYTES \
+  OBSCTL_FW_MAX2(OBSCTL_SAMPLE_WIRE_BYTES(OBSCTL_N, OBSCTL_M, OBSCTL_P), \
+                 OBSCTL_FW_MAX2(OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES), \
+                                OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES)))
+
+/* Frames in flight: a sample and a reply or two while the line drains. Power of 2. */
+#define OBSCTL_FW_TX_SLOTS 4u
+/* Command bytes received but not decoded yet; commands are <= 10 wire bytes, so this
+   holds six while a step runs. Power of 2. */
+#define OBSCTL_FW_RX_RING_BYTES 64u
+
+/* CPU cycles per UART byte, at 11 bits a byte: simavr's count (the real line has 10,
+   so on a board this leaves 10 % spare). */
+#define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
+
+/* Worst cost of each background job, measured under simavr (docs/benchmarks.md) with
+   some room for interrupts: a job starts only if it ends, plus the bookkeeping after
+   it, before the next tick. The SAMPLE encode takes ~2,900 cycles; the longest command
+   (PING: a 45-byte reply) less. */
+#define OBSCTL_FW_SAMPLE_JOB_CYCLES 3100UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 3000UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 800UL
+#define OBSCTL_FW_TAIL_CYCLES 300UL
+
+/* Start the loop at power-up instead of waiting for START (for a board with no host). */
+#ifndef OBSCTL_FW_AUTOSTART
+#define OBSCTL_FW_AUTOSTART 0
+#endif
+
+#endif

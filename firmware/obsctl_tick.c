@@ -1,0 +1,55 @@
+/* obsctl_tick.c - see obsctl_tick.h */
+#include "obsctl_tick.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+#include "obsctl_fw_config.h"
+
+static volatile uint16_t ticks;
+
+ISR(TIMER1_COMPA_vect)
+{
+  ticks++;
+}
+
+void obsctl_tick_init(void)
+{
+  TCCR1A = 0;
+  TCCR1B = 0;
+  TCNT1 = 0;
+  OCR1A = (uint16_t)OBSCTL_TICK_TOP;
+  TIFR1 = (uint8_t)(1u << OCF1A);
+  TIMSK1 = (uint8_t)(1u << OCIE1A);
+  /* WGM12: CTC on OCR1A; starting the clock last makes tick 0 a full period. */
+  TCCR1B = (uint8_t)((1u << WGM12) | OBSCTL_TICK_CS_BITS);
+}
+
+uint16_t obsctl_tick_count(void)
+{
+  uint16_t n;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    n = ticks;
+  }
+  return n;
+}
+
+uint32_t obsctl_tick_cycles_since(uint16_t since)
+{
+  uint16_t n;
+  uint16_t t;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    t = TCNT1;
+    n = ticks;
+    if (TIFR1 & (1u << OCF1A)) {
+      /* The counter wrapped but the interrupt has not run: count that tick and take
+         TCNT1 again, after the wrap. */
+      n++;
+      t = TCNT1;
+    }
+  }
+  return (uint32_t)(uint16_t)(n - since) * OBSCTL_TICK_CYCLES + (uint32_t)t * OBSCTL_TICK_PRESCALER;
+}

@@ -1,0 +1,125 @@
+/* obsctl_uart.c - see obsctl_uart.h */
+#include "obsctl_uart.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <stddef.h>
+#include <util/atomic.h>
+
+#include "obsctl_fw_config.h"
+
+_Static_assert(OBSCTL_FW_SLOT_BYTES <= 255, "a TX slot length must fit a byte");
+
+typedef struct {
+  uint8_t buf[OBSCTL_FW_SLOT_BYTES];
+  uint8_t len;
+} slot_t;
+
+static slot_t slots[OBSCTL_FW_TX_SLOTS];
+/* Free-running counters, index = counter % slots: all slots usable, no sentinel. */
+static volatile uint8_t tx_head; /* written by the main loop only */
+static volatile uint8_t tx_tail; /* written by the interrupt only */
+static volatile uint8_t tx_budget;
+/* Interrupt-only state: the frame being sent. */
+static const uint8_t *tx_p;
+static const uint8_t *tx_end;
+
+static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
+static volatile uint8_t rx_head; /* interrupt */
+static volatile uint8_t rx_tail; /* main loop */
+/* 8 bits, wrapping: a wider counter makes the interrupt save twice the registers.
+   Lost bytes also show as malformed or CRC-failed frames, which are counted in full. */
+static volatile uint8_t rx_lost;
+
+#define SLOT_MASK (OBSCTL_FW_TX_SLOTS - 1u)
+#define RX_MASK (OBSCTL_FW_RX_RING_BYTES - 1u)
+_Static_assert((OBSCTL_FW_TX_SLOTS & SLOT_MASK) == 0, "TX slots: a power of 2");
+_Static_assert((OBSCTL_FW_RX_RING_BYTES & RX_MASK) == 0, "RX ring: a power of 2");
+
+void obsctl_uart_init(void)
+{
+  UCSR0B = 0;
+  UCSR0A = (uint8_t)(OBSCTL_UART_U2X ? (1u << U2X0) : 0u);
+  UCSR0C = (uint8_t)((1u << UCSZ01) | (1u << UCSZ00)); /* 8N1 */
+  UBRR0H = (uint8_t)(OBSCTL_UART_UBRR >> 8);
+  UBRR0L = (uint8_t)(OBSCTL_UART_UBRR & 0xFFu);
+  UCSR0B = (uint8_t)((1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0));
+}
+
+ISR(USART_UDRE_vect)
+{
+  if (tx_p == tx_end) {
+    const uint8_t t = tx_tail;
+    if (t == tx_head || tx_budget == 0) {
+      UCSR0B &= (uint8_t)~(1u << UDRIE0);
+      return;
+    }
+    tx_p = slots[t & SLOT_MASK].buf;
+    tx_end = tx_p + slots[t & SLOT_MASK].len;
+  } else if (tx_budget == 0) {
+    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    return;
+  }
+  UDR0 = *tx_p++;
+  tx_budget--;
+  if (tx_p == tx_end) {
+    tx_tail++; /* the last byte is in the UART: the slot is free */
+  }
+}
+
+/* As short as it can be in C: at 1 Mbaud line-rate input this runs ~91 times a tick,
+   and every cycle here is ~91 cycles a tick taken from the step. */
+ISR(USART_RX_vect)
+{
+  const uint8_t b = UDR0;
+  const uint8_t h = rx_head;
+  if ((uint8_t)(h - rx_tail) < OBSCTL_FW_RX_RING_BYTES) {
+    rx_ring[h & RX_MASK] = b;
+    rx_head = (uint8_t)(h + 1u);
+  } else {
+    rx_lost++;
+  }
+}
+
+uint8_t *obsctl_uart_tx_claim(uint8_t reserve)
+{
+  const uint8_t h = tx_head;
+  if ((uint8_t)(h - tx_tail) + reserve >= OBSCTL_FW_TX_SLOTS) {
+    return NULL;
+  }
+  return slots[h & SLOT_MASK].buf;
+}
+
+void obsctl_uart_tx_commit(uint8_t len)
+{
+  const uint8_t h = tx_head;
+  slots[h & SLOT_MASK].len = len;
+  tx_head = (uint8_t)(h + 1u);
+}
+
+void obsctl_uart_tx_grant(uint8_t bytes)
+{
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    tx_budget = bytes;
+    if (bytes != 0 && (tx_head != tx_tail || tx_p != tx_end)) {
+      UCSR0B |= (uint8_t)(1u << UDRIE0);
+    }
+  }
+}
+
+uint8_t obsctl_uart_rx_pop(uint8_t *b)
+{
+  const uint8_t t = rx_tail;
+  if (t == rx_head) {
+    return 0;
+  }
+  *b = rx_ring[t & RX_MASK];
+  rx_tail = (uint8_t)(t + 1u);
+  return 1;
+}
+
+uint8_t obsctl_uart_rx_lost(void)
+{
+  return rx_lost;
+}

@@ -1,0 +1,39 @@
+/*
+  obsctl_uart.h - UART0, interrupt-driven both ways, never blocking
+
+  TX is a ring of whole-frame slots (one writer, the main loop; one reader, the
+  data-register-empty interrupt). A frame is encoded straight into a claimed slot
+  (the protocol's writer stuffs in place), so a slot stays busy until its last byte
+  is in the UART. With no free slot the caller drops the frame and counts it.
+
+  The interrupt sends only as many bytes as the main loop grants per tick, and the
+  main loop grants what fits in the rest of the tick after its work, so TX interrupts
+  run in the tick's slack and not during the next step.
+
+  RX: the receive interrupt only pushes bytes into a ring; the main loop pops them.
+*/
+#ifndef OBSCTL_UART_H
+#define OBSCTL_UART_H
+
+#include <stdint.h>
+
+void obsctl_uart_init(void);
+
+/* A free TX slot of OBSCTL_FW_SLOT_BYTES, or NULL unless more than `reserve` slots
+   are free (samples keep one back for replies, so a host can always talk to a loop
+   that streams faster than the line). Fill it, then commit; claiming again without
+   committing returns the same slot. */
+uint8_t *obsctl_uart_tx_claim(uint8_t reserve);
+void obsctl_uart_tx_commit(uint8_t len);
+
+/* Lets the interrupt send up to `bytes` from now on (replacing any unused grant). */
+void obsctl_uart_tx_grant(uint8_t bytes);
+
+/* 1 and *b when a received byte is waiting. */
+uint8_t obsctl_uart_rx_pop(uint8_t *b);
+
+/* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
+   frames they break are counted in STATUS). */
+uint8_t obsctl_uart_rx_lost(void);
+
+#endif

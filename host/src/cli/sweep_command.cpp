@@ -1,0 +1,46 @@
+#include <unistd.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "spec/input_error.hpp"
+#include "sweep/format.hpp"
+#include "sweep/progress.hpp"
+#include "sweep/sweep.hpp"
+#include "util/atomic_file.hpp"
+
+namespace obsctl::cli {
+
+int runSweep(const std::string& specPath, const SweepOptions& sweepOptions, const CommonOptions& common) {
+  for (double v : sweepOptions.values)
+    if (!std::isfinite(v)) throw InputError("command line", "--values", "values must be finite");
+  const auto solver = solver::makeCsdpSolver();
+  solver::SdpOptions options;
+  options.verbose = common.verbose;
+  sweep::SweepResult result;
+  {
+    sweep::ProgressBar bar(std::cerr, sweepOptions.parameter, ::isatty(STDERR_FILENO) != 0);
+    result = sweep::runSweep(specPath, sweepOptions.parameter, sweepOptions.values, *solver, options,
+                             [&bar](std::size_t done, std::size_t total, double value, double elapsed) {
+                               bar.update(done, total, value, elapsed);
+                             });
+  }
+  sweep::printTable(std::cout, result);
+  // Both renderings are made before either file is written, so a failure leaves neither.
+  const std::string csv = sweepOptions.csvPath.empty() ? "" : sweep::toCsv(result);
+  const std::string md = sweepOptions.markdownPath.empty() ? "" : sweep::toMarkdown(result);
+  if (!sweepOptions.csvPath.empty()) {
+    writeFileAtomically(sweepOptions.csvPath, csv);
+    std::cout << "wrote " << sweepOptions.csvPath << "\n";
+  }
+  if (!sweepOptions.markdownPath.empty()) {
+    writeFileAtomically(sweepOptions.markdownPath, md);
+    std::cout << "wrote " << sweepOptions.markdownPath << "\n";
+  }
+  // The sweep ran: whatever the C/D pattern, that is its result, not an error.
+  return exit_code::ok;
+}
+
+}  // namespace obsctl::cli

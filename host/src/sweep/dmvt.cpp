@@ -1,0 +1,96 @@
+#include "sweep/dmvt.hpp"
+
+#include <sstream>
+
+#include "pipeline/design_run.hpp"
+#include "synth/synthesis.hpp"
+
+namespace obsctl::sweep {
+namespace {
+
+// A solver's infeasibility certificate proves the LMI it was given empty. It is genuine
+// for the design only when that LMI is the spec's own: after designAndCertify raised the
+// strictness to get a larger margin, it proves only that no stricter solution exists.
+void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const Spec& spec, double strictnessUsed) {
+  const solver::SdpResult& r = step.solve;
+  std::ostringstream why;
+  if (r.status == solver::SdpStatus::Infeasible && strictnessUsed == spec.design.strictness) {
+    out.verdict = Verdict::Infeasible;
+    why << "solver certificate of infeasibility (with the spec's gain bounds): " << r.message;
+  } else if (r.status == solver::SdpStatus::Infeasible) {
+    out.verdict = Verdict::NotProven;
+    why << "infeasible only at the strictness raised to " << strictnessUsed
+        << " for the exact check's margin, not a proof for the spec's LMI: " << r.message;
+  } else {
+    out.verdict = Verdict::NumericalFailure;
+    why << "no conclusion: " << solver::toString(r.status) << ": " << r.message;
+  }
+  out.reason = why.str();
+}
+
+void classifyCertificate(MethodOutcome& out, const verify::Certificate& cert) {
+  out.margin = cert.minRelativeMargin;
+  if (cert.certified) {
+    out.verdict = Verdict::Certified;
+    out.reason = "exact LDL^T at every vertex, original coordinates";
+  } else {
+    out.verdict = Verdict::NotProven;
+    out.reason = "solved but not proven: " + (cert.failures.empty() ? std::string("no vertex") : cert.failures.front());
+  }
+}
+
+// synthesize() keeps K only when both steps succeed; when step 2 fails, step 1 is solved
+// again in the coordinates it used (the same data, so the same K) to certify it alone.
+void certifyStep1Alone(MethodOutcome& out, const Spec& spec, const Polytope& poly, const pipeline::DesignRun& run,
+                       const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  Spec used = spec;
+  used.design.strictness = run.strictnessUsed;
+  const synth::DesignData original = synth::makeDesignData(used, poly, run.design.cost);
+  const synth::Scaling scaling = synth::Scaling::balance(poly);
+  const bool scaled = run.design.step1.scaled;
+  const synth::ControllerSolution c = synth::solveController(scaled ? scaling.apply(original) : original, solver, options);
+  if (!c.outcome.ok()) {
+    classifyFailure(out, c.outcome, spec, run.strictnessUsed);
+    return;
+  }
+  const Eigen::MatrixXd K = scaled ? scaling.gainKBack(c.K) : c.K;
+  const Eigen::MatrixXd wInv = 0.5 * (c.W.inverse() + c.W.inverse().transpose());
+  const Eigen::MatrixXd pc = scaled ? scaling.lyapunovBack(wInv) : wInv;
+  out.normK = K.operatorNorm();
+  const verify::CostTerms cost{run.design.cost.M, run.design.cost.Mplus, spec.design.decayRate};
+  classifyCertificate(out, verify::certifyController(poly, cost, K, pc, spec.design.verifyMargin));
+}
+
+}  // namespace
+
+DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                    const solver::SdpOptions& options) {
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, solver, options);
+  const synth::Synthesis& d = run.design;
+  DmvtOutcome out;
+  out.step1.method = out.step2.method = "dmvt";
+  out.step1.step = "1";
+  out.step2.step = "2";
+  out.step1.status = solver::toString(d.step1.solve.status);
+  out.step1.scaled = d.step1.scaled;
+  if (!d.step1.ok()) {
+    classifyFailure(out.step1, d.step1, spec, run.strictnessUsed);
+    out.step2.verdict = Verdict::NotRun;
+    out.step2.reason = "needs K from step 1";
+    return out;
+  }
+  out.step2.status = solver::toString(d.step2.solve.status);
+  out.step2.scaled = d.step2.scaled;
+  if (!d.solved()) {
+    certifyStep1Alone(out.step1, spec, poly, run, solver, options);
+    classifyFailure(out.step2, d.step2, spec, run.strictnessUsed);
+    return out;
+  }
+  out.step1.normK = out.step2.normK = d.K.operatorNorm();
+  out.step2.normL = d.L.operatorNorm();
+  classifyCertificate(out.step1, run.controller);
+  classifyCertificate(out.step2, run.augmented);
+  return out;
+}
+
+}  // namespace obsctl::sweep

@@ -1,0 +1,35 @@
+// The baselines' LMIs, written as matrix code. Both are homogeneous in their variables,
+// so "block <= -I" is as feasible as "block < 0": it fixes the scale and leaves a margin
+// that survives rounding; the objective (trace of the Lyapunov variable plus a bound on
+// the norm of the gain variable) only keeps the solution bounded and well scaled.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "solver/sdp.hpp"
+#include "sweep/sector_model.hpp"
+
+namespace obsctl::sweep {
+
+// Observer, e' = (A - L C) e + E w: [[He(P A - Z C) + G^T T G, P E], [E^T P, -T]] < 0,
+// P > 0, T = diag(tau) > 0; L = P^-1 Z.
+struct SectorObserver {
+  solver::SdpResult solve;
+  Eigen::MatrixXd P, L, T;
+};
+SectorObserver solveSectorObserver(const SectorModel& m, double eps, const solver::SdpSolver& solver,
+                                   const solver::SdpOptions& options);
+
+// Controller, x' = (A - B K) x + E w, in W = P^-1, Y = K W:
+// [[He(A W - B Y) + E M E^T, W G^T], [G W, -M]] < 0, W > 0, M = diag(mu) > 0; K = Y W^-1.
+struct SectorController {
+  solver::SdpResult solve;
+  Eigen::MatrixXd W, K, M;
+};
+SectorController solveSectorController(const SectorModel& m, double eps, const solver::SdpSolver& solver,
+                                       const solver::SdpOptions& options);
+
+// T (or M) as a k x k diagonal from the multiplier values.
+Eigen::MatrixXd multiplierMatrix(const SectorModel& m, const Eigen::VectorXd& values);
+
+}  // namespace obsctl::sweep

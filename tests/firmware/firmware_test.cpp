@@ -1,0 +1,566 @@
+// The real firmware (firmware/, built as ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf) in
+// the simavr harness, against the wire protocol of common/protocol/obsctl_protocol.h and
+// the generated header it was built from. Skips while the firmware is not built.
+//
+// Only simulated cycles are asserted; they are deterministic.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "simavr/simulator.hpp"
+
+namespace obsctl::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// OBSCTL_FIRMWARE_ELF (environment) runs the tests on another build of the firmware, or
+// on the stand-in tests/firmware/fixtures/protocol_fixture.c.
+std::string firmwareElf() {
+  const char* env = std::getenv("OBSCTL_FIRMWARE_ELF");
+  return env && *env ? env : OBSCTL_FIRMWARE_ELF;
+}
+
+// ---- the generated header the firmware was built from ----
+
+struct GainsHeader {
+  std::string path;
+  std::map<std::string, std::string> defines;
+
+  std::string str(const std::string& name) const {
+    const auto it = defines.find(name);
+    if (it == defines.end()) throw std::runtime_error(path + " has no " + name);
+    return it->second;
+  }
+  long integer(const std::string& name) const { return std::stol(str(name)); }  // "1000UL" -> 1000
+  std::string quoted(const std::string& name) const {
+    const std::string v = str(name);
+    return v.size() >= 2 && v.front() == '"' ? v.substr(1, v.size() - 2) : v;
+  }
+  std::vector<float> floats(const std::string& name) const {
+    std::vector<float> out;
+    std::string v = str(name);
+    for (char& c : v)
+      if (c == '{' || c == '}' || c == ',') c = ' ';
+    std::istringstream in(v);
+    std::string tok;
+    while (in >> tok) {
+      if (!tok.empty() && (tok.back() == 'f' || tok.back() == 'F')) tok.pop_back();
+      out.push_back(std::stof(tok));
+    }
+    return out;
+  }
+};
+
+// The header Makefile.avr generated next to the ELF (gen/obsctl_gains.h, else searched
+// for under the ELF's folder); OBSCTL_GAINS_HEADER (environment) overrides.
+std::optional<GainsHeader> findHeader() {
+  fs::path path;
+  if (const char* env = std::getenv("OBSCTL_GAINS_HEADER")) {
+    path = env;
+  } else if (fs::exists(fs::path(OBSCTL_FIRMWARE_DIR) / "gen" / "obsctl_gains.h")) {
+    path = fs::path(OBSCTL_FIRMWARE_DIR) / "gen" / "obsctl_gains.h";  // Makefile.avr's place
+  } else {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(OBSCTL_FIRMWARE_DIR, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->path().filename() == "obsctl_gains.h") {
+        path = it->path();
+        break;
+      }
+  }
+  std::ifstream in(path);
+  if (path.empty() || !in) return std::nullopt;
+  GainsHeader h;
+  h.path = path.string();
+  const std::regex def(R"(^\s*#define\s+(\w+)\s+(.*?)\s*$)");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, def)) h.defines[m[1]] = m[2];
+  }
+  return h;
+}
+
+// ---- replies ----
+
+bool isReply(std::uint8_t type) {
+  return type == OBSCTL_PROTO_MSG_ACK || type == OBSCTL_PROTO_MSG_NAK || type == OBSCTL_PROTO_MSG_PING_REPLY ||
+         type == OBSCTL_PROTO_MSG_STATUS_REPLY;
+}
+
+// The command seq a reply answers: ACK/NAK after cmd_type, PING/STATUS replies first.
+std::optional<std::uint16_t> answeredSeq(const Frame& f) {
+  const std::size_t at = (f.type == OBSCTL_PROTO_MSG_ACK || f.type == OBSCTL_PROTO_MSG_NAK) ? 1 : 0;
+  if (!isReply(f.type) || f.payload.size() < at + 2) return std::nullopt;
+  return static_cast<std::uint16_t>(f.payload[at] | (f.payload[at + 1] << 8));
+}
+
+std::string describe(const Frame& f) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "type 0x%02X seq %u, %zu payload bytes", f.type, f.seq, f.payload.size());
+  return buf;
+}
+
+class FirmwareTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string elf = firmwareElf();
+    if (!fs::exists(elf)) GTEST_SKIP() << elf << " not built yet";
+    header_ = findHeader();
+    ASSERT_TRUE(header_) << "no obsctl_gains.h under " << OBSCTL_FIRMWARE_DIR << " (set OBSCTL_GAINS_HEADER)";
+    rate_ = header_->integer("OBSCTL_RATE_HZ");
+    decimation_ = header_->integer("OBSCTL_DECIMATION");
+    dims_.n = static_cast<std::uint8_t>(header_->integer("OBSCTL_N"));
+    dims_.m = static_cast<std::uint8_t>(header_->integer("OBSCTL_M"));
+    dims_.p = static_cast<std::uint8_t>(header_->integer("OBSCTL_P"));
+    sim_ = std::make_unique<Simulator>(elf);
+    // Boot: let initialisation settle before talking to it.
+    sim_->runSeconds(0.02);
+    ASSERT_TRUE(sim_->running()) << "firmware crashed or stopped while booting";
+    EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  }
+
+  std::uint64_t cyclesPerStep() const { return sim_->frequency() / static_cast<std::uint64_t>(rate_); }
+
+  // Sends a command and runs until its reply (a frame answering `seq`), at most 50 ms.
+  Frame command(std::uint8_t type, const std::vector<std::uint8_t>& payload = {}) {
+    const std::uint16_t seq = sim_->sendCommand(type, payload);
+    return awaitReply(seq);
+  }
+
+  Frame awaitReply(std::uint16_t seq) {
+    std::size_t scanned = sim_->frames().size();
+    std::optional<Frame> reply;
+    sim_->runUntil(
+        [&] {
+          const auto& fs = sim_->frames();
+          for (; scanned < fs.size(); ++scanned)
+            if (answeredSeq(fs[scanned]) == seq) {
+              reply = fs[scanned];
+              return true;
+            }
+          return false;
+        },
+        sim_->cyclesFor(0.05));
+    if (!reply) {
+      ADD_FAILURE() << "no reply to seq " << seq << " within 50 ms";
+      return Frame{};
+    }
+    return *reply;
+  }
+
+  // Raw wire bytes for a command, for tests that damage them.
+  static std::vector<std::uint8_t> unstuffed(std::uint8_t type, std::uint16_t seq, const std::vector<std::uint8_t>& payload) {
+    std::vector<std::uint8_t> f{type, static_cast<std::uint8_t>(seq & 0xFF), static_cast<std::uint8_t>(seq >> 8)};
+    f.insert(f.end(), payload.begin(), payload.end());
+    const std::uint16_t crc = obsctl_crc16(f.data(), f.size());
+    f.push_back(static_cast<std::uint8_t>(crc & 0xFF));
+    f.push_back(static_cast<std::uint8_t>(crc >> 8));
+    return f;
+  }
+  static std::vector<std::uint8_t> stuff(const std::vector<std::uint8_t>& frame) {
+    std::vector<std::uint8_t> w(OBSCTL_COBS_MAX_ENCODED_BYTES(frame.size()) + 1);
+    std::size_t len = 0;
+    EXPECT_EQ(obsctl_cobs_encode(frame.data(), frame.size(), w.data(), w.size(), &len), OBSCTL_COBS_OK);
+    w.resize(len);
+    w.push_back(0x00);
+    return w;
+  }
+
+  obsctl_proto_status_reply_t status() {
+    const Frame f = command(OBSCTL_PROTO_MSG_STATUS);
+    obsctl_proto_status_reply_t s{};
+    const obsctl_proto_frame_t v = f.view();
+    EXPECT_EQ(obsctl_proto_decode_status_reply(&v, &s), OBSCTL_PROTO_OK) << describe(f);
+    return s;
+  }
+
+  void expectAck(const Frame& f, std::uint8_t cmdType) {
+    ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_ACK) << describe(f);
+    obsctl_proto_ack_t a{};
+    const obsctl_proto_frame_t v = f.view();
+    ASSERT_EQ(obsctl_proto_decode_ack(&v, &a), OBSCTL_PROTO_OK);
+    EXPECT_EQ(a.cmd_type, cmdType);
+  }
+
+  void expectNak(const Frame& f, std::uint8_t cmdType, std::uint8_t reason) {
+    ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_NAK) << describe(f);
+    obsctl_proto_nak_t n{};
+    const obsctl_proto_frame_t v = f.view();
+    ASSERT_EQ(obsctl_proto_decode_nak(&v, &n), OBSCTL_PROTO_OK);
+    EXPECT_EQ(n.cmd_type, cmdType);
+    EXPECT_EQ(n.reason, reason);
+  }
+
+  struct Sample {
+    std::uint64_t cycle;
+    std::uint16_t seq;
+    std::uint32_t step;
+    std::vector<float> x, xhat, u, y;
+    std::uint32_t cycles;
+    std::uint16_t overruns, drops;
+  };
+
+  std::optional<Sample> sample(const Frame& f) const {
+    if (f.type != OBSCTL_PROTO_MSG_SAMPLE) return std::nullopt;
+    Sample s{f.cycle, f.seq, 0, std::vector<float>(dims_.n), std::vector<float>(dims_.n), std::vector<float>(dims_.m),
+             std::vector<float>(dims_.p), 0, 0, 0};
+    obsctl_proto_sample_t raw{};
+    raw.x = s.x.data();
+    raw.xhat = s.xhat.data();
+    raw.u = s.u.data();
+    raw.y = s.y.data();
+    const obsctl_proto_frame_t v = f.view();
+    if (obsctl_proto_decode_sample(&v, &dims_, &raw) != OBSCTL_PROTO_OK) {
+      ADD_FAILURE() << "SAMPLE does not decode with n, m, p = " << int(dims_.n) << ", " << int(dims_.m) << ", " << int(dims_.p);
+      return std::nullopt;
+    }
+    s.step = raw.step;
+    s.cycles = raw.cycles;
+    s.overruns = raw.overruns;
+    s.drops = raw.drops;
+    return s;
+  }
+
+  std::vector<Sample> samplesSince(std::size_t from) const {
+    std::vector<Sample> out;
+    for (std::size_t i = from; i < sim_->frames().size(); ++i)
+      if (auto s = sample(sim_->frames()[i])) out.push_back(*s);
+    return out;
+  }
+
+  std::optional<GainsHeader> header_;
+  long rate_ = 0;
+  long decimation_ = 1;
+  obsctl_proto_dims_t dims_{};
+  std::unique_ptr<Simulator> sim_;
+};
+
+std::vector<std::uint8_t> u16(std::uint16_t v) { return {static_cast<std::uint8_t>(v & 0xFF), static_cast<std::uint8_t>(v >> 8)}; }
+
+TEST_F(FirmwareTest, PingReplyCarriesTheSpecHashAndDimensions) {
+  const Frame f = command(OBSCTL_PROTO_MSG_PING);
+  ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(f);
+  obsctl_proto_ping_reply_t r{};
+  const obsctl_proto_frame_t v = f.view();
+  ASSERT_EQ(obsctl_proto_decode_ping_reply(&v, &r), OBSCTL_PROTO_OK);
+  EXPECT_EQ(r.version, OBSCTL_PROTO_VERSION);
+  EXPECT_EQ(r.n, dims_.n);
+  EXPECT_EQ(r.m, dims_.m);
+  EXPECT_EQ(r.p, dims_.p);
+  std::string hex;
+  for (std::uint8_t b : r.spec_hash) {
+    char two[3];
+    std::snprintf(two, sizeof two, "%02x", b);
+    hex += two;
+  }
+  EXPECT_EQ(hex, header_->quoted("OBSCTL_SPEC_SHA256"));
+}
+
+TEST_F(FirmwareTest, StartAndStopGateTheSampleStream) {
+  command(OBSCTL_PROTO_MSG_STOP);  // whatever the boot state, start from stopped
+  sim_->runSeconds(0.01);
+  std::size_t mark = sim_->frames().size();
+  sim_->runSeconds(0.1);
+  EXPECT_TRUE(samplesSince(mark).empty()) << "samples while stopped";
+  EXPECT_FALSE(status().flags & OBSCTL_PROTO_STATUS_RUNNING);
+
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  EXPECT_TRUE(status().flags & OBSCTL_PROTO_STATUS_RUNNING);
+  mark = sim_->frames().size();
+  sim_->runSeconds(0.1);
+  EXPECT_GE(samplesSince(mark).size(), static_cast<std::size_t>(0.1 * rate_ / decimation_) - 2);
+
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  sim_->runSeconds(0.01);  // a sample already in the TX queue may still come out
+  mark = sim_->frames().size();
+  sim_->runSeconds(0.1);
+  EXPECT_TRUE(samplesSince(mark).empty()) << "samples after STOP";
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  EXPECT_EQ(sim_->frameStats().seqGaps, 0u);
+}
+
+TEST_F(FirmwareTest, StatusCountersFollowTheLoop) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  // Each STATUS is answered somewhere between its sending and its reply's delimiter, so
+  // the steps between the two answers are bounded by those cycles.
+  const std::uint64_t sentA = sim_->cycle();
+  const obsctl_proto_status_reply_t a = status();
+  const std::uint64_t repliedA = sim_->frames().back().cycle;
+  sim_->runSeconds(0.5);
+  const std::uint64_t sentB = sim_->cycle();
+  const obsctl_proto_status_reply_t b = status();
+  const std::uint64_t repliedB = sim_->frames().back().cycle;
+  EXPECT_TRUE(b.flags & OBSCTL_PROTO_STATUS_RUNNING);
+  EXPECT_EQ(b.decimation, decimation_);
+  const double steps = static_cast<double>(b.step - a.step);
+  EXPECT_GE(steps, static_cast<double>(sentB - repliedA) / static_cast<double>(cyclesPerStep()) - 1.0);
+  EXPECT_LE(steps, static_cast<double>(repliedB - sentA) / static_cast<double>(cyclesPerStep()) + 1.0);
+  EXPECT_EQ(b.overruns, 0u);
+  EXPECT_EQ(b.drops, 0u);
+  EXPECT_EQ(b.crc_errors, 0u);
+  EXPECT_EQ(b.rx_errors, 0u);
+  EXPECT_GT(b.min_cycles, 0u);
+  EXPECT_LE(b.min_cycles, b.max_cycles);
+  EXPECT_LT(b.max_cycles, cyclesPerStep()) << "a step must fit its tick";
+  std::printf("[ fw  ] step cycles min %u max %u of %llu\n", b.min_cycles, b.max_cycles,
+              static_cast<unsigned long long>(cyclesPerStep()));
+}
+
+TEST_F(FirmwareTest, SetDecimationChangesTheFrameRate) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  // Not below 5: how dense a stream the firmware can carry is its own business (drops are
+  // counted); this is about the rate following the setting.
+  for (std::uint16_t d : {std::uint16_t{5}, std::uint16_t{20}, std::uint16_t{50}, static_cast<std::uint16_t>(decimation_)}) {
+    expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(d)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+    EXPECT_EQ(status().decimation, d);
+    sim_->runSeconds(0.01);
+    const std::size_t mark = sim_->frames().size();
+    sim_->runSeconds(0.5);
+    const auto s = samplesSince(mark);
+    EXPECT_NEAR(static_cast<double>(s.size()), 0.5 * rate_ / d, 2.0) << "decimation " << d;
+    for (std::size_t i = 1; i < s.size(); ++i) ASSERT_EQ(s[i].step - s[i - 1].step, d) << "decimation " << d << " at " << i;
+  }
+  EXPECT_EQ(sim_->frameStats().seqGaps, 0u);
+}
+
+// Every step sampled is the densest stream there is, whether or not the line can carry
+// it (drops are allowed here); the host must still be able to talk to the loop, not least
+// to STOP it.
+TEST_F(FirmwareTest, StaysControllableWhileSamplingEveryStep) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(1)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+  sim_->runSeconds(0.05);
+  const Frame ping = command(OBSCTL_PROTO_MSG_PING);
+  EXPECT_EQ(ping.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(ping);
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+}
+
+TEST_F(FirmwareTest, BadDecimationIsRefusedAndChangesNothing) {
+  const std::uint16_t before = status().decimation;
+  expectNak(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(0)), OBSCTL_PROTO_MSG_SET_DECIMATION, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
+  expectNak(command(OBSCTL_PROTO_MSG_SET_DECIMATION, {5}), OBSCTL_PROTO_MSG_SET_DECIMATION, OBSCTL_PROTO_NAK_BAD_LENGTH);
+  EXPECT_EQ(status().decimation, before);
+}
+
+TEST_F(FirmwareTest, SetScenarioAcceptsTheFourScenariosOnly) {
+  for (std::uint8_t s = 0; s < 4; ++s) {
+    expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {s}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+    EXPECT_EQ(status().scenario, s);
+  }
+  expectNak(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {4}), OBSCTL_PROTO_MSG_SET_SCENARIO, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
+  expectNak(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {}), OBSCTL_PROTO_MSG_SET_SCENARIO, OBSCTL_PROTO_NAK_BAD_LENGTH);
+  EXPECT_EQ(status().scenario, 3u);
+}
+
+TEST_F(FirmwareTest, ResetReturnsToTheInitialState) {
+  const std::vector<float> x0 = header_->floats("OBSCTL_X0_INIT");
+  const std::vector<float> xhat0 = header_->floats("OBSCTL_XHAT0_INIT");
+  ASSERT_EQ(x0.size(), dims_.n);
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.3);
+  const std::size_t mark = sim_->frames().size();
+  expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
+  EXPECT_LE(status().step, 5u);  // a few steps for the STATUS round trip
+  sim_->runSeconds(0.01);
+  // The first sample at or after step 0 of the new run (step 0 is sampled whatever the
+  // decimation: samples are the steps k with k % decimation == 0).
+  sim_->runSeconds(0.01 * static_cast<double>(decimation_));
+  const auto s = samplesSince(mark);
+  const Sample* first = nullptr;
+  for (const Sample& q : s)
+    if (q.step <= 1 && (!first || q.cycle < first->cycle)) first = &q;
+  ASSERT_NE(first, nullptr) << "no sample of step 0 or 1 after RESET";
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    if (first->step == 0) {
+      EXPECT_EQ(first->x[i], x0[i]) << i;
+      EXPECT_EQ(first->xhat[i], xhat0[i]) << i;
+    } else {  // one Euler step away at most
+      EXPECT_NEAR(first->x[i], x0[i], 0.05 * (1.0 + std::fabs(x0[i]))) << i;
+    }
+  }
+}
+
+TEST_F(FirmwareTest, UnknownAndMalformedCommandsAreNakedAndChangeNothing) {
+  expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {2}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+  const obsctl_proto_status_reply_t before = status();
+
+  expectNak(command(0x55), 0x55, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
+  // A firmware -> host type sent to the firmware is not a command.
+  expectNak(command(OBSCTL_PROTO_MSG_SAMPLE), OBSCTL_PROTO_MSG_SAMPLE, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
+  expectNak(command(OBSCTL_PROTO_MSG_PING, {1}), OBSCTL_PROTO_MSG_PING, OBSCTL_PROTO_NAK_BAD_LENGTH);
+  expectNak(command(OBSCTL_PROTO_MSG_START, {1, 2}), OBSCTL_PROTO_MSG_START, OBSCTL_PROTO_NAK_BAD_LENGTH);
+
+  // Bad CRC: NAK with type and seq as received, and one more crc_error.
+  const std::uint16_t seq = 0x4242;
+  auto frame = unstuffed(OBSCTL_PROTO_MSG_SET_SCENARIO, seq, {1});
+  frame.back() ^= 0x5A;
+  sim_->send(stuff(frame));
+  expectNak(awaitReply(seq), OBSCTL_PROTO_MSG_SET_SCENARIO, OBSCTL_PROTO_NAK_BAD_CRC);
+
+  // A truncated COBS block: no reply is owed, but rx_errors counts it.
+  sim_->send({0x06, 0x07, 0x01, 0x00});
+  sim_->runSeconds(0.005);
+
+  const obsctl_proto_status_reply_t after = status();
+  EXPECT_EQ(after.scenario, before.scenario);
+  EXPECT_EQ(after.decimation, before.decimation);
+  EXPECT_EQ(after.flags, before.flags);
+  EXPECT_EQ(after.crc_errors, before.crc_errors + 1);
+  EXPECT_EQ(after.rx_errors, before.rx_errors + 1);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+}
+
+TEST_F(FirmwareTest, RandomBytesOnRxLeaveTheLoopRunning) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  const obsctl_proto_status_reply_t before = status();
+  std::mt19937 rng(1234);
+  // 22 ms of line-rate garbage, far past simavr's 63-byte FIFO and any RX ring, with a
+  // few accidental delimiters. At 1 Mbaud, taking each byte in and through the COBS
+  // decoder can cost about as long as the byte takes to arrive: a main loop that drains
+  // RX until empty before it looks at the tick starves the loop and overruns here.
+  std::vector<std::uint8_t> junk(2000);
+  for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
+  const std::size_t mark = sim_->frames().size();
+  sim_->send(junk);
+  sim_->runSeconds(1.0);
+  EXPECT_EQ(sim_->pendingInput(), 0u);
+  ASSERT_TRUE(sim_->running());
+  // End whatever frame the junk left open, as a host does before talking to a receiver in
+  // an unknown state (sent with the junk, it could be lost with the junk the firmware's
+  // RX ring had no room for).
+  sim_->send({0x00});
+
+  // Still answering, still stepping, never late.
+  const Frame ping = command(OBSCTL_PROTO_MSG_PING);
+  EXPECT_EQ(ping.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(ping);
+  const obsctl_proto_status_reply_t after = status();
+  EXPECT_TRUE(after.flags & OBSCTL_PROTO_STATUS_RUNNING);
+  EXPECT_GE(after.step - before.step, static_cast<std::uint32_t>(rate_) - 5);
+  EXPECT_EQ(after.overruns, before.overruns);
+  EXPECT_GT(after.crc_errors + after.rx_errors, before.crc_errors + before.rx_errors);
+  // Samples kept coming and in order. Replies to garbage may crowd a few frames out of the
+  // TX queue: drops are allowed here (a dropped frame may still have used up its seq),
+  // frames lost or damaged on the line are not.
+  EXPECT_LE(sim_->frameStats().seqGaps, after.drops - before.drops);
+  const auto s = samplesSince(mark);
+  EXPECT_GE(s.size(), static_cast<std::size_t>(0.9 * rate_ / decimation_));
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    ASSERT_GT(s[i].step, s[i - 1].step) << i;
+    ASSERT_EQ((s[i].step - s[i - 1].step) % decimation_, 0u) << i;
+  }
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+}
+
+// Each PWM channel of the header ({pin, signal kind, index, value at duty 0, at duty 255})
+// shows its signal's value as duty, from the pin's own edges.
+TEST_F(FirmwareTest, PwmOutputsFollowTheirSignals) {
+  struct Channel {
+    std::string pin;
+    std::string kind;
+    std::size_t index;
+    double lo, hi;
+  };
+  std::vector<Channel> channels;
+  if (header_->defines.count("OBSCTL_PWM_CHANNELS")) {
+    const std::string text = header_->str("OBSCTL_PWM_CHANNELS");
+    const std::regex one(R"(\{\s*OBSCTL_PIN_(\w+)\s*,\s*OBSCTL_SIGNAL_(\w+)\s*,\s*(\d+)\s*,\s*([-+.\deE]+)f?\s*,\s*([-+.\deE]+)f?\s*\})");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), one); it != std::sregex_iterator(); ++it)
+      channels.push_back({(*it)[1], (*it)[2], std::stoul((*it)[3]), std::stod((*it)[4]), std::stod((*it)[5])});
+  }
+  ASSERT_EQ(channels.size(), static_cast<std::size_t>(header_->integer("OBSCTL_PWM_COUNT")));
+  if (channels.empty()) GTEST_SKIP() << "the spec drives no PWM pin";
+
+  // At the spec's decimation: PWM updates may share the tick with samples and commands.
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.05);
+  for (const Channel& c : channels) sim_->tracePin(c.pin);
+  const std::size_t mark = sim_->frames().size();
+  sim_->runSeconds(0.3);
+  const auto s = samplesSince(mark);
+  ASSERT_GT(s.size(), 10u);
+  const std::size_t stride = std::max<std::size_t>(1, s.size() / 20);
+
+  const auto value = [&](const Sample& q, const Channel& c) {
+    const std::vector<float>& v = c.kind == "X" ? q.x : c.kind == "XHAT" ? q.xhat : c.kind == "U" ? q.u : q.y;
+    return static_cast<double>(v.at(c.index));
+  };
+  const auto expectedDuty = [](double v, const Channel& c) {
+    const double f = std::clamp((v - c.lo) / (c.hi - c.lo), 0.0, 1.0);
+    return (std::round(f * 255.0) + 1.0) / 256.0;  // fast PWM is high for OCR + 1 of 256 ticks
+  };
+  for (const Channel& c : channels) {
+    const PinTrace& t = sim_->pin(c.pin);
+    int checked = 0;
+    for (std::size_t i = 1; i + 1 < s.size(); i += stride) {
+      // The duty in force between two samples comes from one of the steps around them,
+      // depending on where the firmware updates OCR relative to sending the sample.
+      double lo = 1.0, hi = 0.0;
+      for (std::size_t k = i - 1; k <= i + 1; ++k) {
+        lo = std::min(lo, expectedDuty(value(s[k], c), c));
+        hi = std::max(hi, expectedDuty(value(s[k], c), c));
+      }
+      const auto periods = t.periods(s[i].cycle, s[i + 1].cycle);
+      std::vector<double> d;
+      for (const PwmPeriod& p : periods) d.push_back(p.duty());
+      double measured = 0.0;
+      if (d.empty()) {
+        measured = t.highFraction(s[i].cycle, s[i + 1].cycle);  // stuck at 0 % or 100 %
+      } else {
+        std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+        measured = d[d.size() / 2];
+      }
+      // 3/256: a duty step of rounding, plus simavr delivering timer edges a few cycles late.
+      EXPECT_GE(measured, lo - 3.0 / 256) << c.pin << " at step " << s[i].step;
+      EXPECT_LE(measured, hi + 3.0 / 256) << c.pin << " at step " << s[i].step;
+      ++checked;
+    }
+    EXPECT_GT(checked, 5) << c.pin;
+  }
+}
+
+class FirmwareScenarioTest : public FirmwareTest, public testing::WithParamInterface<int> {};
+
+TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
+  const auto scenario = static_cast<std::uint8_t>(GetParam());
+  expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  const std::size_t mark = sim_->frames().size();
+  const RunResult r = sim_->runSeconds(10.0);
+  ASSERT_EQ(r.reason, StopReason::CycleLimit) << toString(r.reason);
+  const auto s = samplesSince(mark);
+  EXPECT_NEAR(static_cast<double>(s.size()), 10.0 * rate_ / decimation_, 2.0);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    ASSERT_EQ(s[i].step - s[i - 1].step, decimation_) << i;
+    ASSERT_EQ(s[i].overruns, 0u) << "step " << s[i].step;
+    ASSERT_EQ(s[i].drops, 0u) << "step " << s[i].step;
+    ASSERT_LT(s[i].cycles, cyclesPerStep()) << "step " << s[i].step;
+    for (float v : s[i].x) ASSERT_TRUE(std::isfinite(v)) << "step " << s[i].step;
+  }
+  EXPECT_EQ(sim_->frameStats().seqGaps, 0u);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  const obsctl_proto_status_reply_t st = status();
+  EXPECT_EQ(st.scenario, scenario);
+  EXPECT_EQ(st.overruns, 0u);
+  EXPECT_EQ(st.drops, 0u);
+  std::printf("[ fw  ] scenario %d: %zu samples in 10 s, %.1f simulated MHz, step cycles %u..%u\n", GetParam(), s.size(),
+              r.simulatedMHz(), st.min_cycles, st.max_cycles);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
+
+}  // namespace
+}  // namespace obsctl::sim

@@ -1,0 +1,63 @@
+// `obsctl sweep` end to end: exit codes, progress on stderr, files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome obsctl(const std::string& args) {
+  const std::string cmd = OBSCTL_BINARY_DIR "/obsctl " + args;
+  Outcome r;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kTable1 = OBSCTL_SOURCE_DIR "/specs/table1.toml";
+
+TEST(SweepCli, WritesTableCsvAndMarkdownAndProgressOnStderr) {
+  const fs::path dir = fs::path(OBSCTL_BINARY_DIR) / "sweep_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path err = dir / "stderr.txt";
+  const Outcome r = obsctl("sweep " + kTable1 + " --param gamma --values 3.33,33.3 --csv " + (dir / "s.csv").string() +
+                           " --md " + (dir / "s.md").string() + " 2>" + err.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("sigma_min(A^T N_B) = 2.4518"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s-procedure controller"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "s.csv"));
+  EXPECT_TRUE(fs::exists(dir / "s.md"));
+  std::ifstream in(err);
+  const std::string progress((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(progress.find("gamma = 33.3"), std::string::npos) << progress;
+  EXPECT_NE(progress.find("2/2  done"), std::string::npos) << progress;
+  EXPECT_EQ(r.output.find("done"), std::string::npos) << "progress belongs on stderr";
+}
+
+TEST(SweepCli, UnknownParameterIsBadInput) {
+  const Outcome r = obsctl("sweep " + kTable1 + " --param beta --values 1,2 2>&1");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("parameters.beta"), std::string::npos) << r.output;
+}
+
+TEST(SweepCli, MalformedValuesAreBadInput) {
+  EXPECT_EQ(obsctl("sweep " + kTable1 + " --param gamma --values 1,x 2>&1").code, 2);
+  EXPECT_EQ(obsctl("sweep " + kTable1 + " --param gamma 2>&1").code, 2);
+}
+
+}  // namespace
