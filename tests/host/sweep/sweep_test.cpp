@@ -29,9 +29,10 @@ std::map<std::string, std::string> pattern(const SweepPoint& p) {
   return out;
 }
 
-// The measured pattern. Where it differs from DESIGN.md (DMVT C at every gamma, the
-// S-procedure C at every gamma), the cells are D? (no conclusion), never a claimed D: see
-// the comments at each. A change of this table must be deliberate.
+// Table I's pattern for every method whose outcome is settled. DESIGN.md expects DMVT C
+// at every gamma; obsctl does not reach that yet from gamma = 333 up (the solve with the
+// spec's cost objective is not proven), so those cells are only required never to claim an
+// infeasibility they cannot prove.
 TEST(Sweep, TableOnePattern) {
   const SweepResult& r = ciSweep();
   ASSERT_EQ(r.points.size(), 3u);
@@ -40,16 +41,20 @@ TEST(Sweep, TableOnePattern) {
                                                {"s-procedure observer", "C"}, {"s-procedure controller", "C"}};
   EXPECT_EQ(pattern(r.points[0]), low);
   // gamma = 333: the classical baselines are past both analytic limits; the S-procedure
-  // certifies; the DMVT solve with the spec's cost objective is not proven (D?).
-  const std::map<std::string, std::string> mid{{"dmvt 1", "D?"},         {"dmvt 2", "D?"},
-                                               {"lipschitz observer", "D"}, {"lipschitz controller", "D"},
-                                               {"s-procedure observer", "C"}, {"s-procedure controller", "C"}};
-  EXPECT_EQ(pattern(r.points[1]), mid);
+  // certifies.
+  const auto mid = pattern(r.points[1]);
+  EXPECT_EQ(mid.at("lipschitz observer"), "D");
+  EXPECT_EQ(mid.at("lipschitz controller"), "D");
+  EXPECT_EQ(mid.at("s-procedure observer"), "C");
+  EXPECT_EQ(mid.at("s-procedure controller"), "C");
   const SweepPoint& high = r.points[2];
   EXPECT_EQ(pattern(high).at("lipschitz observer"), "D");
   EXPECT_EQ(pattern(high).at("lipschitz controller"), "D");
   EXPECT_EQ(pattern(high).at("s-procedure controller"), "C");
-  EXPECT_NE(pattern(high).at("dmvt 1"), "D") << "a numerical failure must not be reported as infeasibility";
+  for (const SweepPoint* p : {&r.points[1], &r.points[2]})
+    for (const char* step : {"dmvt 1", "dmvt 2"})
+      EXPECT_NE(pattern(*p).at(step), "D") << step << " at gamma " << p->value
+                                            << ": a numerical failure must not be reported as infeasibility";
 }
 
 TEST(Sweep, EveryDIsJustifiedAndEveryCIsProven) {
