@@ -3,15 +3,14 @@ obsctl_test(common_protocol_test
   DEPS obsctl_common_protocol)
 
 # The same sources built by avr-gcc and run under simavr must produce the same
-# bytes as the host build. Optional: only where the AVR toolchain is installed.
-find_program(OBSCTL_AVR_GCC avr-gcc)
-find_program(OBSCTL_SIMAVR simavr)
-if(OBSCTL_AVR_GCC AND OBSCTL_SIMAVR)
-  add_test(NAME common_protocol_avr_xcheck
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/avr_check.sh ${PROJECT_SOURCE_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/avr_xcheck ${CMAKE_C_COMPILER})
-  set_tests_properties(common_protocol_avr_xcheck PROPERTIES TIMEOUT 120)
-endif()
+# bytes as the host build. The AVR toolchain and simavr are required (scripts/install-deps.sh
+# installs them): a missing one must fail the build, not skip the check.
+find_program(OBSCTL_AVR_GCC avr-gcc REQUIRED)
+find_program(OBSCTL_SIMAVR simavr REQUIRED)
+add_test(NAME common_protocol_avr_xcheck
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/avr_check.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/avr_xcheck ${CMAKE_C_COMPILER})
+set_tests_properties(common_protocol_avr_xcheck PROPERTIES TIMEOUT 120)
 
 # The loop step in float and double against a hand-written Euler step; the table sin
 # against libm. The double test defines OBSCTL_REAL_DOUBLE itself (it is also set by

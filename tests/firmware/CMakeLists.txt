@@ -1,7 +1,7 @@
 # simavr harness tests (on fixture firmware built here) and tests of the real firmware.
 
 # ---- fixture firmware, built with avr-gcc ----
-find_program(OBSCTL_AVR_GCC avr-gcc)
+find_program(OBSCTL_AVR_GCC avr-gcc REQUIRED)
 set(OBSCTL_SIM_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 set(OBSCTL_SIM_FIXTURES)
 if(OBSCTL_AVR_GCC)
@@ -58,7 +58,7 @@ endif()
 
 # ---- the real firmware ----
 # Built by firmware/CMakeLists.txt (Makefile.avr) as OBSCTL_FIRMWARE_ELF, its generated
-# header in gen/ next to it. The tests skip (not fail) while the ELF does not exist.
+# header in gen/ next to it.
 if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()

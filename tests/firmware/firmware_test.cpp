@@ -117,7 +117,7 @@ class FirmwareTest : public testing::Test {
  protected:
   void SetUp() override {
     const std::string elf = firmwareElf();
-    if (!fs::exists(elf)) GTEST_SKIP() << elf << " not built yet";
+    ASSERT_TRUE(fs::exists(elf)) << elf << " is not built: cmake --build builds it (target obsctl_firmware)";
     header_ = findHeader();
     ASSERT_TRUE(header_) << "no obsctl_gains.h under " << OBSCTL_FIRMWARE_DIR << " (set OBSCTL_GAINS_HEADER)";
     rate_ = header_->integer("OBSCTL_RATE_HZ");

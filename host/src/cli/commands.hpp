@@ -2,6 +2,7 @@
 // InputError for bad input; main() maps exceptions to codes.
 #pragma once
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,25 @@ struct CommonOptions {
   bool verbose = false;
 };
 
-int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common);
-int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common);
+// What the main job's summary repeats of each stage.
+struct SynthSummary {
+  Eigen::MatrixXd K, L;
+  double costBound = 0.0;
+  double minRelativeMargin = 0.0;
+  int vertices = 0;
+};
+struct VerifySummary {
+  bool controller = false;
+  bool observer = false;
+  bool closedLoop = false;
+  std::string worstObserverVertex;  // the most unstable vertex, when there is one
+  double worstObserverAbscissa = 0.0;
+};
+
+int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
+             SynthSummary* summary = nullptr);
+int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
+              VerifySummary* summary = nullptr);
 // The main job: synthesis, verification and the audit of published gains, with a summary.
 int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
             const CommonOptions& common);

@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/report.hpp"
 
 namespace obsctl::cli {
 
@@ -10,13 +11,28 @@ namespace obsctl::cli {
 int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
             const CommonOptions& common) {
   std::cout << "== 1. synthesis and exact verification of new gains\n";
-  const int synth = runSynth(specPath, outDir, common);
+  SynthSummary designed;
+  const int synth = runSynth(specPath, outDir, common, &designed);
   std::cout << "\n== 2. audit of the published gains (" << auditGainsPath << ")\n";
-  const int audit = runVerify(specPath, auditGainsPath, common);
+  VerifySummary audited;
+  runVerify(specPath, auditGainsPath, common, &audited);
   std::cout << "\n== summary\n";
-  std::cout << "  synthesis:  " << (synth == exit_code::ok ? "certified gains written to " + outDir : "FAILED (exit " + std::to_string(synth) + ")") << "\n";
-  std::cout << "  paper gains: " << (audit == exit_code::ok ? "certified" : "not certified (see section 2)") << "\n";
-  std::cout << "  not yet part of this run: firmware build, simavr runs, plots\n";
+  if (synth == exit_code::ok) {
+    std::cout << "  synthesis: certified at all " << designed.vertices << " vertices (smallest proven relative margin "
+              << designed.minRelativeMargin << "), written to " << outDir << "\n"
+              << "    K = " << formatMatrix(designed.K, 4) << "\n"
+              << "    L = " << formatMatrix(designed.L, 4) << "\n"
+              << "    cost bound J <= " << designed.costBound << "\n";
+  } else {
+    std::cout << "  synthesis: FAILED (exit " << synth << "), nothing written\n";
+  }
+  std::cout << "  paper gains: controller " << (audited.controller ? "certified" : "NOT certified") << ", observer "
+            << (audited.observer ? "certified" : "NOT certified");
+  if (!audited.worstObserverVertex.empty())
+    std::cout << " (at " << audited.worstObserverVertex << " A - L G has an eigenvalue with real part "
+              << audited.worstObserverAbscissa << ")";
+  std::cout << "\n";
+  std::cout << "  not yet part of this run: simavr runs of the firmware, comparison with the host reference, plots\n";
   return synth;
 }
 

@@ -29,7 +29,8 @@ void makeDirectories(const std::string& dir) {
 
 }  // namespace
 
-int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common) {
+int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
+             SynthSummary* summary) {
   const Spec spec = loadSpec(specPath);
   const Polytope poly = buildPolytope(spec);
   const auto solver = solver::makeCsdpSolver();
@@ -68,6 +69,9 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
+  if (summary != nullptr)
+    *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,
+                            static_cast<int>(augmented.vertices.size())};
   return exit_code::ok;
 }
 

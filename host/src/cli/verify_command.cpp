@@ -20,7 +20,8 @@ bool anyUnstable(const std::vector<verify::VertexModes>& modes) {
 // Audits gains from any source. With Pc and P0 in the file the augmented certificate is
 // checked directly; otherwise each part is searched for and then proven exactly. An
 // unstable vertex is reported as the reason no certificate can exist.
-int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common) {
+int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
+              VerifySummary* summary) {
   const Spec spec = loadSpec(specPath);
   const Polytope poly = buildPolytope(spec);
   const io::Gains gains = io::readGains(gainsPath, spec.n(), spec.m(), spec.p());
@@ -96,6 +97,14 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
             << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
             << "\n";
+  if (summary != nullptr) {
+    *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0};
+    for (const auto& m : oModes)
+      if (m.spectralAbscissa >= 0.0 && m.spectralAbscissa > summary->worstObserverAbscissa) {
+        summary->worstObserverVertex = m.label;
+        summary->worstObserverAbscissa = m.spectralAbscissa;
+      }
+  }
   return augmentedOk ? exit_code::ok : exit_code::notCertified;
 }
 
