@@ -1,0 +1,1 @@
+# trajectory CSV: implemented with obsctl simavr/simulate
