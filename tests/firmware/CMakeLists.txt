@@ -80,9 +80,18 @@ endif()
 
 # The firmware directory may be added after tests/, so look for its target once the whole
 # project has been read.
+# The firmware against the host reference (obsctl simulate's loop) from the same spec and
+# the gains its build synthesised (gen/gains.json next to the ELF).
+obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp lsan_suppressions.cpp
+  DEPS obsctl_simavr obsctl_reference obsctl_io)
+target_compile_definitions(firmware_reference_test PRIVATE
+  OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
+  OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")
+
 function(obsctl_firmware_test_depend)
   if(TARGET obsctl_firmware)
     add_dependencies(firmware_test obsctl_firmware)
+    add_dependencies(firmware_reference_test obsctl_firmware)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_firmware_test_depend)

@@ -39,6 +39,41 @@ int main(int argc, char** argv) {
   sweep->add_option("--csv", sweepOptions.csvPath, "Write one CSV row per value, method and step");
   sweep->add_option("--md", sweepOptions.markdownPath, "Write a markdown table");
 
+  cli::SimulateOptions simulateOptions;
+  CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");
+  simulate->add_option("spec", spec, "Plant spec (TOML)")->required();
+  simulate->add_option("--gains", simulateOptions.gainsPath, "Gains file (JSON with K and L)")->required();
+  simulate->add_option("--scenario", simulateOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  simulate->add_option("--seconds", simulateOptions.seconds, "Simulated seconds (default 10)");
+  simulate->add_option("--csv", simulateOptions.csvPath, "Trajectory CSV to write")->required();
+  CLI::Option* precisionOption =
+      simulate->add_option("--precision", simulateOptions.precision, "double (default) or float (the chip's arithmetic)");
+  simulate->add_option("--decimation", simulateOptions.decimation, "Write every Nth step (default: the spec's)");
+  simulate->add_flag("--continuous", simulateOptions.continuous, "Integrate the continuous-time loop (DOPRI5, tol 1e-10)");
+  simulate->add_option("--cc", simulateOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
+
+  cli::SimavrOptions simavrOptions;
+  CLI::App* simavr = app.add_subcommand("simavr", "Run a firmware ELF under simavr, unpaced: trajectory CSV, PWM pins through the RC filter, VCD");
+  simavr->add_option("elf", simavrOptions.elf, "Firmware ELF (mcu and clock from its .mmcu section)")->required();
+  simavr->add_option("--seconds", simavrOptions.seconds, "Simulated seconds from power-up (default 10)");
+  simavr->add_option("--csv", simavrOptions.csvPath, "Trajectory CSV of the SAMPLE frames");
+  simavr->add_option("--pins-csv", simavrOptions.pinsCsvPath, "PWM duty and RC filter output per pin");
+  simavr->add_option("--vcd", simavrOptions.vcdPath, "PWM pin edges as VCD (GTKWave)");
+  simavr->add_option("--send", simavrOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
+  simavr->add_option("--scenario", simavrOptions.scenario, "clean | sine140 | sine240 | sweep, sent before START");
+  simavr->add_option("--header", simavrOptions.headerPath, "The ELF's obsctl_gains.h (default: gen/obsctl_gains.h beside the ELF)");
+  simavr->add_option("--rate", simavrOptions.rateHz, "Loop rate in Hz (default: the header's)");
+  simavr->add_option("--rc-r", simavrOptions.resistanceOhm, "RC filter resistance in ohm (default 3900)");
+  simavr->add_option("--rc-c", simavrOptions.capacitanceF, "RC filter capacitance in farad (default 33e-6)");
+  simavr->add_option("--pins-interval", simavrOptions.pinsInterval, "Seconds between pins CSV rows (default 0.001)");
+  simavr->add_option("--tolerate", simavrOptions.tolerate, "Exit 0 despite: crash, corrupt, overrun (repeatable)");
+
+  cli::CompareOptions compareOptions;
+  CLI::App* compare = app.add_subcommand("compare", "Compare two trajectory CSVs signal by signal; exit 1 when over tolerance");
+  compare->add_option("a", compareOptions.pathA, "Reference trajectory CSV")->required();
+  compare->add_option("b", compareOptions.pathB, "Trajectory CSV to check")->required();
+  compare->add_option("--tol", compareOptions.tolerance, "Tolerance relative to each signal's peak in A (default 0.01)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +85,12 @@ int main(int argc, char** argv) {
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*demo) return cli::runDemo(spec, audit, out, common);
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
+    if (*simavr) return cli::runSimavr(simavrOptions, common);
+    if (*compare) return cli::runCompare(compareOptions, common);
+    if (*simulate) {
+      simulateOptions.precisionGiven = precisionOption->count() > 0;
+      return cli::runSimulate(spec, simulateOptions, common);
+    }
   } catch (const InputError& e) {
     std::cerr << "obsctl: " << e.what() << "\n";
     return exit_code::badInput;

@@ -1,5 +1,6 @@
 #include "util/atomic_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,6 +20,11 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   const int fd = ::mkstemp(name.data());
   if (fd < 0) throw std::runtime_error(path + ": cannot create a temporary file: " + std::strerror(errno));
   const std::string tmp(name.data());
+  // mkstemp creates the file 0600; the result should have the permissions of any file
+  // the user creates.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, 0666 & ~mask);
   std::size_t written = 0;
   bool ok = true;
   while (written < content.size()) {

@@ -1,0 +1,69 @@
+// obsctl simulate: the host reference of a spec and gains, as a trajectory CSV with the
+// firmware's columns and sampling, so it lines up frame by frame with `obsctl simavr`.
+#include <cmath>
+#include <iostream>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "io/gains_file.hpp"
+#include "reference/c_compiler.hpp"
+#include "reference/continuous_reference.hpp"
+#include "reference/discrete_reference.hpp"
+#include "reference/scenario.hpp"
+#include "spec/input_error.hpp"
+#include "spec/spec.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace obsctl::cli {
+
+int runSimulate(const std::string& specPath, const SimulateOptions& options, const CommonOptions& common) {
+  (void)common;
+  // Command-line checks first: they need no file.
+  if (!(std::isfinite(options.seconds) && options.seconds > 0.0))
+    throw InputError("command line", "--seconds", "must be a positive finite number of seconds");
+  if (options.decimation < 0) throw InputError("command line", "--decimation", "must be at least 1");
+  if (options.precision != "double" && options.precision != "float")
+    throw InputError("command line", "--precision", "must be double or float, not '" + options.precision + "'");
+  if (options.continuous && options.precisionGiven)
+    throw InputError("command line", "--precision", "does not apply to --continuous (it integrates in double)");
+
+  const Spec spec = loadSpec(specPath);
+  const io::Gains gains = io::readGains(options.gainsPath, spec.n(), spec.m(), spec.p());
+  const int scenario = reference::scenarioIndex(options.scenario.empty() ? spec.firmware.scenario : options.scenario);
+  const double stepsD = std::round(options.seconds * spec.firmware.rateHz);
+  if (stepsD < 1.0 || stepsD > 4294967295.0)
+    throw InputError("command line", "--seconds", "gives " + std::to_string(stepsD) + " steps at the spec's rate; needs 1 .. 2^32-1");
+  const auto steps = static_cast<std::uint32_t>(stepsD);
+  const auto decimation = static_cast<std::uint32_t>(options.decimation > 0 ? options.decimation : spec.firmware.decimation);
+
+  trajectory::Trajectory t;
+  std::string what;
+  if (options.continuous) {
+    reference::ContinuousOptions c;
+    c.scenario = scenario;
+    c.steps = steps;
+    c.decimation = decimation;
+    reference::Dopri5Stats stats;
+    t = reference::runContinuous(spec, gains.K, gains.L, c, &stats);
+    what = "continuous (DOPRI5, rtol = atol = 1e-10, " + std::to_string(stats.accepted) + " steps, " +
+           std::to_string(stats.rejected) + " rejected)";
+  } else {
+    const auto precision = options.precision == "float" ? reference::Precision::Float : reference::Precision::Double;
+    try {
+      const reference::DiscreteReference ref(spec, gains.K, gains.L, precision, options.compiler);
+      t = ref.run(scenario, steps, decimation);
+    } catch (const reference::CompileError& e) {
+      std::cerr << "obsctl: simulate: " << e.what() << "\n";
+      return exit_code::internal;
+    }
+    what = "discrete " + options.precision + " (common/loop, " + spec.firmware.integrator + " at " +
+           std::to_string(static_cast<long>(spec.firmware.rateHz)) + " Hz)";
+  }
+  trajectory::writeCsv(options.csvPath, t);
+  std::cout << "simulate: " << spec.name << ", scenario " << reference::scenarios()[static_cast<std::size_t>(scenario)].name
+            << ", " << steps << " steps, every " << decimation << ": " << t.samples.size() << " rows, " << what << " -> "
+            << options.csvPath << "\n";
+  return exit_code::ok;
+}
+
+}  // namespace obsctl::cli

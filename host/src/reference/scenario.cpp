@@ -1,0 +1,25 @@
+#include "reference/scenario.hpp"
+
+#include "spec/input_error.hpp"
+
+namespace obsctl::reference {
+
+const std::vector<Scenario>& scenarios() {
+  static const std::vector<Scenario> list = {{"clean", 0.0, false, 0.0, 0.0, 10.0},
+                                             {"sine140", 0.10, false, 140.0, 140.0, 10.0},
+                                             {"sine240", 0.30, true, 240.0, 240.0, 10.0},
+                                             {"sweep", 0.45, true, 550.0, 3800.0, 10.0}};
+  return list;
+}
+
+int scenarioIndex(const std::string& name) {
+  const auto& list = scenarios();
+  std::string known;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (list[i].name == name) return static_cast<int>(i);
+    known += (i ? ", " : "") + list[i].name;
+  }
+  throw InputError("command line", "--scenario", "unknown scenario '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace obsctl::reference

@@ -1,0 +1,198 @@
+#include "run/firmware_run.hpp"
+
+#include <algorithm>
+#include <memory>
+
+#include "protocol/obsctl_protocol.h"
+#include "run/sample_rows.hpp"
+#include "run/vcd_writer.hpp"
+#include "simavr/simulator.hpp"
+#include "spec/input_error.hpp"
+
+namespace obsctl::run {
+
+namespace {
+
+constexpr double pingTimeout = 0.5;  // simulated seconds: boot plus one reply, with margin
+
+class Session {
+ public:
+  Session(const FirmwareRunOptions& options, const std::function<void(const CommandReply&)>& onReply)
+      : options_(options), onReply_(onReply) {}
+
+  FirmwareRun run() {
+    loadHeader();
+    sim::SimOptions simOptions;
+    simOptions.keepFrames = false;  // a long run keeps only what it decodes
+    simOptions.keepTxBytes = false;
+    try {
+      sim_ = std::make_unique<sim::Simulator>(options_.elf, simOptions);
+    } catch (const sim::SimError& e) {
+      throw InputError(options_.elf, "", e.what());
+    }
+    end_ = sim_->cyclesFor(options_.seconds);
+    sim_->onFrame([this](const sim::Frame& f) { onFrame(f); });
+    if (options_.tracePins || options_.vcd) setUpPins();
+
+    const auto ping = exchange(parseCommand("ping"), pingTimeout);
+    if (!ping)
+      throw RunFailure(options_.elf + ": no PING reply within " + std::to_string(pingTimeout) +
+                       " s of simulated time: not an obsctl firmware, or it crashed");
+    for (const Command& c : options_.commands) {
+      if (!alive() || sim_->cycle() >= end_) break;
+      exchange(c, options_.replyTimeout);
+    }
+    while (alive() && sim_->cycle() < end_) {
+      sim_->runCycles(std::min(end_ - sim_->cycle(), sim_->cyclesFor(options_.chunkSeconds)));
+      foldPins();
+    }
+    return finish();
+  }
+
+ private:
+  bool alive() const { return sim_->running(); }
+
+  void loadHeader() {
+    std::optional<std::string> path = options_.headerPath;
+    if (!path) path = headerBesideElf(options_.elf);
+    if (path) result_.header = readGainsHeader(*path);
+    if (options_.rateHz) {
+      rate_ = *options_.rateHz;
+    } else if (result_.header && result_.header->integer("OBSCTL_RATE_HZ")) {
+      rate_ = static_cast<double>(*result_.header->integer("OBSCTL_RATE_HZ"));
+    } else {
+      throw InputError(options_.elf, "rate",
+                       "no generated header beside the ELF (gen/obsctl_gains.h) to read the loop rate from: "
+                       "pass --header FILE or --rate HZ");
+    }
+    if (!(rate_ > 0)) throw InputError(path.value_or(options_.elf), "OBSCTL_RATE_HZ", "must be positive");
+  }
+
+  void setUpPins() {
+    std::vector<std::string> vcdNames;
+    std::vector<bool> levels;
+    for (const std::string& pin : options_.pins) {
+      PinSeries series;
+      series.pin = pin;
+      series.label = pin;
+      if (result_.header)
+        for (const PwmChannel& c : result_.header->pwm)
+          if (c.pin == pin) {
+            series.channel = c;
+            series.label = c.signal;
+          }
+      sim::PinTrace* trace = nullptr;
+      try {
+        trace = &sim_->tracePin(pin);
+      } catch (const std::exception& e) {
+        throw InputError("--pins", pin, e.what());
+      }
+      traces_.push_back(trace);
+      filters_.emplace_back(options_.rc, static_cast<double>(sim_->frequency()), options_.outputInterval,
+                            trace->level(), sim_->cycle());
+      vcdNames.push_back(series.channel ? pin + "_" + series.label : pin);
+      levels.push_back(trace->level());
+      result_.pins.push_back(std::move(series));
+    }
+    if (options_.vcd) vcd_ = std::make_unique<VcdWriter>(vcdNames, levels, static_cast<double>(sim_->frequency()));
+  }
+
+  // The edges since the last fold go into the filters and the VCD, then are dropped.
+  void foldPins() {
+    if (traces_.empty()) return;
+    const std::uint64_t now = sim_->cycle();
+    std::vector<const std::vector<sim::Edge>*> edges;
+    for (std::size_t i = 0; i < traces_.size(); ++i) {
+      if (options_.tracePins) filters_[i].advance(traces_[i]->edges(), now);
+      edges.push_back(&traces_[i]->edges());
+    }
+    if (vcd_) vcd_->add(edges);
+    for (sim::PinTrace* t : traces_) t->clear(now);
+  }
+
+  void onFrame(const sim::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_SAMPLE) {
+      if (rows_)
+        rows_->add(f);
+      else
+        early_.push_back(f);  // an AUTOSTART firmware streams before the PING reply
+    } else if (isReply(f.type)) {
+      replies_.push_back(f);
+    }
+  }
+
+  // Sends one command and runs until its reply or the timeout; reports it either way.
+  std::optional<sim::Frame> exchange(const Command& c, double timeout) {
+    const std::uint16_t seq = sim_->sendCommand(c.type, c.payload);
+    std::optional<sim::Frame> reply;
+    const auto answered = [&] {
+      for (const sim::Frame& f : replies_)
+        if (answeredSeq(f) == seq) reply = f;
+      replies_.clear();
+      return reply.has_value();
+    };
+    const std::uint64_t budget = std::min(end_ > sim_->cycle() ? end_ - sim_->cycle() : 0, sim_->cyclesFor(timeout));
+    if (budget > 0) sim_->runUntil(answered, budget);
+    answered();
+    foldPins();
+    if (c.type == OBSCTL_PROTO_MSG_PING && reply && !rows_) startRows(*reply);
+    CommandReply r{c.text, sim_->seconds(), reply ? std::optional<std::string>(describeReply(*reply)) : std::nullopt};
+    if (onReply_) onReply_(r);
+    result_.replies.push_back(std::move(r));
+    return reply;
+  }
+
+  void startRows(const sim::Frame& pingReply) {
+    const auto dims = dimsFromPingReply(pingReply);
+    if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
+    if (result_.header) {
+      const GainsHeader& h = *result_.header;
+      const std::pair<const char*, int> checks[] = {{"OBSCTL_N", dims->n}, {"OBSCTL_M", dims->m}, {"OBSCTL_P", dims->p}};
+      for (const auto& [name, fw] : checks)
+        if (h.integer(name) && *h.integer(name) != fw)
+          throw InputError(h.path, name,
+                           std::to_string(*h.integer(name)) + " but the firmware's PING reply says " +
+                               std::to_string(fw) + ": the header is not this ELF's");
+    }
+    rows_.emplace(*dims, rate_);
+    for (const sim::Frame& f : early_) rows_->add(f);
+    early_.clear();
+  }
+
+  FirmwareRun finish() {
+    foldPins();
+    if (rows_) result_.trajectory = rows_->trajectory();
+    result_.summary = summarize(sim_->frameStats(), result_.trajectory);
+    result_.summary.simulatedSeconds = sim_->seconds();
+    result_.summary.wallSeconds = sim_->totalWallSeconds();
+    result_.summary.simulatedMHz = sim_->simulatedMHz();
+    result_.summary.crashed = !sim_->running();
+    if (sim_->crashed()) result_.summary.stopReason = "crashed";
+    else if (sim_->done()) result_.summary.stopReason = "done (SLEEP with interrupts off)";
+    for (std::size_t i = 0; i < filters_.size(); ++i) result_.pins[i].points = filters_[i].points();
+    if (vcd_) result_.vcd = vcd_->finish(sim_->cycle());
+    return std::move(result_);
+  }
+
+  const FirmwareRunOptions& options_;
+  const std::function<void(const CommandReply&)>& onReply_;
+  std::unique_ptr<sim::Simulator> sim_;
+  std::uint64_t end_ = 0;
+  double rate_ = 0.0;
+  std::optional<SampleRows> rows_;
+  std::vector<sim::Frame> early_;
+  std::vector<sim::Frame> replies_;
+  std::vector<sim::PinTrace*> traces_;
+  std::vector<RcFilter> filters_;
+  std::unique_ptr<VcdWriter> vcd_;
+  FirmwareRun result_;
+};
+
+}  // namespace
+
+FirmwareRun runFirmware(const FirmwareRunOptions& options, const std::function<void(const CommandReply&)>& onReply) {
+  Session session(options, onReply);
+  return session.run();
+}
+
+}  // namespace obsctl::run

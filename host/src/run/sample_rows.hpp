@@ -1,0 +1,44 @@
+// SAMPLE frames -> trajectory rows. The layout comes from the PING reply's n, m, p (the
+// firmware's own word for it), the unpacking from common/protocol. The frame's 16-bit seq,
+// overruns and drops are extended to 32 bits by the modular difference between
+// consecutive samples, as the protocol intends.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "protocol/obsctl_protocol.h"
+#include "simavr/frame_decoder.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace obsctl::run {
+
+class SampleRows {
+ public:
+  // rateHz turns the step index into t = step / rate.
+  SampleRows(const obsctl_proto_dims_t& dims, double rateHz);
+
+  // Appends the row of one SAMPLE frame; throws std::runtime_error when the frame is not a
+  // SAMPLE of these dimensions (a firmware or protocol bug, the CRC having passed).
+  const trajectory::Sample& add(const sim::Frame& frame);
+
+  const trajectory::Trajectory& trajectory() const { return trajectory_; }
+
+ private:
+  // A 16-bit counter's running 32-bit total.
+  struct Extended {
+    std::optional<std::uint16_t> last;
+    std::uint32_t total = 0;
+    std::uint32_t update(std::uint16_t low);
+  };
+
+  obsctl_proto_dims_t dims_;
+  double rate_;
+  trajectory::Trajectory trajectory_;
+  Extended seq_, overruns_, drops_;
+};
+
+// The dimensions a PING_REPLY announces; nullopt for any other frame.
+std::optional<obsctl_proto_dims_t> dimsFromPingReply(const sim::Frame& frame);
+
+}  // namespace obsctl::run

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include "protocol/obsctl_protocol.h"
+#include "run/commands.hpp"
+#include "run/pins_csv.hpp"
+#include "run/sample_rows.hpp"
+#include "spec/input_error.hpp"
+
+namespace obsctl::run {
+namespace {
+
+TEST(Commands, NamesAndArguments) {
+  EXPECT_EQ(parseCommand("start").type, OBSCTL_PROTO_MSG_START);
+  EXPECT_EQ(parseCommand("STOP").type, OBSCTL_PROTO_MSG_STOP);
+  EXPECT_EQ(parseCommand("reset").type, OBSCTL_PROTO_MSG_RESET);
+  EXPECT_EQ(parseCommand("ping").type, OBSCTL_PROTO_MSG_PING);
+  EXPECT_EQ(parseCommand("status").type, OBSCTL_PROTO_MSG_STATUS);
+  const Command s = parseCommand("scenario=2");
+  EXPECT_EQ(s.type, OBSCTL_PROTO_MSG_SET_SCENARIO);
+  EXPECT_EQ(s.payload, std::vector<std::uint8_t>{2});
+  EXPECT_EQ(parseCommand("scenario=sweep").payload, std::vector<std::uint8_t>{3});
+  const Command d = parseCommand("decimation=300");
+  EXPECT_EQ(d.type, OBSCTL_PROTO_MSG_SET_DECIMATION);
+  EXPECT_EQ(d.payload, (std::vector<std::uint8_t>{44, 1}));
+  for (const char* bad : {"go", "start=1", "scenario=loud", "decimation=-1", "decimation=70000", "decimation="})
+    EXPECT_THROW(parseCommand(bad), InputError) << bad;
+}
+
+sim::Frame frameOf(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
+  sim::Frame f;
+  f.type = type;
+  f.seq = 9;
+  f.payload = payload;
+  return f;
+}
+
+TEST(Commands, RepliesAreDescribed) {
+  EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0})), "ACK");
+  EXPECT_EQ(answeredSeq(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 1})), 261);
+  EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_NAK, {5, 1, 0, OBSCTL_PROTO_NAK_BAD_ARGUMENT})), "NAK BAD_ARGUMENT");
+}
+
+TEST(SampleRows, CountersAreExtendedAcrossWraps) {
+  const obsctl_proto_dims_t dims{1, 1, 1};
+  SampleRows rows(dims, 1000.0);
+  const std::uint16_t overruns[] = {65534, 65535, 1};
+  for (int i = 0; i < 3; ++i) {
+    float x = 0.5f, xh = -0.5f, u = 0.25f, y = 1.0f / 3.0f;
+    obsctl_proto_sample_t s{static_cast<std::uint32_t>(10 * i), &x, &xh, &u, &y, 1234, overruns[i], 0};
+    std::uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
+    std::size_t len = 0;
+    ASSERT_EQ(obsctl_proto_encode_sample(static_cast<std::uint16_t>(65535 + i), &dims, &s, wire, sizeof wire, &len),
+              OBSCTL_PROTO_OK);
+    std::uint8_t buf[OBSCTL_PROTO_MAX_FRAME_BYTES];
+    obsctl_proto_frame_t view{};
+    ASSERT_EQ(obsctl_proto_decode_wire(wire, len, buf, sizeof buf, &view), OBSCTL_PROTO_OK);
+    sim::Frame f;
+    f.type = view.type;
+    f.seq = view.seq;
+    f.payload.assign(view.payload, view.payload + view.payload_len);
+    rows.add(f);
+  }
+  const auto& t = rows.trajectory().samples;
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0].overruns, 65534u);
+  EXPECT_EQ(t[2].overruns, 65537u);
+  EXPECT_EQ(t[2].seq, 65537u);
+  EXPECT_EQ(t[1].t, 0.01);
+  EXPECT_EQ(t[1].y[0], static_cast<double>(1.0f / 3.0f));
+}
+
+TEST(PinsCsv, DutyMapsBackToTheSignal) {
+  const PwmChannel c{"D6", "x1", -1.0, 1.0};
+  EXPECT_EQ(signalFromDuty(c, 0.0), -1.0);
+  EXPECT_EQ(signalFromDuty(c, 1.0), 1.0);         // OCR 255: 256 of 256 counts high
+  EXPECT_EQ(signalFromDuty(c, 128.0 / 256), 127.0 / 255 * 2 - 1);
+}
+
+}  // namespace
+}  // namespace obsctl::run
