@@ -6,40 +6,94 @@
 namespace obsctl::pipeline {
 namespace {
 
-// True when every failure is a vertex whose block was proven negative definite, only with
-// too small a relative margin.
-bool onlyMarginShort(const verify::Certificate& cert) {
-  if (cert.certified || cert.vertices.empty()) return false;
-  for (const auto& v : cert.vertices)
-    if (!v.ok && v.margin <= 0.0) return false;
-  return cert.failures.size() == static_cast<std::size_t>(std::count_if(
-                                      cert.vertices.begin(), cert.vertices.end(), [](const auto& v) { return !v.ok; }));
+// The margin, in the original coordinates, that meets the relative target with room to
+// spare: the target times the largest vertex block. 0 when the certificate already holds.
+double marginFor(const verify::Certificate& cert, double verifyMargin) {
+  if (cert.certified) return 0.0;
+  double size = 0.0;
+  for (const auto& v : cert.vertices) size = std::max(size, v.size);
+  return 10.0 * verifyMargin * size;
+}
+
+void certify(DesignRun& run, const Spec& spec, const Polytope& poly) {
+  const verify::CostTerms cost{run.design.cost.M, run.design.cost.Mplus, spec.design.decayRate};
+  run.augmented = verify::certifyAugmented(poly, cost, run.design.K, run.design.L, run.design.Pc, run.design.P0,
+                                           spec.design.verifyMargin);
+  run.controller = verify::certifyController(poly, cost, run.design.K, run.design.PcStateFeedback,
+                                             spec.design.verifyMargin);
+}
+
+// Certifies; when a certificate falls short, re-centres its Lyapunov matrices for the same
+// gains (synth::centreLyapunov) with a few size bounds, and keeps, for each of the two
+// certificates, whichever candidate the exact check proves with the larger margin.
+void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                     const solver::SdpOptions& options) {
+  certify(run, spec, poly);
+  const double before[2] = {run.controller.minRelativeMargin, run.augmented.minRelativeMargin};
+  for (const double factor : {1.0, 10.0, 100.0}) {
+    if (run.augmented.certified && run.controller.certified) break;
+    DesignRun candidate = run;
+    std::string note;
+    if (!synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified, factor,
+                               solver, options, note))
+      continue;
+    certify(candidate, spec, poly);
+    if (candidate.controller.minRelativeMargin > run.controller.minRelativeMargin) {
+      run.design.PcStateFeedback = candidate.design.PcStateFeedback;
+      run.controller = candidate.controller;
+    }
+    if (candidate.augmented.minRelativeMargin > run.augmented.minRelativeMargin) {
+      run.design.Pc = candidate.design.Pc;
+      run.design.P0 = candidate.design.P0;
+      run.design.costBound = candidate.design.costBound;
+      run.augmented = candidate.augmented;
+    }
+  }
+  if (before[0] != run.controller.minRelativeMargin || before[1] != run.augmented.minRelativeMargin) {
+    std::ostringstream line;
+    line << "relative margins " << before[0] << " (state feedback) and " << before[1]
+         << " (augmented) below verify_margin " << spec.design.verifyMargin
+         << ": Lyapunov matrices re-centred for the same gains, now " << run.controller.minRelativeMargin << " and "
+         << run.augmented.minRelativeMargin;
+    run.notes.push_back(line.str());
+  }
 }
 
 }  // namespace
 
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options) {
-  Spec current = spec;
   DesignRun run;
-  for (int attempt = 0;; ++attempt) {
-    run.strictnessUsed = current.design.strictness;
-    run.design = synth::synthesize(current, poly, solver, options);
-    if (!run.design.solved()) return run;
-    const verify::CostTerms cost{run.design.cost.M, run.design.cost.Mplus, spec.design.decayRate};
-    run.augmented = verify::certifyAugmented(poly, cost, run.design.K, run.design.L, run.design.Pc, run.design.P0,
-                                             spec.design.verifyMargin);
-    run.controller = verify::certifyController(poly, cost, run.design.K, run.design.PcStateFeedback,
-                                               spec.design.verifyMargin);
-    if (run.augmented.certified || attempt == 3 || !onlyMarginShort(run.augmented)) return run;
-    const double achieved = std::max(run.augmented.minRelativeMargin, 1e-30);
-    const double factor = std::min(1e4, 10.0 * spec.design.verifyMargin / achieved);
+  run.strictnessUsed = spec.design.strictness;
+  run.design = synth::synthesize(spec, poly, solver, options);
+  if (!run.design.solved()) return run;
+  certifyOrCentre(run, spec, poly, solver, options);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (run.augmented.certified && run.controller.certified) return run;
+    // Margins only grow: a step that certified keeps the margin it certified with.
+    synth::Margins margins = run.design.margins;
+    margins.controller = std::max(margins.controller, marginFor(run.controller, spec.design.verifyMargin));
+    margins.augmented = std::max(margins.augmented, marginFor(run.augmented, spec.design.verifyMargin));
+    if (margins.controller == run.design.margins.controller && margins.augmented == run.design.margins.augmented)
+      return run;
+    DesignRun next = run;
+    next.design = synth::synthesize(spec, poly, solver, options, margins);
     std::ostringstream note;
-    note << "relative margin " << achieved << " below verify_margin " << spec.design.verifyMargin
-         << ": strictness raised from " << current.design.strictness << " to " << current.design.strictness * factor;
-    run.notes.push_back(note.str());
-    current.design.strictness *= factor;
+    note << "relative margins " << run.controller.minRelativeMargin << " (state feedback) and "
+         << run.augmented.minRelativeMargin << " (augmented) against verify_margin " << spec.design.verifyMargin
+         << ": solved again with margins " << margins.controller << " and " << margins.augmented
+         << " in the original coordinates";
+    if (!next.design.solved()) {
+      note << ", which failed (" << next.design.step1.solve.message << " / " << next.design.step2.solve.message
+           << "); the previous design is kept";
+      run.notes.push_back(note.str());
+      return run;
+    }
+    next.notes.push_back(note.str());
+    certifyOrCentre(next, spec, poly, solver, options);
+    run = std::move(next);
   }
+  return run;
 }
 
 }  // namespace obsctl::pipeline

@@ -16,15 +16,20 @@ struct DesignRun {
   synth::Synthesis design;
   verify::Certificate augmented;   // the claim that matters: the closed loop with the observer
   verify::Certificate controller;  // state feedback alone, with step 1's W^-1
-  double strictnessUsed = 0.0;     // eps of the last solve
+  double strictnessUsed = 0.0;     // eps of the solves (the spec's)
   std::vector<std::string> notes;  // what was retried and why
   bool certified() const { return design.solved() && augmented.certified; }
 };
 
-// A solver meets "<= -eps I" with a margin of about eps, absolute; the exact check asks for
-// a margin relative to each block's size. When a solve succeeds but only that relative
-// margin falls short, the solve is repeated with eps raised in proportion (at most three
-// times): the LMI is then genuinely stricter, and nothing in the check is relaxed.
+// A solver meets "<= -eps I" with a margin of about eps, absolute and in its own (scaled)
+// coordinates; the exact check asks for a margin relative to each block's size in the
+// original coordinates, and a scaled solve's eps maps back to something arbitrarily small.
+// So when a solve succeeds but a certificate falls short, the design is solved again with
+// an explicit margin in the original coordinates (synth::Margins): 10 * verify_margin
+// times the largest vertex block of the previous solution, for each step that fell short
+// (at most three times). The LMI is then genuinely stricter, and nothing in the check is
+// relaxed; the spec's eps is never raised (raising it in solver coordinates made the
+// scaled problem infeasible). A stricter solve that fails keeps the previous design.
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options);
 

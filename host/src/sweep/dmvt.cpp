@@ -9,18 +9,18 @@ namespace obsctl::sweep {
 namespace {
 
 // A solver's infeasibility certificate proves the LMI it was given empty. It is genuine
-// for the design only when that LMI is the spec's own: after designAndCertify raised the
-// strictness to get a larger margin, it proves only that no stricter solution exists.
-void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const Spec& spec, double strictnessUsed) {
+// for the design only when that LMI is the spec's own: after designAndCertify added margins
+// for the exact check, it proves only that no stricter solution exists.
+void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const synth::Margins& margins) {
   const solver::SdpResult& r = step.solve;
   std::ostringstream why;
-  if (r.status == solver::SdpStatus::Infeasible && strictnessUsed == spec.design.strictness) {
+  if (r.status == solver::SdpStatus::Infeasible && !margins.any()) {
     out.verdict = Verdict::Infeasible;
     why << "solver certificate of infeasibility (with the spec's gain bounds): " << r.message;
   } else if (r.status == solver::SdpStatus::Infeasible) {
     out.verdict = Verdict::NotProven;
-    why << "infeasible only at the strictness raised to " << strictnessUsed
-        << " for the exact check's margin, not a proof for the spec's LMI: " << r.message;
+    why << "infeasible only with the margins " << margins.controller << " / " << margins.augmented
+        << " added for the exact check, not a proof for the spec's LMI: " << r.message;
   } else {
     out.verdict = Verdict::NumericalFailure;
     why << "no conclusion: " << solver::toString(r.status) << ": " << r.message;
@@ -48,9 +48,11 @@ void certifyStep1Alone(MethodOutcome& out, const Spec& spec, const Polytope& pol
   const synth::DesignData original = synth::makeDesignData(used, poly, run.design.cost);
   const synth::Scaling scaling = synth::Scaling::balance(poly);
   const bool scaled = run.design.step1.scaled;
-  const synth::ControllerSolution c = synth::solveController(scaled ? scaling.apply(original) : original, solver, options);
+  synth::DesignData data = scaled ? scaling.apply(original) : original;
+  data.margin = run.design.margins.controller;
+  const synth::ControllerSolution c = synth::solveController(data, solver, options);
   if (!c.outcome.ok()) {
-    classifyFailure(out, c.outcome, spec, run.strictnessUsed);
+    classifyFailure(out, c.outcome, run.design.margins);
     return;
   }
   const Eigen::MatrixXd K = scaled ? scaling.gainKBack(c.K) : c.K;
@@ -74,7 +76,7 @@ DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSol
   out.step1.status = solver::toString(d.step1.solve.status);
   out.step1.scaled = d.step1.scaled;
   if (!d.step1.ok()) {
-    classifyFailure(out.step1, d.step1, spec, run.strictnessUsed);
+    classifyFailure(out.step1, d.step1, d.margins);
     out.step2.verdict = Verdict::NotRun;
     out.step2.reason = "needs K from step 1";
     return out;
@@ -83,7 +85,7 @@ DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSol
   out.step2.scaled = d.step2.scaled;
   if (!d.solved()) {
     certifyStep1Alone(out.step1, spec, poly, run, solver, options);
-    classifyFailure(out.step2, d.step2, spec, run.strictnessUsed);
+    classifyFailure(out.step2, d.step2, d.margins);
     return out;
   }
   out.step1.normK = out.step2.normK = d.K.operatorNorm();

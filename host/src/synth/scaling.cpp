@@ -92,6 +92,7 @@ DesignData Scaling::apply(const DesignData& o) const {
   s.x0 = Dinv * o.x0;
   s.e0 = Dinv * o.e0;
   s.mu = o.mu * tau;
+  s.metric = tau * d.cwiseProduct(d).cwiseProduct(o.metric.size() ? o.metric : Eigen::VectorXd::Ones(n));
   // ||K|| <= ||Ks|| / min(d) and ||L|| <= max(d) ||Ls|| / tau: bounds that imply the
   // user's bounds in the original coordinates.
   s.maxGainK = o.maxGainK * d.minCoeff();
@@ -106,5 +107,6 @@ Eigen::MatrixXd Scaling::lyapunovBack(const Eigen::MatrixXd& ps) const {
   return Dinv * ps * Dinv;
 }
 Eigen::MatrixXd Scaling::gainKForward(const Eigen::MatrixXd& k) const { return k * d.asDiagonal(); }
+Eigen::MatrixXd Scaling::gainLForward(const Eigen::MatrixXd& l) const { return tau * d.cwiseInverse().asDiagonal() * l; }
 
 }  // namespace obsctl::synth

@@ -18,6 +18,14 @@ struct DesignData {
   double maxGainK = 0.0;
   double maxGainL = 0.0;
   double eps = 0.0;
+  // Strictness in the ORIGINAL coordinates: every vertex block, mapped back, must be
+  // <= -margin I. The exact check asks for a margin relative to the original block, and a
+  // solver-coordinate eps maps back through D^-1 (.) D^-1 / tau to something arbitrarily
+  // small; so the solver is given "block_s + margin diag(metric) <= 0" with
+  // metric = tau d.^2, which is exactly "original block <= -margin I" (block_o = block_s
+  // mapped back). metric is all ones in unscaled data.
+  double margin = 0.0;
+  Eigen::VectorXd metric;
 };
 
 struct Scaling {
@@ -33,6 +41,7 @@ struct Scaling {
   Eigen::MatrixXd gainLBack(const Eigen::MatrixXd& ls) const;       // L = D Ls / tau
   Eigen::MatrixXd lyapunovBack(const Eigen::MatrixXd& ps) const;    // P = D^-1 Ps D^-1
   Eigen::MatrixXd gainKForward(const Eigen::MatrixXd& k) const;     // Ks = K D
+  Eigen::MatrixXd gainLForward(const Eigen::MatrixXd& l) const;     // Ls = tau D^-1 L
 };
 
 }  // namespace obsctl::synth

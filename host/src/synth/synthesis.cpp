@@ -2,6 +2,9 @@
 
 #include "lmi/lmi_builder.hpp"
 
+#include <sstream>
+#include <vector>
+
 namespace obsctl::synth {
 namespace {
 
@@ -79,6 +82,16 @@ MatrixXd augmentedBlock(const MatrixXd& Pc, const MatrixXd& P0, const MatrixXd& 
   return blk + Qt;
 }
 
+// margin diag(metric, metric): step 2's block plus this <= 0 is the augmented block in the
+// original coordinates <= -margin I (see DesignData::margin).
+MatrixXd marginMatrix(const DesignData& data) {
+  const Eigen::Index n = data.poly.A.rows();
+  if (data.margin <= 0.0) return MatrixXd::Zero(2 * n, 2 * n);
+  Eigen::VectorXd diag(2 * n);
+  diag << data.metric, data.metric;
+  return data.margin * MatrixXd(diag.asDiagonal());
+}
+
 }  // namespace
 
 ControllerSolution solveController(const DesignData& data, const solver::SdpSolver& solver,
@@ -106,8 +119,21 @@ ControllerSolution solveController(const DesignData& data, const solver::SdpSolv
           MatrixXd zc(n + m, n);
           zc << w, -yk;
           const MatrixXd fz = F * zc;
-          MatrixXd blk(n + r, n + r);
-          blk << he(Av * w - poly.B * yk) + 2 * data.mu * w, fz.transpose(), fz, -eye(r);
+          // With a margin, a third row/column [G W, 0, -I] adds margin W diag(metric) W to
+          // the Schur complement: W^-1 (that) W^-1 = margin diag(metric), i.e. the state-feedback
+          // block in the original coordinates is <= -margin I (see DesignData::margin).
+          const Eigen::Index extra = data.margin > 0.0 ? n : 0;
+          MatrixXd blk = MatrixXd::Zero(n + r + extra, n + r + extra);
+          blk.topLeftCorner(n, n) = he(Av * w - poly.B * yk) + 2 * data.mu * w;
+          blk.block(n, 0, r, n) = fz;
+          blk.block(0, n, n, r) = fz.transpose();
+          blk.block(n, n, r, r) = -eye(r);
+          if (extra > 0) {
+            const MatrixXd gw = (data.margin * data.metric).cwiseSqrt().asDiagonal() * w;
+            blk.block(n + r, 0, n, n) = gw;
+            blk.block(0, n + r, n, n) = gw.transpose();
+            blk.block(n + r, n + r, n, n) = -eye(n);
+          }
           return blk;
         },
         data.eps);
@@ -158,7 +184,7 @@ ObserverSolution solveObserver(const DesignData& data, const MatrixXd& K, const 
           const MatrixXd pc = Variables::value(y, Pc);
           const MatrixXd p0 = Variables::value(y, P0);
           const MatrixXd z = Variables::value(y, Z);
-          return augmentedBlock(pc, p0, pc * Acl, pc * BK, p0 * Ao - z * G, Qt, data.mu);
+          return MatrixXd(augmentedBlock(pc, p0, pc * Acl, pc * BK, p0 * Ao - z * G, Qt, data.mu) + marginMatrix(data));
         },
         data.eps);
   });
@@ -269,6 +295,145 @@ LyapunovSearch findObserverLyapunov(const DesignData& data, const MatrixXd& L, c
   return out;
 }
 
+namespace {
+
+// Largest |eigenvalue| of the vertex blocks in the original coordinates (double: it only
+// sizes a constraint, the exact check is elsewhere).
+double largestBlock(const std::vector<MatrixXd>& blocks) {
+  double out = 0.0;
+  for (const MatrixXd& b : blocks)
+    out = std::max(out, Eigen::SelfAdjointEigenSolver<MatrixXd>(0.5 * (b + b.transpose()), Eigen::EigenvaluesOnly)
+                            .eigenvalues()
+                            .cwiseAbs()
+                            .maxCoeff());
+  return out;
+}
+
+std::vector<MatrixXd> controllerBlocks(const DesignData& data, const MatrixXd& K, const MatrixXd& Pc) {
+  const Eigen::Index n = data.poly.A.rows();
+  MatrixXd ik(n + K.rows(), n);
+  ik << eye(n), -K;
+  const MatrixXd cross = ik.transpose() * data.Mplus * ik;
+  std::vector<MatrixXd> out;
+  for (int mask = 0; mask < data.poly.fVertexCount(); ++mask)
+    out.push_back(he(Pc * (data.poly.vertexA(static_cast<unsigned>(mask)) - data.poly.B * K)) + 2 * data.mu * Pc + cross);
+  return out;
+}
+
+std::vector<MatrixXd> augmentedBlocks(const DesignData& data, const MatrixXd& K, const MatrixXd& L, const MatrixXd& Pc,
+                                      const MatrixXd& P0) {
+  const FixedController fixed = fixedController(data, K);
+  std::vector<MatrixXd> out;
+  forEachAugmentedVertex(data.poly, [&](const MatrixXd& Ac, const MatrixXd& Ao, const MatrixXd& G) {
+    out.push_back(augmentedBlock(Pc, P0, Pc * (Ac - fixed.BK), Pc * fixed.BK, P0 * (Ao - L * G), fixed.Qt, data.mu));
+  });
+  return out;
+}
+
+MatrixXd metricMatrix(const DesignData& data, int copies) {
+  Eigen::VectorXd diag(copies * data.metric.size());
+  for (int k = 0; k < copies; ++k) diag.segment(k * data.metric.size(), data.metric.size()) = data.metric;
+  return diag.asDiagonal();
+}
+
+}  // namespace
+
+// With the gains fixed every vertex block is affine in the Lyapunov matrices, so both
+// bounds below are LMIs: maximise c subject to -size I <= block <= -c I in the original
+// coordinates (metric = the map from solver coordinates, see DesignData::margin). A
+// cost-optimal solve sits on the boundary (margin ~ eps, absolute, in solver coordinates);
+// this moves the certificate to the centre for the same K and L, which is what the exact
+// check's relative margin (c / ||block||_F >= c / (sqrt(dim) size)) measures.
+LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& K, double size,
+                                        const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  const Eigen::Index n = data.poly.A.rows();
+  Variables v;
+  const auto Pc = v.symmetric(static_cast<int>(n));
+  const auto c = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  const MatrixXd metric = metricMatrix(data, 1);
+  const DesignData* d = &data;
+  for (int mask = 0; mask < data.poly.fVertexCount(); ++mask) {
+    const auto block = [d, K, Pc, mask](const VectorXd& y) {
+      return controllerBlocks(*d, K, Variables::value(y, Pc))[static_cast<std::size_t>(mask)];
+    };
+    lmi.requireNegativeDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + Variables::value(y, c) * metric); },
+                                0.0);
+    lmi.requirePositiveDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + size * metric); }, 0.0);
+  }
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
+  LyapunovSearch out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) out.P = Variables::value(out.outcome.solve.y, Pc);
+  return out;
+}
+
+ObserverSolution centreAugmentedLyapunov(const DesignData& data, const MatrixXd& K, const MatrixXd& L, double size,
+                                         const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  const Eigen::Index n = data.poly.A.rows();
+  Variables v;
+  const auto Pc = v.symmetric(static_cast<int>(n));
+  const auto P0 = v.symmetric(static_cast<int>(n));
+  const auto c = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  const MatrixXd metric = metricMatrix(data, 2);
+  const DesignData* d = &data;
+  const std::size_t count = augmentedBlocks(data, K, L, eye(n), eye(n)).size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto block = [d, K, L, Pc, P0, k](const VectorXd& y) {
+      return augmentedBlocks(*d, K, L, Variables::value(y, Pc), Variables::value(y, P0))[k];
+    };
+    lmi.requireNegativeDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + Variables::value(y, c) * metric); },
+                                0.0);
+    lmi.requirePositiveDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + size * metric); }, 0.0);
+  }
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
+  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
+  ObserverSolution out;
+  out.outcome = run(lmi, solver, options);
+  if (out.outcome.ok()) {
+    out.Pc = Variables::value(out.outcome.solve.y, Pc);
+    out.P0 = Variables::value(out.outcome.solve.y, P0);
+    out.L = L;
+  }
+  return out;
+}
+
+bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool augmented, double sizeFactor,
+                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note) {
+  const DesignData original = makeDesignData(spec, design.poly, design.cost);
+  const DesignData data = design.scaled ? design.scaling.apply(original) : original;
+  const MatrixXd Ks = design.scaled ? design.scaling.gainKForward(design.K) : design.K;
+  const MatrixXd Ls = design.scaled ? design.scaling.gainLForward(design.L) : design.L;
+  const auto back = [&](const MatrixXd& p) { return design.scaled ? design.scaling.lyapunovBack(p) : p; };
+  std::ostringstream out;
+  bool changed = false;
+  if (controller) {
+    const double size = sizeFactor * largestBlock(controllerBlocks(original, design.K, design.PcStateFeedback));
+    const LyapunovSearch c = centreControllerLyapunov(data, Ks, size, solver, options);
+    out << "state feedback: " << solver::toString(c.outcome.solve.status);
+    if (c.outcome.ok()) {
+      design.PcStateFeedback = back(c.P);
+      changed = true;
+    }
+  }
+  if (augmented) {
+    const double size = sizeFactor * largestBlock(augmentedBlocks(original, design.K, design.L, design.Pc, design.P0));
+    const ObserverSolution o = centreAugmentedLyapunov(data, Ks, Ls, size, solver, options);
+    out << (controller ? "; " : "") << "augmented: " << solver::toString(o.outcome.solve.status);
+    if (o.outcome.ok()) {
+      design.Pc = back(o.Pc);
+      design.P0 = back(o.P0);
+      design.costBound = original.x0.dot(design.Pc * original.x0) + original.e0.dot(design.P0 * original.e0);
+      changed = true;
+    }
+  }
+  note = out.str();
+  return changed;
+}
+
 DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeight& cost) {
   DesignData d;
   d.poly = poly;
@@ -279,12 +444,14 @@ DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeig
   d.maxGainK = spec.design.maxGainK;
   d.maxGainL = spec.design.maxGainL;
   d.eps = spec.design.strictness;
+  d.metric = Eigen::VectorXd::Ones(poly.A.rows());
   return d;
 }
 
 Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
-                     const solver::SdpOptions& options) {
+                     const solver::SdpOptions& options, const Margins& margins) {
   Synthesis out;
+  out.margins = margins;
   out.poly = poly;
   out.cost = makeCostWeight(spec.design);
   const DesignData original = makeDesignData(spec, poly, out.cost);
@@ -297,8 +464,10 @@ Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSo
 
   for (int attempt = 0; attempt < 2; ++attempt) {
     const Scaling scaling = scale ? Scaling::balance(poly) : out.scaling;
-    const DesignData data = scale ? scaling.apply(original) : original;
+    DesignData data = scale ? scaling.apply(original) : original;
+    data.margin = margins.controller;
     const ControllerSolution c = solveController(data, solver, options);
+    data.margin = margins.augmented;
     out.step1 = c.outcome;
     out.step1.scaled = scale;
     out.step2 = StepOutcome{};

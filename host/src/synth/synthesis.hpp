@@ -53,12 +53,22 @@ LyapunovSearch findControllerLyapunov(const DesignData& data, const Eigen::Matri
 LyapunovSearch findObserverLyapunov(const DesignData& data, const Eigen::MatrixXd& L, const solver::SdpSolver& solver,
                                     const solver::SdpOptions& options);
 
+// Margins each step's vertex blocks must have in the ORIGINAL coordinates ("<= -margin I",
+// absolute), whatever scaling the solve uses; 0 = only the solver-coordinate strictness eps.
+// designAndCertify sets them from the exact check's relative target (pipeline/design_run.hpp).
+struct Margins {
+  double controller = 0.0;  // step 1: the state-feedback block with Pc = W^-1
+  double augmented = 0.0;   // step 2: the augmented block
+  bool any() const { return controller > 0.0 || augmented > 0.0; }
+};
+
 struct Synthesis {
   Polytope poly;  // original coordinates
   CostWeight cost;
   Scaling scaling;
   bool scaled = false;
   std::string scalingReason;
+  Margins margins;
   StepOutcome step1, step2;
   Eigen::MatrixXd K, L, Pc, P0;  // original coordinates
   Eigen::MatrixXd PcStateFeedback;  // W^-1 of step 1, original coordinates
@@ -71,6 +81,15 @@ DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeig
 // Runs both steps; with scaling "auto" it scales when the data are badly conditioned or
 // when an unscaled step fails. Does not certify: see verify/certificate.hpp.
 Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
-                     const solver::SdpOptions& options);
+                     const solver::SdpOptions& options, const Margins& margins = {});
+
+// The design's Lyapunov matrices re-centred for its own gains (K, L unchanged): maximise
+// the margin c of -size I <= block <= -c I in the original coordinates, where size is
+// sizeFactor times the largest block of the current certificate (a factor > 1 lets the
+// Lyapunov part outgrow the fixed cost term). Replaces PcStateFeedback (controller) and
+// Pc, P0 and costBound (augmented) when the search succeeds; returns whether anything
+// changed. The caller decides, by the exact check, whether the result is better.
+bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool augmented, double sizeFactor,
+                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note);
 
 }  // namespace obsctl::synth

@@ -54,6 +54,7 @@ double frobenius(const Q& s) {
 void judge(VertexReport& r, const Q& block, double required, Certificate& cert) {
   r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
   const double scale = std::max(frobenius(block), std::numeric_limits<double>::min());
+  r.size = scale;
   r.margin = provenNegativeMargin(block, -r.largestEigenvalue);
   r.relativeMargin = r.margin >= 0.0 ? r.margin / scale : -1.0;
   r.ok = r.relativeMargin >= required;

@@ -19,6 +19,7 @@ struct VertexReport {
   double largestEigenvalue = 0.0;  // of the block that must be negative definite (estimate)
   double margin = -1.0;            // proven: block <= -margin I; negative when not proven
   double relativeMargin = -1.0;    // margin / ||block||_F
+  double size = 0.0;               // ||block||_F (estimate): the scale the margin is relative to
   bool ok = false;
 };
 

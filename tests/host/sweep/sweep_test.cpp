@@ -30,9 +30,11 @@ std::map<std::string, std::string> pattern(const SweepPoint& p) {
 }
 
 // Table I's pattern for every method whose outcome is settled. DESIGN.md expects DMVT C
-// at every gamma; obsctl does not reach that yet from gamma = 333 up (the solve with the
-// spec's cost objective is not proven), so those cells are only required never to claim an
-// infeasibility they cannot prove.
+// at every gamma; obsctl reaches it up to gamma = 3330 (and step 1 at 33300) by re-centring
+// the Lyapunov matrices and, where that is not enough, solving again with a margin in the
+// original coordinates (pipeline/design_run.hpp). At 333300 the cost-optimal gains are
+// still not proven, so that cell is only required never to claim an infeasibility it
+// cannot prove.
 TEST(Sweep, TableOnePattern) {
   const SweepResult& r = ciSweep();
   ASSERT_EQ(r.points.size(), 3u);
@@ -43,6 +45,8 @@ TEST(Sweep, TableOnePattern) {
   // gamma = 333: the classical baselines are past both analytic limits; the S-procedure
   // certifies.
   const auto mid = pattern(r.points[1]);
+  EXPECT_EQ(mid.at("dmvt 1"), "C");
+  EXPECT_EQ(mid.at("dmvt 2"), "C");
   EXPECT_EQ(mid.at("lipschitz observer"), "D");
   EXPECT_EQ(mid.at("lipschitz controller"), "D");
   EXPECT_EQ(mid.at("s-procedure observer"), "C");
@@ -51,7 +55,7 @@ TEST(Sweep, TableOnePattern) {
   EXPECT_EQ(pattern(high).at("lipschitz observer"), "D");
   EXPECT_EQ(pattern(high).at("lipschitz controller"), "D");
   EXPECT_EQ(pattern(high).at("s-procedure controller"), "C");
-  for (const SweepPoint* p : {&r.points[1], &r.points[2]})
+  for (const SweepPoint* p : {&r.points[2]})
     for (const char* step : {"dmvt 1", "dmvt 2"})
       EXPECT_NE(pattern(*p).at(step), "D") << step << " at gamma " << p->value
                                             << ": a numerical failure must not be reported as infeasibility";

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_specs.hpp"
+#include "pipeline/design_run.hpp"
 #include "synth/synthesis.hpp"
 #include "verify/certificate.hpp"
 
@@ -75,6 +76,54 @@ TEST(Synthesis, ForcedScalingGivesACertifiedDesignInOriginalCoordinates) {
   const verify::Certificate cert = verify::certifyAugmented(d.poly, {w.M, w.Mplus, 0.0}, d.design.K, d.design.L,
                                                             d.design.Pc, d.design.P0, d.spec.design.verifyMargin);
   EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
+}
+
+// Table I at large gamma: the cost-optimal solve sits on the boundary and its certificate,
+// mapped back from the scaled coordinates, misses verify_margin; designAndCertify
+// re-centres the Lyapunov matrices (and if needed solves again with a margin in the
+// original coordinates) until the exact check passes. About 1 s.
+TEST(Pipeline, TableOneAtLargeGammaIsCertifiedInOriginalCoordinates) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/table1.toml", {{"gamma", 3330.0}});
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, solver::SdpOptions{});
+  ASSERT_TRUE(run.design.solved());
+  EXPECT_TRUE(run.design.scaled);
+  EXPECT_TRUE(run.certified()) << (run.augmented.failures.empty() ? "" : run.augmented.failures[0]);
+  EXPECT_TRUE(run.controller.certified) << (run.controller.failures.empty() ? "" : run.controller.failures[0]);
+  EXPECT_EQ(run.strictnessUsed, spec.design.strictness) << "eps is never raised";
+  EXPECT_LE(run.design.K.operatorNorm(), spec.design.maxGainK);
+  EXPECT_LE(run.design.L.operatorNorm(), spec.design.maxGainL);
+  // The claim, checked again here from the original data alone.
+  const synth::CostWeight& w = run.design.cost;
+  const verify::Certificate cert = verify::certifyAugmented(poly, {w.M, w.Mplus, 0.0}, run.design.K, run.design.L,
+                                                            run.design.Pc, run.design.P0, spec.design.verifyMargin);
+  EXPECT_TRUE(cert.certified);
+  EXPECT_GE(cert.minRelativeMargin, spec.design.verifyMargin);
+}
+
+// Re-centring changes only the Lyapunov matrices, and for the same gains it moves the
+// certificate away from the boundary the cost-optimal solve sits on.
+TEST(Synthesis, CentringKeepsTheGainsAndWidensTheMargin) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/table1.toml", {{"gamma", 333.0}});
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  synth::Synthesis d = synth::synthesize(spec, poly, *solver, solver::SdpOptions{});
+  ASSERT_TRUE(d.solved());
+  const synth::CostWeight& w = d.cost;
+  const verify::CostTerms cost{w.M, w.Mplus, 0.0};
+  const double before = verify::certifyAugmented(poly, cost, d.K, d.L, d.Pc, d.P0, 0.0).minRelativeMargin;
+  const Eigen::MatrixXd K = d.K, L = d.L;
+  std::string note;
+  ASSERT_TRUE(synth::centreLyapunov(d, spec, true, true, 1.0, *solver, solver::SdpOptions{}, note)) << note;
+  EXPECT_EQ(d.K, K);
+  EXPECT_EQ(d.L, L);
+  const verify::Certificate after = verify::certifyAugmented(poly, cost, d.K, d.L, d.Pc, d.P0, spec.design.verifyMargin);
+  EXPECT_TRUE(after.certified) << (after.failures.empty() ? "" : after.failures[0]);
+  EXPECT_GT(after.minRelativeMargin, 100.0 * before);
+  EXPECT_TRUE(verify::certifyController(poly, cost, d.K, d.PcStateFeedback, spec.design.verifyMargin).certified);
+  EXPECT_NEAR(d.costBound, spec.design.x0.dot(d.Pc * spec.design.x0) + (spec.design.x0 - spec.design.xhat0).dot(d.P0 * (spec.design.x0 - spec.design.xhat0)),
+              1e-9 * d.costBound);
 }
 
 TEST(Scaling, RoundTripPreservesTheClosedLoop) {
