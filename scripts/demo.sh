@@ -4,5 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j"$(nproc)" --target obsctl >/dev/null
-exec build/obsctl demo specs/flexible_joint.toml --audit specs/paper_gains.json -o out/demo "$@"
+cmake --build build -j"$(nproc)" --target obsctl obsctl_firmware >/dev/null
+exec build/obsctl demo specs/flexible_joint.toml --audit specs/paper_gains.json --elf build/firmware/obsctl_fw.elf \
+  -o out/demo "$@"

@@ -31,9 +31,14 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
              SynthSummary* summary = nullptr);
 int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
               VerifySummary* summary = nullptr);
-// The main job: synthesis, verification and the audit of published gains, with a summary.
+struct DemoOptions {
+  std::string elf;       // empty: no firmware stage
+  double seconds = 10.0; // simulated, per scenario
+};
+// The main job: synthesis, verification and the audit of published gains; with an ELF, per
+// scenario the firmware under simavr against the host reference, plots; then a summary.
 int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
-            const CommonOptions& common);
+            const DemoOptions& options, const CommonOptions& common);
 
 struct SweepOptions {
   std::string parameter;

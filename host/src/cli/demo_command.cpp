@@ -3,20 +3,17 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/report.hpp"
+#include "demo/firmware_stage.hpp"
+#include "demo/gnuplot.hpp"
+#include "demo/summary_table.hpp"
+#include "reference/c_compiler.hpp"
+#include "run/firmware_run.hpp"
 
 namespace obsctl::cli {
 
-// The README's first command. It says only what it did: the firmware, simavr and
-// plotting stages join it as they are built.
-int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
-            const CommonOptions& common) {
-  std::cout << "== 1. synthesis and exact verification of new gains\n";
-  SynthSummary designed;
-  const int synth = runSynth(specPath, outDir, common, &designed);
-  std::cout << "\n== 2. audit of the published gains (" << auditGainsPath << ")\n";
-  VerifySummary audited;
-  runVerify(specPath, auditGainsPath, common, &audited);
-  std::cout << "\n== summary\n";
+namespace {
+
+void printDesign(int synth, const SynthSummary& designed, const VerifySummary& audited, const std::string& outDir) {
   if (synth == exit_code::ok) {
     std::cout << "  synthesis: certified at all " << designed.vertices << " vertices (smallest proven relative margin "
               << designed.minRelativeMargin << "), written to " << outDir << "\n"
@@ -32,8 +29,65 @@ int runDemo(const std::string& specPath, const std::string& auditGainsPath, cons
     std::cout << " (at " << audited.worstObserverVertex << " A - L G has an eigenvalue with real part "
               << audited.worstObserverAbscissa << ")";
   std::cout << "\n";
-  std::cout << "  not yet part of this run: simavr runs of the firmware, comparison with the host reference, plots\n";
-  return synth;
+}
+
+}  // namespace
+
+// The README's first command. It says only what it did. The paper gains' audit failing is
+// its content, not a failure: the exit code is synthesis's, then the firmware runs'.
+int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
+            const DemoOptions& options, const CommonOptions& common) {
+  std::cout << "== 1. synthesis and exact verification of new gains\n";
+  SynthSummary designed;
+  const int synth = runSynth(specPath, outDir, common, &designed);
+  std::cout << "\n== 2. audit of the published gains (" << auditGainsPath << ")\n";
+  VerifySummary audited;
+  runVerify(specPath, auditGainsPath, common, &audited);
+
+  demo::FirmwareStage stage;
+  if (!options.elf.empty()) {
+    std::cout << "\n== 3. the firmware under simavr against the host reference, " << options.seconds
+              << " simulated s per scenario, and plots\n";
+    demo::FirmwareStageOptions fo;
+    fo.specPath = specPath;
+    fo.elf = options.elf;
+    fo.outDir = outDir;
+    fo.synthHeader = synth == exit_code::ok ? outDir + "/obsctl_gains.h" : "";
+    fo.seconds = options.seconds;
+    try {
+      stage = demo::runFirmwareStage(fo, std::cout);
+    } catch (const demo::PlotError& e) {
+      std::cerr << "obsctl demo: " << e.what() << "\n";
+      return exit_code::internal;
+    } catch (const run::RunFailure& e) {
+      std::cerr << "obsctl demo: simavr: " << e.what() << "\n";
+      return exit_code::internal;
+    } catch (const reference::CompileError& e) {
+      std::cerr << "obsctl demo: host reference: " << e.what() << "\n";
+      return exit_code::internal;
+    }
+  }
+
+  std::cout << "\n== summary\n";
+  printDesign(synth, designed, audited, outDir);
+  if (options.elf.empty()) {
+    std::cout << "  not run: the firmware under simavr, the comparison with the host reference and the plots "
+                 "(give --elf FIRMWARE.elf)\n";
+    return synth;
+  }
+  std::cout << "  firmware (" << options.elf << "), gains "
+            << (stage.sameGainsAsSynth ? "identical to the synthesis above" : "from the firmware build, NOT the synthesis above")
+            << ":\n"
+            << demo::formatSummaryTable(stage.scenarios)
+            << "  (firmware vs float: every sampled value over the common steps; vs double: max |error| / peak of the "
+               "signal with the largest)\n"
+            << "  everything is in " << outDir << "\n";
+  if (synth != exit_code::ok) return synth;
+  if (!stage.clean()) {
+    std::cout << "  FAILED: a simavr run crashed, lost frames or overran\n";
+    return exit_code::internal;
+  }
+  return exit_code::ok;
 }
 
 }  // namespace obsctl::cli

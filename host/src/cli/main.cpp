@@ -26,10 +26,15 @@ int main(int argc, char** argv) {
   verify->add_option("spec", spec, "Plant spec (TOML)")->required();
   verify->add_option("--gains", gains, "Gains file (JSON with K and L, optionally Pc and P0)")->required();
 
-  CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains");
+  cli::DemoOptions demoOptions;
+  CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains, "
+                                              "and with --elf the firmware under simavr against the host reference, with plots");
   demo->add_option("spec", spec, "Plant spec (TOML)")->required();
   demo->add_option("--audit", audit, "Published gains to audit")->required();
   demo->add_option("-o,--out", out, "Output directory")->required();
+  demo->add_option("--elf", demoOptions.elf, "Firmware ELF (its gen/gains.json and gen/obsctl_gains.h beside it)");
+  demo->add_option("--seconds", demoOptions.seconds, "Simulated seconds per scenario (simavr and reference)")
+      ->default_val(10.0);
 
   cli::SweepOptions sweepOptions;
   CLI::App* sweep = app.add_subcommand("sweep", "Every method (DMVT, classical Lipschitz, S-procedure) over values of one spec parameter");
@@ -83,7 +88,7 @@ int main(int argc, char** argv) {
   try {
     if (*synth) return cli::runSynth(spec, out, common);
     if (*verify) return cli::runVerify(spec, gains, common);
-    if (*demo) return cli::runDemo(spec, audit, out, common);
+    if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
     if (*simavr) return cli::runSimavr(simavrOptions, common);
     if (*compare) return cli::runCompare(compareOptions, common);
