@@ -1,5 +1,7 @@
 // The obsctl executable end to end: exit codes, messages, and files left behind.
 #include <gtest/gtest.h>
+
+#include "../run_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -13,22 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome obsctl(const std::string& args) {
-  const std::string cmd = OBSCTL_BINARY_DIR "/obsctl " + args + " 2>&1";
-  Outcome r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using obsctl::test::obsctl;
+using obsctl::test::Outcome;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::path(OBSCTL_BINARY_DIR) / "cli_test" / name;

@@ -2,6 +2,8 @@
 // scenario): exit 0, the four scenario folders with their CSVs, gnuplot scripts and
 // non-empty PNGs, and one summary row per scenario with clean, bit-identical runs.
 #include <gtest/gtest.h>
+
+#include "../run_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -14,22 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome obsctl(const std::string& args) {
-  const std::string cmd = OBSCTL_BINARY_DIR "/obsctl " + args + " 2>&1";
-  Outcome r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using obsctl::test::obsctl;
+using obsctl::test::Outcome;
 
 TEST(Demo, RunsTheWholePathOnTheFirmware) {
   ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF << " is not built (target obsctl_firmware)";

@@ -1,6 +1,8 @@
 // obsctl simavr and obsctl compare as a user runs them: the real firmware ELF, exit codes,
 // files, the summary line.
 #include <gtest/gtest.h>
+
+#include "../run_command.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,15 +23,8 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string cmd = std::string(OBSCTL_EXE) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) r.out += buf;
-  const int status = ::pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const obsctl::test::Outcome o = obsctl::test::runCommand(std::string(OBSCTL_EXE) + " " + args + " 2>&1");
+  return {o.code, o.output};
 }
 
 fs::path tempDir() {

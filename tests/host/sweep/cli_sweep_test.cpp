@@ -1,5 +1,7 @@
 // `obsctl sweep` end to end: exit codes, progress on stderr, files written.
 #include <gtest/gtest.h>
+
+#include "../run_command.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -11,21 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
+using obsctl::test::Outcome;
 
-Outcome obsctl(const std::string& args) {
-  const std::string cmd = OBSCTL_BINARY_DIR "/obsctl " + args;
-  Outcome r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) r.output += buf.data();
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+// stderr is left to each call: the progress bar's tests read it separately.
+obsctl::test::Outcome obsctl(const std::string& args) {
+  return obsctl::test::runCommand(OBSCTL_BINARY_DIR "/obsctl " + args);
 }
 
 const std::string kTable1 = OBSCTL_SOURCE_DIR "/specs/table1.toml";
