@@ -17,7 +17,7 @@ std::string fixture(const std::string& name) { return std::string(OBSCTL_SIM_FIX
 bool haveFixture(const std::string& name) { return std::ifstream(fixture(name)).good(); }
 
 #define REQUIRE_FIXTURE(name) \
-  if (!haveFixture(name)) GTEST_SKIP() << "fixture " << fixture(name) << " not built (avr-gcc missing?)"
+  ASSERT_TRUE(haveFixture(name)) << "fixture " << fixture(name) << " not built (the build makes it with avr-gcc)"
 
 constexpr std::uint64_t kCyclesPerByte = 176;  // 1 Mbaud at 16 MHz, simavr's 11-bit frame
 
