@@ -9,7 +9,7 @@
 #include "reference/c_compiler.hpp"
 #include "reference/continuous_reference.hpp"
 #include "reference/discrete_reference.hpp"
-#include "reference/scenario.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
 #include "trajectory/trajectory.hpp"
@@ -29,7 +29,7 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
 
   const Spec spec = loadSpec(specPath);
   const io::Gains gains = io::readGains(options.gainsPath, spec.n(), spec.m(), spec.p());
-  const int scenario = reference::scenarioIndex(options.scenario.empty() ? spec.firmware.scenario : options.scenario);
+  const int scenario = noiseScenarioIndex(options.scenario.empty() ? spec.firmware.scenario : options.scenario);
   const double stepsD = std::round(options.seconds * spec.firmware.rateHz);
   if (stepsD < 1.0 || stepsD > 4294967295.0)
     throw InputError("command line", "--seconds", "gives " + std::to_string(stepsD) + " steps at the spec's rate; needs 1 .. 2^32-1");
@@ -60,7 +60,7 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
            std::to_string(static_cast<long>(spec.firmware.rateHz)) + " Hz)";
   }
   trajectory::writeCsv(options.csvPath, t);
-  std::cout << "simulate: " << spec.name << ", scenario " << reference::scenarios()[static_cast<std::size_t>(scenario)].name
+  std::cout << "simulate: " << spec.name << ", scenario " << noiseScenarios()[static_cast<std::size_t>(scenario)].name
             << ", " << steps << " steps, every " << decimation << ": " << t.samples.size() << " rows, " << what << " -> "
             << options.csvPath << "\n";
   return exit_code::ok;

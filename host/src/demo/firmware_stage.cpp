@@ -8,7 +8,7 @@
 #include "demo/plots.hpp"
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
-#include "reference/scenario.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
 #include "util/atomic_file.hpp"
@@ -51,8 +51,8 @@ FirmwareStage runFirmwareStage(const FirmwareStageOptions& o, std::ostream& out)
   so.elf = o.elf;
   so.headerPath = headerPath;
   so.seconds = o.seconds;
-  for (std::size_t s = 0; s < reference::scenarios().size(); ++s) {
-    const std::string name = reference::scenarios()[s].name;
+  for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
+    const std::string name = noiseScenarios()[s].name;
     const std::string dir = (fs::path(o.outDir) / name).string();
     ScenarioResult r = runScenario(spec, static_cast<int>(s), so, refDouble, refFloat, dir);
     PlotInput plot;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "reference/scenario.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "run/commands.hpp"
 #include "run/compare.hpp"
 #include "run/firmware_run.hpp"
@@ -27,7 +27,7 @@ ScenarioResult runScenario(const Spec& spec, int scenario, const ScenarioOptions
                            const reference::DiscreteReference& refDouble,
                            const reference::DiscreteReference& refFloat, const std::string& dir) {
   ScenarioResult r;
-  r.name = reference::scenarios().at(static_cast<std::size_t>(scenario)).name;
+  r.name = noiseScenarios().at(static_cast<std::size_t>(scenario)).name;
   r.dir = dir;
   std::filesystem::create_directories(dir);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "spec/noise_scenarios.hpp"
 #include "util/sha256.hpp"
 
 #ifndef OBSCTL_VERSION
@@ -187,9 +188,8 @@ void hotPath(std::ostringstream& h, const Spec& spec, const Eigen::MatrixXd& K, 
 }
 
 // ---- noise scenarios (DESIGN.md section 3) ----------------------------------------
-// The paper gives amplitudes and frequencies only; the sweep's schedule is ours: a linear
-// chirp over kSweepSeconds, then again from the start.
-constexpr double kSweepSeconds = 10.0;
+// The table is spec/noise_scenarios.hpp's; this turns it into the firmware's integer
+// phase increments.
 
 std::uint32_t turnsU32(double turns) {
   const double frac = turns - std::floor(turns);
@@ -199,33 +199,26 @@ std::uint32_t turnsU32(double turns) {
 // The frequency a sine of f Hz shows when sampled at rate: folded into [0, rate/2].
 double aliased(double f, double rate) { return std::fabs(f - rate * std::round(f / rate)); }
 
-void noiseScenarios(std::ostringstream& h, const Spec& spec) {
+void writeNoiseScenarios(std::ostringstream& h, const Spec& spec) {
   const double rate = spec.firmware.rateHz;
-  struct Scenario {
-    const char* name;
-    double amplitude;
-    bool onF;
-    double f0, f1;
+  const std::vector<NoiseScenario>& sc = obsctl::noiseScenarios();
+  const auto sweepSteps = [rate](const NoiseScenario& s) {
+    return static_cast<std::uint32_t>(std::llround(s.sweepSeconds * rate));
   };
-  const Scenario sc[] = {{"clean", 0.0, false, 0.0, 0.0},
-                         {"sine140", 0.10, false, 140.0, 140.0},
-                         {"sine240", 0.30, true, 240.0, 240.0},
-                         {"sweep", 0.45, true, 550.0, 3800.0}};
-  const auto steps = static_cast<std::uint32_t>(std::llround(kSweepSeconds * rate));
   char buf[160];
   h << "/* Noise scenarios, relative to the signal: y (and f where marked) times\n"
        " * (1 + a sin(2 pi phase)), the phase a u32 fraction of a turn advanced once per step\n"
        " * by an increment that itself grows by a fixed step during a sweep. Increments wrap\n"
        " * modulo one turn exactly as sampling at OBSCTL_RATE_HZ aliases the frequency; what\n"
        " * the loop applies is the aliased frequency:\n";
-  for (const Scenario& s : sc) {
+  for (const NoiseScenario& s : sc) {
     if (s.amplitude == 0.0) continue;
     if (s.f0 == s.f1) {
-      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% at %g Hz on %s: applied at %g Hz\n", s.name, 100 * s.amplitude, s.f0,
+      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% at %g Hz on %s: applied at %g Hz\n", s.name.c_str(), 100 * s.amplitude, s.f0,
                     s.onF ? "y and f" : "y", aliased(s.f0, rate));
     } else {
       std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% on %s, %g -> %g Hz linear over %g s, repeating: applied %g -> %g Hz,\n",
-                    s.name, 100 * s.amplitude, s.onF ? "y and f" : "y", s.f0, s.f1, kSweepSeconds, aliased(s.f0, rate),
+                    s.name.c_str(), 100 * s.amplitude, s.onF ? "y and f" : "y", s.f0, s.f1, s.sweepSeconds, aliased(s.f0, rate),
                     aliased(s.f1, rate));
       h << buf;
       std::snprintf(buf, sizeof buf, " *            passing 0 Hz at every multiple of %g Hz and %g Hz at every odd multiple of %g Hz\n",
@@ -236,10 +229,11 @@ void noiseScenarios(std::ostringstream& h, const Spec& spec) {
   h << " * Fields: {a, applied to f too, phase increment at step 0, increment added per step\n"
        " * (whole units, then 2^-32 of a unit), steps before the sweep starts again (0: never)},\n"
        " * indexed by OBSCTL_SCENARIO_*. */\n";
-  h << "#define OBSCTL_SCENARIO_COUNT 4\n";
+  h << "#define OBSCTL_SCENARIO_COUNT " << sc.size() << "\n";
   h << "#define OBSCTL_NOISE_SCENARIOS {";
-  for (std::size_t i = 0; i < 4; ++i) {
-    const Scenario& s = sc[i];
+  for (std::size_t i = 0; i < sc.size(); ++i) {
+    const NoiseScenario& s = sc[i];
+    const std::uint32_t steps = sweepSteps(s);
     const bool sweep = s.f0 != s.f1;
     const std::uint32_t inc0 = turnsU32(s.f0 / rate);
     // The increment's own step in 2^-64 turns (whole and fraction), so the chirp's phase
@@ -278,7 +272,7 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   h << "#define OBSCTL_DECIMATION " << fw.decimation << "u\n";
   h << "#define OBSCTL_SCENARIO_CLEAN 0\n#define OBSCTL_SCENARIO_SINE140 1\n#define OBSCTL_SCENARIO_SINE240 2\n#define OBSCTL_SCENARIO_SWEEP 3\n";
   h << "#define OBSCTL_SCENARIO " << scenarioMacro(fw.scenario) << "\n\n";
-  noiseScenarios(h, spec);
+  writeNoiseScenarios(h, spec);
 
   h << "/* Model and gains, as initialisers: xdot = A x + B u + f(x), y = g(x, u), u = -K xhat. */\n";
   h << "#define OBSCTL_A_INIT " << matrixInit(spec.A) << "\n";

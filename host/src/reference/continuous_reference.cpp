@@ -45,10 +45,10 @@ std::vector<double> toStd(const Eigen::VectorXd& v) { return std::vector<double>
 
 trajectory::Trajectory runContinuous(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                      const ContinuousOptions& options, Dopri5Stats* stats) {
-  if (options.scenario < 0 || options.scenario >= static_cast<int>(scenarios().size()) || options.decimation == 0)
+  if (options.scenario < 0 || options.scenario >= static_cast<int>(noiseScenarios().size()) || options.decimation == 0)
     throw std::invalid_argument("continuous reference: bad scenario or decimation 0");
   const int n = spec.n();
-  const NoiseSignal noise(scenarios()[static_cast<std::size_t>(options.scenario)]);
+  const NoiseSignal noise(noiseScenarios()[static_cast<std::size_t>(options.scenario)]);
   Model model(spec);
   Eigen::VectorXd fx(n), fxh(n), gx, gxh, u(spec.m());
 

@@ -4,13 +4,13 @@
 // runs on). Unlike the chip at 1 kHz, nothing aliases here: 3800 Hz is 3800 Hz.
 #pragma once
 
-#include "reference/scenario.hpp"
+#include "spec/noise_scenarios.hpp"
 
 namespace obsctl::reference {
 
 class NoiseSignal {
  public:
-  explicit NoiseSignal(const Scenario& scenario) : s_(scenario) {}
+  explicit NoiseSignal(const NoiseScenario& scenario) : s_(scenario) {}
   bool clean() const { return s_.amplitude == 0.0; }
   bool onF() const { return s_.onF; }
   // Phase in turns, reduced to [0, 1) term by term so it keeps its precision for long t.
@@ -18,7 +18,7 @@ class NoiseSignal {
   double factor(double t) const;
 
  private:
-  Scenario s_;
+  NoiseScenario s_;
 };
 
 }  // namespace obsctl::reference

@@ -1,2 +1,2 @@
-obsctl_module(obsctl_spec SOURCES spec_loader.cpp
+obsctl_module(obsctl_spec SOURCES spec_loader.cpp noise_scenarios.cpp
   DEPS obsctl_symbolic obsctl_util Eigen3::Eigen tomlplusplus::tomlplusplus)

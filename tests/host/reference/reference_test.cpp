@@ -96,7 +96,7 @@ TEST_F(ReferenceTest, CompilerFailureIsOneLine) {
 }
 
 TEST(NoiseSignal, SweepPhaseIsTheIntegralOfTheFrequency) {
-  const NoiseSignal s(scenarios()[3]);
+  const NoiseSignal s(noiseScenarios()[3]);
   const double h = 1e-6;
   for (double t : {0.5, 4.0, 9.9, 12.5}) {
     double d = s.phase(t + h) - s.phase(t - h);

@@ -1,19 +1,19 @@
-#include "reference/scenario.hpp"
+#include "spec/noise_scenarios.hpp"
 
 #include "spec/input_error.hpp"
 
-namespace obsctl::reference {
+namespace obsctl {
 
-const std::vector<Scenario>& scenarios() {
-  static const std::vector<Scenario> list = {{"clean", 0.0, false, 0.0, 0.0, 10.0},
+const std::vector<NoiseScenario>& noiseScenarios() {
+  static const std::vector<NoiseScenario> list = {{"clean", 0.0, false, 0.0, 0.0, 10.0},
                                              {"sine140", 0.10, false, 140.0, 140.0, 10.0},
                                              {"sine240", 0.30, true, 240.0, 240.0, 10.0},
                                              {"sweep", 0.45, true, 550.0, 3800.0, 10.0}};
   return list;
 }
 
-int scenarioIndex(const std::string& name) {
-  const auto& list = scenarios();
+int noiseScenarioIndex(const std::string& name) {
+  const auto& list = noiseScenarios();
   std::string known;
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (list[i].name == name) return static_cast<int>(i);
@@ -22,4 +22,4 @@ int scenarioIndex(const std::string& name) {
   throw InputError("command line", "--scenario", "unknown scenario '" + name + "' (known: " + known + ")");
 }
 
-}  // namespace obsctl::reference
+}  // namespace obsctl

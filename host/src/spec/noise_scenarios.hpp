@@ -1,0 +1,26 @@
+// The paper's noise scenarios (DESIGN.md section 3), the one table of them: the generated
+// header turns it into the firmware's phase increments (io/header_writer.cpp), the
+// continuous reference into signals (reference/noise_signal.hpp). The index is the
+// header's OBSCTL_SCENARIO_*.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace obsctl {
+
+struct NoiseScenario {
+  std::string name;
+  double amplitude = 0.0;  // relative to the signal
+  bool onF = false;        // f is multiplied by the same factor as y
+  double f0 = 0.0, f1 = 0.0;  // Hz; a linear sweep when they differ
+  double sweepSeconds = 10.0;  // length of one sweep, then it starts again
+};
+
+// clean, sine140, sine240, sweep: the index is OBSCTL_SCENARIO_*.
+const std::vector<NoiseScenario>& noiseScenarios();
+
+// Index of a scenario name; throws InputError listing the names.
+int noiseScenarioIndex(const std::string& name);
+
+}  // namespace obsctl
