@@ -3,3 +3,6 @@
 add_executable(synth_bench synth_bench.cpp)
 target_link_libraries(synth_bench PRIVATE obsctl_synth obsctl_util benchmark::benchmark obsctl_warnings)
 target_compile_definitions(synth_bench PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(chain_spec chain_spec_main.cpp)
+target_link_libraries(chain_spec PRIVATE obsctl_warnings)
