@@ -1,7 +1,7 @@
 /* obsctl_loop.c - see obsctl_loop.h */
 #include "obsctl_loop.h"
 
-#include "obsctl_integrate.h"
+#include "obsctl_loop_halves.h"
 
 void obsctl_loop_init(obsctl_loop_t *loop)
 {
@@ -42,36 +42,14 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
   obsctl_loop_record_t *r = &loop->rec[loop->cur];
   obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
-  obsctl_real ghat[OBSCTL_P];
-  obsctl_real e[OBSCTL_P];
   obsctl_real bu[OBSCTL_N];
-  obsctl_real nf = 1.0f;
-  const obsctl_real a = obsctl_noise_amplitude(&loop->noise);
-  uint8_t i;
+  obsctl_real nf;
 
   obsctl_hot_control(r->xhat, r->u);
-  obsctl_model_g(r->x, r->u, r->y);
-  /* Skipped, not multiplied by 1, when clean: the step is tight on the AVR. */
-  if (a != 0.0f) {
-    const obsctl_real ny = 1.0f + a * obsctl_noise_sine(&loop->noise);
-    for (i = 0; i < OBSCTL_P; i++) {
-      r->y[i] *= ny;
-    }
-    if (obsctl_noise_on_f(&loop->noise)) {
-      nf = ny;
-    }
-  }
-  obsctl_model_g(r->xhat, r->u, ghat);
-  for (i = 0; i < OBSCTL_P; i++) {
-    e[i] = r->y[i] - ghat[i];
-  }
-
-  /* An innovation the observer does not use (its L column is below float
-     resolution) is never read, so g(xhat) of that output is dead code: the table
-     sin is declared pure for that. */
+  nf = obsctl_loop_measure(&loop->noise, r->x, r->u, r->y);
   obsctl_hot_dt_bu(r->u, bu);
   obsctl_integrate_plant(r->x, r->u, bu, nf, next->x);
-  obsctl_integrate_observer(r->xhat, r->u, bu, r->y, e, next->xhat);
+  obsctl_loop_observe(r->xhat, r->u, bu, r->y, next->xhat);
 
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);

@@ -358,6 +358,41 @@ uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims
   return OBSCTL_PROTO_OK;
 }
 
+/* Through the writer: these frames are a few fields, sent once a step. */
+uint8_t obsctl_proto_encode_hil_y(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                  const obsctl_proto_hil_y_t *h,
+                                  uint8_t *wire, size_t cap, size_t *wire_len)
+{
+  obsctl_proto_writer_t w;
+  if (dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
+      || (dims->p != 0 && h->y == NULL)) {
+    return OBSCTL_PROTO_ERR_ARG;
+  }
+  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_HIL_Y, seq);
+  obsctl_proto_writer_u32(&w, h->step);
+  obsctl_proto_writer_f32_array(&w, h->y, dims->p);
+  return obsctl_proto_writer_end(&w, wire_len);
+}
+
+uint8_t obsctl_proto_encode_hil_u(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                  const obsctl_proto_hil_u_t *h,
+                                  uint8_t *wire, size_t cap, size_t *wire_len)
+{
+  obsctl_proto_writer_t w;
+  if (dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
+      || (dims->m != 0 && h->u == NULL) || (dims->n != 0 && h->xhat == NULL)) {
+    return OBSCTL_PROTO_ERR_ARG;
+  }
+  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_HIL_U, seq);
+  obsctl_proto_writer_u32(&w, h->step);
+  obsctl_proto_writer_f32_array(&w, h->u, dims->m);
+  obsctl_proto_writer_f32_array(&w, h->xhat, dims->n);
+  obsctl_proto_writer_u32(&w, h->y_cycles);
+  obsctl_proto_writer_u32(&w, h->cycles);
+  obsctl_proto_writer_u32(&w, h->missed);
+  return obsctl_proto_writer_end(&w, wire_len);
+}
+
 /* ---- parsing --------------------------------------------------------- */
 
 static uint16_t get_u16(const uint8_t *p)
@@ -446,6 +481,14 @@ uint8_t obsctl_proto_check_length(const obsctl_proto_frame_t *f, const obsctl_pr
         return OBSCTL_PROTO_ERR_ARG;
       }
       want = OBSCTL_SAMPLE_PAYLOAD_BYTES(dims->n, dims->m, dims->p);
+      break;
+    case OBSCTL_PROTO_MSG_HIL_Y:
+    case OBSCTL_PROTO_MSG_HIL_U:
+      if (dims == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)) {
+        return OBSCTL_PROTO_ERR_ARG;
+      }
+      want = f->type == OBSCTL_PROTO_MSG_HIL_Y ? OBSCTL_HIL_Y_PAYLOAD_BYTES(dims->p)
+                                               : OBSCTL_HIL_U_PAYLOAD_BYTES(dims->n, dims->m);
       break;
     default:
       return OBSCTL_PROTO_ERR_TYPE;
@@ -605,5 +648,41 @@ uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_p
   s->cycles = get_u32(p);
   s->overruns = get_u16(p + 4);
   s->drops = get_u16(p + 6);
+  return OBSCTL_PROTO_OK;
+}
+
+uint8_t obsctl_proto_decode_hil_y(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
+                                  obsctl_proto_hil_y_t *h)
+{
+  uint8_t rc = expect(f, OBSCTL_PROTO_MSG_HIL_Y, dims);
+  if (rc != OBSCTL_PROTO_OK) {
+    return rc;
+  }
+  if (h == NULL || (dims->p != 0 && h->y == NULL)) {
+    return OBSCTL_PROTO_ERR_ARG;
+  }
+  h->step = get_u32(f->payload);
+  (void)get_f32_array(f->payload + 4, h->y, dims->p);
+  return OBSCTL_PROTO_OK;
+}
+
+uint8_t obsctl_proto_decode_hil_u(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
+                                  obsctl_proto_hil_u_t *h)
+{
+  uint8_t rc = expect(f, OBSCTL_PROTO_MSG_HIL_U, dims);
+  const uint8_t *p;
+  if (rc != OBSCTL_PROTO_OK) {
+    return rc;
+  }
+  if (h == NULL || (dims->m != 0 && h->u == NULL) || (dims->n != 0 && h->xhat == NULL)) {
+    return OBSCTL_PROTO_ERR_ARG;
+  }
+  p = f->payload;
+  h->step = get_u32(p);
+  p = get_f32_array(p + 4, h->u, dims->m);
+  p = get_f32_array(p, h->xhat, dims->n);
+  h->y_cycles = get_u32(p);
+  h->cycles = get_u32(p + 4);
+  h->missed = get_u32(p + 8);
   return OBSCTL_PROTO_OK;
 }

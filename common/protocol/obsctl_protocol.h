@@ -29,12 +29,15 @@
     SET_DECIMATION  0x06  decimation u16 (>= 1)      [ACK, or NAK BAD_ARGUMENT]
                           one SAMPLE every `decimation` steps
     STATUS          0x07  no payload                 [STATUS_REPLY]
+    HIL_Y           0x10  see OBSCTL_HIL_Y_PAYLOAD_BYTES [none: the next HIL_U]
+                          hardware in the loop only (firmware/hil): y of a step
   Any command may instead get a NAK (unknown type, bad length, bad CRC).
 
   Firmware -> host:
     SAMPLE          0x80  see OBSCTL_SAMPLE_PAYLOAD_BYTES
     PING_REPLY      0x81  see obsctl_proto_ping_reply_t
     STATUS_REPLY    0x87  see obsctl_proto_status_reply_t
+    HIL_U           0x90  see OBSCTL_HIL_U_PAYLOAD_BYTES (firmware/hil only)
     ACK             0xA0  cmd_type u8, cmd_seq u16
     NAK             0xA1  cmd_type u8, cmd_seq u16, reason u8 (OBSCTL_PROTO_NAK_*)
 
@@ -55,6 +58,26 @@
   The per-sample counters are 16-bit to save 4 bytes a frame (the stream runs
   near the line rate); the host extends them by the modular difference between
   consecutive samples, and STATUS gives the full 32-bit totals.
+
+  HIL_Y payload (host -> HIL firmware), p outputs:
+
+    offset   size  field
+    0        4     step      u32, the step whose tick is to use this y
+    4        4p    y[p]      f32 measured output
+
+  HIL_U payload (HIL firmware -> host), n states, m inputs:
+
+    offset   size  field
+    0        4     step      u32, the step whose tick computed u
+    4        4m    u[m]      f32 u_step = -K xhat_step
+    4+4m     4n    xhat[n]   f32 the estimate u was computed from
+    4+4(m+n) 4     y_cycles  u32, CPU cycles from the tick of step-1 (when u_step-1
+                             went out) to y_step decoded: the round trip through the
+                             host; 0 when y_step missed its tick
+    8+4(m+n) 4     cycles    u32, CPU cycles of step-1's work, tick to observer done
+    12+4(m+n) 4    missed    u32, ticks so far whose y had not arrived (total)
+
+  Hardware-in-the-loop timing is in firmware/hil/hil_main.c and docs/hil.md.
 
   f32 is IEEE-754 binary32, its bit pattern sent as a little-endian u32.
 
@@ -85,9 +108,11 @@ extern "C" {
 #define OBSCTL_PROTO_MSG_SET_SCENARIO    0x05u
 #define OBSCTL_PROTO_MSG_SET_DECIMATION  0x06u
 #define OBSCTL_PROTO_MSG_STATUS          0x07u
+#define OBSCTL_PROTO_MSG_HIL_Y           0x10u
 #define OBSCTL_PROTO_MSG_SAMPLE          0x80u
 #define OBSCTL_PROTO_MSG_PING_REPLY      0x81u
 #define OBSCTL_PROTO_MSG_STATUS_REPLY    0x87u
+#define OBSCTL_PROTO_MSG_HIL_U           0x90u
 #define OBSCTL_PROTO_MSG_ACK             0xA0u
 #define OBSCTL_PROTO_MSG_NAK             0xA1u
 
@@ -140,6 +165,16 @@ extern "C" {
 #define OBSCTL_SAMPLE_FITS(n, m, p) \
   (OBSCTL_SAMPLE_PAYLOAD_BYTES(n, m, p) <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES)
 
+/* HIL sizes, likewise. */
+#define OBSCTL_HIL_Y_PAYLOAD_BYTES(p) (4u + 4u * (size_t)(p))
+#define OBSCTL_HIL_Y_FRAME_BYTES(p) OBSCTL_PROTO_FRAME_BYTES(OBSCTL_HIL_Y_PAYLOAD_BYTES(p))
+#define OBSCTL_HIL_Y_WIRE_BYTES(p) OBSCTL_PROTO_WIRE_BYTES(OBSCTL_HIL_Y_PAYLOAD_BYTES(p))
+#define OBSCTL_HIL_U_PAYLOAD_BYTES(n, m) (16u + 4u * ((size_t)(n) + (size_t)(m)))
+#define OBSCTL_HIL_U_WIRE_BYTES(n, m) OBSCTL_PROTO_WIRE_BYTES(OBSCTL_HIL_U_PAYLOAD_BYTES(n, m))
+#define OBSCTL_HIL_FITS(n, m, p) \
+  (OBSCTL_HIL_U_PAYLOAD_BYTES(n, m) <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES && \
+   OBSCTL_HIL_Y_PAYLOAD_BYTES(p) <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES)
+
 /* Result codes of this module. */
 #define OBSCTL_PROTO_OK             0u
 #define OBSCTL_PROTO_ERR_OVERFLOW   1u /* output buffer too small */
@@ -174,6 +209,20 @@ typedef struct {
   uint16_t overruns;
   uint16_t drops;
 } obsctl_proto_sample_t;
+
+typedef struct {
+  uint32_t step;
+  float *y;      /* [p] */
+} obsctl_proto_hil_y_t;
+
+typedef struct {
+  uint32_t step;
+  float *u;      /* [m] */
+  float *xhat;   /* [n] */
+  uint32_t y_cycles;
+  uint32_t cycles;
+  uint32_t missed;
+} obsctl_proto_hil_u_t;
 
 /* PING_REPLY payload, in wire order:
      cmd_seq u16, version u8, n u8, m u8, p u8, spec_hash[32]
@@ -266,6 +315,13 @@ uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims
                                    const obsctl_proto_sample_t *s,
                                    uint8_t *wire, size_t cap, size_t *wire_len);
 
+uint8_t obsctl_proto_encode_hil_y(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                  const obsctl_proto_hil_y_t *h,
+                                  uint8_t *wire, size_t cap, size_t *wire_len);
+uint8_t obsctl_proto_encode_hil_u(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                  const obsctl_proto_hil_u_t *h,
+                                  uint8_t *wire, size_t cap, size_t *wire_len);
+
 /* Checks length and CRC of a decoded (unstuffed) frame, e.g. the buffer of an
    obsctl_cobs_decoder_t after OBSCTL_COBS_DEC_FRAME. The type is not checked,
    so a NAK can still name an unknown one. */
@@ -276,9 +332,9 @@ uint8_t obsctl_proto_parse(const uint8_t *frame, size_t len, obsctl_proto_frame_
 uint8_t obsctl_proto_decode_wire(const uint8_t *wire, size_t len,
                                  uint8_t *buf, size_t cap, obsctl_proto_frame_t *out);
 
-/* Payload length that type requires; dims only matter for SAMPLE and may be
+/* Payload length that type requires; dims only matter for SAMPLE, HIL_Y, HIL_U and may be
    NULL otherwise. Returns OBSCTL_PROTO_OK, _ERR_TYPE or _ERR_LENGTH (or _ERR_ARG
-   for a SAMPLE without dims). */
+   for a SAMPLE, HIL_Y or HIL_U without dims). */
 uint8_t obsctl_proto_check_length(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims);
 
 /* The NAK reason for a parse/check failure; 0 for results that are not the
@@ -295,6 +351,11 @@ uint8_t obsctl_proto_decode_status_reply(const obsctl_proto_frame_t *f, obsctl_p
 /* s->x, xhat, u, y must point to arrays of n, n, m, p floats. */
 uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
                                    obsctl_proto_sample_t *s);
+/* h->y must point to p floats; h->u, h->xhat to m and n. */
+uint8_t obsctl_proto_decode_hil_y(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
+                                  obsctl_proto_hil_y_t *h);
+uint8_t obsctl_proto_decode_hil_u(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
+                                  obsctl_proto_hil_u_t *h);
 
 #ifdef __cplusplus
 }

@@ -24,6 +24,9 @@ static_assert(OBSCTL_SAMPLE_FITS(29, 1, 0) && !OBSCTL_SAMPLE_FITS(29, 1, 1), "59
 static_assert(OBSCTL_PROTO_MAX_FRAME_BYTES == 254 && OBSCTL_PROTO_MAX_WIRE_BYTES == 256, "");
 static_assert(OBSCTL_PROTO_MAX_CMD_FRAME_BYTES == 7 && OBSCTL_PROTO_MAX_CMD_WIRE_BYTES == 9, "");
 static_assert(OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES == 38, "");
+static_assert(OBSCTL_HIL_Y_PAYLOAD_BYTES(2) == 12 && OBSCTL_HIL_Y_WIRE_BYTES(2) == 19, "4+8, +5 +2");
+static_assert(OBSCTL_HIL_U_PAYLOAD_BYTES(4, 1) == 36 && OBSCTL_HIL_U_WIRE_BYTES(4, 1) == 43, "4+4+16+12");
+static_assert(OBSCTL_HIL_FITS(57, 1, 1) && !OBSCTL_HIL_FITS(57, 2, 1) && !OBSCTL_HIL_FITS(0, 0, 62), "");
 
 uint32_t bits(float f)
 {
@@ -123,6 +126,28 @@ struct SampleData {
   void point() { s.x = x.data(); s.xhat = xhat.data(); s.u = u.data(); s.y = y.data(); }
 };
 
+// HIL_Y and HIL_U with dims, owning their arrays.
+struct HilData {
+  obsctl_proto_dims_t dims;
+  std::vector<float> y, u, xhat;
+  obsctl_proto_hil_y_t hy{};
+  obsctl_proto_hil_u_t hu{};
+
+  HilData(uint8_t n, uint8_t m, uint8_t p, uint32_t seed) : dims{n, m, p}, y(p), u(m), xhat(n)
+  {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> dist(-1e6f, 1e6f);
+    for (auto* v : {&y, &u, &xhat}) for (float& f : *v) f = dist(rng);
+    hy.step = rng();
+    hu.step = rng();
+    hu.y_cycles = rng();
+    hu.cycles = rng();
+    hu.missed = rng();
+    point();
+  }
+  void point() { hy.y = y.data(); hu.u = u.data(); hu.xhat = xhat.data(); }
+};
+
 struct Message {
   std::string name;
   uint8_t type;
@@ -167,6 +192,14 @@ std::vector<Message> every_message()
         SampleData d(4, 1, 2, 1);
         return obsctl_proto_encode_sample(8, &d.dims, &d.s, w, c, l);
       });
+  add("hil_y", OBSCTL_PROTO_MSG_HIL_Y, OBSCTL_HIL_Y_PAYLOAD_BYTES(2), [](uint8_t* w, size_t c, size_t* l) {
+    HilData d(4, 1, 2, 2);
+    return obsctl_proto_encode_hil_y(9, &d.dims, &d.hy, w, c, l);
+  });
+  add("hil_u", OBSCTL_PROTO_MSG_HIL_U, OBSCTL_HIL_U_PAYLOAD_BYTES(4, 1), [](uint8_t* w, size_t c, size_t* l) {
+    HilData d(4, 1, 2, 3);
+    return obsctl_proto_encode_hil_u(10, &d.dims, &d.hu, w, c, l);
+  });
   return ms;
 }
 
@@ -226,6 +259,94 @@ TEST(Protocol, SampleLayout)
   EXPECT_EQ(le16(f, p + 32), 0x0201);
   EXPECT_EQ(le16(f, p + 34), 0xFFFE);
   EXPECT_EQ(le16(f, p + 36), obsctl_crc16(f.data(), p + 36));
+}
+
+TEST(Protocol, HilLayout)
+{
+  HilData d(2, 1, 1, 4);
+  d.y = {-2.0f};
+  d.u = {0.5f};
+  d.xhat = {1.0f, -0.0f};
+  d.point();
+  d.hy.step = 0x04030201;
+  Bytes w = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_y(0x1234, &d.dims, &d.hy, b, c, l); });
+  EXPECT_EQ(w.size(), OBSCTL_HIL_Y_WIRE_BYTES(1));
+  Bytes f = unstuff(w);
+  ASSERT_EQ(f.size(), OBSCTL_HIL_Y_FRAME_BYTES(1));
+  EXPECT_EQ(f[0], OBSCTL_PROTO_MSG_HIL_Y);
+  EXPECT_EQ(le16(f, 1), 0x1234);
+  EXPECT_EQ(le32(f, 3), 0x04030201u);
+  EXPECT_EQ(le32(f, 7), 0xC0000000u);  // y[0] = -2
+  EXPECT_EQ(le16(f, 11), obsctl_crc16(f.data(), 11));
+
+  d.hu.step = 0x14131211;
+  d.hu.y_cycles = 0x24232221;
+  d.hu.cycles = 0x34333231;
+  d.hu.missed = 0x44434241;
+  w = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_u(0x5678, &d.dims, &d.hu, b, c, l); });
+  EXPECT_EQ(w.size(), OBSCTL_HIL_U_WIRE_BYTES(2, 1));
+  f = unstuff(w);
+  ASSERT_EQ(f.size(), OBSCTL_PROTO_FRAME_BYTES(OBSCTL_HIL_U_PAYLOAD_BYTES(2, 1)));
+  EXPECT_EQ(f[0], OBSCTL_PROTO_MSG_HIL_U);
+  EXPECT_EQ(le16(f, 1), 0x5678);
+  const size_t p = 3;
+  EXPECT_EQ(le32(f, p + 0), 0x14131211u);
+  EXPECT_EQ(le32(f, p + 4), 0x3F000000u);   // u[0] = 0.5
+  EXPECT_EQ(le32(f, p + 8), 0x3F800000u);   // xhat[0] = 1
+  EXPECT_EQ(le32(f, p + 12), 0x80000000u);  // xhat[1] = -0
+  EXPECT_EQ(le32(f, p + 16), 0x24232221u);
+  EXPECT_EQ(le32(f, p + 20), 0x34333231u);
+  EXPECT_EQ(le32(f, p + 24), 0x44434241u);
+  EXPECT_EQ(le16(f, p + 28), obsctl_crc16(f.data(), p + 28));
+}
+
+TEST(Protocol, HilRoundTripsBitExactAndRefusesWrongDims)
+{
+  const uint8_t shapes[][3] = {{1, 1, 1}, {4, 1, 2}, {6, 3, 3}, {57, 1, 0}, {0, 0, 61}};
+  uint32_t seed = 100;
+  for (const auto& sh : shapes) {
+    HilData d(sh[0], sh[1], sh[2], ++seed);
+    if (!d.y.empty()) d.y[0] = std::numeric_limits<float>::quiet_NaN();
+    if (!d.xhat.empty()) d.xhat[0] = std::numeric_limits<float>::denorm_min();
+    d.point();
+    HilData out(sh[0], sh[1], sh[2], 999);
+    Bytes buf;
+    obsctl_proto_frame_t f{};
+
+    Bytes w = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_y(7, &d.dims, &d.hy, b, c, l); });
+    ASSERT_EQ(decode(w, buf, &f), OBSCTL_PROTO_OK);
+    ASSERT_EQ(obsctl_proto_decode_hil_y(&f, &out.dims, &out.hy), OBSCTL_PROTO_OK);
+    EXPECT_EQ(out.hy.step, d.hy.step);
+    for (size_t i = 0; i < d.y.size(); ++i) EXPECT_EQ(bits(out.y[i]), bits(d.y[i]));
+    obsctl_proto_dims_t other = d.dims;
+    other.p = static_cast<uint8_t>(other.p == 0 ? 1 : other.p - 1);
+    EXPECT_EQ(obsctl_proto_decode_hil_y(&f, &other, &out.hy), OBSCTL_PROTO_ERR_LENGTH);
+    EXPECT_EQ(obsctl_proto_decode_hil_u(&f, &out.dims, &out.hu), OBSCTL_PROTO_ERR_TYPE);
+
+    w = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_u(8, &d.dims, &d.hu, b, c, l); });
+    ASSERT_EQ(decode(w, buf, &f), OBSCTL_PROTO_OK);
+    ASSERT_EQ(obsctl_proto_decode_hil_u(&f, &out.dims, &out.hu), OBSCTL_PROTO_OK);
+    EXPECT_EQ(out.hu.step, d.hu.step);
+    EXPECT_EQ(out.hu.y_cycles, d.hu.y_cycles);
+    EXPECT_EQ(out.hu.cycles, d.hu.cycles);
+    EXPECT_EQ(out.hu.missed, d.hu.missed);
+    for (size_t i = 0; i < d.u.size(); ++i) EXPECT_EQ(bits(out.u[i]), bits(d.u[i]));
+    for (size_t i = 0; i < d.xhat.size(); ++i) EXPECT_EQ(bits(out.xhat[i]), bits(d.xhat[i]));
+    other = d.dims;
+    other.n = static_cast<uint8_t>(other.n > 0 ? other.n - 1 : 1);
+    EXPECT_EQ(obsctl_proto_decode_hil_u(&f, &other, &out.hu), OBSCTL_PROTO_ERR_LENGTH);
+    EXPECT_EQ(obsctl_proto_check_length(&f, nullptr), OBSCTL_PROTO_ERR_ARG);
+  }
+  // Dims no frame can hold, and missing arrays, are refused before anything is written.
+  HilData big(58, 1, 1, 1);
+  Bytes w(1024);
+  size_t len = 0;
+  EXPECT_EQ(obsctl_proto_encode_hil_u(0, &big.dims, &big.hu, w.data(), w.size(), &len), OBSCTL_PROTO_ERR_ARG);
+  HilData d(4, 1, 2, 1);
+  d.hu.xhat = nullptr;
+  EXPECT_EQ(obsctl_proto_encode_hil_u(0, &d.dims, &d.hu, w.data(), w.size(), &len), OBSCTL_PROTO_ERR_ARG);
+  d.hy.y = nullptr;
+  EXPECT_EQ(obsctl_proto_encode_hil_y(0, &d.dims, &d.hy, w.data(), w.size(), &len), OBSCTL_PROTO_ERR_ARG);
 }
 
 TEST(Protocol, EveryMessageTypeRoundTrips)
@@ -584,7 +705,8 @@ TEST(Protocol, CommandsFitTheFirmwareRxBuffer)
   obsctl_cobs_decoder_init(&dec, buf, sizeof buf);
   int commands = 0;
   for (const Message& m : every_message()) {
-    if (m.type & OBSCTL_PROTO_DIR_TO_HOST_BIT) continue;
+    // HIL_Y goes only to the HIL firmware, which sizes its buffer for it (firmware/hil).
+    if ((m.type & OBSCTL_PROTO_DIR_TO_HOST_BIT) || m.type == OBSCTL_PROTO_MSG_HIL_Y) continue;
     EXPECT_LE(m.wire.size(), OBSCTL_PROTO_MAX_CMD_WIRE_BYTES);
     uint8_t ev = OBSCTL_COBS_DEC_NONE;
     for (uint8_t b : m.wire) ev = obsctl_cobs_decoder_feed(&dec, b);
