@@ -18,3 +18,17 @@ add_custom_target(obsctl_firmware ALL
   DEPENDS obsctl
   COMMENT "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}"
   VERBATIM)
+
+# The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1): its own
+# ELF beside the normal one. After obsctl_firmware, so the two makes never share a
+# half-written object.
+set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF built by Makefile.avr HIL=1")
+add_custom_target(obsctl_firmware_hil ALL
+  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr HIL=1
+          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_DIR}
+          SPEC=${OBSCTL_FIRMWARE_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  BYPRODUCTS ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_DIR}/obsctl_fw_hil.hex
+  DEPENDS obsctl obsctl_firmware
+  COMMENT "Makefile.avr HIL=1: hardware-in-the-loop firmware for ${OBSCTL_FIRMWARE_BOARD}"
+  VERBATIM)
