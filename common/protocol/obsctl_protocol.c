@@ -358,39 +358,64 @@ uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims
   return OBSCTL_PROTO_OK;
 }
 
-/* Through the writer: these frames are a few fields, sent once a step. */
+/* Packed like SAMPLE, with a local pointer after one size check: HIL_U is built
+   every tick on the AVR, between u and the observer step. */
 uint8_t obsctl_proto_encode_hil_y(uint16_t seq, const obsctl_proto_dims_t *dims,
                                   const obsctl_proto_hil_y_t *h,
                                   uint8_t *wire, size_t cap, size_t *wire_len)
 {
-  obsctl_proto_writer_t w;
-  if (dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
+  size_t payload;
+  uint8_t *p;
+  size_t n;
+  if (wire == NULL || dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
       || (dims->p != 0 && h->y == NULL)) {
     return OBSCTL_PROTO_ERR_ARG;
   }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_HIL_Y, seq);
-  obsctl_proto_writer_u32(&w, h->step);
-  obsctl_proto_writer_f32_array(&w, h->y, dims->p);
-  return obsctl_proto_writer_end(&w, wire_len);
+  payload = OBSCTL_HIL_Y_PAYLOAD_BYTES(dims->p);
+  if (cap < OBSCTL_PROTO_WIRE_BYTES(payload)) {
+    return OBSCTL_PROTO_ERR_OVERFLOW;
+  }
+  p = wire + RAW_OFFSET;
+  p[0] = OBSCTL_PROTO_MSG_HIL_Y;
+  put_u16(p + 1, seq);
+  put_u32(p + 3, h->step);
+  (void)put_f32_array(p + 7, h->y, dims->p);
+  n = finish_frame(wire, OBSCTL_PROTO_HEADER_BYTES + payload);
+  if (wire_len != NULL) {
+    *wire_len = n;
+  }
+  return OBSCTL_PROTO_OK;
 }
 
 uint8_t obsctl_proto_encode_hil_u(uint16_t seq, const obsctl_proto_dims_t *dims,
                                   const obsctl_proto_hil_u_t *h,
                                   uint8_t *wire, size_t cap, size_t *wire_len)
 {
-  obsctl_proto_writer_t w;
-  if (dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
+  size_t payload;
+  uint8_t *p;
+  size_t n;
+  if (wire == NULL || dims == NULL || h == NULL || !OBSCTL_HIL_FITS(dims->n, dims->m, dims->p)
       || (dims->m != 0 && h->u == NULL) || (dims->n != 0 && h->xhat == NULL)) {
     return OBSCTL_PROTO_ERR_ARG;
   }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_HIL_U, seq);
-  obsctl_proto_writer_u32(&w, h->step);
-  obsctl_proto_writer_f32_array(&w, h->u, dims->m);
-  obsctl_proto_writer_f32_array(&w, h->xhat, dims->n);
-  obsctl_proto_writer_u32(&w, h->y_cycles);
-  obsctl_proto_writer_u32(&w, h->cycles);
-  obsctl_proto_writer_u32(&w, h->missed);
-  return obsctl_proto_writer_end(&w, wire_len);
+  payload = OBSCTL_HIL_U_PAYLOAD_BYTES(dims->n, dims->m);
+  if (cap < OBSCTL_PROTO_WIRE_BYTES(payload)) {
+    return OBSCTL_PROTO_ERR_OVERFLOW;
+  }
+  p = wire + RAW_OFFSET;
+  p[0] = OBSCTL_PROTO_MSG_HIL_U;
+  put_u16(p + 1, seq);
+  put_u32(p + 3, h->step);
+  p = put_f32_array(p + 7, h->u, dims->m);
+  p = put_f32_array(p, h->xhat, dims->n);
+  put_u32(p, h->y_cycles);
+  put_u32(p + 4, h->cycles);
+  put_u32(p + 8, h->missed);
+  n = finish_frame(wire, OBSCTL_PROTO_HEADER_BYTES + payload);
+  if (wire_len != NULL) {
+    *wire_len = n;
+  }
+  return OBSCTL_PROTO_OK;
 }
 
 /* ---- parsing --------------------------------------------------------- */

@@ -47,8 +47,11 @@ static uint8_t rx_buf[OBSCTL_FW_MAX2(OBSCTL_PROTO_MAX_CMD_FRAME_BYTES, OBSCTL_HI
 
 /* Step the held y (rec->y of the current record) belongs to; none at power-up. */
 static uint32_t y_step = UINT32_MAX;
-/* Cycles from the tick of step y_step-1 to the HIL_Y decoded. */
+/* Cycles from the tick of step y_step-1 to the HIL_Y decoded, and whether that was
+   before the tick of step y_step (a y decoded later is held, not fresh: its tick may
+   have run already, or be running late because the decode delayed it). */
 static uint32_t y_cycles;
+static uint8_t y_in_time;
 /* Ticks whose y had not arrived, since power-up. */
 static uint32_t missed;
 /* Tick of the step that ran last, and its cycles (tick to observer done). */
@@ -81,6 +84,7 @@ static void take_y(const obsctl_proto_frame_t *f)
   }
   y_step = h.step;
   y_cycles = h.step == 0 ? 0u : obsctl_tick_cycles_since(prev_tick);
+  y_in_time = (uint8_t)(h.step == r->step && y_cycles < OBSCTL_TICK_CYCLES);
 }
 
 static void frame(void)
@@ -140,7 +144,7 @@ static void step(uint16_t now)
   obsctl_loop_record_t *r = current();
   obsctl_loop_record_t *next = &obsctl_app.loop.rec[obsctl_app.loop.cur ^ 1u];
   obsctl_real bu[OBSCTL_N];
-  const uint8_t fresh = y_step == r->step;
+  const uint8_t fresh = (uint8_t)(y_step == r->step && y_in_time);
   uint32_t cycles;
   uint8_t i;
   if (!fresh) {

@@ -762,3 +762,32 @@ TEST(Protocol, WriterErrorsAreSticky)
     for (size_t i = cap; i < t.size(); ++i) ASSERT_EQ(t[i], 0xA5);
   }
 }
+
+// The HIL encoders pack directly, as SAMPLE does; the writer gives the same bytes, and a
+// short buffer is refused at every capacity.
+TEST(Protocol, HilEncodersMatchTheWriterAndRefuseShortBuffers)
+{
+  HilData d(4, 1, 2, 77);
+  Bytes direct = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_u(3, &d.dims, &d.hu, b, c, l); });
+  Bytes viaWriter = encode_with([&](uint8_t* b, size_t c, size_t* l) {
+    obsctl_proto_writer_t w;
+    obsctl_proto_writer_begin(&w, b, c, OBSCTL_PROTO_MSG_HIL_U, 3);
+    obsctl_proto_writer_u32(&w, d.hu.step);
+    obsctl_proto_writer_f32_array(&w, d.hu.u, 1);
+    obsctl_proto_writer_f32_array(&w, d.hu.xhat, 4);
+    obsctl_proto_writer_u32(&w, d.hu.y_cycles);
+    obsctl_proto_writer_u32(&w, d.hu.cycles);
+    obsctl_proto_writer_u32(&w, d.hu.missed);
+    return obsctl_proto_writer_end(&w, l);
+  });
+  EXPECT_EQ(direct, viaWriter);
+  for (size_t cap = 0; cap < direct.size(); ++cap) {
+    Bytes w(cap + 1);
+    size_t len = 0;
+    EXPECT_EQ(obsctl_proto_encode_hil_u(3, &d.dims, &d.hu, w.data(), cap, &len), OBSCTL_PROTO_ERR_OVERFLOW) << cap;
+  }
+  Bytes y = encode_with([&](uint8_t* b, size_t c, size_t* l) { return obsctl_proto_encode_hil_y(4, &d.dims, &d.hy, b, c, l); });
+  Bytes w(y.size() - 1);
+  size_t len = 0;
+  EXPECT_EQ(obsctl_proto_encode_hil_y(4, &d.dims, &d.hy, w.data(), w.size(), &len), OBSCTL_PROTO_ERR_OVERFLOW);
+}

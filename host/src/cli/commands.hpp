@@ -58,6 +58,7 @@ struct SimulateOptions {
   bool precisionGiven = false;       // --precision was on the command line
   int decimation = 0;                // 0: the spec's firmware.decimation
   bool continuous = false;           // DOPRI5 on the continuous-time loop instead
+  bool hil = false;                  // HIL timing: plant double, chip float (docs/hil.md)
   std::string compiler;              // empty: $OBSCTL_CC, else cc
 };
 // The host reference (common/loop compiled for this spec and gains) as a trajectory CSV.
@@ -84,5 +85,20 @@ struct CompareOptions {
 };
 // Per signal: max absolute error, relative to the peak, first step over; exit 1 when over.
 int runCompare(const CompareOptions& options, const CommonOptions& common);
+
+struct HilOptions {
+  std::string gainsPath;     // the gains the HIL firmware was built with
+  std::string port;          // serial port of firmware/hil (e.g. the pty of `obsctl simavr --pty`)
+  std::string simavrElf;     // or: the HIL ELF run in simavr in this process, unpaced
+  std::string scenario;      // empty: the spec's firmware.scenario
+  double seconds = 5.0;
+  std::string csvPath;       // trajectory CSV (the shared layout)
+  std::string timingCsvPath; // per-step timing CSV (hil/timing_csv.hpp)
+  double cpuHz = 16e6;       // the chip's clock, for its cycle counts (simavr: from the ELF)
+  bool allowMissed = false;  // exit 0 despite missed deadlines (they are still reported)
+  std::string compiler;
+};
+// The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
+int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);
 
 }  // namespace obsctl::cli

@@ -56,6 +56,21 @@ int main(int argc, char** argv) {
   simulate->add_option("--decimation", simulateOptions.decimation, "Write every Nth step (default: the spec's)");
   simulate->add_flag("--continuous", simulateOptions.continuous, "Integrate the continuous-time loop (DOPRI5, tol 1e-10)");
   simulate->add_option("--cc", simulateOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
+  simulate->add_flag("--hil", simulateOptions.hil, "HIL timing: plant in double, observer and controller in float (docs/hil.md)");
+
+  cli::HilOptions hilOptions;
+  CLI::App* hil = app.add_subcommand("hil", "Hardware in the loop: the plant on the host against firmware/hil (HIL=1) over a port");
+  hil->add_option("spec", spec, "Plant spec (TOML) the HIL firmware was built from")->required();
+  hil->add_option("--gains", hilOptions.gainsPath, "Gains file the firmware was built with")->required();
+  CLI::Option* hilPort = hil->add_option("--port", hilOptions.port, "Serial port (a board, or the pty of obsctl simavr --pty)");
+  hil->add_option("--simavr", hilOptions.simavrElf, "Instead of a port: run this HIL ELF in simavr here, unpaced")->excludes(hilPort);
+  hil->add_option("--scenario", hilOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  hil->add_option("--seconds", hilOptions.seconds, "Loop seconds (default 5)");
+  hil->add_option("--csv", hilOptions.csvPath, "Trajectory CSV (the columns of obsctl simavr)");
+  hil->add_option("--timing-csv", hilOptions.timingCsvPath, "Per-step timing CSV: round trip, turnaround, missed deadlines");
+  hil->add_option("--cpu-hz", hilOptions.cpuHz, "The chip's clock for its cycle counts (default 16e6; simavr: the ELF's)");
+  hil->add_flag("--allow-missed", hilOptions.allowMissed, "Exit 0 despite missed deadlines (still counted and reported)");
+  hil->add_option("--cc", hilOptions.compiler, "C compiler for the plant (default: $OBSCTL_CC, else cc)");
 
   cli::SimavrOptions simavrOptions;
   CLI::App* simavr = app.add_subcommand("simavr", "Run a firmware ELF under simavr, unpaced: trajectory CSV, PWM pins through the RC filter, VCD");
@@ -92,6 +107,7 @@ int main(int argc, char** argv) {
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
     if (*simavr) return cli::runSimavr(simavrOptions, common);
     if (*compare) return cli::runCompare(compareOptions, common);
+    if (*hil) return cli::runHil(spec, hilOptions, common);
     if (*simulate) {
       simulateOptions.precisionGiven = precisionOption->count() > 0;
       return cli::runSimulate(spec, simulateOptions, common);

@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "hil/simulate_hil.hpp"
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/continuous_reference.hpp"
@@ -26,6 +27,8 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
     throw InputError("command line", "--precision", "must be double or float, not '" + options.precision + "'");
   if (options.continuous && options.precisionGiven)
     throw InputError("command line", "--precision", "does not apply to --continuous (it integrates in double)");
+  if (options.hil && (options.continuous || options.precisionGiven))
+    throw InputError("command line", "--hil", "fixes the arithmetic (plant double, chip float): no --continuous or --precision");
 
   const Spec spec = loadSpec(specPath);
   const io::Gains gains = io::readGains(options.gainsPath, spec.n(), spec.m(), spec.p());
@@ -38,7 +41,21 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
 
   trajectory::Trajectory t;
   std::string what;
-  if (options.continuous) {
+  if (options.hil) {
+    try {
+      const hil::HilRun run = hil::simulateHil(spec, gains.K, gains.L, scenario, steps, options.compiler);
+      for (const trajectory::Sample& s : run.trajectory.samples)
+        if (s.step % decimation == 0) t.samples.push_back(s);
+      t.n = run.trajectory.n;
+      t.m = run.trajectory.m;
+      t.p = run.trajectory.p;
+      for (std::size_t i = 0; i < t.samples.size(); ++i) t.samples[i].seq = static_cast<std::uint32_t>(i);
+    } catch (const reference::CompileError& e) {
+      std::cerr << "obsctl: simulate: " << e.what() << "\n";
+      return exit_code::internal;
+    }
+    what = "HIL timing (plant double, observer and controller float as on the chip, y as f32; docs/hil.md)";
+  } else if (options.continuous) {
     reference::ContinuousOptions c;
     c.scenario = scenario;
     c.steps = steps;

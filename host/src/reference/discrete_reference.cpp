@@ -66,6 +66,8 @@ DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K,
 
 DiscreteReference::~DiscreteReference() = default;
 
+void* DiscreteReference::symbol(const char* name) const { return library_->symbol(name); }
+
 trajectory::Trajectory DiscreteReference::run(int scenario, std::uint32_t steps, std::uint32_t decimation) const {
   trajectory::Trajectory t;
   t.n = n_;

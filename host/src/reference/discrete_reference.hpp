@@ -33,6 +33,14 @@ class DiscreteReference {
   // k with k % decimation == 0 as a row (seq = row index, t = k / rate, counters 0).
   trajectory::Trajectory run(int scenario, std::uint32_t steps, std::uint32_t decimation) const;
 
+  int n() const { return n_; }
+  int m() const { return m_; }
+  int p() const { return p_; }
+  double rateHz() const { return rate_; }
+  // An entry point of the compiled driver (hil_halves.hpp uses the HIL ones); throws
+  // std::runtime_error when it is missing.
+  void* symbol(const char* name) const;
+
  private:
   using RowFn = void (*)(void*, std::uint32_t, const double*);
   using RunFn = std::int32_t (*)(std::uint8_t, std::uint32_t, std::uint32_t, RowFn, void*);

@@ -1,0 +1,6 @@
+# Hardware in the loop, host side: the plant in double against firmware/hil over a link
+# (simavr in-process, or a serial port), and its stand-in compiled on the host for
+# `obsctl simulate --hil`.
+obsctl_module(obsctl_hil
+  SOURCES hil_loop.cpp local_chip.cpp link_chip.cpp simavr_link.cpp timing_csv.cpp simulate_hil.cpp
+  DEPS obsctl_reference obsctl_run obsctl_simavr obsctl_trajectory obsctl_util obsctl_common_protocol)

@@ -1,0 +1,18 @@
+#include "hil/simulate_hil.hpp"
+
+#include "hil/local_chip.hpp"
+#include "reference/discrete_reference.hpp"
+#include "reference/hil_halves.hpp"
+
+namespace obsctl::hil {
+
+HilRun simulateHil(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, int scenario,
+                   std::uint32_t steps, const std::string& compiler) {
+  const reference::DiscreteReference plantLibrary(spec, K, L, reference::Precision::Double, compiler);
+  const reference::DiscreteReference chipLibrary(spec, K, L, reference::Precision::Float, compiler);
+  reference::PlantHalf plant(plantLibrary, scenario);
+  LocalChip chip(chipLibrary);
+  return runHil(plant, chip, spec.n(), spec.m(), spec.p(), steps, spec.firmware.rateHz);
+}
+
+}  // namespace obsctl::hil

@@ -1,0 +1,25 @@
+// The timing CSV of a HIL run, one row per step beside the trajectory CSV (which keeps
+// the layout every other command reads):
+//   step,fresh,lost,round_trip_us,host_turnaround_us,u_after_y_us,chip_cycles,chip_missed,host_late
+// round_trip_us is the chip's measure (u_step-1 out at its tick to y_step decoded),
+// empty when y_step missed its tick; the host columns are in the link's clock.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "hil/hil_loop.hpp"
+
+namespace obsctl::hil {
+
+void writeTimingCsv(const std::string& path, const std::vector<StepTiming>& timing);
+
+struct Spread {
+  double min = 0, median = 0, max = 0;
+  std::size_t count = 0;
+};
+// Of round_trip_us over the fresh steps after the first (step 0's y is sent before the loop runs).
+Spread roundTripSpread(const std::vector<StepTiming>& timing);
+Spread hostTurnaroundSpread(const std::vector<StepTiming>& timing);
+
+}  // namespace obsctl::hil
