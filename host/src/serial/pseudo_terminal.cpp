@@ -1,0 +1,57 @@
+#include "serial/pseudo_terminal.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
+
+#include "serial/poll_wait.hpp"
+#include "serial/serial_error.hpp"
+
+namespace obsctl::serial {
+
+PseudoTerminal::PseudoTerminal() {
+  int master = -1;
+  int slave = -1;
+  termios raw{};
+  ::cfmakeraw(&raw);
+  raw.c_cflag |= CLOCAL | CREAD;
+  raw.c_cc[VMIN] = 0;
+  raw.c_cc[VTIME] = 0;
+  char name[PATH_MAX] = {};
+  if (::openpty(&master, &slave, name, &raw, nullptr) != 0)
+    throwSystemError(ErrorKind::Io, "openpty", "cannot create a pseudo-terminal", errno);
+  master_.reset(master);
+  slave_.reset(slave);
+  slavePath_ = name;
+  const int flags = ::fcntl(master, F_GETFL);
+  if (flags < 0 || ::fcntl(master, F_SETFL, flags | O_NONBLOCK) != 0)
+    throwSystemError(ErrorKind::Io, slavePath_, "cannot make the master non-blocking", errno);
+  ::fcntl(master, F_SETFD, FD_CLOEXEC);
+  ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+}
+
+std::size_t PseudoTerminal::read(std::uint8_t* buffer, std::size_t capacity, std::chrono::microseconds timeout) {
+  if (capacity == 0) return 0;
+  short revents = 0;
+  if (waitFor(master_.get(), POLLIN, timeout, revents, slavePath_.c_str()) != WaitResult::Ready) return 0;
+  const ssize_t n = ::read(master_.get(), buffer, capacity);
+  if (n > 0) return static_cast<std::size_t>(n);
+  if (n < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
+  // With our own slave descriptor open, EIO cannot mean "no client": it is a real failure.
+  throwSystemError(ErrorKind::Io, slavePath_, "read on the master", n < 0 ? errno : EIO);
+}
+
+std::size_t PseudoTerminal::writeSome(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const ssize_t n = ::write(master_.get(), data, size);
+  if (n >= 0) return static_cast<std::size_t>(n);
+  if (errno == EAGAIN || errno == EINTR) return 0;
+  throwSystemError(ErrorKind::Io, slavePath_, "write on the master", errno);
+}
+
+}  // namespace obsctl::serial
