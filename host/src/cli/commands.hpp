@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -74,9 +75,25 @@ struct SimavrOptions {
   double resistanceOhm = 3.9e3, capacitanceF = 33e-6;
   double pinsInterval = 1e-3;                 // seconds between pins CSV rows
   std::vector<std::string> tolerate;          // crash, corrupt, overrun
+  bool secondsGiven = false;                  // --seconds was on the command line
+  bool pty = false;                           // bridge UART0 to a pseudo-terminal, in real time
+  double ptySlice = 100e-6;                   // simulated seconds between two looks at the pty
 };
 // The firmware ELF under simavr: trajectory CSV, pins CSV through the RC filter, VCD, summary.
 int runSimavr(const SimavrOptions& options, const CommonOptions& common);
+
+struct LogOptions {
+  std::string port;
+  std::uint32_t baud = 1000000;
+  std::string csvPath;               // empty: not written
+  double seconds = 0.0;              // of streaming; 0: until SIGINT/SIGTERM
+  std::vector<std::string> send;     // empty: START
+  double rateHz = 1000.0;            // the firmware's loop rate, for t
+  double timeout = 2.0;              // seconds to wait for each reply
+  std::vector<std::string> tolerate; // corrupt, overrun, gap
+};
+// A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
+int runLog(const LogOptions& options, const CommonOptions& common);
 
 struct CompareOptions {
   std::string pathA, pathB;

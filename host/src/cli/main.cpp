@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
   cli::SimavrOptions simavrOptions;
   CLI::App* simavr = app.add_subcommand("simavr", "Run a firmware ELF under simavr, unpaced: trajectory CSV, PWM pins through the RC filter, VCD");
   simavr->add_option("elf", simavrOptions.elf, "Firmware ELF (mcu and clock from its .mmcu section)")->required();
-  simavr->add_option("--seconds", simavrOptions.seconds, "Simulated seconds from power-up (default 10)");
+  CLI::Option* simavrSeconds =
+      simavr->add_option("--seconds", simavrOptions.seconds, "Simulated seconds from power-up (default 10; with --pty: until Ctrl-C)");
+  simavr->add_flag("--pty", simavrOptions.pty, "Bridge UART0 to a pseudo-terminal in real time; prints 'pty: PATH'");
+  simavr->add_option("--pty-slice", simavrOptions.ptySlice, "With --pty: simulated seconds per bridge slice (default 1e-4)");
   simavr->add_option("--csv", simavrOptions.csvPath, "Trajectory CSV of the SAMPLE frames");
   simavr->add_option("--pins-csv", simavrOptions.pinsCsvPath, "PWM duty and RC filter output per pin");
   simavr->add_option("--vcd", simavrOptions.vcdPath, "PWM pin edges as VCD (GTKWave)");
@@ -72,6 +75,17 @@ int main(int argc, char** argv) {
   simavr->add_option("--rc-c", simavrOptions.capacitanceF, "RC filter capacitance in farad (default 33e-6)");
   simavr->add_option("--pins-interval", simavrOptions.pinsInterval, "Seconds between pins CSV rows (default 0.001)");
   simavr->add_option("--tolerate", simavrOptions.tolerate, "Exit 0 despite: crash, corrupt, overrun (repeatable)");
+
+  cli::LogOptions logOptions;
+  CLI::App* logCmd = app.add_subcommand("log", "Log a board's frames over a serial port (or obsctl simavr --pty) to the trajectory CSV");
+  logCmd->add_option("--port", logOptions.port, "Serial port: /dev/ttyUSB0, /dev/ttyACM0, a pty")->required();
+  logCmd->add_option("--baud", logOptions.baud, "Line rate (default 1000000)");
+  logCmd->add_option("--csv", logOptions.csvPath, "Trajectory CSV of the SAMPLE frames (written at the end, also on Ctrl-C)");
+  logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
+  logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
+  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
+  logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
+  logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
 
   cli::CompareOptions compareOptions;
   CLI::App* compare = app.add_subcommand("compare", "Compare two trajectory CSVs signal by signal; exit 1 when over tolerance");
@@ -90,7 +104,11 @@ int main(int argc, char** argv) {
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
-    if (*simavr) return cli::runSimavr(simavrOptions, common);
+    if (*simavr) {
+      simavrOptions.secondsGiven = simavrSeconds->count() > 0;
+      return cli::runSimavr(simavrOptions, common);
+    }
+    if (*logCmd) return cli::runLog(logOptions, common);
     if (*compare) return cli::runCompare(compareOptions, common);
     if (*simulate) {
       simulateOptions.precisionGiven = precisionOption->count() > 0;

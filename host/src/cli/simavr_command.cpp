@@ -1,5 +1,6 @@
 // obsctl simavr: thin front end over run::runFirmware; options -> run -> files -> verdict.
 #include <iostream>
+#include <utility>
 #include <set>
 
 #include "cli/commands.hpp"
@@ -7,6 +8,8 @@
 #include "protocol/obsctl_protocol.h"
 #include "run/firmware_run.hpp"
 #include "run/pins_csv.hpp"
+#include "run/pty_bridge.hpp"
+#include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
 #include "trajectory/trajectory.hpp"
 #include "util/atomic_file.hpp"
@@ -44,9 +47,37 @@ run::FirmwareRunOptions toRunOptions(const SimavrOptions& o) {
   return r;
 }
 
+// The firmware on a pseudo-terminal until --seconds or SIGINT/SIGTERM; the client (obsctl
+// log, obsctl hil) sends the commands and keeps the data.
+int runPty(const SimavrOptions& o) {
+  const std::pair<bool, const char*> clientJobs[] = {
+      {!o.csvPath.empty(), "--csv"},    {!o.pinsCsvPath.empty(), "--pins-csv"}, {!o.vcdPath.empty(), "--vcd"},
+      {!o.send.empty(), "--send"},      {!o.scenario.empty(), "--scenario"},    {!o.tolerate.empty(), "--tolerate"}};
+  for (const auto& [given, name] : clientJobs)
+    if (given)
+      throw InputError("command line", name, "does not go with --pty: the program on the pty sends the commands and "
+                                             "logs (obsctl log --port PTY)");
+  run::PtyBridgeOptions b;
+  b.elf = o.elf;
+  if (o.secondsGiven) b.seconds = o.seconds;
+  b.sliceSeconds = o.ptySlice;
+  run::PtyBridge bridge(b);
+  // Handlers before the path goes out: a script that reads it may signal at once.
+  serial::StopSignals stopSignals;
+  std::cout << "pty: " << bridge.path() << std::endl;
+  const run::PtyBridgeSummary s = bridge.run([] { return serial::StopSignals::requested(); });
+  std::cout << run::formatSummary(s) << std::endl;
+  if (s.crashed) {
+    std::cerr << "obsctl simavr: the firmware stopped: " << s.stopReason << "\n";
+    return exit_code::internal;
+  }
+  return exit_code::ok;
+}
+
 }  // namespace
 
 int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
+  if (options.pty) return runPty(options);
   std::set<std::string> tolerated;
   for (const std::string& t : options.tolerate) {
     if (t != "crash" && t != "corrupt" && t != "overrun")

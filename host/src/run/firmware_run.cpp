@@ -155,7 +155,9 @@ class Session {
                                std::to_string(fw) + ": the header is not this ELF's");
     }
     rows_.emplace(*dims, rate_);
-    for (const sim::Frame& f : early_) rows_->add(f);
+    sim_->decoder().setSampleDims(*dims);
+    for (const sim::Frame& f : early_)
+      if (sim_->decoder().recheckLength(f)) rows_->add(f);
     early_.clear();
   }
 

@@ -1,5 +1,8 @@
 #include "simavr/frame_decoder.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace obsctl::sim {
 
 obsctl_proto_frame_t Frame::view() const {
@@ -11,7 +14,26 @@ obsctl_proto_frame_t Frame::view() const {
   return f;
 }
 
+std::vector<std::uint8_t> encodeFrame(std::uint8_t type, std::uint16_t seq, const std::vector<std::uint8_t>& payload) {
+  std::vector<std::uint8_t> wire(OBSCTL_PROTO_MAX_WIRE_BYTES);
+  std::size_t len = 0;
+  if (obsctl_proto_encode(type, seq, payload.empty() ? nullptr : payload.data(), payload.size(), wire.data(),
+                          wire.size(), &len) != OBSCTL_PROTO_OK)
+    throw std::length_error("a payload of " + std::to_string(payload.size()) + " bytes does not fit in a frame");
+  wire.resize(len);
+  return wire;
+}
+
 FrameDecoder::FrameDecoder() { obsctl_cobs_decoder_init(&dec_, buf_, sizeof buf_); }
+
+bool FrameDecoder::recheckLength(const Frame& frame) {
+  if (!sampleDims_) return true;
+  const obsctl_proto_frame_t view = frame.view();
+  if (obsctl_proto_check_length(&view, &*sampleDims_) == OBSCTL_PROTO_OK) return true;
+  --stats_.frames;
+  ++stats_.badLength;
+  return false;
+}
 
 void FrameDecoder::resync() { obsctl_cobs_decoder_resync(&dec_); }
 
@@ -37,6 +59,11 @@ std::optional<Frame> FrameDecoder::feed(std::uint8_t byte, std::uint64_t cycle) 
   }
   if (rc != OBSCTL_PROTO_OK) {
     ++stats_.crcErrors;
+    return std::nullopt;
+  }
+  const bool sampleUnchecked = parsed.type == OBSCTL_PROTO_MSG_SAMPLE && !sampleDims_;
+  if (!sampleUnchecked && obsctl_proto_check_length(&parsed, sampleDims_ ? &*sampleDims_ : nullptr) != OBSCTL_PROTO_OK) {
+    ++stats_.badLength;
     return std::nullopt;
   }
   ++stats_.frames;

@@ -31,12 +31,22 @@ struct FrameStats {
   std::uint64_t shortFrames = 0;  // decoded to fewer bytes than header + CRC
   std::uint64_t malformed = 0;  // COBS: delimiter inside a block (a truncated frame)
   std::uint64_t overlong = 0;   // COBS: larger than any protocol frame
+  // CRC right, but the payload length is not the one its type requires (or the type is
+  // unknown). The CRC alone cannot catch a zero byte gained or lost at the end of a frame
+  // (CRC-16/MCRF4XX has no final XOR: a frame followed by its CRC leaves the register at
+  // 0, and a 0x00 keeps it there), which a flipped delimiter or a stray 0x01 code byte
+  // before it produces; the length check does.
+  std::uint64_t badLength = 0;
   // Frames missing from the sender's sequence, from gaps in seq between consecutive good
   // frames (mod 2^16). A lost frame that was also corrupted counts once in each column.
   std::uint64_t seqGaps = 0;
 
-  std::uint64_t corrupt() const { return crcErrors + shortFrames + malformed + overlong; }
+  std::uint64_t corrupt() const { return crcErrors + shortFrames + malformed + overlong + badLength; }
 };
+
+// One frame on the wire (COBS, delimiter included), as the host sends its commands.
+// Throws std::length_error when the payload does not fit in a frame.
+std::vector<std::uint8_t> encodeFrame(std::uint8_t type, std::uint16_t seq, const std::vector<std::uint8_t>& payload);
 
 class FrameDecoder {
  public:
@@ -47,6 +57,13 @@ class FrameDecoder {
 
   // A frame when this byte completes a good one.
   std::optional<Frame> feed(std::uint8_t byte, std::uint64_t cycle = 0);
+
+  // From now on a SAMPLE must have the payload length of these dimensions (a PING reply's).
+  // Until then only the other types' lengths are checked: SAMPLE's depends on n, m, p.
+  void setSampleDims(const obsctl_proto_dims_t& dims) { sampleDims_ = dims; }
+  // For a SAMPLE decoded before setSampleDims: true when its length fits them; otherwise it
+  // is moved from the good frames to badLength and false is returned.
+  bool recheckLength(const Frame& frame);
 
   // Skip to the next delimiter, e.g. after attaching to a stream already running.
   void resync();
@@ -62,6 +79,7 @@ class FrameDecoder {
   obsctl_cobs_decoder_t dec_{};
   FrameStats stats_;
   std::optional<std::uint16_t> lastSeq_;
+  std::optional<obsctl_proto_dims_t> sampleDims_;
 };
 
 }  // namespace obsctl::sim

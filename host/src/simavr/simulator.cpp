@@ -311,14 +311,14 @@ void Simulator::send(const std::uint8_t* data, std::size_t len) {
 }
 
 std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
-  std::uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
-  std::size_t len = 0;
-  const std::uint16_t seq = hostSeq_++;
-  if (obsctl_proto_encode(type, seq, payload.empty() ? nullptr : payload.data(), payload.size(), wire, sizeof wire,
-                          &len) != OBSCTL_PROTO_OK)
-    throw SimError("command payload too large");
-  send(wire, len);
-  return seq;
+  std::vector<std::uint8_t> wire;
+  try {
+    wire = encodeFrame(type, hostSeq_, payload);
+  } catch (const std::length_error& e) {
+    throw SimError(std::string("command: ") + e.what());
+  }
+  send(wire);
+  return hostSeq_++;
 }
 
 void Simulator::requestStop() {

@@ -1,0 +1,120 @@
+// obsctl log: a board (or obsctl simavr --pty) over a serial port into the trajectory CSV.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <set>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "cli/port_errors.hpp"
+#include "log/logger.hpp"
+#include "log/status_line.hpp"
+#include "serial/serial_port.hpp"
+#include "serial/stop_signals.hpp"
+#include "spec/input_error.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace obsctl::cli {
+
+namespace {
+
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
+
+std::string formatLogSummary(const log::LinkCounters& c, double seconds) {
+  char buf[384];
+  std::snprintf(buf, sizeof buf,
+                "log: %llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops in %.3f s"
+                " (%.1f frames/s)",
+                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.samples),
+                static_cast<unsigned long long>(c.corrupt), static_cast<unsigned long long>(c.seqGaps),
+                static_cast<unsigned long>(c.overruns), static_cast<unsigned long>(c.drops), seconds,
+                seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0);
+  std::string s = buf;
+  if (c.corruptAtAttach > 0)
+    s += ", " + std::to_string(c.corruptAtAttach) + " partial frame(s) before the first good one ignored";
+  return s;
+}
+
+}  // namespace
+
+int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
+  if (o.port.empty()) throw InputError("command line", "--port", "is required");
+  if (!(std::isfinite(o.seconds) && o.seconds >= 0))
+    throw InputError("command line", "--seconds", "must be a positive number of seconds (0: until Ctrl-C)");
+  if (!(std::isfinite(o.rateHz) && o.rateHz > 0)) throw InputError("command line", "--rate", "must be positive");
+  if (!(std::isfinite(o.timeout) && o.timeout > 0)) throw InputError("command line", "--timeout", "must be positive");
+  std::set<std::string> tolerated;
+  for (const std::string& t : o.tolerate) {
+    if (t != "corrupt" && t != "overrun" && t != "gap")
+      throw InputError("--tolerate", t, "expected corrupt, overrun or gap");
+    tolerated.insert(t);
+  }
+  std::vector<run::Command> commands;
+  for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
+  if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+
+  serial::StopSignals stopSignals;
+  std::optional<serial::SerialPort> port;
+  try {
+    port.emplace(o.port, o.baud);
+  } catch (const serial::SerialError& e) {
+    return reportPortError("log", e);
+  }
+
+  log::LoggerOptions loggerOptions;
+  loggerOptions.rateHz = o.rateHz;
+  loggerOptions.replyTimeout = o.timeout;
+  log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
+  log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);
+  const auto printReply = [&](const std::string& command, const std::string& reply) {
+    std::cout << "t=" << logger.elapsed() << " s  " << command << " -> " << reply << std::endl;
+  };
+
+  int code = exit_code::ok;
+  bool pinged = false;
+  try {
+    printReply("ping", logger.ping());
+    pinged = true;
+    for (const run::Command& c : commands) {
+      const std::optional<std::string> reply = logger.exchange(c);
+      if (serial::StopSignals::requested()) break;
+      if (!reply) {
+        std::cerr << "obsctl log: " << o.port << ": no reply to '" << c.text << "' within " << o.timeout << " s\n";
+        code = exit_code::internal;
+        break;
+      }
+      printReply(c.text, *reply);
+    }
+    if (code == exit_code::ok)
+      logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt,
+                    [&](double t) { status.update(t, logger.counters()); });
+  } catch (const log::NoReply& e) {
+    std::cerr << "obsctl log: " << o.port << ": " << e.what() << "\n";
+    code = exit_code::internal;
+  } catch (const serial::SerialError& e) {
+    status.finish();
+    code = reportPortError("log", e);
+  }
+  status.finish();
+  if (serial::StopSignals::requested())
+    std::cerr << "obsctl log: " << signalName(serial::StopSignals::received()) << ": stopping\n";
+
+  // What arrived is kept even when the run failed: it is what shows why.
+  if (!o.csvPath.empty() && pinged) trajectory::writeCsv(o.csvPath, logger.trajectory());
+  const log::LinkCounters c = logger.counters();
+  std::cout << formatLogSummary(c, logger.elapsed()) << std::endl;
+  const auto fail = [&](const char* what, const std::string& why) {
+    if (tolerated.count(what)) return;
+    std::cerr << "obsctl log: " << why << " (--tolerate " << what << " to accept)\n";
+    if (code == exit_code::ok) code = exit_code::internal;
+  };
+  if (c.corrupt > 0) fail("corrupt", std::to_string(c.corrupt) + " corrupt frame(s)");
+  if (c.overruns > 0) fail("overrun", std::to_string(c.overruns) + " overrun(s)");
+  if (c.seqGaps > 0) fail("gap", std::to_string(c.seqGaps) + " frame(s) missing from the sequence");
+  return code;
+}
+
+}  // namespace obsctl::cli

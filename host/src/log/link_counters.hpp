@@ -1,0 +1,37 @@
+// The link's health as the logger reports it: the decoder's counters, minus whatever came
+// before the first good frame. Opening a port onto a board that is already streaming
+// lands mid-frame; that tail is not a transmission error and is reported apart.
+// Overruns and drops are the firmware's own counters, from the latest sample.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "simavr/frame_decoder.hpp"
+
+namespace obsctl::log {
+
+struct LinkCounters {
+  std::uint64_t frames = 0;
+  std::uint64_t samples = 0;
+  std::uint64_t corrupt = 0;        // CRC, short, truncated or overlong, after the first good frame
+  std::uint64_t corruptAtAttach = 0;  // before it
+  std::uint64_t seqGaps = 0;        // frames missing from the firmware's sequence
+  std::uint32_t overruns = 0;       // since power-up, from the latest sample
+  std::uint32_t drops = 0;
+};
+
+class LinkCountersTracker {
+ public:
+  // Call for every good frame, after the decoder counted it.
+  void onFrame(const sim::FrameStats& stats, bool isSample);
+  void onSampleCounters(std::uint32_t overruns, std::uint32_t drops);
+  LinkCounters current(const sim::FrameStats& stats) const;
+
+ private:
+  std::optional<std::uint64_t> corruptBeforeSync_;
+  std::uint64_t samples_ = 0;
+  std::uint32_t overruns_ = 0, drops_ = 0;
+};
+
+}  // namespace obsctl::log

@@ -1,0 +1,117 @@
+#include "log/logger.hpp"
+
+#include <algorithm>
+
+#include "protocol/obsctl_protocol.h"
+
+namespace obsctl::log {
+
+namespace {
+constexpr auto kPollSlice = std::chrono::milliseconds(50);
+
+Logger::Clock::duration toDuration(double seconds) {
+  return std::chrono::duration_cast<Logger::Clock::duration>(std::chrono::duration<double>(seconds));
+}
+}  // namespace
+
+Logger::Logger(serial::SerialPort& port, const LoggerOptions& options, std::function<bool()> stop)
+    : link_(port), options_(options), stop_(std::move(stop)), start_(Clock::now()) {}
+
+double Logger::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+const trajectory::Trajectory& Logger::trajectory() const { return rows_ ? rows_->trajectory() : empty_; }
+
+void Logger::onFrame(const sim::Frame& f) {
+  const bool sample = f.type == OBSCTL_PROTO_MSG_SAMPLE;
+  tracker_.onFrame(link_.stats(), sample);
+  if (sample) {
+    if (!rows_) {
+      early_.push_back(f);
+      return;
+    }
+    const trajectory::Sample& row = rows_->add(f);
+    tracker_.onSampleCounters(row.overruns, row.dropped);
+  } else if (run::isReply(f.type)) {
+    replies_.push_back(f);
+  }
+}
+
+bool Logger::receiveUntil(const std::function<bool()>& done, Clock::time_point deadline) {
+  const auto handler = [this](const sim::Frame& f) { onFrame(f); };
+  while (!done()) {
+    if (stopRequested()) return false;
+    const auto now = Clock::now();
+    if (now >= deadline) return false;
+    const auto wait = std::min<Clock::duration>(deadline - now, kPollSlice);
+    link_.receive(std::chrono::duration_cast<std::chrono::microseconds>(wait), handler);
+  }
+  return true;
+}
+
+std::string Logger::ping() {
+  const run::Command pingCommand = run::parseCommand("ping");
+  const auto deadline = Clock::now() + toDuration(options_.replyTimeout);
+  std::vector<std::uint16_t> sent;
+  std::optional<sim::Frame> reply;
+  const auto answered = [&] {
+    for (const sim::Frame& f : replies_)
+      if (f.type == OBSCTL_PROTO_MSG_PING_REPLY &&
+          std::find(sent.begin(), sent.end(), run::answeredSeq(f)) != sent.end())
+        reply = f;
+    replies_.clear();
+    return reply.has_value();
+  };
+  // A board's bootloader or a half-received first PING can eat a request: ask again.
+  while (!reply && Clock::now() < deadline && !stopRequested()) {
+    sent.push_back(link_.send(pingCommand));
+    receiveUntil(answered, std::min(deadline, Clock::now() + toDuration(options_.pingRetry)));
+  }
+  if (!reply) {
+    if (stopRequested()) throw NoReply("stopped before the board answered PING");
+    throw NoReply("no PING reply within " + std::to_string(options_.replyTimeout) +
+                  " s: not an obsctl firmware, a different baud rate, or the board is still in its bootloader");
+  }
+  const auto dims = run::dimsFromPingReply(*reply);
+  if (!dims) throw NoReply("malformed PING reply");
+  dims_ = dims;
+  link_.setSampleDims(*dims);
+  rows_.emplace(*dims, options_.rateHz);
+  for (const sim::Frame& f : early_) {
+    if (!link_.recheckLength(f)) continue;
+    const trajectory::Sample& row = rows_->add(f);
+    tracker_.onSampleCounters(row.overruns, row.dropped);
+  }
+  early_.clear();
+  return run::describeReply(*reply);
+}
+
+std::optional<std::string> Logger::exchange(const run::Command& command) {
+  const std::uint16_t seq = link_.send(command);
+  std::optional<sim::Frame> reply;
+  const auto answered = [&] {
+    for (const sim::Frame& f : replies_)
+      if (run::answeredSeq(f) == seq) reply = f;
+    replies_.clear();
+    return reply.has_value();
+  };
+  receiveUntil(answered, Clock::now() + toDuration(options_.replyTimeout));
+  if (!reply) return std::nullopt;
+  return run::describeReply(*reply);
+}
+
+bool Logger::stream(std::optional<double> seconds, const std::function<void(double)>& onTick) {
+  const auto begin = Clock::now();
+  const auto deadline = seconds ? begin + toDuration(*seconds) : Clock::time_point::max();
+  const auto handler = [this](const sim::Frame& f) { onFrame(f); };
+  while (!stopRequested()) {
+    const auto now = Clock::now();
+    if (now >= deadline) return false;
+    const auto wait = std::min<Clock::duration>(deadline - now, kPollSlice);
+    link_.receive(std::chrono::duration_cast<std::chrono::microseconds>(wait), handler);
+    replies_.clear();  // unsolicited replies (to nobody's command) are not data
+    if (onTick) onTick(elapsed());
+  }
+  return true;
+}
+
+}  // namespace obsctl::log

@@ -1,0 +1,75 @@
+// A logging session on a serial port: PING to learn the sample layout, commands with their
+// replies, then frames into trajectory rows until told to stop. The same steps as
+// run/firmware_run on the simulator, in wall-clock time over a real byte stream: nothing
+// here knows whether a board or `obsctl simavr --pty` is on the other end.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "log/frame_link.hpp"
+#include "log/link_counters.hpp"
+#include "run/commands.hpp"
+#include "run/sample_rows.hpp"
+#include "trajectory/trajectory.hpp"
+
+namespace obsctl::log {
+
+// The board did not answer in time: no PING reply (not an obsctl firmware, wrong baud, a
+// bootloader still running) or no reply to a command.
+class NoReply : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LoggerOptions {
+  double rateHz = 1000.0;    // turns the sample's step into t
+  double replyTimeout = 2.0; // seconds to wait for each reply
+  double pingRetry = 0.25;   // seconds between PINGs until one is answered
+};
+
+class Logger {
+ public:
+  using Clock = std::chrono::steady_clock;
+  // `stop` is polled between reads (at least every 50 ms): a signal flag, say.
+  Logger(serial::SerialPort& port, const LoggerOptions& options, std::function<bool()> stop = {});
+
+  // PINGs (repeatedly, every pingRetry) until a reply; then samples can become rows.
+  // Returns the reply's description. Throws NoReply.
+  std::string ping();
+  // Sends one command and waits for its reply, streaming meanwhile. nullopt on timeout.
+  std::optional<std::string> exchange(const run::Command& command);
+  // Streams until `seconds` have passed (none: until stop), or stop. Calls onTick about
+  // every 50 ms with the seconds since this logger began. Returns true if it was stopped.
+  bool stream(std::optional<double> seconds, const std::function<void(double)>& onTick = {});
+
+  double elapsed() const;
+  LinkCounters counters() const { return tracker_.current(link_.stats()); }
+  // The rows so far (empty before the PING reply).
+  const trajectory::Trajectory& trajectory() const;
+  std::optional<obsctl_proto_dims_t> dims() const { return dims_; }
+
+ private:
+  void onFrame(const sim::Frame& f);
+  bool stopRequested() const { return stop_ && stop_(); }
+  // Receives until `done` or the deadline; false on timeout or stop.
+  bool receiveUntil(const std::function<bool()>& done, Clock::time_point deadline);
+
+  FrameLink link_;
+  LoggerOptions options_;
+  std::function<bool()> stop_;
+  Clock::time_point start_;
+  LinkCountersTracker tracker_;
+  std::optional<obsctl_proto_dims_t> dims_;
+  std::optional<run::SampleRows> rows_;
+  std::vector<sim::Frame> early_;    // samples before the PING reply (a board already streaming)
+  std::vector<sim::Frame> replies_;  // not yet matched to a command
+  trajectory::Trajectory empty_;
+};
+
+}  // namespace obsctl::log

@@ -1,0 +1,109 @@
+#include "run/pty_bridge.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "serial/pseudo_terminal.hpp"
+#include "simavr/simulator.hpp"
+#include "spec/input_error.hpp"
+
+namespace obsctl::run {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+PtyBridge::PtyBridge(const PtyBridgeOptions& options) : options_(options) {
+  if (options_.seconds && !(*options_.seconds > 0)) throw InputError("--seconds", "", "must be positive");
+  if (!(options_.sliceSeconds > 0)) throw InputError("slice", "", "must be positive");
+  sim::SimOptions simOptions;
+  simOptions.keepFrames = false;
+  simOptions.keepTxBytes = false;
+  try {
+    sim_ = std::make_unique<sim::Simulator>(options_.elf, simOptions);
+  } catch (const sim::SimError& e) {
+    throw InputError(options_.elf, "", e.what());
+  }
+  sim_->onByte([this](const sim::UartByte& b) { toHost(b.value); });
+  pty_ = std::make_unique<serial::PseudoTerminal>();
+}
+
+PtyBridge::~PtyBridge() = default;
+
+const std::string& PtyBridge::path() const { return pty_->slavePath(); }
+
+void PtyBridge::toHost(std::uint8_t byte) {
+  ++summary_.bytesToHost;
+  out_.push_back(static_cast<char>(byte));
+}
+
+void PtyBridge::flushToHost() {
+  const auto* data = reinterpret_cast<const std::uint8_t*>(out_.data());
+  const std::size_t taken = pty_->writeSome(data, out_.size());
+  // What the pty cannot take now is lost: holding it back would deliver stale bytes later,
+  // which no real serial chip does either.
+  summary_.droppedToHost += out_.size() - taken;
+  out_.clear();
+}
+
+PtyBridgeSummary PtyBridge::run(const std::function<bool()>& stopRequested) {
+  using namespace std::chrono;
+  const std::uint64_t slice = std::max<std::uint64_t>(1, sim_->cyclesFor(options_.sliceSeconds));
+  const std::uint64_t end = options_.seconds ? sim_->cyclesFor(*options_.seconds) : UINT64_MAX;
+  const double hz = static_cast<double>(sim_->frequency());
+  const std::uint64_t start = sim_->cycle();
+  const auto wall0 = Clock::now();
+  std::uint8_t in[256];
+  summary_.stopReason = "seconds";
+
+  while (sim_->cycle() < end) {
+    if (stopRequested && stopRequested()) {
+      summary_.stopReason = "stopped";
+      break;
+    }
+    if (!sim_->running()) break;
+    const double simulated = static_cast<double>(sim_->cycle() - start) / hz;
+    const double wall = duration<double>(Clock::now() - wall0).count();
+    const double ahead = simulated - wall;
+    const bool wantInput = sim_->pendingInput() < options_.maxPendingInput;
+    if (ahead > 0) {
+      // Ahead of the wall clock: wait, but wake for the host's bytes (when there is room).
+      const auto wait = duration_cast<microseconds>(duration<double>(ahead));
+      if (!wantInput) {
+        std::this_thread::sleep_for(wait);
+      } else if (const std::size_t n = pty_->read(in, sizeof in, wait); n > 0) {
+        sim_->send(in, n);
+      }
+      continue;
+    }
+    if (-ahead > summary_.maxLagSeconds) summary_.maxLagSeconds = -ahead;
+    if (wantInput)
+      if (const std::size_t n = pty_->read(in, sizeof in, microseconds(0)); n > 0) sim_->send(in, n);
+    sim_->runCycles(std::min(slice, end - sim_->cycle()));
+    flushToHost();
+  }
+  flushToHost();
+  summary_.simulatedSeconds = static_cast<double>(sim_->cycle() - start) / hz;
+  summary_.wallSeconds = duration<double>(Clock::now() - wall0).count();
+  summary_.bytesFromHost = sim_->injectedBytes();
+  summary_.frames = sim_->frameStats().frames;
+  summary_.corrupt = sim_->frameStats().corrupt();
+  summary_.crashed = !sim_->running();
+  if (sim_->crashed()) summary_.stopReason = "crashed";
+  else if (sim_->done()) summary_.stopReason = "done (SLEEP with interrupts off)";
+  return summary_;
+}
+
+std::string formatSummary(const PtyBridgeSummary& s) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "simavr --pty: %.3f s simulated in %.3f s wall (max lag %.1f ms), %llu frames (%llu corrupt), "
+                "%llu bytes to the host (%llu dropped), %llu from the host",
+                s.simulatedSeconds, s.wallSeconds, s.maxLagSeconds * 1e3, static_cast<unsigned long long>(s.frames),
+                static_cast<unsigned long long>(s.corrupt), static_cast<unsigned long long>(s.bytesToHost),
+                static_cast<unsigned long long>(s.droppedToHost), static_cast<unsigned long long>(s.bytesFromHost));
+  return buf;
+}
+
+}  // namespace obsctl::run

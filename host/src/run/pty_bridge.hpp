@@ -1,0 +1,83 @@
+// obsctl simavr --pty: the firmware's UART0 on a pseudo-terminal, in real time, so that any
+// serial program (obsctl log, obsctl hil, a terminal) talks to the simulated board as it
+// would to /dev/ttyUSB0.
+//
+// Built on our Simulator rather than simavr's uart_pty part: uart_pty runs its own thread
+// against the core (our UART hooks and frame decoder would race with it), has no flow
+// control towards the host, and leaves pacing to simavr's SLEEP handling. Here one thread
+// does everything: the host's bytes go in through the Simulator's XON/XOFF-paced queue
+// (none lost), the firmware's bytes go out to the pty at the end of each slice, and the
+// loop sleeps whenever simulated time is ahead of wall time.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace obsctl::sim {
+class Simulator;
+}
+namespace obsctl::serial {
+class PseudoTerminal;
+}
+
+namespace obsctl::run {
+
+struct PtyBridgeOptions {
+  std::string elf;
+  std::optional<double> seconds;  // simulated (= wall) seconds from power-up; none: until stopped
+  // Simulated time run between two looks at the pty: the bridge's added latency, both ways.
+  double sliceSeconds = 100e-6;
+  // Bytes read from the host and not yet taken by the firmware, beyond which the bridge
+  // stops reading: the rest waits in the kernel's pty buffer, which blocks the writer.
+  std::size_t maxPendingInput = 1024;
+};
+
+struct PtyBridgeSummary {
+  double simulatedSeconds = 0.0;
+  double wallSeconds = 0.0;
+  double maxLagSeconds = 0.0;      // worst time simulated time trailed wall time
+  std::uint64_t bytesToHost = 0;   // written by the firmware
+  std::uint64_t bytesFromHost = 0; // taken by the firmware
+  // Firmware bytes the pty did not take because nothing read it (as a USB-serial chip
+  // drops when its host does not read).
+  std::uint64_t droppedToHost = 0;
+  std::uint64_t frames = 0;        // good frames the firmware sent
+  std::uint64_t corrupt = 0;       // should stay 0: the simulated UART does not corrupt
+  bool crashed = false;
+  std::string stopReason;          // "seconds", "stopped", or simavr's reason
+};
+
+class PtyBridge {
+ public:
+  // Throws InputError for a bad ELF, serial::SerialError when no pty can be had.
+  explicit PtyBridge(const PtyBridgeOptions& options);
+  ~PtyBridge();
+  PtyBridge(const PtyBridge&) = delete;
+  PtyBridge& operator=(const PtyBridge&) = delete;
+
+  // The client's end, e.g. /dev/pts/7.
+  const std::string& path() const;
+
+  // Runs until the options' seconds, a crash, or stopRequested() (checked every slice and
+  // whenever a wait is interrupted by a signal).
+  PtyBridgeSummary run(const std::function<bool()>& stopRequested);
+
+ private:
+  void toHost(std::uint8_t byte);
+  void flushToHost();
+
+  PtyBridgeOptions options_;
+  std::unique_ptr<serial::PseudoTerminal> pty_;
+  std::unique_ptr<sim::Simulator> sim_;
+  std::string out_;  // firmware bytes of the current slice
+  PtyBridgeSummary summary_;
+};
+
+// One line: "simavr --pty: 10.000 s simulated in 10.001 s wall (max lag 0.8 ms), 1002 frames
+// (0 corrupt), 6301 bytes to the host (0 dropped), 35 from the host".
+std::string formatSummary(const PtyBridgeSummary& s);
+
+}  // namespace obsctl::run
