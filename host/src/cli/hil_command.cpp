@@ -11,6 +11,8 @@
 #include "cli/exit_codes.hpp"
 #include "hil/hil_loop.hpp"
 #include "hil/link_chip.hpp"
+#include "cli/port_errors.hpp"
+#include "hil/serial_link.hpp"
 #include "hil/simavr_link.hpp"
 #include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"
@@ -33,7 +35,7 @@ std::unique_ptr<hil::Link> openLink(const HilOptions& options, double* cpuHz) {
     *cpuHz = link->cpuHz();
     return link;
   }
-  throw InputError("command line", "--port", "a serial port needs obsctl's serial module, not in this build; use --simavr ELF");
+  return std::make_unique<hil::SerialLink>(options.port, options.baud);
 }
 
 void printSpread(const char* what, const hil::Spread& s) {
@@ -98,6 +100,8 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
   } catch (const run::RunFailure& e) {
     std::cerr << "obsctl: hil: " << e.what() << "\n";
     return exit_code::internal;
+  } catch (const serial::SerialError& e) {
+    return reportPortError("hil", e);
   }
 
   if (!options.csvPath.empty()) trajectory::writeCsv(options.csvPath, run.trajectory);

@@ -17,7 +17,10 @@ class Link {
   // The next CRC-checked frame, or nothing once `timeout` seconds of seconds() pass.
   virtual std::optional<sim::Frame> receive(double timeout) = 0;
   virtual double seconds() = 0;
-  // Frames that failed COBS or CRC so far (never handed out as data).
+  // The chip's n, m, p once its PING reply confirmed them: frames whose length depends on
+  // them (HIL_U) are length-checked, and only then accepted.
+  virtual void setDims(const obsctl_proto_dims_t& dims) = 0;
+  // Frames that failed COBS, CRC or the length check so far (never handed out as data).
   virtual std::uint64_t corruptFrames() const = 0;
 };
 

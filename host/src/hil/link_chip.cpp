@@ -71,6 +71,7 @@ void LinkChip::handshake(const std::string& specSha256Hex) {
   if (chipHash != specSha256Hex)
     throw run::RunFailure("HIL: the chip was built from spec " + chipHash.substr(0, 12) + "..., not this spec (" +
                           specSha256Hex.substr(0, 12) + "...)");
+  link_.setDims(dims_);
   command(OBSCTL_PROTO_MSG_STOP);
   command(OBSCTL_PROTO_MSG_RESET);
   command(OBSCTL_PROTO_MSG_START);

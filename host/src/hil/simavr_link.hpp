@@ -19,6 +19,7 @@ class SimavrLink : public Link {
   void send(const std::vector<std::uint8_t>& bytes) override;
   std::optional<sim::Frame> receive(double timeout) override;
   double seconds() override { return sim_->seconds(); }
+  void setDims(const obsctl_proto_dims_t& dims) override { sim_->decoder().setSampleDims(dims); }
   std::uint64_t corruptFrames() const override { return sim_->frameStats().corrupt(); }
   double cpuHz() const { return sim_->frequency(); }
 
