@@ -53,4 +53,5 @@ for rate in "$@"; do
   [ "$link" = pty ] && { kill "$sim" 2>/dev/null || true; wait "$sim" 2>/dev/null || true; }
   echo "$rate Hz: $(grep 'round trip' "$dir/hil.log" | sed 's/.*: //'); $(grep 'missed deadlines' "$dir/hil.log" | sed 's/^ *//')"
   grep -q 'missed deadlines' "$dir/hil.log" || sed 's/^/    /' "$dir/hil.log"
+  [ "$link" = pty ] && sed -n 's/^/    bridge: /p' "$dir/pty.log" | grep -v 'pty: ' || true
 done

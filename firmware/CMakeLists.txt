@@ -19,16 +19,27 @@ add_custom_target(obsctl_firmware ALL
   COMMENT "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}"
   VERBATIM)
 
-# The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1): its own
-# ELF beside the normal one. After obsctl_firmware, so the two makes never share a
-# half-written object.
-set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF built by Makefile.avr HIL=1")
+# The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1) for the
+# tests: the firmware spec at OBSCTL_FIRMWARE_HIL_RATE, in its own folder (its own
+# generated header, gains and ELF), because the HIL loop cannot hold the robot's 1 kHz
+# at 1 Mbaud: docs/benchmarks.md measures what it can (bench/hil_rate.sh).
+set(OBSCTL_FIRMWARE_HIL_RATE 250 CACHE STRING "Loop rate (Hz) of the HIL firmware the tests build")
+set(OBSCTL_FIRMWARE_HIL_DIR ${PROJECT_BINARY_DIR}/firmware-hil)
+set(OBSCTL_FIRMWARE_HIL_SPEC ${OBSCTL_FIRMWARE_HIL_DIR}/spec.toml CACHE INTERNAL "Spec of the HIL firmware")
+set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF")
+file(READ ${OBSCTL_FIRMWARE_SPEC} hil_spec)
+string(REGEX REPLACE "\nrate_hz = [0-9.]+" "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}" hil_spec_rated "${hil_spec}")
+if(hil_spec_rated STREQUAL hil_spec AND NOT hil_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}\n")
+  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' line for the HIL firmware's rate")
+endif()
+file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_HIL_SPEC} CONTENT "${hil_spec_rated}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OBSCTL_FIRMWARE_SPEC})
 add_custom_target(obsctl_firmware_hil ALL
   COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr HIL=1
-          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_DIR}
-          SPEC=${OBSCTL_FIRMWARE_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
+          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_HIL_DIR}
+          SPEC=${OBSCTL_FIRMWARE_HIL_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  BYPRODUCTS ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_DIR}/obsctl_fw_hil.hex
-  DEPENDS obsctl obsctl_firmware
-  COMMENT "Makefile.avr HIL=1: hardware-in-the-loop firmware for ${OBSCTL_FIRMWARE_BOARD}"
+  BYPRODUCTS ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.hex
+  DEPENDS obsctl
+  COMMENT "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
   VERBATIM)

@@ -408,9 +408,10 @@ uint8_t obsctl_proto_encode_hil_u(uint16_t seq, const obsctl_proto_dims_t *dims,
   put_u32(p + 3, h->step);
   p = put_f32_array(p + 7, h->u, dims->m);
   p = put_f32_array(p, h->xhat, dims->n);
-  put_u32(p, h->y_cycles);
-  put_u32(p + 4, h->cycles);
-  put_u32(p + 8, h->missed);
+  put_u32(p, h->y_step);
+  put_u32(p + 4, h->y_cycles);
+  put_u32(p + 8, h->cycles);
+  put_u32(p + 12, h->missed);
   n = finish_frame(wire, OBSCTL_PROTO_HEADER_BYTES + payload);
   if (wire_len != NULL) {
     *wire_len = n;
@@ -706,8 +707,9 @@ uint8_t obsctl_proto_decode_hil_u(const obsctl_proto_frame_t *f, const obsctl_pr
   h->step = get_u32(p);
   p = get_f32_array(p + 4, h->u, dims->m);
   p = get_f32_array(p, h->xhat, dims->n);
-  h->y_cycles = get_u32(p);
-  h->cycles = get_u32(p + 4);
-  h->missed = get_u32(p + 8);
+  h->y_step = get_u32(p);
+  h->y_cycles = get_u32(p + 4);
+  h->cycles = get_u32(p + 8);
+  h->missed = get_u32(p + 12);
   return OBSCTL_PROTO_OK;
 }

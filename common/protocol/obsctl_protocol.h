@@ -71,11 +71,13 @@
     0        4     step      u32, the step whose tick computed u
     4        4m    u[m]      f32 u_step = -K xhat_step
     4+4m     4n    xhat[n]   f32 the estimate u was computed from
-    4+4(m+n) 4     y_cycles  u32, CPU cycles from the tick of step-1 (when u_step-1
+    4+4(m+n) 4     y_step    u32, step of the y the observer uses at this tick: `step`,
+                             or an older one held when y_step missed its tick
+    8+4(m+n) 4     y_cycles  u32, CPU cycles from the tick of step-1 (when u_step-1
                              went out) to y_step decoded: the round trip through the
                              host; 0 when y_step missed its tick
-    8+4(m+n) 4     cycles    u32, CPU cycles of step-1's work, tick to observer done
-    12+4(m+n) 4    missed    u32, ticks so far whose y had not arrived (total)
+    12+4(m+n) 4    cycles    u32, CPU cycles of step-1's work, tick to observer done
+    16+4(m+n) 4    missed    u32, ticks so far whose y had not arrived (total)
 
   Hardware-in-the-loop timing is in firmware/hil/hil_main.c and docs/hil.md.
 
@@ -169,7 +171,7 @@ extern "C" {
 #define OBSCTL_HIL_Y_PAYLOAD_BYTES(p) (4u + 4u * (size_t)(p))
 #define OBSCTL_HIL_Y_FRAME_BYTES(p) OBSCTL_PROTO_FRAME_BYTES(OBSCTL_HIL_Y_PAYLOAD_BYTES(p))
 #define OBSCTL_HIL_Y_WIRE_BYTES(p) OBSCTL_PROTO_WIRE_BYTES(OBSCTL_HIL_Y_PAYLOAD_BYTES(p))
-#define OBSCTL_HIL_U_PAYLOAD_BYTES(n, m) (16u + 4u * ((size_t)(n) + (size_t)(m)))
+#define OBSCTL_HIL_U_PAYLOAD_BYTES(n, m) (20u + 4u * ((size_t)(n) + (size_t)(m)))
 #define OBSCTL_HIL_U_WIRE_BYTES(n, m) OBSCTL_PROTO_WIRE_BYTES(OBSCTL_HIL_U_PAYLOAD_BYTES(n, m))
 #define OBSCTL_HIL_FITS(n, m, p) \
   (OBSCTL_HIL_U_PAYLOAD_BYTES(n, m) <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES && \
@@ -219,6 +221,7 @@ typedef struct {
   uint32_t step;
   float *u;      /* [m] */
   float *xhat;   /* [n] */
+  uint32_t y_step;
   uint32_t y_cycles;
   uint32_t cycles;
   uint32_t missed;

@@ -8,9 +8,9 @@
     1. takes y_k, the HIL_Y for step k received since tick k-1; when it has not
        arrived, the tick is a missed deadline: counted, and the observer uses the
        last y received (held, as a sampled sensor whose new sample is late);
-    2. computes u_k = -K xhat_k and queues HIL_U (step k, u_k, xhat_k, the round
-       trip of y_k in cycles, the cycles of step k-1, the missed count), the UART
-       sending it at once;
+    2. computes u_k = -K xhat_k and queues HIL_U (step k, u_k, xhat_k, the step of
+       the y it uses, the round trip of y_k in cycles, the cycles of step k-1, the
+       missed count), the UART sending it at once;
     3. steps the observer: xhat_k+1 from xhat_k, u_k, y_k.
   The host, on u_k, integrates x_k+1 over one period with u_k held, samples y_k+1
   with the scenario's noise and sends it; it must arrive before tick k+1.
@@ -130,6 +130,7 @@ static void send_u(const obsctl_loop_record_t *r, uint8_t fresh)
   /* obsctl_real is float on the AVR: the record's arrays are the wire's f32. */
   h.u = (float *)r->u;
   h.xhat = (float *)r->xhat;
+  h.y_step = y_step;
   h.y_cycles = fresh ? y_cycles : 0u;
   h.cycles = prev_cycles;
   h.missed = missed;

@@ -25,8 +25,8 @@ static_assert(OBSCTL_PROTO_MAX_FRAME_BYTES == 254 && OBSCTL_PROTO_MAX_WIRE_BYTES
 static_assert(OBSCTL_PROTO_MAX_CMD_FRAME_BYTES == 7 && OBSCTL_PROTO_MAX_CMD_WIRE_BYTES == 9, "");
 static_assert(OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES == 38, "");
 static_assert(OBSCTL_HIL_Y_PAYLOAD_BYTES(2) == 12 && OBSCTL_HIL_Y_WIRE_BYTES(2) == 19, "4+8, +5 +2");
-static_assert(OBSCTL_HIL_U_PAYLOAD_BYTES(4, 1) == 36 && OBSCTL_HIL_U_WIRE_BYTES(4, 1) == 43, "4+4+16+12");
-static_assert(OBSCTL_HIL_FITS(57, 1, 1) && !OBSCTL_HIL_FITS(57, 2, 1) && !OBSCTL_HIL_FITS(0, 0, 62), "");
+static_assert(OBSCTL_HIL_U_PAYLOAD_BYTES(4, 1) == 40 && OBSCTL_HIL_U_WIRE_BYTES(4, 1) == 47, "4+4+16+16");
+static_assert(OBSCTL_HIL_FITS(56, 1, 1) && !OBSCTL_HIL_FITS(56, 2, 1) && !OBSCTL_HIL_FITS(0, 0, 62), "");
 
 uint32_t bits(float f)
 {
@@ -140,6 +140,7 @@ struct HilData {
     for (auto* v : {&y, &u, &xhat}) for (float& f : *v) f = dist(rng);
     hy.step = rng();
     hu.step = rng();
+    hu.y_step = rng();
     hu.y_cycles = rng();
     hu.cycles = rng();
     hu.missed = rng();
@@ -280,6 +281,7 @@ TEST(Protocol, HilLayout)
   EXPECT_EQ(le16(f, 11), obsctl_crc16(f.data(), 11));
 
   d.hu.step = 0x14131211;
+  d.hu.y_step = 0x54535251;
   d.hu.y_cycles = 0x24232221;
   d.hu.cycles = 0x34333231;
   d.hu.missed = 0x44434241;
@@ -294,15 +296,16 @@ TEST(Protocol, HilLayout)
   EXPECT_EQ(le32(f, p + 4), 0x3F000000u);   // u[0] = 0.5
   EXPECT_EQ(le32(f, p + 8), 0x3F800000u);   // xhat[0] = 1
   EXPECT_EQ(le32(f, p + 12), 0x80000000u);  // xhat[1] = -0
-  EXPECT_EQ(le32(f, p + 16), 0x24232221u);
-  EXPECT_EQ(le32(f, p + 20), 0x34333231u);
-  EXPECT_EQ(le32(f, p + 24), 0x44434241u);
-  EXPECT_EQ(le16(f, p + 28), obsctl_crc16(f.data(), p + 28));
+  EXPECT_EQ(le32(f, p + 16), 0x54535251u);
+  EXPECT_EQ(le32(f, p + 20), 0x24232221u);
+  EXPECT_EQ(le32(f, p + 24), 0x34333231u);
+  EXPECT_EQ(le32(f, p + 28), 0x44434241u);
+  EXPECT_EQ(le16(f, p + 32), obsctl_crc16(f.data(), p + 32));
 }
 
 TEST(Protocol, HilRoundTripsBitExactAndRefusesWrongDims)
 {
-  const uint8_t shapes[][3] = {{1, 1, 1}, {4, 1, 2}, {6, 3, 3}, {57, 1, 0}, {0, 0, 61}};
+  const uint8_t shapes[][3] = {{1, 1, 1}, {4, 1, 2}, {6, 3, 3}, {56, 1, 0}, {0, 0, 61}};
   uint32_t seed = 100;
   for (const auto& sh : shapes) {
     HilData d(sh[0], sh[1], sh[2], ++seed);
@@ -327,6 +330,7 @@ TEST(Protocol, HilRoundTripsBitExactAndRefusesWrongDims)
     ASSERT_EQ(decode(w, buf, &f), OBSCTL_PROTO_OK);
     ASSERT_EQ(obsctl_proto_decode_hil_u(&f, &out.dims, &out.hu), OBSCTL_PROTO_OK);
     EXPECT_EQ(out.hu.step, d.hu.step);
+    EXPECT_EQ(out.hu.y_step, d.hu.y_step);
     EXPECT_EQ(out.hu.y_cycles, d.hu.y_cycles);
     EXPECT_EQ(out.hu.cycles, d.hu.cycles);
     EXPECT_EQ(out.hu.missed, d.hu.missed);
@@ -338,7 +342,7 @@ TEST(Protocol, HilRoundTripsBitExactAndRefusesWrongDims)
     EXPECT_EQ(obsctl_proto_check_length(&f, nullptr), OBSCTL_PROTO_ERR_ARG);
   }
   // Dims no frame can hold, and missing arrays, are refused before anything is written.
-  HilData big(58, 1, 1, 1);
+  HilData big(57, 1, 1, 1);
   Bytes w(1024);
   size_t len = 0;
   EXPECT_EQ(obsctl_proto_encode_hil_u(0, &big.dims, &big.hu, w.data(), w.size(), &len), OBSCTL_PROTO_ERR_ARG);
@@ -775,6 +779,7 @@ TEST(Protocol, HilEncodersMatchTheWriterAndRefuseShortBuffers)
     obsctl_proto_writer_u32(&w, d.hu.step);
     obsctl_proto_writer_f32_array(&w, d.hu.u, 1);
     obsctl_proto_writer_f32_array(&w, d.hu.xhat, 4);
+    obsctl_proto_writer_u32(&w, d.hu.y_step);
     obsctl_proto_writer_u32(&w, d.hu.y_cycles);
     obsctl_proto_writer_u32(&w, d.hu.cycles);
     obsctl_proto_writer_u32(&w, d.hu.missed);

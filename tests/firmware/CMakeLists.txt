@@ -95,3 +95,19 @@ function(obsctl_firmware_test_depend)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_firmware_test_depend)
+
+# Hardware in the loop end to end: obsctl hil against firmware/hil (obsctl_firmware_hil),
+# in simavr in process and through obsctl simavr --pty, against obsctl simulate --hil.
+obsctl_test(hil_firmware_test SOURCES hil_firmware_test.cpp DEPS obsctl_trajectory)
+target_compile_definitions(hil_firmware_test PRIVATE
+  OBSCTL_FIRMWARE_HIL_ELF="${OBSCTL_FIRMWARE_HIL_ELF}"
+  OBSCTL_FIRMWARE_HIL_SPEC="${OBSCTL_FIRMWARE_HIL_SPEC}"
+  OBSCTL_FIRMWARE_HIL_RATE=${OBSCTL_FIRMWARE_HIL_RATE}
+  OBSCTL_EXE="$<TARGET_FILE:obsctl>")
+add_dependencies(hil_firmware_test obsctl)
+function(obsctl_hil_test_depend)
+  if(TARGET obsctl_firmware_hil)
+    add_dependencies(hil_firmware_test obsctl_firmware_hil)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_hil_test_depend)

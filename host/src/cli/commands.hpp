@@ -60,6 +60,7 @@ struct SimulateOptions {
   int decimation = 0;                // 0: the spec's firmware.decimation
   bool continuous = false;           // DOPRI5 on the continuous-time loop instead
   bool hil = false;                  // HIL timing: plant double, chip float (docs/hil.md)
+  std::string hilReplayPath;         // with hil: the timing CSV of a run, whose held ys to hold
   std::string compiler;              // empty: $OBSCTL_CC, else cc
 };
 // The host reference (common/loop compiled for this spec and gains) as a trajectory CSV.

@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   simulate->add_flag("--continuous", simulateOptions.continuous, "Integrate the continuous-time loop (DOPRI5, tol 1e-10)");
   simulate->add_option("--cc", simulateOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
   simulate->add_flag("--hil", simulateOptions.hil, "HIL timing: plant in double, observer and controller in float (docs/hil.md)");
+  simulate->add_option("--replay", simulateOptions.hilReplayPath, "With --hil: hold the ys an obsctl hil run held (its --timing-csv)");
 
   cli::HilOptions hilOptions;
   CLI::App* hil = app.add_subcommand("hil", "Hardware in the loop: the plant on the host against firmware/hil (HIL=1) over a port");

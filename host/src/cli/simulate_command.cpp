@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "hil/simulate_hil.hpp"
+#include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/continuous_reference.hpp"
@@ -27,6 +28,8 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
     throw InputError("command line", "--precision", "must be double or float, not '" + options.precision + "'");
   if (options.continuous && options.precisionGiven)
     throw InputError("command line", "--precision", "does not apply to --continuous (it integrates in double)");
+  if (!options.hilReplayPath.empty() && !options.hil)
+    throw InputError("command line", "--replay", "needs --hil");
   if (options.hil && (options.continuous || options.precisionGiven))
     throw InputError("command line", "--hil", "fixes the arithmetic (plant double, chip float): no --continuous or --precision");
 
@@ -43,7 +46,9 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
   std::string what;
   if (options.hil) {
     try {
-      const hil::HilRun run = hil::simulateHil(spec, gains.K, gains.L, scenario, steps, options.compiler);
+      std::vector<std::uint32_t> ySteps;
+      if (!options.hilReplayPath.empty()) ySteps = hil::readYSteps(options.hilReplayPath);
+      const hil::HilRun run = hil::simulateHil(spec, gains.K, gains.L, scenario, steps, options.compiler, ySteps);
       for (const trajectory::Sample& s : run.trajectory.samples)
         if (s.step % decimation == 0) t.samples.push_back(s);
       t.n = run.trajectory.n;

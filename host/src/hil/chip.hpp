@@ -12,6 +12,7 @@ struct ChipReply {
   std::uint32_t step = 0;
   std::vector<double> u, xhat;  // u_step and the xhat_step it came from
   bool fresh = true;            // y_step had arrived by its tick (else the chip held the last y)
+  std::uint32_t yStep = 0;      // step of the y the observer used (= step when fresh)
   double roundTripUs = 0.0;     // chip-measured, tick step-1 (u_step-1 out) to y_step decoded; 0 when not fresh
   std::uint32_t cycles = 0;     // chip cycles of step-1's work
   std::uint32_t chipMissed = 0; // the chip's total of ticks whose y had not arrived

@@ -68,6 +68,7 @@ HilRun runHil(reference::PlantHalf& plant, Chip& chip, int n, int m, int p, std:
     StepTiming t;
     t.step = k;
     t.fresh = r.fresh;
+    t.yStep = r.yStep;
     t.roundTripUs = r.roundTripUs;
     t.hostTurnaroundUs = turnaround * 1e6;
     t.uAfterYUs = r.uAfterYUs;

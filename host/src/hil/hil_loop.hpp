@@ -17,6 +17,7 @@ struct StepTiming {
   std::uint32_t step = 0;
   bool fresh = true;            // the chip had y_step by its tick
   bool lost = false;            // its HIL_U never came: the plant held u_step-1
+  std::uint32_t yStep = 0;      // step of the y the chip's observer used
   double roundTripUs = 0.0;     // chip-measured: u_step-1 out to y_step in (0 when not fresh)
   double hostTurnaroundUs = 0.0; // host: u_step-1 received to y_step sent
   double uAfterYUs = 0.0;       // host: y_step sent to u_step received

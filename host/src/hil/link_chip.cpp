@@ -124,6 +124,7 @@ ChipReply LinkChip::awaitU(std::uint32_t step) {
     const obsctl_proto_frame_t v = f->view();
     if (obsctl_proto_decode_hil_u(&v, &dims_, &h) != OBSCTL_PROTO_OK) throw run::RunFailure("HIL: malformed HIL_U");
     r.step = h.step;
+    r.yStep = h.y_step;
     r.u.assign(u.begin(), u.end());
     r.xhat.assign(xhat.begin(), xhat.end());
     r.fresh = h.missed == lastMissed_;

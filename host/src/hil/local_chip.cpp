@@ -5,17 +5,21 @@
 namespace obsctl::hil {
 
 void LocalChip::sendY(std::uint32_t step, const std::vector<float>& y) {
-  y_.assign(y.begin(), y.end());
-  yStep_ = step;
+  if (step != ys_.size()) throw std::logic_error("LocalChip: y out of order");
+  ys_.emplace_back(y.begin(), y.end());
 }
 
-// Tick k as firmware/hil runs it: u_k from xhat_k, then the observer on y_k.
+// Tick k as firmware/hil runs it: u_k from xhat_k, then the observer on y_k (or on the
+// older y the replayed run held).
 ChipReply LocalChip::awaitU(std::uint32_t step) {
-  if (step != next_ || yStep_ != step) throw std::logic_error("LocalChip: steps out of order");
+  if (step != next_ || step >= ys_.size()) throw std::logic_error("LocalChip: steps out of order");
   ChipReply r;
   r.step = next_++;
+  r.yStep = step < ySteps_.size() ? ySteps_[step] : step;
+  if (r.yStep > step) throw std::logic_error("LocalChip: a y from the future");
+  r.fresh = r.yStep == step;
   r.u = controller_.control(&r.xhat);
-  controller_.observe(y_);
+  controller_.observe(ys_[r.yStep]);
   return r;
 }
 

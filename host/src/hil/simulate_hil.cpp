@@ -7,11 +7,11 @@
 namespace obsctl::hil {
 
 HilRun simulateHil(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, int scenario,
-                   std::uint32_t steps, const std::string& compiler) {
+                   std::uint32_t steps, const std::string& compiler, std::vector<std::uint32_t> ySteps) {
   const reference::DiscreteReference plantLibrary(spec, K, L, reference::Precision::Double, compiler);
   const reference::DiscreteReference chipLibrary(spec, K, L, reference::Precision::Float, compiler);
   reference::PlantHalf plant(plantLibrary, scenario);
-  LocalChip chip(chipLibrary);
+  LocalChip chip(chipLibrary, std::move(ySteps));
   return runHil(plant, chip, spec.n(), spec.m(), spec.p(), steps, spec.firmware.rateHz);
 }
 

@@ -14,7 +14,9 @@
 namespace obsctl::hil {
 
 // Throws reference::CompileError when the host compiler fails.
+// ySteps: which y the chip's observer used at each tick, from a real run's timing CSV
+// (empty: y_k at tick k).
 HilRun simulateHil(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, int scenario,
-                   std::uint32_t steps, const std::string& compiler = {});
+                   std::uint32_t steps, const std::string& compiler = {}, std::vector<std::uint32_t> ySteps = {});
 
 }  // namespace obsctl::hil
