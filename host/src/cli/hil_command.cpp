@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/run_length.hpp"
 #include "hil/hil_loop.hpp"
 #include "hil/link_chip.hpp"
 #include "cli/port_errors.hpp"
@@ -63,10 +64,7 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
   const Spec spec = loadSpec(specPath);
   const io::Gains gains = io::readGains(options.gainsPath, spec.n(), spec.m(), spec.p());
   const int scenario = noiseScenarioIndex(options.scenario.empty() ? spec.firmware.scenario : options.scenario);
-  const double stepsD = std::round(options.seconds * spec.firmware.rateHz);
-  if (stepsD < 1.0 || stepsD > 4294967295.0)
-    throw InputError("command line", "--seconds", "gives " + std::to_string(stepsD) + " steps at the spec's rate; needs 1 .. 2^32-1");
-  const auto steps = static_cast<std::uint32_t>(stepsD);
+  const std::uint32_t steps = stepsFor(options.seconds, spec.firmware.rateHz);
   const obsctl_proto_dims_t dims{static_cast<std::uint8_t>(spec.n()), static_cast<std::uint8_t>(spec.m()),
                                  static_cast<std::uint8_t>(spec.p())};
   if (!OBSCTL_HIL_FITS(dims.n, dims.m, dims.p))

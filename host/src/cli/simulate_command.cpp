@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/run_length.hpp"
 #include "hil/simulate_hil.hpp"
 #include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"
@@ -36,10 +37,7 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
   const Spec spec = loadSpec(specPath);
   const io::Gains gains = io::readGains(options.gainsPath, spec.n(), spec.m(), spec.p());
   const int scenario = noiseScenarioIndex(options.scenario.empty() ? spec.firmware.scenario : options.scenario);
-  const double stepsD = std::round(options.seconds * spec.firmware.rateHz);
-  if (stepsD < 1.0 || stepsD > 4294967295.0)
-    throw InputError("command line", "--seconds", "gives " + std::to_string(stepsD) + " steps at the spec's rate; needs 1 .. 2^32-1");
-  const auto steps = static_cast<std::uint32_t>(stepsD);
+  const std::uint32_t steps = stepsFor(options.seconds, spec.firmware.rateHz);
   const auto decimation = static_cast<std::uint32_t>(options.decimation > 0 ? options.decimation : spec.firmware.decimation);
 
   trajectory::Trajectory t;

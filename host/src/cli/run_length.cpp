@@ -1,0 +1,17 @@
+#include "cli/run_length.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "spec/input_error.hpp"
+
+namespace obsctl::cli {
+
+std::uint32_t stepsFor(double seconds, double rateHz) {
+  const double steps = std::round(seconds * rateHz);
+  if (!(steps >= 1.0 && steps <= 4294967295.0))
+    throw InputError("command line", "--seconds", "gives " + std::to_string(steps) + " steps at the spec's rate; needs 1 .. 2^32-1");
+  return static_cast<std::uint32_t>(steps);
+}
+
+}  // namespace obsctl::cli
