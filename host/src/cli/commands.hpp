@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "report/report.hpp"
+
 namespace obsctl::cli {
 
 struct CommonOptions {
@@ -84,5 +86,8 @@ struct CompareOptions {
 };
 // Per signal: max absolute error, relative to the peak, first step over; exit 1 when over.
 int runCompare(const CompareOptions& options, const CommonOptions& common);
+
+// The paper's claims beside obsctl's measurements: DIR/paper-reproduction.md and figures.
+int runReport(const report::ReportOptions& options, const CommonOptions& common);
 
 }  // namespace obsctl::cli

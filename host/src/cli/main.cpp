@@ -79,6 +79,16 @@ int main(int argc, char** argv) {
   compare->add_option("b", compareOptions.pathB, "Trajectory CSV to check")->required();
   compare->add_option("--tol", compareOptions.tolerance, "Tolerance relative to each signal's peak in A (default 0.01)");
 
+  report::ReportOptions reportOptions;
+  CLI::App* reportCmd = app.add_subcommand("report", "The paper's claims beside what obsctl measures: DIR/paper-reproduction.md and its figures");
+  reportCmd->add_option("-o,--out", reportOptions.outDir, "Output directory")->default_val(reportOptions.outDir);
+  reportCmd->add_option("--claims", reportOptions.claimsPath, "The paper's statements, quoted")->default_val(reportOptions.claimsPath);
+  reportCmd->add_option("--spec", reportOptions.designSpec, "The robot spec (audit, design, scenarios)")->default_val(reportOptions.designSpec);
+  reportCmd->add_option("--table-spec", reportOptions.tableSpec, "Table I's spec (linear output)")->default_val(reportOptions.tableSpec);
+  reportCmd->add_option("--elf", reportOptions.elf, "Firmware ELF (gen/ beside it)")->default_val(reportOptions.elf);
+  reportCmd->add_option("--seconds", reportOptions.seconds, "Simulated seconds per scenario")->default_val(reportOptions.seconds);
+  reportCmd->add_option("--values", reportOptions.values, "Table I's gamma values (default: the example's and the paper's)")->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -92,6 +102,7 @@ int main(int argc, char** argv) {
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
     if (*simavr) return cli::runSimavr(simavrOptions, common);
     if (*compare) return cli::runCompare(compareOptions, common);
+    if (*reportCmd) return cli::runReport(reportOptions, common);
     if (*simulate) {
       simulateOptions.precisionGiven = precisionOption->count() > 0;
       return cli::runSimulate(spec, simulateOptions, common);

@@ -1,0 +1,262 @@
+#include "report/design_claims.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "io/gains_file.hpp"
+#include "reference/discrete_reference.hpp"
+#include "synth/cost_weight.hpp"
+#include "synth/synthesis.hpp"
+
+namespace obsctl::report {
+namespace {
+
+bool same(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
+
+bool sameVector(const Eigen::VectorXd& a, const std::vector<double>& b) {
+  if (a.size() != static_cast<Eigen::Index>(b.size())) return false;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (!same(a(static_cast<Eigen::Index>(i)), b[i])) return false;
+  return true;
+}
+
+Eigen::MatrixXd asMatrix(const Eigen::VectorXd& v) { return v.transpose(); }
+
+double maxAbscissa(const std::vector<verify::VertexModes>& modes) {
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const auto& m : modes) worst = std::max(worst, m.spectralAbscissa);
+  return worst;
+}
+
+const verify::VertexModes* worstMode(const std::vector<verify::VertexModes>& modes) {
+  const verify::VertexModes* worst = nullptr;
+  for (const auto& m : modes)
+    if (worst == nullptr || m.spectralAbscissa > worst->spectralAbscissa) worst = &m;
+  return worst;
+}
+
+// The slope the DMVT needs for sin(2 x2) between x2 and xhat2 (its derivative where they meet).
+double slope(double x, double xhat) {
+  const double d = x - xhat;
+  if (std::fabs(d) < 1e-12) return 2.0 * std::cos(2.0 * x);
+  return (std::sin(2.0 * x) - std::sin(2.0 * xhat)) / d;
+}
+
+// The varying output entry of the robot: d g2 / d x2 (sin(2 x2)); -1 when the spec has none.
+int sensorState(const Polytope& poly) { return poly.gCoords.size() == 1 ? poly.gCoords.front().col : -1; }
+
+}  // namespace
+
+DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper, const solver::SdpSolver& solver,
+                          const solver::SdpOptions& options, double seconds) {
+  DesignFacts f;
+  f.spec = loadSpec(specPath);
+  f.poly = buildPolytope(f.spec);
+  const Spec& spec = f.spec;
+
+  const synth::CostWeight weight = synth::makeCostWeight(spec.design);
+  f.minEigenvalueM = weight.minEigenvalue;
+  f.indefinite = weight.indefinite;
+  f.rankMplus = static_cast<int>(weight.factor().rows());
+  const Eigen::MatrixXd gap = weight.Mplus - weight.M;
+  f.minEigenvalueMplusMinusM = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (gap + gap.transpose())).eigenvalues().minCoeff();
+  const Eigen::MatrixXd& Q = spec.design.Q;
+  const Eigen::MatrixXd& S = spec.design.S;
+  const Eigen::MatrixXd schur = spec.design.R - S.transpose() * Q.ldlt().solve(S);
+  f.schurComplementMin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (schur + schur.transpose())).eigenvalues().minCoeff();
+
+  // The published gains, audited as `obsctl verify` does.
+  const io::Gains gains = io::readGains(paper.gainsPath, spec.n(), spec.m(), spec.p());
+  f.paperK = gains.K;
+  f.paperL = gains.L;
+  f.controllerModes = verify::controllerModes(f.poly, gains.K);
+  f.observerModes = verify::observerModes(f.poly, gains.L);
+  const synth::DesignData data = synth::makeDesignData(spec, f.poly, weight);
+  if (maxAbscissa(f.controllerModes) < 0.0) {
+    const synth::LyapunovSearch found = synth::findControllerLyapunov(data, gains.K, solver, options);
+    if (found.outcome.ok()) {
+      const verify::CostTerms cost{weight.M, weight.Mplus, spec.design.decayRate};
+      f.paperController = verify::certifyController(f.poly, cost, gains.K, found.P, spec.design.verifyMargin);
+    } else {
+      f.paperControllerSearch = found.outcome.solve.message;
+    }
+  }
+  // Why the paper's uncertified observer still converges in its own figures: the slope of
+  // sin(2 x2) that its run meets stays far from the failing vertex.
+  const int sensor = sensorState(f.poly);
+  if (sensor >= 0) {
+    const reference::DiscreteReference ref(spec, gains.K, gains.L, reference::Precision::Double);
+    const auto steps = static_cast<std::uint32_t>(std::llround(seconds * spec.firmware.rateHz));
+    const trajectory::Trajectory run = ref.run(0, std::max<std::uint32_t>(steps, 1), 1);
+    f.paperRunMinSlope = std::numeric_limits<double>::infinity();
+    for (const auto& s : run.samples)
+      f.paperRunMinSlope = std::min(f.paperRunMinSlope, slope(s.x[static_cast<std::size_t>(sensor)], s.xhat[static_cast<std::size_t>(sensor)]));
+    const auto& last = run.samples.back();
+    for (std::size_t i = 0; i < last.x.size(); ++i)
+      f.paperRunFinalError = std::max(f.paperRunFinalError, std::fabs(last.x[i] - last.xhat[i]));
+    f.paperRunSeconds = last.t;
+  } else {
+    f.paperRunMinSlope = std::numeric_limits<double>::quiet_NaN();
+    f.paperRunFinalError = std::numeric_limits<double>::quiet_NaN();
+  }
+
+  f.run = pipeline::designAndCertify(spec, f.poly, solver, options);
+
+  // Without gain bounds the cost-minimising objective has no useful optimum; a bound a
+  // million times the spec's stands in for none (an SDP needs a finite one).
+  Spec unbounded = spec;
+  f.unboundedBound = 1e6;
+  unbounded.design.maxGainK *= f.unboundedBound;
+  unbounded.design.maxGainL *= f.unboundedBound;
+  const synth::Synthesis loose = synth::synthesize(unbounded, f.poly, solver, options);
+  f.unboundedStatus = solver::toString((loose.step1.ok() ? loose.step2 : loose.step1).solve.status);
+  if (loose.solved()) {
+    f.unboundedNormK = loose.K.operatorNorm();
+    f.unboundedNormL = loose.L.operatorNorm();
+  }
+  return f;
+}
+
+std::vector<Section> designSections(const DesignFacts& f, const PaperClaims& paper) {
+  const Spec& spec = f.spec;
+  std::vector<Section> out;
+
+  {
+    Section s;
+    s.title = "The example as obsctl reads it";
+    s.intro = "The paper's robot is `" + spec.path + "`; these rows check that the spec is the paper's example, "
+              "and give the Jacobian bounds obsctl derives from f and g (Assumption 1) instead of taking them on trust.";
+    const auto gamma = spec.parameters.find("gamma");
+    s.claims.add(quoted("example.gamma", "Lipschitz constant gamma of f4 = gamma sin(x3), as the spec sets it",
+                        paper.example,
+                        gamma == spec.parameters.end() ? Value::missing("the spec has no parameter gamma") : Value::number(gamma->second),
+                        holdsIf(gamma != spec.parameters.end() && same(gamma->second, paper.gamma))));
+    s.claims.add(quoted("example.x0", "initial state x(0) and estimate xhat(0) in the spec", paper.example,
+                        Value::text(Value::matrix(asMatrix(spec.design.x0)).rendered() + " and " +
+                                    Value::matrix(asMatrix(spec.design.xhat0)).rendered()),
+                        holdsIf(sameVector(spec.design.x0, paper.x0) && sameVector(spec.design.xhat0, paper.xhat0))));
+    for (const PolytopeCoordinate& c : f.poly.fCoords)
+      s.claims.add(quoted("example.bounds." + c.label(), "bounds of " + c.label() + " = " + c.derivative + " (interval enclosure)",
+                          paper.vertices, Value::text("[" + formatNumber(c.lo) + ", " + formatNumber(c.hi) + "]"),
+                          holdsIf(gamma != spec.parameters.end() && same(c.lo, -gamma->second) && same(c.hi, gamma->second))));
+    for (const PolytopeCoordinate& c : f.poly.gCoords)
+      s.claims.add(quoted("example.bounds." + c.label(), "bounds of " + c.label() + " = " + c.derivative + " (interval enclosure)",
+                          paper.vertices, Value::text("[" + formatNumber(c.lo) + ", " + formatNumber(c.hi) + "]"),
+                          holdsIf(same(c.lo, paper.g22[0]) && same(c.hi, paper.g22[1]))));
+    out.push_back(std::move(s));
+  }
+
+  {
+    Section s;
+    s.title = "The cost weight";
+    s.intro = "The guaranteed cost J <= V(0) bounds something only when M = [[Q, S], [S^T, R]] >= 0; the rows say "
+              "whether the paper's weights satisfy it. When M is indefinite obsctl uses its PSD part M+ (negative "
+              "eigenvalues set to zero), for which J(M) <= J(M+) <= V(0) is sound.";
+    const bool weightsArePapers = spec.design.Q.isApprox(paper.Q * Eigen::MatrixXd::Identity(spec.n(), spec.n())) &&
+                                  spec.design.R.isApprox(paper.R * Eigen::MatrixXd::Identity(spec.m(), spec.m())) &&
+                                  spec.design.S.isApprox(paper.S * Eigen::MatrixXd::Ones(spec.n(), spec.m()));
+    s.claims.add(quoted("cost.weights", "the spec's Q, R, S are the paper's", paper.costValues,
+                        Value::text("Q = " + formatNumber(spec.design.Q(0, 0)) + " I, R = " + Value::matrix(spec.design.R).rendered() +
+                                    ", S = " + Value::matrix(spec.design.S.transpose()).rendered() + "^T"),
+                        holdsIf(weightsArePapers)));
+    s.claims.add(quoted("cost.min_eigenvalue_M", "smallest eigenvalue of M (must be >= 0 for a cost bound)", paper.cost,
+                        Value::number(f.minEigenvalueM), holdsIf(f.minEigenvalueM >= 0.0)));
+    s.claims.add(quoted("cost.schur_complement", "smallest eigenvalue of R - S^T Q^-1 S (M >= 0 needs it >= 0, as Q > 0)",
+                        paper.cost, Value::number(f.schurComplementMin), holdsIf(f.schurComplementMin >= 0.0)));
+    s.claims.add(quoted("cost.bound_meaning", "does the paper's guaranteed cost bound J?", paper.costBound,
+                        Value::text(f.indefinite ? "no: with M indefinite a small (even negative) J does not mean a small "
+                                                   "trajectory; obsctl certifies the bound for M+ >= M instead"
+                                                 : "yes: M >= 0"),
+                        holdsIf(!f.indefinite)));
+    out.push_back(std::move(s));
+  }
+
+  {
+    Section s;
+    s.title = "The published gains, audited";
+    s.intro = "The paper's K and L (`" + paper.gainsPath + "`) checked as `obsctl verify " + spec.path + " --gains " +
+              paper.gainsPath + "` does: the spectral abscissa of every vertex of the closed loop, then a Lyapunov matrix "
+              "searched for and proven by exact rational LDL^T. One unstable vertex proves that no common quadratic "
+              "certificate exists for the gains.";
+    s.claims.add(quoted("paper.K", "the published K (read from the gains file)", paper.gains, Value::matrix(f.paperK, 6)));
+    s.claims.add(quoted("paper.L", "the published L (read from the gains file)", paper.gains, Value::matrix(f.paperL, 6)));
+    const double cWorst = maxAbscissa(f.controllerModes);
+    s.claims.add(quoted("audit.controller.abscissa", "largest real part of an eigenvalue of A(a_c) - B K over the vertices",
+                        paper.theorem1, Value::number(cWorst), holdsIf(cWorst < 0.0)));
+    if (f.paperController) {
+      const verify::Certificate& c = *f.paperController;
+      s.claims.add(quoted("audit.controller.certificate", "state-feedback guaranteed-cost certificate for the paper's K (exact check)",
+                          paper.theorem1,
+                          Value::text(std::string(c.certified ? "certified" : "NOT certified") + " at " +
+                                      std::to_string(c.vertices.size()) + " vertices, smallest proven relative margin " +
+                                      formatNumber(c.minRelativeMargin)),
+                          holdsIf(c.certified)));
+    } else {
+      s.claims.add(quoted("audit.controller.certificate", "state-feedback guaranteed-cost certificate for the paper's K",
+                          paper.theorem1,
+                          Value::text(cWorst >= 0.0 ? "none can exist: an unstable vertex"
+                                                    : "no Lyapunov matrix found: " + f.paperControllerSearch),
+                          Agreement::Fails));
+    }
+    const verify::VertexModes* worst = worstMode(f.observerModes);
+    s.claims.add(quoted("audit.observer.abscissa", "largest real part of an eigenvalue of A(a_o) - L G(b) over the vertices",
+                        paper.theorem1, worst == nullptr ? Value::missing("no observer vertex") : Value::number(worst->spectralAbscissa),
+                        holdsIf(worst != nullptr && worst->spectralAbscissa < 0.0)));
+    s.claims.add(quoted("audit.observer.worst_vertex", "the vertex where the published observer is most unstable",
+                        paper.theorem1, worst == nullptr ? Value::missing("no observer vertex") : Value::text(worst->label),
+                        holdsIf(worst != nullptr && worst->spectralAbscissa < 0.0)));
+    s.claims.add(measuredOnly("audit.run.min_slope",
+                              "smallest slope of sin(2 x2) between x2 and xhat2 met by the paper's gains in the host "
+                              "reference, clean scenario (why their run converges although the vertex b = -2 is unstable)",
+                              Value::number(f.paperRunMinSlope)));
+    s.claims.add(measuredOnly("audit.run.final_error", "largest |x_i - xhat_i| at the end of that run",
+                              Value::number(f.paperRunFinalError)));
+    s.claims.add(measuredOnly("audit.run.seconds", "length of that run (simulated seconds)", Value::number(f.paperRunSeconds)));
+    std::string table = "Every vertex of the published observer (spectral abscissa of A(a_o) - L G(b)):\n\n| vertex | max Re(eig) |\n|---|---|\n";
+    for (const auto& m : f.observerModes) table += "| " + m.label + " | " + formatNumber(m.spectralAbscissa) + " |\n";
+    table += "\nand of the published controller (A(a_c) - B K):\n\n| vertex | max Re(eig) |\n|---|---|\n";
+    for (const auto& m : f.controllerModes) table += "| " + m.label + " | " + formatNumber(m.spectralAbscissa) + " |\n";
+    s.body = table;
+    out.push_back(std::move(s));
+  }
+
+  {
+    Section s;
+    const pipeline::DesignRun& r = f.run;
+    const synth::Synthesis& d = r.design;
+    s.title = "obsctl's design for the same robot";
+    s.intro = "`obsctl synth " + spec.path + "`: the corrected two-step LMIs (DESIGN.md section 2) solved by CSDP, "
+              "then every vertex block rebuilt in the original coordinates and proven negative definite by exact "
+              "rational LDL^T. Gains that fail this check are never emitted.";
+    s.claims.add(quoted("design.certified", "closed loop with the observer: guaranteed-cost certificate (exact check)",
+                        paper.theorem1,
+                        Value::text(std::string(r.certified() ? "certified" : "NOT certified") + " at " +
+                                    std::to_string(r.augmented.vertices.size()) + " vertices (a_c, a_o, b)"),
+                        holdsIf(r.certified())));
+    if (d.solved()) {
+      s.claims.add(measuredOnly("design.K", "K", Value::matrix(d.K)));
+      s.claims.add(measuredOnly("design.L", "L", Value::matrix(d.L)));
+      s.claims.add(measuredOnly("design.norm_K", "||K||_2 (the spec bounds it by K_max)",
+                                Value::text(formatNumber(d.K.operatorNorm()) + " <= " + formatNumber(spec.design.maxGainK))));
+      s.claims.add(measuredOnly("design.norm_L", "||L||_2 (the spec bounds it by L_max)",
+                                Value::text(formatNumber(d.L.operatorNorm()) + " <= " + formatNumber(spec.design.maxGainL))));
+      s.claims.add(measuredOnly("design.cost_bound", "guaranteed cost J(M) <= J(M+) <= x0^T Pc x0 + e0^T P0 e0",
+                                Value::number(d.costBound)));
+      s.claims.add(measuredOnly("design.margin", "smallest proven relative margin over the vertex blocks",
+                                Value::number(r.augmented.minRelativeMargin, 3)));
+      if (d.L.cols() == 2) {
+        const double ratio = d.L.col(1).cwiseAbs().maxCoeff() / d.L.col(0).cwiseAbs().maxCoeff();
+        s.claims.add(measuredOnly("design.sensor_column",
+                                  "largest |L_i2| / largest |L_i1|: how much the sin(2 x2) channel is used (with b in a "
+                                  "range symmetric about 0 it carries no usable information for a common certificate)",
+                                  Value::number(ratio, 3)));
+      }
+    } else {
+      s.claims.add(measuredOnly("design.K", "K", Value::missing("synthesis failed: " + d.step1.solve.message + " / " + d.step2.solve.message)));
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace obsctl::report

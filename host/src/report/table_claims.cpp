@@ -1,0 +1,140 @@
+#include "report/table_claims.hpp"
+
+#include <cmath>
+#include <ostream>
+
+#include "sweep/format.hpp"
+
+namespace obsctl::report {
+namespace {
+
+const sweep::SweepPoint* pointAt(const sweep::SweepResult& r, double value) {
+  for (const sweep::SweepPoint& p : r.points)
+    if (std::fabs(p.value - value) <= 1e-12 * std::max(1.0, std::fabs(value))) return &p;
+  return nullptr;
+}
+
+std::string letter(const sweep::MethodOutcome* o) { return o == nullptr ? "?" : sweep::verdictLetter(o->verdict); }
+
+bool certified(const sweep::MethodOutcome* o) { return o != nullptr && o->verdict == sweep::Verdict::Certified; }
+bool provenNone(const sweep::MethodOutcome* o) { return o != nullptr && sweep::isGenuine(o->verdict); }
+
+std::string norms(const sweep::MethodOutcome* o) {
+  if (o == nullptr) return "";
+  std::string s;
+  if (o->normK >= 0) s += "||K|| = " + formatNumber(o->normK, 3);
+  if (o->normL >= 0) s += std::string(s.empty() ? "" : ", ") + "||L|| = " + formatNumber(o->normL, 3);
+  return s.empty() ? "" : " (" + s + ")";
+}
+
+// The largest swept value at which method/step is certified; nullopt when never.
+std::optional<double> largestCertified(const sweep::SweepResult& r, const std::string& method, const std::string& step) {
+  std::optional<double> best;
+  for (const sweep::SweepPoint& p : r.points)
+    if (certified(findOutcome(p, method, step)) && (!best || p.value > *best)) best = p.value;
+  return best;
+}
+
+}  // namespace
+
+const sweep::MethodOutcome* findOutcome(const sweep::SweepPoint& point, const std::string& method, const std::string& step) {
+  for (const sweep::MethodOutcome& o : point.outcomes)
+    if (o.method == method && o.step == step) return &o;
+  return nullptr;
+}
+
+sweep::SweepResult measureTable(const std::string& specPath, const std::vector<double>& values,
+                                const solver::SdpSolver& solver, const solver::SdpOptions& options, std::ostream& log) {
+  return sweep::runSweep(specPath, "gamma", values, solver, options,
+                         [&log](std::size_t done, std::size_t total, double value, double) {
+                           if (done < total) log << "  sweep: gamma = " << value << " (" << done + 1 << " of " << total << ")\n";
+                         });
+}
+
+Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
+  Section s;
+  s.title = "Table I: convergence against the Lipschitz constant";
+  s.intro =
+      "The paper's Table I, for the robot with the linear output y = [x1; x2] (`" + r.specPath +
+      "`), reproduced by `obsctl sweep` over gamma. C is an exactly proven certificate; D is proven that none exists "
+      "(the solver's certificate of infeasibility, or an analytic necessary condition that fails); D? is no conclusion. "
+      "The paper compares with the method of [13] (Yao, Jiao and Ma, an extended-state-observer backstepping design, "
+      "not an LMI): obsctl does not implement it, so its letters are quoted and set beside the classical Lipschitz "
+      "observer and controller LMIs, the usual baseline, whose limits are known in closed form; the structured "
+      "S-procedure on f = e4 phi(x3) is the third method.";
+
+  // The paper's table as it states it.
+  std::string quotedTable = "Table I as the paper states it (" + paper.table1.where + "; quoted: \"" + paper.table1Legend +
+                            "\"):\n\n| gamma_f | ";
+  for (double g : paper.table1Gamma) quotedTable += formatNumber(g, 6) + " | ";
+  quotedTable += "\n|---|";
+  for (std::size_t i = 0; i < paper.table1Gamma.size(); ++i) quotedTable += "---|";
+  quotedTable += "\n| Proposed Approach | ";
+  for (const std::string& v : paper.table1Proposed) quotedTable += v + " | ";
+  quotedTable += "\n| Method of [13] | ";
+  for (const std::string& v : paper.table1Method13) quotedTable += v + " | ";
+  quotedTable += "\n\n";
+
+  if (!r.points.empty()) {
+    const sweep::AnalyticLimits& lim = r.points.front().limits;
+    s.claims.add(measuredOnly("table1.limit.observer",
+                              "classical Lipschitz observer needs gamma < sigma_min(A N_C) (N_C: null space of C)",
+                              Value::number(lim.observer)));
+    s.claims.add(measuredOnly("table1.limit.controller",
+                              "classical Lipschitz controller needs gamma < sigma_min(A^T N_B) (N_B: null space of B^T)",
+                              Value::number(lim.controller)));
+  }
+  for (std::size_t i = 0; i < paper.table1Gamma.size(); ++i) {
+    const double g = paper.table1Gamma[i];
+    const sweep::SweepPoint* p = pointAt(r, g);
+    if (p == nullptr) continue;  // not swept in this run: only the quoted table shows it
+    const std::string at = formatNumber(g, 6);
+    const sweep::MethodOutcome* d1 = findOutcome(*p, "dmvt", "1");
+    const sweep::MethodOutcome* d2 = findOutcome(*p, "dmvt", "2");
+    const Quote proposed{paper.table1.where, "gamma_f = " + at + ": Proposed Approach " + paper.table1Proposed[i]};
+    Agreement a = Agreement::NotComparable;
+    if (paper.table1Proposed[i] == "C") {
+      if (certified(d1) && certified(d2)) a = Agreement::Holds;
+      else if (provenNone(d1) || provenNone(d2)) a = Agreement::Fails;
+    } else if (provenNone(d1) || provenNone(d2)) {
+      a = Agreement::Holds;
+    } else if (certified(d1) && certified(d2)) {
+      a = Agreement::Fails;
+    }
+    s.claims.add(quoted("table1.proposed." + at, "gamma = " + at + ": the paper's method (DMVT step 1 for K, step 2 for L)",
+                        proposed, Value::text("step 1 " + letter(d1) + ", step 2 " + letter(d2) + norms(d2 != nullptr && d2->normL >= 0 ? d2 : d1)),
+                        a));
+    const Quote method13{paper.table1.where, "gamma_f = " + at + ": Method of [13] " + paper.table1Method13[i]};
+    s.claims.add(quoted("table1.baselines." + at,
+                        "gamma = " + at + ": baselines in place of [13] (classical Lipschitz observer / controller; S-procedure observer / controller)",
+                        method13,
+                        Value::text("Lipschitz " + letter(findOutcome(*p, "lipschitz", "observer")) + " / " +
+                                    letter(findOutcome(*p, "lipschitz", "controller")) + "; S-procedure " +
+                                    letter(findOutcome(*p, "s-procedure", "observer")) + " / " +
+                                    letter(findOutcome(*p, "s-procedure", "controller")))));
+  }
+  const auto largest = [&](const std::string& id, const std::string& what, const std::string& method, const std::string& step) {
+    const std::optional<double> v = largestCertified(r, method, step);
+    s.claims.add(measuredOnly(id, what, v ? Value::number(*v, 6) : Value::text("none of the values swept")));
+  };
+  largest("table1.largest.dmvt", "largest swept gamma with DMVT step 2 (the whole design) certified", "dmvt", "2");
+  largest("table1.largest.lipschitz_observer", "largest swept gamma with the classical Lipschitz observer certified", "lipschitz", "observer");
+  largest("table1.largest.lipschitz_controller", "largest swept gamma with the classical Lipschitz controller certified", "lipschitz", "controller");
+  largest("table1.largest.sprocedure_observer", "largest swept gamma with the S-procedure observer certified", "s-procedure", "observer");
+
+  std::string scaledAt;
+  for (const sweep::SweepPoint& p : r.points) {
+    bool scaled = false;
+    for (const sweep::MethodOutcome& o : p.outcomes)
+      if (o.method == "dmvt" && o.scaled) scaled = true;
+    if (scaled) scaledAt += (scaledAt.empty() ? "" : ", ") + formatNumber(p.value, 6);
+  }
+  s.claims.add(measuredOnly("table1.scaled", "gamma values at which a DMVT step needed state and time scaling to solve",
+                            Value::text(scaledAt.empty() ? "none" : scaledAt)));
+
+  s.body = quotedTable + "Table I as obsctl reproduces it (`obsctl sweep " + r.specPath + " --param gamma --values ...`):\n\n" +
+           sweep::toMarkdown(r);
+  return s;
+}
+
+}  // namespace obsctl::report
