@@ -87,21 +87,26 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   solver::SdpOptions sdp;
   sdp.verbose = o.verbose;
 
+  // Each section is checked as soon as it is built, so a claim without its value stops the
+  // run before the longer stages.
+  std::vector<Section> sections;
+  const auto add = [&sections](Section s) {
+    s.claims.requireComplete();
+    sections.push_back(std::move(s));
+  };
   log << "report: the example " << o.designSpec << ": cost weight, audit of " << paper.gainsPath << ", synthesis\n";
   const DesignFacts design = measureDesign(o.designSpec, paper, *solver, sdp, o.seconds);
+  for (Section& s : designSections(design, paper)) add(std::move(s));
   log << "report: Table I, " << o.tableSpec << " over gamma = " << valuesText(o.values) << "\n";
   const sweep::SweepResult table = measureTable(o.tableSpec, o.values, *solver, sdp, log);
+  add(tableSection(table, paper));
   log << "report: the firmware " << o.elf << " under simavr, " << o.seconds << " simulated s per scenario\n";
   const reference::TempDir work("obsctl-report");
   const ScenarioFacts scenarios = measureScenarios(o.designSpec, o.elf, o.seconds, paper, work.path().string(), log);
-
   std::vector<std::string> figureNames;
   for (const FigureFacts& f : scenarios.figures) figureNames.push_back(figureFileName(f));
-
-  std::vector<Section> sections = designSections(design, paper);
-  sections.push_back(tableSection(table, paper));
-  sections.push_back(scenarioSection(scenarios, figureFolder, figureNames));
-  sections.push_back(correctionsSection(design, table, paper));
+  add(scenarioSection(scenarios, figureFolder, figureNames));
+  add(correctionsSection(design, table, paper));
 
   ReportHeader header;
   header.title = "The paper, reproduced: observer-based guaranteed-cost control of the flexible-joint robot";
