@@ -6,7 +6,12 @@
 
 namespace obsctl::report {
 
+const char* const notFiniteMark = "<not finite>";
+
+bool hasNotFinite(const std::string& text) { return text.find(notFiniteMark) != std::string::npos; }
+
 std::string formatNumber(double v, int significant) {
+  if (!std::isfinite(v)) return notFiniteMark;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", significant, v);
   std::string s(buf);
@@ -47,6 +52,7 @@ Value Value::matrix(const Eigen::MatrixXd& m, int significant) {
 
 Value Value::text(std::string s) {
   if (s.empty()) return missing("empty text");
+  if (hasNotFinite(s)) return missing("a number in it is not finite: " + s);
   Value out;
   out.rendered_ = std::move(s);
   return out;

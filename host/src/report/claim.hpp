@@ -18,7 +18,9 @@ class Value {
   static Value number(std::optional<double> v, int significant = 4, std::string unit = "");
   static Value integer(std::optional<long long> v);
   static Value matrix(const Eigen::MatrixXd& m, int significant = 4);
-  static Value text(std::string s);  // a verdict, a vertex label: produced by code, not typed
+  // A verdict, a vertex label, numbers composed with formatNumber: produced by code, not
+  // typed. Refused when empty or when a composed number was not finite.
+  static Value text(std::string s);
   static Value missing(std::string why);
 
   bool present() const { return problem_.empty(); }
@@ -63,7 +65,11 @@ class ClaimList {
 
 std::string agreementText(Agreement a);  // "holds", "does NOT hold", "-"
 
-// Significant-digit formatting shared by every number in the report.
+// Significant-digit formatting shared by every number in the report. A non-finite value
+// renders as notFiniteMark, which Value::text and the markdown renderer refuse: a number
+// composed into a text cannot slip through as "nan".
 std::string formatNumber(double v, int significant = 4);
+extern const char* const notFiniteMark;
+bool hasNotFinite(const std::string& text);
 
 }  // namespace obsctl::report

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "io/gains_file.hpp"
+#include "reference/continuous_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "synth/cost_weight.hpp"
 #include "synth/synthesis.hpp"
@@ -45,6 +46,32 @@ double slope(double x, double xhat) {
 // The varying output entry of the robot: d g2 / d x2 (sin(2 x2)); -1 when the spec has none.
 int sensorState(const Polytope& poly) { return poly.gCoords.size() == 1 ? poly.gCoords.front().col : -1; }
 
+RunSlopes slopes(const trajectory::Trajectory& run, int sensor, double dt) {
+  RunSlopes r;
+  if (sensor < 0 || run.samples.empty()) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return RunSlopes{nan, nan, nan, nan, nan, nan, nan};
+  }
+  const auto k = static_cast<std::size_t>(sensor);
+  r.minSlope = std::numeric_limits<double>::infinity();
+  for (const auto& s : run.samples) {
+    const double b = slope(s.x[k], s.xhat[k]);
+    if (b < r.minSlope) {
+      r.minSlope = b;
+      r.minSlopeTime = s.t;
+    }
+    if (b < 0.0) {
+      r.negativeSeconds += dt;
+      r.negativeError = std::max(r.negativeError, std::fabs(s.x[k] - s.xhat[k]));
+    }
+    r.maxAbsState = std::max(r.maxAbsState, std::fabs(s.x[k]));
+  }
+  const auto& last = run.samples.back();
+  for (std::size_t i = 0; i < last.x.size(); ++i) r.finalError = std::max(r.finalError, std::fabs(last.x[i] - last.xhat[i]));
+  r.seconds = last.t;
+  return r;
+}
+
 }  // namespace
 
 DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper, const solver::SdpSolver& solver,
@@ -81,24 +108,16 @@ DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper,
       f.paperControllerSearch = found.outcome.solve.message;
     }
   }
-  // Why the paper's uncertified observer still converges in its own figures: the slope of
-  // sin(2 x2) that its run meets stays far from the failing vertex.
+  // What the paper's uncertified observer meets along its own runs: the continuous loop,
+  // and the 1 kHz Euler loop the firmware runs.
+  const auto steps = std::max<std::uint32_t>(static_cast<std::uint32_t>(std::llround(seconds * spec.firmware.rateHz)), 1);
   const int sensor = sensorState(f.poly);
-  if (sensor >= 0) {
-    const reference::DiscreteReference ref(spec, gains.K, gains.L, reference::Precision::Double);
-    const auto steps = static_cast<std::uint32_t>(std::llround(seconds * spec.firmware.rateHz));
-    const trajectory::Trajectory run = ref.run(0, std::max<std::uint32_t>(steps, 1), 1);
-    f.paperRunMinSlope = std::numeric_limits<double>::infinity();
-    for (const auto& s : run.samples)
-      f.paperRunMinSlope = std::min(f.paperRunMinSlope, slope(s.x[static_cast<std::size_t>(sensor)], s.xhat[static_cast<std::size_t>(sensor)]));
-    const auto& last = run.samples.back();
-    for (std::size_t i = 0; i < last.x.size(); ++i)
-      f.paperRunFinalError = std::max(f.paperRunFinalError, std::fabs(last.x[i] - last.xhat[i]));
-    f.paperRunSeconds = last.t;
-  } else {
-    f.paperRunMinSlope = std::numeric_limits<double>::quiet_NaN();
-    f.paperRunFinalError = std::numeric_limits<double>::quiet_NaN();
-  }
+  const double dt = 1.0 / spec.firmware.rateHz;
+  reference::ContinuousOptions co;
+  co.steps = steps;
+  f.paperContinuous = slopes(reference::runContinuous(spec, gains.K, gains.L, co), sensor, dt);
+  const reference::DiscreteReference discrete(spec, gains.K, gains.L, reference::Precision::Double);
+  f.paperDiscrete = slopes(discrete.run(0, steps, 1), sensor, dt);
 
   f.run = pipeline::designAndCertify(spec, f.poly, solver, options);
 
@@ -205,13 +224,21 @@ std::vector<Section> designSections(const DesignFacts& f, const PaperClaims& pap
     s.claims.add(quoted("audit.observer.worst_vertex", "the vertex where the published observer is most unstable",
                         paper.theorem1, worst == nullptr ? Value::missing("no observer vertex") : Value::text(worst->label),
                         holdsIf(worst != nullptr && worst->spectralAbscissa < 0.0)));
-    s.claims.add(measuredOnly("audit.run.min_slope",
-                              "smallest slope of sin(2 x2) between x2 and xhat2 met by the paper's gains in the host "
-                              "reference, clean scenario (why their run converges although the vertex b = -2 is unstable)",
-                              Value::number(f.paperRunMinSlope)));
-    s.claims.add(measuredOnly("audit.run.final_error", "largest |x_i - xhat_i| at the end of that run",
-                              Value::number(f.paperRunFinalError)));
-    s.claims.add(measuredOnly("audit.run.seconds", "length of that run (simulated seconds)", Value::number(f.paperRunSeconds)));
+    for (const auto& [name, run] : {std::pair<std::string, const RunSlopes*>{"continuous", &f.paperContinuous},
+                                    std::pair<std::string, const RunSlopes*>{"discrete", &f.paperDiscrete}}) {
+      const std::string how = name == "continuous" ? "the continuous loop (DOPRI5)" : "the 1 kHz Euler loop the firmware runs (host, double)";
+      const std::string id = "audit.run." + name;
+      s.claims.add(measuredOnly(id + ".min_slope",
+                                "the paper's gains in " + how + ", clean scenario: smallest slope b of sin(2 x2) between x2 "
+                                "and xhat2 (what the error dynamics meet), and when",
+                                Value::text(formatNumber(run->minSlope) + " at t = " + formatNumber(run->minSlopeTime) + " s")));
+      s.claims.add(measuredOnly(id + ".negative_slope",
+                                "same run: time with b < 0, largest |x2 - xhat2| meanwhile, largest |x2|",
+                                Value::text(formatNumber(run->negativeSeconds) + " s, " + formatNumber(run->negativeError, 3) +
+                                            ", " + formatNumber(run->maxAbsState, 3) + " rad/s")));
+      s.claims.add(measuredOnly(id + ".final_error", "same run: largest |x_i - xhat_i| at its end",
+                                Value::text(formatNumber(run->finalError, 3) + " at t = " + formatNumber(run->seconds) + " s")));
+    }
     std::string table = "Every vertex of the published observer (spectral abscissa of A(a_o) - L G(b)):\n\n| vertex | max Re(eig) |\n|---|---|\n";
     for (const auto& m : f.observerModes) table += "| " + m.label + " | " + formatNumber(m.spectralAbscissa) + " |\n";
     table += "\nand of the published controller (A(a_c) - B K):\n\n| vertex | max Re(eig) |\n|---|---|\n";

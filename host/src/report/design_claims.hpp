@@ -16,6 +16,17 @@
 
 namespace obsctl::report {
 
+// What the observer's error dynamics meet along a run: the DMVT slope b(t) of the sensor
+// sin(2 x2) between x2 and xhat2 (NaN everywhere when the spec has no such sensor).
+struct RunSlopes {
+  double minSlope = 0.0, minSlopeTime = 0.0;
+  double negativeSeconds = 0.0;  // how long b < 0
+  double negativeError = 0.0;    // largest |x2 - xhat2| meanwhile
+  double maxAbsState = 0.0;      // largest |x2|
+  double finalError = 0.0;       // max_i |x_i - xhat_i| at the last sample
+  double seconds = 0.0;          // the last sample's time
+};
+
 struct DesignFacts {
   Spec spec;
   Polytope poly;
@@ -30,9 +41,8 @@ struct DesignFacts {
   std::vector<verify::VertexModes> controllerModes, observerModes;
   std::optional<verify::Certificate> paperController;  // when a Pc was found for the paper's K
   std::string paperControllerSearch;                    // the solver's message otherwise
-  double paperRunMinSlope = 0.0;   // the smallest DMVT slope of sin(2 x2) the paper gains' run meets
-  double paperRunFinalError = 0.0; // max |x_i - xhat_i| at the end of that run
-  double paperRunSeconds = 0.0;
+  // The paper's gains simulated (clean scenario), continuous and as the 1 kHz loop.
+  RunSlopes paperContinuous, paperDiscrete;
   // obsctl's design
   pipeline::DesignRun run;
   // the same design without gain bounds: the objective's optimum

@@ -52,6 +52,7 @@ std::string renderMarkdown(const ReportHeader& h, const std::vector<Section>& se
     } catch (const MissingMeasurement& e) {
       missing.push_back(s.title + ": " + e.what());
     }
+    if (hasNotFinite(s.body)) missing.push_back(s.title + ": a number in its tables is not finite");
   }
   if (!missing.empty()) throw MissingMeasurement(missing);
 
