@@ -86,6 +86,36 @@ MethodOutcome runAttempts(MethodOutcome out, const SectorModel& model, const Nec
   return out;
 }
 
+Eigen::VectorXd channelScaleOf(const SectorModel& m) {
+  return m.channelScale.size() ? m.channelScale : Eigen::VectorXd::Ones(m.channels());
+}
+
+// The congruence from the solver's block to the original one (sector_lmis.hpp): the
+// observer's scaled block is tau diag(D, C) block diag(D, C), the controller's
+// tau diag(D^-1, C^-1 / tau) block diag(D^-1, C^-1 / tau).
+Eigen::VectorXd observerMetric(const SectorModel& solved, const synth::Scaling& s) {
+  Eigen::VectorXd out(s.d.size() + solved.channels());
+  out << s.tau * s.d.cwiseProduct(s.d), s.tau * channelScaleOf(solved).cwiseAbs2();
+  return out;
+}
+
+Eigen::VectorXd controllerMetric(const SectorModel& solved, const synth::Scaling& s) {
+  Eigen::VectorXd out(s.d.size() + solved.channels());
+  out << s.tau * s.d.cwiseAbs2().cwiseInverse(), channelScaleOf(solved).cwiseAbs2().cwiseInverse() / s.tau;
+  return out;
+}
+
+// The solve bounds the gain in its own coordinates by a bound every admissible gain meets,
+// so the spec's bound is checked on the result (spectral norm in double: the bound is a
+// design limit, not part of the stability claim).
+void requireGainWithin(SectorProof& proof, const std::string& name, double norm, double bound) {
+  if (!proof.proven || norm <= bound) return;
+  proof.proven = false;
+  std::ostringstream s;
+  s << "||" << name << "|| = " << norm << " exceeds the spec's bound " << bound;
+  proof.failure = s.str();
+}
+
 MethodOutcome named(const std::string& method, const std::string& step) {
   MethodOutcome out;
   out.method = method;
@@ -95,22 +125,46 @@ MethodOutcome named(const std::string& method, const std::string& step) {
 
 }  // namespace
 
+// The solve bounds the gain in its own coordinates by `bound`, which every admissible gain
+// meets but which admits some beyond the spec's; when the result is beyond, the solve is
+// repeated with the solver-coordinate bound cut by the overshoot (at most three times).
+template <class SolveFn>
+Attempt withinGainBound(double bound, double specBound, const SolveFn& solve) {
+  Attempt a = solve(bound);
+  for (int retry = 0; retry < 3; ++retry) {
+    const double norm = std::max(a.normK, a.normL);
+    if (!solved(a.solve) || norm <= specBound) break;
+    bound *= 0.9 * specBound / norm;
+    Attempt next = solve(bound);
+    if (!solved(next.solve)) break;
+    a = next;
+  }
+  return a;
+}
+
 MethodOutcome runObserverBaseline(const std::string& method, const SectorModel& model, const Necessary& necessary,
                                   const BaselineRun& run) {
   const double eps = run.spec.design.strictness;
   const double required = run.spec.design.verifyMargin;
+  const double specBound = run.spec.design.maxGainL;
   return runAttempts(named(method, "observer"), model, necessary, run,
                      [&](const SectorModel& m, const synth::Scaling& s) {
-                       Attempt a;
-                       const SectorObserver o = solveSectorObserver(m, eps, run.solver, run.options);
-                       a.solve = o.solve;
-                       if (!solved(o.solve)) return a;
-                       // P = D^-1 Ps D^-1, L = D Ls / tau, T = Ts / tau (the congruence that maps
-                       // the scaled block to tau times the original one).
-                       const Eigen::MatrixXd L = s.gainLBack(o.L);
-                       a.normL = L.operatorNorm();
-                       a.proof = proveObserver(model, s.lyapunovBack(o.P), L, o.T / s.tau, required);
-                       return a;
+                       // ||Ls|| = ||tau D^-1 L|| <= tau ||L|| / min(d).
+                       return withinGainBound(specBound * s.tau / s.d.minCoeff(), specBound, [&](double maxGain) {
+                         Attempt a;
+                         const SectorObserver o =
+                             solveSectorObserver(m, observerMetric(m, s), maxGain, eps, run.solver, run.options);
+                         a.solve = o.solve;
+                         if (!solved(o.solve)) return a;
+                         // P = D^-1 Ps D^-1, L = D Ls / tau, T = C^-1 Ts C^-1 / tau (the congruence
+                         // that maps the scaled block to tau times the original one).
+                         const Eigen::MatrixXd L = s.gainLBack(o.L);
+                         a.normL = L.operatorNorm();
+                         a.proof = proveObserver(model, s.lyapunovBack(o.P), L, observerMultiplierBack(m, o.T, s.tau),
+                                                 required);
+                         requireGainWithin(a.proof, "L", a.normL, specBound);
+                         return a;
+                       });
                      });
 }
 
@@ -118,18 +172,25 @@ MethodOutcome runControllerBaseline(const std::string& method, const SectorModel
                                     const BaselineRun& run) {
   const double eps = run.spec.design.strictness;
   const double required = run.spec.design.verifyMargin;
+  const double specBound = run.spec.design.maxGainK;
   return runAttempts(named(method, "controller"), model, necessary, run,
                      [&](const SectorModel& m, const synth::Scaling& s) {
-                       Attempt a;
-                       const SectorController c = solveSectorController(m, eps, run.solver, run.options);
-                       a.solve = c.solve;
-                       if (!solved(c.solve)) return a;
-                       // W = D Ws D, K = Ks D^-1, M = tau Ms.
-                       const Eigen::MatrixXd D = s.d.asDiagonal();
-                       const Eigen::MatrixXd K = s.gainKBack(c.K);
-                       a.normK = K.operatorNorm();
-                       a.proof = proveController(model, D * c.W * D, K, s.tau * c.M, required);
-                       return a;
+                       // ||Ks|| = ||K D|| <= max(d) ||K||.
+                       return withinGainBound(specBound * s.d.maxCoeff(), specBound, [&](double maxGain) {
+                         Attempt a;
+                         const SectorController c =
+                             solveSectorController(m, controllerMetric(m, s), maxGain, eps, run.solver, run.options);
+                         a.solve = c.solve;
+                         if (!solved(c.solve)) return a;
+                         // W = D Ws D, K = Ks D^-1, M = tau C Ms C.
+                         const Eigen::MatrixXd D = s.d.asDiagonal();
+                         const Eigen::MatrixXd K = s.gainKBack(c.K);
+                         a.normK = K.operatorNorm();
+                         a.proof =
+                             proveController(model, D * c.W * D, K, controllerMultiplierBack(m, c.M, s.tau), required);
+                         requireGainWithin(a.proof, "K", a.normK, specBound);
+                         return a;
+                       });
                      });
 }
 

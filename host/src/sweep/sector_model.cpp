@@ -43,7 +43,41 @@ SectorModel scaledModel(const SectorModel& m, const synth::Scaling& s) {
   out.C = m.C * D;
   out.E = s.tau * Dinv * m.E;
   out.G = m.G * D;
+  const int k = m.channels();
+  out.channelScale = Eigen::VectorXd::Ones(k);
+  const auto powerOfTwo = [](double v) { return std::exp2(std::round(std::log2(v))); };
+  if (m.sharedMultiplier) {
+    const double e = out.E.norm();
+    const double g = out.G.norm();
+    if (e > 0.0 && g > 0.0) out.channelScale.setConstant(powerOfTwo(std::sqrt(g / e)));
+  } else {
+    for (int c = 0; c < k; ++c) {
+      const double e = out.E.col(c).norm();
+      const double g = out.G.row(c).norm();
+      if (e > 0.0 && g > 0.0) out.channelScale(c) = powerOfTwo(std::sqrt(g / e));
+    }
+  }
+  for (int c = 0; c < k; ++c) {
+    out.E.col(c) *= out.channelScale(c);
+    out.G.row(c) /= out.channelScale(c);
+  }
   return out;
+}
+
+namespace {
+Eigen::VectorXd scaleOf(const SectorModel& m) {
+  return m.channelScale.size() ? m.channelScale : Eigen::VectorXd::Ones(m.channels());
+}
+}  // namespace
+
+Eigen::MatrixXd observerMultiplierBack(const SectorModel& solved, const Eigen::MatrixXd& ts, double tau) {
+  const Eigen::MatrixXd cInv = scaleOf(solved).cwiseInverse().asDiagonal();
+  return cInv * ts * cInv / tau;
+}
+
+Eigen::MatrixXd controllerMultiplierBack(const SectorModel& solved, const Eigen::MatrixXd& ms, double tau) {
+  const Eigen::MatrixXd c = scaleOf(solved).asDiagonal();
+  return tau * c * ms * c;
 }
 
 }  // namespace obsctl::sweep

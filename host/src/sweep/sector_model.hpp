@@ -18,6 +18,9 @@ struct SectorModel {
   Eigen::MatrixXd E;  // n x k: where each channel enters
   Eigen::MatrixXd G;  // k x n: |w_k| <= |(G x)_k|, or ||w|| <= ||G x|| when shared
   bool sharedMultiplier = false;
+  // Channel k is stated as (E c_k, G / c_k): the same constraint, but the solver sees a
+  // multiplier of order one (see scaledModel). Empty means all ones.
+  Eigen::VectorXd channelScale;
   int channels() const { return static_cast<int>(E.cols()); }
   int multipliers() const { return sharedMultiplier ? 1 : channels(); }
 };
@@ -27,7 +30,18 @@ SectorModel classicalModel(const Spec& spec, const Polytope& poly, double gamma)
 // One channel per varying Jacobian entry of f, about the midpoint of its interval.
 SectorModel structuredModel(const Polytope& poly);
 
-// x = D xs, t = tau ts: A -> tau D^-1 A D, B -> tau D^-1 B, C -> C D, E -> tau D^-1 E, G -> G D.
+// x = D xs, t = tau ts: A -> tau D^-1 A D, B -> tau D^-1 B, C -> C D, E -> tau D^-1 E, G -> G D;
+// then each channel w_k -> w_k / c_k (E_k -> c_k E_k, G_k -> G_k / c_k) with c_k a power of two
+// that makes ||E_k|| and ||G_k|| equal (one c for a shared multiplier). Without that last step
+// the state scaling leaves E and G many orders apart (at gamma = 333300, |E| ~ 4e-6 and
+// |G| ~ 650 for one channel), and since the multiplier is normalised to >= 1, G^T T G forces
+// the Lyapunov matrix to a spread CSDP cannot handle (it then claims infeasibility).
 SectorModel scaledModel(const SectorModel& m, const synth::Scaling& s);
+
+// The multipliers of the original model from those the solver found for `solved`
+// (= scaledModel(original, s)): the observer's T = C^-1 Ts C^-1 / tau and the
+// controller's M = tau C Ms C, with C = diag(channelScale).
+Eigen::MatrixXd observerMultiplierBack(const SectorModel& solved, const Eigen::MatrixXd& ts, double tau);
+Eigen::MatrixXd controllerMultiplierBack(const SectorModel& solved, const Eigen::MatrixXd& ms, double tau);
 
 }  // namespace obsctl::sweep
