@@ -39,6 +39,7 @@ struct Claim {
   std::string what;      // what is compared, one line, no numbers
   std::string paper;     // the paper's statement (a quotation from specs/paper_claims.toml) or empty
   std::string where;     // where the paper says it ("Section IV"), empty with paper
+  std::string paperValue;  // the paper's own value in that quotation (a Table I letter), or empty
   Value measured;        // what obsctl computed
   Agreement agreement = Agreement::NotComparable;
 };

@@ -22,12 +22,8 @@ class Quotations {
  public:
   std::string cite(const Claim& c) {
     if (c.paper.empty()) return "(not stated)";
-    const std::string key = c.where + "\n" + c.paper;
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] == key) return label(i) + " (" + tableCell(c.where) + ")";
-    keys_.push_back(key);
-    fresh_.push_back("- **" + label(keys_.size() - 1) + "** (" + c.where + "): *\"" + c.paper + "\"*");
-    return label(keys_.size() - 1) + " (" + tableCell(c.where) + ")";
+    if (!c.paperValue.empty()) return "*" + tableCell(c.paperValue) + "* " + citation(c);
+    return citation(c);
   }
   // The quotations first cited since the last call, as a list.
   std::string takeFresh() {
@@ -38,6 +34,14 @@ class Quotations {
   }
 
  private:
+  std::string citation(const Claim& c) {
+    const std::string key = c.where + "\n" + c.paper;
+    for (std::size_t i = 0; i < keys_.size(); ++i)
+      if (keys_[i] == key) return label(i) + " (" + tableCell(c.where) + ")";
+    keys_.push_back(key);
+    fresh_.push_back("- **" + label(keys_.size() - 1) + "** (" + c.where + "): *\"" + c.paper + "\"*");
+    return label(keys_.size() - 1) + " (" + tableCell(c.where) + ")";
+  }
   static std::string label(std::size_t i) { return "[P" + std::to_string(i + 1) + "]"; }
   std::vector<std::string> keys_, fresh_;
 };
@@ -62,7 +66,8 @@ std::string renderMarkdown(const ReportHeader& h, const std::vector<Section>& se
   md << "> **Generated, do not edit.** Regenerate from the repository root with:\n>\n> `" << h.command << "`\n>\n";
   md << "> Inputs sha256: `" << h.inputsSha256 << "`, over:\n";
   for (const std::string& i : h.inputs) md << "> - " << i << "\n";
-  md << "\n";
+  md << ">\n> The figures beside this file are committed with it, so that it renders where it is read; the "
+        "command rewrites them byte for byte (no timestamps, in the file or in the figures).\n\n";
   md << "The paper: " << h.source << ".\n\n";
   md << "How to read this file: in every table, the column *the paper* cites a quotation of the paper ([P1], ...; "
         "each is printed in italics under the first table that cites it, with where the paper says it; they are kept in `"

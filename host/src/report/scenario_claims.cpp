@@ -49,8 +49,12 @@ std::string appliedLine(const std::string& header, const std::string& scenario) 
       continuing = line.back() == ',';
     }
   }
-  while (!found.empty() && found.back() == ' ') found.pop_back();
-  return found;
+  // The header aligns its columns; one space is enough here.
+  std::string squeezed;
+  for (char ch : found)
+    if (!(ch == ' ' && !squeezed.empty() && squeezed.back() == ' ')) squeezed += ch;
+  while (!squeezed.empty() && squeezed.back() == ' ') squeezed.pop_back();
+  return squeezed;
 }
 
 std::string noiseText(const NoiseScenario& s) {

@@ -20,6 +20,9 @@ struct Section {
 struct Quote;
 Claim quoted(std::string id, std::string what, const Quote& quote, Value measured,
              Agreement agreement = Agreement::NotComparable);
+// The same, with the paper's own value in that quotation (one cell of a table) shown.
+Claim quotedValue(std::string id, std::string what, const Quote& quote, std::string paperValue, Value measured,
+                  Agreement agreement = Agreement::NotComparable);
 // A claim the paper does not make (nothing to quote): what obsctl measures alone.
 Claim measuredOnly(std::string id, std::string what, Value measured);
 

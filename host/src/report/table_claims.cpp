@@ -91,7 +91,6 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
     const std::string at = formatNumber(g, 6);
     const sweep::MethodOutcome* d1 = findOutcome(*p, "dmvt", "1");
     const sweep::MethodOutcome* d2 = findOutcome(*p, "dmvt", "2");
-    const Quote proposed{paper.table1.where, "gamma_f = " + at + ": Proposed Approach " + paper.table1Proposed[i]};
     Agreement a = Agreement::NotComparable;
     if (paper.table1Proposed[i] == "C") {
       if (certified(d1) && certified(d2)) a = Agreement::Holds;
@@ -101,13 +100,12 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
     } else if (certified(d1) && certified(d2)) {
       a = Agreement::Fails;
     }
-    s.claims.add(quoted("table1.proposed." + at, "gamma = " + at + ": the paper's method (DMVT step 1 for K, step 2 for L)",
-                        proposed, Value::text("step 1 " + letter(d1) + ", step 2 " + letter(d2) + norms(d2 != nullptr && d2->normL >= 0 ? d2 : d1)),
+    s.claims.add(quotedValue("table1.proposed." + at, "gamma = " + at + ": the paper's method (DMVT step 1 for K, step 2 for L)",
+                        paper.table1, "Proposed Approach: " + paper.table1Proposed[i], Value::text("step 1 " + letter(d1) + ", step 2 " + letter(d2) + norms(d2 != nullptr && d2->normL >= 0 ? d2 : d1)),
                         a));
-    const Quote method13{paper.table1.where, "gamma_f = " + at + ": Method of [13] " + paper.table1Method13[i]};
-    s.claims.add(quoted("table1.baselines." + at,
+    s.claims.add(quotedValue("table1.baselines." + at,
                         "gamma = " + at + ": baselines in place of [13] (classical Lipschitz observer / controller; S-procedure observer / controller)",
-                        method13,
+                        paper.table1, "Method of [13]: " + paper.table1Method13[i],
                         Value::text("Lipschitz " + letter(findOutcome(*p, "lipschitz", "observer")) + " / " +
                                     letter(findOutcome(*p, "lipschitz", "controller")) + "; S-procedure " +
                                     letter(findOutcome(*p, "s-procedure", "observer")) + " / " +
@@ -117,7 +115,24 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
     const std::optional<double> v = largestCertified(r, method, step);
     s.claims.add(measuredOnly(id, what, v ? Value::number(*v, 6) : Value::text("none of the values swept")));
   };
-  largest("table1.largest.dmvt", "largest swept gamma with DMVT step 2 (the whole design) certified", "dmvt", "2");
+  {
+    // The paper's sentence on Table I: convergence at every gamma it lists.
+    bool all = true, disproven = false;
+    int swept = 0;
+    for (double g : paper.table1Gamma) {
+      const sweep::SweepPoint* p = pointAt(r, g);
+      if (p == nullptr) continue;
+      ++swept;
+      const sweep::MethodOutcome* d1 = findOutcome(*p, "dmvt", "1");
+      const sweep::MethodOutcome* d2 = findOutcome(*p, "dmvt", "2");
+      all = all && certified(d1) && certified(d2);
+      disproven = disproven || provenNone(d1) || provenNone(d2);
+    }
+    const std::optional<double> v = largestCertified(r, "dmvt", "2");
+    s.claims.add(quoted("table1.largest.dmvt", "largest swept gamma with DMVT step 2 (the whole design) certified", paper.table1,
+                        v ? Value::number(*v, 6) : Value::text("none of the values swept"),
+                        swept == 0 ? Agreement::NotComparable : all ? Agreement::Holds : disproven ? Agreement::Fails : Agreement::NotComparable));
+  }
   largest("table1.largest.lipschitz_observer", "largest swept gamma with the classical Lipschitz observer certified", "lipschitz", "observer");
   largest("table1.largest.lipschitz_controller", "largest swept gamma with the classical Lipschitz controller certified", "lipschitz", "controller");
   largest("table1.largest.sprocedure_observer", "largest swept gamma with the S-procedure observer certified", "s-procedure", "observer");

@@ -26,6 +26,8 @@ TEST(Value, RefusesWhatWasNotMeasured) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Ones(2, 2);
   m(1, 0) = std::nan("");
   EXPECT_FALSE(Value::matrix(m).present());
+  EXPECT_FALSE(Value::text("slope " + formatNumber(std::nan("")) + " at t = 2 s").present());
+  EXPECT_FALSE(Value::text("||L|| = " + formatNumber(-std::numeric_limits<double>::infinity())).present());
   EXPECT_FALSE(Value::missing("solver failed").present());
   EXPECT_EQ(Value::missing("solver failed").problem(), "solver failed");
 }
@@ -79,6 +81,16 @@ TEST(Markdown, RendersNothingWhenAClaimLacksItsValue) {
   } catch (const MissingMeasurement& e) {
     EXPECT_NE(std::string(e.what()).find("b.missing"), std::string::npos) << e.what();
   }
+}
+
+TEST(Markdown, RefusesATableWithANonFiniteNumber) {
+  Section s;
+  s.title = "vertices";
+  s.claims.add(claim("a", Value::number(1.0)));
+  s.body = "| vertex | max Re |\n|---|---|\n| b=-2 | " + formatNumber(std::nan("")) + " |\n";
+  std::vector<Section> sections;
+  sections.push_back(std::move(s));
+  EXPECT_THROW((void)renderMarkdown(ReportHeader{}, sections), MissingMeasurement);
 }
 
 TEST(Markdown, QuotesThePaperOnceAndPrintsTheMeasurement) {

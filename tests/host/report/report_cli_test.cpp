@@ -111,7 +111,8 @@ TEST(ReportRefusal, AClaimThatCannotBeMeasuredFailsTheRunAndWritesNothing) {
   fs::remove_all(out);
   const Outcome r = obsctl(reportArgs(out, OBSCTL_SOURCE_DIR "/specs/table1.toml"));
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("audit.run.min_slope"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("audit.run.discrete.min_slope"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("audit.run.continuous.negative_slope"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out / "paper-reproduction.md"));
   EXPECT_FALSE(fs::exists(out / "paper-reproduction"));
 }
