@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <ostream>
 
+#include "io/header_writer.hpp"
 #include "reference/temp_dir.hpp"
 #include "report/corrections.hpp"
 #include "report/design_claims.hpp"
@@ -67,10 +68,9 @@ std::string inputsHash(const std::vector<std::pair<std::string, std::string>>& f
 }  // namespace
 
 std::string commandLine(const ReportOptions& o) {
-  std::vector<double> values = o.values;
   std::string s = "obsctl report -o " + o.outDir + " --claims " + o.claimsPath + " --spec " + o.designSpec +
                   " --table-spec " + o.tableSpec + " --elf " + o.elf + " --seconds " + exactText(o.seconds);
-  if (!values.empty()) s += " --values " + valuesText(values);
+  if (!o.values.empty()) s += " --values " + valuesText(o.values);
   return s;
 }
 
@@ -102,7 +102,13 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   add(tableSection(table, paper));
   log << "report: the firmware " << o.elf << " under simavr, " << o.seconds << " simulated s per scenario\n";
   const reference::TempDir work("obsctl-report");
-  const ScenarioFacts scenarios = measureScenarios(o.designSpec, o.elf, o.seconds, paper, work.path().string(), log);
+  std::string designHeader;
+  if (design.run.certified()) {
+    work.write("design/obsctl_gains.h", io::gainsHeader(design.spec, design.run.design.K, design.run.design.L));
+    designHeader = (work.path() / "design" / "obsctl_gains.h").string();
+  }
+  const ScenarioFacts scenarios =
+      measureScenarios(o.designSpec, o.elf, o.seconds, paper, designHeader, work.path().string(), log);
   std::vector<std::string> figureNames;
   for (const FigureFacts& f : scenarios.figures) figureNames.push_back(figureFileName(f));
   add(scenarioSection(scenarios, figureFolder, figureNames));

@@ -76,7 +76,8 @@ std::string figureFileName(const FigureFacts& f) {
 }
 
 ScenarioFacts measureScenarios(const std::string& specPath, const std::string& elf, double seconds,
-                               const PaperClaims& paper, const std::string& workDir, std::ostream& log) {
+                               const PaperClaims& paper, const std::string& designHeader, const std::string& workDir,
+                               std::ostream& log) {
   ScenarioFacts facts;
   facts.elf = elf;
   for (const PaperFigure& p : paper.figures)
@@ -87,6 +88,7 @@ ScenarioFacts measureScenarios(const std::string& specPath, const std::string& e
   o.elf = elf;
   o.outDir = workDir;
   o.seconds = seconds;
+  o.synthHeader = designHeader;
   facts.stage = demo::runFirmwareStage(o, log);
   facts.headerPath = (fs::path(elf).parent_path() / "gen" / "obsctl_gains.h").string();
   facts.gainsSource = (fs::path(elf).parent_path() / "gen" / "gains.json").string();
@@ -115,6 +117,10 @@ Section scenarioSection(const ScenarioFacts& facts, const std::string& figureDir
             "(common/loop compiled for the host) in float and double for the same spec and gains. The firmware "
             "carries obsctl's certified gains (`" + facts.gainsSource + "`), not the paper's: gains that fail "
             "verification are never built into firmware. Each figure is the firmware's own x_i and xhat_i.";
+  s.claims.add(measuredOnly("scenarios.gains",
+                            "the firmware's generated header against the one for the design of the section on obsctl's design",
+                            Value::text(facts.stage.sameGainsAsSynth ? "byte for byte the same: the firmware runs that design"
+                                                                     : "DIFFERENT: the firmware was built from other gains")));
   for (const FigureFacts& f : facts.figures) {
     const PaperFigure& p = *f.paper;
     const demo::ScenarioResult& r = *f.run;

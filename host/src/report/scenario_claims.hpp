@@ -35,10 +35,12 @@ struct ScenarioFacts {
   std::vector<FigureFacts> figures;
 };
 
-// Runs the firmware stage in workDir (every scenario). Throws InputError, demo::PlotError,
-// run::RunFailure, reference::CompileError.
+// Runs the firmware stage in workDir (every scenario); designHeader is the obsctl_gains.h of
+// the report's own design, to say whether the firmware carries exactly those gains. Throws
+// InputError, demo::PlotError, run::RunFailure, reference::CompileError.
 ScenarioFacts measureScenarios(const std::string& specPath, const std::string& elf, double seconds,
-                               const PaperClaims& paper, const std::string& workDir, std::ostream& log);
+                               const PaperClaims& paper, const std::string& designHeader, const std::string& workDir,
+                               std::ostream& log);
 
 // figureDir: where the figures will be, relative to the markdown file.
 Section scenarioSection(const ScenarioFacts& facts, const std::string& figureDir,
