@@ -80,6 +80,8 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
     throw InputError("command line", "--seconds", "must be a positive finite number of seconds");
   for (double v : o.values)
     if (!std::isfinite(v)) throw InputError("command line", "--values", "values must be finite");
+  // Before the long stages: the firmware stage needs the ELF at the end.
+  if (!fs::exists(o.elf)) throw InputError(o.elf, "--elf", "no such firmware ELF (build the target obsctl_firmware)");
   const PaperClaims paper = loadPaperClaims(o.claimsPath);
   if (o.values.empty()) o.values = defaultValues(paper);
 

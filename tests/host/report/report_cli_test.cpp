@@ -121,6 +121,10 @@ TEST(ReportRefusal, BadInputIsExitTwo) {
   const Outcome r = obsctl("report -o " OBSCTL_BINARY_DIR "/report_test/bad --seconds -1");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("--seconds"), std::string::npos) << r.output;
+  const Outcome noElf = obsctl("report -o " OBSCTL_BINARY_DIR "/report_test/bad --elf " OBSCTL_BINARY_DIR "/no-such.elf");
+  EXPECT_EQ(noElf.code, 2) << noElf.output;
+  EXPECT_NE(noElf.output.find("no-such.elf"), std::string::npos) << noElf.output;
+  EXPECT_FALSE(fs::exists(OBSCTL_BINARY_DIR "/report_test/bad/paper-reproduction.md"));
 }
 
 }  // namespace
