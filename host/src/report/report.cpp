@@ -1,6 +1,7 @@
 #include "report/report.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
@@ -27,6 +28,11 @@ const char* const figureFolder = "paper-reproduction";
 
 // The shortest decimal that reads back as the same double: what a user would type.
 std::string exactText(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1e15) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
   for (int digits = 1; digits < 17; ++digits) {
     const std::string s = formatNumber(v, digits);
     if (std::strtod(s.c_str(), nullptr) == v) return s;
