@@ -5,6 +5,7 @@
 
 #include "io/gains_file.hpp"
 #include "reference/continuous_reference.hpp"
+#include "spec/input_error.hpp"
 #include "reference/discrete_reference.hpp"
 #include "synth/cost_weight.hpp"
 #include "synth/synthesis.hpp"
@@ -110,7 +111,10 @@ DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper,
   }
   // What the paper's uncertified observer meets along its own runs: the continuous loop,
   // and the 1 kHz Euler loop the firmware runs.
-  const auto steps = std::max<std::uint32_t>(static_cast<std::uint32_t>(std::llround(seconds * spec.firmware.rateHz)), 1);
+  const double stepsWanted = std::round(seconds * spec.firmware.rateHz);
+  if (!(stepsWanted >= 1.0 && stepsWanted <= 4294967295.0))
+    throw InputError("command line", "--seconds", "gives " + std::to_string(stepsWanted) + " steps at the spec's rate; needs 1 .. 2^32-1");
+  const auto steps = static_cast<std::uint32_t>(stepsWanted);
   const int sensor = sensorState(f.poly);
   const double dt = 1.0 / spec.firmware.rateHz;
   reference::ContinuousOptions co;
