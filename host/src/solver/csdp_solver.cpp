@@ -17,6 +17,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "solver/infeasibility_certificate.hpp"
 #include "solver/isolation.hpp"
 #include "solver/sdp.hpp"
 
@@ -238,6 +239,11 @@ class CsdpData {
     y = y_;
     return code;
   }
+  // Block b (1-based) of X or Z after solve(), column-major (size x size, symmetric).
+  const double* xBlock(int b) const { return X_.blocks[b].data.mat; }
+  const double* zBlock(int b) const { return Z_.blocks[b].data.mat; }
+  int blockCount() const { return C_.nblocks; }
+  int blockSize(int b) const { return C_.blocks[b].blocksize; }
 
  private:
   int n_ = 0;
@@ -253,7 +259,8 @@ class CsdpData {
 // ---------------------------------------------------------------------------------------
 // One CSDP run in a child process.
 
-// Sent from child to parent: this header, then k doubles of y (CSDP's y[1..k]).
+// Sent from child to parent: this header, then k doubles of y (CSDP's y[1..k]), then for
+// every block its X and then its Z, each size * size doubles in column-major order.
 struct WireHeader {
   std::uint32_t magic;
   std::int32_t code;
@@ -272,6 +279,7 @@ struct RunOutcome {
   double pobj = 0.0;
   double dobj = 0.0;
   Eigen::VectorXd y;  // CSDP's y, 0-based
+  std::vector<Eigen::MatrixXd> X, Z;
   int iterations = 0;
   double seconds = 0.0;
   std::string note;  // how the retry went, when there was one
@@ -348,7 +356,13 @@ RunOutcome runCsdpOnce(const Reduced& r, bool withObjective, const Eigen::Vector
     std::fflush(stdout);
     WireHeader header{kWireMagic, code, data.k(), 0, pobj, dobj, seconds};
     if (!detail::writeAll(resultFd, &header, sizeof header)) return;
-    if (y != nullptr) detail::writeAll(resultFd, y + 1, sizeof(double) * static_cast<std::size_t>(data.k()));
+    if (y == nullptr) return;
+    if (!detail::writeAll(resultFd, y + 1, sizeof(double) * static_cast<std::size_t>(data.k()))) return;
+    for (int b = 1; b <= data.blockCount(); ++b) {
+      const std::size_t count = static_cast<std::size_t>(data.blockSize(b)) * static_cast<std::size_t>(data.blockSize(b));
+      if (!detail::writeAll(resultFd, data.xBlock(b), sizeof(double) * count)) return;
+      if (!detail::writeAll(resultFd, data.zBlock(b), sizeof(double) * count)) return;
+    }
   };
 
   RunOutcome outcome;
@@ -363,7 +377,10 @@ RunOutcome runCsdpOnce(const Reduced& r, bool withObjective, const Eigen::Vector
   outcome.iterations = lastIteration(run.output);
   outcome.seconds = run.seconds;
 
-  const std::size_t expected = sizeof(WireHeader) + sizeof(double) * static_cast<std::size_t>(data.k());
+  std::size_t matrixDoubles = 0;
+  for (int size : r.blockSizes) matrixDoubles += 2 * static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+  const std::size_t expected =
+      sizeof(WireHeader) + sizeof(double) * (static_cast<std::size_t>(data.k()) + matrixDoubles);
   WireHeader header{};
   if (run.result.size() >= sizeof header) std::memcpy(&header, run.result.data(), sizeof header);
   const bool complete = run.result.size() == expected && header.magic == kWireMagic && header.k == data.k();
@@ -381,7 +398,17 @@ RunOutcome runCsdpOnce(const Reduced& r, bool withObjective, const Eigen::Vector
   outcome.dobj = header.dobj;
   outcome.seconds = header.seconds;
   outcome.y.resize(data.k());
-  if (data.k() > 0) std::memcpy(outcome.y.data(), run.result.data() + sizeof header, sizeof(double) * static_cast<std::size_t>(data.k()));
+  const char* at = run.result.data() + sizeof header;
+  if (data.k() > 0) std::memcpy(outcome.y.data(), at, sizeof(double) * static_cast<std::size_t>(data.k()));
+  at += sizeof(double) * static_cast<std::size_t>(data.k());
+  for (int size : r.blockSizes) {
+    const std::size_t bytes = sizeof(double) * static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+    for (auto* target : {&outcome.X, &outcome.Z}) {
+      target->emplace_back(size, size);  // column-major, as CSDP's ijtok
+      std::memcpy(target->back().data(), at, bytes);
+      at += bytes;
+    }
+  }
   return outcome;
 }
 
@@ -472,6 +499,7 @@ struct FeasibilityCheck {
   std::string text;
   int iterations = 0;
   double seconds = 0.0;
+  std::vector<Eigen::MatrixXd> X;  // CSDP's certificate when Infeasible
 };
 
 FeasibilityCheck checkFeasible(const Reduced& r, const SdpOptions& options) {
@@ -486,6 +514,7 @@ FeasibilityCheck checkFeasible(const Reduced& r, const SdpOptions& options) {
   check.text = "feasibility check: " + describeRun(run);
   if (run.code == 0 || run.code == 3) check.answer = FeasibilityCheck::Answer::Feasible;
   if (run.code == 2) check.answer = FeasibilityCheck::Answer::Infeasible;
+  check.X = run.X;
   return check;
 }
 
@@ -510,6 +539,11 @@ SdpResult solveConstant(const SdpProblem& p, const Reduced& r, const SdpOptions&
     result.status = SdpStatus::Infeasible;
     result.message = prefix + "the constant of " + blockName(worstBlock) +
                      " has a negative eigenvalue (relative " + std::to_string(worst) + "): the LMI is empty";
+    // The certificate is v v^T for that eigenvector: tr(F0 v v^T) = v^T F0 v < 0.
+    for (std::size_t b = 0; b < r.c.size(); ++b) result.X.push_back(Eigen::MatrixXd::Zero(r.blockSizes[b], r.blockSizes[b]));
+    const Eigen::VectorXd v =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(-r.c[worstBlock]).eigenvectors().col(0);
+    result.X[worstBlock] = v * v.transpose();
     return result;
   }
   if (!r.freeWithCost.empty()) {
@@ -531,7 +565,11 @@ class CsdpSolver final : public SdpSolver {
   SdpResult solve(const SdpProblem& problem, const SdpOptions& options) const override {
     validate(problem, options);
     const Reduced r = reduce(problem);
-    if (r.active.empty()) return solveConstant(problem, r, options);
+    if (r.active.empty()) {
+      SdpResult constant = solveConstant(problem, r, options);
+      proveInfeasibility(problem, options, constant);
+      return constant;
+    }
 
     SdpResult result;
     if (!r.freeWithCost.empty()) {
@@ -550,12 +588,14 @@ class CsdpSolver final : public SdpSolver {
         case FeasibilityCheck::Answer::Infeasible:
           result.status = SdpStatus::Infeasible;
           result.message = prefix + ": the LMI is empty";
+          result.X = check.X;
           break;
         case FeasibilityCheck::Answer::Unknown:
           result.status = SdpStatus::NumericalFailure;
           result.message = prefix + ": no conclusion";
           break;
       }
+      proveInfeasibility(problem, options, result);
       return result;
     }
 
@@ -577,6 +617,10 @@ class CsdpSolver final : public SdpSolver {
       result.primalObjective = run.pobj;
       result.dualObjective = run.dobj;
     }
+    if (run.code != 1) {
+      result.X = run.X;
+      result.Z = run.Z;
+    }
     if (run.code == 1) {
       // The direction alone also exists when the LMI is empty; unbounded needs a point.
       const FeasibilityCheck check = checkFeasible(r, options);
@@ -590,6 +634,7 @@ class CsdpSolver final : public SdpSolver {
         case FeasibilityCheck::Answer::Infeasible:
           result.status = SdpStatus::Infeasible;
           result.message += ": the LMI is empty";
+          result.X = check.X;
           break;
         case FeasibilityCheck::Answer::Unknown:
           result.status = SdpStatus::NumericalFailure;
@@ -597,7 +642,21 @@ class CsdpSolver final : public SdpSolver {
           break;
       }
     }
+    proveInfeasibility(problem, options, result);
     return result;
+  }
+
+ private:
+  // CSDP's claim is checked exactly before anyone relies on it.
+  static void proveInfeasibility(const SdpProblem& problem, const SdpOptions& options, SdpResult& result) {
+    if (result.status != SdpStatus::Infeasible) return;
+    if (!options.checkInfeasibility) {
+      result.certificateCheck = "certificate not checked (SdpOptions::checkInfeasibility off)";
+      return;
+    }
+    const InfeasibilityProof proof = checkInfeasibilityCertificate(problem, result.X);
+    result.infeasibilityProven = proof.proven;
+    result.certificateCheck = proof.account;
   }
 };
 

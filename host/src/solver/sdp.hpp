@@ -40,6 +40,10 @@ struct SdpOptions {
   bool verbose = false;  // forward the solver's own output to stderr
   int maxIterations = 100;
   double tolerance = 1e-8;  // relative primal/dual feasibility and gap
+  // Check a claimed certificate of infeasibility exactly (solver/infeasibility_certificate.hpp)
+  // and set SdpResult::infeasibilityProven; the check costs up to about a second per claim on
+  // the sweep's problems. Off: the claim is left unproven and says it was not checked.
+  bool checkInfeasibility = true;
 };
 
 struct SdpResult {
@@ -52,6 +56,16 @@ struct SdpResult {
   // when X is primal feasible). Set together with y.
   double primalObjective = 0.0;
   double dualObjective = 0.0;
+  // CSDP's primal matrix X and dual slack Z = F(y), one per block of the problem (in its
+  // order), as CSDP returned them: for Infeasible, X is CSDP's certificate (X >= 0,
+  // tr(F_i X) = 0, tr(F0 X) < 0, each up to CSDP's tolerances). Empty after a crash or
+  // when no CSDP run produced them.
+  std::vector<Eigen::MatrixXd> X, Z;
+  // Infeasible only: whether CSDP's certificate survived the exact check
+  // (solver/infeasibility_certificate.hpp), and that check's one-line account. A claim of
+  // infeasibility that is not proven says nothing about feasibility.
+  bool infeasibilityProven = false;
+  std::string certificateCheck;
   int iterations = 0;
   double seconds = 0.0;
   std::string message;  // one line, for reports

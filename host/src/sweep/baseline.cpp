@@ -33,7 +33,7 @@ MethodOutcome runAttempts(MethodOutcome out, const SectorModel& model, const Nec
   const synth::Scaling balanced = synth::Scaling::balance(run.poly);
   int attempts = 0;
   int infeasibleClaims = 0;
-  std::string infeasibleMessage, notProven, failure, trail;
+  std::string provenInfeasible, unprovenClaim, notProven, failure, trail;
   for (const bool scaled : {false, true}) {
     if (scaled && balanced.isIdentity()) break;
     const synth::Scaling& s = scaled ? balanced : identity;
@@ -45,6 +45,10 @@ MethodOutcome runAttempts(MethodOutcome out, const SectorModel& model, const Nec
     out.margin = a.proof.relativeMargin;
     ++attempts;
     trail += std::string(trail.empty() ? "" : ", ") + (scaled ? "scaled " : "unscaled ") + out.status;
+    if (a.solve.status == solver::SdpStatus::Infeasible)
+      trail += a.solve.infeasibilityProven           ? " (certificate proven exactly)"
+               : run.options.checkInfeasibility ? " (certificate not proven)"
+                                                : " (certificate not checked)";
     if (a.proof.proven) {
       out.verdict = Verdict::Certified;
       out.reason = "exact LDL^T proves the LMI block negative definite in the original coordinates";
@@ -52,29 +56,34 @@ MethodOutcome runAttempts(MethodOutcome out, const SectorModel& model, const Nec
     }
     if (a.solve.status == solver::SdpStatus::Infeasible) {
       ++infeasibleClaims;
-      infeasibleMessage = a.solve.message;
+      const std::string where = std::string(scaled ? "scaled" : "unscaled") + ": " + a.solve.certificateCheck;
+      (a.solve.infeasibilityProven ? provenInfeasible : unprovenClaim) = where;
     } else if (solved(a.solve)) {
       notProven = "solved (" + out.status + ") but not proven: " + a.proof.failure;
     } else {
       failure = out.status + ": " + a.solve.message;
     }
   }
-  // CSDP's infeasibility certificate is not returned, so it cannot be checked here; on
-  // badly conditioned data it has been seen to claim infeasibility of feasible LMIs. The
-  // two coordinate systems pose the same problem, so a claim counts only when every
-  // attempt makes it.
-  const bool solverInfeasible = infeasibleClaims > 0 && infeasibleClaims == attempts;
+  // CSDP's certificate of infeasibility (its X) is checked exactly by the solver module;
+  // one that survives is a proof for that attempt's LMI. Either attempt's LMI is implied by
+  // any certificate with the spec's gain bound (the scaled one bounds the gain by a bound
+  // every admissible gain meets), so one proof suffices. A claim whose certificate fails the
+  // check is a numerical failure: on badly conditioned data CSDP claims infeasibility of
+  // LMIs that other coordinates solve.
   std::ostringstream why;
   if (necessary.gamma >= necessary.limit) {
     out.verdict = Verdict::BeyondLimit;
     why << "gamma = " << necessary.gamma << " >= " << necessary.what << " = " << necessary.limit
         << ": the necessary condition fails (" << trail << ")";
-  } else if (solverInfeasible) {
+  } else if (!provenInfeasible.empty()) {
     out.verdict = Verdict::Infeasible;
-    why << "solver certificate of infeasibility in every attempt (" << trail << "): " << infeasibleMessage;
+    why << "no certificate with the gain bound exists: CSDP's certificate of infeasibility checked exactly ("
+        << provenInfeasible << "; " << trail << ")";
   } else if (infeasibleClaims > 0) {
     out.verdict = Verdict::NumericalFailure;
-    why << "infeasibility claimed in some coordinates only, no conclusion (" << trail << ")";
+    why << "CSDP claimed infeasibility but its certificate fails the exact check, no conclusion (" << unprovenClaim
+        << "; " << trail << ")"
+        << (notProven.empty() ? std::string() : "; " + notProven);
   } else if (!notProven.empty()) {
     out.verdict = Verdict::NotProven;
     why << notProven;
@@ -142,8 +151,17 @@ Attempt withinGainBound(double bound, double specBound, const SolveFn& solve) {
   return a;
 }
 
+// Past the analytic limit the verdict rests on it; the solves still run (their outcome is
+// reported) but CSDP's certificates are not checked, which is most of the cost.
+BaselineRun forVerdict(const BaselineRun& run, const Necessary& necessary) {
+  BaselineRun out = run;
+  if (necessary.gamma >= necessary.limit) out.options.checkInfeasibility = false;
+  return out;
+}
+
 MethodOutcome runObserverBaseline(const std::string& method, const SectorModel& model, const Necessary& necessary,
-                                  const BaselineRun& run) {
+                                  const BaselineRun& given) {
+  const BaselineRun run = forVerdict(given, necessary);
   const double eps = run.spec.design.strictness;
   const double required = run.spec.design.verifyMargin;
   const double specBound = run.spec.design.maxGainL;
@@ -169,7 +187,8 @@ MethodOutcome runObserverBaseline(const std::string& method, const SectorModel& 
 }
 
 MethodOutcome runControllerBaseline(const std::string& method, const SectorModel& model, const Necessary& necessary,
-                                    const BaselineRun& run) {
+                                    const BaselineRun& given) {
+  const BaselineRun run = forVerdict(given, necessary);
   const double eps = run.spec.design.strictness;
   const double required = run.spec.design.verifyMargin;
   const double specBound = run.spec.design.maxGainK;

@@ -8,15 +8,21 @@
 namespace obsctl::sweep {
 namespace {
 
-// A solver's infeasibility certificate proves the LMI it was given empty. It is genuine
-// for the design only when that LMI is the spec's own: after designAndCertify added margins
-// for the exact check, it proves only that no stricter solution exists.
+// A solver's infeasibility certificate, once checked exactly (solver/infeasibility_certificate.hpp),
+// proves the LMI it was given empty. It is genuine for the design only when that LMI is the
+// spec's own: after designAndCertify added margins for the exact check, it proves only that
+// no stricter solution exists.
 void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const synth::Margins& margins) {
   const solver::SdpResult& r = step.solve;
   std::ostringstream why;
-  if (r.status == solver::SdpStatus::Infeasible && !margins.any()) {
+  if (r.status == solver::SdpStatus::Infeasible && !margins.any() && r.infeasibilityProven) {
     out.verdict = Verdict::Infeasible;
-    why << "solver certificate of infeasibility (with the spec's gain bounds): " << r.message;
+    why << "no solution with the spec's gain bounds and eps: CSDP's certificate of infeasibility checked exactly ("
+        << r.certificateCheck << ")";
+  } else if (r.status == solver::SdpStatus::Infeasible && !margins.any()) {
+    out.verdict = Verdict::NumericalFailure;
+    why << "CSDP claimed infeasibility but its certificate fails the exact check, no conclusion: "
+        << r.certificateCheck;
   } else if (r.status == solver::SdpStatus::Infeasible) {
     out.verdict = Verdict::NotProven;
     why << "infeasible only with the margins " << margins.controller << " / " << margins.augmented

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 namespace {
 
@@ -38,6 +39,8 @@ TEST(SweepCli, WritesTableCsvAndMarkdownAndProgressOnStderr) {
   const std::string progress((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(progress.find("gamma = 33.3"), std::string::npos) << progress;
   EXPECT_NE(progress.find("2/2  done"), std::string::npos) << progress;
+  // Elapsed time on every line: "[...] 1/2  gamma = 33.3  0.4 s".
+  EXPECT_TRUE(std::regex_search(progress, std::regex(R"(gamma = 33\.3  [0-9]+\.[0-9] s)"))) << progress;
   EXPECT_EQ(r.output.find("done"), std::string::npos) << "progress belongs on stderr";
 }
 

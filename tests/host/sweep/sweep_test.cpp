@@ -1,9 +1,13 @@
 // The CI-sized Table I sweep: the C/D pattern of every method, and every D justified.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "polytope/polytope.hpp"
+#include "spec/spec.hpp"
 #include "sweep/format.hpp"
 #include "sweep/sweep.hpp"
 
@@ -29,36 +33,50 @@ std::map<std::string, std::string> pattern(const SweepPoint& p) {
   return out;
 }
 
-// Table I's pattern for every method whose outcome is settled. DESIGN.md expects DMVT C
-// at every gamma; obsctl reaches it up to gamma = 3330 (and step 1 at 33300) by re-centring
-// the Lyapunov matrices and, where that is not enough, solving again with a margin in the
-// original coordinates (pipeline/design_run.hpp). At 333300 the cost-optimal gains are
-// still not proven, so that cell is only required never to claim an infeasibility it
-// cannot prove.
+// sigma_min over ker(M) of A, from any kernel basis and a generalised eigenvalue problem:
+// shares nothing with analytic_limits.cpp (orthonormal SVD basis).
+double limitOver(const Eigen::MatrixXd& a, const Eigen::MatrixXd& m) {
+  const Eigen::MatrixXd k = Eigen::FullPivLU<Eigen::MatrixXd>(m).kernel();
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(k.transpose() * a.transpose() * a * k,
+                                                                      k.transpose() * k);
+  return std::sqrt(ges.eigenvalues().minCoeff());
+}
+
+// Table I's pattern as DESIGN.md section 2 states it: the DMVT LMIs and the structured
+// S-procedure are strictly feasible at every gamma (C); the classical Lipschitz observer and
+// controller need gamma below sigma_min(A N_C) and sigma_min(A^T N_B), so they are C below
+// their limit (the test's gamma = 3.33 is below the observer's) and D at or above it.
+// Where obsctl does not reproduce DESIGN.md (measured: DMVT steps 1 and 2 at 333300 solve but
+// their exact relative margins, 7.6e-11 and 4.2e-13, stay below verify_margin = 1e-9; the
+// S-procedure observer at 333300 gets only CSDP's claim of infeasibility, whose certificate
+// fails the exact check) the cell must say D? (no conclusion): never a D it cannot prove.
 TEST(Sweep, TableOnePattern) {
   const SweepResult& r = ciSweep();
   ASSERT_EQ(r.points.size(), 3u);
-  const std::map<std::string, std::string> low{{"dmvt 1", "C"},          {"dmvt 2", "C"},
-                                               {"lipschitz observer", "C"}, {"lipschitz controller", "D"},
-                                               {"s-procedure observer", "C"}, {"s-procedure controller", "C"}};
-  EXPECT_EQ(pattern(r.points[0]), low);
-  // gamma = 333: the classical baselines are past both analytic limits; the S-procedure
-  // certifies.
-  const auto mid = pattern(r.points[1]);
-  EXPECT_EQ(mid.at("dmvt 1"), "C");
-  EXPECT_EQ(mid.at("dmvt 2"), "C");
-  EXPECT_EQ(mid.at("lipschitz observer"), "D");
-  EXPECT_EQ(mid.at("lipschitz controller"), "D");
-  EXPECT_EQ(mid.at("s-procedure observer"), "C");
-  EXPECT_EQ(mid.at("s-procedure controller"), "C");
-  const SweepPoint& high = r.points[2];
-  EXPECT_EQ(pattern(high).at("lipschitz observer"), "D");
-  EXPECT_EQ(pattern(high).at("lipschitz controller"), "D");
-  EXPECT_EQ(pattern(high).at("s-procedure controller"), "C");
-  for (const SweepPoint* p : {&r.points[2]})
-    for (const char* step : {"dmvt 1", "dmvt 2"})
-      EXPECT_NE(pattern(*p).at(step), "D") << step << " at gamma " << p->value
-                                            << ": a numerical failure must not be reported as infeasibility";
+  const Spec spec = loadSpec(kTable1);
+  const Polytope poly = buildPolytope(spec);
+  const double observerLimit = limitOver(spec.A, poly.C);
+  const double controllerLimit = limitOver(spec.A.transpose(), spec.B.transpose());
+  EXPECT_NEAR(r.points[0].limits.observer, observerLimit, 1e-9);
+  EXPECT_NEAR(r.points[0].limits.controller, controllerLimit, 1e-9);
+  const std::set<std::pair<std::string, double>> knownGaps{
+      {"dmvt 1", 333300.0}, {"dmvt 2", 333300.0}, {"s-procedure observer", 333300.0}};
+  for (const SweepPoint& p : r.points) {
+    const auto cells = pattern(p);
+    const auto expect = [&](const std::string& method, const std::string& letter) {
+      const std::string at = method + " at gamma " + std::to_string(p.value);
+      if (knownGaps.count({method, p.value}) > 0)
+        EXPECT_EQ(cells.at(method), "D?") << at << ": DESIGN.md expects " << letter << "; a change here is news";
+      else
+        EXPECT_EQ(cells.at(method), letter) << at;
+    };
+    expect("dmvt 1", "C");
+    expect("dmvt 2", "C");
+    expect("s-procedure observer", "C");
+    expect("s-procedure controller", "C");
+    expect("lipschitz observer", p.value < observerLimit ? "C" : "D");
+    expect("lipschitz controller", p.value < controllerLimit ? "C" : "D");
+  }
 }
 
 TEST(Sweep, EveryDIsJustifiedAndEveryCIsProven) {
@@ -71,6 +89,10 @@ TEST(Sweep, EveryDIsJustifiedAndEveryCIsProven) {
       }
       if (o.verdict == Verdict::Certified) {
         EXPECT_GT(o.margin, 0.0) << where;
+      }
+      // A CSDP claim of infeasibility counts only with its certificate proven exactly.
+      if (o.verdict == Verdict::Infeasible) {
+        EXPECT_NE(o.reason.find("checked exactly"), std::string::npos) << where;
       }
       // Past the analytic limit the classical D rests on it, whatever the solver said.
       if (o.method == "lipschitz" && p.value > 6.0) {
