@@ -28,7 +28,8 @@ struct SdpProblem {
 enum class SdpStatus {
   Optimal,           // solved to the requested tolerances
   NearOptimal,       // CSDP "partial success": usable but less accurate
-  Infeasible,        // the LMI set is empty (the solver has a certificate of it)
+  Infeasible,        // the solver claims the LMI set is empty; X holds its certificate, proven
+                     // only when SdpResult::infeasibilityProven
   Unbounded,         // the objective is unbounded below on the LMI set
   MaxIterations,
   NumericalFailure,  // stuck, lack of progress, singular or NaN: no conclusion

@@ -110,7 +110,9 @@ TEST(InfeasibilityCertificate, SolvedProblemsReturnXAndZ) {
   ASSERT_EQ(r.X.size(), 1u);
   ASSERT_EQ(r.Z.size(), 1u);
   EXPECT_NEAR(r.X[0](0, 0), 1.0, 1e-6);
-  EXPECT_NEAR(r.Z[0](0, 0), r.y[0] - 1.0, 1e-9);
+  // Z is CSDP's own iterate: F(y) only to its dual feasibility tolerance (atytol = 1e-8,
+  // relative to 1 + ||C||).
+  EXPECT_NEAR(r.Z[0](0, 0), r.y[0] - 1.0, 2e-8 * (1.0 + 1.0));
   EXPECT_FALSE(r.infeasibilityProven);
 }
 
