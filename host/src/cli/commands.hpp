@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "report/report.hpp"
+
 namespace obsctl::cli {
 
 struct CommonOptions {
@@ -119,5 +121,7 @@ struct HilOptions {
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);
+// The paper's claims beside obsctl's measurements: DIR/paper-reproduction.md and figures.
+int runReport(const report::ReportOptions& options, const CommonOptions& common);
 
 }  // namespace obsctl::cli
