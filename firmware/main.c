@@ -1,27 +1,33 @@
 /*
   main.c - the firmware's schedule
 
-  Interrupts only count ticks and move bytes (obsctl_tick.c, obsctl_uart.c); all the
-  work is here, in one fixed order per tick:
+  The tick interrupt only counts and the RX interrupt only stores a byte
+  (obsctl_tick.c, obsctl_uart.c); TX has no interrupt: the main loop feeds UDR0 from
+  its slack. All the work is here, in one fixed order per tick:
 
-    1. wait for the tick, feeding received bytes to the COBS decoder one at a time
-       (so a step starts at most one byte's work after its tick);
+    1. wait for the tick, feeding received bytes to the COBS decoder one at a time and
+       the UART one byte whenever it is free (so a step starts at most one byte's work
+       after its tick);
     2. the loop step (when running), timed from its tick;
-    3. one background job: the SAMPLE of this step if it is due (dropped and counted
-       when no TX slot is free, which leaves the job to the next candidate), else one
-       pending command, else one PWM channel (round robin); a job starts only when its
-       measured worst cost fits before the next tick (a sample that does not fit is
-       dropped, a command waits), so heavy RX traffic cannot turn jobs into overruns;
-    4. grant the UART as many bytes as fit in what is left of the tick.
+    3. the SAMPLE of this step if it is due: packed now (its record is only valid until
+       the next step), stuffed later; dropped and counted when the previous one is still
+       waiting or when packing would not end before the next tick;
+    4. one pending command (when the previous reply has left its buffer), else one PWM
+       channel (round robin), each only when its measured worst cost fits before the
+       next tick, so heavy RX traffic cannot turn jobs into overruns;
+    5. CRC and COBS of the packed frames, a few bytes at a time with the UART fed
+       between, for as long as that fits before the next tick.
 
-  A tick that arrives while 2-4 of the previous tick are still running is an overrun:
+  A tick that arrives while 2-5 of the previous tick are still running is an overrun:
   counted, and skipped (the loop does not run twice to catch up; its step index keeps
   counting steps actually run, so the loop's time stays step * dt).
 
-  Why the step runs here and not in the timer interrupt: with one job per tick after
-  the step, a step always starts right at its tick (no background work can be under
-  way then), the interrupts stay a few dozen cycles, and commands change the loop's
-  state between steps without locking. The figures are in docs/benchmarks.md.
+  Why the step runs here and not in the timer interrupt: with the jobs after the step,
+  a step always starts right at its tick (no background work can be under way then),
+  the interrupts stay a few dozen cycles, and commands change the loop's state between
+  steps without locking. Why TX is polled: nothing of it can then run inside a step,
+  and a byte costs the main loop ~20 cycles instead of an interrupt's ~70. The figures
+  are in docs/benchmarks.md.
 
   No sleep in the idle wait: SLEEP would make simavr pace to wall-clock time.
 */
@@ -65,18 +71,6 @@ static uint8_t fits(uint16_t tick, uint32_t cost)
   return obsctl_tick_cycles_since(tick) + cost + OBSCTL_FW_TAIL_CYCLES <= OBSCTL_TICK_CYCLES;
 }
 
-/* Bytes the UART can send before the next tick, leaving the interrupt time to finish. */
-static uint8_t slack_bytes(uint32_t used)
-{
-  const uint32_t guard = 2u * OBSCTL_FW_CYCLES_PER_BYTE;
-  uint32_t n;
-  if (used + guard >= OBSCTL_TICK_CYCLES) {
-    return 0;
-  }
-  n = (OBSCTL_TICK_CYCLES - used - guard) / OBSCTL_FW_CYCLES_PER_BYTE;
-  return (uint8_t)(n > 255u ? 255u : n);
-}
-
 int main(void)
 {
   const obsctl_loop_record_t *rec;
@@ -103,11 +97,11 @@ int main(void)
   for (;;) {
     uint16_t now;
     uint8_t sample_due = 0;
-    uint8_t job_done;
     uint32_t cycles = 0;
 
     while ((now = obsctl_tick_count()) == last) {
       feed_one_byte();
+      obsctl_uart_tx_poll();
     }
     obsctl_app.overruns += (uint16_t)(now - last - 1u);
     last = now;
@@ -127,29 +121,29 @@ int main(void)
       }
     }
 
-    job_done = 0;
     if (sample_due) {
-      if (fits(now, OBSCTL_FW_SAMPLE_JOB_CYCLES)) {
-        job_done = obsctl_link_sample(rec, cycles);
-      } else {
+      if (!fits(now, OBSCTL_FW_SAMPLE_PACK_CYCLES) || !obsctl_link_sample(rec, cycles)) {
         obsctl_link_drop();
       }
     }
-    if (!job_done && rx_event != OBSCTL_COBS_DEC_NONE && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
+    if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
       run_command();
-      job_done = 1;
-    }
-    if (!job_done && obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+    } else if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
       obsctl_pwm_update(pwm_next, rec);
       if (++pwm_next >= OBSCTL_PWM_COUNT) {
         pwm_next = 0;
       }
+    }
+    while (obsctl_link_pending() && fits(now, OBSCTL_FW_STUFF_JOB_CYCLES)) {
+      if (!obsctl_link_stuff(OBSCTL_FW_STUFF_BYTES)) {
+        break;
+      }
+      obsctl_uart_tx_poll();
     }
 
     cycles = obsctl_tick_cycles_since(now);
     if (cycles > obsctl_fw_busy_max) {
       obsctl_fw_busy_max = cycles;
     }
-    obsctl_uart_tx_grant(slack_bytes(cycles));
   }
 }

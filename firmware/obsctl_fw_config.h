@@ -43,12 +43,23 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 
 /* Worst cost of each background job, measured under simavr (docs/benchmarks.md) with
    some room for interrupts: a job starts only if it ends, plus the bookkeeping after
-   it, before the next tick. The SAMPLE encode takes ~2,900 cycles; the longest command
-   (PING: a 45-byte reply) less. */
-#define OBSCTL_FW_SAMPLE_JOB_CYCLES 3100UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 3000UL
-#define OBSCTL_FW_PWM_JOB_CYCLES 800UL
-#define OBSCTL_FW_TAIL_CYCLES 300UL
+   it, before the next tick. Packing a SAMPLE (plain stores) ~PACK; a command with its
+   reply packed (the longest: STATUS with its division) ~CMD; CRC and COBS of
+   STUFF_BYTES bytes of a frame, and feeding the UART a byte, ~STUFF. STUFF_BYTES keeps a
+   slice shorter than the two bytes the UART holds (352 cycles at 1 Mbaud), so the
+   line does not go idle while the main loop stuffs. */
+#define OBSCTL_FW_SAMPLE_PACK_CYCLES 700UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 1000UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 500UL
+#define OBSCTL_FW_STUFF_BYTES 8u
+#define OBSCTL_FW_STUFF_JOB_CYCLES 400UL
+#define OBSCTL_FW_TAIL_CYCLES 150UL
+
+/* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
+   rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
+   this / c (STATUS_REPLY max_rate_hz). */
+#define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
+#define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 
 /* Start the loop at power-up instead of waiting for START (for a board with no host). */
 #ifndef OBSCTL_FW_AUTOSTART

@@ -1,8 +1,17 @@
 /*
-  obsctl_link.h - frames the firmware sends, each built straight into a TX slot
+  obsctl_link.h - frames the firmware sends
 
-  Every frame takes the next seq even when it is dropped for want of a slot, so the
-  host sees the loss as a gap as well as in the drops counter.
+  A frame is packed (header and payload, plain stores) when it is produced, into one
+  of two buffers: the sample's (packed at its tick, while the loop's record is valid)
+  and the reply's (one reply at a time: a command waits while the last reply has not
+  gone to the UART). Then, at most a few bytes per call, obsctl_link_stuff() CRCs and
+  COBS-stuffs the oldest packed frame into a TX slot and commits it when complete, so
+  a 63-byte SAMPLE (~2,000 cycles of CRC and COBS) is spread over the slack of several
+  ticks instead of taking one tick's. Frames reach the UART in the order they were
+  packed, which is their seq order.
+
+  Every frame takes the next seq when it is produced, also one dropped, so the host
+  sees a loss as a gap as well as in the drops counter.
 */
 #ifndef OBSCTL_LINK_H
 #define OBSCTL_LINK_H
@@ -11,13 +20,25 @@
 
 #include "loop/obsctl_loop.h"
 
-/* 1 if it was encoded; 0 if dropped for want of a slot (cheaply: nothing encoded). */
+/* 1 if packed (it goes out later); 0 if the previous sample is still waiting to be
+   stuffed: nothing done, the caller drops this one with obsctl_link_drop(). */
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles);
-/* A frame given up without trying (no time left in the tick): counted, seq used. */
+/* A frame given up without trying (no time or buffer for it): counted, seq used. */
 void obsctl_link_drop(void);
+
+/* Whether a reply can be packed now; the command handler sends exactly one frame per
+   command, so a command is handled only when this is 1. */
+uint8_t obsctl_link_reply_free(void);
 void obsctl_link_ack(uint8_t cmd_type, uint16_t cmd_seq);
 void obsctl_link_nak(uint8_t cmd_type, uint16_t cmd_seq, uint8_t reason);
 void obsctl_link_ping_reply(uint16_t cmd_seq);
 void obsctl_link_status_reply(uint16_t cmd_seq);
+
+/* Whether a packed frame waits to be stuffed. */
+uint8_t obsctl_link_pending(void);
+/* Stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
+   make progress (a reply waiting for a free TX slot). A sample that finds no free
+   slot (samples leave one for replies) is dropped and counted. */
+uint8_t obsctl_link_stuff(uint8_t bytes);
 
 #endif

@@ -38,7 +38,8 @@ _Static_assert((OBSCTL_FW_RX_RING_BYTES & RX_MASK) == 0, "RX ring: a power of 2"
 
 void obsctl_uart_init(void)
 {
-  UCSR0B = 0;
+  /* No UCSR0B = 0 first: simavr 1.6 clears UDRE0 on a UCSR0B write with TXEN0 clear and
+     never sets it again when TXEN0 comes back, which would stall the polled TX. */
   UCSR0A = (uint8_t)(OBSCTL_UART_U2X ? (1u << U2X0) : 0u);
   UCSR0C = (uint8_t)((1u << UCSZ01) | (1u << UCSZ00)); /* 8N1 */
   UBRR0H = (uint8_t)(OBSCTL_UART_UBRR >> 8);
@@ -95,6 +96,29 @@ void obsctl_uart_tx_commit(uint8_t len)
   const uint8_t h = tx_head;
   slots[h & SLOT_MASK].len = len;
   tx_head = (uint8_t)(h + 1u);
+}
+
+/* The UDRE interrupt's job without the interrupt: ~20 cycles a byte against the
+   interrupt's ~70 (prologue, epilogue, budget), and never inside a loop step. */
+void obsctl_uart_tx_poll(void)
+{
+  const uint8_t *p = tx_p;
+  if (!(UCSR0A & (1u << UDRE0))) {
+    return;
+  }
+  if (p == tx_end) {
+    const uint8_t t = tx_tail;
+    if (t == tx_head) {
+      return;
+    }
+    p = slots[t & SLOT_MASK].buf;
+    tx_end = p + slots[t & SLOT_MASK].len;
+  }
+  UDR0 = *p++;
+  if (p == tx_end) {
+    tx_tail++; /* the last byte is in the UART: the slot is free */
+  }
+  tx_p = p;
 }
 
 void obsctl_uart_tx_grant(uint8_t bytes)

@@ -6,9 +6,13 @@
   (the protocol's writer stuffs in place), so a slot stays busy until its last byte
   is in the UART. With no free slot the caller drops the frame and counts it.
 
-  The interrupt sends only as many bytes as the main loop grants per tick, and the
-  main loop grants what fits in the rest of the tick after its work, so TX interrupts
-  run in the tick's slack and not during the next step.
+  Two ways to empty the slots; a firmware uses one of them, never both:
+  - obsctl_uart_tx_poll(), called from the main loop's slack, puts one byte in UDR0
+    when it is free: no interrupt at all, so nothing of TX runs during a loop step
+    (the main firmware, at 5 kHz: a tick is 18 byte times and the data-register-empty
+    interrupt's ~70 cycles a byte would not fit);
+  - obsctl_uart_tx_grant(): the data-register-empty interrupt sends as many bytes as
+    the main loop grants, e.g. what fits in the rest of the tick after its work.
 
   RX: the receive interrupt only pushes bytes into a ring; the main loop pops them.
 */
@@ -25,6 +29,9 @@ void obsctl_uart_init(void);
    committing returns the same slot. */
 uint8_t *obsctl_uart_tx_claim(uint8_t reserve);
 void obsctl_uart_tx_commit(uint8_t len);
+
+/* One byte into UDR0 if it is empty and a committed frame has bytes left. */
+void obsctl_uart_tx_poll(void);
 
 /* Lets the interrupt send up to `bytes` from now on (replacing any unused grant). */
 void obsctl_uart_tx_grant(uint8_t bytes);

@@ -141,54 +141,113 @@ void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, siz
 }
 
 /*
-  Header and payload (body_len bytes) are at wire + 1. One pass computes the
-  CRC and COBS-stuffs in place, then the CRC bytes and the delimiter follow;
-  returns the wire length. This is the hot loop of the firmware's TX path, so
-  it uses the frame limit to stay simple: a frame of at most 254 bytes never
-  needs the 254-byte block split (a full block can only be the whole frame,
-  and then its 0xFF code is written by the final store). With the frame at
-  wire + 1, every data byte is then already where COBS puts it: only code
-  bytes are written, each into the slot of a zero already read. The caller
-  guarantees body_len + 4 <= cap and body_len + 2 <= 254.
+  The stuffer: CRC and COBS in one pass over the packed frame (header + payload at
+  the writer's wire + 1), into out, as many input bytes per call as asked, so that
+  the firmware can spread a frame over several ticks' slack. This is the hot loop
+  of the firmware's TX path, so it uses the frame limit to stay simple: a frame of
+  at most 254 bytes never needs the 254-byte block split (a full block can only be
+  the whole frame, and then its 0xFF code is written by the final store). With the
+  frame at wire + 1, every data byte lands at the same offset in out as in the
+  packed frame: only code bytes move, each into the slot of a zero already read.
+  So out may be the writer's own buffer (in place) or another one.
 */
-static size_t finish_frame(uint8_t *wire, size_t body_len)
+static void stuffer_init(obsctl_proto_stuffer_t *s, const uint8_t *body, size_t body_len, uint8_t *out)
 {
-  uint8_t *io = wire + RAW_OFFSET;
-  uint8_t *const body_end = io + body_len;
-  uint8_t *code_p = wire;
-  uint8_t code = 1;
-  uint16_t crc = OBSCTL_CRC16_INIT;
+  s->src = body;
+  s->src_end = body + body_len;
+  s->wire = out;
+  s->out = out + RAW_OFFSET;
+  s->code_p = out;
+  s->code = 1;
+  s->crc = OBSCTL_CRC16_INIT;
+}
+
+uint8_t obsctl_proto_stuffer_begin(obsctl_proto_stuffer_t *s, const obsctl_proto_writer_t *w,
+                                   uint8_t *out, size_t cap)
+{
+  size_t body_len;
+  if (s == NULL || w == NULL || out == NULL) {
+    return OBSCTL_PROTO_ERR_ARG;
+  }
+  if (w->status != OBSCTL_PROTO_OK) {
+    return w->status;
+  }
+  body_len = (size_t)(w->p - (w->wire + RAW_OFFSET));
+  /* code byte + body + CRC + delimiter */
+  if (cap < body_len + RAW_OFFSET + OBSCTL_PROTO_CRC_BYTES + 1u) {
+    return OBSCTL_PROTO_ERR_OVERFLOW;
+  }
+  stuffer_init(s, w->wire + RAW_OFFSET, body_len, out);
+  return OBSCTL_PROTO_OK;
+}
+
+uint8_t obsctl_proto_stuffer_run(obsctl_proto_stuffer_t *s, uint8_t max_bytes, size_t *wire_len)
+{
+  const uint8_t *src = s->src;
+  const uint8_t *end = s->src_end;
+  uint8_t *out = s->out;
+  uint8_t *code_p = s->code_p;
+  uint8_t code = s->code;
+  uint16_t crc = s->crc;
   uint8_t tail[OBSCTL_PROTO_CRC_BYTES];
   uint8_t i;
 
-  while (io != body_end) {
-    uint8_t b = *io;
+  if ((size_t)(end - src) > max_bytes) {
+    end = src + max_bytes;
+  }
+  while (src != end) {
+    const uint8_t b = *src++;
     crc = obsctl_crc16_update(crc, b);
     if (b != 0) {
+      *out = b;
       code++;
     } else {
       *code_p = code;
-      code_p = io;
+      code_p = out;
       code = 1;
     }
-    io++;
+    out++;
+  }
+  if (src != s->src_end) {
+    s->src = src;
+    s->out = out;
+    s->code_p = code_p;
+    s->code = code;
+    s->crc = crc;
+    return 0;
   }
   tail[0] = (uint8_t)(crc & 0xFFu);
   tail[1] = (uint8_t)(crc >> 8);
   for (i = 0; i < OBSCTL_PROTO_CRC_BYTES; i++) {
     if (tail[i] != 0) {
-      *io = tail[i];
+      *out = tail[i];
       code++;
     } else {
       *code_p = code;
-      code_p = io;
+      code_p = out;
       code = 1;
     }
-    io++;
+    out++;
   }
   *code_p = code;
-  *io++ = 0x00;
-  return (size_t)(io - wire);
+  *out++ = 0x00;
+  s->src = src;
+  s->out = out;
+  if (wire_len != NULL) {
+    *wire_len = (size_t)(out - s->wire);
+  }
+  return 1;
+}
+
+/* The whole frame at once, in place. The caller guarantees body_len + 4 <= cap and
+   body_len + 2 <= 254. */
+static size_t finish_frame(uint8_t *wire, size_t body_len)
+{
+  obsctl_proto_stuffer_t s;
+  size_t n = 0;
+  stuffer_init(&s, wire + RAW_OFFSET, body_len, wire);
+  (void)obsctl_proto_stuffer_run(&s, (uint8_t)body_len, &n);
+  return n;
 }
 
 uint8_t obsctl_proto_writer_end(obsctl_proto_writer_t *w, size_t *wire_len)
@@ -301,6 +360,7 @@ uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status
   obsctl_proto_writer_u32(&w, r->rx_errors);
   obsctl_proto_writer_u32(&w, r->min_cycles);
   obsctl_proto_writer_u32(&w, r->max_cycles);
+  obsctl_proto_writer_u32(&w, r->max_rate_hz);
   return obsctl_proto_writer_end(&w, wire_len);
 }
 
@@ -324,38 +384,46 @@ static uint8_t *put_f32_array(uint8_t *p, const float *v, uint8_t count)
   return p;
 }
 
-/* Packs with a local pointer after one size check rather than through the
-   writer: this runs every sample period on the AVR. */
-uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,
-                                   const obsctl_proto_sample_t *s,
-                                   uint8_t *wire, size_t cap, size_t *wire_len)
+/* Packs with a local pointer after one size check rather than field by field:
+   this runs every sample period on the AVR. */
+void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
+                                const obsctl_proto_sample_t *s)
 {
-  size_t payload;
   uint8_t *p;
-  size_t n;
-  if (wire == NULL || !sample_args_ok(dims, s)) {
-    return OBSCTL_PROTO_ERR_ARG;
+  if (!sample_args_ok(dims, s)) {
+    if (w->status == OBSCTL_PROTO_OK) {
+      w->status = OBSCTL_PROTO_ERR_ARG;
+    }
+    return;
   }
-  payload = OBSCTL_SAMPLE_PAYLOAD_BYTES(dims->n, dims->m, dims->p);
-  if (cap < OBSCTL_PROTO_WIRE_BYTES(payload)) {
-    return OBSCTL_PROTO_ERR_OVERFLOW;
+  p = writer_room(w, (uint8_t)OBSCTL_SAMPLE_PAYLOAD_BYTES(dims->n, dims->m, dims->p));
+  if (p == NULL) {
+    return;
   }
-  p = wire + RAW_OFFSET;
-  p[0] = OBSCTL_PROTO_MSG_SAMPLE;
-  put_u16(p + 1, seq);
-  put_u32(p + 3, s->step);
-  p = put_f32_array(p + 7, s->x, dims->n);
+  put_u32(p, s->step);
+  p = put_f32_array(p + 4, s->x, dims->n);
   p = put_f32_array(p, s->xhat, dims->n);
   p = put_f32_array(p, s->u, dims->m);
   p = put_f32_array(p, s->y, dims->p);
   put_u32(p, s->cycles);
   put_u16(p + 4, s->overruns);
   put_u16(p + 6, s->drops);
-  n = finish_frame(wire, OBSCTL_PROTO_HEADER_BYTES + payload);
-  if (wire_len != NULL) {
-    *wire_len = n;
+}
+
+uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,
+                                   const obsctl_proto_sample_t *s,
+                                   uint8_t *wire, size_t cap, size_t *wire_len)
+{
+  obsctl_proto_writer_t w;
+  if (wire == NULL || !sample_args_ok(dims, s)) {
+    return OBSCTL_PROTO_ERR_ARG;
   }
-  return OBSCTL_PROTO_OK;
+  if (cap < OBSCTL_SAMPLE_WIRE_BYTES(dims->n, dims->m, dims->p)) {
+    return OBSCTL_PROTO_ERR_OVERFLOW;
+  }
+  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_SAMPLE, seq);
+  obsctl_proto_writer_sample(&w, dims, s);
+  return obsctl_proto_writer_end(&w, wire_len);
 }
 
 /* ---- parsing --------------------------------------------------------- */
@@ -573,6 +641,7 @@ uint8_t obsctl_proto_decode_status_reply(const obsctl_proto_frame_t *f, obsctl_p
   r->rx_errors = get_u32(p + 22);
   r->min_cycles = get_u32(p + 26);
   r->max_cycles = get_u32(p + 30);
+  r->max_rate_hz = get_u32(p + 34);
   return OBSCTL_PROTO_OK;
 }
 

@@ -75,7 +75,7 @@ extern "C" {
 #endif
 
 /* Bump on any change to the layout in this file. */
-#define OBSCTL_PROTO_VERSION 1u
+#define OBSCTL_PROTO_VERSION 2u /* 2: STATUS_REPLY gained max_rate_hz */
 
 /* Message types. */
 #define OBSCTL_PROTO_MSG_PING            0x01u
@@ -125,7 +125,7 @@ extern "C" {
 #define OBSCTL_PROTO_ACK_PAYLOAD_BYTES            3u
 #define OBSCTL_PROTO_NAK_PAYLOAD_BYTES            4u
 #define OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES     (6u + OBSCTL_PROTO_SPEC_HASH_BYTES)
-#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   34u
+#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   38u
 
 /* Host -> firmware frames are tiny, so the firmware's RX buffer can be too. */
 #define OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES   OBSCTL_PROTO_SET_DECIMATION_PAYLOAD_BYTES
@@ -190,9 +190,12 @@ typedef struct {
 /* STATUS_REPLY payload, in wire order:
      cmd_seq u16, flags u8, scenario u8, decimation u16, step u32,
      overruns u32, drops u32, crc_errors u32, rx_errors u32,
-     min_cycles u32, max_cycles u32
+     min_cycles u32, max_cycles u32, max_rate_hz u32
    rx_errors counts frames the COBS decoder dropped (overlong, truncated);
-   crc_errors those that decoded but failed the CRC. */
+   crc_errors those that decoded but failed the CRC. max_rate_hz is the highest
+   loop rate the firmware could sustain with the worst step it has measured
+   (max_cycles, interrupts included) at 80 % of the tick: 0.8 F_CPU / max_cycles,
+   rounded down; 0 before the first step. */
 typedef struct {
   uint16_t cmd_seq;
   uint8_t flags;
@@ -205,6 +208,7 @@ typedef struct {
   uint32_t rx_errors;
   uint32_t min_cycles;
   uint32_t max_cycles;
+  uint32_t max_rate_hz;
 } obsctl_proto_status_reply_t;
 
 typedef struct {
@@ -240,10 +244,38 @@ void obsctl_proto_writer_u32(obsctl_proto_writer_t *w, uint32_t v);
 void obsctl_proto_writer_f32(obsctl_proto_writer_t *w, float v);
 void obsctl_proto_writer_f32_array(obsctl_proto_writer_t *w, const float *v, uint8_t count);
 void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, size_t len);
+/* A SAMPLE's payload (after begin with OBSCTL_PROTO_MSG_SAMPLE); _ERR_ARG is
+   recorded for dims or pointers that do not fit. */
+void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
+                                const obsctl_proto_sample_t *s);
 /* Appends the CRC, stuffs, appends the delimiter; *wire_len is the number of
    bytes to transmit from wire[0]. OBSCTL_PROTO_ERR_OVERFLOW if cap was too
    small, _ERR_ARG if the payload exceeded OBSCTL_PROTO_MAX_PAYLOAD_BYTES. */
 uint8_t obsctl_proto_writer_end(obsctl_proto_writer_t *w, size_t *wire_len);
+
+/*
+  end() in slices: CRC and COBS of the frame a writer packed, written to out (which
+  may be the writer's own buffer), at most max_bytes of the packed frame per run()
+  call, so a sender with little time per call (the firmware between two loop steps)
+  can spread a frame over several calls. The writer's buffer must stay untouched
+  until run() returns 1; then *wire_len is the number of bytes to send from out[0],
+  identical to what end() would have produced. begin() returns the writer's sticky
+  error, or OBSCTL_PROTO_ERR_OVERFLOW when cap cannot hold the stuffed frame.
+*/
+typedef struct {
+  const uint8_t *src;     /* next packed byte */
+  const uint8_t *src_end;
+  uint8_t *wire;          /* out[0] */
+  uint8_t *out;           /* where src's byte goes */
+  uint8_t *code_p;        /* code byte of the open COBS block */
+  uint16_t crc;
+  uint8_t code;
+} obsctl_proto_stuffer_t;
+
+uint8_t obsctl_proto_stuffer_begin(obsctl_proto_stuffer_t *s, const obsctl_proto_writer_t *w,
+                                   uint8_t *out, size_t cap);
+/* 1 when the frame is complete (CRC and delimiter written), else 0. */
+uint8_t obsctl_proto_stuffer_run(obsctl_proto_stuffer_t *s, uint8_t max_bytes, size_t *wire_len);
 
 /* Any message from a raw payload (NULL allowed when payload_len is 0). */
 uint8_t obsctl_proto_encode(uint8_t type, uint16_t seq,

@@ -88,6 +88,7 @@ obsctl_proto_status_reply_t sample_status()
   r.rx_errors = 0;
   r.min_cycles = 10900;
   r.max_cycles = 0x00010000;
+  r.max_rate_hz = 0x00BBCCDD;
   return r;
 }
 
@@ -158,7 +159,7 @@ std::vector<Message> every_message()
     obsctl_proto_ping_reply_t r = sample_ping();
     return obsctl_proto_encode_ping_reply(6, &r, w, c, l);
   });
-  add("status_reply", OBSCTL_PROTO_MSG_STATUS_REPLY, 34, [](uint8_t* w, size_t c, size_t* l) {
+  add("status_reply", OBSCTL_PROTO_MSG_STATUS_REPLY, 38, [](uint8_t* w, size_t c, size_t* l) {
     obsctl_proto_status_reply_t r = sample_status();
     return obsctl_proto_encode_status_reply(7, &r, w, c, l);
   });
@@ -338,12 +339,15 @@ TEST(Protocol, RepliesRoundTrip)
   EXPECT_EQ(st2.rx_errors, st.rx_errors);
   EXPECT_EQ(st2.min_cycles, st.min_cycles);
   EXPECT_EQ(st2.max_cycles, st.max_cycles);
+  EXPECT_EQ(st2.max_rate_hz, st.max_rate_hz);
   // Wire order of the STATUS_REPLY payload: spot-check the ends.
   fr = unstuff(w);
   EXPECT_EQ(le16(fr, 3 + 0), st.cmd_seq);
   EXPECT_EQ(le16(fr, 3 + 4), st.decimation);
   EXPECT_EQ(le32(fr, 3 + 18), st.crc_errors);
   EXPECT_EQ(le32(fr, 3 + 30), st.max_cycles);
+  EXPECT_EQ(le32(fr, 3 + 34), st.max_rate_hz);
+  EXPECT_EQ(fr.size(), 3u + 38u + 2u);
 }
 
 TEST(Protocol, SamplesRoundTripBitExactForManyShapes)
@@ -619,6 +623,65 @@ TEST(Protocol, WriterFieldByFieldMatchesTypedEncoder)
   ASSERT_EQ(obsctl_proto_writer_end(&wr, &len), OBSCTL_PROTO_OK);
   EXPECT_EQ(len, w.size());
   EXPECT_EQ(w, want);
+}
+
+// The firmware stuffs a frame in slices over several ticks, into a TX slot other than
+// the buffer it packed in: for every slice size, in place or not, the bytes are those
+// of the one-shot end(), and nothing is written past them.
+TEST(Protocol, StufferInSlicesMatchesEndForEverySliceSize)
+{
+  for (uint32_t seed = 0; seed < 40; ++seed) {
+    // Shapes from tiny to the largest sample, values with and without zero bytes.
+    SampleData d(1 + seed % 8, 1 + seed % 3, 1 + seed % 5, seed);
+    if (seed % 4 == 0) std::fill(d.x.begin(), d.x.end(), 0.0f);
+    d.s.cycles = seed % 3 == 0 ? 0 : 0x01020300u + seed;
+    const Bytes want = encode_with([&](uint8_t* b, size_t c, size_t* l) {
+      return obsctl_proto_encode_sample(static_cast<uint16_t>(seed * 257), &d.dims, &d.s, b, c, l);
+    });
+    for (unsigned slice = 1; slice <= want.size(); slice += (slice < 12 ? 1 : 7)) {
+      for (int in_place = 0; in_place < 2; ++in_place) {
+        Bytes packed(want.size() + 8, 0xA5);
+        Bytes other(want.size() + 8, 0x5A);
+        obsctl_proto_writer_t wr;
+        obsctl_proto_writer_begin(&wr, packed.data(), want.size(), OBSCTL_PROTO_MSG_SAMPLE,
+                                  static_cast<uint16_t>(seed * 257));
+        obsctl_proto_writer_sample(&wr, &d.dims, &d.s);
+        Bytes& out = in_place ? packed : other;
+        obsctl_proto_stuffer_t st;
+        ASSERT_EQ(obsctl_proto_stuffer_begin(&st, &wr, out.data(), want.size()), OBSCTL_PROTO_OK);
+        size_t len = 0;
+        int calls = 1;
+        while (!obsctl_proto_stuffer_run(&st, static_cast<uint8_t>(slice), &len)) ++calls;
+        ASSERT_EQ(len, want.size()) << seed << " slice " << slice;
+        EXPECT_EQ(Bytes(out.begin(), out.begin() + static_cast<long>(len)), want) << seed << " slice " << slice;
+        for (size_t i = len; i < out.size(); ++i) ASSERT_EQ(out[i], in_place ? 0xA5 : 0x5A) << i;
+        EXPECT_EQ(calls, static_cast<int>((want.size() - 4 + slice - 1) / slice));  // packed = wire - 4
+      }
+    }
+  }
+}
+
+TEST(Protocol, StufferRefusesWhatEndWouldRefuse)
+{
+  Bytes packed(OBSCTL_PROTO_MAX_WIRE_BYTES);
+  obsctl_proto_writer_t wr;
+  obsctl_proto_stuffer_t st;
+  obsctl_proto_writer_begin(&wr, packed.data(), packed.size(), OBSCTL_PROTO_MSG_ACK, 9);
+  obsctl_proto_writer_u8(&wr, 1);
+  obsctl_proto_writer_u16(&wr, 2);
+  Bytes out(OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_ACK_PAYLOAD_BYTES));
+  EXPECT_EQ(obsctl_proto_stuffer_begin(&st, &wr, out.data(), out.size() - 1), OBSCTL_PROTO_ERR_OVERFLOW);
+  EXPECT_EQ(obsctl_proto_stuffer_begin(&st, &wr, out.data(), out.size()), OBSCTL_PROTO_OK);
+  EXPECT_EQ(obsctl_proto_stuffer_begin(&st, nullptr, out.data(), out.size()), OBSCTL_PROTO_ERR_ARG);
+  Bytes small(6);
+  obsctl_proto_writer_begin(&wr, small.data(), small.size(), OBSCTL_PROTO_MSG_ACK, 9);
+  obsctl_proto_writer_u32(&wr, 1);  // does not fit: the writer's error is the stuffer's
+  EXPECT_EQ(obsctl_proto_stuffer_begin(&st, &wr, out.data(), out.size()), OBSCTL_PROTO_ERR_OVERFLOW);
+  obsctl_proto_dims_t bad{200, 1, 1};
+  SampleData d(1, 1, 1, 3);
+  obsctl_proto_writer_begin(&wr, packed.data(), packed.size(), OBSCTL_PROTO_MSG_SAMPLE, 9);
+  obsctl_proto_writer_sample(&wr, &bad, &d.s);
+  EXPECT_EQ(obsctl_proto_stuffer_begin(&st, &wr, out.data(), out.size()), OBSCTL_PROTO_ERR_ARG);
 }
 
 TEST(Protocol, WriterErrorsAreSticky)

@@ -158,6 +158,19 @@ int main(void)
     b = obsctl_proto_encode_sample(0xbeef, &dims, &s, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" sample", len);
+    /* The same frame stuffed 5 bytes per call into another buffer, as the firmware does. */
+    {
+      static uint8_t packed[OBSCTL_PROTO_MAX_WIRE_BYTES];
+      obsctl_proto_writer_t w;
+      obsctl_proto_stuffer_t st;
+      obsctl_proto_writer_begin(&w, packed, sizeof packed, OBSCTL_PROTO_MSG_SAMPLE, 0xbeef);
+      obsctl_proto_writer_sample(&w, &dims, &s);
+      b = obsctl_proto_stuffer_begin(&st, &w, wire, sizeof wire);
+      while (!obsctl_proto_stuffer_run(&st, 5, &len)) {
+      }
+      out_hex8(b);
+      out_roundtrip(" sample_sliced", len);
+    }
   }
   {
     obsctl_proto_status_reply_t r;
@@ -172,6 +185,7 @@ int main(void)
     r.rx_errors = 0xffffffffUL;
     r.min_cycles = 10900;
     r.max_cycles = 16100;
+    r.max_rate_hz = 795u;
     b = obsctl_proto_encode_status_reply(0x00ff, &r, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" status", len);
