@@ -9,16 +9,19 @@
        the UART one byte whenever it is free (so a step starts at most one byte's work
        after its tick);
     2. the loop step (when running), timed from its tick;
-    3. the SAMPLE of this step if it is due: packed now (its record is only valid until
-       the next step), stuffed later; dropped and counted when the previous one is still
+    3. the SAMPLE of this step if it is due: its record copied now (it is only valid
+       until the next step), packed and stuffed later; dropped and counted when the previous one is still
        waiting or when packing would not end before the next tick;
-    4. one pending command (when the previous reply has left its buffer), else one PWM
-       channel (round robin), each only when its measured worst cost fits before the
-       next tick, so heavy RX traffic cannot turn jobs into overruns;
-    5. CRC and COBS of the packed frames, a few bytes at a time with the UART fed
-       between, for as long as that fits before the next tick.
+    4. one pending command (when the previous reply has left its buffer);
+    5. when the worst step has grown, the highest sustainable rate (a division);
+    6. packing, CRC and COBS of the waiting frames, a slice at a time with the UART fed
+       between, for as long as that fits before the next tick;
+    7. when no frame waits, one PWM channel (round robin: at 5 kHz and decimation 10
+       each channel is still refreshed every few ms, against the RC filter's 129 ms).
+  Every job starts only when its measured worst cost fits before the next tick, so
+  heavy RX traffic cannot turn jobs into overruns.
 
-  A tick that arrives while 2-5 of the previous tick are still running is an overrun:
+  A tick that arrives while 2-7 of the previous tick are still running is an overrun:
   counted, and skipped (the loop does not run twice to catch up; its step index keeps
   counting steps actually run, so the loop's time stays step * dt).
 
@@ -43,6 +46,24 @@
 #include "obsctl_uart.h"
 
 static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
+
+/* make -f Makefile.avr profile: the worst cycles of each job, read from RAM by
+   fw_bench, are the measured budgets of obsctl_fw_config.h. Off in the shipped build
+   (each measurement costs a Timer1 read). */
+#if OBSCTL_FW_PROFILE
+volatile uint32_t obsctl_fw_job_max[OBSCTL_FW_JOBS];
+#define PROFILE_START(tick) const uint32_t profile_t0 = obsctl_tick_cycles_since(tick)
+#define PROFILE_END(tick, job) \
+  do { \
+    const uint32_t d = obsctl_tick_cycles_since(tick) - profile_t0; \
+    if (d > obsctl_fw_job_max[job]) { \
+      obsctl_fw_job_max[job] = d; \
+    } \
+  } while (0)
+#else
+#define PROFILE_START(tick) (void)0
+#define PROFILE_END(tick, job) (void)0
+#endif
 /* Decoder event waiting for a job slot; the decoder is not fed meanwhile, so a
    decoded frame stays in rx_buf. */
 static uint8_t rx_event;
@@ -122,23 +143,43 @@ int main(void)
     }
 
     if (sample_due) {
+      PROFILE_START(now);
       if (!fits(now, OBSCTL_FW_SAMPLE_PACK_CYCLES) || !obsctl_link_sample(rec, cycles)) {
         obsctl_link_drop();
       }
+      PROFILE_END(now, OBSCTL_FW_JOB_PACK);
     }
     if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
+      PROFILE_START(now);
       run_command();
-    } else if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+      PROFILE_END(now, OBSCTL_FW_JOB_CMD);
+    }
+    if (obsctl_app.rate_of_cycles != obsctl_app.max_cycles && fits(now, OBSCTL_FW_RATE_JOB_CYCLES)) {
+      PROFILE_START(now);
+      obsctl_app_refresh_max_rate();
+      PROFILE_END(now, OBSCTL_FW_JOB_RATE);
+    }
+    while (obsctl_link_pending() && fits(now, obsctl_link_next_cycles())) {
+      PROFILE_START(now);
+#if OBSCTL_FW_PROFILE
+      const uint8_t job = obsctl_link_next_cycles() == OBSCTL_FW_STUFF_JOB_CYCLES ? OBSCTL_FW_JOB_STUFF
+                                                                                  : OBSCTL_FW_JOB_PACK_SLICE;
+#endif
+      const uint8_t progress = obsctl_link_stuff(OBSCTL_FW_STUFF_BYTES);
+      obsctl_uart_tx_poll();
+      PROFILE_END(now, job);
+      if (!progress) {
+        break;
+      }
+    }
+    if (!obsctl_link_pending() && obsctl_app.running && OBSCTL_PWM_COUNT > 0 &&
+        fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+      PROFILE_START(now);
       obsctl_pwm_update(pwm_next, rec);
       if (++pwm_next >= OBSCTL_PWM_COUNT) {
         pwm_next = 0;
       }
-    }
-    while (obsctl_link_pending() && fits(now, OBSCTL_FW_STUFF_JOB_CYCLES)) {
-      if (!obsctl_link_stuff(OBSCTL_FW_STUFF_BYTES)) {
-        break;
-      }
-      obsctl_uart_tx_poll();
+      PROFILE_END(now, OBSCTL_FW_JOB_PWM);
     }
 
     cycles = obsctl_tick_cycles_since(now);

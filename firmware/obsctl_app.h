@@ -25,6 +25,11 @@ typedef struct {
   /* Since power-up or RESET. */
   uint32_t min_cycles;
   uint32_t max_cycles;
+  /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by a background job when
+     max_cycles has changed (a 32-bit division, ~650 cycles, is too long for the tick
+     that measured the new worst): rate_of_cycles is the max_cycles it was computed for. */
+  uint32_t max_rate_hz;
+  uint32_t rate_of_cycles;
   obsctl_cobs_decoder_t rx;
 } obsctl_app_t;
 
@@ -37,6 +42,9 @@ extern volatile uint32_t obsctl_fw_busy_max;
 /* Steps until step k is next sampled, when step k is the next to run: sample step k
    iff k % decimation == 0, whatever the decimation was before. */
 uint16_t obsctl_app_until_sample(uint32_t k, uint16_t decimation);
+
+/* max_rate_hz for the current max_cycles. */
+void obsctl_app_refresh_max_rate(void);
 
 /* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared. */
 void obsctl_app_reset_loop(void);

@@ -41,19 +41,35 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    so on a board this leaves 10 % spare). */
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
-/* Worst cost of each background job, measured under simavr (docs/benchmarks.md) with
-   some room for interrupts: a job starts only if it ends, plus the bookkeeping after
-   it, before the next tick. Packing a SAMPLE (plain stores) ~PACK; a command with its
-   reply packed (the longest: STATUS with its division) ~CMD; CRC and COBS of
-   STUFF_BYTES bytes of a frame, and feeding the UART a byte, ~STUFF. STUFF_BYTES keeps a
-   slice shorter than the two bytes the UART holds (352 cycles at 1 Mbaud), so the
-   line does not go idle while the main loop stuffs. */
-#define OBSCTL_FW_SAMPLE_PACK_CYCLES 700UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 1000UL
-#define OBSCTL_FW_PWM_JOB_CYCLES 500UL
+/* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
+   (each figure includes one Timer1 read of the profiling, ~100 cycles, so they are
+   upper bounds): a job starts only if it ends, plus the bookkeeping after it, before
+   the next tick. SAMPLE_COPY: the record copied at its tick (524 measured); CMD: a
+   command parsed and applied, its reply described (824); PACK: one frame packed, the
+   longest a SAMPLE (1,021 with a UART poll); STUFF: CRC and COBS of STUFF_BYTES bytes
+   and a UART poll (823); PWM: one channel (820); RATE: the division of max_rate_hz
+   (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
+   1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
+#define OBSCTL_FW_SAMPLE_PACK_CYCLES 550UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 850UL
+#define OBSCTL_FW_PACK_JOB_CYCLES 1050UL
 #define OBSCTL_FW_STUFF_BYTES 8u
-#define OBSCTL_FW_STUFF_JOB_CYCLES 400UL
+#define OBSCTL_FW_STUFF_JOB_CYCLES 850UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 850UL
+#define OBSCTL_FW_RATE_JOB_CYCLES 750UL
 #define OBSCTL_FW_TAIL_CYCLES 150UL
+
+/* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
+#ifndef OBSCTL_FW_PROFILE
+#define OBSCTL_FW_PROFILE 0
+#endif
+#define OBSCTL_FW_JOB_PACK 0
+#define OBSCTL_FW_JOB_CMD 1
+#define OBSCTL_FW_JOB_PWM 2
+#define OBSCTL_FW_JOB_STUFF 3
+#define OBSCTL_FW_JOB_RATE 4
+#define OBSCTL_FW_JOB_PACK_SLICE 5
+#define OBSCTL_FW_JOBS 6
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is

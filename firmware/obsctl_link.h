@@ -1,14 +1,14 @@
 /*
   obsctl_link.h - frames the firmware sends
 
-  A frame is packed (header and payload, plain stores) when it is produced, into one
-  of two buffers: the sample's (packed at its tick, while the loop's record is valid)
-  and the reply's (one reply at a time: a command waits while the last reply has not
-  gone to the UART). Then, at most a few bytes per call, obsctl_link_stuff() CRCs and
-  COBS-stuffs the oldest packed frame into a TX slot and commits it when complete, so
-  a 63-byte SAMPLE (~2,000 cycles of CRC and COBS) is spread over the slack of several
-  ticks instead of taking one tick's. Frames reach the UART in the order they were
-  packed, which is their seq order.
+  A frame is described when it is produced (a sample: a copy of the loop's record,
+  which the next step overwrites; a reply: its type and arguments), into one of two
+  buffers: the sample's and the reply's (one reply at a time: a command waits while
+  the last reply has not gone to the UART). Then obsctl_link_stuff(), one short slice
+  per call, packs the oldest (one call), CRCs and COBS-stuffs it a few bytes per call
+  into a TX slot, and commits it when complete, so a 63-byte SAMPLE (~3,000 cycles all
+  told) is spread over the slack of several ticks instead of taking one tick's. Frames
+  reach the UART in the order they were produced, which is their seq order.
 
   Every frame takes the next seq when it is produced, also one dropped, so the host
   sees a loss as a gap as well as in the drops counter.
@@ -36,7 +36,9 @@ void obsctl_link_status_reply(uint16_t cmd_seq);
 
 /* Whether a packed frame waits to be stuffed. */
 uint8_t obsctl_link_pending(void);
-/* Stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
+/* Worst cycles of the next obsctl_link_stuff() call: packing a frame or stuffing bytes. */
+uint32_t obsctl_link_next_cycles(void);
+/* Packs the oldest frame if it is not packed yet (one call), else stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
    make progress (a reply waiting for a free TX slot). A sample that finds no free
    slot (samples leave one for replies) is dropped and counted. */
 uint8_t obsctl_link_stuff(uint8_t bytes);

@@ -51,5 +51,16 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
       t = TCNT1;
     }
   }
-  return (uint32_t)(uint16_t)(n - since) * OBSCTL_TICK_CYCLES + (uint32_t)t * OBSCTL_TICK_PRESCALER;
+  {
+    /* Whole ticks by addition: the caller asks about its own tick or one just past, and
+       a 32-bit multiply would cost ~100 cycles on every call (the schedule calls this
+       before each job). The prescaler is a power of 2: a shift. */
+    uint16_t whole = (uint16_t)(n - since);
+    uint32_t c = (uint32_t)t * OBSCTL_TICK_PRESCALER;
+    while (whole != 0) {
+      c += OBSCTL_TICK_CYCLES;
+      whole--;
+    }
+    return c;
+  }
 }

@@ -341,6 +341,35 @@ uint8_t obsctl_proto_encode_ping_reply(uint16_t seq, const obsctl_proto_ping_rep
   return obsctl_proto_writer_end(&w, wire_len);
 }
 
+/* Packs with a local pointer after one size check: the firmware builds a reply
+   within one tick's slack. */
+void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_proto_status_reply_t *r)
+{
+  uint8_t *p;
+  if (r == NULL) {
+    if (w->status == OBSCTL_PROTO_OK) {
+      w->status = OBSCTL_PROTO_ERR_ARG;
+    }
+    return;
+  }
+  p = writer_room(w, OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES);
+  if (p == NULL) {
+    return;
+  }
+  put_u16(p, r->cmd_seq);
+  p[2] = r->flags;
+  p[3] = r->scenario;
+  put_u16(p + 4, r->decimation);
+  put_u32(p + 6, r->step);
+  put_u32(p + 10, r->overruns);
+  put_u32(p + 14, r->drops);
+  put_u32(p + 18, r->crc_errors);
+  put_u32(p + 22, r->rx_errors);
+  put_u32(p + 26, r->min_cycles);
+  put_u32(p + 30, r->max_cycles);
+  put_u32(p + 34, r->max_rate_hz);
+}
+
 uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status_reply_t *r,
                                          uint8_t *wire, size_t cap, size_t *wire_len)
 {
@@ -349,18 +378,7 @@ uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status
     return OBSCTL_PROTO_ERR_ARG;
   }
   obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_STATUS_REPLY, seq);
-  obsctl_proto_writer_u16(&w, r->cmd_seq);
-  obsctl_proto_writer_u8(&w, r->flags);
-  obsctl_proto_writer_u8(&w, r->scenario);
-  obsctl_proto_writer_u16(&w, r->decimation);
-  obsctl_proto_writer_u32(&w, r->step);
-  obsctl_proto_writer_u32(&w, r->overruns);
-  obsctl_proto_writer_u32(&w, r->drops);
-  obsctl_proto_writer_u32(&w, r->crc_errors);
-  obsctl_proto_writer_u32(&w, r->rx_errors);
-  obsctl_proto_writer_u32(&w, r->min_cycles);
-  obsctl_proto_writer_u32(&w, r->max_cycles);
-  obsctl_proto_writer_u32(&w, r->max_rate_hz);
+  obsctl_proto_writer_status_reply(&w, r);
   return obsctl_proto_writer_end(&w, wire_len);
 }
 

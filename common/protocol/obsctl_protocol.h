@@ -248,6 +248,8 @@ void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, siz
    recorded for dims or pointers that do not fit. */
 void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
                                 const obsctl_proto_sample_t *s);
+/* A STATUS_REPLY's payload (after begin with OBSCTL_PROTO_MSG_STATUS_REPLY). */
+void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_proto_status_reply_t *r);
 /* Appends the CRC, stuffs, appends the delimiter; *wire_len is the number of
    bytes to transmit from wire[0]. OBSCTL_PROTO_ERR_OVERFLOW if cap was too
    small, _ERR_ARG if the payload exceeded OBSCTL_PROTO_MAX_PAYLOAD_BYTES. */

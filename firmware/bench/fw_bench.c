@@ -5,9 +5,10 @@
   tick-to-end-of-job time (obsctl_fw_busy_max, read from RAM), overruns, drops, seq
   gaps and the UART load. Host-only; the numbers go in docs/benchmarks.md.
 
-  usage: fw_bench ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION]
+  usage: fw_bench ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION] [JOB_MAX_ADDR]
   (BUSY_MAX_ADDR: `avr-nm ELF | grep obsctl_fw_busy_max`; `make -f Makefile.avr bench`
-  does all this.) FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
+  does all this; JOB_MAX_ADDR, of obsctl_fw_job_max in a PROFILE=1 build, adds each job's
+  worst cycles.) FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
 */
@@ -154,16 +155,18 @@ int main(int argc, char **argv)
   elf_firmware_t fw;
   uint32_t flags = 0;
   uint32_t busy_addr;
+  uint32_t job_addr;
   double seconds;
   uint16_t decimation;
   uint8_t s;
   if (argc < 3) {
-    fprintf(stderr, "usage: %s ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION]\n", argv[0]);
+    fprintf(stderr, "usage: %s ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION] [JOB_MAX_ADDR]\n", argv[0]);
     return 2;
   }
   busy_addr = (uint32_t)strtoul(argv[2], NULL, 16) & 0xFFFFu;
   seconds = argc > 3 ? atof(argv[3]) : 10.0;
   decimation = (uint16_t)(argc > 4 ? atoi(argv[4]) : 0);
+  job_addr = argc > 5 ? (uint32_t)strtoul(argv[5], NULL, 16) & 0xFFFFu : 0;
   memset(&fw, 0, sizeof fw);
   if (elf_read_firmware(argv[1], &fw) != 0 || fw.mmcu[0] == 0) {
     fprintf(stderr, "cannot read %s (or it has no .mmcu section)\n", argv[1]);
@@ -219,8 +222,14 @@ int main(int argc, char **argv)
            read_u32(busy_addr), got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
            seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
     if (got_status) {
-      printf("          STATUS: min %u max %u cycles, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
-             status.min_cycles, status.max_cycles, status.crc_errors, status.rx_errors, last_step, last_overruns, last_drops);
+      printf("          STATUS: min %u max %u cycles, max rate %u Hz, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
+             status.min_cycles, status.max_cycles, status.max_rate_hz, status.crc_errors, status.rx_errors, last_step,
+             last_overruns, last_drops);
+    }
+    if (job_addr != 0) {
+      printf("          worst job cycles since power-up: sample copy %u, command %u, pwm %u, stuff+poll %u, rate %u, "
+             "pack+poll %u\n", read_u32(job_addr), read_u32(job_addr + 4), read_u32(job_addr + 8), read_u32(job_addr + 12),
+             read_u32(job_addr + 16), read_u32(job_addr + 20));
     }
   }
   return 0;
