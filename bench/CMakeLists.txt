@@ -6,3 +6,7 @@ target_compile_definitions(synth_bench PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOUR
 
 add_executable(chain_spec chain_spec_main.cpp)
 target_link_libraries(chain_spec PRIVATE obsctl_warnings)
+
+# The AVR step benchmark's host side (make -f Makefile.avr step-bench runs it).
+add_executable(step_bench step_bench.cpp)
+target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_reference obsctl_io obsctl_spec obsctl_warnings)

@@ -86,9 +86,14 @@ static void run_command(void)
   rx_event = OBSCTL_COBS_DEC_NONE;
 }
 
-/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next tick. */
+/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next tick.
+   Received bytes waiting mean the RX interrupt is busy (up to ~23 % of the CPU at line
+   rate): the job will take that much longer. */
 static uint8_t fits(uint16_t tick, uint32_t cost)
 {
+  if (obsctl_uart_rx_waiting()) {
+    cost += cost / 4u;
+  }
   return obsctl_tick_cycles_since(tick) + cost + OBSCTL_FW_TAIL_CYCLES <= OBSCTL_TICK_CYCLES;
 }
 
@@ -159,15 +164,27 @@ int main(void)
       obsctl_app_refresh_max_rate();
       PROFILE_END(now, OBSCTL_FW_JOB_RATE);
     }
-    while (obsctl_link_pending() && fits(now, obsctl_link_next_cycles())) {
+    while (obsctl_link_pending()) {
+      uint8_t bytes = 0;
+      if (obsctl_link_packed()) {
+        /* As many bytes as fit (a shift, not a division: this runs every slice). */
+        const uint32_t used = obsctl_tick_cycles_since(now) + OBSCTL_FW_TAIL_CYCLES + OBSCTL_FW_STUFF_BASE_CYCLES;
+        uint32_t n = used < OBSCTL_TICK_CYCLES ? (OBSCTL_TICK_CYCLES - used) >> OBSCTL_FW_STUFF_BYTE_SHIFT : 0u;
+        n -= n >> 2; /* 64 * 4 / 3 = ~85 cycles a byte */
+        if (obsctl_uart_rx_waiting()) {
+          n -= n / 4u;
+        }
+        if (n < OBSCTL_FW_STUFF_CHUNK_BYTES) {
+          break;
+        }
+        bytes = (uint8_t)(n > 255u ? 255u : n);
+      } else if (!fits(now, OBSCTL_FW_PACK_JOB_CYCLES)) {
+        break;
+      }
       PROFILE_START(now);
-#if OBSCTL_FW_PROFILE
-      const uint8_t job = obsctl_link_next_cycles() == OBSCTL_FW_STUFF_JOB_CYCLES ? OBSCTL_FW_JOB_STUFF
-                                                                                  : OBSCTL_FW_JOB_PACK_SLICE;
-#endif
-      const uint8_t progress = obsctl_link_stuff(OBSCTL_FW_STUFF_BYTES);
+      const uint8_t progress = obsctl_link_stuff(bytes);
       obsctl_uart_tx_poll();
-      PROFILE_END(now, job);
+      PROFILE_END(now, bytes == 0 ? OBSCTL_FW_JOB_PACK_SLICE : OBSCTL_FW_JOB_STUFF);
       if (!progress) {
         break;
       }

@@ -50,11 +50,15 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    and a UART poll (823); PWM: one channel (820); RATE: the division of max_rate_hz
    (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
    1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
-#define OBSCTL_FW_SAMPLE_PACK_CYCLES 550UL
+#define OBSCTL_FW_SAMPLE_PACK_CYCLES 650UL
 #define OBSCTL_FW_CMD_JOB_CYCLES 850UL
-#define OBSCTL_FW_PACK_JOB_CYCLES 1050UL
-#define OBSCTL_FW_STUFF_BYTES 8u
-#define OBSCTL_FW_STUFF_JOB_CYCLES 850UL
+#define OBSCTL_FW_PACK_JOB_CYCLES 1150UL
+#define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
+#define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
+/* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
+   COBS, plus a UART poll and the loop per 4-byte chunk: 4,334 cycles for a whole
+   63-byte frame in one slice). */
+#define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
 #define OBSCTL_FW_PWM_JOB_CYCLES 850UL
 #define OBSCTL_FW_RATE_JOB_CYCLES 750UL
 #define OBSCTL_FW_TAIL_CYCLES 150UL
@@ -73,7 +77,13 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
-   this / c (STATUS_REPLY max_rate_hz). */
+   this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
+   (step-cycles under simavr) plus STEP_ALLOWANCE exceeds the share: the allowance is
+   what the firmware measures above the bare step (tick interrupt, the idle loop's
+   last poll before it sees the tick, RX interrupts of a command arriving meanwhile):
+   at most ~360 cycles in docs/benchmarks.md. Makefile.avr reads these two lines with
+   sed: keep each "#define NAME value". */
+#define OBSCTL_FW_STEP_ALLOWANCE_CYCLES 400UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 

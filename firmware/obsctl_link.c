@@ -7,39 +7,44 @@
 #include "obsctl_fw_config.h"
 #include "obsctl_uart.h"
 
+/* A frame produced and not yet packed: what it will say. */
 typedef struct {
-  uint8_t raw[OBSCTL_FW_SLOT_BYTES]; /* packed at raw + 1, as the protocol's writer does */
-  obsctl_proto_writer_t w;
-  uint8_t reserve; /* TX slots to leave free when it is stuffed: samples leave one for replies */
   uint8_t queued;
-  uint8_t packed;  /* raw holds the frame (a reply is packed when its turn comes) */
-  /* A reply's description until it is packed. */
   uint8_t type;
   uint16_t seq;
+  /* A sample: the record of its step, copied (the next step overwrites the loop's). */
+  obsctl_loop_record_t rec;
+  uint32_t cycles;
+  uint16_t overruns;
+  uint16_t drops;
+  /* A reply. */
   uint16_t cmd_seq;
   uint8_t cmd_type;
   uint8_t reason;
-} packed_t;
+} frame_t;
 
 static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
 
-static packed_t sample_frame = {.reserve = 1};
-static packed_t reply_frame = {.reserve = 0};
-static obsctl_loop_record_t sample_snapshot;
-static uint32_t sample_cycles;
-static uint16_t sample_overruns, sample_drops;
-/* Packed frames, oldest first; at most the two buffers. */
-static packed_t *queue[2];
+/* Two samples, so that the one produced while the previous is still on its way (a
+   reply ahead of it, a RESET right after a sample) is not dropped; one reply. */
+static frame_t samples[2];
+static uint8_t sample_next;
+static frame_t reply_frame;
+/* Produced frames, oldest first. */
+static frame_t *queue[3];
 static uint8_t queue_len;
+/* queue[0], once packed: packed straight into the TX slot it claimed (not committed
+   yet, so the UART does not see it), then stuffed there in place. */
+static uint8_t packed;
+static obsctl_proto_writer_t writer;
 static obsctl_proto_stuffer_t stuffer;
-static uint8_t stuffing; /* queue[0] is being stuffed into the TX slot being filled */
 
 static uint16_t next_seq(void)
 {
   return obsctl_app.tx_seq++;
 }
 
-static void enqueue(packed_t *f)
+static void enqueue(frame_t *f)
 {
   f->queued = 1;
   queue[queue_len++] = f;
@@ -49,8 +54,9 @@ static void dequeue(void)
 {
   queue[0]->queued = 0;
   queue[0] = queue[1];
+  queue[1] = queue[2];
   queue_len--;
-  stuffing = 0;
+  packed = 0;
 }
 
 void obsctl_link_drop(void)
@@ -61,38 +67,19 @@ void obsctl_link_drop(void)
 
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
 {
-  if (sample_frame.queued) {
+  frame_t *f = &samples[sample_next];
+  if (f->queued) {
     return 0;
   }
-  /* A copy now (the record is overwritten by the next step), packed when its turn
-     comes: the copy is ~400 cycles, packing ~600 more, and the tick that ran the step
-     has only the slack after it. */
-  sample_snapshot = *r;
-  sample_cycles = cycles;
-  sample_overruns = (uint16_t)obsctl_app.overruns;
-  sample_drops = (uint16_t)obsctl_app.drops;
-  sample_frame.type = OBSCTL_PROTO_MSG_SAMPLE;
-  sample_frame.seq = next_seq();
-  sample_frame.packed = 0;
-  enqueue(&sample_frame);
+  f->rec = *r;
+  f->cycles = cycles;
+  f->overruns = (uint16_t)obsctl_app.overruns;
+  f->drops = (uint16_t)obsctl_app.drops;
+  f->type = OBSCTL_PROTO_MSG_SAMPLE;
+  f->seq = next_seq();
+  enqueue(f);
+  sample_next ^= 1u;
   return 1;
-}
-
-static void pack_sample(packed_t *f)
-{
-  obsctl_proto_sample_t s;
-  s.step = sample_snapshot.step;
-  /* obsctl_real is float on the AVR: the record's arrays are the wire's f32. */
-  s.x = (float *)sample_snapshot.x;
-  s.xhat = (float *)sample_snapshot.xhat;
-  s.u = (float *)sample_snapshot.u;
-  s.y = (float *)sample_snapshot.y;
-  s.cycles = sample_cycles;
-  s.overruns = sample_overruns;
-  s.drops = sample_drops;
-  obsctl_proto_writer_begin(&f->w, f->raw, sizeof f->raw, OBSCTL_PROTO_MSG_SAMPLE, f->seq);
-  obsctl_proto_writer_sample(&f->w, &dims, &s);
-  f->packed = 1;
 }
 
 uint8_t obsctl_link_reply_free(void)
@@ -101,8 +88,8 @@ uint8_t obsctl_link_reply_free(void)
 }
 
 /* A reply is only described here (the command job must stay short at 5 kHz); it is
-   packed when its turn to be stuffed comes, from the state of that moment, which is
-   still between the command and the reply's arrival. */
+   packed when its turn comes, from the state of that moment, which is still between
+   the command and the reply's arrival. */
 static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reason)
 {
   reply_frame.type = type;
@@ -110,7 +97,6 @@ static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reas
   reply_frame.cmd_seq = cmd_seq;
   reply_frame.cmd_type = cmd_type;
   reply_frame.reason = reason;
-  reply_frame.packed = 0;
   enqueue(&reply_frame);
 }
 
@@ -134,12 +120,26 @@ void obsctl_link_status_reply(uint16_t cmd_seq)
   reply(OBSCTL_PROTO_MSG_STATUS_REPLY, cmd_seq, 0, 0);
 }
 
-static void pack_reply(packed_t *f)
+static void pack(const frame_t *f, uint8_t *slot)
 {
   static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
-  obsctl_proto_writer_t *w = &f->w;
-  obsctl_proto_writer_begin(w, f->raw, sizeof f->raw, f->type, f->seq);
+  obsctl_proto_writer_t *w = &writer;
+  obsctl_proto_writer_begin(w, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
   switch (f->type) {
+    case OBSCTL_PROTO_MSG_SAMPLE: {
+      obsctl_proto_sample_t s;
+      s.step = f->rec.step;
+      /* obsctl_real is float on the AVR: the record's arrays are the wire's f32. */
+      s.x = (float *)f->rec.x;
+      s.xhat = (float *)f->rec.xhat;
+      s.u = (float *)f->rec.u;
+      s.y = (float *)f->rec.y;
+      s.cycles = f->cycles;
+      s.overruns = f->overruns;
+      s.drops = f->drops;
+      obsctl_proto_writer_sample(w, &dims, &s);
+      break;
+    }
     case OBSCTL_PROTO_MSG_ACK:
     case OBSCTL_PROTO_MSG_NAK:
       obsctl_proto_writer_u8(w, f->cmd_type);
@@ -175,7 +175,6 @@ static void pack_reply(packed_t *f)
       break;
     }
   }
-  f->packed = 1;
 }
 
 uint8_t obsctl_link_pending(void)
@@ -183,44 +182,47 @@ uint8_t obsctl_link_pending(void)
   return queue_len != 0;
 }
 
-uint32_t obsctl_link_next_cycles(void)
+uint8_t obsctl_link_packed(void)
 {
-  return queue_len != 0 && !queue[0]->packed ? OBSCTL_FW_PACK_JOB_CYCLES : OBSCTL_FW_STUFF_JOB_CYCLES;
+  return packed;
 }
 
 uint8_t obsctl_link_stuff(uint8_t bytes)
 {
   size_t len = 0;
+  frame_t *f;
   if (queue_len == 0) {
     return 0;
   }
-  if (!queue[0]->packed) {
-    if (queue[0] == &sample_frame) {
-      pack_sample(queue[0]);
-    } else {
-      pack_reply(queue[0]);
-    }
-    return 1;
-  }
-  if (!stuffing) {
-    uint8_t *slot = obsctl_uart_tx_claim(queue[0]->reserve);
+  f = queue[0];
+  if (!packed) {
+    uint8_t *slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
     if (slot == NULL) {
-      if (queue[0]->reserve == 0) {
+      if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
         return 0; /* a reply waits for the line to free a slot */
       }
       obsctl_app.drops++; /* its seq is already used: the host sees the gap */
       dequeue();
       return 1;
     }
-    if (obsctl_proto_stuffer_begin(&stuffer, &queue[0]->w, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
+    pack(f, slot);
+    if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
       dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
       return 1;
     }
-    stuffing = 1;
+    packed = 1;
+    return 1;
   }
-  if (obsctl_proto_stuffer_run(&stuffer, bytes, &len)) {
-    obsctl_uart_tx_commit((uint8_t)len);
-    dequeue();
+  /* In chunks, the UART fed between them, so that the line does not go idle. */
+  while (bytes != 0) {
+    const uint8_t chunk = bytes < OBSCTL_FW_STUFF_CHUNK_BYTES ? bytes : OBSCTL_FW_STUFF_CHUNK_BYTES;
+    bytes = (uint8_t)(bytes - chunk);
+    if (obsctl_proto_stuffer_run(&stuffer, chunk, &len)) {
+      obsctl_uart_tx_commit((uint8_t)len);
+      dequeue();
+      break;
+    }
+    obsctl_uart_tx_poll();
   }
   return 1;
 }

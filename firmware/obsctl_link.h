@@ -2,13 +2,14 @@
   obsctl_link.h - frames the firmware sends
 
   A frame is described when it is produced (a sample: a copy of the loop's record,
-  which the next step overwrites; a reply: its type and arguments), into one of two
-  buffers: the sample's and the reply's (one reply at a time: a command waits while
-  the last reply has not gone to the UART). Then obsctl_link_stuff(), one short slice
-  per call, packs the oldest (one call), CRCs and COBS-stuffs it a few bytes per call
-  into a TX slot, and commits it when complete, so a 63-byte SAMPLE (~3,000 cycles all
-  told) is spread over the slack of several ticks instead of taking one tick's. Frames
-  reach the UART in the order they were produced, which is their seq order.
+  which the next step overwrites; a reply: its type and arguments): two samples and one
+  reply can wait (a command waits while the last reply has not gone to the UART). Then
+  obsctl_link_stuff(), one slice per call, packs the oldest into a claimed TX slot (one
+  call), CRCs and COBS-stuffs it there in place as many bytes per call as the caller
+  asks (feeding the UART between chunks), and commits the slot when complete, so a
+  63-byte SAMPLE (~4,000 cycles all told) is spread over the slack of several ticks
+  instead of taking one tick's. Frames reach the UART in the order they were produced,
+  which is their seq order.
 
   Every frame takes the next seq when it is produced, also one dropped, so the host
   sees a loss as a gap as well as in the drops counter.
@@ -20,8 +21,8 @@
 
 #include "loop/obsctl_loop.h"
 
-/* 1 if packed (it goes out later); 0 if the previous sample is still waiting to be
-   stuffed: nothing done, the caller drops this one with obsctl_link_drop(). */
+/* 1 if taken (it goes out later); 0 if two samples are still waiting: nothing done,
+   the caller drops this one with obsctl_link_drop(). */
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles);
 /* A frame given up without trying (no time or buffer for it): counted, seq used. */
 void obsctl_link_drop(void);
@@ -36,8 +37,9 @@ void obsctl_link_status_reply(uint16_t cmd_seq);
 
 /* Whether a packed frame waits to be stuffed. */
 uint8_t obsctl_link_pending(void);
-/* Worst cycles of the next obsctl_link_stuff() call: packing a frame or stuffing bytes. */
-uint32_t obsctl_link_next_cycles(void);
+/* Whether the oldest frame is packed (the next obsctl_link_stuff() stuffs bytes) or not
+   (it packs). */
+uint8_t obsctl_link_packed(void);
 /* Packs the oldest frame if it is not packed yet (one call), else stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
    make progress (a reply waiting for a free TX slot). A sample that finds no free
    slot (samples leave one for replies) is dropped and counted. */

@@ -143,6 +143,11 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b)
   return 1;
 }
 
+uint8_t obsctl_uart_rx_waiting(void)
+{
+  return rx_tail != rx_head;
+}
+
 uint8_t obsctl_uart_rx_lost(void)
 {
   return rx_lost;

@@ -39,6 +39,9 @@ void obsctl_uart_tx_grant(uint8_t bytes);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 
+/* 1 when received bytes wait in the ring. */
+uint8_t obsctl_uart_rx_waiting(void);
+
 /* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
    frames they break are counted in STATUS). */
 uint8_t obsctl_uart_rx_lost(void);

@@ -88,6 +88,12 @@ target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")
 
+# A rate the chip cannot sustain is refused by Makefile.avr with the measured budget.
+add_test(NAME firmware_rate_refused_at_build_time
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rate_refused.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:obsctl>
+          ${CMAKE_CURRENT_BINARY_DIR}/rate_refused)
+set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
+
 function(obsctl_firmware_test_depend)
   if(TARGET obsctl_firmware)
     add_dependencies(firmware_test obsctl_firmware)

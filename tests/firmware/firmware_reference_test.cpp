@@ -7,7 +7,10 @@
 //  - the PWM outputs through the paper's RC filter (3.9 kOhm, 33 uF): the voltage rebuilt
 //    exactly from the pin edges against the voltage predicted from the double reference,
 //    within 1% of full scale once 5 tau have passed;
-//  - no overrun, no dropped sample, no corrupt frame, no sequence gap.
+//  - no overrun, no dropped sample, no corrupt frame, no sequence gap;
+//  - the worst step of all 10 s, interrupts included (the firmware's own Timer1 count in
+//    STATUS), within 80 % of the tick at the spec's rate (issue 7: 2,560 of 3,200 cycles
+//    at 5 kHz), and the highest rate the firmware reports at least the one it runs at.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,6 +48,8 @@ struct FwRun {
   std::uint64_t startCycle = 0;  // cycle of step 0's tick (estimated from the frames)
   std::uint64_t cyclesPerStep = 0;
   std::map<std::string, std::vector<double>> rc;  // pin -> RC voltage at each sample's tick
+  obsctl_proto_status_reply_t status{};           // after STOP
+  bool haveStatus = false;
 };
 
 const char* kScenarioNames[] = {"clean", "sine140", "sine240", "sweep"};
@@ -150,6 +155,25 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
       }
       return done;
     }, sim.cyclesFor(kSeconds + 1.0));
+    {
+      const auto reply = [&](std::uint8_t type, std::uint8_t replyType) {
+        const std::size_t from = sim.frames().size();
+        sim.sendCommand(type, {});
+        sim.runUntil([&] {
+          for (std::size_t i = from; i < sim.frames().size(); ++i)
+            if (sim.frames()[i].type == replyType) return true;
+          return false;
+        }, sim.cyclesFor(0.05));
+        for (std::size_t i = from; i < sim.frames().size(); ++i)
+          if (sim.frames()[i].type == replyType) return sim.frames()[i];
+        return sim::Frame{};
+      };
+      (void)reply(OBSCTL_PROTO_MSG_STOP, OBSCTL_PROTO_MSG_ACK);
+      const sim::Frame st = reply(OBSCTL_PROTO_MSG_STATUS, OBSCTL_PROTO_MSG_STATUS_REPLY);
+      const obsctl_proto_frame_t v = st.view();
+      run.haveStatus = st.type == OBSCTL_PROTO_MSG_STATUS_REPLY &&
+                       obsctl_proto_decode_status_reply(&v, &run.status) == OBSCTL_PROTO_OK;
+    }
     run.stats = sim.frameStats();
     run.cyclesPerStep = sim.frequency() / static_cast<std::uint64_t>(spec_->firmware.rateHz);
     // A sample leaves some time after its tick: the earliest one bounds the tick of step 0.
@@ -202,6 +226,21 @@ TEST_P(FirmwareReferenceTest, StreamIsCompleteWithNoOverrunOrCorruptFrame) {
   EXPECT_EQ(run.samples.back().drops, 0u);
   EXPECT_EQ(run.stats.corrupt(), 0u);
   EXPECT_EQ(run.stats.seqGaps, 0u);
+}
+
+TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick) {
+  const FwRun& run = firmwareRun(GetParam());
+  ASSERT_TRUE(run.haveStatus) << "no STATUS_REPLY after the run";
+  const std::uint64_t budget = run.cyclesPerStep * 8 / 10;
+  EXPECT_GE(run.status.step, steps()) << "the whole run is in the figures";
+  EXPECT_EQ(run.status.overruns, 0u);
+  EXPECT_EQ(run.status.drops, 0u);
+  EXPECT_LE(run.status.max_cycles, budget) << "worst step + interrupts over 80 % of the " << run.cyclesPerStep
+                                           << "-cycle tick";
+  EXPECT_GE(run.status.max_rate_hz, static_cast<std::uint32_t>(spec_->firmware.rateHz));
+  std::printf("[ fw  ] %s: worst step + interrupts %u of %llu cycles (%.1f %% of the tick), highest rate %u Hz\n",
+              kScenarioNames[GetParam()], run.status.max_cycles, static_cast<unsigned long long>(run.cyclesPerStep),
+              100.0 * run.status.max_cycles / static_cast<double>(run.cyclesPerStep), run.status.max_rate_hz);
 }
 
 TEST_P(FirmwareReferenceTest, HostFloatIsBitIdentical) {

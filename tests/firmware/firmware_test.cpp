@@ -319,6 +319,23 @@ TEST_F(FirmwareTest, StatusCountersFollowTheLoop) {
               static_cast<unsigned long long>(cyclesPerStep()));
 }
 
+// The highest rate the firmware reports is its measured worst step (interrupts
+// included) at 80 % of the tick, and the rate it runs at is one it sustains.
+TEST_F(FirmwareTest, StatusReportsTheHighestSustainableRate) {
+  obsctl_proto_status_reply_t s = status();
+  EXPECT_EQ(s.max_cycles, 0u);
+  EXPECT_EQ(s.max_rate_hz, 0u) << "no step yet";
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.3);
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  s = status();
+  ASSERT_GT(s.max_cycles, 0u);
+  EXPECT_EQ(s.max_rate_hz, sim_->frequency() * 8 / 10 / s.max_cycles);
+  EXPECT_GE(s.max_rate_hz, static_cast<std::uint32_t>(rate_)) << "running at a rate it cannot sustain";
+  std::printf("[ fw  ] worst step %u cycles: highest sustainable rate %u Hz (runs at %u Hz)\n", s.max_cycles,
+              s.max_rate_hz, static_cast<unsigned>(rate_));
+}
+
 TEST_F(FirmwareTest, SetDecimationChangesTheFrameRate) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   // Not below 5: how dense a stream the firmware can carry is its own business (drops are
