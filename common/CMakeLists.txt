@@ -37,3 +37,11 @@ foreach(real float double)
 endforeach()
 # PRIVATE: a program links both, and each user says which one it includes.
 target_compile_definitions(obsctl_loop_double PRIVATE OBSCTL_REAL_DOUBLE)
+# The float step, whatever the spec's firmware.arithmetic: the fixed-point step is built at
+# run time by the reference (reference::Precision::Fixed), with formats sized for the spec.
+target_compile_definitions(obsctl_loop_float PRIVATE OBSCTL_ARITHMETIC=OBSCTL_ARITHMETIC_FLOAT)
+
+# The fixed-point primitives (multiply, saturating add, sine) on their own, for their tests.
+add_library(obsctl_common_fixed STATIC loop/obsctl_fixed_sin.c)
+target_include_directories(obsctl_common_fixed PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(obsctl_common_fixed PRIVATE obsctl_warnings)

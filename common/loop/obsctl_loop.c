@@ -11,8 +11,14 @@ void obsctl_loop_init(obsctl_loop_t *loop)
 
 void obsctl_loop_reset(obsctl_loop_t *loop)
 {
-  static const obsctl_real x0[OBSCTL_N] = OBSCTL_X0_INIT;
-  static const obsctl_real xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
+#if OBSCTL_LOOP_FIXED
+  static const obsctl_loop_value_t x0[OBSCTL_N] = OBSCTL_FX_X0_INIT;
+  static const obsctl_loop_value_t xhat0[OBSCTL_N] = OBSCTL_FX_XHAT0_INIT;
+  obsctl_fx_saturations = 0;
+#else
+  static const obsctl_loop_value_t x0[OBSCTL_N] = OBSCTL_X0_INIT;
+  static const obsctl_loop_value_t xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
+#endif
   obsctl_loop_record_t *r = &loop->rec[0];
   uint8_t i;
   loop->cur = 0;
@@ -38,6 +44,30 @@ const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop)
   return &loop->rec[loop->cur];
 }
 
+obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
+{
+#if OBSCTL_LOOP_FIXED
+  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
+  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
+  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
+  switch (kind) {
+    case OBSCTL_SIGNAL_X: return ldexpf((float)r->x[index], -(int)x_frac[index]);
+    case OBSCTL_SIGNAL_XHAT: return ldexpf((float)r->xhat[index], -(int)x_frac[index]);
+    case OBSCTL_SIGNAL_U: return ldexpf((float)r->u[index], -(int)u_frac[index]);
+    default: return ldexpf((float)r->y[index], -(int)y_frac[index]);
+  }
+#else
+  switch (kind) {
+    case OBSCTL_SIGNAL_X: return r->x[index];
+    case OBSCTL_SIGNAL_XHAT: return r->xhat[index];
+    case OBSCTL_SIGNAL_U: return r->u[index];
+    default: return r->y[index];
+  }
+#endif
+}
+
+/* The fixed-point step is obsctl_loop_fixed.c's. */
+#if !OBSCTL_LOOP_FIXED
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
   obsctl_loop_record_t *r = &loop->rec[loop->cur];
@@ -78,3 +108,4 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   loop->cur ^= 1u;
   return r;
 }
+#endif

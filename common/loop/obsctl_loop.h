@@ -29,13 +29,22 @@
 extern "C" {
 #endif
 
+/* A signal as the step keeps it: obsctl_real, or in the fixed-point step (OBSCTL_ARITHMETIC
+   FIXED, FIXED_POINT.md) an int32 whose format is the header's OBSCTL_FX_*_FRAC. Code that
+   reads a record without knowing which reads it through obsctl_loop_value(). */
+#if OBSCTL_LOOP_FIXED
+typedef obsctl_fx_t obsctl_loop_value_t;
+#else
+typedef obsctl_real obsctl_loop_value_t;
+#endif
+
 /* What step k saw and did: state at the start of the step and the u, y it used. */
 typedef struct {
   uint32_t step;
-  obsctl_real x[OBSCTL_N];
-  obsctl_real xhat[OBSCTL_N];
-  obsctl_real u[OBSCTL_M];
-  obsctl_real y[OBSCTL_P];
+  obsctl_loop_value_t x[OBSCTL_N];
+  obsctl_loop_value_t xhat[OBSCTL_N];
+  obsctl_loop_value_t u[OBSCTL_M];
+  obsctl_loop_value_t y[OBSCTL_P];
 } obsctl_loop_record_t;
 
 typedef struct {
@@ -61,6 +70,11 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop);
 
 /* State the next step starts from (its u and y are not computed yet). */
 const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop);
+
+/* Signal index of kind OBSCTL_SIGNAL_X, _XHAT, _U or _Y of a record, as a real: the field
+   itself, or in the fixed-point step raw * 2^-frac (exact in double, one rounding to
+   float). */
+obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index);
 
 #ifdef __cplusplus
 }

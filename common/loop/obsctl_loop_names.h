@@ -4,8 +4,18 @@
 #ifndef OBSCTL_LOOP_NAMES_H
 #define OBSCTL_LOOP_NAMES_H
 
+/* The fixed-point step (obsctl_loop_fixed.c) when the header asks for it and the build
+   is not the double reference. */
+#if !defined(OBSCTL_REAL_DOUBLE) && defined(OBSCTL_ARITHMETIC) && OBSCTL_ARITHMETIC == OBSCTL_ARITHMETIC_FIXED
+#define OBSCTL_LOOP_FIXED 1
+#else
+#define OBSCTL_LOOP_FIXED 0
+#endif
+
 #if defined(OBSCTL_REAL_DOUBLE)
 #define OBSCTL_LOOP_NAME(name) name##_double
+#elif OBSCTL_LOOP_FIXED
+#define OBSCTL_LOOP_NAME(name) name##_fixed
 #else
 #define OBSCTL_LOOP_NAME(name) name##_float
 #endif
@@ -17,6 +27,7 @@
 #define obsctl_loop_set_scenario   OBSCTL_LOOP_NAME(obsctl_loop_set_scenario)
 #define obsctl_loop_step           OBSCTL_LOOP_NAME(obsctl_loop_step)
 #define obsctl_loop_state          OBSCTL_LOOP_NAME(obsctl_loop_state)
+#define obsctl_loop_value          OBSCTL_LOOP_NAME(obsctl_loop_value)
 #define obsctl_noise_t             OBSCTL_LOOP_NAME(obsctl_noise_t)
 #define obsctl_noise_params_t      OBSCTL_LOOP_NAME(obsctl_noise_params_t)
 #define obsctl_noise_start         OBSCTL_LOOP_NAME(obsctl_noise_start)

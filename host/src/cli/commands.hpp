@@ -54,7 +54,7 @@ struct SimulateOptions {
   std::string scenario;  // empty: the spec's firmware.scenario
   double seconds = 10.0;
   std::string csvPath;
-  std::string precision = "double";  // double | float
+  std::string precision = "double";  // double | float | fixed
   bool precisionGiven = false;       // --precision was on the command line
   int decimation = 0;                // 0: the spec's firmware.decimation
   bool continuous = false;           // DOPRI5 on the continuous-time loop instead

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--seconds", simulateOptions.seconds, "Simulated seconds (default 10)");
   simulate->add_option("--csv", simulateOptions.csvPath, "Trajectory CSV to write")->required();
   CLI::Option* precisionOption =
-      simulate->add_option("--precision", simulateOptions.precision, "double (default) or float (the chip's arithmetic)");
+      simulate->add_option("--precision", simulateOptions.precision, "double (default), float (the chip's float step) or fixed (the chip's fixed-point step)");
   simulate->add_option("--decimation", simulateOptions.decimation, "Write every Nth step (default: the spec's)");
   simulate->add_flag("--continuous", simulateOptions.continuous, "Integrate the continuous-time loop (DOPRI5, tol 1e-10)");
   simulate->add_option("--cc", simulateOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");

@@ -22,8 +22,8 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
   if (!(std::isfinite(options.seconds) && options.seconds > 0.0))
     throw InputError("command line", "--seconds", "must be a positive finite number of seconds");
   if (options.decimation < 0) throw InputError("command line", "--decimation", "must be at least 1");
-  if (options.precision != "double" && options.precision != "float")
-    throw InputError("command line", "--precision", "must be double or float, not '" + options.precision + "'");
+  if (options.precision != "double" && options.precision != "float" && options.precision != "fixed")
+    throw InputError("command line", "--precision", "must be double, float or fixed, not '" + options.precision + "'");
   if (options.continuous && options.precisionGiven)
     throw InputError("command line", "--precision", "does not apply to --continuous (it integrates in double)");
 
@@ -48,7 +48,9 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
     what = "continuous (DOPRI5, rtol = atol = 1e-10, " + std::to_string(stats.accepted) + " steps, " +
            std::to_string(stats.rejected) + " rejected)";
   } else {
-    const auto precision = options.precision == "float" ? reference::Precision::Float : reference::Precision::Double;
+    const auto precision = options.precision == "float"   ? reference::Precision::Float
+                           : options.precision == "fixed" ? reference::Precision::Fixed
+                                                          : reference::Precision::Double;
     try {
       const reference::DiscreteReference ref(spec, gains.K, gains.L, precision, options.compiler);
       t = ref.run(scenario, steps, decimation);

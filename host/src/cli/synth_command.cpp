@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
@@ -12,6 +13,8 @@
 #include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "pipeline/design_run.hpp"
+#include "reference/c_compiler.hpp"
+#include "reference/discrete_reference.hpp"
 
 namespace obsctl::cli {
 namespace {
@@ -65,7 +68,17 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
 
   makeDirectories(outDir);
   const std::string json = io::gainsJson(spec, run);
-  const std::string header = io::gainsHeader(spec, design.K, design.L);
+  std::optional<Eigen::VectorXd> peaks;
+  if (spec.firmware.arithmetic == "fixed") {
+    // The fixed-point formats are sized from the double reference of every scenario.
+    try {
+      peaks = reference::statePeaks(spec, design.K, design.L, reference::defaultPeakSteps(spec));
+    } catch (const reference::CompileError& e) {
+      std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
+      return exit_code::internal;
+    }
+  }
+  const std::string header = io::gainsHeader(spec, design.K, design.L, peaks ? &*peaks : nullptr);
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";

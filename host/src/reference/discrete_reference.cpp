@@ -1,5 +1,7 @@
 #include "reference/discrete_reference.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "io/header_writer.hpp"
@@ -7,11 +9,12 @@
 #include "reference/loop_sources.hpp"
 #include "reference/shared_library.hpp"
 #include "reference/temp_dir.hpp"
+#include "spec/noise_scenarios.hpp"
 
 namespace obsctl::reference {
 namespace {
 
-using InfoFn = void (*)(std::int32_t*, std::int32_t*, std::int32_t*, std::int32_t*);
+using InfoFn = void (*)(std::int32_t*, std::int32_t*, std::int32_t*, std::int32_t*, std::int32_t*);
 
 struct Collector {
   trajectory::Trajectory* out;
@@ -38,13 +41,35 @@ extern "C" void collectRow(void* ctx, std::uint32_t step, const double* v) {
 DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                      Precision precision, const std::string& compiler)
     : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
+  if (precision == Precision::Fixed) {
+    const Eigen::VectorXd peaks = statePeaks(spec, K, L, defaultPeakSteps(spec), compiler);
+    build(spec, K, L, precision, &peaks, compiler);
+  } else {
+    build(spec, K, L, precision, nullptr, compiler);
+  }
+}
+
+DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                     const Eigen::VectorXd& statePeak, const std::string& compiler)
+    : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
+  build(spec, K, L, Precision::Fixed, &statePeak, compiler);
+}
+
+void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              Precision precision, const Eigen::VectorXd* statePeak, const std::string& compiler) {
   TempDir dir("obsctl-reference");
-  dir.write("obsctl_gains.h", io::gainsHeader(spec, K, L));
+  // The header as the spec's firmware would get it, with the fixed step when asked for;
+  // which step is compiled is chosen here, whatever the spec's firmware.arithmetic.
+  Spec asBuilt = spec;
+  asBuilt.firmware.arithmetic = precision == Precision::Fixed ? "fixed" : "float";
+  dir.write("obsctl_gains.h", io::gainsHeader(asBuilt, K, L, statePeak));
   std::vector<std::string> args = {"-O2", "-std=c11", "-shared", "-fPIC", "-fvisibility=hidden",
                                    // as the firmware and the in-tree loop libraries: no fused
                                    // multiply-add, so float results are the chip's bit for bit
                                    "-ffp-contract=off", "-I" + dir.path().string(), "-I" + (dir.path() / "loop").string()};
   if (precision == Precision::Double) args.push_back("-DOBSCTL_REAL_DOUBLE");
+  args.push_back(precision == Precision::Fixed ? "-DOBSCTL_ARITHMETIC=OBSCTL_ARITHMETIC_FIXED"
+                                               : "-DOBSCTL_ARITHMETIC=OBSCTL_ARITHMETIC_FLOAT");
   for (const SourceFile& f : loopSources()) {
     dir.write(f.path, f.text);
     const std::string path = f.path;
@@ -56,12 +81,34 @@ DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K,
   // Loaded before the folder goes: the mapping outlives the file.
   library_ = std::make_unique<SharedLibrary>(so);
 
-  std::int32_t n = 0, m = 0, p = 0, bytes = 0;
-  reinterpret_cast<InfoFn>(library_->symbol("obsctl_ref_info"))(&n, &m, &p, &bytes);
+  std::int32_t n = 0, m = 0, p = 0, bytes = 0, fixed = 0;
+  reinterpret_cast<InfoFn>(library_->symbol("obsctl_ref_info"))(&n, &m, &p, &bytes, &fixed);
   const int want = precision == Precision::Double ? 8 : 4;
-  if (n != n_ || m != m_ || p != p_ || bytes != want)
+  if (n != n_ || m != m_ || p != p_ || bytes != want || (fixed != 0) != (precision == Precision::Fixed))
     throw std::runtime_error("the compiled reference does not match the spec's dimensions or number type");
   run_ = reinterpret_cast<RunFn>(library_->symbol("obsctl_ref_run"));
+  saturations_ = reinterpret_cast<std::uint32_t (*)()>(library_->symbol("obsctl_ref_saturations"));
+}
+
+std::uint32_t DiscreteReference::saturations() const { return saturations_(); }
+
+std::uint32_t defaultPeakSteps(const Spec& spec) {
+  return static_cast<std::uint32_t>(std::llround(10.0 * spec.firmware.rateHz));
+}
+
+Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
+                           const std::string& compiler) {
+  const DiscreteReference ref(spec, K, L, Precision::Double, compiler);
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(spec.n());
+  for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
+    const trajectory::Trajectory t = ref.run(static_cast<int>(s), steps, 1);
+    for (const trajectory::Sample& row : t.samples)
+      for (int i = 0; i < spec.n(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        peak(i) = std::max({peak(i), std::fabs(row.x[k]), std::fabs(row.xhat[k])});
+      }
+  }
+  return peak;
 }
 
 DiscreteReference::~DiscreteReference() = default;

@@ -15,9 +15,21 @@
 
 namespace obsctl::reference {
 
-enum class Precision { Float, Double };
+// Float and Double run the float step (common/loop/obsctl_loop.c); Fixed runs the
+// fixed-point step (obsctl_loop_fixed.c) with formats sized from a Double run of every
+// scenario (statePeaks), bit for bit the chip's integer arithmetic.
+enum class Precision { Float, Double, Fixed };
 
 class SharedLibrary;
+
+// The largest |x_i| or |xhat_i| of the Double reference over every noise scenario, for
+// steps steps from x0, xhat0: what the fixed-point state formats are sized from
+// (io/fixed_point_writer.hpp). Empirical, not a proof: the fixed step saturates.
+Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
+                           const std::string& compiler = {});
+
+// Steps statePeaks simulates by default: 10 s at the spec's rate.
+std::uint32_t defaultPeakSteps(const Spec& spec);
 
 class DiscreteReference {
  public:
@@ -25,6 +37,9 @@ class DiscreteReference {
   // when the compiler fails, std::runtime_error when the library does not load.
   DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
                     const std::string& compiler = {});
+  // The fixed step with state peaks given (not measured here).
+  DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                    const Eigen::VectorXd& statePeak, const std::string& compiler = {});
   ~DiscreteReference();
   DiscreteReference(const DiscreteReference&) = delete;
   DiscreteReference& operator=(const DiscreteReference&) = delete;
@@ -33,11 +48,17 @@ class DiscreteReference {
   // k with k % decimation == 0 as a row (seq = row index, t = k / rate, counters 0).
   trajectory::Trajectory run(int scenario, std::uint32_t steps, std::uint32_t decimation) const;
 
+  // Saturations of the fixed-point step in the last run (0 for Float and Double).
+  std::uint32_t saturations() const;
+
  private:
   using RowFn = void (*)(void*, std::uint32_t, const double*);
   using RunFn = std::int32_t (*)(std::uint8_t, std::uint32_t, std::uint32_t, RowFn, void*);
+  void build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
+             const Eigen::VectorXd* statePeak, const std::string& compiler);
   std::unique_ptr<SharedLibrary> library_;
   RunFn run_ = nullptr;
+  std::uint32_t (*saturations_)() = nullptr;
   int n_, m_, p_;
   double rate_;
 };

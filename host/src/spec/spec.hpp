@@ -48,6 +48,7 @@ struct DesignSettings {
 struct FirmwareSettings {
   double rateHz = 1000.0;
   std::string integrator = "euler";  // euler | rk4
+  std::string arithmetic = "float";  // float | fixed: which step the firmware runs
   long baud = 1000000;
   int decimation = 10;
   std::string scenario = "clean";  // clean | sine140 | sine240 | sweep

@@ -317,11 +317,14 @@ bool isSignalName(const Spec& spec, const std::string& s) {
 }
 
 void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
-  reader.onlyKeys(fw, "firmware", {"rate_hz", "integrator", "baud", "decimation", "scenario", "pwm"});
+  reader.onlyKeys(fw, "firmware", {"rate_hz", "integrator", "arithmetic", "baud", "decimation", "scenario", "pwm"});
   FirmwareSettings& s = spec.firmware;
   s.rateHz = reader.number(fw, "rate_hz", "firmware.rate_hz", 1000.0);
   if (!(s.rateHz > 0)) reader.fail("firmware.rate_hz", "must be positive", fw.get("rate_hz"));
   s.integrator = reader.string(fw, "integrator", "firmware.integrator", "euler", {"euler", "rk4"});
+  s.arithmetic = reader.string(fw, "arithmetic", "firmware.arithmetic", "float", {"float", "fixed"});
+  if (s.arithmetic == "fixed" && s.integrator != "euler")
+    reader.fail("firmware.arithmetic", "\"fixed\" needs integrator = \"euler\" (the fixed-point step is Euler only)", fw.get("arithmetic"));
   const double baud = reader.number(fw, "baud", "firmware.baud", 1000000.0);
   if (baud != std::floor(baud) || baud <= 0) reader.fail("firmware.baud", "must be a positive integer", fw.get("baud"));
   s.baud = static_cast<long>(baud);

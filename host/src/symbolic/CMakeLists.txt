@@ -1,3 +1,3 @@
 obsctl_module(obsctl_symbolic
-  SOURCES expression.cpp parse.cpp bound.cpp print.cpp
+  SOURCES expression.cpp parse.cpp bound.cpp print.cpp sine_terms.cpp
   DEPS PkgConfig::GINAC)

@@ -40,3 +40,10 @@ std::string print(const GiNaC::ex& e, const Symbols& symbols,
                   const std::vector<std::string>* cNames);
 
 }  // namespace obsctl::symbolic::detail
+
+namespace obsctl::symbolic {
+struct Expression::Impl {
+  GiNaC::ex ex;
+  detail::Symbols symbols;
+};
+}  // namespace obsctl::symbolic

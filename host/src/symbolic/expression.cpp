@@ -17,11 +17,6 @@ namespace obsctl::symbolic {
 
 bool Interval::isFinite() const { return std::isfinite(lo) && std::isfinite(hi); }
 
-struct Expression::Impl {
-  GiNaC::ex ex;
-  detail::Symbols symbols;
-};
-
 Expression::Expression(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Expression::Expression(const Expression& other)
     : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}

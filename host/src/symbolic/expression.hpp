@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,6 +38,17 @@ struct CodegenOptions {
   std::vector<std::string> variableNames;
 };
 
+// One term of a plant expression in the form the fixed-point loop computes:
+// coefficient * v, coefficient * sin(frequency * v) or coefficient * cos(frequency * v),
+// v the variable of that index.
+struct SineTerm {
+  enum class Kind { Linear, Sin, Cos };
+  Kind kind = Kind::Linear;
+  double coefficient = 0.0;
+  double frequency = 0.0;  // unused for Linear
+  std::size_t variable = 0;
+};
+
 class Expression {
  public:
   // Functions: sin cos tan tanh exp sqrt abs; operators + - * / ^; numeric constants.
@@ -64,6 +76,10 @@ class Expression {
   // OBSCTL_POW; small integer powers are written as products.
   std::string toC(const CodegenOptions& options) const;
   std::string toString() const;
+
+  // The expression as a sum of SineTerms (after expansion; 0 is the empty sum), or nothing
+  // when it is not of that form (a product of variables, tanh, a constant offset...).
+  std::optional<std::vector<SineTerm>> sineTerms() const;
 
   Expression(const Expression&);
   Expression& operator=(const Expression&);

@@ -5,8 +5,9 @@
    OBSCTL_REAL_DOUBLE), loads it and calls obsctl_ref_run. The loop is the firmware's,
    unchanged: this file only drives it as the firmware does (init, scenario, reset, then
    one step per tick) and hands the sampled records to the host as doubles (exact for a
-   float build). Built with -fvisibility=hidden, so only these two names are exported
+   float build, and for the fixed formats). Built with -fvisibility=hidden, so only the obsctl_ref_* names are exported
    and the loop's own symbols cannot clash with a loop linked into obsctl itself. */
+#include <math.h>
 #include <stdint.h>
 
 #include "obsctl_loop.h"
@@ -16,13 +17,43 @@
 /* Called once per sampled step with x, xhat, u, y in that order (2n + m + p values). */
 typedef void (*obsctl_ref_row_fn)(void *ctx, uint32_t step, const double *values);
 
-/* Dimensions and number type the library was built with: 4 or 8 bytes per real. */
-OBSCTL_REF_EXPORT void obsctl_ref_info(int32_t *n, int32_t *m, int32_t *p, int32_t *real_bytes)
+/* Dimensions and number type the library was built with: 4 or 8 bytes per real, and
+   whether the step is the fixed-point one. */
+OBSCTL_REF_EXPORT void obsctl_ref_info(int32_t *n, int32_t *m, int32_t *p, int32_t *real_bytes, int32_t *fixed)
 {
   *n = OBSCTL_N;
   *m = OBSCTL_M;
   *p = OBSCTL_P;
   *real_bytes = (int32_t)sizeof(obsctl_real);
+  *fixed = OBSCTL_LOOP_FIXED;
+}
+
+/* Saturations of the fixed-point step since the last run started (0 for the others). */
+OBSCTL_REF_EXPORT uint32_t obsctl_ref_saturations(void)
+{
+#if OBSCTL_LOOP_FIXED
+  return obsctl_fx_saturations;
+#else
+  return 0;
+#endif
+}
+
+/* A record's value as a double: exact for float and for the fixed formats. */
+static double value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t i)
+{
+#if OBSCTL_LOOP_FIXED
+  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
+  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
+  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
+  switch (kind) {
+    case OBSCTL_SIGNAL_X: return ldexp((double)r->x[i], -(int)x_frac[i]);
+    case OBSCTL_SIGNAL_XHAT: return ldexp((double)r->xhat[i], -(int)x_frac[i]);
+    case OBSCTL_SIGNAL_U: return ldexp((double)r->u[i], -(int)u_frac[i]);
+    default: return ldexp((double)r->y[i], -(int)y_frac[i]);
+  }
+#else
+  return (double)obsctl_loop_value(r, kind, i);
+#endif
 }
 
 /* Runs steps 0 .. steps-1 of scenario s from x0, xhat0 (as the firmware after
@@ -49,14 +80,14 @@ OBSCTL_REF_EXPORT int32_t obsctl_ref_run(uint8_t scenario, uint32_t steps, uint3
       continue;
     }
     for (i = 0; i < OBSCTL_N; i++) {
-      v[i] = (double)r->x[i];
-      v[OBSCTL_N + i] = (double)r->xhat[i];
+      v[i] = value(r, OBSCTL_SIGNAL_X, (uint8_t)i);
+      v[OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_XHAT, (uint8_t)i);
     }
     for (i = 0; i < OBSCTL_M; i++) {
-      v[2 * OBSCTL_N + i] = (double)r->u[i];
+      v[2 * OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_U, (uint8_t)i);
     }
     for (i = 0; i < OBSCTL_P; i++) {
-      v[2 * OBSCTL_N + OBSCTL_M + i] = (double)r->y[i];
+      v[2 * OBSCTL_N + OBSCTL_M + i] = value(r, OBSCTL_SIGNAL_Y, (uint8_t)i);
     }
     row(ctx, r->step, v);
   }

@@ -1,0 +1,122 @@
+/*
+  obsctl_fixed.h - the fixed-point arithmetic of the fast loop step (FIXED_POINT.md)
+
+  Every signal is an int32 with a number of fractional bits the host chose from its
+  range (the OBSCTL_FX_* formats of the generated header). Three operations carry the
+  whole step, each with exactly one definition that the AVR and the host both compute:
+
+    obsctl_fx_mul(v, c) = floor(floor(v / 2^8) * c / 2^8)   int32 x int16, |result| < 2^30
+    obsctl_fx_add_sat(a, b) = a + b clamped to [INT32_MIN, INT32_MAX]
+    obsctl_fx_sin_turns(phase) = sin(2 pi phase / 2^32) in Q31, table and interpolation
+
+  The multiply drops v's low byte: a 24 x 16 product is six 8 x 8 MULs on the AVR where
+  avr-gcc would call its 64-bit multiply (~358 cycles). The byte dropped costs at most
+  |c| * 255 / 2^16 < 128 units of the result's last place, far below the coefficient's
+  own rounding (a 15-bit c): FIXED_POINT.md has the error budget. On the AVR the multiply
+  is inline assembly; everywhere else it is the portable C line below, and the two are
+  checked against each other on random and edge operands under simavr
+  (tests/common/avr_fixed_check.sh).
+*/
+#ifndef OBSCTL_FIXED_H
+#define OBSCTL_FIXED_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef int32_t obsctl_fx_t;
+
+static inline int32_t obsctl_fx_mul_portable(int32_t v, int16_t c)
+{
+  /* >> of a negative int is arithmetic in every compiler this code meets (gcc, clang,
+     avr-gcc document it); the product fits in 39 bits. */
+  return (int32_t)(((int64_t)(v >> 8) * c) >> 8);
+}
+
+#if defined(__AVR__) && !defined(OBSCTL_FX_PORTABLE)
+static inline int32_t obsctl_fx_mul(int32_t v, int16_t c)
+{
+  /* v = a3 a2 a1 a0 (a0 unused), c = b1 b0; the product of (a3 a2 a1) and (b1 b0) is 40
+     bits at byte offsets 0..4, and the result is its bytes 1..4 (R0..R3). Byte 0 only
+     ever holds the low byte of a1 b0, so it never carries and is not kept. Signed
+     partial products (MULS, MULSU leave bit 15 in C) are sign-extended by subtracting
+     C from the bytes above them. */
+  int32_t r;
+  uint8_t z;
+  __asm__("clr  %[z]\n\t"
+          "mul  %B[v], %A[c]\n\t" /* a1 b0 at 0 */
+          "mov  %A[r], r1\n\t"
+          "muls %D[v], %B[c]\n\t" /* a3 b1 at 3 */
+          "mov  %C[r], r0\n\t"
+          "mov  %D[r], r1\n\t"
+          "mul  %C[v], %A[c]\n\t" /* a2 b0 at 1: R1 cannot overflow (r1 <= 0xFE) */
+          "clr  %B[r]\n\t"
+          "add  %A[r], r0\n\t"
+          "adc  %B[r], r1\n\t"
+          "mulsu %D[v], %A[c]\n\t" /* a3 b0 at 2, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mulsu %B[c], %B[v]\n\t" /* b1 a1 at 1, signed */
+          "sbc  %C[r], %[z]\n\t"
+          "sbc  %D[r], %[z]\n\t"
+          "add  %A[r], r0\n\t"
+          "adc  %B[r], r1\n\t"
+          "adc  %C[r], %[z]\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mulsu %B[c], %C[v]\n\t" /* b1 a2 at 2, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [z] "=&r"(z)
+          : [v] "a"(v), [c] "a"(c)
+          : "r0");
+  return r;
+}
+#else
+static inline int32_t obsctl_fx_mul(int32_t v, int16_t c) { return obsctl_fx_mul_portable(v, c); }
+#endif
+
+/* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */
+static inline int32_t obsctl_fx_noisy(int32_t g, int16_t fnoise)
+{
+  return fnoise != 0 ? g + obsctl_fx_mul(g, fnoise) : g;
+}
+
+/* Counts saturations, so a test can show that the formats hold every scenario's range
+   (it stays 0) and that a forced overflow clamps instead of wrapping. */
+extern uint16_t obsctl_fx_saturations;
+
+static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
+{
+  int32_t s;
+  if (__builtin_add_overflow(a, b, &s)) {
+    obsctl_fx_saturations++;
+    return a < 0 ? INT32_MIN : INT32_MAX;
+  }
+  return s;
+}
+
+/* Bound of |obsctl_fx_sin_turns(p) / 2^31 - sin(2 pi p / 2^32)| over all p: the linear
+   interpolation over a 1/256 turn cell, (2 pi / 256)^2 / 8 = 7.53e-5, plus the Q15
+   table's rounding (2^-16, and 2^-15 at the clipped peaks, 32767 for 1), plus the
+   interpolation fraction's truncation to 16 bits (2 pi 2^-24 = 3.7e-7).
+   tests/common/fixed_test.cpp measures it. */
+#define OBSCTL_FX_SIN_ERR 1.07e-4
+
+/* Pure, so the sine of an output the observer does not use is dropped with it. */
+#if defined(__GNUC__)
+__attribute__((pure))
+#endif
+int32_t obsctl_fx_sin_turns(uint32_t phase);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

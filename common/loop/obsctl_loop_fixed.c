@@ -1,0 +1,50 @@
+/* obsctl_loop_fixed.c - the fixed-point step (FIXED_POINT.md): obsctl_loop_step of
+   obsctl_loop.h in the integer arithmetic of obsctl_fixed.h, through the header's
+   obsctl_fx_hot_* products. Compiled to nothing unless the header selects it. */
+#include "obsctl_loop.h"
+
+#if OBSCTL_LOOP_FIXED
+
+static const int16_t noise_amplitude_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOISE_A_Q15;
+
+const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
+{
+  obsctl_loop_record_t *r = &loop->rec[loop->cur];
+  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  obsctl_fx_t ghat[OBSCTL_P];
+  obsctl_fx_t e[OBSCTL_P];
+  int16_t fnoise = 0;
+  const int16_t a = noise_amplitude_q15[loop->noise.scenario];
+  uint8_t i;
+
+  obsctl_fx_hot_control(r->xhat, r->u);
+  obsctl_fx_hot_g(r->x, r->u, r->y);
+  if (a != 0) {
+    /* a sin(2 pi phase): Q31 sine times Q15 amplitude is Q30, then Q16 (|a| < 0.5). */
+    const int16_t as = (int16_t)(obsctl_fx_mul(obsctl_fx_sin_turns(loop->noise.phase), a) >> 14);
+    for (i = 0; i < OBSCTL_P; i++) {
+      r->y[i] += obsctl_fx_mul(r->y[i], as);
+    }
+    if (obsctl_noise_on_f(&loop->noise)) {
+      fnoise = as;
+    }
+  }
+  /* The header's y formats leave room for (1 + a) y - g(xhat): no overflow here. An
+     output the observer does not use is dead code (the sine is pure). */
+  obsctl_fx_hot_ghat(r->xhat, r->u, ghat);
+  for (i = 0; i < OBSCTL_P; i++) {
+    e[i] = r->y[i] - ghat[i];
+  }
+  obsctl_fx_hot_euler_plant(r->x, r->u, fnoise, next->x);
+  obsctl_fx_hot_euler_observer(r->xhat, r->u, e, next->xhat);
+
+  next->step = r->step + 1u;
+  obsctl_noise_advance(&loop->noise);
+  loop->cur ^= 1u;
+  return r;
+}
+
+#else
+/* ISO C wants a translation unit to declare something. */
+typedef int obsctl_loop_fixed_unused_t;
+#endif

@@ -1,0 +1,340 @@
+#include "io/fixed_point_writer.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "io/header_writer.hpp"
+#include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
+
+namespace obsctl::io {
+namespace {
+
+// obsctl_fx_mul(v, c) = floor(floor(v / 2^8) c / 2^8): c carries kMulShift fractional
+// bits more than the result keeps.
+constexpr int kMulShift = 16;
+constexpr long kCoefficientMax = 32767;
+// |obsctl_fx_mul(v, c) - v c / 2^16| < |c| 255 / 2^16 + 1 <= 129 units of the last place.
+constexpr double kMulErrorUlp = 129.0;
+
+// A signal of the step: C expression of its raw int32, its fractional bits, and a bound
+// on |value| that holds for every raw value the step can produce.
+struct Signal {
+  std::string code;
+  int frac = 0;
+  double bound = 0.0;
+};
+
+struct Term {
+  double c;  // value multiplier
+  Signal v;
+};
+
+// A sum of terms in one format: its C code, a bound on |value| (roundings included, the
+// constant not), and the expected rounding loss in units of the last place (the floors of
+// obsctl_fx_mul lose on average 0.498 c / 2^8 + 0.5), which the caller adds back.
+struct Sum {
+  std::string code;
+  double bound = 0.0;
+  double bias = 0.0;
+};
+
+double limit(int frac) { return std::ldexp(1.0, 31 - frac); }
+
+bool powerOfTwo(double c, int& k) {
+  int e = 0;
+  const double m = std::frexp(std::fabs(c), &e);
+  if (m != 0.5) return false;
+  k = e - 1;
+  return true;
+}
+
+std::string shifted(const std::string& code, int shift) {
+  if (shift == 0) return code;
+  if (shift > 0) return "(int32_t)((uint32_t)(" + code + ") << " + std::to_string(shift) + ")";
+  return "((" + code + ") >> " + std::to_string(-shift) + ")";
+}
+
+// The terms in format frac, or nothing when a coefficient does not fit in 16 bits there.
+std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
+  Sum s;
+  const double ulp = std::ldexp(1.0, -frac);
+  for (const Term& t : terms) {
+    int k = 0;
+    std::string code;
+    if (powerOfTwo(t.c, k)) {
+      const int shift = k + frac - t.v.frac;
+      code = shifted(t.v.code, shift);
+      s.bound += std::fabs(t.c) * t.v.bound + (shift < 0 ? ulp : 0.0);
+      if (t.c < 0) code = "-" + code;
+    } else {
+      const int scale = frac + kMulShift - t.v.frac;
+      const long q = std::lround(std::ldexp(t.c, scale));
+      if (std::labs(q) > kCoefficientMax) return std::nullopt;
+      if (q == 0) continue;  // below this format's resolution
+      code = "obsctl_fx_mul(" + t.v.code + ", " + std::to_string(q) + ")";
+      s.bound += std::ldexp(std::fabs(static_cast<double>(q)), -scale) * t.v.bound + kMulErrorUlp * ulp;
+      s.bias += 0.498 * static_cast<double>(q) / 256.0 + 0.5;
+    }
+    s.code += (s.code.empty() ? "" : " + ") + code;
+  }
+  if (s.code.empty()) s.code = "0";
+  return s;
+}
+
+// The finest format in which the terms, scaled by growth (noise or a difference that can
+// multiply the sum), never leave the int32 range.
+struct Placed {
+  Sum sum;
+  int frac = 0;
+};
+
+std::optional<Placed> place(const std::vector<Term>& terms, double growth) {
+  for (int frac = 62; frac >= -30; --frac) {
+    const std::optional<Sum> s = emit(terms, frac);
+    if (!s) continue;
+    if (growth * s->bound + (2 * s->bias + 1) * std::ldexp(1.0, -frac) < limit(frac)) return Placed{*s, frac};
+  }
+  return std::nullopt;
+}
+
+[[noreturn]] void refuse(const Spec& spec, const std::string& reason) {
+  throw InputError(spec.path, "firmware.arithmetic", "fixed point: " + reason);
+}
+
+std::string sinPhase(const Signal& v, double frequency, bool cosine) {
+  const double turns = frequency / (2.0 * M_PI);
+  int scale = static_cast<int>(std::floor(std::log2(static_cast<double>(kCoefficientMax) / std::fabs(turns))));
+  long q = std::lround(std::ldexp(turns, scale));
+  while (std::labs(q) > kCoefficientMax) q = std::lround(std::ldexp(turns, --scale));
+  const int frac = v.frac + scale - kMulShift;  // of the product, in turns
+  const std::string product = "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
+  std::string phase = frac <= 32 ? "((uint32_t)" + product + " << " + std::to_string(32 - frac) + ")"
+                                 : "(uint32_t)(" + product + " >> " + std::to_string(frac - 32) + ")";
+  if (cosine) phase += " + 0x40000000UL";
+  return "obsctl_fx_sin_turns(" + phase + ")";
+}
+
+// Terms of a plant expression over (v, u), each times scale.
+std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& e, const std::string& what,
+                                  const std::vector<Signal>& v, const std::vector<Signal>& u, double scale) {
+  const auto terms = e.sineTerms();
+  if (!terms) refuse(spec, what + " = '" + e.toString() + "' is not a sum of c*v, c*sin(a*v) and c*cos(a*v)");
+  std::vector<Term> out;
+  for (const symbolic::SineTerm& t : *terms) {
+    const Signal& s = t.variable < v.size() ? v[t.variable] : u[t.variable - v.size()];
+    if (t.kind == symbolic::SineTerm::Kind::Linear) {
+      out.push_back({scale * t.coefficient, s});
+    } else {
+      out.push_back({scale * t.coefficient, Signal{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0}});
+    }
+  }
+  return out;
+}
+
+std::vector<Signal> indexed(const std::string& name, const std::vector<int>& frac, const std::vector<double>& bound) {
+  std::vector<Signal> s;
+  for (std::size_t i = 0; i < frac.size(); ++i) s.push_back({name + "[" + std::to_string(i) + "]", frac[i], bound[i]});
+  return s;
+}
+
+std::string list(const std::vector<int>& v) {
+  std::string s = "{";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s + "}";
+}
+
+std::string rawInit(const Eigen::VectorXd& v, const std::vector<int>& frac) {
+  std::string s = "{";
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    s += (i ? ", " : "") + std::to_string(std::llround(std::ldexp(v(i), frac[static_cast<std::size_t>(i)]))) + "L";
+  return s + "}";
+}
+
+// A group of increment terms; growth is what noise can multiply it by, and noisy ones
+// get "+ obsctl_fx_mul(g, fnoise)" (the scenario's noise on f).
+struct Group {
+  std::vector<Term> terms;
+  double growth;
+  bool noisy;
+};
+
+// The row's increment rounded to the state's format stateFrac, as one C expression.
+std::string increment(const Spec& spec, const std::vector<Group>& groups, int stateFrac, const std::string& state) {
+  struct Placement {
+    Sum sum;
+    int frac;
+  };
+  // Each group alone, in its finest format (constant and noise product included).
+  std::vector<Placement> own;
+  for (const Group& g : groups) {
+    if (g.terms.empty()) continue;
+    std::optional<Placement> best;
+    for (int frac = 62; frac >= stateFrac && !best; --frac) {
+      const auto sum = emit(g.terms, frac);
+      if (!sum) continue;
+      const double ulp = std::ldexp(1.0, -frac);
+      const double noiseUlp = g.noisy ? kMulErrorUlp : 0.0;
+      if (g.growth * (sum->bound + noiseUlp * ulp) + (2 * sum->bias + 2) * ulp < limit(frac)) best = Placement{*sum, frac};
+    }
+    if (!best) refuse(spec, "a term of the increment of " + state + " can exceed the state's format (step too large)");
+    own.push_back(*best);
+  }
+  // The finest common format that holds the sum of the groups and the rounding constant.
+  int frac = own.empty() ? stateFrac : own.front().frac;
+  for (const Placement& p : own) frac = std::min(frac, p.frac);
+  for (;; --frac) {
+    if (frac < stateFrac) refuse(spec, "the increment of " + state + " can exceed the state's format (step too large)");
+    double bound = std::ldexp(1.0, frac - stateFrac) / 2.0 * std::ldexp(1.0, -frac);
+    for (std::size_t k = 0, g = 0; g < groups.size(); ++g) {
+      if (groups[g].terms.empty()) continue;
+      const double ulp = std::ldexp(1.0, -own[k].frac);
+      bound += groups[g].growth * (own[k].sum.bound + (groups[g].noisy ? kMulErrorUlp : 0.0) * ulp) +
+               (2 * own[k].sum.bias + 2) * ulp + std::ldexp(1.0, -frac);
+      ++k;
+    }
+    if (bound < limit(frac)) break;
+  }
+  std::string code;
+  for (std::size_t k = 0, g = 0; g < groups.size(); ++g) {
+    if (groups[g].terms.empty()) continue;
+    const Placement& p = own[k++];
+    const int down = p.frac - frac;
+    // The floors of the products lose p.sum.bias units on average; the constant puts them
+    // back, and rounds the shift to the common format to nearest.
+    const long long constant = std::llround(p.sum.bias) + (down > 0 ? (1LL << (down - 1)) : 0);
+    std::string group = "(" + p.sum.code + " + " + std::to_string(constant) + "L)";
+    if (groups[g].noisy) group = "obsctl_fx_noisy(" + group + ", fnoise)";
+    code += (code.empty() ? "" : " + ") + (down > 0 ? "(" + group + " >> " + std::to_string(down) + ")" : group);
+  }
+  const int guard = frac - stateFrac;
+  if (code.empty()) return "0";
+  return "(" + code + " + " + std::to_string(guard > 0 ? (1LL << (guard - 1)) : 0) + "L) >> " + std::to_string(guard);
+}
+
+}  // namespace
+
+std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& statePeak) {
+  const int n = spec.n(), m = spec.m(), p = spec.p();
+  if (spec.firmware.integrator != "euler") refuse(spec, "only the Euler integrator has a fixed-point step");
+  const double dt = 1.0 / spec.firmware.rateHz;
+  double amax = 0.0;
+  for (const NoiseScenario& s : noiseScenarios()) amax = std::max(amax, s.amplitude);
+  if (amax >= 0.5) refuse(spec, "a noise amplitude of 0.5 or more does not fit the Q16 noise factor");
+
+  // States: from the reference's peaks with headroom, saturating.
+  std::vector<int> xFrac(static_cast<std::size_t>(n));
+  std::vector<double> xBound(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double peak = std::max(statePeak(i), std::ldexp(1.0, -20)) * kFixedHeadroom;
+    xFrac[static_cast<std::size_t>(i)] = std::min(30, 31 - static_cast<int>(std::ceil(std::log2(peak))));
+    xBound[static_cast<std::size_t>(i)] = limit(xFrac[static_cast<std::size_t>(i)]);
+  }
+  const std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);
+
+  // u = -K xhat.
+  std::vector<int> uFrac;
+  std::vector<double> uBound;
+  std::vector<std::string> uCode;
+  for (int j = 0; j < m; ++j) {
+    std::vector<Term> t;
+    for (int c = 0; c < n; ++c)
+      if (keptInHotPath(K, j, c)) t.push_back({-K(j, c), xhat[static_cast<std::size_t>(c)]});
+    const auto placed = place(t, 1.0);
+    if (!placed) refuse(spec, "u" + std::to_string(j + 1) + " has no int32 format");
+    uFrac.push_back(placed->frac);
+    uBound.push_back(placed->sum.bound);
+    uCode.push_back(placed->sum.code);
+  }
+  const std::vector<Signal> u = indexed("u", uFrac, uBound);
+
+  // y = g(x, u), with room for the noise and for e = y - g(xhat, u) in the same format.
+  std::vector<int> yFrac;
+  std::vector<double> eBound;
+  std::vector<std::string> gCode, gHatCode;
+  for (int j = 0; j < p; ++j) {
+    const std::string what = "plant.g[" + std::to_string(j + 1) + "]";
+    const symbolic::Expression& g = spec.g[static_cast<std::size_t>(j)];
+    const auto placed = place(expressionTerms(spec, g, what, x, u, 1.0), 2.0 + amax);
+    if (!placed) refuse(spec, "y" + std::to_string(j + 1) + " has no int32 format");
+    yFrac.push_back(placed->frac);
+    eBound.push_back((2.0 + amax) * placed->sum.bound);
+    gCode.push_back(placed->sum.code);
+    gHatCode.push_back(emit(expressionTerms(spec, g, what, xhat, u, 1.0), placed->frac)->code);
+  }
+  std::vector<Signal> e;
+  for (int j = 0; j < p; ++j) e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)]});
+
+  // Increments: dt (A v + B u + f(v)) (+ dt L e). Each group of terms is summed in the
+  // finest format that holds it alone, so a coefficient keeps its precision when another
+  // group (L e, with its loose proven bound) dominates the row; the groups then meet in
+  // the finest format that holds their sum, and that rounds to the state's format.
+  std::ostringstream plant, observer;
+  for (int i = 0; i < n; ++i) {
+    const int sf = xFrac[static_cast<std::size_t>(i)];
+    std::vector<Term> model, modelHat, innovation;
+    for (int c = 0; c < n; ++c) {
+      if (spec.A(i, c) == 0.0) continue;
+      model.push_back({dt * spec.A(i, c), x[static_cast<std::size_t>(c)]});
+      modelHat.push_back({dt * spec.A(i, c), xhat[static_cast<std::size_t>(c)]});
+    }
+    for (int c = 0; c < m; ++c) {
+      if (spec.B(i, c) == 0.0) continue;
+      model.push_back({dt * spec.B(i, c), u[static_cast<std::size_t>(c)]});
+      modelHat.push_back({dt * spec.B(i, c), u[static_cast<std::size_t>(c)]});
+    }
+    for (int c = 0; c < p; ++c)
+      if (keptInHotPath(L, i, c)) innovation.push_back({dt * L(i, c), e[static_cast<std::size_t>(c)]});
+    const std::string what = "plant.f[" + std::to_string(i + 1) + "]";
+    const std::vector<Term> fx = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, x, u, dt);
+    const std::vector<Term> fxh = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, xhat, u, dt);
+    modelHat.insert(modelHat.end(), fxh.begin(), fxh.end());
+
+    // The plant's f part is scaled by 1 + a s when the scenario puts noise on f.
+    const auto plantRow = increment(spec, {{model, 1.0, false}, {fx, 1.0 + amax, true}}, sf, "x" + std::to_string(i + 1));
+    plant << "  out[" << i << "] = obsctl_fx_add_sat(x[" << i << "], " << plantRow << ");\n";
+    const auto observerRow = increment(spec, {{modelHat, 1.0, false}, {innovation, 1.0, false}}, sf, "xhat" + std::to_string(i + 1));
+    observer << "  out[" << i << "] = obsctl_fx_add_sat(xhat[" << i << "], " << observerRow << ");\n";
+  }
+
+  std::ostringstream h;
+  h << "/* The fixed-point step (common/loop/FIXED_POINT.md). Raw int32 values, value = raw 2^-frac.\n"
+       " * States: formats from the largest |x_i|, |xhat_i| of the double reference over every\n"
+       " * scenario times " << kFixedHeadroom << " (empirical, so the state updates saturate); every other\n"
+       " * signal's format from a bound over the state formats' whole int32 range (proven: no\n"
+       " * overflow, no saturation needed). obsctl_fx_mul(v, c) = v c / 2^16 rounded down. */\n";
+  h << "#include \"loop/obsctl_fixed.h\"\n";
+  h << "#define OBSCTL_FX_X_FRAC " << list(xFrac) << "\n";
+  h << "#define OBSCTL_FX_U_FRAC " << list(uFrac) << "\n";
+  h << "#define OBSCTL_FX_Y_FRAC " << list(yFrac) << "\n";
+  h << "#define OBSCTL_FX_X0_INIT " << rawInit(spec.design.x0, xFrac) << "\n";
+  h << "#define OBSCTL_FX_XHAT0_INIT " << rawInit(spec.design.xhat0, xFrac) << "\n";
+  h << "/* Noise amplitude per scenario in Q15. */\n#define OBSCTL_FX_NOISE_A_Q15 {";
+  for (std::size_t s = 0; s < noiseScenarios().size(); ++s)
+    h << (s ? ", " : "") << std::lround(std::ldexp(noiseScenarios()[s].amplitude, 15));
+  h << "}\n\n";
+
+  h << "static inline void obsctl_fx_hot_control(const obsctl_fx_t xhat[OBSCTL_N], obsctl_fx_t u[OBSCTL_M]) {\n  (void)xhat;\n";
+  for (int j = 0; j < m; ++j) h << "  u[" << j << "] = " << uCode[static_cast<std::size_t>(j)] << ";\n";
+  h << "}\n\n";
+  h << "/* y = g(x, u) in the OBSCTL_FX_Y_FRAC formats. */\n";
+  h << "static inline void obsctl_fx_hot_g(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], obsctl_fx_t out[OBSCTL_P]) {\n  (void)x;\n  (void)u;\n";
+  for (int j = 0; j < p; ++j) h << "  out[" << j << "] = " << gCode[static_cast<std::size_t>(j)] << ";\n";
+  h << "}\n\n";
+  h << "static inline void obsctl_fx_hot_ghat(const obsctl_fx_t xhat[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], obsctl_fx_t out[OBSCTL_P]) {\n  (void)xhat;\n  (void)u;\n";
+  for (int j = 0; j < p; ++j) h << "  out[" << j << "] = " << gHatCode[static_cast<std::size_t>(j)] << ";\n";
+  h << "}\n\n";
+  h << "/* Plant: out = x + dt (A x + B u + (1 + fnoise / 2^16) f(x)). */\n";
+  h << "static inline void obsctl_fx_hot_euler_plant(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], int16_t fnoise, obsctl_fx_t out[OBSCTL_N]) {\n  (void)u;\n  (void)fnoise;\n";
+  h << plant.str() << "}\n\n";
+  h << "/* Observer: out = xhat + dt (A xhat + B u + f(xhat) + L e). */\n";
+  h << "static inline void obsctl_fx_hot_euler_observer(const obsctl_fx_t xhat[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], const obsctl_fx_t e[OBSCTL_P], obsctl_fx_t out[OBSCTL_N]) {\n  (void)u;\n  (void)e;\n";
+  h << observer.str() << "}\n\n";
+  return h.str();
+}
+
+}  // namespace obsctl::io

@@ -1,0 +1,26 @@
+// The fixed-point step of the generated header (common/loop/FIXED_POINT.md): formats
+// chosen from the states' ranges, every other signal's bound derived from those formats,
+// and the step spelled out as int32 x int16 multiply-adds.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "spec/spec.hpp"
+
+namespace obsctl::io {
+
+// How far the state formats reach beyond the largest |x_i|, |xhat_i| seen: the format of
+// state i holds statePeak(i) * kFixedHeadroom at least.
+constexpr double kFixedHeadroom = 2.0;
+
+// The header section (C source) of the fixed-point step for spec, K, L, with state i's
+// format sized for statePeak(i) (the largest |x_i| or |xhat_i| of the double reference
+// over every scenario). Throws InputError (field firmware.arithmetic) when the spec is
+// outside what the fixed step computes: an integrator other than Euler, an f or g that is
+// not a sum of c*v, c*sin(a*v), c*cos(a*v), or a step so large that an increment can
+// exceed its state's range.
+std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& statePeak);
+
+}  // namespace obsctl::io
