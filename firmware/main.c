@@ -88,11 +88,12 @@ static void run_command(void)
 
 /* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next tick.
    Received bytes waiting mean the RX interrupt is busy (up to ~23 % of the CPU at line
-   rate): the job will take that much longer. */
+   rate, and the COBS decoding of each in the idle loop): the job will take up to half
+   as long again (measured: a quarter was not enough under line-rate garbage). */
 static uint8_t fits(uint16_t tick, uint32_t cost)
 {
   if (obsctl_uart_rx_waiting()) {
-    cost += cost / 4u;
+    cost += cost / 2u;
   }
   return obsctl_tick_cycles_since(tick) + cost + OBSCTL_FW_TAIL_CYCLES <= OBSCTL_TICK_CYCLES;
 }
@@ -172,7 +173,7 @@ int main(void)
         uint32_t n = used < OBSCTL_TICK_CYCLES ? (OBSCTL_TICK_CYCLES - used) >> OBSCTL_FW_STUFF_BYTE_SHIFT : 0u;
         n -= n >> 2; /* 64 * 4 / 3 = ~85 cycles a byte */
         if (obsctl_uart_rx_waiting()) {
-          n -= n / 4u;
+          n -= n / 2u;
         }
         if (n < OBSCTL_FW_STUFF_CHUNK_BYTES) {
           break;

@@ -31,6 +31,9 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
                  OBSCTL_FW_MAX2(OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES), \
                                 OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES)))
 
+/* A SAMPLE's signals: x, xhat, u, y. */
+#define OBSCTL_SAMPLE_SIGNALS (2u * OBSCTL_N + OBSCTL_M + OBSCTL_P)
+
 /* Frames in flight: a sample and a reply or two while the line drains. Power of 2. */
 #define OBSCTL_FW_TX_SLOTS 4u
 /* Command bytes received but not decoded yet; commands are <= 10 wire bytes, so this
@@ -51,17 +54,19 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
    1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
 #define OBSCTL_FW_SAMPLE_PACK_CYCLES 650UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 850UL
-#define OBSCTL_FW_PACK_JOB_CYCLES 1150UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 1300UL
+#define OBSCTL_FW_PACK_JOB_CYCLES 1250UL
+/* Signals converted to float per slice (a slice within PACK_JOB_CYCLES). */
+#define OBSCTL_FW_CONVERT_SIGNALS 2u
 #define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
 #define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
 /* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
    COBS, plus a UART poll and the loop per 4-byte chunk: 4,334 cycles for a whole
    63-byte frame in one slice). */
 #define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
-#define OBSCTL_FW_PWM_JOB_CYCLES 850UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 1100UL
 #define OBSCTL_FW_RATE_JOB_CYCLES 750UL
-#define OBSCTL_FW_TAIL_CYCLES 150UL
+#define OBSCTL_FW_TAIL_CYCLES 200UL
 
 /* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
 #ifndef OBSCTL_FW_PROFILE

@@ -12,8 +12,12 @@ typedef struct {
   uint8_t queued;
   uint8_t type;
   uint16_t seq;
-  /* A sample: the record of its step, copied (the next step overwrites the loop's). */
+  /* A sample: the record of its step, copied (the next step overwrites the loop's),
+     then its signals as the wire's floats, a few per slice (a fixed-point record's
+     int32 to float is ~200 cycles a signal). */
   obsctl_loop_record_t rec;
+  float values[OBSCTL_SAMPLE_SIGNALS];
+  uint8_t converted;
   uint32_t cycles;
   uint16_t overruns;
   uint16_t drops;
@@ -24,6 +28,23 @@ typedef struct {
 } frame_t;
 
 static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
+
+/* Signal i of a sample in wire order (x, xhat, u, y), as a float. */
+static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+{
+  if (i < OBSCTL_N) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_X, i);
+  }
+  i = (uint8_t)(i - OBSCTL_N);
+  if (i < OBSCTL_N) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_XHAT, i);
+  }
+  i = (uint8_t)(i - OBSCTL_N);
+  if (i < OBSCTL_M) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_U, i);
+  }
+  return obsctl_loop_value(r, OBSCTL_SIGNAL_Y, (uint8_t)(i - OBSCTL_M));
+}
 
 /* Two samples, so that the one produced while the previous is still on its way (a
    reply ahead of it, a RESET right after a sample) is not dropped; one reply. */
@@ -75,6 +96,7 @@ uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
   f->cycles = cycles;
   f->overruns = (uint16_t)obsctl_app.overruns;
   f->drops = (uint16_t)obsctl_app.drops;
+  f->converted = 0;
   f->type = OBSCTL_PROTO_MSG_SAMPLE;
   f->seq = next_seq();
   enqueue(f);
@@ -128,12 +150,12 @@ static void pack(const frame_t *f, uint8_t *slot)
   switch (f->type) {
     case OBSCTL_PROTO_MSG_SAMPLE: {
       obsctl_proto_sample_t s;
+      float *v = (float *)f->values;
       s.step = f->rec.step;
-      /* obsctl_real is float on the AVR: the record's arrays are the wire's f32. */
-      s.x = (float *)f->rec.x;
-      s.xhat = (float *)f->rec.xhat;
-      s.u = (float *)f->rec.u;
-      s.y = (float *)f->rec.y;
+      s.x = v;
+      s.xhat = v + OBSCTL_N;
+      s.u = v + 2 * OBSCTL_N;
+      s.y = v + 2 * OBSCTL_N + OBSCTL_M;
       s.cycles = f->cycles;
       s.overruns = f->overruns;
       s.drops = f->drops;
@@ -195,6 +217,17 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
     return 0;
   }
   f = queue[0];
+  if (f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS) {
+    uint8_t i = f->converted;
+    const uint8_t end = (uint8_t)(i + OBSCTL_FW_CONVERT_SIGNALS < OBSCTL_SAMPLE_SIGNALS ? i + OBSCTL_FW_CONVERT_SIGNALS
+                                                                                       : OBSCTL_SAMPLE_SIGNALS);
+    for (; i < end; i++) {
+      f->values[i] = sample_value(&f->rec, i);
+      obsctl_uart_tx_poll(); /* the line drains only when the main loop feeds it */
+    }
+    f->converted = end;
+    return 1;
+  }
   if (!packed) {
     uint8_t *slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
     if (slot == NULL) {

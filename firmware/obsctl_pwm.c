@@ -2,7 +2,6 @@
 #include "obsctl_pwm.h"
 
 #include <avr/io.h>
-#include <stddef.h>
 
 #include "loop/obsctl_duty.h"
 #include "obsctl_fw_config.h"
@@ -24,21 +23,12 @@ typedef struct {
   uint8_t com;   /* non-inverting COMxy1 bit */
   float lo;
   float scale;
-  uint8_t signal_offset; /* byte offset of the signal in a loop record */
+  uint8_t kind;  /* OBSCTL_SIGNAL_*: which signal of a loop record */
+  uint8_t index;
 } channel_t;
 
 static const channel_spec_t specs[OBSCTL_PWM_COUNT] = OBSCTL_PWM_CHANNELS;
 static channel_t channels[OBSCTL_PWM_COUNT];
-
-static uint8_t signal_offset(uint8_t kind, uint8_t index)
-{
-  switch (kind) {
-    case OBSCTL_SIGNAL_X: return (uint8_t)(offsetof(obsctl_loop_record_t, x) + 4u * index);
-    case OBSCTL_SIGNAL_XHAT: return (uint8_t)(offsetof(obsctl_loop_record_t, xhat) + 4u * index);
-    case OBSCTL_SIGNAL_U: return (uint8_t)(offsetof(obsctl_loop_record_t, u) + 4u * index);
-    default: return (uint8_t)(offsetof(obsctl_loop_record_t, y) + 4u * index);
-  }
-}
 
 void obsctl_pwm_init(void)
 {
@@ -59,7 +49,8 @@ void obsctl_pwm_init(void)
     }
     c->lo = s->lo;
     c->scale = 255.0f / (s->hi - s->lo);
-    c->signal_offset = signal_offset(s->kind, s->index);
+    c->kind = s->kind;
+    c->index = s->index;
     *c->ocr = 0;
   }
 }
@@ -67,7 +58,8 @@ void obsctl_pwm_init(void)
 void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
 {
   const channel_t *c = &channels[ch];
-  const float v = *(const float *)((const uint8_t *)r + c->signal_offset);
+  /* Through the loop's accessor: a float step's field, or a fixed-point one scaled. */
+  const float v = obsctl_loop_value(r, c->kind, c->index);
   const uint8_t duty = obsctl_duty(v, c->lo, c->scale);
   *c->ocr = duty;
   if (duty == 0) {

@@ -68,18 +68,50 @@ ISR(USART_UDRE_vect)
   }
 }
 
-/* As short as it can be in C: at 1 Mbaud line-rate input this runs ~91 times a tick,
-   and every cycle here is ~91 cycles a tick taken from the step. */
-ISR(USART_RX_vect)
+/* At 1 Mbaud line-rate input this runs every 176 cycles, so every cycle of it is ~90
+   cycles a tick at 1 kHz (~18 at 5 kHz) taken from the step. avr-gcc's version of the
+   four lines below saves ten registers (~70 cycles with entry and reti); this one saves
+   four and SREG (~46). Same logic: store the byte if the ring has room, else count it. */
+ISR(USART_RX_vect, ISR_NAKED)
 {
-  const uint8_t b = UDR0;
-  const uint8_t h = rx_head;
-  if ((uint8_t)(h - rx_tail) < OBSCTL_FW_RX_RING_BYTES) {
-    rx_ring[h & RX_MASK] = b;
-    rx_head = (uint8_t)(h + 1u);
-  } else {
-    rx_lost++;
-  }
+  __asm__ volatile(
+      "push r24\n\t"
+      "in   r24, __SREG__\n\t"
+      "push r24\n\t"
+      "push r25\n\t"
+      "push r30\n\t"
+      "push r31\n\t"
+      "lds  r25, %[udr]\n\t"
+      "lds  r30, %[head]\n\t"
+      "lds  r24, %[tail]\n\t"
+      "mov  r31, r30\n\t"
+      "sub  r31, r24\n\t"
+      "cpi  r31, %[size]\n\t"
+      "brsh 1f\n\t"
+      "mov  r24, r30\n\t"
+      "andi r30, %[mask]\n\t"
+      "ldi  r31, 0\n\t"
+      "subi r30, lo8(-(%[ring]))\n\t"
+      "sbci r31, hi8(-(%[ring]))\n\t"
+      "st   Z, r25\n\t"
+      "subi r24, 0xFF\n\t"
+      "sts  %[head], r24\n\t"
+      "rjmp 2f\n"
+      "1:\n\t"
+      "lds  r24, %[lost]\n\t"
+      "subi r24, 0xFF\n\t"
+      "sts  %[lost], r24\n"
+      "2:\n\t"
+      "pop  r31\n\t"
+      "pop  r30\n\t"
+      "pop  r25\n\t"
+      "pop  r24\n\t"
+      "out  __SREG__, r24\n\t"
+      "pop  r24\n\t"
+      "reti\n\t"
+      :
+      : [udr] "n"(_SFR_MEM_ADDR(UDR0)), [head] "i"(&rx_head), [tail] "i"(&rx_tail), [lost] "i"(&rx_lost),
+        [ring] "i"(rx_ring), [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
 }
 
 uint8_t *obsctl_uart_tx_claim(uint8_t reserve)

@@ -5,7 +5,7 @@
 
     default        the shipped step, obsctl_loop_step (common/loop);
     STEP_DENSE=1   the baseline: a plain dense float Euler step with avr-libc's sin
-                   (OBSCTL_SIN_LIBM): u = -K xhat, y = g(x, u), full matrix-vector
+                   (OBSCTL_SIN_LIBM) and its own float record: u = -K xhat, y = g(x, u), full matrix-vector
                    products with A, B, L and f, g from the spec, as a generic code
                    generator would write it. Same noise generator as the shipped step
                    (common/loop/obsctl_noise), so both see the same disturbance.
@@ -41,10 +41,19 @@ static const float B[OBSCTL_N][OBSCTL_M] = OBSCTL_B_INIT;
 static const float K[OBSCTL_M][OBSCTL_N] = OBSCTL_K_INIT;
 static const float L[OBSCTL_N][OBSCTL_P] = OBSCTL_L_INIT;
 
+/* The baseline's own float record (the shipped loop's may hold fixed-point integers). */
+typedef struct {
+  uint32_t step;
+  float x[OBSCTL_N];
+  float xhat[OBSCTL_N];
+  float u[OBSCTL_M];
+  float y[OBSCTL_P];
+} dense_record_t;
+
 /* Two records swapped each step, as the shipped loop does: the one returned stays
    readable (for printing) without a copy inside the timed region. */
 typedef struct {
-  obsctl_loop_record_t rec[2];
+  dense_record_t rec[2];
   uint8_t cur;
   obsctl_noise_t noise;
 } dense_t;
@@ -60,10 +69,10 @@ static void dense_reset(dense_t *d, uint8_t scenario)
   obsctl_noise_start(&d->noise, scenario);
 }
 
-static const obsctl_loop_record_t *dense_step(dense_t *d)
+static const dense_record_t *dense_step(dense_t *d)
 {
-  obsctl_loop_record_t *r = &d->rec[d->cur];
-  obsctl_loop_record_t *next = &d->rec[d->cur ^ 1u];
+  dense_record_t *r = &d->rec[d->cur];
+  dense_record_t *next = &d->rec[d->cur ^ 1u];
   float f[OBSCTL_N], fhat[OBSCTL_N], ghat[OBSCTL_P], e[OBSCTL_P];
   float nf = 1.0f;
   const float a = obsctl_noise_amplitude(&d->noise);
@@ -114,16 +123,37 @@ static const obsctl_loop_record_t *dense_step(dense_t *d)
 }
 #endif
 
-static void print_record(uint8_t s, const obsctl_loop_record_t *r)
+#if STEP_DENSE
+typedef dense_record_t record_t;
+static float value(const record_t *r, uint8_t kind, uint8_t i)
 {
-  const float *v[4] = {r->x, r->xhat, r->u, r->y};
+  switch (kind) {
+    case OBSCTL_SIGNAL_X: return r->x[i];
+    case OBSCTL_SIGNAL_XHAT: return r->xhat[i];
+    case OBSCTL_SIGNAL_U: return r->u[i];
+    default: return r->y[i];
+  }
+}
+#else
+typedef obsctl_loop_record_t record_t;
+/* The shipped record may be fixed-point: its accessor gives the float the firmware sends. */
+static float value(const record_t *r, uint8_t kind, uint8_t i)
+{
+  return obsctl_loop_value(r, kind, i);
+}
+#endif
+
+static void print_record(uint8_t s, const record_t *r)
+{
+  const uint8_t kinds[4] = {OBSCTL_SIGNAL_X, OBSCTL_SIGNAL_XHAT, OBSCTL_SIGNAL_U, OBSCTL_SIGNAL_Y};
   const uint8_t n[4] = {OBSCTL_N, OBSCTL_N, OBSCTL_M, OBSCTL_P};
   uint8_t g, i;
   printf("S %u %lu", s, (unsigned long)r->step);
   for (g = 0; g < 4; g++) {
     for (i = 0; i < n[g]; i++) {
+      const float v = value(r, kinds[g], i);
       uint32_t bits;
-      memcpy(&bits, &v[g][i], sizeof bits);
+      memcpy(&bits, &v, sizeof bits);
       printf(" %08lx", (unsigned long)bits);
     }
   }
@@ -157,7 +187,7 @@ int main(void)
 #endif
     for (k = 0; k < steps; k++) {
       uint16_t t;
-      const obsctl_loop_record_t *r;
+      const record_t *r;
       TCNT1 = 0;
 #if STEP_DENSE
       r = dense_step(&loop);

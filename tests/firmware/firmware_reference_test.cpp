@@ -1,9 +1,11 @@
 // The real firmware in simavr against the host reference built from the same spec and
 // gains (build/firmware/gen/gains.json, synthesised and certified by the firmware build):
 // 10 simulated seconds in each scenario at the default decimation.
-//  - host float: the same C, the same float arithmetic and table sin as avr-gcc, so every
-//    sampled value must be bit-identical (DESIGN.md section 4);
-//  - host double: within 1e-4 of each signal's peak (float rounding, amplified by the loop);
+//  - the host build of the same step: for the float step the same C, float arithmetic and
+//    table sin as avr-gcc (DESIGN.md section 4); for the fixed-point step (firmware.arithmetic
+//    = "fixed") the same integer arithmetic; either way every sampled value bit-identical;
+//  - host double: within 1e-4 of each signal's peak for the float step (float rounding,
+//    amplified by the loop), 1e-3 for the fixed-point step (issue 7's bound);
 //  - the PWM outputs through the paper's RC filter (3.9 kOhm, 33 uF): the voltage rebuilt
 //    exactly from the pin edges against the voltage predicted from the double reference,
 //    within 1% of full scale once 5 tau have passed;
@@ -87,7 +89,8 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     spec_ = std::make_unique<Spec>(loadSpec(OBSCTL_FIRMWARE_SPEC));
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
-    refFloat_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Float);
+    refFloat_ = std::make_unique<reference::DiscreteReference>(
+        *spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float);
     refDouble_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Double);
   }
   static void TearDownTestSuite() {
@@ -95,6 +98,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     refDouble_.reset();
     runs_.clear();
   }
+  static bool fixedStep() { return spec_->firmware.arithmetic == "fixed"; }
   static std::string gainsPath() { return (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "gains.json").string(); }
 
   void SetUp() override {
@@ -243,7 +247,7 @@ TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick)
               100.0 * run.status.max_cycles / static_cast<double>(run.cyclesPerStep), run.status.max_rate_hz);
 }
 
-TEST_P(FirmwareReferenceTest, HostFloatIsBitIdentical) {
+TEST_P(FirmwareReferenceTest, HostBuildOfTheSameStepIsBitIdentical) {
   const FwRun& run = firmwareRun(GetParam());
   const trajectory::Trajectory ref = refFloat_->run(GetParam(), steps(), decimation());
   ASSERT_EQ(ref.samples.size(), run.samples.size());
@@ -266,7 +270,8 @@ TEST_P(FirmwareReferenceTest, HostFloatIsBitIdentical) {
   EXPECT_EQ(mismatches, 0u) << "worst relative difference " << worstRel;
 }
 
-TEST_P(FirmwareReferenceTest, HostDoubleIsWithin1e4OfEachPeak) {
+TEST_P(FirmwareReferenceTest, HostDoubleIsWithinToleranceOfEachPeak) {
+  const double tolerance = fixedStep() ? 1e-3 : 1e-4;
   const FwRun& run = firmwareRun(GetParam());
   const trajectory::Trajectory ref = refDouble_->run(GetParam(), steps(), decimation());
   ASSERT_EQ(ref.samples.size(), run.samples.size());
@@ -285,7 +290,7 @@ TEST_P(FirmwareReferenceTest, HostDoubleIsWithin1e4OfEachPeak) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " %s %.2e", label[j].c_str(), peak[j] > 0 ? worst[j] / peak[j] : worst[j]);
     line += buf;
-    EXPECT_LE(worst[j], 1e-4 * peak[j]) << label[j] << ": max |chip - double| " << worst[j] << ", peak " << peak[j];
+    EXPECT_LE(worst[j], tolerance * peak[j]) << label[j] << ": max |chip - double| " << worst[j] << ", peak " << peak[j];
   }
   std::printf("[ fw  ] %s: max |chip - double| / peak:%s\n", kScenarioNames[GetParam()], line.c_str());
 }

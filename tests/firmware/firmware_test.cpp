@@ -390,8 +390,13 @@ TEST_F(FirmwareTest, ResetReturnsToTheInitialState) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   sim_->runSeconds(0.3);
   const std::size_t mark = sim_->frames().size();
+  const std::uint64_t resetSent = sim_->cycle();
   expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
-  EXPECT_LE(status().step, 5u);  // a few steps for the STATUS round trip
+  // The loop restarted after the RESET was sent and the STATUS was built before its reply
+  // left: no more steps than ticks in between.
+  const std::uint32_t stepAfterReset = status().step;
+  const std::uint64_t statusReplied = sim_->frames().back().cycle;
+  EXPECT_LE(stepAfterReset, (statusReplied - resetSent) / cyclesPerStep() + 1);
   sim_->runSeconds(0.01);
   // The first sample at or after step 0 of the new run (step 0 is sampled whatever the
   // decimation: samples are the steps k with k % decimation == 0).

@@ -1,7 +1,7 @@
 #!/bin/sh
 # A rate the step cannot sustain is refused at build time, with the measured budget in
-# the message, and no firmware is left behind. 20 kHz is an 800-cycle tick (640 for the
-# step and its interrupts): no step of the robot fits that, fast or float.
+# the message, and no firmware is left behind: the float step (~12,000 cycles) at 5 kHz,
+# whose 3,200-cycle tick leaves it 2,560.
 #
 # usage: rate_refused.sh SOURCE_DIR OBSCTL WORK_DIR
 set -u
@@ -10,15 +10,17 @@ obsctl=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-sed 's/^rate_hz = .*/rate_hz = 20000/' "$src/specs/flexible_joint.toml" > "$work/spec.toml"
-grep -q '^rate_hz = 20000' "$work/spec.toml" || { echo "could not set rate_hz in the spec copy"; exit 1; }
+sed -e 's/^rate_hz = .*/rate_hz = 5000/' -e '/^arithmetic = /d' -e 's/^\[firmware\]$/[firmware]\narithmetic = "float"/' \
+  "$src/specs/flexible_joint.toml" > "$work/spec.toml"
+grep -q '^rate_hz = 5000' "$work/spec.toml" && grep -q '^arithmetic = "float"' "$work/spec.toml" \
+  || { echo "could not set rate_hz and arithmetic in the spec copy"; exit 1; }
 if make --no-print-directory -f "$src/Makefile.avr" OBSCTL="$obsctl" BUILD_DIR="$work/build" \
      SPEC="$work/spec.toml" > "$work/make.log" 2>&1; then
-  echo "the build at 20 kHz succeeded; it must be refused"
+  echo "the float step's build at 5 kHz succeeded; it must be refused"
   exit 1
 fi
 cat "$work/make.log" | grep -v '^avr-gcc' | tail -3
-grep -q 'error: firmware.rate_hz = 20000 is more than this step can sustain: the step and its interrupts may use 640 cycles (80 % of the 800-cycle tick' "$work/make.log" \
+grep -q 'error: firmware.rate_hz = 5000 is more than this step can sustain: the step and its interrupts may use 2560 cycles (80 % of the 3200-cycle tick' "$work/make.log" \
   || { echo "no budget message"; exit 1; }
 grep -q 'measured [0-9][0-9]* (worst bare step' "$work/make.log" || { echo "no measured figure in the message"; exit 1; }
 if [ -e "$work/build/obsctl_fw.elf" ] || [ -e "$work/build/obsctl_fw.hex" ]; then
