@@ -117,6 +117,11 @@ int main(int argc, char** argv) {
     const auto steps = static_cast<std::uint32_t>(std::lround(10.0 * rate));
     const unsigned allowance = static_cast<unsigned>(std::atoi(argv[5]));
     const char* names[] = {"clean", "sine140", "sine240", "sweep"};
+    std::vector<std::string> label;  // wire order: x, xhat, u, y
+    for (int i = 1; i <= spec.n(); ++i) label.push_back("x" + std::to_string(i));
+    for (int i = 1; i <= spec.n(); ++i) label.push_back("xhat" + std::to_string(i));
+    for (int i = 1; i <= spec.m(); ++i) label.push_back("u" + std::to_string(i));
+    for (int i = 1; i <= spec.p(); ++i) label.push_back("y" + std::to_string(i));
     struct Row {
       std::string name;
       unsigned worst = 0, mean = 0;
@@ -156,7 +161,7 @@ int main(int argc, char** argv) {
           const double e = peak[j] > 0 ? worst[j] / peak[j] : worst[j];
           if (e > row.err) {
             row.err = e;
-            row.errAt = std::string(names[s]) + " signal " + std::to_string(j);
+            row.errAt = std::string(names[s]) + ", " + label[j];
           }
         }
       }

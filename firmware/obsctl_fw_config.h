@@ -84,11 +84,12 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
    this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
    (step-cycles under simavr) plus STEP_ALLOWANCE exceeds the share: the allowance is
-   what the firmware measures above the bare step (tick interrupt, the idle loop's
-   last poll before it sees the tick, RX interrupts of a command arriving meanwhile):
-   at most ~360 cycles in docs/benchmarks.md. Makefile.avr reads these two lines with
-   sed: keep each "#define NAME value". */
-#define OBSCTL_FW_STEP_ALLOWANCE_CYCLES 400UL
+   what the firmware measures above the bare step: the tick interrupt, the idle loop's
+   last byte of work before it sees the tick (~150), and the RX interrupt (~46 cycles a
+   byte) of a command arriving meanwhile (10 bytes at most): measured up to 412 above the
+   bare step (docs/benchmarks.md). Makefile.avr reads these lines with sed: keep each
+   "#define NAME value". */
+#define OBSCTL_FW_STEP_ALLOWANCE_CYCLES 600UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 

@@ -236,7 +236,8 @@ TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick)
   const FwRun& run = firmwareRun(GetParam());
   ASSERT_TRUE(run.haveStatus) << "no STATUS_REPLY after the run";
   const std::uint64_t budget = run.cyclesPerStep * 8 / 10;
-  EXPECT_GE(run.status.step, steps()) << "the whole run is in the figures";
+  ASSERT_FALSE(run.samples.empty());
+  EXPECT_GT(run.status.step, run.samples.back().step) << "the whole run is in the figures";
   EXPECT_EQ(run.status.overruns, 0u);
   EXPECT_EQ(run.status.drops, 0u);
   EXPECT_LE(run.status.max_cycles, budget) << "worst step + interrupts over 80 % of the " << run.cyclesPerStep
