@@ -6,6 +6,8 @@
   whole step, each with exactly one definition that the AVR and the host both compute:
 
     obsctl_fx_mul(v, c) = floor(floor(v / 2^8) * c / 2^8)   int32 x int16, |result| < 2^30
+    obsctl_fx_mulu(v, c): the same with c a uint16 (the generated products: the
+                         generator subtracts the product of a negative coefficient)
     obsctl_fx_add_sat(a, b) = a + b clamped to [INT32_MIN, INT32_MAX]
     obsctl_fx_sin_turns(phase) = sin(2 pi phase / 2^32) in Q31, table and interpolation
 
@@ -27,6 +29,11 @@ extern "C" {
 #endif
 
 typedef int32_t obsctl_fx_t;
+
+static inline int32_t obsctl_fx_mulu_portable(int32_t v, uint16_t c)
+{
+  return (int32_t)(((int64_t)(v >> 8) * c) >> 8);
+}
 
 static inline int32_t obsctl_fx_mul_portable(int32_t v, int16_t c)
 {
@@ -78,8 +85,101 @@ static inline int32_t obsctl_fx_mul(int32_t v, int16_t c)
           : "r0");
   return r;
 }
+
+static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
+{
+  /* As obsctl_fx_mul with c unsigned: only the two products of a3 are signed (MULSU),
+     and only a3 and c need the registers MULSU can read, so avr-gcc moves less. */
+  int32_t r;
+  uint8_t z;
+  __asm__("clr  %[z]\n\t"
+          "mul  %A[lo], %A[c]\n\t" /* a1 b0 at 0 */
+          "mov  %A[r], r1\n\t"
+          "mulsu %[hi], %B[c]\n\t" /* a3 b1 at 3, signed */
+          "mov  %C[r], r0\n\t"
+          "mov  %D[r], r1\n\t"
+          "mul  %B[lo], %A[c]\n\t" /* a2 b0 at 1 */
+          "clr  %B[r]\n\t"
+          "add  %A[r], r0\n\t"
+          "adc  %B[r], r1\n\t"
+          "mul  %A[lo], %B[c]\n\t" /* a1 b1 at 1 */
+          "add  %A[r], r0\n\t"
+          "adc  %B[r], r1\n\t"
+          "adc  %C[r], %[z]\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mul  %B[lo], %B[c]\n\t" /* a2 b1 at 2 */
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mulsu %[hi], %A[c]\n\t" /* a3 b0 at 2, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [z] "=&r"(z)
+          : [lo] "r"((uint16_t)(v >> 8)), [hi] "a"((int8_t)(v >> 24)), [c] "a"(c)
+          : "r0");
+  return r;
+}
+
+/* acc + obsctl_fx_mulu(*v, c) and acc - obsctl_fx_mulu(*v, c), reading v's top three bytes
+   straight from memory and adding each partial product into acc (the same bytes 1..4 of
+   the 40-bit product as obsctl_fx_mulu: byte 0 has one contributor and never carries),
+   so that a generated sum is a chain of these in a few registers. op/opc are add/adc or
+   sub/sbc; sx undoes a signed product's borrow (sbc for add, adc for sub). */
+#define OBSCTL_FX_MAC_ASM(op, opc, sx)                                                    \
+  __asm__("clr  %[z]\n\t"                                                                 \
+          "ldd  %A[lo], %a[p]+1\n\t"                                                      \
+          "ldd  %B[lo], %a[p]+2\n\t"                                                      \
+          "ldd  %[hi], %a[p]+3\n\t"                                                       \
+          "mul  %A[lo], %A[c]\n\t" /* a1 b0, high byte at R0 */                           \
+          op "  %A[acc], r1\n\t" opc " %B[acc], %[z]\n\t" opc " %C[acc], %[z]\n\t"        \
+          opc " %D[acc], %[z]\n\t"                                                        \
+          "mul  %B[lo], %A[c]\n\t" /* a2 b0 at R0 */                                      \
+          op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
+          opc " %D[acc], %[z]\n\t"                                                        \
+          "mul  %A[lo], %B[c]\n\t" /* a1 b1 at R0 */                                      \
+          op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
+          opc " %D[acc], %[z]\n\t"                                                        \
+          "mul  %B[lo], %B[c]\n\t" /* a2 b1 at R1 */                                      \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %A[c]\n\t" /* a3 b0 at R1, signed: C = its sign */                \
+          sx "  %D[acc], %[z]\n\t"                                                        \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %B[c]\n\t" /* a3 b1 at R2, signed: its sign is above R3 */        \
+          op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
+          "clr  r1"                                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
+          : [p] "b"(v), [c] "a"(c)                                                       \
+          : "r0")
+
+static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint16_t lo;
+  uint8_t hi, z;
+  OBSCTL_FX_MAC_ASM("add", "adc", "sbc");
+  return acc;
+}
+
+static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint16_t lo;
+  uint8_t hi, z;
+  OBSCTL_FX_MAC_ASM("sub", "sbc", "adc");
+  return acc;
+}
 #else
 static inline int32_t obsctl_fx_mul(int32_t v, int16_t c) { return obsctl_fx_mul_portable(v, c); }
+static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc + (uint32_t)obsctl_fx_mulu_portable(*v, c));
+}
+static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc - (uint32_t)obsctl_fx_mulu_portable(*v, c));
+}
+static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c) { return obsctl_fx_mulu_portable(v, c); }
 #endif
 
 /* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */

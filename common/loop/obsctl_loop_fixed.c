@@ -13,30 +13,36 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
   obsctl_fx_t ghat[OBSCTL_P];
   obsctl_fx_t e[OBSCTL_P];
+  /* A local copy: the plant's stores to next->x cannot alias it, so the B u products the
+     plant and the observer share are computed once. */
+  obsctl_fx_t u[OBSCTL_M];
   int16_t fnoise = 0;
   const int16_t a = noise_amplitude_q15[loop->noise.scenario];
   uint8_t i;
 
-  obsctl_fx_hot_control(r->xhat, r->u);
-  obsctl_fx_hot_g(r->x, r->u, r->y);
+  obsctl_fx_hot_control(r->xhat, u);
+  for (i = 0; i < OBSCTL_M; i++) {
+    r->u[i] = u[i];
+  }
+  obsctl_fx_hot_g(r->x, u, r->y);
   if (a != 0) {
     /* a sin(2 pi phase): Q31 sine times Q15 amplitude is Q30, then Q16 (|a| < 0.5). */
     const int16_t as = (int16_t)(obsctl_fx_mul(obsctl_fx_sin_turns(loop->noise.phase), a) >> 14);
     for (i = 0; i < OBSCTL_P; i++) {
       r->y[i] += obsctl_fx_mul(r->y[i], as);
     }
-    if (obsctl_noise_on_f(&loop->noise)) {
+    if (loop->noise.p.on_f) {
       fnoise = as;
     }
   }
   /* The header's y formats leave room for (1 + a) y - g(xhat): no overflow here. An
      output the observer does not use is dead code (the sine is pure). */
-  obsctl_fx_hot_ghat(r->xhat, r->u, ghat);
+  obsctl_fx_hot_ghat(r->xhat, u, ghat);
   for (i = 0; i < OBSCTL_P; i++) {
     e[i] = r->y[i] - ghat[i];
   }
-  obsctl_fx_hot_euler_plant(r->x, r->u, fnoise, next->x);
-  obsctl_fx_hot_euler_observer(r->xhat, r->u, e, next->xhat);
+  obsctl_fx_hot_euler_plant(r->x, u, fnoise, next->x);
+  obsctl_fx_hot_euler_observer(r->xhat, u, e, next->xhat);
 
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);

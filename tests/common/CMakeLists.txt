@@ -19,3 +19,13 @@ obsctl_test(common_loop_test
   SOURCES loop_float_test.cpp loop_double_test.cpp sin_table_test.cpp
   DEPS obsctl_loop_float obsctl_loop_double)
 target_include_directories(common_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/common/loop)
+
+# The fixed-point primitives: AVR inline assembly under simavr against the portable C the
+# host reference runs, on edge and random operands.
+add_test(NAME common_fixed_avr_xcheck
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/avr_fixed_check.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/avr_fixed_xcheck ${CMAKE_C_COMPILER})
+set_tests_properties(common_fixed_avr_xcheck PROPERTIES TIMEOUT 120)
+
+# The fixed-point sine table and its error bound; saturation.
+obsctl_test(common_fixed_test SOURCES fixed_test.cpp DEPS obsctl_common_fixed)

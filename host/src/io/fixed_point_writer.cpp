@@ -16,9 +16,12 @@ namespace {
 // obsctl_fx_mul(v, c) = floor(floor(v / 2^8) c / 2^8): c carries kMulShift fractional
 // bits more than the result keeps.
 constexpr int kMulShift = 16;
-constexpr long kCoefficientMax = 32767;
-// |obsctl_fx_mul(v, c) - v c / 2^16| < |c| 255 / 2^16 + 1 <= 129 units of the last place.
-constexpr double kMulErrorUlp = 129.0;
+// Generated products are obsctl_fx_mulu(v, |c|), added or subtracted.
+constexpr long kCoefficientMax = 65535;
+// |obsctl_fx_mulu(v, c) - v c / 2^16| < c 255 / 2^16 + 1 <= 256 units of the last place.
+constexpr double kMulErrorUlp = 256.0;
+// obsctl_fx_mul (signed c, the sine argument and the noise) takes 15 bits.
+constexpr long kSignedCoefficientMax = 32767;
 
 // A signal of the step: C expression of its raw int32, its fractional bits, and a bound
 // on |value| that holds for every raw value the step can produce.
@@ -26,6 +29,7 @@ struct Signal {
   std::string code;
   int frac = 0;
   double bound = 0.0;
+  bool inMemory = false;  // code names an array element: products read it through a pointer
 };
 
 struct Term {
@@ -37,9 +41,27 @@ struct Term {
 // constant not), and the expected rounding loss in units of the last place (the floors of
 // obsctl_fx_mul lose on average 0.498 c / 2^8 + 0.5), which the caller adds back.
 struct Sum {
-  std::string code;
+  struct Piece {
+    bool negative = false;
+    std::string value;  // "&x[1]" for a product read from memory, else an int32 expression
+    long coefficient = 0;  // of obsctl_fx_mac / obsctl_fx_msc; 0: value is added as is
+  };
+  std::vector<Piece> pieces;
   double bound = 0.0;
   double bias = 0.0;
+
+  // C for constant + the pieces: products from memory accumulate through obsctl_fx_mac
+  // and obsctl_fx_msc (one multiply-add in the AVR's registers), the rest is added.
+  std::string code(long long constant = 0) const {
+    std::string acc = std::to_string(constant) + "L";
+    for (const Piece& p : pieces)
+      if (p.coefficient != 0)
+        acc = std::string(p.negative ? "obsctl_fx_msc(" : "obsctl_fx_mac(") + acc + ", " + p.value + ", " +
+              std::to_string(p.coefficient) + "u)";
+    for (const Piece& p : pieces)
+      if (p.coefficient == 0) acc += (p.negative ? " - " : " + ") + p.value;
+    return acc;
+  }
 };
 
 double limit(int frac) { return std::ldexp(1.0, 31 - frac); }
@@ -64,24 +86,30 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
   const double ulp = std::ldexp(1.0, -frac);
   for (const Term& t : terms) {
     int k = 0;
-    std::string code;
+    Sum::Piece piece;
     if (powerOfTwo(t.c, k)) {
       const int shift = k + frac - t.v.frac;
-      code = shifted(t.v.code, shift);
+      piece.value = shifted(t.v.code, shift);
+      piece.negative = t.c < 0;
       s.bound += std::fabs(t.c) * t.v.bound + (shift < 0 ? ulp : 0.0);
-      if (t.c < 0) code = "-" + code;
     } else {
       const int scale = frac + kMulShift - t.v.frac;
       const long q = std::lround(std::ldexp(t.c, scale));
       if (std::labs(q) > kCoefficientMax) return std::nullopt;
       if (q == 0) continue;  // below this format's resolution
-      code = "obsctl_fx_mul(" + t.v.code + ", " + std::to_string(q) + ")";
       s.bound += std::ldexp(std::fabs(static_cast<double>(q)), -scale) * t.v.bound + kMulErrorUlp * ulp;
-      s.bias += 0.498 * static_cast<double>(q) / 256.0 + 0.5;
+      // The floors lose 0.498 |c| / 2^8 + 0.5 on average; a subtracted product gains it.
+      s.bias += (q > 0 ? 1.0 : -1.0) * (0.498 * static_cast<double>(std::labs(q)) / 256.0 + 0.5);
+      piece.negative = q < 0;
+      if (t.v.inMemory) {
+        piece.value = "&" + t.v.code;
+        piece.coefficient = std::labs(q);
+      } else {
+        piece.value = "obsctl_fx_mulu(" + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
+      }
     }
-    s.code += (s.code.empty() ? "" : " + ") + code;
+    s.pieces.push_back(piece);
   }
-  if (s.code.empty()) s.code = "0";
   return s;
 }
 
@@ -107,9 +135,9 @@ std::optional<Placed> place(const std::vector<Term>& terms, double growth) {
 
 std::string sinPhase(const Signal& v, double frequency, bool cosine) {
   const double turns = frequency / (2.0 * M_PI);
-  int scale = static_cast<int>(std::floor(std::log2(static_cast<double>(kCoefficientMax) / std::fabs(turns))));
+  int scale = static_cast<int>(std::floor(std::log2(static_cast<double>(kSignedCoefficientMax) / std::fabs(turns))));
   long q = std::lround(std::ldexp(turns, scale));
-  while (std::labs(q) > kCoefficientMax) q = std::lround(std::ldexp(turns, --scale));
+  while (std::labs(q) > kSignedCoefficientMax) q = std::lround(std::ldexp(turns, --scale));
   const int frac = v.frac + scale - kMulShift;  // of the product, in turns
   const std::string product = "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
   std::string phase = frac <= 32 ? "((uint32_t)" + product + " << " + std::to_string(32 - frac) + ")"
@@ -137,7 +165,7 @@ std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& 
 
 std::vector<Signal> indexed(const std::string& name, const std::vector<int>& frac, const std::vector<double>& bound) {
   std::vector<Signal> s;
-  for (std::size_t i = 0; i < frac.size(); ++i) s.push_back({name + "[" + std::to_string(i) + "]", frac[i], bound[i]});
+  for (std::size_t i = 0; i < frac.size(); ++i) s.push_back({name + "[" + std::to_string(i) + "]", frac[i], bound[i], true});
   return s;
 }
 
@@ -206,7 +234,7 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
     // The floors of the products lose p.sum.bias units on average; the constant puts them
     // back, and rounds the shift to the common format to nearest.
     const long long constant = std::llround(p.sum.bias) + (down > 0 ? (1LL << (down - 1)) : 0);
-    std::string group = "(" + p.sum.code + " + " + std::to_string(constant) + "L)";
+    std::string group = "(" + p.sum.code(constant) + ")";
     if (groups[g].noisy) group = "obsctl_fx_noisy(" + group + ", fnoise)";
     code += (code.empty() ? "" : " + ") + (down > 0 ? "(" + group + " >> " + std::to_string(down) + ")" : group);
   }
@@ -248,7 +276,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     if (!placed) refuse(spec, "u" + std::to_string(j + 1) + " has no int32 format");
     uFrac.push_back(placed->frac);
     uBound.push_back(placed->sum.bound);
-    uCode.push_back(placed->sum.code);
+    uCode.push_back(placed->sum.code());
   }
   const std::vector<Signal> u = indexed("u", uFrac, uBound);
 
@@ -263,11 +291,12 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     if (!placed) refuse(spec, "y" + std::to_string(j + 1) + " has no int32 format");
     yFrac.push_back(placed->frac);
     eBound.push_back((2.0 + amax) * placed->sum.bound);
-    gCode.push_back(placed->sum.code);
-    gHatCode.push_back(emit(expressionTerms(spec, g, what, xhat, u, 1.0), placed->frac)->code);
+    gCode.push_back(placed->sum.code());
+    gHatCode.push_back(emit(expressionTerms(spec, g, what, xhat, u, 1.0), placed->frac)->code());
   }
   std::vector<Signal> e;
-  for (int j = 0; j < p; ++j) e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)]});
+  for (int j = 0; j < p; ++j)
+    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], true});
 
   // Increments: dt (A v + B u + f(v)) (+ dt L e). Each group of terms is summed in the
   // finest format that holds it alone, so a coefficient keeps its precision when another

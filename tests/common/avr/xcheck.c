@@ -9,58 +9,7 @@
 
 #include "protocol/obsctl_protocol.h"
 
-#ifdef __AVR__
-#include <avr/interrupt.h>
-#include <avr/io.h>
-#include <avr/sleep.h>
-
-static void out_init(void)
-{
-  UCSR0A = 0;
-  UCSR0C = (uint8_t)((1 << UCSZ01) | (1 << UCSZ00));
-  UBRR0H = 0;
-  UBRR0L = 0;
-  UCSR0B = (uint8_t)(1 << TXEN0);
-}
-
-static void out_char(char c)
-{
-  while (!(UCSR0A & (1 << UDRE0))) {
-  }
-  UDR0 = (uint8_t)c;
-}
-
-static void out_done(void)
-{
-  while (!(UCSR0A & (1 << TXC0))) {
-  }
-  cli();
-  sleep_enable();
-  sleep_cpu(); /* simavr exits on sleep with interrupts off */
-}
-#else
-#include <stdio.h>
-static void out_init(void) {}
-static void out_char(char c) { putchar(c); }
-static void out_done(void) { fflush(stdout); }
-#endif
-
-static void out_str(const char *s)
-{
-  while (*s) {
-    out_char(*s++);
-  }
-}
-
-static void out_hex8(uint8_t v)
-{
-  static const char digits[] = "0123456789abcdef";
-  out_char(digits[v >> 4]);
-  out_char(digits[v & 15u]);
-}
-
-static void out_hex16(uint16_t v) { out_hex8((uint8_t)(v >> 8)); out_hex8((uint8_t)v); }
-static void out_hex32(uint32_t v) { out_hex16((uint16_t)(v >> 16)); out_hex16((uint16_t)v); }
+#include "xcheck_out.h"
 
 /* Short lines: simavr re-breaks UART output lines longer than its buffer. */
 static void out_bytes(const char *label, const uint8_t *p, size_t n)
