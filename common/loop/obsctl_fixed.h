@@ -195,11 +195,41 @@ extern uint16_t obsctl_fx_saturations;
 static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
 {
   int32_t s;
+#if defined(__AVR__) && !defined(OBSCTL_FX_PORTABLE)
+  /* The AVR's V flag says it: a third of what avr-gcc makes of __builtin_add_overflow. */
+  uint8_t overflow;
+  s = a;
+  __asm__("add  %A[s], %A[b]\n\t"
+          "adc  %B[s], %B[b]\n\t"
+          "adc  %C[s], %C[b]\n\t"
+          "adc  %D[s], %D[b]\n\t"
+          "ldi  %[o], 0\n\t"
+          "brvc 1f\n\t"
+          "ldi  %[o], 1\n"
+          "1:"
+          : [s] "+r"(s), [o] "=&d"(overflow)
+          : [b] "r"(b));
+  if (overflow) {
+#else
   if (__builtin_add_overflow(a, b, &s)) {
+#endif
     obsctl_fx_saturations++;
-    return a < 0 ? INT32_MIN : INT32_MAX;
+    return b < 0 ? INT32_MIN : INT32_MAX;
   }
   return s;
+}
+
+/* x >> k, arithmetic, for a constant k. From 5 bits on, a byte move and a shift the other
+   way (plus the low byte's bits) cost the AVR less than k one-bit shifts of four bytes:
+   x >> k = (x >> 8) 2^(8 - k) + (x mod 2^8) >> k. The same value on every target. */
+static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
+{
+#if defined(__AVR__)
+  if (k >= 5 && k < 8) {
+    return (int32_t)(((uint32_t)(x >> 8) << (8 - k)) | (uint32_t)((uint8_t)x >> k));
+  }
+#endif
+  return x >> k;
 }
 
 /* Bound of |obsctl_fx_sin_turns(p) / 2^31 - sin(2 pi p / 2^32)| over all p: the linear

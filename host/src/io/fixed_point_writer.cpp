@@ -77,7 +77,7 @@ bool powerOfTwo(double c, int& k) {
 std::string shifted(const std::string& code, int shift) {
   if (shift == 0) return code;
   if (shift > 0) return "(int32_t)((uint32_t)(" + code + ") << " + std::to_string(shift) + ")";
-  return "((" + code + ") >> " + std::to_string(-shift) + ")";
+  return "obsctl_fx_shr(" + code + ", " + std::to_string(-shift) + ")";
 }
 
 // The terms in format frac, or nothing when a coefficient does not fit in 16 bits there.
@@ -236,11 +236,11 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
     const long long constant = std::llround(p.sum.bias) + (down > 0 ? (1LL << (down - 1)) : 0);
     std::string group = "(" + p.sum.code(constant) + ")";
     if (groups[g].noisy) group = "obsctl_fx_noisy(" + group + ", fnoise)";
-    code += (code.empty() ? "" : " + ") + (down > 0 ? "(" + group + " >> " + std::to_string(down) + ")" : group);
+    code += (code.empty() ? "" : " + ") + (down > 0 ? "obsctl_fx_shr(" + group + ", " + std::to_string(down) + ")" : group);
   }
   const int guard = frac - stateFrac;
   if (code.empty()) return "0";
-  return "(" + code + " + " + std::to_string(guard > 0 ? (1LL << (guard - 1)) : 0) + "L) >> " + std::to_string(guard);
+  return "obsctl_fx_shr(" + code + " + " + std::to_string(guard > 0 ? (1LL << (guard - 1)) : 0) + "L, " + std::to_string(guard) + ")";
 }
 
 }  // namespace

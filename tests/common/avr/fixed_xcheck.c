@@ -55,7 +55,7 @@ int main(void)
     }
   }
   for (round = 0; round < 4; round++) {
-    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, ssin = 0, ssat = 0;
+    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, ssin = 0, ssat = 0, sshr = 0;
     for (k = 0; k < 4096; k++) {
       const int32_t v = (int32_t)next_random();
       const uint16_t c = (uint16_t)(next_random() >> 16);
@@ -66,6 +66,9 @@ int main(void)
       smsc = fold(smsc, (uint32_t)obsctl_fx_msc(acc, &v, c));
       ssin = fold(ssin, (uint32_t)obsctl_fx_sin_turns((uint32_t)v));
       ssat = fold(ssat, (uint32_t)obsctl_fx_add_sat(v, acc));
+      /* Constant shift counts, as the generated code has them. */
+      sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 5) ^ (uint32_t)obsctl_fx_shr(acc, 6));
+      sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 7) ^ (uint32_t)obsctl_fx_shr(acc, 3));
     }
     line("mul", smul);
     line("mulu", smulu);
@@ -73,8 +76,12 @@ int main(void)
     line("msc", smsc);
     line("sin", ssin);
     line("sat", ssat);
+    line("shr", sshr);
   }
   line("saturations", obsctl_fx_saturations);
+  line("sat max b", (uint32_t)obsctl_fx_add_sat(1, INT32_MAX));
+  line("sat min b", (uint32_t)obsctl_fx_add_sat(-1, INT32_MIN));
+  line("sat none", (uint32_t)obsctl_fx_add_sat(INT32_MAX, INT32_MIN));
   line("sat max", (uint32_t)obsctl_fx_add_sat(INT32_MAX, 1));
   line("sat min", (uint32_t)obsctl_fx_add_sat(INT32_MIN, -1));
   line("sin quarter", (uint32_t)obsctl_fx_sin_turns(0x40000000UL));
