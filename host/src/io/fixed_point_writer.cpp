@@ -259,7 +259,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   std::vector<double> xBound(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const double peak = std::max(statePeak(i), std::ldexp(1.0, -20)) * kFixedHeadroom;
-    xFrac[static_cast<std::size_t>(i)] = std::min(30, 31 - static_cast<int>(std::ceil(std::log2(peak))));
+    xFrac[static_cast<std::size_t>(i)] = std::min(kFixedMaxFrac, 31 - static_cast<int>(std::ceil(std::log2(peak))));
     xBound[static_cast<std::size_t>(i)] = limit(xFrac[static_cast<std::size_t>(i)]);
   }
   const std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);

@@ -13,6 +13,8 @@ namespace obsctl::io {
 // How far the state formats reach beyond the largest |x_i|, |xhat_i| seen: the format of
 // state i holds statePeak(i) * kFixedHeadroom at least.
 constexpr double kFixedHeadroom = 2.0;
+// At most this many fractional bits for a state: every state format holds +-1 at least.
+constexpr int kFixedMaxFrac = 30;
 
 // The header section (C source) of the fixed-point step for spec, K, L, with state i's
 // format sized for statePeak(i) (the largest |x_i| or |xhat_i| of the double reference

@@ -1,0 +1,104 @@
+// The fixed-point part of the generated header: the spec setting that selects it, the
+// state formats against the peaks they are sized from, determinism, and the plants and
+// settings the fixed step refuses (one line naming firmware.arithmetic and the reason).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <stdexcept>
+
+#include "../test_specs.hpp"
+#include "io/fixed_point_writer.hpp"
+#include "io/header_writer.hpp"
+#include "spec/input_error.hpp"
+#include "spec/spec.hpp"
+
+namespace obsctl {
+namespace {
+
+Eigen::MatrixXd someK() { return (Eigen::MatrixXd(1, 4) << 0.4961, 0.485, 0.5188, 0.4265).finished(); }
+Eigen::MatrixXd someL() { return (Eigen::MatrixXd(4, 2) << 91.28, 0.0, 61.92, 0.0, 103.0, 0.0, 101.6, 0.0).finished(); }
+
+Spec fixedRobot(const std::string& from = "", const std::string& to = "") {
+  const std::string text = (from.empty() ? test::robotSpecText() : test::robotWith(from, to)) +
+                           "[firmware]\nrate_hz = 5000\narithmetic = \"fixed\"\n";
+  return parseSpec(text, "robot.toml");
+}
+
+std::vector<int> fracs(const std::string& header, const std::string& name) {
+  std::smatch m;
+  std::vector<int> out;
+  if (!std::regex_search(header, m, std::regex("#define " + name + " \\{([0-9, ]*)\\}"))) return out;
+  const std::string list = m[1];
+  const std::regex number("[0-9]+");
+  for (std::sregex_iterator it(list.begin(), list.end(), number), end; it != end; ++it)
+    out.push_back(std::stoi(it->str()));
+  return out;
+}
+
+TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
+  const Spec spec = fixedRobot();
+  const Eigen::VectorXd peaks = (Eigen::VectorXd(4) << 0.5, 0.9, 0.3, 3.0).finished();
+  const std::string h = io::gainsHeader(spec, someK(), someL(), &peaks);
+  EXPECT_NE(h.find("#define OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED"), std::string::npos);
+  EXPECT_NE(h.find("#define OBSCTL_FIXED_AVAILABLE 1"), std::string::npos);
+  EXPECT_EQ(h, io::gainsHeader(fixedRobot(), someK(), someL(), &peaks)) << "deterministic";
+  const std::vector<int> x = fracs(h, "OBSCTL_FX_X_FRAC");
+  ASSERT_EQ(x.size(), 4u) << h;
+  for (int i = 0; i < 4; ++i) {
+    const double limit = std::ldexp(1.0, 31 - x[static_cast<std::size_t>(i)]);
+    // Holds the peak times the headroom, and is the finest format that does (up to the
+    // cap of 30 fractional bits).
+    EXPECT_GE(limit, io::kFixedHeadroom * peaks(i)) << i;
+    if (x[static_cast<std::size_t>(i)] < io::kFixedMaxFrac) {
+      EXPECT_LT(limit / 2, io::kFixedHeadroom * peaks(i)) << i;
+    }
+  }
+  EXPECT_EQ(x[3], 28) << "peak 3 with headroom 2 is 6, and needs a format of +-2^3";
+  EXPECT_EQ(fracs(h, "OBSCTL_FX_Y_FRAC").size(), 2u);
+  EXPECT_NE(h.find("obsctl_fx_hot_euler_observer"), std::string::npos);
+  // L's zero second column keeps sin(2 xhat2) out of the observer rows.
+  const std::string observer = h.substr(h.find("obsctl_fx_hot_euler_observer"));
+  EXPECT_EQ(observer.find("&e[1]"), std::string::npos) << observer;
+}
+
+TEST(FixedHeader, AFloatSpecHasNoFixedStepUnlessAskedFor) {
+  const Spec spec = parseSpec(test::robotSpecText(), "robot.toml");
+  EXPECT_EQ(spec.firmware.arithmetic, "float");
+  const std::string h = io::gainsHeader(spec, someK(), someL());
+  EXPECT_NE(h.find("#define OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FLOAT"), std::string::npos);
+  EXPECT_NE(h.find("#define OBSCTL_FIXED_AVAILABLE 0"), std::string::npos);
+  EXPECT_EQ(h.find("obsctl_fx_hot"), std::string::npos);
+  EXPECT_THROW(io::gainsHeader(fixedRobot(), someK(), someL()), std::logic_error) << "a fixed spec needs its peaks";
+}
+
+TEST(FixedHeader, RefusesWhatTheFixedStepCannotCompute) {
+  const Eigen::VectorXd peaks = Eigen::VectorXd::Constant(4, 0.5);
+  try {
+    io::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"x1*x3\""), someK(), someL(), peaks);
+    ADD_FAILURE() << "a product of states was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "firmware.arithmetic");
+    EXPECT_NE(e.reason().find("plant.f[4]"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(io::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"tanh(x3)\""), someK(), someL(), peaks),
+               InputError);
+  // A step so long that an increment can pass its state's whole format.
+  const std::string slow = test::robotSpecText() + "[firmware]\nrate_hz = 2\narithmetic = \"fixed\"\n";
+  EXPECT_THROW(io::fixedPointSection(parseSpec(slow, "slow.toml"), someK(), someL(), peaks), InputError);
+}
+
+TEST(FixedSpec, TheSettingIsCheckedWhereItIsRead) {
+  const std::string base = test::robotSpecText() + "[firmware]\n";
+  EXPECT_THROW(parseSpec(base + "arithmetic = \"double\"\n", "a.toml"), InputError);
+  try {
+    parseSpec(base + "integrator = \"rk4\"\narithmetic = \"fixed\"\n", "a.toml");
+    ADD_FAILURE() << "rk4 with the fixed step was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "firmware.arithmetic");
+  }
+  EXPECT_EQ(parseSpec(base + "arithmetic = \"fixed\"\n", "a.toml").firmware.arithmetic, "fixed");
+}
+
+}  // namespace
+}  // namespace obsctl
