@@ -219,13 +219,20 @@ static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
   return s;
 }
 
-/* x >> k, arithmetic, for a constant k. From 5 bits on, a byte move and a shift the other
+/* x >> k, arithmetic, for a constant k < 32. From 5 bits on, a byte move and a shift the other
    way (plus the low byte's bits) cost the AVR less than k one-bit shifts of four bytes:
    x >> k = (x >> 8) 2^(8 - k) + (x mod 2^8) >> k. The same value on every target. */
 static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
 {
 #if defined(__AVR__)
-  if (k >= 5 && k < 8) {
+  /* Whole bytes first (register moves); avr-gcc would loop k times. */
+  if (k >= 16) {
+    return obsctl_fx_shr(x >> 16, (uint8_t)(k - 16));
+  }
+  if (k >= 8) {
+    return obsctl_fx_shr(x >> 8, (uint8_t)(k - 8));
+  }
+  if (k >= 5) {
     return (int32_t)(((uint32_t)(x >> 8) << (8 - k)) | (uint32_t)((uint8_t)x >> k));
   }
 #endif

@@ -1,7 +1,8 @@
 /*
   step_cycles.c - the bare cost of obsctl_loop_step on the AVR, no interrupts: Timer1
   at prescaler 1 around each of 10,000 steps per scenario, printed on UART0 (simavr
-  echoes it). Also one table sin, one noise sine, a float multiply and add.
+  echoes it). Also one table sin, one noise sine, a float multiply and add, and with the
+  fixed-point step (firmware.arithmetic = "fixed") one fixed sine and one multiply-add.
   make -f Makefile.avr step-cycles
 */
 #include <avr/io.h>
@@ -48,6 +49,14 @@ int main(void) {
   volatile float a = 1.2345f, b = 2.345f;
   TCNT1 = 0; sink = a * b; t = TCNT1; printf("mul %u\n", t);
   TCNT1 = 0; sink = a + b; t = TCNT1; printf("add %u\n", t);
+#if OBSCTL_LOOP_FIXED
+  static volatile int32_t fv = 123456789, facc = -42;
+  printf("arithmetic fixed\n");
+  TCNT1 = 0; facc = obsctl_fx_sin_turns((uint32_t)fv); t = TCNT1; printf("fx_sin %u\n", t);
+  TCNT1 = 0; facc = obsctl_fx_mac(facc, (const int32_t *)&fv, 40000u); t = TCNT1; printf("fx_mac %u\n", t);
+#else
+  printf("arithmetic float\n");
+#endif
   while (!(UCSR0A & (1 << TXC0))) {}
   cli(); sleep_enable(); sleep_cpu();
 }

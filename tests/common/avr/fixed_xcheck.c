@@ -69,6 +69,7 @@ int main(void)
       /* Constant shift counts, as the generated code has them. */
       sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 5) ^ (uint32_t)obsctl_fx_shr(acc, 6));
       sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 7) ^ (uint32_t)obsctl_fx_shr(acc, 3));
+      sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 14) ^ (uint32_t)obsctl_fx_shr(acc, 21));
     }
     line("mul", smul);
     line("mulu", smulu);
