@@ -29,3 +29,10 @@ set_tests_properties(common_fixed_avr_xcheck PROPERTIES TIMEOUT 120)
 
 # The fixed-point sine table and its error bound; saturation.
 obsctl_test(common_fixed_test SOURCES fixed_test.cpp DEPS obsctl_common_fixed)
+
+# The whole fixed-point step, chip (simavr) against host, bit for bit, on a header that
+# obsctl synth generates for the robot at 5 kHz with firmware.arithmetic = "fixed".
+add_test(NAME common_fixed_step_avr_xcheck
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/avr_fixed_step_check.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/avr_fixed_step_xcheck $<TARGET_FILE:obsctl> ${CMAKE_C_COMPILER})
+set_tests_properties(common_fixed_step_avr_xcheck PROPERTIES TIMEOUT 300)

@@ -1,0 +1,38 @@
+#!/bin/sh
+# The whole fixed-point step on the chip and on the host, bit for bit: the robot spec at
+# 5 kHz with firmware.arithmetic = "fixed" through obsctl synth, then
+# tests/common/avr/fixed_step_xcheck.c and common/loop built with avr-gcc (run under
+# simavr) and with the host compiler against that header; the outputs must be identical.
+#
+# usage: avr_fixed_step_check.sh SOURCE_DIR WORK_DIR OBSCTL [HOST_CC]
+set -eu
+src=$1
+work=$2
+obsctl=$3
+host_cc=${4:-cc}
+mkdir -p "$work/gen"
+sed -e 's/^rate_hz *=.*/rate_hz = 5000\narithmetic = "fixed"/' "$src/specs/flexible_joint.toml" > "$work/fixed.toml"
+grep -q '^arithmetic = "fixed"' "$work/fixed.toml"
+"$obsctl" synth "$work/fixed.toml" -o "$work/gen" > "$work/synth.log"
+grep -q "OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED" "$work/gen/obsctl_gains.h"
+
+srcs="$src/tests/common/avr/fixed_step_xcheck.c $src/common/loop/*.c"
+incs="-I$work/gen -I$src/common -I$src/common/loop -I$src/tests/common/avr"
+avr-gcc -mmcu=atmega328p -O2 -std=c11 -Wall -Wextra -Werror $incs -o "$work/step.elf" $srcs
+"$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -ffp-contract=off $incs -o "$work/step_host" $srcs -lm
+
+"$work/step_host" > "$work/host.txt"
+simavr -m atmega328p -f 16000000 "$work/step.elf" 2> "$work/avr.raw" > /dev/null
+sed -e 's/\x1b\[[0-9;]*m//g' "$work/avr.raw" | sed -n '/^obsctl fixed step xcheck\.$/,/^end\.$/p' \
+  | sed -e 's/\.$//' > "$work/avr.txt"
+
+if [ "$(wc -l < "$work/host.txt")" -lt 50 ]; then
+  echo "host output too short" >&2
+  exit 1
+fi
+if diff -u "$work/host.txt" "$work/avr.txt"; then
+  echo "AVR and host fixed steps agree ($(wc -l < "$work/host.txt") lines)"
+else
+  echo "AVR and host fixed steps differ" >&2
+  exit 1
+fi
