@@ -246,7 +246,63 @@ static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
    tests/common/fixed_test.cpp measures it. */
 #define OBSCTL_FX_SIN_ERR 1.07e-4
 
-/* Pure, so the sine of an output the observer does not use is dropped with it. */
+#ifdef __AVR__
+#include <avr/pgmspace.h>
+#define OBSCTL_FX_ROM PROGMEM
+#else
+#define OBSCTL_FX_ROM
+#endif
+
+/* sin(2 pi k / 256) in Q15 for k = 0..256 (obsctl_fixed_sin.c). */
+extern const int16_t obsctl_fx_sin_q15[257] OBSCTL_FX_ROM;
+
+/* s_k 2^16 + (s_k+1 - s_k) frac, k the phase's top byte and frac the next two: exact
+   integer arithmetic, between s_k 2^16 and s_k+1 2^16, so no overflow. Inline: a call
+   and the libgcc 16 x 16 multiply would cost the AVR twice the work. */
+static inline int32_t obsctl_fx_sin_inline(uint32_t phase)
+{
+  const int16_t *p = &obsctl_fx_sin_q15[(uint8_t)(phase >> 24)];
+  const uint16_t frac = (uint16_t)(phase >> 8);
+#if defined(__AVR__) /* the table is in flash: no portable read of it here */
+  int32_t r;
+  int16_t s0, d;
+  uint8_t z;
+  __asm__("lpm  %A[s0], Z+\n\t"
+          "lpm  %B[s0], Z+\n\t"
+          "lpm  %A[d], Z+\n\t"
+          "lpm  %B[d], Z\n\t"
+          "sub  %A[d], %A[s0]\n\t"
+          "sbc  %B[d], %B[s0]\n\t"
+          "clr  %[z]\n\t"
+          "mul  %A[d], %A[f]\n\t" /* d0 f0 at 0 */
+          "mov  %A[r], r0\n\t"
+          "mov  %B[r], r1\n\t"
+          "mulsu %B[d], %B[f]\n\t" /* d1 f1 at 2, signed */
+          "mov  %C[r], r0\n\t"
+          "mov  %D[r], r1\n\t"
+          "mul  %A[d], %B[f]\n\t" /* d0 f1 at 1 */
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mulsu %B[d], %A[f]\n\t" /* d1 f0 at 1, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "add  %C[r], %A[s0]\n\t"
+          "adc  %D[r], %B[s0]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [s0] "=&r"(s0), [d] "=&a"(d), [z] "=&r"(z), "+z"(p)
+          : [f] "a"(frac)
+          : "r0");
+  return r;
+#else
+  return (int32_t)((uint32_t)(int32_t)p[0] << 16) + (int32_t)(p[1] - p[0]) * (int32_t)frac;
+#endif
+}
+
+/* The same, out of line (pure, so the sine of an output the observer does not use is
+   dropped with it). */
 #if defined(__GNUC__)
 __attribute__((pure))
 #endif

@@ -2,24 +2,16 @@
   obsctl_fixed_sin.c - sin in fixed point for the fast step (obsctl_fixed.h)
 
   obsctl_fx_sin_q15[k] = sin(2 pi k / 256) * 2^15 rounded, 32767 for the peak (1 does not
-  fit); tests/common/fixed_test.cpp recomputes every entry. The same table and linear
+  fit), for k = 0..256; tests/common/fixed_test.cpp recomputes every entry. The same table and linear
   interpolation as the float table of obsctl_sin_table.c, in integers: a firmware links
   one of the two (the float step's or this), never both.
 */
 #include "obsctl_fixed.h"
 
-#ifdef __AVR__
-#include <avr/pgmspace.h>
-#define OBSCTL_FX_ROM PROGMEM
-#define OBSCTL_FX_ROM_I16(p) ((int16_t)pgm_read_word(p))
-#else
-#define OBSCTL_FX_ROM
-#define OBSCTL_FX_ROM_I16(p) (*(p))
-#endif
 
 uint16_t obsctl_fx_saturations;
 
-const int16_t obsctl_fx_sin_q15[256] OBSCTL_FX_ROM = {
+const int16_t obsctl_fx_sin_q15[257] OBSCTL_FX_ROM = {
   0, 804, 1608, 2411, 3212, 4011, 4808, 5602, 6393, 7180, 7962, 8740,
   9512, 10279, 11039, 11793, 12540, 13279, 14010, 14733, 15447, 16151, 16846, 17531,
   18205, 18868, 19520, 20160, 20788, 21403, 22006, 22595, 23170, 23732, 24279, 24812,
@@ -42,14 +34,10 @@ const int16_t obsctl_fx_sin_q15[256] OBSCTL_FX_ROM = {
   -20788, -20160, -19520, -18868, -18205, -17531, -16846, -16151, -15447, -14733, -14010, -13279,
   -12540, -11793, -11039, -10279, -9512, -8740, -7962, -7180, -6393, -5602, -4808, -4011,
   -3212, -2411, -1608, -804,
+  0, /* entry 0 again: the interpolation reads entries k and k + 1 without a wrap */
 };
 
 int32_t obsctl_fx_sin_turns(uint32_t phase)
 {
-  const uint8_t k = (uint8_t)(phase >> 24);
-  const uint16_t frac = (uint16_t)(phase >> 8);
-  const int16_t s0 = OBSCTL_FX_ROM_I16(&obsctl_fx_sin_q15[k]);
-  const int16_t s1 = OBSCTL_FX_ROM_I16(&obsctl_fx_sin_q15[(uint8_t)(k + 1u)]);
-  /* Between s0 and s1, so within +-32767 * 2^16: no overflow. */
-  return (int32_t)((uint32_t)(int32_t)s0 << 16) + (int32_t)(s1 - s0) * (int32_t)frac;
+  return obsctl_fx_sin_inline(phase);
 }

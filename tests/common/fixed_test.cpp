@@ -10,13 +10,12 @@
 
 extern "C" {
 #include "loop/obsctl_fixed.h"
-extern const int16_t obsctl_fx_sin_q15[256];
 }
 
 namespace {
 
 TEST(FixedSine, TableIsTheRoundedSineClippedAtTheTop) {
-  for (int k = 0; k < 256; ++k) {
+  for (int k = 0; k <= 256; ++k) {
     const long want = std::min(32767L, std::lround(std::ldexp(std::sin(2.0 * M_PI * k / 256.0), 15)));
     EXPECT_EQ(obsctl_fx_sin_q15[k], want) << k;
   }

@@ -143,7 +143,7 @@ std::string sinPhase(const Signal& v, double frequency, bool cosine) {
   std::string phase = frac <= 32 ? "((uint32_t)" + product + " << " + std::to_string(32 - frac) + ")"
                                  : "(uint32_t)(" + product + " >> " + std::to_string(frac - 32) + ")";
   if (cosine) phase += " + 0x40000000UL";
-  return "obsctl_fx_sin_turns(" + phase + ")";
+  return "obsctl_fx_sin_inline(" + phase + ")";
 }
 
 // Terms of a plant expression over (v, u), each times scale.

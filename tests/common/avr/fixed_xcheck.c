@@ -65,6 +65,7 @@ int main(void)
       smac = fold(smac, (uint32_t)obsctl_fx_mac(acc, &v, c));
       smsc = fold(smsc, (uint32_t)obsctl_fx_msc(acc, &v, c));
       ssin = fold(ssin, (uint32_t)obsctl_fx_sin_turns((uint32_t)v));
+      ssin = fold(ssin, (uint32_t)obsctl_fx_sin_inline((uint32_t)acc));
       ssat = fold(ssat, (uint32_t)obsctl_fx_add_sat(v, acc));
       /* Constant shift counts, as the generated code has them. */
       sshr = fold(sshr, (uint32_t)obsctl_fx_shr(v, 5) ^ (uint32_t)obsctl_fx_shr(acc, 6));
@@ -86,6 +87,8 @@ int main(void)
   line("sat max", (uint32_t)obsctl_fx_add_sat(INT32_MAX, 1));
   line("sat min", (uint32_t)obsctl_fx_add_sat(INT32_MIN, -1));
   line("sin quarter", (uint32_t)obsctl_fx_sin_turns(0x40000000UL));
+  line("sin last cell", (uint32_t)obsctl_fx_sin_inline(0xFFFFFFFFUL));
+  line("sin peak", (uint32_t)obsctl_fx_sin_inline(0x3FFFFF00UL));
   out_str("end\n");
   out_done();
   return 0;
