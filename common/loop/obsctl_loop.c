@@ -44,25 +44,37 @@ const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop)
   return &loop->rec[loop->cur];
 }
 
-obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
+obsctl_loop_value_t obsctl_loop_field(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
 {
-#if OBSCTL_LOOP_FIXED
-  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
-  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
-  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
-  switch (kind) {
-    case OBSCTL_SIGNAL_X: return ldexpf((float)r->x[index], -(int)x_frac[index]);
-    case OBSCTL_SIGNAL_XHAT: return ldexpf((float)r->xhat[index], -(int)x_frac[index]);
-    case OBSCTL_SIGNAL_U: return ldexpf((float)r->u[index], -(int)u_frac[index]);
-    default: return ldexpf((float)r->y[index], -(int)y_frac[index]);
-  }
-#else
   switch (kind) {
     case OBSCTL_SIGNAL_X: return r->x[index];
     case OBSCTL_SIGNAL_XHAT: return r->xhat[index];
     case OBSCTL_SIGNAL_U: return r->u[index];
     default: return r->y[index];
   }
+}
+
+#if OBSCTL_LOOP_FIXED
+uint8_t obsctl_loop_frac(uint8_t kind, uint8_t index)
+{
+  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
+  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
+  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
+  switch (kind) {
+    case OBSCTL_SIGNAL_X:
+    case OBSCTL_SIGNAL_XHAT: return x_frac[index];
+    case OBSCTL_SIGNAL_U: return u_frac[index];
+    default: return y_frac[index];
+  }
+}
+#endif
+
+obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
+{
+#if OBSCTL_LOOP_FIXED
+  return ldexpf((float)obsctl_loop_field(r, kind, index), -(int)obsctl_loop_frac(kind, index));
+#else
+  return obsctl_loop_field(r, kind, index);
 #endif
 }
 

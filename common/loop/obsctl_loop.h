@@ -76,6 +76,14 @@ const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop);
    float). */
 obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index);
 
+/* The same signal as the step keeps it (raw, in the fixed-point step). */
+obsctl_loop_value_t obsctl_loop_field(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index);
+
+#if OBSCTL_LOOP_FIXED
+/* Fractional bits of that signal's format: value = raw 2^-frac. */
+uint8_t obsctl_loop_frac(uint8_t kind, uint8_t index);
+#endif
+
 #ifdef __cplusplus
 }
 #endif

@@ -28,6 +28,8 @@
 #define obsctl_loop_step           OBSCTL_LOOP_NAME(obsctl_loop_step)
 #define obsctl_loop_state          OBSCTL_LOOP_NAME(obsctl_loop_state)
 #define obsctl_loop_value          OBSCTL_LOOP_NAME(obsctl_loop_value)
+#define obsctl_loop_field          OBSCTL_LOOP_NAME(obsctl_loop_field)
+#define obsctl_loop_frac           OBSCTL_LOOP_NAME(obsctl_loop_frac)
 #define obsctl_noise_t             OBSCTL_LOOP_NAME(obsctl_noise_t)
 #define obsctl_noise_params_t      OBSCTL_LOOP_NAME(obsctl_noise_params_t)
 #define obsctl_noise_start         OBSCTL_LOOP_NAME(obsctl_noise_start)

@@ -23,16 +23,4 @@ avr-gcc -mmcu=atmega328p -Os -std=c11 -Wall -Wextra -Werror -I"$src/common" \
 "$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -I"$src/common" \
   -o "$work/xcheck_host" "$src/tests/common/avr/xcheck.c" "$proto"/*.c
 
-"$work/xcheck_host" > "$work/host.txt"
-# simavr echoes UART lines to stderr, coloured and ending in '.'; it exits when
-# the program sleeps with interrupts off.
-simavr -m atmega328p -f 16000000 "$work/xcheck.elf" 2> "$work/avr.raw" > /dev/null
-sed -e 's/\x1b\[[0-9;]*m//g' "$work/avr.raw" | sed -n '/^obsctl xcheck\.$/,/^end\.$/p' \
-  | sed -e 's/\.$//' > "$work/avr.txt"
-
-if diff -u "$work/host.txt" "$work/avr.txt"; then
-  echo "AVR and host agree ($(wc -l < "$work/host.txt") lines)"
-else
-  echo "AVR and host differ" >&2
-  exit 1
-fi
+sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/xcheck.elf" "$work/xcheck_host" "obsctl xcheck" 1

@@ -18,18 +18,4 @@ avr-gcc -mmcu=atmega328p -O2 -std=c11 -Wall -Wextra -Wpedantic -Werror -I"$src/c
 "$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -I"$src/common" -I"$src/tests/common/avr" \
   -o "$work/fixed_xcheck_host" $srcs
 
-"$work/fixed_xcheck_host" > "$work/host.txt"
-simavr -m atmega328p -f 16000000 "$work/fixed_xcheck.elf" 2> "$work/avr.raw" > /dev/null
-sed -e 's/\x1b\[[0-9;]*m//g' "$work/avr.raw" | sed -n '/^obsctl fixed xcheck\.$/,/^end\.$/p' \
-  | sed -e 's/\.$//' > "$work/avr.txt"
-
-if [ "$(wc -l < "$work/host.txt")" -lt 100 ]; then
-  echo "host output too short" >&2
-  exit 1
-fi
-if diff -u "$work/host.txt" "$work/avr.txt"; then
-  echo "AVR and host agree ($(wc -l < "$work/host.txt") lines)"
-else
-  echo "AVR and host differ" >&2
-  exit 1
-fi
+sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/fixed_xcheck.elf" "$work/fixed_xcheck_host" "obsctl fixed xcheck" 100

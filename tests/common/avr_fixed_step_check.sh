@@ -21,18 +21,4 @@ incs="-I$work/gen -I$src/common -I$src/common/loop -I$src/tests/common/avr"
 avr-gcc -mmcu=atmega328p -O2 -std=c11 -Wall -Wextra -Werror $incs -o "$work/step.elf" $srcs
 "$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -ffp-contract=off $incs -o "$work/step_host" $srcs -lm
 
-"$work/step_host" > "$work/host.txt"
-simavr -m atmega328p -f 16000000 "$work/step.elf" 2> "$work/avr.raw" > /dev/null
-sed -e 's/\x1b\[[0-9;]*m//g' "$work/avr.raw" | sed -n '/^obsctl fixed step xcheck\.$/,/^end\.$/p' \
-  | sed -e 's/\.$//' > "$work/avr.txt"
-
-if [ "$(wc -l < "$work/host.txt")" -lt 50 ]; then
-  echo "host output too short" >&2
-  exit 1
-fi
-if diff -u "$work/host.txt" "$work/avr.txt"; then
-  echo "AVR and host fixed steps agree ($(wc -l < "$work/host.txt") lines)"
-else
-  echo "AVR and host fixed steps differ" >&2
-  exit 1
-fi
+sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/step.elf" "$work/step_host" "obsctl fixed step xcheck" 50

@@ -42,17 +42,9 @@ OBSCTL_REF_EXPORT uint32_t obsctl_ref_saturations(void)
 static double value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t i)
 {
 #if OBSCTL_LOOP_FIXED
-  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
-  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
-  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
-  switch (kind) {
-    case OBSCTL_SIGNAL_X: return ldexp((double)r->x[i], -(int)x_frac[i]);
-    case OBSCTL_SIGNAL_XHAT: return ldexp((double)r->xhat[i], -(int)x_frac[i]);
-    case OBSCTL_SIGNAL_U: return ldexp((double)r->u[i], -(int)u_frac[i]);
-    default: return ldexp((double)r->y[i], -(int)y_frac[i]);
-  }
+  return ldexp((double)obsctl_loop_field(r, kind, i), -(int)obsctl_loop_frac(kind, i));
 #else
-  return (double)obsctl_loop_value(r, kind, i);
+  return (double)obsctl_loop_field(r, kind, i);
 #endif
 }
 
