@@ -45,7 +45,10 @@ FirmwareStage runFirmwareStage(const FirmwareStageOptions& o, std::ostream& out)
   const Spec spec = loadSpec(o.specPath);
   const io::Gains gains = io::readGains(gainsPath, spec.n(), spec.m(), spec.p());
   const reference::DiscreteReference refDouble(spec, gains.K, gains.L, reference::Precision::Double);
-  const reference::DiscreteReference refFloat(spec, gains.K, gains.L, reference::Precision::Float);
+  // The host build of the firmware's own step, which the chip must match bit for bit.
+  const reference::DiscreteReference refFloat(
+      spec, gains.K, gains.L,
+      spec.firmware.arithmetic == "fixed" ? reference::Precision::Fixed : reference::Precision::Float);
 
   ScenarioOptions so;
   so.elf = o.elf;
