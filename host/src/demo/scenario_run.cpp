@@ -51,7 +51,12 @@ ScenarioResult runScenario(const Spec& spec, int scenario, const ScenarioOptions
   const auto steps = static_cast<std::uint32_t>(stepsD);
   const auto decimation = static_cast<std::uint32_t>(spec.firmware.decimation);
   const trajectory::Trajectory dbl = refDouble.run(scenario, steps, decimation);
-  const trajectory::Trajectory flt = refFloat.run(scenario, steps, decimation);
+  trajectory::Trajectory flt = refFloat.run(scenario, steps, decimation);
+  // The chip sends floats: a fixed-point step's exact values (raw * 2^-frac, in double)
+  // rounded once to float, as the chip rounds them (a float step's already are floats).
+  for (trajectory::Sample& smp : flt.samples)
+    for (std::vector<double>* v : {&smp.x, &smp.xhat, &smp.u, &smp.y})
+      for (double& d : *v) d = static_cast<float>(d);
   trajectory::writeCsv(dir + "/reference.csv", dbl);
   trajectory::writeCsv(dir + "/reference_float.csv", flt);
 

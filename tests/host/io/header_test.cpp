@@ -27,10 +27,18 @@ TEST(FloatLiteral, RoundTripsInFloatAndIsValidC) {
   }
 }
 
+// The robot with the float step: these tests are about the float header (the shipped spec
+// selects the fixed-point step, whose header needs the state peaks: fixed_header_test).
+Spec floatRobotSpec() {
+  Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  spec.firmware.arithmetic = "float";
+  return spec;
+}
+
 TEST(Header, IsDeterministicAndCarriesTheBanner) {
-  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  const Spec spec = floatRobotSpec();
   const std::string a = io::gainsHeader(spec, someK(), someL());
-  const std::string b = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  const std::string b = io::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(a, b);
   EXPECT_NE(a.find("do not edit"), std::string::npos);
   EXPECT_NE(a.find(spec.sha256), std::string::npos);
@@ -62,21 +70,21 @@ int compileWith(const std::string& compiler, const std::string& flags, const std
 }
 
 TEST(Header, CompilesWithHostGccInFloatAndDouble) {
-  const std::string h = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  const std::string h = io::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(compileWith("gcc", "", h), 0);
   EXPECT_EQ(compileWith("gcc", "-DOBSCTL_REAL_DOUBLE", h), 0);
 }
 
 TEST(Header, CompilesWithAvrGcc) {
   ASSERT_EQ(std::system("avr-gcc --version > /dev/null 2>&1"), 0) << "avr-gcc missing: run scripts/install-deps.sh";
-  const std::string h = io::gainsHeader(loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), someK(), someL());
+  const std::string h = io::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(compileWith("avr-gcc", "-mmcu=atmega328p -Os", h), 0);
 }
 
 // The firmware's hot path: dt folded in, zeros and sub-resolution entries left out,
 // the diagonal folded into 1 + dt a_ii; the noise scenarios; the PWM pins one by one.
 TEST(Header, SpellsOutTheHotPathWithDtFolded) {
-  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  const Spec spec = floatRobotSpec();
   Eigen::MatrixXd L = someL();
   L(0, 1) = 1e-13;  // like the solver's structural zeros: far below float resolution of L
   const std::string h = io::gainsHeader(spec, someK(), L);
@@ -98,7 +106,7 @@ TEST(Header, SpellsOutTheHotPathWithDtFolded) {
 }
 
 TEST(Header, CarriesTheNoiseScenariosAndPwmPins) {
-  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml");
+  const Spec spec = floatRobotSpec();
   const std::string h = io::gainsHeader(spec, someK(), someL());
   EXPECT_NE(h.find("#define OBSCTL_SCENARIO_COUNT 4"), std::string::npos);
   // 140 Hz at 1 kHz: 0.14 turn a step; the sweep from 0.55 turn, +3250 Hz over 10000 steps.
