@@ -31,6 +31,9 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
                  OBSCTL_FW_MAX2(OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES), \
                                 OBSCTL_PROTO_WIRE_BYTES(OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES)))
 
+/* A SAMPLE's signals: x, xhat, u, y. */
+#define OBSCTL_SAMPLE_SIGNALS (2u * OBSCTL_N + OBSCTL_M + OBSCTL_P)
+
 /* Frames in flight: a sample and a reply or two while the line drains. Power of 2. */
 #define OBSCTL_FW_TX_SLOTS 4u
 /* Command bytes received but not decoded yet; commands are <= 10 wire bytes, so this
@@ -41,14 +44,54 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    so on a board this leaves 10 % spare). */
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
-/* Worst cost of each background job, measured under simavr (docs/benchmarks.md) with
-   some room for interrupts: a job starts only if it ends, plus the bookkeeping after
-   it, before the next tick. The SAMPLE encode takes ~2,900 cycles; the longest command
-   (PING: a 45-byte reply) less. */
-#define OBSCTL_FW_SAMPLE_JOB_CYCLES 3100UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 3000UL
-#define OBSCTL_FW_PWM_JOB_CYCLES 800UL
-#define OBSCTL_FW_TAIL_CYCLES 300UL
+/* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
+   (each figure includes one Timer1 read of the profiling, ~100 cycles, so they are
+   upper bounds): a job starts only if it ends, plus the bookkeeping after it, before
+   the next tick. SAMPLE_COPY: the record copied at its tick (524 measured); CMD: a
+   command parsed and applied, its reply described (824); PACK: one frame packed, the
+   longest a SAMPLE (1,021 with a UART poll); STUFF: CRC and COBS of STUFF_BYTES bytes
+   and a UART poll (823); PWM: one channel (820); RATE: the division of max_rate_hz
+   (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
+   1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
+#define OBSCTL_FW_SAMPLE_PACK_CYCLES 650UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 1300UL
+#define OBSCTL_FW_PACK_JOB_CYCLES 1250UL
+/* Signals converted to float per slice (a slice within PACK_JOB_CYCLES). */
+#define OBSCTL_FW_CONVERT_SIGNALS 2u
+#define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
+#define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
+/* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
+   COBS, plus a UART poll and the loop per 4-byte chunk: 4,334 cycles for a whole
+   63-byte frame in one slice). */
+#define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
+#define OBSCTL_FW_PWM_JOB_CYCLES 1100UL
+#define OBSCTL_FW_RATE_JOB_CYCLES 750UL
+#define OBSCTL_FW_TAIL_CYCLES 200UL
+
+/* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
+#ifndef OBSCTL_FW_PROFILE
+#define OBSCTL_FW_PROFILE 0
+#endif
+#define OBSCTL_FW_JOB_PACK 0
+#define OBSCTL_FW_JOB_CMD 1
+#define OBSCTL_FW_JOB_PWM 2
+#define OBSCTL_FW_JOB_STUFF 3
+#define OBSCTL_FW_JOB_RATE 4
+#define OBSCTL_FW_JOB_PACK_SLICE 5
+#define OBSCTL_FW_JOBS 6
+
+/* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
+   rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
+   this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
+   (step-cycles under simavr) plus STEP_ALLOWANCE exceeds the share: the allowance is
+   what the firmware measures above the bare step: the tick interrupt, the idle loop's
+   last byte of work before it sees the tick (~150), and the RX interrupt (~46 cycles a
+   byte) of a command arriving meanwhile (10 bytes at most): measured up to 412 above the
+   bare step (docs/benchmarks.md). Makefile.avr reads these lines with sed: keep each
+   "#define NAME value". */
+#define OBSCTL_FW_STEP_ALLOWANCE_CYCLES 600UL
+#define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
+#define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 
 /* Start the loop at power-up instead of waiting for START (for a board with no host). */
 #ifndef OBSCTL_FW_AUTOSTART

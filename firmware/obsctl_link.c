@@ -7,21 +7,77 @@
 #include "obsctl_fw_config.h"
 #include "obsctl_uart.h"
 
+/* A frame produced and not yet packed: what it will say. */
+typedef struct {
+  uint8_t queued;
+  uint8_t type;
+  uint16_t seq;
+  /* A sample: the record of its step, copied (the next step overwrites the loop's),
+     then its signals as the wire's floats, a few per slice (a fixed-point record's
+     int32 to float is ~200 cycles a signal). */
+  obsctl_loop_record_t rec;
+  float values[OBSCTL_SAMPLE_SIGNALS];
+  uint8_t converted;
+  uint32_t cycles;
+  uint16_t overruns;
+  uint16_t drops;
+  /* A reply. */
+  uint16_t cmd_seq;
+  uint8_t cmd_type;
+  uint8_t reason;
+} frame_t;
+
 static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
+
+/* Signal i of a sample in wire order (x, xhat, u, y), as a float. */
+static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+{
+  if (i < OBSCTL_N) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_X, i);
+  }
+  i = (uint8_t)(i - OBSCTL_N);
+  if (i < OBSCTL_N) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_XHAT, i);
+  }
+  i = (uint8_t)(i - OBSCTL_N);
+  if (i < OBSCTL_M) {
+    return obsctl_loop_value(r, OBSCTL_SIGNAL_U, i);
+  }
+  return obsctl_loop_value(r, OBSCTL_SIGNAL_Y, (uint8_t)(i - OBSCTL_M));
+}
+
+/* Two samples, so that the one produced while the previous is still on its way (a
+   reply ahead of it, a RESET right after a sample) is not dropped; one reply. */
+static frame_t samples[2];
+static uint8_t sample_next;
+static frame_t reply_frame;
+/* Produced frames, oldest first. */
+static frame_t *queue[3];
+static uint8_t queue_len;
+/* queue[0], once packed: packed straight into the TX slot it claimed (not committed
+   yet, so the UART does not see it), then stuffed there in place. */
+static uint8_t packed;
+static obsctl_proto_writer_t writer;
+static obsctl_proto_stuffer_t stuffer;
 
 static uint16_t next_seq(void)
 {
   return obsctl_app.tx_seq++;
 }
 
-/* Queues a frame encoded into its slot, or counts the drop when there was no slot. */
-static void send(uint8_t rc, uint8_t *slot, size_t len)
+static void enqueue(frame_t *f)
 {
-  if (slot == NULL) {
-    obsctl_app.drops++;
-  } else if (rc == OBSCTL_PROTO_OK) {
-    obsctl_uart_tx_commit((uint8_t)len);
-  }
+  f->queued = 1;
+  queue[queue_len++] = f;
+}
+
+static void dequeue(void)
+{
+  queue[0]->queued = 0;
+  queue[0] = queue[1];
+  queue[1] = queue[2];
+  queue_len--;
+  packed = 0;
 }
 
 void obsctl_link_drop(void)
@@ -32,96 +88,174 @@ void obsctl_link_drop(void)
 
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
 {
-  uint8_t *slot = obsctl_uart_tx_claim(1);
-  const uint16_t seq = next_seq();
-  size_t len = 0;
-  uint8_t rc = OBSCTL_PROTO_ERR_ARG;
-  if (slot != NULL) {
-    obsctl_proto_sample_t s;
-    s.step = r->step;
-    /* obsctl_real is float on the AVR: the record's arrays are the wire's f32. */
-    s.x = (float *)r->x;
-    s.xhat = (float *)r->xhat;
-    s.u = (float *)r->u;
-    s.y = (float *)r->y;
-    s.cycles = cycles;
-    s.overruns = (uint16_t)obsctl_app.overruns;
-    s.drops = (uint16_t)obsctl_app.drops;
-    rc = obsctl_proto_encode_sample(seq, &dims, &s, slot, OBSCTL_FW_SLOT_BYTES, &len);
+  frame_t *f = &samples[sample_next];
+  if (f->queued) {
+    return 0;
   }
-  send(rc, slot, len);
-  return slot != NULL;
+  f->rec = *r;
+  f->cycles = cycles;
+  f->overruns = (uint16_t)obsctl_app.overruns;
+  f->drops = (uint16_t)obsctl_app.drops;
+  f->converted = 0;
+  f->type = OBSCTL_PROTO_MSG_SAMPLE;
+  f->seq = next_seq();
+  enqueue(f);
+  sample_next ^= 1u;
+  return 1;
+}
+
+uint8_t obsctl_link_reply_free(void)
+{
+  return !reply_frame.queued;
+}
+
+/* A reply is only described here (the command job must stay short at 5 kHz); it is
+   packed when its turn comes, from the state of that moment, which is still between
+   the command and the reply's arrival. */
+static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reason)
+{
+  reply_frame.type = type;
+  reply_frame.seq = next_seq();
+  reply_frame.cmd_seq = cmd_seq;
+  reply_frame.cmd_type = cmd_type;
+  reply_frame.reason = reason;
+  enqueue(&reply_frame);
 }
 
 void obsctl_link_ack(uint8_t cmd_type, uint16_t cmd_seq)
 {
-  uint8_t *slot = obsctl_uart_tx_claim(0);
-  const uint16_t seq = next_seq();
-  const obsctl_proto_ack_t a = {cmd_type, cmd_seq};
-  size_t len = 0;
-  uint8_t rc = OBSCTL_PROTO_ERR_ARG;
-  if (slot != NULL) {
-    rc = obsctl_proto_encode_ack(seq, &a, slot, OBSCTL_FW_SLOT_BYTES, &len);
-  }
-  send(rc, slot, len);
+  reply(OBSCTL_PROTO_MSG_ACK, cmd_seq, cmd_type, 0);
 }
 
 void obsctl_link_nak(uint8_t cmd_type, uint16_t cmd_seq, uint8_t reason)
 {
-  uint8_t *slot = obsctl_uart_tx_claim(0);
-  const uint16_t seq = next_seq();
-  const obsctl_proto_nak_t n = {cmd_type, cmd_seq, reason};
-  size_t len = 0;
-  uint8_t rc = OBSCTL_PROTO_ERR_ARG;
-  if (slot != NULL) {
-    rc = obsctl_proto_encode_nak(seq, &n, slot, OBSCTL_FW_SLOT_BYTES, &len);
-  }
-  send(rc, slot, len);
+  reply(OBSCTL_PROTO_MSG_NAK, cmd_seq, cmd_type, reason);
 }
 
 void obsctl_link_ping_reply(uint16_t cmd_seq)
 {
-  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
-  uint8_t *slot = obsctl_uart_tx_claim(0);
-  const uint16_t seq = next_seq();
-  size_t len = 0;
-  uint8_t rc = OBSCTL_PROTO_ERR_ARG;
-  if (slot != NULL) {
-    obsctl_proto_ping_reply_t p;
-    uint8_t i;
-    p.cmd_seq = cmd_seq;
-    p.version = OBSCTL_PROTO_VERSION;
-    p.n = OBSCTL_N;
-    p.m = OBSCTL_M;
-    p.p = OBSCTL_P;
-    for (i = 0; i < OBSCTL_PROTO_SPEC_HASH_BYTES; i++) {
-      p.spec_hash[i] = hash[i];
-    }
-    rc = obsctl_proto_encode_ping_reply(seq, &p, slot, OBSCTL_FW_SLOT_BYTES, &len);
-  }
-  send(rc, slot, len);
+  reply(OBSCTL_PROTO_MSG_PING_REPLY, cmd_seq, 0, 0);
 }
 
 void obsctl_link_status_reply(uint16_t cmd_seq)
 {
-  uint8_t *slot = obsctl_uart_tx_claim(0);
-  const uint16_t seq = next_seq();
-  size_t len = 0;
-  uint8_t rc = OBSCTL_PROTO_ERR_ARG;
-  if (slot != NULL) {
-    obsctl_proto_status_reply_t s;
-    s.cmd_seq = cmd_seq;
-    s.flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
-    s.scenario = obsctl_app.loop.noise.scenario;
-    s.decimation = obsctl_app.decimation;
-    s.step = obsctl_loop_state(&obsctl_app.loop)->step;
-    s.overruns = obsctl_app.overruns;
-    s.drops = obsctl_app.drops;
-    s.crc_errors = obsctl_app.crc_errors;
-    s.rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
-    s.min_cycles = obsctl_app.min_cycles;
-    s.max_cycles = obsctl_app.max_cycles;
-    rc = obsctl_proto_encode_status_reply(seq, &s, slot, OBSCTL_FW_SLOT_BYTES, &len);
+  reply(OBSCTL_PROTO_MSG_STATUS_REPLY, cmd_seq, 0, 0);
+}
+
+static void pack(const frame_t *f, uint8_t *slot)
+{
+  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
+  obsctl_proto_writer_t *w = &writer;
+  obsctl_proto_writer_begin(w, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+  switch (f->type) {
+    case OBSCTL_PROTO_MSG_SAMPLE: {
+      obsctl_proto_sample_t s;
+      float *v = (float *)f->values;
+      s.step = f->rec.step;
+      s.x = v;
+      s.xhat = v + OBSCTL_N;
+      s.u = v + 2 * OBSCTL_N;
+      s.y = v + 2 * OBSCTL_N + OBSCTL_M;
+      s.cycles = f->cycles;
+      s.overruns = f->overruns;
+      s.drops = f->drops;
+      obsctl_proto_writer_sample(w, &dims, &s);
+      break;
+    }
+    case OBSCTL_PROTO_MSG_ACK:
+    case OBSCTL_PROTO_MSG_NAK:
+      obsctl_proto_writer_u8(w, f->cmd_type);
+      obsctl_proto_writer_u16(w, f->cmd_seq);
+      if (f->type == OBSCTL_PROTO_MSG_NAK) {
+        obsctl_proto_writer_u8(w, f->reason);
+      }
+      break;
+    case OBSCTL_PROTO_MSG_PING_REPLY:
+      obsctl_proto_writer_u16(w, f->cmd_seq);
+      obsctl_proto_writer_u8(w, OBSCTL_PROTO_VERSION);
+      obsctl_proto_writer_u8(w, OBSCTL_N);
+      obsctl_proto_writer_u8(w, OBSCTL_M);
+      obsctl_proto_writer_u8(w, OBSCTL_P);
+      obsctl_proto_writer_bytes(w, hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
+      break;
+    default: { /* STATUS_REPLY */
+      obsctl_proto_status_reply_t r;
+      r.cmd_seq = f->cmd_seq;
+      r.flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
+      r.scenario = obsctl_app.loop.noise.scenario;
+      r.decimation = obsctl_app.decimation;
+      r.step = obsctl_loop_state(&obsctl_app.loop)->step;
+      r.overruns = obsctl_app.overruns;
+      r.drops = obsctl_app.drops;
+      r.crc_errors = obsctl_app.crc_errors;
+      r.rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
+      r.min_cycles = obsctl_app.min_cycles;
+      r.max_cycles = obsctl_app.max_cycles;
+      /* As of the last refresh: at most a few ticks behind max_cycles (main.c). */
+      r.max_rate_hz = obsctl_app.max_rate_hz;
+      obsctl_proto_writer_status_reply(w, &r);
+      break;
+    }
   }
-  send(rc, slot, len);
+}
+
+uint8_t obsctl_link_pending(void)
+{
+  return queue_len != 0;
+}
+
+uint8_t obsctl_link_packed(void)
+{
+  return packed;
+}
+
+uint8_t obsctl_link_stuff(uint8_t bytes)
+{
+  size_t len = 0;
+  frame_t *f;
+  if (queue_len == 0) {
+    return 0;
+  }
+  f = queue[0];
+  if (f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS) {
+    uint8_t i = f->converted;
+    const uint8_t end = (uint8_t)(i + OBSCTL_FW_CONVERT_SIGNALS < OBSCTL_SAMPLE_SIGNALS ? i + OBSCTL_FW_CONVERT_SIGNALS
+                                                                                       : OBSCTL_SAMPLE_SIGNALS);
+    for (; i < end; i++) {
+      f->values[i] = sample_value(&f->rec, i);
+      obsctl_uart_tx_poll(); /* the line drains only when the main loop feeds it */
+    }
+    f->converted = end;
+    return 1;
+  }
+  if (!packed) {
+    uint8_t *slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
+    if (slot == NULL) {
+      if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
+        return 0; /* a reply waits for the line to free a slot */
+      }
+      obsctl_app.drops++; /* its seq is already used: the host sees the gap */
+      dequeue();
+      return 1;
+    }
+    pack(f, slot);
+    if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
+      dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
+      return 1;
+    }
+    packed = 1;
+    return 1;
+  }
+  /* In chunks, the UART fed between them, so that the line does not go idle. */
+  while (bytes != 0) {
+    const uint8_t chunk = bytes < OBSCTL_FW_STUFF_CHUNK_BYTES ? bytes : OBSCTL_FW_STUFF_CHUNK_BYTES;
+    bytes = (uint8_t)(bytes - chunk);
+    if (obsctl_proto_stuffer_run(&stuffer, chunk, &len)) {
+      obsctl_uart_tx_commit((uint8_t)len);
+      dequeue();
+      break;
+    }
+    obsctl_uart_tx_poll();
+  }
+  return 1;
 }

@@ -11,8 +11,14 @@ void obsctl_loop_init(obsctl_loop_t *loop)
 
 void obsctl_loop_reset(obsctl_loop_t *loop)
 {
-  static const obsctl_real x0[OBSCTL_N] = OBSCTL_X0_INIT;
-  static const obsctl_real xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
+#if OBSCTL_LOOP_FIXED
+  static const obsctl_loop_value_t x0[OBSCTL_N] = OBSCTL_FX_X0_INIT;
+  static const obsctl_loop_value_t xhat0[OBSCTL_N] = OBSCTL_FX_XHAT0_INIT;
+  obsctl_fx_saturations = 0;
+#else
+  static const obsctl_loop_value_t x0[OBSCTL_N] = OBSCTL_X0_INIT;
+  static const obsctl_loop_value_t xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
+#endif
   obsctl_loop_record_t *r = &loop->rec[0];
   uint8_t i;
   loop->cur = 0;
@@ -38,6 +44,42 @@ const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop)
   return &loop->rec[loop->cur];
 }
 
+obsctl_loop_value_t obsctl_loop_field(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
+{
+  switch (kind) {
+    case OBSCTL_SIGNAL_X: return r->x[index];
+    case OBSCTL_SIGNAL_XHAT: return r->xhat[index];
+    case OBSCTL_SIGNAL_U: return r->u[index];
+    default: return r->y[index];
+  }
+}
+
+#if OBSCTL_LOOP_FIXED
+uint8_t obsctl_loop_frac(uint8_t kind, uint8_t index)
+{
+  static const uint8_t x_frac[OBSCTL_N] = OBSCTL_FX_X_FRAC;
+  static const uint8_t u_frac[OBSCTL_M] = OBSCTL_FX_U_FRAC;
+  static const uint8_t y_frac[OBSCTL_P] = OBSCTL_FX_Y_FRAC;
+  switch (kind) {
+    case OBSCTL_SIGNAL_X:
+    case OBSCTL_SIGNAL_XHAT: return x_frac[index];
+    case OBSCTL_SIGNAL_U: return u_frac[index];
+    default: return y_frac[index];
+  }
+}
+#endif
+
+obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
+{
+#if OBSCTL_LOOP_FIXED
+  return ldexpf((float)obsctl_loop_field(r, kind, index), -(int)obsctl_loop_frac(kind, index));
+#else
+  return obsctl_loop_field(r, kind, index);
+#endif
+}
+
+/* The fixed-point step is obsctl_loop_fixed.c's. */
+#if !OBSCTL_LOOP_FIXED
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
   obsctl_loop_record_t *r = &loop->rec[loop->cur];
@@ -56,3 +98,4 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   loop->cur ^= 1u;
   return r;
 }
+#endif

@@ -1,13 +1,18 @@
 // The real firmware in simavr against the host reference built from the same spec and
 // gains (build/firmware/gen/gains.json, synthesised and certified by the firmware build):
 // 10 simulated seconds in each scenario at the default decimation.
-//  - host float: the same C, the same float arithmetic and table sin as avr-gcc, so every
-//    sampled value must be bit-identical (DESIGN.md section 4);
-//  - host double: within 1e-4 of each signal's peak (float rounding, amplified by the loop);
+//  - the host build of the same step: for the float step the same C, float arithmetic and
+//    table sin as avr-gcc (DESIGN.md section 4); for the fixed-point step (firmware.arithmetic
+//    = "fixed") the same integer arithmetic; either way every sampled value bit-identical;
+//  - host double: within 1e-4 of each signal's peak for the float step (float rounding,
+//    amplified by the loop), 1e-3 for the fixed-point step (issue 7's bound);
 //  - the PWM outputs through the paper's RC filter (3.9 kOhm, 33 uF): the voltage rebuilt
 //    exactly from the pin edges against the voltage predicted from the double reference,
 //    within 1% of full scale once 5 tau have passed;
-//  - no overrun, no dropped sample, no corrupt frame, no sequence gap.
+//  - no overrun, no dropped sample, no corrupt frame, no sequence gap;
+//  - the worst step of all 10 s, interrupts included (the firmware's own Timer1 count in
+//    STATUS), within 80 % of the tick at the spec's rate (issue 7: 2,560 of 3,200 cycles
+//    at 5 kHz), and the highest rate the firmware reports at least the one it runs at.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,6 +50,8 @@ struct FwRun {
   std::uint64_t startCycle = 0;  // cycle of step 0's tick (estimated from the frames)
   std::uint64_t cyclesPerStep = 0;
   std::map<std::string, std::vector<double>> rc;  // pin -> RC voltage at each sample's tick
+  obsctl_proto_status_reply_t status{};           // after STOP
+  bool haveStatus = false;
 };
 
 const char* kScenarioNames[] = {"clean", "sine140", "sine240", "sweep"};
@@ -82,7 +89,8 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     spec_ = std::make_unique<Spec>(loadSpec(OBSCTL_FIRMWARE_SPEC));
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
-    refFloat_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Float);
+    refFloat_ = std::make_unique<reference::DiscreteReference>(
+        *spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float);
     refDouble_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Double);
   }
   static void TearDownTestSuite() {
@@ -90,6 +98,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     refDouble_.reset();
     runs_.clear();
   }
+  static bool fixedStep() { return spec_->firmware.arithmetic == "fixed"; }
   static std::string gainsPath() { return (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "gains.json").string(); }
 
   void SetUp() override {
@@ -150,6 +159,25 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
       }
       return done;
     }, sim.cyclesFor(kSeconds + 1.0));
+    {
+      const auto reply = [&](std::uint8_t type, std::uint8_t replyType) {
+        const std::size_t from = sim.frames().size();
+        sim.sendCommand(type, {});
+        sim.runUntil([&] {
+          for (std::size_t i = from; i < sim.frames().size(); ++i)
+            if (sim.frames()[i].type == replyType) return true;
+          return false;
+        }, sim.cyclesFor(0.05));
+        for (std::size_t i = from; i < sim.frames().size(); ++i)
+          if (sim.frames()[i].type == replyType) return sim.frames()[i];
+        return sim::Frame{};
+      };
+      (void)reply(OBSCTL_PROTO_MSG_STOP, OBSCTL_PROTO_MSG_ACK);
+      const sim::Frame st = reply(OBSCTL_PROTO_MSG_STATUS, OBSCTL_PROTO_MSG_STATUS_REPLY);
+      const obsctl_proto_frame_t v = st.view();
+      run.haveStatus = st.type == OBSCTL_PROTO_MSG_STATUS_REPLY &&
+                       obsctl_proto_decode_status_reply(&v, &run.status) == OBSCTL_PROTO_OK;
+    }
     run.stats = sim.frameStats();
     run.cyclesPerStep = sim.frequency() / static_cast<std::uint64_t>(spec_->firmware.rateHz);
     // A sample leaves some time after its tick: the earliest one bounds the tick of step 0.
@@ -204,7 +232,23 @@ TEST_P(FirmwareReferenceTest, StreamIsCompleteWithNoOverrunOrCorruptFrame) {
   EXPECT_EQ(run.stats.seqGaps, 0u);
 }
 
-TEST_P(FirmwareReferenceTest, HostFloatIsBitIdentical) {
+TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick) {
+  const FwRun& run = firmwareRun(GetParam());
+  ASSERT_TRUE(run.haveStatus) << "no STATUS_REPLY after the run";
+  const std::uint64_t budget = run.cyclesPerStep * 8 / 10;
+  ASSERT_FALSE(run.samples.empty());
+  EXPECT_GT(run.status.step, run.samples.back().step) << "the whole run is in the figures";
+  EXPECT_EQ(run.status.overruns, 0u);
+  EXPECT_EQ(run.status.drops, 0u);
+  EXPECT_LE(run.status.max_cycles, budget) << "worst step + interrupts over 80 % of the " << run.cyclesPerStep
+                                           << "-cycle tick";
+  EXPECT_GE(run.status.max_rate_hz, static_cast<std::uint32_t>(spec_->firmware.rateHz));
+  std::printf("[ fw  ] %s: worst step + interrupts %u of %llu cycles (%.1f %% of the tick), highest rate %u Hz\n",
+              kScenarioNames[GetParam()], run.status.max_cycles, static_cast<unsigned long long>(run.cyclesPerStep),
+              100.0 * run.status.max_cycles / static_cast<double>(run.cyclesPerStep), run.status.max_rate_hz);
+}
+
+TEST_P(FirmwareReferenceTest, HostBuildOfTheSameStepIsBitIdentical) {
   const FwRun& run = firmwareRun(GetParam());
   const trajectory::Trajectory ref = refFloat_->run(GetParam(), steps(), decimation());
   ASSERT_EQ(ref.samples.size(), run.samples.size());
@@ -227,7 +271,8 @@ TEST_P(FirmwareReferenceTest, HostFloatIsBitIdentical) {
   EXPECT_EQ(mismatches, 0u) << "worst relative difference " << worstRel;
 }
 
-TEST_P(FirmwareReferenceTest, HostDoubleIsWithin1e4OfEachPeak) {
+TEST_P(FirmwareReferenceTest, HostDoubleIsWithinToleranceOfEachPeak) {
+  const double tolerance = fixedStep() ? 1e-3 : 1e-4;
   const FwRun& run = firmwareRun(GetParam());
   const trajectory::Trajectory ref = refDouble_->run(GetParam(), steps(), decimation());
   ASSERT_EQ(ref.samples.size(), run.samples.size());
@@ -246,7 +291,7 @@ TEST_P(FirmwareReferenceTest, HostDoubleIsWithin1e4OfEachPeak) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " %s %.2e", label[j].c_str(), peak[j] > 0 ? worst[j] / peak[j] : worst[j]);
     line += buf;
-    EXPECT_LE(worst[j], 1e-4 * peak[j]) << label[j] << ": max |chip - double| " << worst[j] << ", peak " << peak[j];
+    EXPECT_LE(worst[j], tolerance * peak[j]) << label[j] << ": max |chip - double| " << worst[j] << ", peak " << peak[j];
   }
   std::printf("[ fw  ] %s: max |chip - double| / peak:%s\n", kScenarioNames[GetParam()], line.c_str());
 }

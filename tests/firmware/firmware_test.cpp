@@ -319,6 +319,23 @@ TEST_F(FirmwareTest, StatusCountersFollowTheLoop) {
               static_cast<unsigned long long>(cyclesPerStep()));
 }
 
+// The highest rate the firmware reports is its measured worst step (interrupts
+// included) at 80 % of the tick, and the rate it runs at is one it sustains.
+TEST_F(FirmwareTest, StatusReportsTheHighestSustainableRate) {
+  obsctl_proto_status_reply_t s = status();
+  EXPECT_EQ(s.max_cycles, 0u);
+  EXPECT_EQ(s.max_rate_hz, 0u) << "no step yet";
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.3);
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  s = status();
+  ASSERT_GT(s.max_cycles, 0u);
+  EXPECT_EQ(s.max_rate_hz, sim_->frequency() * 8 / 10 / s.max_cycles);
+  EXPECT_GE(s.max_rate_hz, static_cast<std::uint32_t>(rate_)) << "running at a rate it cannot sustain";
+  std::printf("[ fw  ] worst step %u cycles: highest sustainable rate %u Hz (runs at %u Hz)\n", s.max_cycles,
+              s.max_rate_hz, static_cast<unsigned>(rate_));
+}
+
 TEST_F(FirmwareTest, SetDecimationChangesTheFrameRate) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   // Not below 5: how dense a stream the firmware can carry is its own business (drops are
@@ -373,8 +390,13 @@ TEST_F(FirmwareTest, ResetReturnsToTheInitialState) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   sim_->runSeconds(0.3);
   const std::size_t mark = sim_->frames().size();
+  const std::uint64_t resetSent = sim_->cycle();
   expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
-  EXPECT_LE(status().step, 5u);  // a few steps for the STATUS round trip
+  // The loop restarted after the RESET was sent and the STATUS was built before its reply
+  // left: no more steps than ticks in between.
+  const std::uint32_t stepAfterReset = status().step;
+  const std::uint64_t statusReplied = sim_->frames().back().cycle;
+  EXPECT_LE(stepAfterReset, (statusReplied - resetSent) / cyclesPerStep() + 1);
   sim_->runSeconds(0.01);
   // The first sample at or after step 0 of the new run (step 0 is sampled whatever the
   // decimation: samples are the steps k with k % decimation == 0).

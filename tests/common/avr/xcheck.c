@@ -9,58 +9,7 @@
 
 #include "protocol/obsctl_protocol.h"
 
-#ifdef __AVR__
-#include <avr/interrupt.h>
-#include <avr/io.h>
-#include <avr/sleep.h>
-
-static void out_init(void)
-{
-  UCSR0A = 0;
-  UCSR0C = (uint8_t)((1 << UCSZ01) | (1 << UCSZ00));
-  UBRR0H = 0;
-  UBRR0L = 0;
-  UCSR0B = (uint8_t)(1 << TXEN0);
-}
-
-static void out_char(char c)
-{
-  while (!(UCSR0A & (1 << UDRE0))) {
-  }
-  UDR0 = (uint8_t)c;
-}
-
-static void out_done(void)
-{
-  while (!(UCSR0A & (1 << TXC0))) {
-  }
-  cli();
-  sleep_enable();
-  sleep_cpu(); /* simavr exits on sleep with interrupts off */
-}
-#else
-#include <stdio.h>
-static void out_init(void) {}
-static void out_char(char c) { putchar(c); }
-static void out_done(void) { fflush(stdout); }
-#endif
-
-static void out_str(const char *s)
-{
-  while (*s) {
-    out_char(*s++);
-  }
-}
-
-static void out_hex8(uint8_t v)
-{
-  static const char digits[] = "0123456789abcdef";
-  out_char(digits[v >> 4]);
-  out_char(digits[v & 15u]);
-}
-
-static void out_hex16(uint16_t v) { out_hex8((uint8_t)(v >> 8)); out_hex8((uint8_t)v); }
-static void out_hex32(uint32_t v) { out_hex16((uint16_t)(v >> 16)); out_hex16((uint16_t)v); }
+#include "xcheck_out.h"
 
 /* Short lines: simavr re-breaks UART output lines longer than its buffer. */
 static void out_bytes(const char *label, const uint8_t *p, size_t n)
@@ -158,6 +107,19 @@ int main(void)
     b = obsctl_proto_encode_sample(0xbeef, &dims, &s, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" sample", len);
+    /* The same frame stuffed 5 bytes per call into another buffer, as the firmware does. */
+    {
+      static uint8_t packed[OBSCTL_PROTO_MAX_WIRE_BYTES];
+      obsctl_proto_writer_t w;
+      obsctl_proto_stuffer_t st;
+      obsctl_proto_writer_begin(&w, packed, sizeof packed, OBSCTL_PROTO_MSG_SAMPLE, 0xbeef);
+      obsctl_proto_writer_sample(&w, &dims, &s);
+      b = obsctl_proto_stuffer_begin(&st, &w, wire, sizeof wire);
+      while (!obsctl_proto_stuffer_run(&st, 5, &len)) {
+      }
+      out_hex8(b);
+      out_roundtrip(" sample_sliced", len);
+    }
   }
   {
     obsctl_proto_status_reply_t r;
@@ -172,6 +134,7 @@ int main(void)
     r.rx_errors = 0xffffffffUL;
     r.min_cycles = 10900;
     r.max_cycles = 16100;
+    r.max_rate_hz = 795u;
     b = obsctl_proto_encode_status_reply(0x00ff, &r, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" status", len);
