@@ -16,7 +16,7 @@ const sweep::SweepPoint* pointAt(const sweep::SweepResult& r, double value) {
 
 std::string letter(const sweep::MethodOutcome* o) { return o == nullptr ? "?" : sweep::verdictLetter(o->verdict); }
 
-bool certified(const sweep::MethodOutcome* o) { return o != nullptr && o->verdict == sweep::Verdict::Certified; }
+bool certified(const sweep::MethodOutcome* o) { return o != nullptr && sweep::isFeasible(o->verdict); }
 bool provenNone(const sweep::MethodOutcome* o) { return o != nullptr && sweep::isGenuine(o->verdict); }
 
 std::string norms(const sweep::MethodOutcome* o) {
@@ -56,7 +56,8 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
   s.title = "Table I: convergence against the Lipschitz constant";
   s.intro =
       "The paper's Table I, for the robot with the linear output y = [x1; x2] (`" + r.specPath +
-      "`), reproduced by `obsctl sweep` over gamma. C is an exactly proven certificate; D is proven that none exists "
+      "`), reproduced by `obsctl sweep` over gamma. C is an exactly proven certificate; C* is one proven exactly but with a "
+      "relative margin below the spec's verify_margin (valid for those exact gains, too thin to survive rounding them); D is proven that none exists "
       "(the solver's certificate of infeasibility, or an analytic necessary condition that fails); D? is no conclusion. "
       "The paper compares with the method of [13] (Yao, Jiao and Ma, an extended-state-observer backstepping design, "
       "not an LMI): obsctl does not implement it, so its letters are quoted and set beside the classical Lipschitz "

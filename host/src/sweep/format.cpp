@@ -52,7 +52,8 @@ void header(std::ostream& out, const SweepResult& r) {
 void printTable(std::ostream& out, const SweepResult& r) {
   if (r.points.empty()) return;
   header(out, r);
-  out << "C = exactly proven certificate; D = proven that none exists (solver certificate or analytic limit);\n"
+  out << "C = exactly proven certificate; C* = proven exactly with a margin below verify_margin (valid for these\n"
+         "exact gains, too thin to survive rounding them); D = proven that none exists (solver certificate or analytic limit);\n"
          "D? = no conclusion (numerical failure, or solved but not proven); - = not run; n/a = does not apply\n\n";
   out << std::left << std::setw(11) << r.parameter << std::setw(10) << "lipschitz" << std::setw(24) << "method"
       << std::setw(5) << "" << std::setw(11) << "margin" << std::setw(11) << "||K||" << std::setw(11) << "||L||"
@@ -103,7 +104,8 @@ std::string toMarkdown(const SweepResult& r) {
     for (const SweepPoint& p : r.points) s << verdictLetter(p.outcomes[k].verdict) << " | ";
     s << "\n";
   }
-  s << "\nC: exactly proven certificate. D: proven that none exists. D?: no conclusion.\n\n";
+  s << "\nC: exactly proven certificate. C*: proven exactly, margin below verify_margin (too thin to round the gains). "
+       "D: proven that none exists. D?: no conclusion.\n\n";
   s << "| " << r.parameter << " | method | verdict | margin | \\|\\|K\\|\\| | \\|\\|L\\|\\| | status | scaled | why |\n";
   s << "|---|---|---|---|---|---|---|---|---|\n";
   for (const SweepPoint& p : r.points)

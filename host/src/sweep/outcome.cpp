@@ -5,6 +5,7 @@ namespace obsctl::sweep {
 std::string verdictLetter(Verdict v) {
   switch (v) {
     case Verdict::Certified: return "C";
+    case Verdict::CertifiedThin: return "C*";
     case Verdict::Infeasible:
     case Verdict::BeyondLimit: return "D";
     case Verdict::NumericalFailure:
@@ -14,6 +15,8 @@ std::string verdictLetter(Verdict v) {
   }
   return "?";
 }
+
+bool isFeasible(Verdict v) { return v == Verdict::Certified || v == Verdict::CertifiedThin; }
 
 bool isGenuine(Verdict v) { return v == Verdict::Infeasible || v == Verdict::BeyondLimit; }
 

@@ -11,6 +11,9 @@ namespace obsctl::sweep {
 // says nothing about feasibility.
 enum class Verdict {
   Certified,        // C
+  CertifiedThin,    // C*: every block proven negative definite exactly, but with a relative margin below
+                    // the spec's verify_margin: a valid certificate for these exact gains, too thin to
+                    // survive rounding them (obsctl synth would not emit them)
   Infeasible,       // D: the solver returned a certificate that the LMI set is empty
   BeyondLimit,      // D: a necessary analytic condition fails
   NumericalFailure, // D?: numerical failure, iteration limit or crash
@@ -19,7 +22,8 @@ enum class Verdict {
   NotApplicable,    // n/a: the method does not apply to this plant
 };
 
-std::string verdictLetter(Verdict v);  // C, D, D?, -, n/a
+std::string verdictLetter(Verdict v);  // C, C*, D, D?, -, n/a
+bool isFeasible(Verdict v);            // C or C*: a certificate exists, proven exactly
 bool isGenuine(Verdict v);             // a D that proves no solution exists
 
 struct MethodOutcome {

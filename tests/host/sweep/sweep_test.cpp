@@ -59,14 +59,18 @@ TEST(Sweep, TableOnePattern) {
   const double controllerLimit = limitOver(spec.A.transpose(), spec.B.transpose());
   EXPECT_NEAR(r.points[0].limits.observer, observerLimit, 1e-9);
   EXPECT_NEAR(r.points[0].limits.controller, controllerLimit, 1e-9);
-  const std::set<std::pair<std::string, double>> knownGaps{
-      {"dmvt 1", 333300.0}, {"dmvt 2", 333300.0}, {"s-procedure observer", 333300.0}};
+  // Where obsctl falls short of DESIGN.md: at 333300 the DMVT certificates are proven exactly
+  // but thinner than verify_margin (C*), and CSDP's claim against the S-procedure observer
+  // fails the exact check (D?). A change in either is news.
+  const std::map<std::pair<std::string, double>, std::string> knownGaps{
+      {{"dmvt 1", 333300.0}, "C*"}, {{"dmvt 2", 333300.0}, "C*"}, {{"s-procedure observer", 333300.0}, "D?"}};
   for (const SweepPoint& p : r.points) {
     const auto cells = pattern(p);
     const auto expect = [&](const std::string& method, const std::string& letter) {
       const std::string at = method + " at gamma " + std::to_string(p.value);
-      if (knownGaps.count({method, p.value}) > 0)
-        EXPECT_EQ(cells.at(method), "D?") << at << ": DESIGN.md expects " << letter << "; a change here is news";
+      const auto gap = knownGaps.find({method, p.value});
+      if (gap != knownGaps.end())
+        EXPECT_EQ(cells.at(method), gap->second) << at << ": DESIGN.md expects " << letter << "; a change here is news";
       else
         EXPECT_EQ(cells.at(method), letter) << at;
     };
@@ -89,6 +93,10 @@ TEST(Sweep, EveryDIsJustifiedAndEveryCIsProven) {
       }
       if (o.verdict == Verdict::Certified) {
         EXPECT_GT(o.margin, 0.0) << where;
+      }
+      if (o.verdict == Verdict::CertifiedThin) {
+        EXPECT_GT(o.margin, 0.0) << where;
+        EXPECT_LT(o.margin, 1e-9) << where << " (table1.toml's verify_margin)";
       }
       // A CSDP claim of infeasibility counts only with its certificate proven exactly.
       if (o.verdict == Verdict::Infeasible) {
