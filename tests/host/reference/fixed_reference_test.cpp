@@ -27,7 +27,9 @@ std::string generatedSpecText() {
 
 // The build's spec at rate_hz with the fixed-point step selected.
 Spec fixedSpecAt(double rateHz) {
-  std::string text = std::regex_replace(generatedSpecText(), std::regex("\\nrate_hz *= *[0-9.]+"),
+  // The shipped spec may already select it: drop its line, then set both.
+  const std::string spec = std::regex_replace(generatedSpecText(), std::regex("\\narithmetic *= *\"[a-z]+\""), "");
+  std::string text = std::regex_replace(spec, std::regex("\\nrate_hz *= *[0-9.]+"),
                                         "\nrate_hz = " + std::to_string(static_cast<long>(rateHz)) + "\narithmetic = \"fixed\"");
   return parseSpec(text, "fixed.toml");
 }
