@@ -39,7 +39,8 @@ endforeach()
 target_compile_definitions(obsctl_loop_double PRIVATE OBSCTL_REAL_DOUBLE)
 # The float step, whatever the spec's firmware.arithmetic: the fixed-point step is built at
 # run time by the reference (reference::Precision::Fixed), with formats sized for the spec.
-target_compile_definitions(obsctl_loop_float PRIVATE OBSCTL_ARITHMETIC=OBSCTL_ARITHMETIC_FLOAT)
+# PUBLIC, so that its users see the same step whatever the spec says.
+target_compile_definitions(obsctl_loop_float PUBLIC OBSCTL_ARITHMETIC=OBSCTL_ARITHMETIC_FLOAT)
 
 # The fixed-point primitives (multiply, saturating add, sine) on their own, for their tests.
 add_library(obsctl_common_fixed STATIC loop/obsctl_fixed_sin.c)

@@ -33,6 +33,12 @@ extern "C" {
    FIXED, FIXED_POINT.md) an int32 whose format is the header's OBSCTL_FX_*_FRAC. Code that
    reads a record without knowing which reads it through obsctl_loop_value(). */
 #if OBSCTL_LOOP_FIXED
+/* The firmware (built with a board header) read records as floats before the fixed step
+   existed; a firmware that reads them through obsctl_loop_value() says so with
+   OBSCTL_FW_RECORDS_VIA_VALUE, and any other would send and map raw integers. */
+#if defined(OBSCTL_BOARD_HEADER) && !defined(OBSCTL_FW_RECORDS_VIA_VALUE)
+#error "the header selects the fixed-point step but this firmware reads loop records as floats: read them through obsctl_loop_value() and define OBSCTL_FW_RECORDS_VIA_VALUE (common/loop/FIXED_POINT.md), or set [firmware] arithmetic = \"float\""
+#endif
 typedef obsctl_fx_t obsctl_loop_value_t;
 #else
 typedef obsctl_real obsctl_loop_value_t;
