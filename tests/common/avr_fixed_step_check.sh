@@ -11,7 +11,7 @@ work=$2
 obsctl=$3
 host_cc=${4:-cc}
 mkdir -p "$work/gen"
-sed -e 's/^rate_hz *=.*/rate_hz = 5000\narithmetic = "fixed"/' "$src/specs/flexible_joint.toml" > "$work/fixed.toml"
+sed -e '/^arithmetic *=/d' -e 's/^rate_hz *=.*/rate_hz = 5000\narithmetic = "fixed"/' "$src/specs/flexible_joint.toml" > "$work/fixed.toml"
 grep -q '^arithmetic = "fixed"' "$work/fixed.toml"
 "$obsctl" synth "$work/fixed.toml" -o "$work/gen" > "$work/synth.log"
 grep -q "OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED" "$work/gen/obsctl_gains.h"

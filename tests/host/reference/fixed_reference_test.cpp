@@ -27,7 +27,9 @@ std::string generatedSpecText() {
 
 // The build's spec at rate_hz with the fixed-point step selected.
 Spec fixedSpecAt(double rateHz) {
-  std::string text = std::regex_replace(generatedSpecText(), std::regex("\\nrate_hz *= *[0-9.]+"),
+  // Any arithmetic line of the spec goes, so the one added here is the only one.
+  const std::string without = std::regex_replace(generatedSpecText(), std::regex("\\narithmetic *= *\"[a-z]*\""), "");
+  std::string text = std::regex_replace(without, std::regex("\\nrate_hz *= *[0-9.]+"),
                                         "\nrate_hz = " + std::to_string(static_cast<long>(rateHz)) + "\narithmetic = \"fixed\"");
   return parseSpec(text, "fixed.toml");
 }
