@@ -169,6 +169,45 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
   OBSCTL_FX_MAC_ASM("sub", "sbc", "adc");
   return acc;
 }
+
+/* acc +- floor(v / 2^16) c: the same scale as obsctl_fx_mac (v c / 2^16), from v's top two
+   bytes only, four MULs instead of six and one load less. It drops v's low 16 bits: the
+   error is below c units of the result's last place (c / 2^8 times obsctl_fx_mac's), so
+   the generator takes it only for a product whose error budget allows it
+   (FIXED_POINT.md, "Narrow products"). The 32-bit product is exact, so nothing is dropped
+   below it: a2 b0 at 0, a2 b1 and a3 b0 at 1, a3 b1 at 2 (a3 signed). */
+#define OBSCTL_FX_MAC16_ASM(op, opc, sx)                                                  \
+  __asm__("clr  %[z]\n\t"                                                                 \
+          "ldd  %[lo], %a[p]+2\n\t"                                                       \
+          "ldd  %[hi], %a[p]+3\n\t"                                                       \
+          "mul  %[lo], %A[c]\n\t" /* a2 b0 at 0 */                                        \
+          op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
+          opc " %D[acc], %[z]\n\t"                                                        \
+          "mul  %[lo], %B[c]\n\t" /* a2 b1 at 1 */                                        \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %A[c]\n\t" /* a3 b0 at 1, signed: C = its sign */                 \
+          sx "  %D[acc], %[z]\n\t"                                                        \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %B[c]\n\t" /* a3 b1 at 2, signed: its sign is above byte 3 */     \
+          op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
+          "clr  r1"                                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
+          : [p] "b"(v), [c] "a"(c)                                                       \
+          : "r0")
+
+static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint8_t lo, hi, z;
+  OBSCTL_FX_MAC16_ASM("add", "adc", "sbc");
+  return acc;
+}
+
+static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint8_t lo, hi, z;
+  OBSCTL_FX_MAC16_ASM("sub", "sbc", "adc");
+  return acc;
+}
 #else
 static inline int32_t obsctl_fx_mul(int32_t v, int16_t c) { return obsctl_fx_mul_portable(v, c); }
 static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
@@ -180,6 +219,14 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
   return (int32_t)((uint32_t)acc - (uint32_t)obsctl_fx_mulu_portable(*v, c));
 }
 static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c) { return obsctl_fx_mulu_portable(v, c); }
+static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc + (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+}
+static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc - (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+}
 #endif
 
 /* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */

@@ -58,6 +58,12 @@ TEST(FixedMultiply, IsTheFloorOfTheTruncatedProduct) {
   const std::int32_t v = -1000000;
   EXPECT_EQ(obsctl_fx_mac(7, &v, 65535u), 7 + obsctl_fx_mulu(v, 65535u));
   EXPECT_EQ(obsctl_fx_msc(7, &v, 65535u), 7 - obsctl_fx_mulu(v, 65535u));
+  // The narrow product: floor(v / 2^16) c exactly, at the extremes of both operands.
+  for (const std::int32_t w : {v, std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max(), -1, 65535}) {
+    const long long want = static_cast<long long>(std::floor(static_cast<long double>(w) / 65536.0L)) * 65535LL;
+    EXPECT_EQ(obsctl_fx_mac16(7, &w, 65535u), static_cast<std::int32_t>(7 + want)) << w;
+    EXPECT_EQ(obsctl_fx_msc16(7, &w, 65535u), static_cast<std::int32_t>(7 - want)) << w;
+  }
 }
 
 TEST(FixedSaturation, ClampsAndCountsInsteadOfWrapping) {

@@ -20,6 +20,10 @@ constexpr int kMulShift = 16;
 constexpr long kCoefficientMax = 65535;
 // |obsctl_fx_mulu(v, c) - v c / 2^16| < c 255 / 2^16 + 1 <= 256 units of the last place.
 constexpr double kMulErrorUlp = 256.0;
+// A product reads only the top 16 bits of a state (obsctl_fx_mac16) when half their
+// resolution is at most this fraction of the state's peak (FIXED_POINT.md, "Narrow
+// products"): 2^-13, an eighth of the 1e-3 accuracy asked of every signal.
+constexpr double kNarrowResolution = 1.0 / 8192.0;
 // obsctl_fx_mul (signed c, the sine argument and the noise) takes 15 bits.
 constexpr long kSignedCoefficientMax = 32767;
 
@@ -30,6 +34,9 @@ struct Signal {
   int frac = 0;
   double bound = 0.0;
   bool inMemory = false;  // code names an array element: products read it through a pointer
+  // Products may read only its top 16 bits (obsctl_fx_mac16): its format's resolution at
+  // 16 bits is fine enough against its peak (kNarrowResolution, FIXED_POINT.md).
+  bool narrow = false;
 };
 
 struct Term {
@@ -45,6 +52,7 @@ struct Sum {
     bool negative = false;
     std::string value;  // "&x[1]" for a product read from memory, else an int32 expression
     long coefficient = 0;  // of obsctl_fx_mac / obsctl_fx_msc; 0: value is added as is
+    bool narrow = false;   // obsctl_fx_mac16 / obsctl_fx_msc16
   };
   std::vector<Piece> pieces;
   double bound = 0.0;
@@ -56,7 +64,7 @@ struct Sum {
     std::string acc = std::to_string(constant) + "L";
     for (const Piece& p : pieces)
       if (p.coefficient != 0)
-        acc = std::string(p.negative ? "obsctl_fx_msc(" : "obsctl_fx_mac(") + acc + ", " + p.value + ", " +
+        acc = std::string(p.negative ? "obsctl_fx_msc" : "obsctl_fx_mac") + (p.narrow ? "16(" : "(") + acc + ", " + p.value + ", " +
               std::to_string(p.coefficient) + "u)";
     for (const Piece& p : pieces)
       if (p.coefficient == 0) acc += (p.negative ? " - " : " + ") + p.value;
@@ -97,10 +105,14 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
       const long q = std::lround(std::ldexp(t.c, scale));
       if (std::labs(q) > kCoefficientMax) return std::nullopt;
       if (q == 0) continue;  // below this format's resolution
-      s.bound += std::ldexp(std::fabs(static_cast<double>(q)), -scale) * t.v.bound + kMulErrorUlp * ulp;
+      const double aq = std::fabs(static_cast<double>(q));
+      const bool narrow = t.v.inMemory && t.v.narrow;
+      // obsctl_fx_mac16 drops v's low 16 bits: below |c| units, |c| / 2 on average.
+      s.bound += std::ldexp(aq, -scale) * t.v.bound + (narrow ? aq : kMulErrorUlp) * ulp;
       // The floors lose 0.498 |c| / 2^8 + 0.5 on average; a subtracted product gains it.
-      s.bias += (q > 0 ? 1.0 : -1.0) * (0.498 * static_cast<double>(std::labs(q)) / 256.0 + 0.5);
+      s.bias += (q > 0 ? 1.0 : -1.0) * (narrow ? 0.5 * aq : 0.498 * aq / 256.0 + 0.5);
       piece.negative = q < 0;
+      piece.narrow = narrow;
       if (t.v.inMemory) {
         piece.value = "&" + t.v.code;
         piece.coefficient = std::labs(q);
@@ -262,7 +274,14 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     xFrac[static_cast<std::size_t>(i)] = std::min(kFixedMaxFrac, 31 - static_cast<int>(std::ceil(std::log2(peak))));
     xBound[static_cast<std::size_t>(i)] = limit(xFrac[static_cast<std::size_t>(i)]);
   }
-  const std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);
+  std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);
+  for (int i = 0; i < n; ++i) {
+    // Half the resolution of the state's top 16 bits (the mean loss is added back), against
+    // its peak: the model terms then see the state within that fraction of its peak.
+    const double halfStep = std::ldexp(1.0, 15 - xFrac[static_cast<std::size_t>(i)]);
+    const bool narrow = halfStep <= kNarrowResolution * statePeak(i);
+    x[static_cast<std::size_t>(i)].narrow = xhat[static_cast<std::size_t>(i)].narrow = narrow;
+  }
 
   // u = -K xhat.
   std::vector<int> uFrac;

@@ -51,11 +51,15 @@ int main(void)
       out_hex32((uint32_t)obsctl_fx_mac(acc, &edge_v[i], edge_c[j]));
       out_char(' ');
       out_hex32((uint32_t)obsctl_fx_msc(acc, &edge_v[i], edge_c[j]));
+      out_char(' ');
+      out_hex32((uint32_t)obsctl_fx_mac16(acc, &edge_v[i], edge_c[j]));
+      out_char(' ');
+      out_hex32((uint32_t)obsctl_fx_msc16(acc, &edge_v[i], edge_c[j]));
       out_char('\n');
     }
   }
   for (round = 0; round < 4; round++) {
-    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, ssin = 0, ssat = 0, sshr = 0;
+    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, smac16 = 0, smsc16 = 0, ssin = 0, ssat = 0, sshr = 0;
     for (k = 0; k < 4096; k++) {
       const int32_t v = (int32_t)next_random();
       const uint16_t c = (uint16_t)(next_random() >> 16);
@@ -64,6 +68,8 @@ int main(void)
       smulu = fold(smulu, (uint32_t)obsctl_fx_mulu(v, c));
       smac = fold(smac, (uint32_t)obsctl_fx_mac(acc, &v, c));
       smsc = fold(smsc, (uint32_t)obsctl_fx_msc(acc, &v, c));
+      smac16 = fold(smac16, (uint32_t)obsctl_fx_mac16(acc, &v, c));
+      smsc16 = fold(smsc16, (uint32_t)obsctl_fx_msc16(acc, &v, c));
       ssin = fold(ssin, (uint32_t)obsctl_fx_sin_turns((uint32_t)v));
       ssin = fold(ssin, (uint32_t)obsctl_fx_sin_inline((uint32_t)acc));
       ssat = fold(ssat, (uint32_t)obsctl_fx_add_sat(v, acc));
@@ -76,6 +82,8 @@ int main(void)
     line("mulu", smulu);
     line("mac", smac);
     line("msc", smsc);
+    line("mac16", smac16);
+    line("msc16", smsc16);
     line("sin", ssin);
     line("sat", ssat);
     line("shr", sshr);
