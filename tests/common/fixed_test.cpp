@@ -63,6 +63,8 @@ TEST(FixedMultiply, IsTheFloorOfTheTruncatedProduct) {
     const long long want = static_cast<long long>(std::floor(static_cast<long double>(w) / 65536.0L)) * 65535LL;
     EXPECT_EQ(obsctl_fx_mac16(7, &w, 65535u), static_cast<std::int32_t>(7 + want)) << w;
     EXPECT_EQ(obsctl_fx_msc16(7, &w, 65535u), static_cast<std::int32_t>(7 - want)) << w;
+    const long long want16 = static_cast<long long>(std::floor(static_cast<long double>(w) / 65536.0L)) * -32768LL;
+    EXPECT_EQ(obsctl_fx_mul16(w, -32768), want16) << w;
   }
 }
 

@@ -151,7 +151,10 @@ std::string sinPhase(const Signal& v, double frequency, bool cosine) {
   long q = std::lround(std::ldexp(turns, scale));
   while (std::labs(q) > kSignedCoefficientMax) q = std::lround(std::ldexp(turns, --scale));
   const int frac = v.frac + scale - kMulShift;  // of the product, in turns
-  const std::string product = "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
+  // A narrow argument reads v's top 16 bits; q / 2 puts back the mean of what they drop.
+  const std::string product =
+      v.narrow ? "(obsctl_fx_mul16(" + v.code + ", " + std::to_string(q) + ") + " + std::to_string(std::lround(static_cast<double>(q) / 2.0)) + "L)"
+               : "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
   std::string phase = frac <= 32 ? "((uint32_t)" + product + " << " + std::to_string(32 - frac) + ")"
                                  : "(uint32_t)(" + product + " >> " + std::to_string(frac - 32) + ")";
   if (cosine) phase += " + 0x40000000UL";
