@@ -26,8 +26,9 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   }
   obsctl_fx_hot_g(r->x, u, r->y);
   if (a != 0) {
-    /* a sin(2 pi phase): Q31 sine times Q15 amplitude is Q30, then Q16 (|a| < 0.5). */
-    const int16_t as = (int16_t)obsctl_fx_shr(obsctl_fx_mul(obsctl_fx_sin_inline(loop->noise.phase), a), 14);
+    /* a sin(2 pi phase): the sine's top 16 bits (Q15) times the Q15 amplitude is Q30, then
+       Q16 (|a| < 0.5); the bits dropped are below 2^-15 a, within the Q16 result's last place. */
+    const int16_t as = (int16_t)obsctl_fx_shr(obsctl_fx_mul16(obsctl_fx_sin_inline(loop->noise.phase), a), 14);
     for (i = 0; i < OBSCTL_P; i++) {
       r->y[i] += obsctl_fx_mul(r->y[i], as);
     }
