@@ -224,6 +224,34 @@ static inline int32_t obsctl_fx_mul16(int32_t v, int16_t c)
   return r;
 }
 
+/* floor(v / 2^16) c, c unsigned: a generated product of a value in registers (a sine)
+   whose error budget allows v's top 16 bits. a2 c0 at 0, a2 c1 and a3 c0 at 1, a3 c1 at
+   2 (a3 signed). */
+static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c)
+{
+  int32_t r;
+  uint8_t z;
+  __asm__("clr  %[z]\n\t"
+          "mulsu %D[v], %B[c]\n\t" /* a3 c1 at 2, signed */
+          "movw %C[r], r0\n\t"
+          "mul  %C[v], %A[c]\n\t" /* a2 c0 at 0 */
+          "movw %A[r], r0\n\t"
+          "mulsu %D[v], %A[c]\n\t" /* a3 c0 at 1, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mul  %C[v], %B[c]\n\t" /* a2 c1 at 1 */
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [z] "=&r"(z)
+          : [v] "a"(v), [c] "a"(c)
+          : "r0");
+  return r;
+}
+
 static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
 {
   uint8_t lo, hi, z;
@@ -249,6 +277,7 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
 }
 static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c) { return obsctl_fx_mulu_portable(v, c); }
 static inline int32_t obsctl_fx_mul16(int32_t v, int16_t c) { return (int32_t)(v >> 16) * c; }
+static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c) { return (int32_t)(v >> 16) * (int32_t)c; }
 static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
 {
   return (int32_t)((uint32_t)acc + (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));

@@ -65,6 +65,7 @@ TEST(FixedMultiply, IsTheFloorOfTheTruncatedProduct) {
     EXPECT_EQ(obsctl_fx_msc16(7, &w, 65535u), static_cast<std::int32_t>(7 - want)) << w;
     const long long want16 = static_cast<long long>(std::floor(static_cast<long double>(w) / 65536.0L)) * -32768LL;
     EXPECT_EQ(obsctl_fx_mul16(w, -32768), want16) << w;
+    EXPECT_EQ(obsctl_fx_mulu16(w, 65535u), static_cast<std::int32_t>(want)) << w;
   }
 }
 

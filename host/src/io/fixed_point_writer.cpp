@@ -37,6 +37,7 @@ struct Signal {
   // Products may read only its top 16 bits (obsctl_fx_mac16): its format's resolution at
   // 16 bits is fine enough against its peak (kNarrowResolution, FIXED_POINT.md).
   bool narrow = false;
+  double peak = 0.0;  // the largest |value| the double reference reached, 0 where unknown
 };
 
 struct Term {
@@ -74,6 +75,10 @@ struct Sum {
 
 double limit(int frac) { return std::ldexp(1.0, 31 - frac); }
 
+// Whether products may read a signal's top 16 bits: half their resolution (the mean loss
+// is added back) is at most kNarrowResolution of the signal's peak.
+bool narrowEnough(int frac, double peak) { return std::ldexp(1.0, 15 - frac) <= kNarrowResolution * peak; }
+
 bool powerOfTwo(double c, int& k) {
   int e = 0;
   const double m = std::frexp(std::fabs(c), &e);
@@ -106,7 +111,7 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
       if (std::labs(q) > kCoefficientMax) return std::nullopt;
       if (q == 0) continue;  // below this format's resolution
       const double aq = std::fabs(static_cast<double>(q));
-      const bool narrow = t.v.inMemory && t.v.narrow;
+      const bool narrow = t.v.narrow;
       // obsctl_fx_mac16 drops v's low 16 bits: below |c| units, |c| / 2 on average.
       s.bound += std::ldexp(aq, -scale) * t.v.bound + (narrow ? aq : kMulErrorUlp) * ulp;
       // The floors lose 0.498 |c| / 2^8 + 0.5 on average; a subtracted product gains it.
@@ -117,7 +122,7 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
         piece.value = "&" + t.v.code;
         piece.coefficient = std::labs(q);
       } else {
-        piece.value = "obsctl_fx_mulu(" + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
+        piece.value = std::string(narrow ? "obsctl_fx_mulu16(" : "obsctl_fx_mulu(") + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
       }
     }
     s.pieces.push_back(piece);
@@ -172,7 +177,13 @@ std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& 
     if (t.kind == symbolic::SineTerm::Kind::Linear) {
       out.push_back({scale * t.coefficient, s});
     } else {
-      out.push_back({scale * t.coefficient, Signal{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0}});
+      Signal sine{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0};
+      // |sin(a v)| reaches sin(|a| peak) when v reaches its peak (below a quarter turn),
+      // so that is the sine's peak for the narrow test; a cosine's peak is 1.
+      const double reach = std::min(std::fabs(t.frequency) * s.peak, M_PI / 2.0);
+      sine.peak = t.kind == symbolic::SineTerm::Kind::Cos ? 1.0 : std::sin(reach);
+      sine.narrow = narrowEnough(sine.frac, sine.peak);
+      out.push_back({scale * t.coefficient, sine});
     }
   }
   return out;
@@ -281,9 +292,9 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   for (int i = 0; i < n; ++i) {
     // Half the resolution of the state's top 16 bits (the mean loss is added back), against
     // its peak: the model terms then see the state within that fraction of its peak.
-    const double halfStep = std::ldexp(1.0, 15 - xFrac[static_cast<std::size_t>(i)]);
-    const bool narrow = halfStep <= kNarrowResolution * statePeak(i);
+    const bool narrow = narrowEnough(xFrac[static_cast<std::size_t>(i)], statePeak(i));
     x[static_cast<std::size_t>(i)].narrow = xhat[static_cast<std::size_t>(i)].narrow = narrow;
+    x[static_cast<std::size_t>(i)].peak = xhat[static_cast<std::size_t>(i)].peak = statePeak(i);
   }
 
   // u = -K xhat.

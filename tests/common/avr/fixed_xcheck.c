@@ -57,17 +57,20 @@ int main(void)
       out_hex32((uint32_t)obsctl_fx_msc16(acc, &edge_v[i], edge_c[j]));
       out_char(' ');
       out_hex32((uint32_t)obsctl_fx_mul16(edge_v[i], (int16_t)edge_c[j]));
+      out_char(' ');
+      out_hex32((uint32_t)obsctl_fx_mulu16(edge_v[i], edge_c[j]));
       out_char('\n');
     }
   }
   for (round = 0; round < 4; round++) {
-    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, smac16 = 0, smsc16 = 0, smul16 = 0, ssin = 0, ssat = 0, sshr = 0;
+    uint32_t smul = 0, smulu = 0, smac = 0, smsc = 0, smac16 = 0, smsc16 = 0, smul16 = 0, smulu16 = 0, ssin = 0, ssat = 0, sshr = 0;
     for (k = 0; k < 4096; k++) {
       const int32_t v = (int32_t)next_random();
       const uint16_t c = (uint16_t)(next_random() >> 16);
       const int32_t acc = (int32_t)next_random();
       smul = fold(smul, (uint32_t)obsctl_fx_mul(v, (int16_t)c));
       smul16 = fold(smul16, (uint32_t)obsctl_fx_mul16(v, (int16_t)c));
+      smulu16 = fold(smulu16, (uint32_t)obsctl_fx_mulu16(v, c));
       smulu = fold(smulu, (uint32_t)obsctl_fx_mulu(v, c));
       smac = fold(smac, (uint32_t)obsctl_fx_mac(acc, &v, c));
       smsc = fold(smsc, (uint32_t)obsctl_fx_msc(acc, &v, c));
@@ -86,6 +89,7 @@ int main(void)
     line("mac", smac);
     line("msc", smsc);
     line("mul16", smul16);
+    line("mulu16", smulu16);
     line("mac16", smac16);
     line("msc16", smsc16);
     line("sin", ssin);
