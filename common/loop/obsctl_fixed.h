@@ -325,7 +325,7 @@ static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
   return s;
 }
 
-/* x >> k, arithmetic, for a constant k < 32. From 5 bits on, a byte move and a shift the other
+/* x >> k, arithmetic, for a constant k < 32. From 6 bits on, a byte move and a shift the other
    way (plus the low byte's bits) cost the AVR less than k one-bit shifts of four bytes:
    x >> k = (x >> 8) 2^(8 - k) + (x mod 2^8) >> k. The same value on every target. */
 static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
@@ -337,6 +337,41 @@ static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
   }
   if (k >= 8) {
     return obsctl_fx_shr(x >> 8, (uint8_t)(k - 8));
+  }
+  /* Unrolled: avr-gcc loops from 3 bits on (7 cycles a bit), and makes 16-bit shifts of
+     (uint8_t)x >> k. Up to 5 bits four cycles a bit; 6 and 7 bits the byte move and
+     8 - k left shifts of five bytes, x's low byte below the moved ones. */
+  if (__builtin_constant_p(k) && k >= 1 && k <= 5) {
+    __asm__(".rept %[k]\n\t"
+            "asr  %D[x]\n\t"
+            "ror  %C[x]\n\t"
+            "ror  %B[x]\n\t"
+            "ror  %A[x]\n\t"
+            ".endr"
+            : [x] "+r"(x)
+            : [k] "n"(k));
+    return x;
+  }
+  if (__builtin_constant_p(k) && k >= 6) {
+    int32_t r;
+    uint8_t low;
+    __asm__("mov  %[low], %A[x]\n\t"
+            "mov  %A[r], %B[x]\n\t"
+            "mov  %B[r], %C[x]\n\t"
+            "mov  %C[r], %D[x]\n\t"
+            "mov  %D[r], %D[x]\n\t"
+            "lsl  %D[r]\n\t"
+            "sbc  %D[r], %D[r]\n\t"
+            ".rept %[left]\n\t"
+            "lsl  %[low]\n\t"
+            "rol  %A[r]\n\t"
+            "rol  %B[r]\n\t"
+            "rol  %C[r]\n\t"
+            "rol  %D[r]\n\t"
+            ".endr"
+            : [r] "=&r"(r), [low] "=&r"(low)
+            : [x] "r"(x), [left] "n"(8 - k));
+    return r;
   }
   if (k >= 5) {
     return (int32_t)(((uint32_t)(x >> 8) << (8 - k)) | (uint32_t)((uint8_t)x >> k));
