@@ -3,6 +3,7 @@
 // settings the fixed step refuses (one line naming firmware.arithmetic and the reason).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <regex>
 #include <stdexcept>
@@ -60,6 +61,51 @@ TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
   // L's zero second column keeps sin(2 xhat2) out of the observer rows.
   const std::string observer = h.substr(h.find("obsctl_fx_hot_euler_observer"));
   EXPECT_EQ(observer.find("&e[1]"), std::string::npos) << observer;
+}
+
+// The multiply each read of operand (say "&x[2]" or "x[2]") is an argument of.
+std::vector<std::string> productsOf(const std::string& header, const std::string& operand) {
+  std::vector<std::string> names;
+  for (std::size_t at = header.find(operand); at != std::string::npos; at = header.find(operand, at + 1)) {
+    if (at > 0 && (std::isalnum(static_cast<unsigned char>(header[at - 1])) || header[at - 1] == '_' || header[at - 1] == '&')) continue;
+    int depth = 0;
+    std::size_t open = at;
+    while (open-- > 0) {
+      if (header[open] == ')') ++depth;
+      if (header[open] == '(' && depth-- == 0) break;
+    }
+    std::size_t name = open;
+    while (name > 0 && (std::isalnum(static_cast<unsigned char>(header[name - 1])) || header[name - 1] == '_')) --name;
+    names.push_back(header.substr(name, open - name));
+  }
+  return names;
+}
+
+TEST(FixedHeader, ReadsAStatesTop16BitsOnlyWhereItsResolutionAllows) {
+  // x3's format is capped at 30 fractional bits: its top 16 bits step by 2^-14, too coarse
+  // against a peak of 0.01 (half a step is 3e-3 of it, the bound is 2^-13), so its products
+  // keep 24 bits; x1's peak of 0.5 in the same format allows 16.
+  const Eigen::VectorXd peaks = (Eigen::VectorXd(4) << 0.5, 0.9, 0.01, 3.0).finished();
+  const std::string h = io::fixedPointSection(fixedRobot(), someK(), someL(), peaks);
+  for (const char* state : {"x[0]", "xhat[0]"}) {
+    const std::vector<std::string> uses = productsOf(h, "&" + std::string(state));
+    ASSERT_FALSE(uses.empty()) << state;
+    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac16" || f == "obsctl_fx_msc16") << state << " in " << f;
+  }
+  for (const char* state : {"x[2]", "xhat[2]"}) {
+    const std::vector<std::string> uses = productsOf(h, "&" + std::string(state));
+    ASSERT_FALSE(uses.empty()) << state;
+    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac" || f == "obsctl_fx_msc") << state << " in " << f;
+    // sin(x3)'s argument as well, and the sine of a state that small is not narrowed either.
+    for (const std::string& f : productsOf(h, state)) {
+      if (f != "obsctl_fx_add_sat") {
+        EXPECT_EQ(f, "obsctl_fx_mul") << state;
+      }
+    }
+  }
+  EXPECT_EQ(h.find("obsctl_fx_mulu16"), std::string::npos) << h;
+  // The innovation keeps 24 bits: its format is sized for the proven bound, not its peak.
+  for (const std::string& f : productsOf(h, "&e[0]")) EXPECT_EQ(f, "obsctl_fx_mac") << h;
 }
 
 TEST(FixedHeader, AFloatSpecHasNoFixedStepUnlessAskedFor) {
