@@ -169,6 +169,102 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
   OBSCTL_FX_MAC_ASM("sub", "sbc", "adc");
   return acc;
 }
+
+/* acc +- floor(v / 2^16) c: the same scale as obsctl_fx_mac (v c / 2^16), from v's top two
+   bytes only, four MULs instead of six and one load less. It drops v's low 16 bits: the
+   error is below c units of the result's last place (c / 2^8 times obsctl_fx_mac's), so
+   the generator takes it only for a product whose error budget allows it
+   (FIXED_POINT.md, "Narrow products"). The 32-bit product is exact, so nothing is dropped
+   below it: a2 b0 at 0, a2 b1 and a3 b0 at 1, a3 b1 at 2 (a3 signed). */
+#define OBSCTL_FX_MAC16_ASM(op, opc, sx)                                                  \
+  __asm__("clr  %[z]\n\t"                                                                 \
+          "ldd  %[lo], %a[p]+2\n\t"                                                       \
+          "ldd  %[hi], %a[p]+3\n\t"                                                       \
+          "mul  %[lo], %A[c]\n\t" /* a2 b0 at 0 */                                        \
+          op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
+          opc " %D[acc], %[z]\n\t"                                                        \
+          "mul  %[lo], %B[c]\n\t" /* a2 b1 at 1 */                                        \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %A[c]\n\t" /* a3 b0 at 1, signed: C = its sign */                 \
+          sx "  %D[acc], %[z]\n\t"                                                        \
+          op "  %B[acc], r0\n\t" opc " %C[acc], r1\n\t" opc " %D[acc], %[z]\n\t"          \
+          "mulsu %[hi], %B[c]\n\t" /* a3 b1 at 2, signed: its sign is above byte 3 */     \
+          op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
+          "clr  r1"                                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
+          : [p] "b"(v), [c] "a"(c)                                                       \
+          : "r0")
+
+/* floor(v / 2^16) c, c signed: the sine arguments' obsctl_fx_mul from v's top two bytes
+   (the generator adds back the mean loss, c / 2). An exact 16 x 16 product: a2 c0 at 0,
+   a3 c0 and c1 a2 at 1, a3 c1 at 2. */
+static inline int32_t obsctl_fx_mul16(int32_t v, int16_t c)
+{
+  int32_t r;
+  uint8_t z;
+  __asm__("clr  %[z]\n\t"
+          "muls %D[v], %B[c]\n\t" /* a3 c1 at 2 */
+          "movw %C[r], r0\n\t"
+          "mul  %C[v], %A[c]\n\t" /* a2 c0 at 0 */
+          "movw %A[r], r0\n\t"
+          "mulsu %D[v], %A[c]\n\t" /* a3 c0 at 1, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mulsu %B[c], %C[v]\n\t" /* c1 a2 at 1, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [z] "=&r"(z)
+          : [v] "a"(v), [c] "a"(c)
+          : "r0");
+  return r;
+}
+
+/* floor(v / 2^16) c, c unsigned: a generated product of a value in registers (a sine)
+   whose error budget allows v's top 16 bits. a2 c0 at 0, a2 c1 and a3 c0 at 1, a3 c1 at
+   2 (a3 signed). */
+static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c)
+{
+  int32_t r;
+  uint8_t z;
+  __asm__("clr  %[z]\n\t"
+          "mulsu %D[v], %B[c]\n\t" /* a3 c1 at 2, signed */
+          "movw %C[r], r0\n\t"
+          "mul  %C[v], %A[c]\n\t" /* a2 c0 at 0 */
+          "movw %A[r], r0\n\t"
+          "mulsu %D[v], %A[c]\n\t" /* a3 c0 at 1, signed */
+          "sbc  %D[r], %[z]\n\t"
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "mul  %C[v], %B[c]\n\t" /* a2 c1 at 1 */
+          "add  %B[r], r0\n\t"
+          "adc  %C[r], r1\n\t"
+          "adc  %D[r], %[z]\n\t"
+          "clr  r1"
+          : [r] "=&r"(r), [z] "=&r"(z)
+          : [v] "a"(v), [c] "a"(c)
+          : "r0");
+  return r;
+}
+
+static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint8_t lo, hi, z;
+  OBSCTL_FX_MAC16_ASM("add", "adc", "sbc");
+  return acc;
+}
+
+static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  uint8_t lo, hi, z;
+  OBSCTL_FX_MAC16_ASM("sub", "sbc", "adc");
+  return acc;
+}
 #else
 static inline int32_t obsctl_fx_mul(int32_t v, int16_t c) { return obsctl_fx_mul_portable(v, c); }
 static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
@@ -180,6 +276,16 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
   return (int32_t)((uint32_t)acc - (uint32_t)obsctl_fx_mulu_portable(*v, c));
 }
 static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c) { return obsctl_fx_mulu_portable(v, c); }
+static inline int32_t obsctl_fx_mul16(int32_t v, int16_t c) { return (int32_t)(v >> 16) * c; }
+static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c) { return (int32_t)(v >> 16) * (int32_t)c; }
+static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc + (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+}
+static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+{
+  return (int32_t)((uint32_t)acc - (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+}
 #endif
 
 /* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */
@@ -219,7 +325,7 @@ static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
   return s;
 }
 
-/* x >> k, arithmetic, for a constant k < 32. From 5 bits on, a byte move and a shift the other
+/* x >> k, arithmetic, for a constant k < 32. From 6 bits on, a byte move and a shift the other
    way (plus the low byte's bits) cost the AVR less than k one-bit shifts of four bytes:
    x >> k = (x >> 8) 2^(8 - k) + (x mod 2^8) >> k. The same value on every target. */
 static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
@@ -231,6 +337,41 @@ static inline int32_t obsctl_fx_shr(int32_t x, uint8_t k)
   }
   if (k >= 8) {
     return obsctl_fx_shr(x >> 8, (uint8_t)(k - 8));
+  }
+  /* Unrolled: avr-gcc loops from 3 bits on (7 cycles a bit), and makes 16-bit shifts of
+     (uint8_t)x >> k. Up to 5 bits four cycles a bit; 6 and 7 bits the byte move and
+     8 - k left shifts of five bytes, x's low byte below the moved ones. */
+  if (__builtin_constant_p(k) && k >= 1 && k <= 5) {
+    __asm__(".rept %[k]\n\t"
+            "asr  %D[x]\n\t"
+            "ror  %C[x]\n\t"
+            "ror  %B[x]\n\t"
+            "ror  %A[x]\n\t"
+            ".endr"
+            : [x] "+r"(x)
+            : [k] "n"(k));
+    return x;
+  }
+  if (__builtin_constant_p(k) && k >= 6) {
+    int32_t r;
+    uint8_t low;
+    __asm__("mov  %[low], %A[x]\n\t"
+            "mov  %A[r], %B[x]\n\t"
+            "mov  %B[r], %C[x]\n\t"
+            "mov  %C[r], %D[x]\n\t"
+            "mov  %D[r], %D[x]\n\t"
+            "lsl  %D[r]\n\t"
+            "sbc  %D[r], %D[r]\n\t"
+            ".rept %[left]\n\t"
+            "lsl  %[low]\n\t"
+            "rol  %A[r]\n\t"
+            "rol  %B[r]\n\t"
+            "rol  %C[r]\n\t"
+            "rol  %D[r]\n\t"
+            ".endr"
+            : [r] "=&r"(r), [low] "=&r"(low)
+            : [x] "r"(x), [left] "n"(8 - k));
+    return r;
   }
   if (k >= 5) {
     return (int32_t)(((uint32_t)(x >> 8) << (8 - k)) | (uint32_t)((uint8_t)x >> k));

@@ -20,6 +20,10 @@ constexpr int kMulShift = 16;
 constexpr long kCoefficientMax = 65535;
 // |obsctl_fx_mulu(v, c) - v c / 2^16| < c 255 / 2^16 + 1 <= 256 units of the last place.
 constexpr double kMulErrorUlp = 256.0;
+// A product reads only the top 16 bits of a state (obsctl_fx_mac16) when half their
+// resolution is at most this fraction of the state's peak (FIXED_POINT.md, "Narrow
+// products"): 2^-13, an eighth of the 1e-3 accuracy asked of every signal.
+constexpr double kNarrowResolution = 1.0 / 8192.0;
 // obsctl_fx_mul (signed c, the sine argument and the noise) takes 15 bits.
 constexpr long kSignedCoefficientMax = 32767;
 
@@ -30,6 +34,10 @@ struct Signal {
   int frac = 0;
   double bound = 0.0;
   bool inMemory = false;  // code names an array element: products read it through a pointer
+  // Products may read only its top 16 bits (obsctl_fx_mac16): its format's resolution at
+  // 16 bits is fine enough against its peak (kNarrowResolution, FIXED_POINT.md).
+  bool narrow = false;
+  double peak = 0.0;  // the largest |value| the double reference reached, 0 where unknown
 };
 
 struct Term {
@@ -45,6 +53,7 @@ struct Sum {
     bool negative = false;
     std::string value;  // "&x[1]" for a product read from memory, else an int32 expression
     long coefficient = 0;  // of obsctl_fx_mac / obsctl_fx_msc; 0: value is added as is
+    bool narrow = false;   // obsctl_fx_mac16 / obsctl_fx_msc16
   };
   std::vector<Piece> pieces;
   double bound = 0.0;
@@ -56,7 +65,7 @@ struct Sum {
     std::string acc = std::to_string(constant) + "L";
     for (const Piece& p : pieces)
       if (p.coefficient != 0)
-        acc = std::string(p.negative ? "obsctl_fx_msc(" : "obsctl_fx_mac(") + acc + ", " + p.value + ", " +
+        acc = std::string(p.negative ? "obsctl_fx_msc" : "obsctl_fx_mac") + (p.narrow ? "16(" : "(") + acc + ", " + p.value + ", " +
               std::to_string(p.coefficient) + "u)";
     for (const Piece& p : pieces)
       if (p.coefficient == 0) acc += (p.negative ? " - " : " + ") + p.value;
@@ -65,6 +74,10 @@ struct Sum {
 };
 
 double limit(int frac) { return std::ldexp(1.0, 31 - frac); }
+
+// Whether products may read a signal's top 16 bits: half their resolution (the mean loss
+// is added back) is at most kNarrowResolution of the signal's peak.
+bool narrowEnough(int frac, double peak) { return std::ldexp(1.0, 15 - frac) <= kNarrowResolution * peak; }
 
 bool powerOfTwo(double c, int& k) {
   int e = 0;
@@ -97,15 +110,19 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
       const long q = std::lround(std::ldexp(t.c, scale));
       if (std::labs(q) > kCoefficientMax) return std::nullopt;
       if (q == 0) continue;  // below this format's resolution
-      s.bound += std::ldexp(std::fabs(static_cast<double>(q)), -scale) * t.v.bound + kMulErrorUlp * ulp;
+      const double aq = std::fabs(static_cast<double>(q));
+      const bool narrow = t.v.narrow;
+      // obsctl_fx_mac16 drops v's low 16 bits: below |c| units, |c| / 2 on average.
+      s.bound += std::ldexp(aq, -scale) * t.v.bound + (narrow ? aq : kMulErrorUlp) * ulp;
       // The floors lose 0.498 |c| / 2^8 + 0.5 on average; a subtracted product gains it.
-      s.bias += (q > 0 ? 1.0 : -1.0) * (0.498 * static_cast<double>(std::labs(q)) / 256.0 + 0.5);
+      s.bias += (q > 0 ? 1.0 : -1.0) * (narrow ? 0.5 * aq : 0.498 * aq / 256.0 + 0.5);
       piece.negative = q < 0;
+      piece.narrow = narrow;
       if (t.v.inMemory) {
         piece.value = "&" + t.v.code;
         piece.coefficient = std::labs(q);
       } else {
-        piece.value = "obsctl_fx_mulu(" + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
+        piece.value = std::string(narrow ? "obsctl_fx_mulu16(" : "obsctl_fx_mulu(") + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
       }
     }
     s.pieces.push_back(piece);
@@ -139,7 +156,10 @@ std::string sinPhase(const Signal& v, double frequency, bool cosine) {
   long q = std::lround(std::ldexp(turns, scale));
   while (std::labs(q) > kSignedCoefficientMax) q = std::lround(std::ldexp(turns, --scale));
   const int frac = v.frac + scale - kMulShift;  // of the product, in turns
-  const std::string product = "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
+  // A narrow argument reads v's top 16 bits; q / 2 puts back the mean of what they drop.
+  const std::string product =
+      v.narrow ? "(obsctl_fx_mul16(" + v.code + ", " + std::to_string(q) + ") + " + std::to_string(std::lround(static_cast<double>(q) / 2.0)) + "L)"
+               : "obsctl_fx_mul(" + v.code + ", " + std::to_string(q) + ")";
   std::string phase = frac <= 32 ? "((uint32_t)" + product + " << " + std::to_string(32 - frac) + ")"
                                  : "(uint32_t)(" + product + " >> " + std::to_string(frac - 32) + ")";
   if (cosine) phase += " + 0x40000000UL";
@@ -157,7 +177,13 @@ std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& 
     if (t.kind == symbolic::SineTerm::Kind::Linear) {
       out.push_back({scale * t.coefficient, s});
     } else {
-      out.push_back({scale * t.coefficient, Signal{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0}});
+      Signal sine{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0};
+      // |sin(a v)| reaches sin(|a| peak) when v reaches its peak (below a quarter turn),
+      // so that is the sine's peak for the narrow test; a cosine's peak is 1.
+      const double reach = std::min(std::fabs(t.frequency) * s.peak, M_PI / 2.0);
+      sine.peak = t.kind == symbolic::SineTerm::Kind::Cos ? 1.0 : std::sin(reach);
+      sine.narrow = narrowEnough(sine.frac, sine.peak);
+      out.push_back({scale * t.coefficient, sine});
     }
   }
   return out;
@@ -262,7 +288,14 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     xFrac[static_cast<std::size_t>(i)] = std::min(kFixedMaxFrac, 31 - static_cast<int>(std::ceil(std::log2(peak))));
     xBound[static_cast<std::size_t>(i)] = limit(xFrac[static_cast<std::size_t>(i)]);
   }
-  const std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);
+  std::vector<Signal> xhat = indexed("xhat", xFrac, xBound), x = indexed("x", xFrac, xBound);
+  for (int i = 0; i < n; ++i) {
+    // Half the resolution of the state's top 16 bits (the mean loss is added back), against
+    // its peak: the model terms then see the state within that fraction of its peak.
+    const bool narrow = narrowEnough(xFrac[static_cast<std::size_t>(i)], statePeak(i));
+    x[static_cast<std::size_t>(i)].narrow = xhat[static_cast<std::size_t>(i)].narrow = narrow;
+    x[static_cast<std::size_t>(i)].peak = xhat[static_cast<std::size_t>(i)].peak = statePeak(i);
+  }
 
   // u = -K xhat.
   std::vector<int> uFrac;

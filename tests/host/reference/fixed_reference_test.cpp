@@ -27,9 +27,9 @@ std::string generatedSpecText() {
 
 // The build's spec at rate_hz with the fixed-point step selected.
 Spec fixedSpecAt(double rateHz) {
-  // The shipped spec may already select it: drop its line, then set both.
-  const std::string spec = std::regex_replace(generatedSpecText(), std::regex("\\narithmetic *= *\"[a-z]+\""), "");
-  std::string text = std::regex_replace(spec, std::regex("\\nrate_hz *= *[0-9.]+"),
+  // Any arithmetic line of the spec goes, so the one added here is the only one.
+  const std::string without = std::regex_replace(generatedSpecText(), std::regex("\\narithmetic *= *\"[a-z]*\""), "");
+  std::string text = std::regex_replace(without, std::regex("\\nrate_hz *= *[0-9.]+"),
                                         "\nrate_hz = " + std::to_string(static_cast<long>(rateHz)) + "\narithmetic = \"fixed\"");
   return parseSpec(text, "fixed.toml");
 }
