@@ -29,6 +29,9 @@ set(OBSCTL_FIRMWARE_HIL_SPEC ${OBSCTL_FIRMWARE_HIL_DIR}/spec.toml CACHE INTERNAL
 set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF")
 file(READ ${OBSCTL_FIRMWARE_SPEC} hil_spec)
 string(REGEX REPLACE "\nrate_hz = [0-9.]+" "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}" hil_spec_rated "${hil_spec}")
+# The HIL halves (common/loop/obsctl_loop_halves.h, obsctl simulate --hil) are the float
+# loop's: the HIL chip runs the observer in float whatever the firmware spec's arithmetic.
+string(REGEX REPLACE "\narithmetic = \"[a-z]+\"" "\narithmetic = \"float\"" hil_spec_rated "${hil_spec_rated}")
 if(hil_spec_rated STREQUAL hil_spec AND NOT hil_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}\n")
   message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' line for the HIL firmware's rate")
 endif()
