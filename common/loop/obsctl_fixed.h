@@ -302,27 +302,42 @@ static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
 {
   int32_t s;
 #if defined(__AVR__) && !defined(OBSCTL_FX_PORTABLE)
-  /* The AVR's V flag says it: a third of what avr-gcc makes of __builtin_add_overflow. */
-  uint8_t overflow;
+  /* The AVR's V flag says it, and the clamp and the count stay inside the assembly: the
+     path without overflow is the four adds and one branch (avr-gcc makes a flag byte and
+     tests it again otherwise). On overflow a and b have one sign and the wrapped sum the
+     other: all its bytes become the complement of that sign, then bit 31 flips
+     (0x7FFFFFFF for b >= 0, 0x80000000 for b < 0). */
+  uint8_t t;
   s = a;
   __asm__("add  %A[s], %A[b]\n\t"
           "adc  %B[s], %B[b]\n\t"
           "adc  %C[s], %C[b]\n\t"
           "adc  %D[s], %D[b]\n\t"
-          "ldi  %[o], 0\n\t"
           "brvc 1f\n\t"
-          "ldi  %[o], 1\n"
+          "lsl  %D[s]\n\t"
+          "sbc  %A[s], %A[s]\n\t"
+          "mov  %B[s], %A[s]\n\t"
+          "mov  %C[s], %A[s]\n\t"
+          "mov  %D[s], %A[s]\n\t"
+          "ldi  %[t], 0x80\n\t"
+          "eor  %D[s], %[t]\n\t"
+          "lds  %[t], %[count]\n\t"
+          "subi %[t], 0xFF\n\t"
+          "sts  %[count], %[t]\n\t"
+          "lds  %[t], %[count]+1\n\t"
+          "sbci %[t], 0xFF\n\t"
+          "sts  %[count]+1, %[t]\n"
           "1:"
-          : [s] "+r"(s), [o] "=&d"(overflow)
-          : [b] "r"(b));
-  if (overflow) {
+          : [s] "+r"(s), [t] "=&d"(t), "+m"(obsctl_fx_saturations)
+          : [b] "r"(b), [count] "i"(&obsctl_fx_saturations));
+  return s;
 #else
   if (__builtin_add_overflow(a, b, &s)) {
-#endif
     obsctl_fx_saturations++;
     return b < 0 ? INT32_MIN : INT32_MAX;
   }
   return s;
+#endif
 }
 
 /* x >> k, arithmetic, for a constant k < 32. From 6 bits on, a byte move and a shift the other
