@@ -129,8 +129,7 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
    so that a generated sum is a chain of these in a few registers. op/opc are add/adc or
    sub/sbc; sx undoes a signed product's borrow (sbc for add, adc for sub). */
 #define OBSCTL_FX_MAC_ASM(op, opc, sx)                                                    \
-  __asm__("clr  %[z]\n\t"                                                                 \
-          "ldd  %A[lo], %a[p]+1\n\t"                                                      \
+  __asm__("ldd  %A[lo], %a[p]+1\n\t"                                                      \
           "ldd  %B[lo], %a[p]+2\n\t"                                                      \
           "ldd  %[hi], %a[p]+3\n\t"                                                       \
           "mul  %A[lo], %A[c]\n\t" /* a1 b0, high byte at R0 */                           \
@@ -150,14 +149,14 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
           "mulsu %[hi], %B[c]\n\t" /* a3 b1 at R2, signed: its sign is above R3 */        \
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
-          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
-          : [p] "b"(v), [c] "a"(c)                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
+          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
           : "r0")
 
 static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
 {
   uint16_t lo;
-  uint8_t hi, z;
+  uint8_t hi;
   OBSCTL_FX_MAC_ASM("add", "adc", "sbc");
   return acc;
 }
@@ -165,7 +164,7 @@ static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
 static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
 {
   uint16_t lo;
-  uint8_t hi, z;
+  uint8_t hi;
   OBSCTL_FX_MAC_ASM("sub", "sbc", "adc");
   return acc;
 }
@@ -177,8 +176,7 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
    (FIXED_POINT.md, "Narrow products"). The 32-bit product is exact, so nothing is dropped
    below it: a2 b0 at 0, a2 b1 and a3 b0 at 1, a3 b1 at 2 (a3 signed). */
 #define OBSCTL_FX_MAC16_ASM(op, opc, sx)                                                  \
-  __asm__("clr  %[z]\n\t"                                                                 \
-          "ldd  %[lo], %a[p]+2\n\t"                                                       \
+  __asm__("ldd  %[lo], %a[p]+2\n\t"                                                       \
           "ldd  %[hi], %a[p]+3\n\t"                                                       \
           "mul  %[lo], %A[c]\n\t" /* a2 b0 at 0 */                                        \
           op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
@@ -191,8 +189,8 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
           "mulsu %[hi], %B[c]\n\t" /* a3 b1 at 2, signed: its sign is above byte 3 */     \
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
-          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
-          : [p] "b"(v), [c] "a"(c)                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
+          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
           : "r0")
 
 /* floor(v / 2^16) c, c signed: the sine arguments' obsctl_fx_mul from v's top two bytes
@@ -254,14 +252,14 @@ static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c)
 
 static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
 {
-  uint8_t lo, hi, z;
+  uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("add", "adc", "sbc");
   return acc;
 }
 
 static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
 {
-  uint8_t lo, hi, z;
+  uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("sub", "sbc", "adc");
   return acc;
 }
