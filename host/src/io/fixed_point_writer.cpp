@@ -329,7 +329,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   }
   std::vector<Signal> e;
   for (int j = 0; j < p; ++j)
-    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], true});
+    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], false});
 
   // Increments: dt (A v + B u + f(v)) (+ dt L e). Each group of terms is summed in the
   // finest format that holds it alone, so a coefficient keeps its precision when another
