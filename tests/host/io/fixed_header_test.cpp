@@ -105,7 +105,10 @@ TEST(FixedHeader, ReadsAStatesTop16BitsOnlyWhereItsResolutionAllows) {
   }
   EXPECT_EQ(h.find("obsctl_fx_mulu16"), std::string::npos) << h;
   // The innovation keeps 24 bits: its format is sized for the proven bound, not its peak.
-  for (const std::string& f : productsOf(h, "&e[0]")) EXPECT_EQ(f, "obsctl_fx_mac") << h;
+  // (A value, not read from memory: its bytes are loaded once for every row.)
+  const std::vector<std::string> innovation = productsOf(h, "e[0]");
+  EXPECT_EQ(innovation.size(), 4u) << h;
+  for (const std::string& f : innovation) EXPECT_EQ(f, "obsctl_fx_mulu") << h;
 }
 
 TEST(FixedHeader, AFloatSpecHasNoFixedStepUnlessAskedFor) {
