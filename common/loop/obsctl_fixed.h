@@ -11,7 +11,8 @@
     obsctl_fx_add_sat(a, b) = a + b clamped to [INT32_MIN, INT32_MAX]
     obsctl_fx_sin_turns(phase) = sin(2 pi phase / 2^32) in Q31, table and interpolation
 
-  The multiply drops v's low byte: a 24 x 16 product is six 8 x 8 MULs on the AVR where
+  The narrow forms (obsctl_fx_mac16, obsctl_fx_mul16, obsctl_fx_mulu16) read only v's top
+  16 bits, for the products whose error budget allows it (FIXED_POINT.md). The multiply drops v's low byte: a 24 x 16 product is six 8 x 8 MULs on the AVR where
   avr-gcc would call its 64-bit multiply (~358 cycles). The byte dropped costs at most
   |c| * 255 / 2^16 < 128 units of the result's last place, far below the coefficient's
   own rounding (a 15-bit c): FIXED_POINT.md has the error budget. On the AVR the multiply
