@@ -11,7 +11,8 @@
     obsctl_fx_add_sat(a, b) = a + b clamped to [INT32_MIN, INT32_MAX]
     obsctl_fx_sin_turns(phase) = sin(2 pi phase / 2^32) in Q31, table and interpolation
 
-  The multiply drops v's low byte: a 24 x 16 product is six 8 x 8 MULs on the AVR where
+  The narrow forms (obsctl_fx_mac16, obsctl_fx_mul16, obsctl_fx_mulu16) read only v's top
+  16 bits, for the products whose error budget allows it (FIXED_POINT.md). The multiply drops v's low byte: a 24 x 16 product is six 8 x 8 MULs on the AVR where
   avr-gcc would call its 64-bit multiply (~358 cycles). The byte dropped costs at most
   |c| * 255 / 2^16 < 128 units of the result's last place, far below the coefficient's
   own rounding (a 15-bit c): FIXED_POINT.md has the error budget. On the AVR the multiply
@@ -129,8 +130,7 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
    so that a generated sum is a chain of these in a few registers. op/opc are add/adc or
    sub/sbc; sx undoes a signed product's borrow (sbc for add, adc for sub). */
 #define OBSCTL_FX_MAC_ASM(op, opc, sx)                                                    \
-  __asm__("clr  %[z]\n\t"                                                                 \
-          "ldd  %A[lo], %a[p]+1\n\t"                                                      \
+  __asm__("ldd  %A[lo], %a[p]+1\n\t"                                                      \
           "ldd  %B[lo], %a[p]+2\n\t"                                                      \
           "ldd  %[hi], %a[p]+3\n\t"                                                       \
           "mul  %A[lo], %A[c]\n\t" /* a1 b0, high byte at R0 */                           \
@@ -150,14 +150,14 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
           "mulsu %[hi], %B[c]\n\t" /* a3 b1 at R2, signed: its sign is above R3 */        \
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
-          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
-          : [p] "b"(v), [c] "a"(c)                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
+          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
           : "r0")
 
 static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
 {
   uint16_t lo;
-  uint8_t hi, z;
+  uint8_t hi;
   OBSCTL_FX_MAC_ASM("add", "adc", "sbc");
   return acc;
 }
@@ -165,7 +165,7 @@ static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
 static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
 {
   uint16_t lo;
-  uint8_t hi, z;
+  uint8_t hi;
   OBSCTL_FX_MAC_ASM("sub", "sbc", "adc");
   return acc;
 }
@@ -177,8 +177,7 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
    (FIXED_POINT.md, "Narrow products"). The 32-bit product is exact, so nothing is dropped
    below it: a2 b0 at 0, a2 b1 and a3 b0 at 1, a3 b1 at 2 (a3 signed). */
 #define OBSCTL_FX_MAC16_ASM(op, opc, sx)                                                  \
-  __asm__("clr  %[z]\n\t"                                                                 \
-          "ldd  %[lo], %a[p]+2\n\t"                                                       \
+  __asm__("ldd  %[lo], %a[p]+2\n\t"                                                       \
           "ldd  %[hi], %a[p]+3\n\t"                                                       \
           "mul  %[lo], %A[c]\n\t" /* a2 b0 at 0 */                                        \
           op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
@@ -191,8 +190,8 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
           "mulsu %[hi], %B[c]\n\t" /* a3 b1 at 2, signed: its sign is above byte 3 */     \
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
-          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi), [z] "=&r"(z)                 \
-          : [p] "b"(v), [c] "a"(c)                                                       \
+          : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
+          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
           : "r0")
 
 /* floor(v / 2^16) c, c signed: the sine arguments' obsctl_fx_mul from v's top two bytes
@@ -254,14 +253,14 @@ static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c)
 
 static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
 {
-  uint8_t lo, hi, z;
+  uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("add", "adc", "sbc");
   return acc;
 }
 
 static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
 {
-  uint8_t lo, hi, z;
+  uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("sub", "sbc", "adc");
   return acc;
 }
@@ -302,27 +301,42 @@ static inline int32_t obsctl_fx_add_sat(int32_t a, int32_t b)
 {
   int32_t s;
 #if defined(__AVR__) && !defined(OBSCTL_FX_PORTABLE)
-  /* The AVR's V flag says it: a third of what avr-gcc makes of __builtin_add_overflow. */
-  uint8_t overflow;
+  /* The AVR's V flag says it, and the clamp and the count stay inside the assembly: the
+     path without overflow is the four adds and one branch (avr-gcc makes a flag byte and
+     tests it again otherwise). On overflow a and b have one sign and the wrapped sum the
+     other: all its bytes become the complement of that sign, then bit 31 flips
+     (0x7FFFFFFF for b >= 0, 0x80000000 for b < 0). */
+  uint8_t t;
   s = a;
   __asm__("add  %A[s], %A[b]\n\t"
           "adc  %B[s], %B[b]\n\t"
           "adc  %C[s], %C[b]\n\t"
           "adc  %D[s], %D[b]\n\t"
-          "ldi  %[o], 0\n\t"
           "brvc 1f\n\t"
-          "ldi  %[o], 1\n"
+          "lsl  %D[s]\n\t"
+          "sbc  %A[s], %A[s]\n\t"
+          "mov  %B[s], %A[s]\n\t"
+          "mov  %C[s], %A[s]\n\t"
+          "mov  %D[s], %A[s]\n\t"
+          "ldi  %[t], 0x80\n\t"
+          "eor  %D[s], %[t]\n\t"
+          "lds  %[t], %[count]\n\t"
+          "subi %[t], 0xFF\n\t"
+          "sts  %[count], %[t]\n\t"
+          "lds  %[t], %[count]+1\n\t"
+          "sbci %[t], 0xFF\n\t"
+          "sts  %[count]+1, %[t]\n"
           "1:"
-          : [s] "+r"(s), [o] "=&d"(overflow)
-          : [b] "r"(b));
-  if (overflow) {
+          : [s] "+r"(s), [t] "=&d"(t), "+m"(obsctl_fx_saturations)
+          : [b] "r"(b), [count] "i"(&obsctl_fx_saturations));
+  return s;
 #else
   if (__builtin_add_overflow(a, b, &s)) {
-#endif
     obsctl_fx_saturations++;
     return b < 0 ? INT32_MIN : INT32_MAX;
   }
   return s;
+#endif
 }
 
 /* x >> k, arithmetic, for a constant k < 32. From 6 bits on, a byte move and a shift the other
