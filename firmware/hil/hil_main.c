@@ -87,6 +87,16 @@ static void take_y(const obsctl_proto_frame_t *f)
   y_in_time = (uint8_t)(h.step == r->step && y_cycles < OBSCTL_TICK_CYCLES);
 }
 
+/* Replies are only described by the command handler (obsctl_link.h); the normal
+   firmware stuffs them in slices of its ticks' slack, this one has slack enough at its
+   rates to pack and stuff one whole as soon as the link can take it. */
+static void send_replies(void)
+{
+  while (obsctl_link_pending() && obsctl_link_stuff(255)) {
+  }
+  obsctl_uart_tx_grant(255);
+}
+
 static void frame(void)
 {
   obsctl_proto_frame_t f;
@@ -98,20 +108,23 @@ static void frame(void)
       y_step = UINT32_MAX; /* wait for a new y_0 */
     }
     obsctl_cmd_frame(rx_buf, obsctl_app.rx.len);
-    obsctl_uart_tx_grant(255);
+    send_replies();
   }
 }
 
 static void poll_rx(void)
 {
   uint8_t b;
+  if (obsctl_link_pending()) {
+    send_replies();
+  }
   if (obsctl_uart_rx_pop(&b)) {
     const uint8_t ev = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (ev == OBSCTL_COBS_DEC_FRAME) {
       frame();
     } else if (ev != OBSCTL_COBS_DEC_NONE) {
       obsctl_cmd_dropped(ev);
-      obsctl_uart_tx_grant(255);
+      send_replies();
     }
   }
 }

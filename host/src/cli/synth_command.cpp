@@ -68,17 +68,14 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
 
   makeDirectories(outDir);
   const std::string json = io::gainsJson(spec, run);
-  std::optional<Eigen::VectorXd> peaks;
-  if (spec.firmware.arithmetic == "fixed") {
-    // The fixed-point formats are sized from the double reference of every scenario.
-    try {
-      peaks = reference::statePeaks(spec, design.K, design.L, reference::defaultPeakSteps(spec));
-    } catch (const reference::CompileError& e) {
-      std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
-      return exit_code::internal;
-    }
+  std::string header;
+  try {
+    // A fixed-point header's formats are sized from the double reference of every scenario.
+    header = reference::firmwareHeader(spec, design.K, design.L);
+  } catch (const reference::CompileError& e) {
+    std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
+    return exit_code::internal;
   }
-  const std::string header = io::gainsHeader(spec, design.K, design.L, peaks ? &*peaks : nullptr);
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";

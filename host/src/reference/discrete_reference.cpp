@@ -96,6 +96,13 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
   return static_cast<std::uint32_t>(std::llround(10.0 * spec.firmware.rateHz));
 }
 
+std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                           const std::string& compiler) {
+  if (spec.firmware.arithmetic != "fixed") return io::gainsHeader(spec, K, L, nullptr);
+  const Eigen::VectorXd peaks = statePeaks(spec, K, L, defaultPeakSteps(spec), compiler);
+  return io::gainsHeader(spec, K, L, &peaks);
+}
+
 Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                            const std::string& compiler) {
   const DiscreteReference ref(spec, K, L, Precision::Double, compiler);

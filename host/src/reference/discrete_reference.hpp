@@ -31,6 +31,12 @@ Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eig
 // Steps statePeaks simulates by default: 10 s at the spec's rate.
 std::uint32_t defaultPeakSteps(const Spec& spec);
 
+// The generated header the firmware gets for these gains (io::gainsHeader), with the
+// fixed-point formats sized by statePeaks over defaultPeakSteps when the spec's arithmetic
+// is fixed. Throws CompileError as statePeaks does.
+std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                           const std::string& compiler = {});
+
 class DiscreteReference {
  public:
   // compiler: see compilerCommand() (empty: $OBSCTL_CC, else cc). Throws CompileError

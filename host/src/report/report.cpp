@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "io/header_writer.hpp"
+#include "reference/discrete_reference.hpp"
 #include "reference/temp_dir.hpp"
 #include "report/corrections.hpp"
 #include "report/design_claims.hpp"
@@ -112,7 +113,7 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   const reference::TempDir work("obsctl-report");
   std::string designHeader;
   if (design.run.certified()) {
-    work.write("design/obsctl_gains.h", io::gainsHeader(design.spec, design.run.design.K, design.run.design.L));
+    work.write("design/obsctl_gains.h", reference::firmwareHeader(design.spec, design.run.design.K, design.run.design.L));
     designHeader = (work.path() / "design" / "obsctl_gains.h").string();
   }
   const ScenarioFacts scenarios =

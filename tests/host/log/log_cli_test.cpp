@@ -89,7 +89,7 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
   const std::string a = (dir / "a.csv").string();
   const Result first = obsctlRun("log --port " + board.path() + " --seconds 2 --csv " + a);
   ASSERT_EQ(first.code, 0) << first.out;
-  EXPECT_NE(first.out.find("ping -> PING_REPLY version 1 n=4 m=1 p=2"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("ping -> PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=4 m=1 p=2"), std::string::npos) << first.out;
   EXPECT_NE(first.out.find("start -> ACK"), std::string::npos) << first.out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(first.out, m, kCleanSummary)) << first.out;

@@ -40,7 +40,7 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   SerialPort port(board.path(), 1000000);
   bool done = false;
   Logger logger(port, LoggerOptions{}, [&] { return done; });
-  EXPECT_EQ(logger.ping().rfind("PING_REPLY version 1 n=1 m=1 p=1", 0), 0u);
+  EXPECT_EQ(logger.ping().rfind("PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=1 m=1 p=1", 0), 0u);
   ASSERT_EQ(logger.exchange(obsctl::run::parseCommand("start")), std::optional<std::string>("ACK"));
   streamUntil(logger, done, 200);
   const auto c = logger.counters();

@@ -154,7 +154,7 @@ TEST(Sweep, CsvHasOneRowPerValueMethodAndStep) {
     const std::vector<std::string> f = csvFields(line);
     ASSERT_EQ(f.size(), header.size()) << line;
     EXPECT_EQ(f[0], "gamma");
-    EXPECT_TRUE(f[7] == "C" || f[7] == "D" || f[7] == "D?" || f[7] == "-" || f[7] == "n/a") << line;
+    EXPECT_TRUE(f[7] == "C" || f[7] == "C*" || f[7] == "D" || f[7] == "D?" || f[7] == "-" || f[7] == "n/a") << line;
     if (f[7] == "D") {
       EXPECT_TRUE(f[8] == "infeasible" || f[8] == "analytic-limit") << line;
     }
