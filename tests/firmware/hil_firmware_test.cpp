@@ -27,22 +27,11 @@ const std::string kElf = OBSCTL_FIRMWARE_HIL_ELF;
 const std::string kSpec = OBSCTL_FIRMWARE_HIL_SPEC;
 const std::string kGains = (fs::path(OBSCTL_FIRMWARE_HIL_ELF).parent_path() / "gen" / "gains.json").string();
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
+using Result = obsctl::test::Outcome;
 
-Result obsctlRun(const std::string& args) {
-  const auto o = obsctl::test::runCommand(std::string(OBSCTL_EXE) + " " + args + " 2>&1");
-  return {o.code, o.output};
-}
+Result obsctlRun(const std::string& args) { return obsctl::test::obsctlExe(args); }
 
-fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("obsctl_hil_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path tempDir(const std::string& name) { return obsctl::test::scratchDir("obsctl_hil_test", name); }
 
 // obsctl compare at 1e-4 of each peak; also that both have every step.
 void expectMatch(const std::string& reference, const std::string& run, std::size_t steps) {
@@ -51,8 +40,8 @@ void expectMatch(const std::string& reference, const std::string& run, std::size
   ASSERT_EQ(a.samples.size(), steps);
   ASSERT_EQ(b.samples.size(), steps);
   const Result c = obsctlRun("compare " + reference + " " + run + " --tol 1e-4");
-  EXPECT_EQ(c.code, 0) << c.out;
-  EXPECT_NE(c.out.find("within tolerance"), std::string::npos) << c.out;
+  EXPECT_EQ(c.code, 0) << c.output;
+  EXPECT_NE(c.output.find("within tolerance"), std::string::npos) << c.output;
 }
 
 long count(const std::string& out, const std::string& pattern) {
@@ -68,13 +57,13 @@ TEST(Hil, InProcessSimavrMatchesSimulateHilWithNoMissedStep) {
   const Result r = obsctlRun("hil " + kSpec + " --gains " + kGains + " --simavr " + kElf +
                              " --seconds 2 --scenario sine240 --csv " + csv + " --timing-csv " + timing);
   // Deterministic: simulated time, the host answering at once; no step may be missed.
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(count(r.out, R"(missed deadlines: chip (\d+))"), 0) << r.out;
-  EXPECT_EQ(count(r.out, R"(, host (\d+) )"), 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(count(r.output, R"(missed deadlines: chip (\d+))"), 0) << r.output;
+  EXPECT_EQ(count(r.output, R"(, host (\d+) )"), 0) << r.output;
   const std::string ref = (dir / "ref.csv").string();
   const Result s = obsctlRun("simulate " + kSpec + " --gains " + kGains +
                              " --hil --seconds 2 --scenario sine240 --decimation 1 --csv " + ref);
-  ASSERT_EQ(s.code, 0) << s.out;
+  ASSERT_EQ(s.code, 0) << s.output;
   expectMatch(ref, csv, 2 * OBSCTL_FIRMWARE_HIL_RATE);
   // The plain discrete reference (y_k = g(x_k, u_k), one library) is a different
   // algorithm only in its arithmetic: float there, double plant here. It must be close,
@@ -83,7 +72,7 @@ TEST(Hil, InProcessSimavrMatchesSimulateHilWithNoMissedStep) {
   ASSERT_EQ(obsctlRun("simulate " + kSpec + " --gains " + kGains + " --precision float --seconds 2 "
                       "--scenario sine240 --decimation 1 --csv " + plain).code, 0);
   const Result c = obsctlRun("compare " + plain + " " + csv + " --tol 1e-12");
-  EXPECT_EQ(c.code, 1) << c.out;
+  EXPECT_EQ(c.code, 1) << c.output;
   // Every step has its timing row; the chip's round trip is in every fresh one.
   std::ifstream in(timing);
   std::string line;
@@ -109,14 +98,14 @@ TEST(Hil, ThroughThePtyMatchesSimulateHilReplayingItsHeldYs) {
   // those are counted (and printed here), and the replay below holds the same ys.
   const Result r = obsctlRun("hil " + kSpec + " --gains " + kGains + " --port " + port + " --seconds 3 --csv " + csv +
                              " --timing-csv " + timing + " --allow-missed");
-  ASSERT_EQ(r.code, 0) << r.out;
-  std::cout << r.out;
-  EXPECT_EQ(count(r.out, R"(lost HIL_U (\d+))"), 0) << r.out;
-  EXPECT_EQ(count(r.out, R"(corrupt frames (\d+) from the chip)"), 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::cout << r.output;
+  EXPECT_EQ(count(r.output, R"(lost HIL_U (\d+))"), 0) << r.output;
+  EXPECT_EQ(count(r.output, R"(corrupt frames (\d+) from the chip)"), 0) << r.output;
   const std::string ref = (dir / "ref.csv").string();
   const Result s = obsctlRun("simulate " + kSpec + " --gains " + kGains + " --hil --replay " + timing +
                              " --seconds 3 --decimation 1 --csv " + ref);
-  ASSERT_EQ(s.code, 0) << s.out;
+  ASSERT_EQ(s.code, 0) << s.output;
   expectMatch(ref, csv, 3 * OBSCTL_FIRMWARE_HIL_RATE);
 }
 
@@ -125,26 +114,26 @@ TEST(Hil, RefusesAChipBuiltFromAnotherSpec) {
   // The firmware's own spec at its 1 kHz: same plant, another hash.
   const Result r = obsctlRun("hil " OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml --gains " + kGains + " --simavr " +
                              kElf + " --seconds 1");
-  EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_NE(r.out.find("the chip was built from spec"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("the chip was built from spec"), std::string::npos) << r.output;
 }
 
 TEST(Hil, BadCommandLinesAreBadInput) {
   Result r = obsctlRun("hil " + kSpec + " --gains " + kGains + " --seconds 1");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("--port"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--port"), std::string::npos) << r.output;
   r = obsctlRun("hil " + kSpec + " --gains " + kGains + " --simavr " + kElf + " --seconds -1");
-  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
   r = obsctlRun("hil " + kSpec + " --gains " + kGains + " --port /nonexistent/tty --seconds 1");
-  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
   r = obsctlRun("simulate " + kSpec + " --gains " + kGains + " --hil --precision float --csv /dev/null");
-  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
   const fs::path dir = tempDir("bad");
   std::ofstream(dir / "t.csv") << "step,fresh,lost,y_step,x\n0,1,0,0,\n2,1,0,2,\n";
   r = obsctlRun("simulate " + kSpec + " --gains " + kGains + " --hil --replay " + (dir / "t.csv").string() +
                 " --csv " + (dir / "o.csv").string());
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("line 3"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("line 3"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "o.csv"));
 }
 

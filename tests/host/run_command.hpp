@@ -3,8 +3,11 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace obsctl::test {
@@ -31,5 +34,22 @@ inline Outcome obsctl(const std::string& args) {
   return runCommand(std::string(OBSCTL_BINARY_DIR "/obsctl ") + args + " 2>&1");
 }
 #endif
+
+#ifdef OBSCTL_EXE
+// The same through the executable's own path (suites that get it as $<TARGET_FILE:obsctl>).
+inline Outcome obsctlExe(const std::string& args) {
+  return runCommand(std::string(OBSCTL_EXE) + " " + args + " 2>&1");
+}
+#endif
+
+// A fresh, empty folder for one test's files: TMPDIR/<suite>_<pid>/<name>, so parallel
+// test processes never share one.
+inline std::filesystem::path scratchDir(const std::string& suite, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (suite + "_" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
 
 }  // namespace obsctl::test

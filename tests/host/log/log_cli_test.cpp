@@ -25,22 +25,11 @@ using namespace std::chrono_literals;
 using obsctl::test::ChildProcess;
 using obsctl::trajectory::Trajectory;
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
+using Result = obsctl::test::Outcome;
 
-Result obsctlRun(const std::string& args) {
-  const auto o = obsctl::test::runCommand(std::string(OBSCTL_EXE) + " " + args + " 2>&1");
-  return {o.code, o.output};
-}
+Result obsctlRun(const std::string& args) { return obsctl::test::obsctlExe(args); }
 
-fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("obsctl_log_cli_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path tempDir(const std::string& name) { return obsctl::test::scratchDir("obsctl_log_cli_test", name); }
 
 // The firmware on a pty until the guard goes.
 class SimulatedBoard {
@@ -88,11 +77,11 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
   // First session: START, two seconds at the firmware's decimation of 10.
   const std::string a = (dir / "a.csv").string();
   const Result first = obsctlRun("log --port " + board.path() + " --seconds 2 --csv " + a);
-  ASSERT_EQ(first.code, 0) << first.out;
-  EXPECT_NE(first.out.find("ping -> PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=4 m=1 p=2"), std::string::npos) << first.out;
-  EXPECT_NE(first.out.find("start -> ACK"), std::string::npos) << first.out;
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("ping -> PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=4 m=1 p=2"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("start -> ACK"), std::string::npos) << first.output;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(first.out, m, kCleanSummary)) << first.out;
+  ASSERT_TRUE(std::regex_search(first.output, m, kCleanSummary)) << first.output;
   const Trajectory ta = obsctl::trajectory::readCsv(a);
   EXPECT_EQ(std::to_string(ta.samples.size()), m[2].str());
   EXPECT_EQ(ta.n, 4);
@@ -107,9 +96,9 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
   // Second session, onto the firmware still streaming: decimation=5 mid-run.
   const std::string b = (dir / "b.csv").string();
   const Result second = obsctlRun("log --port " + board.path() + " --seconds 1.5 --send decimation=5 --csv " + b);
-  ASSERT_EQ(second.code, 0) << second.out;
-  EXPECT_NE(second.out.find("decimation=5 -> ACK"), std::string::npos) << second.out;
-  ASSERT_TRUE(std::regex_search(second.out, m, kCleanSummary)) << second.out;
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_NE(second.output.find("decimation=5 -> ACK"), std::string::npos) << second.output;
+  ASSERT_TRUE(std::regex_search(second.output, m, kCleanSummary)) << second.output;
   const Trajectory tb = obsctl::trajectory::readCsv(b);
   ASSERT_GT(tb.samples.size(), 100u);
   expectSampleSequence(tb, 2, "second session");  // PING and decimation=5 answered mid-stream
@@ -156,47 +145,47 @@ TEST(LogCli, SigintEndsTheLogWithACompleteCsv) {
 
 TEST(LogCli, MissingPortIsBadInput) {
   const Result r = obsctlRun("log --port /dev/obsctl-no-such-port --seconds 1");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_EQ(r.out, "obsctl log: /dev/obsctl-no-such-port: no such port\n");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output, "obsctl log: /dev/obsctl-no-such-port: no such port\n");
 }
 
 TEST(LogCli, RegularFileIsBadInput) {
   const fs::path file = tempDir("file") / "not-a-port";
   std::ofstream(file) << "x";
   const Result r = obsctlRun("log --port " + file.string() + " --seconds 1");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_EQ(r.out, "obsctl log: " + file.string() + ": is a regular file, not a serial port\n");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output, "obsctl log: " + file.string() + ": is a regular file, not a serial port\n");
 }
 
 TEST(LogCli, PortInUseIsARunFailure) {
   obsctl::serial::PseudoTerminal pty;
   obsctl::serial::SerialPort holder(pty.slavePath(), 1000000);
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --seconds 1");
-  EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_EQ(r.out, "obsctl log: " + pty.slavePath() + ": in use by another process (locked)\n");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.output, "obsctl log: " + pty.slavePath() + ": in use by another process (locked)\n");
 }
 
 TEST(LogCli, BaudZeroIsBadInput) {
   // A pty takes every positive rate; 0 is refused by the port itself.
   obsctl::serial::PseudoTerminal pty;
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --baud 0 --seconds 1");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_EQ(r.out, "obsctl log: " + pty.slavePath() + ": baud 0 is not a rate\n");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_EQ(r.output, "obsctl log: " + pty.slavePath() + ": baud 0 is not a rate\n");
 }
 
 TEST(LogCli, BadSendIsBadInput) {
   obsctl::serial::PseudoTerminal pty;
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --send launch");
-  EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("--send: launch: unknown command"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--send: launch: unknown command"), std::string::npos) << r.output;
 }
 
 TEST(LogCli, SilentPortTimesOut) {
   obsctl::serial::PseudoTerminal pty;  // nobody answers
   const fs::path csv = tempDir("silent") / "x.csv";
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --timeout 0.3 --csv " + csv.string());
-  EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_NE(r.out.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3"), std::string::npos) << r.out;
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(csv));  // no layout, no file
 }
 
@@ -205,10 +194,10 @@ TEST(LogCli, UnansweredCommandTimesOut) {
   b.answerCommands = false;
   obsctl::test::FakeBoard board(b);
   const Result r = obsctlRun("log --port " + board.path() + " --timeout 0.3 --send status");
-  EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_NE(r.out.find("ping -> PING_REPLY"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("obsctl log: " + board.path() + ": no reply to 'status' within 0.3 s"), std::string::npos)
-      << r.out;
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("ping -> PING_REPLY"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": no reply to 'status' within 0.3 s"), std::string::npos)
+      << r.output;
 }
 
 TEST(LogCli, CorruptFrameFailsTheRunUnlessTolerated) {
@@ -221,10 +210,10 @@ TEST(LogCli, CorruptFrameFailsTheRunUnlessTolerated) {
     const std::string csv = (dir / (tolerate ? "t.csv" : "f.csv")).string();
     const Result r = obsctlRun("log --port " + board.path() + " --seconds 1 --csv " + csv +
                                (tolerate ? " --tolerate corrupt --tolerate gap" : ""));
-    EXPECT_EQ(r.code, tolerate ? 0 : 1) << r.out;
-    EXPECT_NE(r.out.find("(49 samples), 1 corrupt, 1 seq gaps"), std::string::npos) << r.out;
+    EXPECT_EQ(r.code, tolerate ? 0 : 1) << r.output;
+    EXPECT_NE(r.output.find("(49 samples), 1 corrupt, 1 seq gaps"), std::string::npos) << r.output;
     if (!tolerate) {
-      EXPECT_NE(r.out.find("1 corrupt frame(s) (--tolerate corrupt to accept)"), std::string::npos) << r.out;
+      EXPECT_NE(r.output.find("1 corrupt frame(s) (--tolerate corrupt to accept)"), std::string::npos) << r.output;
     }
     const Trajectory t = obsctl::trajectory::readCsv(csv);
     ASSERT_EQ(t.samples.size(), 49u);
