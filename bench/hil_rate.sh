@@ -31,7 +31,8 @@ trap 'rm -rf "$work"' EXIT
 for rate in "$@"; do
   dir=$work/$rate
   mkdir -p "$dir"
-  sed "s/^rate_hz = .*/rate_hz = $rate/" "$spec" > "$dir/spec.toml"
+  # The HIL chip runs the float loop's observer half whatever the spec's arithmetic.
+  sed -e "s/^rate_hz = .*/rate_hz = $rate/" -e 's/^arithmetic = .*/arithmetic = "float"/' "$spec" > "$dir/spec.toml"
   grep -q "^rate_hz = $rate\$" "$dir/spec.toml" || { echo "hil_rate.sh: $spec has no 'rate_hz = ' line" >&2; exit 2; }
   if ! make --no-print-directory -s -f "$root/Makefile.avr" HIL=1 OBSCTL="$obsctl" SPEC="$dir/spec.toml" \
        BUILD_DIR="$dir/fw" > "$dir/make.log" 2>&1; then
