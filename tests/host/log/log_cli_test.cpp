@@ -74,9 +74,11 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
   ASSERT_FALSE(board.path().empty()) << board.process().output();
   const fs::path dir = tempDir("pty");
 
-  // First session: START, two seconds at the firmware's decimation of 10.
+  // First session: START, three seconds at the firmware's decimation of 10 (the bridge is
+  // paced to wall time, so a loaded machine simulates less of it: the counts below only
+  // say the stream was not starved, with room for a machine at a third of real time).
   const std::string a = (dir / "a.csv").string();
-  const Result first = obsctlRun("log --port " + board.path() + " --seconds 2 --csv " + a);
+  const Result first = obsctlRun("log --port " + board.path() + " --seconds 3 --csv " + a);
   ASSERT_EQ(first.code, 0) << first.output;
   EXPECT_NE(first.output.find("ping -> PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=4 m=1 p=2"), std::string::npos) << first.output;
   EXPECT_NE(first.output.find("start -> ACK"), std::string::npos) << first.output;
@@ -86,7 +88,7 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
   EXPECT_EQ(std::to_string(ta.samples.size()), m[2].str());
   EXPECT_EQ(ta.n, 4);
   EXPECT_EQ(ta.p, 2);
-  // 2 s of wall time at 100 samples/s; the bound only says the stream was not starved.
+  // 3 s of wall time at 100 samples/s.
   ASSERT_GT(ta.samples.size(), 100u);
   EXPECT_EQ(ta.samples.front().step, 0u);
   EXPECT_EQ(ta.samples.front().x[0], 0.5);  // the spec's x0: the log starts at the first step
@@ -95,7 +97,7 @@ TEST(LogCli, SimavrPtyEveryFrameInOrderAndDecimationTakesEffectMidRun) {
 
   // Second session, onto the firmware still streaming: decimation=5 mid-run.
   const std::string b = (dir / "b.csv").string();
-  const Result second = obsctlRun("log --port " + board.path() + " --seconds 1.5 --send decimation=5 --csv " + b);
+  const Result second = obsctlRun("log --port " + board.path() + " --seconds 2.5 --send decimation=5 --csv " + b);
   ASSERT_EQ(second.code, 0) << second.output;
   EXPECT_NE(second.output.find("decimation=5 -> ACK"), std::string::npos) << second.output;
   ASSERT_TRUE(std::regex_search(second.output, m, kCleanSummary)) << second.output;
