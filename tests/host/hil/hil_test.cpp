@@ -17,6 +17,8 @@
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
 
+#include "../generated_design_test.hpp"
+
 namespace obsctl {
 namespace {
 
@@ -25,15 +27,7 @@ using reference::DiscreteReference;
 using reference::PlantHalf;
 using reference::Precision;
 
-class HilHost : public ::testing::Test {
- protected:
-  void SetUp() override {
-    spec_ = loadSpec(OBSCTL_GENERATED_SPEC);
-    gains_ = io::readGains(std::string(OBSCTL_GENERATED_DIR) + "/gains.json", spec_.n(), spec_.m(), spec_.p());
-  }
-  Spec spec_;
-  io::Gains gains_;
-};
+class HilHost : public test::GeneratedDesignTest {};
 
 // Plant half then controller half, both in double, in the order of obsctl_loop_step:
 // bit for bit the whole step (the robot's g does not depend on u, so y_k = g(x_k, u_k-1)

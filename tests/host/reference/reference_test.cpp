@@ -17,20 +17,14 @@
 #include "reference/noise_signal.hpp"
 #include "reference/temp_dir.hpp"
 
+#include "../generated_design_test.hpp"
+
 namespace obsctl::reference {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ReferenceTest : public testing::Test {
- protected:
-  void SetUp() override {
-    spec_ = loadSpec(OBSCTL_GENERATED_SPEC);
-    gains_ = io::readGains(std::string(OBSCTL_GENERATED_DIR) + "/gains.json", spec_.n(), spec_.m(), spec_.p());
-  }
-  Spec spec_;
-  io::Gains gains_;
-};
+class ReferenceTest : public test::GeneratedDesignTest {};
 
 // The in-tree float loop (built against generated/obsctl_gains.h from the same spec and
 // gains) and the one compiled at run time give the same bits in every scenario.
