@@ -76,8 +76,8 @@ class PtyBridge {
   PtyBridgeSummary summary_;
 };
 
-// One line: "simavr --pty: 10.000 s simulated in 10.001 s wall (max lag 0.8 ms), 1002 frames
-// (0 corrupt), 6301 bytes to the host (0 dropped), 35 from the host".
+// One line: "simavr --pty: S s simulated in W s wall (max lag L ms), F frames (C corrupt),
+// B bytes to the host (D dropped), H from the host".
 std::string formatSummary(const PtyBridgeSummary& s);
 
 }  // namespace obsctl::run

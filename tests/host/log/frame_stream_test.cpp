@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <iostream>
 #include <thread>
 
 #include "frame_stream.hpp"
@@ -59,13 +61,23 @@ TEST_P(DamagedStream, IntactFramesRecoveredDamagedOnesCounted) {
   for (const std::uint8_t b : g.bytes)
     if (auto f = dec.feed(b)) got.push_back(*f);
   expectOutcome(g, got, dec.stats());
+  std::cout << "seed " << GetParam() << ": " << g.frames.size() << " frames, " << g.intactInOrder.size()
+            << " intact recovered, " << g.rejectedUnits << " damaged units rejected\n";
   // Sanity on the oracle: most undamaged frames survive, and thousands of units are bad.
   EXPECT_GT(g.intactInOrder.size(), 12000u);
   EXPECT_GT(g.rejectedUnits, 5000u);
 }
 
-// Three fixed seeds: deterministic, and not one lucky stream.
-INSTANTIATE_TEST_SUITE_P(Seeds, DamagedStream, ::testing::Values(20261213u, 7u, 4242u));
+// Three fixed seeds: deterministic, and not one lucky stream. OBSCTL_FRAME_STREAM_SEEDS=N
+// replaces them with seeds 1..N, for a longer search (docs/serial.md).
+std::vector<std::uint32_t> seeds() {
+  const char* n = std::getenv("OBSCTL_FRAME_STREAM_SEEDS");
+  if (!n) return {20261213u, 7u, 4242u};
+  std::vector<std::uint32_t> s;
+  for (std::uint32_t i = 1; i <= static_cast<std::uint32_t>(std::strtoul(n, nullptr, 10)); ++i) s.push_back(i);
+  return s;
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, DamagedStream, ::testing::ValuesIn(seeds()));
 
 TEST(FrameStream, AZeroGainedOrLostAtTheEndPassesTheCrcButNotTheLengthCheck) {
   // Why the decoder checks lengths: with no final XOR, this CRC leaves its register at 0
