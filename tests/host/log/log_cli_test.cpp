@@ -9,11 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <thread>
 
 #include "../child_process.hpp"
 #include "../run_command.hpp"
 #include "fake_board.hpp"
+#include "log/frame_link.hpp"
+#include "run/commands.hpp"
 #include "serial/pseudo_terminal.hpp"
 #include "serial/serial_port.hpp"
 #include "trajectory/trajectory.hpp"
@@ -152,6 +155,96 @@ TEST(LogCli, SigintEndsTheLogWithACompleteCsv) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
+}
+
+// What obsctl simavr --pty's summary says it handed the firmware.
+std::uint64_t bytesFromHost(const std::string& bridgeOutput) {
+  std::smatch m;
+  if (!std::regex_search(bridgeOutput, m, std::regex(R"(, (\d+) from the host)"))) return 0;
+  return std::stoull(m[1].str());
+}
+
+TEST(LogCli, PtyBridgeLosesNoByteTowardsTheFirmware) {
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  SimulatedBoard board;
+  ASSERT_FALSE(board.path().empty()) << board.process().output();
+  obsctl::serial::SerialPort port(board.path(), 1000000);
+  obsctl::log::FrameLink link(port);
+  const obsctl::run::Command stop = obsctl::run::parseCommand("stop");
+  std::set<std::uint16_t> acked;
+  std::uint64_t written = 0;
+  std::uint16_t seq = 0;
+  const auto burst = [&](int commands) {
+    std::vector<std::uint8_t> bytes;
+    for (int i = 0; i < commands; ++i) {
+      const auto w = obsctl::sim::encodeFrame(stop.type, seq++, stop.payload);
+      bytes.insert(bytes.end(), w.begin(), w.end());
+    }
+    port.writeAll(bytes);
+    written += bytes.size();
+  };
+  const auto collect = [&](const obsctl::sim::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+  };
+
+  // 200 commands in bursts of 8 (56 bytes, within the firmware's 64-byte RX ring; bursts of
+  // 16 or 200 got only about 10 ACKs: the firmware answers commands more slowly than they
+  // arrive at line rate and its ring overflows). A lost or altered byte would break a frame,
+  // which the firmware counts (crc_errors, rx_errors) and does not ACK.
+  for (int b = 0; b < 25; ++b) {
+    burst(8);
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (acked.size() < seq && std::chrono::steady_clock::now() < deadline) link.receive(20ms, collect);
+    ASSERT_EQ(acked.size(), seq) << "burst " << b;
+  }
+  std::optional<obsctl_proto_status_reply_t> status;
+  const auto statusSeq = static_cast<std::uint16_t>(1000);
+  const auto statusFrame = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_STATUS, statusSeq, {});
+  port.writeAll(statusFrame);
+  written += statusFrame.size();
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!status && std::chrono::steady_clock::now() < deadline)
+    link.receive(20ms, [&](const obsctl::sim::Frame& f) {
+      obsctl_proto_status_reply_t r{};
+      const obsctl_proto_frame_t v = f.view();
+      if (obsctl_proto_decode_status_reply(&v, &r) == OBSCTL_PROTO_OK && r.cmd_seq == statusSeq) status = r;
+    });
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->crc_errors, 0u);
+  EXPECT_EQ(status->rx_errors, 0u);
+  EXPECT_EQ(status->drops, 0u);
+  EXPECT_EQ(link.stats().corrupt(), 0u);
+
+  // 1,400 bytes in one write, 22 times simavr's 63-byte RX FIFO: the bridge must hold back
+  // what the FIFO cannot take and hand over every byte on XON. (The firmware cannot answer
+  // that many commands at line rate: its ring overflows, on a board as here.)
+  burst(200);
+  std::this_thread::sleep_for(500ms);  // 1,400 bytes take 15 ms at 1 Mbaud
+  EXPECT_EQ(board.process().stop(SIGTERM), 0);
+  EXPECT_EQ(bytesFromHost(board.process().output()), written) << board.process().output();
+}
+
+TEST(LogCli, PtyRefusesTheClientsOptions) {
+  const Result r = obsctlRun(std::string("simavr ") + OBSCTL_FIRMWARE_ELF + " --pty --csv x.csv");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--csv: does not go with --pty"), std::string::npos) << r.out;
+  const Result missing = obsctlRun("simavr /nonexistent/fw.elf --pty --seconds 1");
+  EXPECT_EQ(missing.code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("/nonexistent/fw.elf"), std::string::npos) << missing.out;
+}
+
+TEST(LogCli, PtyWithSecondsEndsByItself) {
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  ChildProcess bridge({OBSCTL_EXE, "simavr", OBSCTL_FIRMWARE_ELF, "--pty", "--seconds", "0.5"});
+  const auto first = bridge.readLine(20s);
+  ASSERT_TRUE(first) << bridge.output();
+  EXPECT_EQ(first->rfind("pty: /dev/pts/", 0), 0u) << *first;
+  EXPECT_EQ(bridge.wait(), 0) << bridge.output();
+  // Nobody read the pty and the firmware, never started, sent nothing: nothing to drop.
+  EXPECT_NE(bridge.output().find("s wall (max lag "), std::string::npos) << bridge.output();
+  EXPECT_NE(bridge.output().find("0 frames (0 corrupt), 0 bytes to the host (0 dropped), 0 from the host"),
+            std::string::npos)
+      << bridge.output();
 }
 
 TEST(LogCli, MissingPortIsBadInput) {
