@@ -35,16 +35,27 @@ const std::string& PtyBridge::path() const { return pty_->slavePath(); }
 
 void PtyBridge::toHost(std::uint8_t byte) {
   ++summary_.bytesToHost;
-  out_.push_back(static_cast<char>(byte));
+  if (out_.size() - outStart_ < options_.maxBacklog) out_.push_back(static_cast<char>(byte));
+  else ++summary_.droppedToHost;
 }
 
 void PtyBridge::flushToHost() {
+  if (pty_->takeClientFlush()) {
+    // Held back for a reader that was not there; the new one asked for fresh bytes.
+    summary_.droppedToHost += out_.size() - outStart_;
+    out_.clear();
+    outStart_ = 0;
+  }
   const auto* data = reinterpret_cast<const std::uint8_t*>(out_.data());
-  const std::size_t taken = pty_->writeSome(data, out_.size());
-  // What the pty cannot take now is lost: holding it back would deliver stale bytes later,
-  // which no real serial chip does either.
-  summary_.droppedToHost += out_.size() - taken;
-  out_.clear();
+  outStart_ += pty_->writeSome(data + outStart_, out_.size() - outStart_);
+  // Compact once the sent part dominates: amortised O(1) per byte.
+  if (outStart_ == out_.size()) {
+    out_.clear();
+    outStart_ = 0;
+  } else if (outStart_ > out_.size() / 2) {
+    out_.erase(0, outStart_);
+    outStart_ = 0;
+  }
 }
 
 PtyBridgeSummary PtyBridge::run(const std::function<bool()>& stopRequested) {

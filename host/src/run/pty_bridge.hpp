@@ -8,6 +8,9 @@
 // does everything: the host's bytes go in through the Simulator's XON/XOFF-paced queue
 // (none lost), the firmware's bytes go out to the pty at the end of each slice, and the
 // loop sleeps whenever simulated time is ahead of wall time.
+//
+// The pty's master runs in packet mode, so the bridge sees the client's tcflush(TCIFLUSH)
+// and drops its backlog then, as a board's stale bytes vanish when a port is opened.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,11 @@ struct PtyBridgeOptions {
   // Bytes read from the host and not yet taken by the firmware, beyond which the bridge
   // stops reading: the rest waits in the kernel's pty buffer, which blocks the writer.
   std::size_t maxPendingInput = 1024;
+  // Firmware bytes kept for a client that is slow to read (a busy host), on top of what the
+  // kernel's pty buffer holds; beyond it they are dropped, as a USB-serial driver's buffer
+  // overflows. Discarded when the client flushes its input, as SerialPort does on open, so
+  // a new client gets fresh bytes.
+  std::size_t maxBacklog = 64 * 1024;
 };
 
 struct PtyBridgeSummary {
@@ -41,8 +49,8 @@ struct PtyBridgeSummary {
   double maxLagSeconds = 0.0;      // worst time simulated time trailed wall time
   std::uint64_t bytesToHost = 0;   // written by the firmware
   std::uint64_t bytesFromHost = 0; // taken by the firmware
-  // Firmware bytes the pty did not take because nothing read it (as a USB-serial chip
-  // drops when its host does not read).
+  // Firmware bytes the host never got: over the backlog because nothing read the pty, or
+  // held back and then discarded by a client that flushed its input on open.
   std::uint64_t droppedToHost = 0;
   std::uint64_t frames = 0;        // good frames the firmware sent
   std::uint64_t corrupt = 0;       // should stay 0: the simulated UART does not corrupt
@@ -72,7 +80,8 @@ class PtyBridge {
   PtyBridgeOptions options_;
   std::unique_ptr<serial::PseudoTerminal> pty_;
   std::unique_ptr<sim::Simulator> sim_;
-  std::string out_;  // firmware bytes of the current slice
+  std::string out_;  // firmware bytes for the host, oldest first; [0, outStart_) already sent
+  std::size_t outStart_ = 0;
   PtyBridgeSummary summary_;
 };
 

@@ -3,11 +3,14 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <climits>
+#include <cstring>
+#include <utility>
 
 #include "serial/poll_wait.hpp"
 #include "serial/serial_error.hpp"
@@ -33,14 +36,28 @@ PseudoTerminal::PseudoTerminal() {
     throwSystemError(ErrorKind::Io, slavePath_, "cannot make the master non-blocking", errno);
   ::fcntl(master, F_SETFD, FD_CLOEXEC);
   ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+  int on = 1;
+  if (::ioctl(master, TIOCPKT, &on) != 0) throwSystemError(ErrorKind::Io, slavePath_, "cannot set packet mode", errno);
 }
+
+bool PseudoTerminal::takeClientFlush() { return std::exchange(clientFlushed_, false); }
 
 std::size_t PseudoTerminal::read(std::uint8_t* buffer, std::size_t capacity, std::chrono::microseconds timeout) {
   if (capacity == 0) return 0;
   short revents = 0;
   if (waitFor(master_.get(), POLLIN, timeout, revents, slavePath_.c_str()) != WaitResult::Ready) return 0;
-  const ssize_t n = ::read(master_.get(), buffer, capacity);
-  if (n > 0) return static_cast<std::size_t>(n);
+  // Packet mode: one status byte, then data only when it is 0 (TIOCPKT_DATA).
+  std::uint8_t packet[4097];
+  const std::size_t want = capacity < sizeof packet - 1 ? capacity : sizeof packet - 1;
+  const ssize_t n = ::read(master_.get(), packet, want + 1);
+  if (n > 0) {
+    if (packet[0] != TIOCPKT_DATA) {
+      if (packet[0] & TIOCPKT_FLUSHREAD) clientFlushed_ = true;
+      return 0;
+    }
+    std::memcpy(buffer, packet + 1, static_cast<std::size_t>(n - 1));
+    return static_cast<std::size_t>(n - 1);
+  }
   if (n < 0 && (errno == EAGAIN || errno == EINTR)) return 0;
   // With our own slave descriptor open, EIO cannot mean "no client": it is a real failure.
   throwSystemError(ErrorKind::Io, slavePath_, "read on the master", n < 0 ? errno : EIO);

@@ -4,7 +4,8 @@
 // otherwise send every byte written here straight back), and this object keeps its own
 // slave descriptor open, so the master never reads EIO between two clients and bytes
 // written before a client arrives wait in the slave's input buffer (which a SerialPort
-// discards on open, as it would a board's stale bytes).
+// discards on open, as it would a board's stale bytes). The master runs in packet mode
+// (TIOCPKT), which is how this side learns that the client discarded its input.
 #pragma once
 
 #include <chrono>
@@ -29,11 +30,15 @@ class PseudoTerminal {
   std::size_t read(std::uint8_t* buffer, std::size_t capacity, std::chrono::microseconds timeout);
   // As much as the slave's input buffer takes now, without waiting (0 when it is full).
   std::size_t writeSome(const std::uint8_t* data, std::size_t size);
+  // Whether the client flushed its input (tcflush TCIFLUSH, as SerialPort does on open)
+  // since the last call: bytes held back for it are stale now. Seen by read().
+  bool takeClientFlush();
 
  private:
   UniqueFd master_;
   UniqueFd slave_;
   std::string slavePath_;
+  bool clientFlushed_ = false;
 };
 
 }  // namespace obsctl::serial

@@ -224,6 +224,37 @@ TEST(LogCli, PtyBridgeLosesNoByteTowardsTheFirmware) {
   EXPECT_EQ(bytesFromHost(board.process().output()), written) << board.process().output();
 }
 
+TEST(LogCli, PtyBridgeHoldsBytesForASlowReader) {
+  // Three seconds without reading at decimation 5 (about 38 KB, twice what the kernel's pty
+  // buffer takes): the bridge's backlog keeps the rest, so nothing is missing afterwards.
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  SimulatedBoard board;
+  ASSERT_FALSE(board.path().empty()) << board.process().output();
+  obsctl::serial::SerialPort port(board.path(), 1000000);
+  obsctl::log::FrameLink link(port);
+  std::uint64_t samples = 0;
+  std::set<std::uint16_t> acked;
+  const auto collect = [&](const obsctl::sim::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+    if (f.type == OBSCTL_PROTO_MSG_SAMPLE) ++samples;
+  };
+  for (const char* c : {"decimation=5", "start"}) {
+    const std::uint16_t seq = link.send(obsctl::run::parseCommand(c));
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (!acked.count(seq) && std::chrono::steady_clock::now() < deadline) link.receive(20ms, collect);
+    ASSERT_TRUE(acked.count(seq)) << c;
+  }
+  std::this_thread::sleep_for(3s);
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) link.receive(20ms, collect);
+  EXPECT_GT(samples, 600u);  // 4 s at 200 samples/s, whatever the scheduler did
+  EXPECT_EQ(link.stats().seqGaps, 0u);
+  EXPECT_EQ(link.stats().corrupt(), 0u);
+  EXPECT_EQ(board.process().stop(SIGTERM), 0);
+  EXPECT_NE(board.process().output().find(" bytes to the host (0 dropped)"), std::string::npos)
+      << board.process().output();
+}
+
 TEST(LogCli, PtyRefusesTheClientsOptions) {
   const Result r = obsctlRun(std::string("simavr ") + OBSCTL_FIRMWARE_ELF + " --pty --csv x.csv");
   EXPECT_EQ(r.code, 2) << r.out;

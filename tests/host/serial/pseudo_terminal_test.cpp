@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <iostream>
 
 #include "serial/pseudo_terminal.hpp"
 #include "serial/stop_signals.hpp"
@@ -55,6 +56,7 @@ TEST(PseudoTerminal, WriteSomeStopsWhenTheSlaveBufferIsFull) {
   }
   EXPECT_GT(total, 0u);
   EXPECT_EQ(pty.writeSome(chunk, sizeof chunk), 0u);  // full, and it says so instead of blocking
+  std::cout << "the pty took " << total << " bytes before it was full\n";  // docs/serial.md
 }
 
 TEST(UniqueFd, ClosesAndMoves) {
@@ -109,6 +111,30 @@ TEST(StopSignals, AWaitOnThePortReturnsWhenASignalArrives) {
   EXPECT_EQ(pty.read(buf, sizeof buf, std::chrono::seconds(60)), 0u);
   EXPECT_EQ(StopSignals::received(), SIGTERM);
   signal(SIGALRM, SIG_DFL);
+}
+
+}  // namespace
+
+#include "serial/serial_port.hpp"
+
+namespace {
+
+TEST(PseudoTerminal, SeesTheClientFlushItsInputOnOpen) {
+  PseudoTerminal pty;
+  std::uint8_t buf[16];
+  EXPECT_EQ(pty.read(buf, sizeof buf, 10ms), 0u);
+  EXPECT_FALSE(pty.takeClientFlush());
+  obsctl::serial::SerialPort port(pty.slavePath(), 1000000);  // discards its input on open
+  EXPECT_EQ(pty.read(buf, sizeof buf, 1000ms), 0u);  // the notice carries no data
+  EXPECT_TRUE(pty.takeClientFlush());
+  EXPECT_FALSE(pty.takeClientFlush());  // once per flush
+  // Data still flows as before.
+  port.writeAll(std::vector<std::uint8_t>{5, 6});
+  std::size_t got = 0;
+  for (int i = 0; i < 10 && got < 2; ++i) got += pty.read(buf + got, sizeof buf - got, 100ms);
+  EXPECT_EQ(got, 2u);
+  EXPECT_EQ(buf[0], 5);
+  EXPECT_EQ(buf[1], 6);
 }
 
 }  // namespace
