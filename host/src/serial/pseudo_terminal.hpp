@@ -23,7 +23,8 @@ class PseudoTerminal {
   PseudoTerminal();
 
   const std::string& slavePath() const { return slavePath_; }
-  // Non-blocking.
+  // Non-blocking, in packet mode: a plain ::read() on it gets a status byte before the data,
+  // so read through read() (poll it freely).
   int master() const { return master_.get(); }
 
   // What the client wrote, up to `capacity`, waiting at most `timeout`; 0 on timeout or signal.

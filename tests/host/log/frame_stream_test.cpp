@@ -35,15 +35,21 @@ void expectOutcome(const GeneratedStream& g, const std::vector<Frame>& got, cons
   EXPECT_EQ(stats.bytes, g.bytes.size());
 }
 
-TEST(FrameStream, CleanStreamIsRecoveredWhole) {
-  const GeneratedStream g = generateStream(1, 3000, 0.0);
-  ASSERT_GT(g.garbageRuns, 0u);  // the garbage between frames still has to be rejected
+// The whole stream through one decoder, byte by byte, checked against the oracle.
+std::vector<Frame> decodeAndCheck(const GeneratedStream& g) {
   FrameDecoder dec;
   dec.setSampleDims(obsctl::test::kStreamDims);
   std::vector<Frame> got;
   for (const std::uint8_t b : g.bytes)
     if (auto f = dec.feed(b)) got.push_back(*f);
   expectOutcome(g, got, dec.stats());
+  return got;
+}
+
+TEST(FrameStream, CleanStreamIsRecoveredWhole) {
+  const GeneratedStream g = generateStream(1, 3000, 0.0);
+  ASSERT_GT(g.garbageRuns, 0u);  // the garbage between frames still has to be rejected
+  const std::vector<Frame> got = decodeAndCheck(g);
   // Every frame is intact, but a garbage run that ends without a zero swallows the next
   // frame's bytes: those frames are lost, and say so in the gaps.
   EXPECT_GT(got.size(), 2900u);
@@ -53,14 +59,9 @@ class DamagedStream : public ::testing::TestWithParam<std::uint32_t> {};
 
 TEST_P(DamagedStream, IntactFramesRecoveredDamagedOnesCounted) {
   const GeneratedStream g = generateStream(GetParam(), 20000, 0.3);
-  // The generator did what it claims: each kind of damage thousands of times.
+  // The generator did what it claims: each kind of damage about 1,200 times.
   for (int d = 1; d < static_cast<int>(Damage::count); ++d) EXPECT_GT(g.damaged[static_cast<std::size_t>(d)], 800u) << d;
-  FrameDecoder dec;
-  dec.setSampleDims(obsctl::test::kStreamDims);
-  std::vector<Frame> got;
-  for (const std::uint8_t b : g.bytes)
-    if (auto f = dec.feed(b)) got.push_back(*f);
-  expectOutcome(g, got, dec.stats());
+  const std::vector<Frame> got = decodeAndCheck(g);
   std::cout << "seed " << GetParam() << ": " << g.frames.size() << " frames, " << g.intactInOrder.size()
             << " intact recovered, " << g.rejectedUnits << " damaged units rejected\n";
   // Sanity on the oracle: most undamaged frames survive, and thousands of units are bad.
