@@ -1,6 +1,7 @@
 #include "log/logger.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "protocol/obsctl_protocol.h"
 
@@ -68,7 +69,9 @@ std::string Logger::ping() {
   }
   if (!reply) {
     if (stopRequested()) throw NoReply("stopped before the board answered PING");
-    throw NoReply("no PING reply within " + std::to_string(options_.replyTimeout) +
+    char within[32];
+    std::snprintf(within, sizeof within, "%g", options_.replyTimeout);
+    throw NoReply(std::string("no PING reply within ") + within +
                   " s: not an obsctl firmware, a different baud rate, or the board is still in its bootloader");
   }
   const auto dims = run::dimsFromPingReply(*reply);

@@ -320,7 +320,7 @@ TEST(LogCli, SilentPortTimesOut) {
   const fs::path csv = tempDir("silent") / "x.csv";
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --timeout 0.3 --csv " + csv.string());
   EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_NE(r.out.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3 s: not an obsctl firmware"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(csv));  // no layout, no file
 }
 

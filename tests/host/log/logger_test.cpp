@@ -85,7 +85,7 @@ TEST(Logger, SilentBoardIsNoReply) {
     logger.ping();
     FAIL() << "a PING reply from a silent board";
   } catch (const obsctl::log::NoReply& e) {
-    EXPECT_NE(std::string(e.what()).find("no PING reply within 0.3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no PING reply within 0.3 s: "), std::string::npos) << e.what();
   }
 }
 
