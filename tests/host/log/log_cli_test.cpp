@@ -60,17 +60,17 @@ class SimulatedBoard {
 };
 
 // Samples share the firmware's frame sequence with the replies: consecutive samples are 1
-// apart, or 2 where one reply went out between them (at most `replies` times: a reply may
-// also come before the first sample logged). The complete check is the decoder's "0 seq
-// gaps" over every frame, read from the summary line.
+// apart, more where replies went out between them, and those extra steps add up to at most
+// the session's `replies` (a reply may also come before the first sample logged). The
+// complete check is the decoder's "0 seq gaps" over every frame, read from the summary line.
 void expectSampleSequence(const Trajectory& t, int replies, const std::string& what) {
-  int twos = 0;
+  std::uint32_t extra = 0;
   for (std::size_t i = 1; i < t.samples.size(); ++i) {
     const std::uint32_t d = t.samples[i].seq - t.samples[i - 1].seq;
-    ASSERT_TRUE(d == 1 || d == 2) << what << " row " << i << ": seq jumps by " << d;
-    twos += d == 2;
+    ASSERT_GE(d, 1u) << what << " row " << i;
+    extra += d - 1;
   }
-  EXPECT_LE(twos, replies) << what;
+  EXPECT_LE(extra, static_cast<std::uint32_t>(replies)) << what;
 }
 
 // Step spacing of each row after the first.
