@@ -9,11 +9,14 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <thread>
 
 #include "../child_process.hpp"
 #include "../run_command.hpp"
 #include "fake_board.hpp"
+#include "log/frame_link.hpp"
+#include "run/commands.hpp"
 #include "serial/pseudo_terminal.hpp"
 #include "serial/serial_port.hpp"
 #include "trajectory/trajectory.hpp"
@@ -46,17 +49,17 @@ class SimulatedBoard {
 };
 
 // Samples share the firmware's frame sequence with the replies: consecutive samples are 1
-// apart, or 2 where one reply went out between them (at most `replies` times: a reply may
-// also come before the first sample logged). The complete check is the decoder's "0 seq
-// gaps" over every frame, read from the summary line.
+// apart, more where replies went out between them, and those extra steps add up to at most
+// the session's `replies` (a reply may also come before the first sample logged). The
+// complete check is the decoder's "0 seq gaps" over every frame, read from the summary line.
 void expectSampleSequence(const Trajectory& t, int replies, const std::string& what) {
-  int twos = 0;
+  std::uint32_t extra = 0;
   for (std::size_t i = 1; i < t.samples.size(); ++i) {
     const std::uint32_t d = t.samples[i].seq - t.samples[i - 1].seq;
-    ASSERT_TRUE(d == 1 || d == 2) << what << " row " << i << ": seq jumps by " << d;
-    twos += d == 2;
+    ASSERT_GE(d, 1u) << what << " row " << i;
+    extra += d - 1;
   }
-  EXPECT_LE(twos, replies) << what;
+  EXPECT_LE(extra, static_cast<std::uint32_t>(replies)) << what;
 }
 
 // Step spacing of each row after the first.
@@ -145,6 +148,127 @@ TEST(LogCli, SigintEndsTheLogWithACompleteCsv) {
   EXPECT_EQ(files, 1u);
 }
 
+// What obsctl simavr --pty's summary says it handed the firmware.
+std::uint64_t bytesFromHost(const std::string& bridgeOutput) {
+  std::smatch m;
+  if (!std::regex_search(bridgeOutput, m, std::regex(R"(, (\d+) from the host)"))) return 0;
+  return std::stoull(m[1].str());
+}
+
+TEST(LogCli, PtyBridgeLosesNoByteTowardsTheFirmware) {
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  SimulatedBoard board;
+  ASSERT_FALSE(board.path().empty()) << board.process().output();
+  obsctl::serial::SerialPort port(board.path(), 1000000);
+  obsctl::log::FrameLink link(port);
+  const obsctl::run::Command stop = obsctl::run::parseCommand("stop");
+  std::set<std::uint16_t> acked;
+  std::uint64_t written = 0;
+  std::uint16_t seq = 0;
+  const auto burst = [&](int commands) {
+    std::vector<std::uint8_t> bytes;
+    for (int i = 0; i < commands; ++i) {
+      const auto w = obsctl::sim::encodeFrame(stop.type, seq++, stop.payload);
+      bytes.insert(bytes.end(), w.begin(), w.end());
+    }
+    port.writeAll(bytes);
+    written += bytes.size();
+  };
+  const auto collect = [&](const obsctl::sim::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+  };
+
+  // 200 commands in bursts of 8 (56 bytes, within the firmware's 64-byte RX ring; bursts of
+  // 16 or 200 got only about 10 ACKs: the firmware answers commands more slowly than they
+  // arrive at line rate and its ring overflows). A lost or altered byte would break a frame,
+  // which the firmware counts (crc_errors, rx_errors) and does not ACK.
+  for (int b = 0; b < 25; ++b) {
+    burst(8);
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (acked.size() < seq && std::chrono::steady_clock::now() < deadline) link.receive(20ms, collect);
+    ASSERT_EQ(acked.size(), seq) << "burst " << b;
+  }
+  std::optional<obsctl_proto_status_reply_t> status;
+  const auto statusSeq = static_cast<std::uint16_t>(1000);
+  const auto statusFrame = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_STATUS, statusSeq, {});
+  port.writeAll(statusFrame);
+  written += statusFrame.size();
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (!status && std::chrono::steady_clock::now() < deadline)
+    link.receive(20ms, [&](const obsctl::sim::Frame& f) {
+      obsctl_proto_status_reply_t r{};
+      const obsctl_proto_frame_t v = f.view();
+      if (obsctl_proto_decode_status_reply(&v, &r) == OBSCTL_PROTO_OK && r.cmd_seq == statusSeq) status = r;
+    });
+  ASSERT_TRUE(status);
+  EXPECT_EQ(status->crc_errors, 0u);
+  EXPECT_EQ(status->rx_errors, 0u);
+  EXPECT_EQ(status->drops, 0u);
+  EXPECT_EQ(link.stats().corrupt(), 0u);
+
+  // 1,400 bytes in one write, 22 times simavr's 63-byte RX FIFO: the bridge must hold back
+  // what the FIFO cannot take and hand over every byte on XON. (The firmware cannot answer
+  // that many commands at line rate: its ring overflows, on a board as here.)
+  burst(200);
+  std::this_thread::sleep_for(500ms);  // 1,400 bytes take 15 ms at 1 Mbaud
+  EXPECT_EQ(board.process().stop(SIGTERM), 0);
+  EXPECT_EQ(bytesFromHost(board.process().output()), written) << board.process().output();
+}
+
+TEST(LogCli, PtyBridgeHoldsBytesForASlowReader) {
+  // Three seconds without reading at decimation 5 (about 38 KB, twice what the kernel's pty
+  // buffer takes): the bridge's backlog keeps the rest, so nothing is missing afterwards.
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  SimulatedBoard board;
+  ASSERT_FALSE(board.path().empty()) << board.process().output();
+  obsctl::serial::SerialPort port(board.path(), 1000000);
+  obsctl::log::FrameLink link(port);
+  std::uint64_t samples = 0;
+  std::set<std::uint16_t> acked;
+  const auto collect = [&](const obsctl::sim::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+    if (f.type == OBSCTL_PROTO_MSG_SAMPLE) ++samples;
+  };
+  for (const char* c : {"decimation=5", "start"}) {
+    const std::uint16_t seq = link.send(obsctl::run::parseCommand(c));
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (!acked.count(seq) && std::chrono::steady_clock::now() < deadline) link.receive(20ms, collect);
+    ASSERT_TRUE(acked.count(seq)) << c;
+  }
+  std::this_thread::sleep_for(3s);
+  const auto until = std::chrono::steady_clock::now() + 1s;
+  while (std::chrono::steady_clock::now() < until) link.receive(20ms, collect);
+  EXPECT_GT(samples, 600u);  // 4 s at 200 samples/s, whatever the scheduler did
+  EXPECT_EQ(link.stats().seqGaps, 0u);
+  EXPECT_EQ(link.stats().corrupt(), 0u);
+  EXPECT_EQ(board.process().stop(SIGTERM), 0);
+  EXPECT_NE(board.process().output().find(" bytes to the host (0 dropped)"), std::string::npos)
+      << board.process().output();
+}
+
+TEST(LogCli, PtyRefusesTheClientsOptions) {
+  const Result r = obsctlRun(std::string("simavr ") + OBSCTL_FIRMWARE_ELF + " --pty --csv x.csv");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--csv: does not go with --pty"), std::string::npos) << r.output;
+  const Result missing = obsctlRun("simavr /nonexistent/fw.elf --pty --seconds 1");
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/fw.elf"), std::string::npos) << missing.output;
+}
+
+TEST(LogCli, PtyWithSecondsEndsByItself) {
+  ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF;
+  ChildProcess bridge({OBSCTL_EXE, "simavr", OBSCTL_FIRMWARE_ELF, "--pty", "--seconds", "0.5"});
+  const auto first = bridge.readLine(20s);
+  ASSERT_TRUE(first) << bridge.output();
+  EXPECT_EQ(first->rfind("pty: /dev/pts/", 0), 0u) << *first;
+  EXPECT_EQ(bridge.wait(), 0) << bridge.output();
+  // Nobody read the pty and the firmware, never started, sent nothing: nothing to drop.
+  EXPECT_NE(bridge.output().find("s wall (max lag "), std::string::npos) << bridge.output();
+  EXPECT_NE(bridge.output().find("0 frames (0 corrupt), 0 bytes to the host (0 dropped), 0 from the host"),
+            std::string::npos)
+      << bridge.output();
+}
+
 TEST(LogCli, MissingPortIsBadInput) {
   const Result r = obsctlRun("log --port /dev/obsctl-no-such-port --seconds 1");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -187,7 +311,7 @@ TEST(LogCli, SilentPortTimesOut) {
   const fs::path csv = tempDir("silent") / "x.csv";
   const Result r = obsctlRun("log --port " + pty.slavePath() + " --timeout 0.3 --csv " + csv.string());
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("obsctl log: " + pty.slavePath() + ": no PING reply within 0.3 s: not an obsctl firmware"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(csv));  // no layout, no file
 }
 
