@@ -31,6 +31,14 @@ extern "C" {
 
 typedef int32_t obsctl_fx_t;
 
+/* The products' index operands must be constants where the asm reads them (a displacement),
+   so those products are inlined even where the optimiser would not. */
+#if defined(__GNUC__)
+#define OBSCTL_FX_ALWAYS_INLINE static inline __attribute__((always_inline))
+#else
+#define OBSCTL_FX_ALWAYS_INLINE static inline
+#endif
+
 static inline int32_t obsctl_fx_mulu_portable(int32_t v, uint16_t c)
 {
   return (int32_t)(((int64_t)(v >> 8) * c) >> 8);
@@ -130,9 +138,9 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
    so that a generated sum is a chain of these in a few registers. op/opc are add/adc or
    sub/sbc; sx undoes a signed product's borrow (sbc for add, adc for sub). */
 #define OBSCTL_FX_MAC_ASM(op, opc, sx)                                                    \
-  __asm__("ldd  %A[lo], %a[p]+1\n\t"                                                      \
-          "ldd  %B[lo], %a[p]+2\n\t"                                                      \
-          "ldd  %[hi], %a[p]+3\n\t"                                                       \
+  __asm__ __volatile__("ldd  %A[lo], %a[p]+%[o]+1\n\t"                                                 \
+          "ldd  %B[lo], %a[p]+%[o]+2\n\t"                                                 \
+          "ldd  %[hi], %a[p]+%[o]+3\n\t"                                                  \
           "mul  %A[lo], %A[c]\n\t" /* a1 b0, high byte at R0 */                           \
           op "  %A[acc], r1\n\t" opc " %B[acc], %[z]\n\t" opc " %C[acc], %[z]\n\t"        \
           opc " %D[acc], %[z]\n\t"                                                        \
@@ -151,10 +159,13 @@ static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c)
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
           : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
-          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
+          : [p] "b"(v), [o] "n"(4 * i), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared */ \
           : "r0")
 
-static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
+/* acc +- obsctl_fx_mulu(v[i], c), i a constant: one base pointer and a displacement per
+   element, so a row's products share a pointer register (avr-gcc would otherwise keep a
+   pointer per element and reload it before each product). */
+OBSCTL_FX_ALWAYS_INLINE int32_t obsctl_fx_mac_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
   uint16_t lo;
   uint8_t hi;
@@ -162,7 +173,7 @@ static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
   return acc;
 }
 
-static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
+OBSCTL_FX_ALWAYS_INLINE int32_t obsctl_fx_msc_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
   uint16_t lo;
   uint8_t hi;
@@ -177,8 +188,8 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
    (FIXED_POINT.md, "Narrow products"). The 32-bit product is exact, so nothing is dropped
    below it: a2 b0 at 0, a2 b1 and a3 b0 at 1, a3 b1 at 2 (a3 signed). */
 #define OBSCTL_FX_MAC16_ASM(op, opc, sx)                                                  \
-  __asm__("ldd  %[lo], %a[p]+2\n\t"                                                       \
-          "ldd  %[hi], %a[p]+3\n\t"                                                       \
+  __asm__ __volatile__("ldd  %[lo], %a[p]+%[o]+2\n\t"                                                  \
+          "ldd  %[hi], %a[p]+%[o]+3\n\t"                                                  \
           "mul  %[lo], %A[c]\n\t" /* a2 b0 at 0 */                                        \
           op "  %A[acc], r0\n\t" opc " %B[acc], r1\n\t" opc " %C[acc], %[z]\n\t"          \
           opc " %D[acc], %[z]\n\t"                                                        \
@@ -191,7 +202,7 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
           op "  %C[acc], r0\n\t" opc " %D[acc], r1\n\t"                                  \
           "clr  r1"                                                                       \
           : [acc] "+r"(acc), [lo] "=&r"(lo), [hi] "=&a"(hi)                               \
-          : [p] "b"(v), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared by a chain */   \
+          : [p] "b"(v), [o] "n"(4 * i), [c] "a"(c), [z] "r"((uint8_t)0) /* one zero shared */ \
           : "r0")
 
 /* floor(v / 2^16) c, c signed: the sine arguments' obsctl_fx_mul from v's top two bytes
@@ -251,14 +262,14 @@ static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c)
   return r;
 }
 
-static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+OBSCTL_FX_ALWAYS_INLINE int32_t obsctl_fx_mac16_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
   uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("add", "adc", "sbc");
   return acc;
 }
 
-static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+OBSCTL_FX_ALWAYS_INLINE int32_t obsctl_fx_msc16_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
   uint8_t lo, hi;
   OBSCTL_FX_MAC16_ASM("sub", "sbc", "adc");
@@ -266,26 +277,40 @@ static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
 }
 #else
 static inline int32_t obsctl_fx_mul(int32_t v, int16_t c) { return obsctl_fx_mul_portable(v, c); }
-static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c)
+static inline int32_t obsctl_fx_mac_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
-  return (int32_t)((uint32_t)acc + (uint32_t)obsctl_fx_mulu_portable(*v, c));
+  return (int32_t)((uint32_t)acc + (uint32_t)obsctl_fx_mulu_portable(v[i], c));
 }
-static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c)
+static inline int32_t obsctl_fx_msc_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
-  return (int32_t)((uint32_t)acc - (uint32_t)obsctl_fx_mulu_portable(*v, c));
+  return (int32_t)((uint32_t)acc - (uint32_t)obsctl_fx_mulu_portable(v[i], c));
 }
 static inline int32_t obsctl_fx_mulu(int32_t v, uint16_t c) { return obsctl_fx_mulu_portable(v, c); }
 static inline int32_t obsctl_fx_mul16(int32_t v, int16_t c) { return (int32_t)(v >> 16) * c; }
 static inline int32_t obsctl_fx_mulu16(int32_t v, uint16_t c) { return (int32_t)(v >> 16) * (int32_t)c; }
-static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c)
+static inline int32_t obsctl_fx_mac16_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
-  return (int32_t)((uint32_t)acc + (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+  return (int32_t)((uint32_t)acc + (uint32_t)((int32_t)(v[i] >> 16) * (int32_t)c));
 }
-static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c)
+static inline int32_t obsctl_fx_msc16_at(int32_t acc, const int32_t *v, uint8_t i, uint16_t c)
 {
-  return (int32_t)((uint32_t)acc - (uint32_t)((int32_t)(*v >> 16) * (int32_t)c));
+  return (int32_t)((uint32_t)acc - (uint32_t)((int32_t)(v[i] >> 16) * (int32_t)c));
 }
 #endif
+
+/* The products from memory are volatile asm, kept in program order, which read memory the
+   compiler does not see them read: a step stores what they read, then this barrier. */
+#if defined(__GNUC__)
+#define OBSCTL_FX_MEMORY_BARRIER() __asm__ __volatile__("" ::: "memory")
+#else
+#define OBSCTL_FX_MEMORY_BARRIER() ((void)0)
+#endif
+
+/* The same products at *v (v any pointer, the form the primitive tests use). */
+static inline int32_t obsctl_fx_mac(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_mac_at(acc, v, 0, c); }
+static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_msc_at(acc, v, 0, c); }
+static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_mac16_at(acc, v, 0, c); }
+static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_msc16_at(acc, v, 0, c); }
 
 /* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */
 static inline int32_t obsctl_fx_noisy(int32_t g, int16_t fnoise)

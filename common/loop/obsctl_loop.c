@@ -50,8 +50,17 @@ obsctl_loop_value_t obsctl_loop_field(const obsctl_loop_record_t *r, uint8_t kin
     case OBSCTL_SIGNAL_X: return r->x[index];
     case OBSCTL_SIGNAL_XHAT: return r->xhat[index];
     case OBSCTL_SIGNAL_U: return r->u[index];
-    default: return r->y[index];
+    default: break;
   }
+#if OBSCTL_LOOP_FIXED
+  {
+    static const uint8_t in_loop[OBSCTL_P] = OBSCTL_FX_Y_IN_LOOP;
+    if (!in_loop[index]) {
+      return obsctl_fx_telemetry_y(r->x, r->u, r->noise, index);
+    }
+  }
+#endif
+  return r->y[index];
 }
 
 #if OBSCTL_LOOP_FIXED

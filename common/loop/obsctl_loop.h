@@ -51,6 +51,12 @@ typedef struct {
   obsctl_loop_value_t xhat[OBSCTL_N];
   obsctl_loop_value_t u[OBSCTL_M];
   obsctl_loop_value_t y[OBSCTL_P];
+#if OBSCTL_LOOP_FIXED
+  /* The step's noise factor (a s_k in Q16, 0 without noise): an output the observer does
+     not read is computed from x, u and this when it is read (obsctl_loop_field), so
+     y[j] of such an output is not set (OBSCTL_FX_Y_IN_LOOP). */
+  int16_t noise;
+#endif
 } obsctl_loop_record_t;
 
 typedef struct {

@@ -17,6 +17,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
      plant and the observer share are computed once. */
   obsctl_fx_t u[OBSCTL_M];
   int16_t fnoise = 0;
+  int16_t as = 0;
   const int16_t a = noise_amplitude_q15[loop->noise.scenario];
   uint8_t i;
 
@@ -24,18 +25,20 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   for (i = 0; i < OBSCTL_M; i++) {
     r->u[i] = u[i];
   }
+  /* The multiply-adds read their operands from memory in volatile asm that avr-gcc does
+     not see reading it: this barrier puts u in memory before them. */
+  OBSCTL_FX_MEMORY_BARRIER();
   obsctl_fx_hot_g(r->x, u, r->y);
   if (a != 0) {
     /* a sin(2 pi phase): the sine's top 16 bits (Q15) times the Q15 amplitude is Q30, then
        Q16 (|a| < 0.5); the bits dropped are below 2^-15 a, within the Q16 result's last place. */
-    const int16_t as = (int16_t)obsctl_fx_shr(obsctl_fx_mul16(obsctl_fx_sin_inline(loop->noise.phase), a), 14);
-    for (i = 0; i < OBSCTL_P; i++) {
-      r->y[i] += obsctl_fx_mul(r->y[i], as);
-    }
+    as = (int16_t)obsctl_fx_shr(obsctl_fx_mul16(obsctl_fx_sin_inline(loop->noise.phase), a), 14);
+    obsctl_fx_hot_noise_y(r->y, as);
     if (loop->noise.p.on_f) {
       fnoise = as;
     }
   }
+  r->noise = as;
   /* The header's y formats leave room for (1 + a) y - g(xhat): no overflow here. An
      output the observer does not use is dead code (the sine is pure). */
   obsctl_fx_hot_ghat(r->xhat, u, ghat);

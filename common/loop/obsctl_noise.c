@@ -10,7 +10,7 @@ void obsctl_noise_start(obsctl_noise_t *nz, uint8_t s)
   nz->phase = 0;
   nz->inc = nz->p.inc0;
   nz->inc_frac = 0;
-  nz->count = 0;
+  nz->left = nz->p.steps;
 }
 
 obsctl_real obsctl_noise_amplitude(const obsctl_noise_t *nz)
@@ -41,8 +41,9 @@ void obsctl_noise_advance(obsctl_noise_t *nz)
   if (nz->p.steps == 0) {
     return;
   }
-  if (++nz->count == nz->p.steps) {
-    nz->count = 0;
+  /* Counted down: the test for the sweep's end is then the decrement's own zero flag. */
+  if (--nz->left == 0) {
+    nz->left = nz->p.steps;
     nz->inc = nz->p.inc0;
     nz->inc_frac = 0;
   } else {

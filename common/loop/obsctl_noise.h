@@ -33,7 +33,7 @@ typedef struct {
   uint32_t phase;  /* of the current step, in 2^-32 turns */
   uint32_t inc;    /* phase increment to the next step */
   uint32_t inc_frac; /* and its fraction, in 2^-32 of a unit */
-  uint32_t count;  /* steps since the sweep (re)started */
+  uint32_t left;   /* steps until the sweep restarts (unused when p.steps is 0) */
   uint8_t scenario;
 } obsctl_noise_t;
 

@@ -18,7 +18,11 @@ grep -q "OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED" "$work/gen/obsctl_gains.h"
 
 srcs="$src/tests/common/avr/fixed_step_xcheck.c $src/common/loop/*.c"
 incs="-I$work/gen -I$src/common -I$src/common/loop -I$src/tests/common/avr"
-avr-gcc -mmcu=atmega328p -O2 -std=c11 -Wall -Wextra -Werror $incs -o "$work/step.elf" $srcs
 "$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -ffp-contract=off $incs -o "$work/step_host" $srcs -lm
-
-sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/step.elf" "$work/step_host" "obsctl fixed step xcheck" 50
+# Plain -O2, and the firmware's own flags (Makefile.avr's OPT_FLAGS): the products read
+# memory from asm, so the step's ordering is worth checking under both optimisers.
+for flags in "-O2" "-O2 -flto -mstrict-X"; do
+  avr-gcc -mmcu=atmega328p $flags -std=c11 -Wall -Wextra -Werror $incs -o "$work/step.elf" $srcs
+  echo "avr-gcc $flags:"
+  sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/step.elf" "$work/step_host" "obsctl fixed step xcheck" 50
+done

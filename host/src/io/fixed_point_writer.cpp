@@ -33,7 +33,9 @@ struct Signal {
   std::string code;
   int frac = 0;
   double bound = 0.0;
-  bool inMemory = false;  // code names an array element: products read it through a pointer
+  bool inMemory = false;  // code names element index of array: products read it through a pointer
+  std::string array;
+  int index = 0;
   // Products may read only its top 16 bits (obsctl_fx_mac16): its format's resolution at
   // 16 bits is fine enough against its peak (kNarrowResolution, FIXED_POINT.md).
   bool narrow = false;
@@ -51,7 +53,7 @@ struct Term {
 struct Sum {
   struct Piece {
     bool negative = false;
-    std::string value;  // "&x[1]" for a product read from memory, else an int32 expression
+    std::string value;  // "x, 1" (array, index) for a product read from memory, else an int32 expression
     long coefficient = 0;  // of obsctl_fx_mac / obsctl_fx_msc; 0: value is added as is
     bool narrow = false;   // obsctl_fx_mac16 / obsctl_fx_msc16
   };
@@ -65,7 +67,7 @@ struct Sum {
     std::string acc = std::to_string(constant) + "L";
     for (const Piece& p : pieces)
       if (p.coefficient != 0)
-        acc = std::string(p.negative ? "obsctl_fx_msc" : "obsctl_fx_mac") + (p.narrow ? "16(" : "(") + acc + ", " + p.value + ", " +
+        acc = std::string(p.negative ? "obsctl_fx_msc" : "obsctl_fx_mac") + (p.narrow ? "16_at(" : "_at(") + acc + ", " + p.value + ", " +
               std::to_string(p.coefficient) + "u)";
     for (const Piece& p : pieces)
       if (p.coefficient == 0) acc += (p.negative ? " - " : " + ") + p.value;
@@ -119,7 +121,7 @@ std::optional<Sum> emit(const std::vector<Term>& terms, int frac) {
       piece.negative = q < 0;
       piece.narrow = narrow;
       if (t.v.inMemory) {
-        piece.value = "&" + t.v.code;
+        piece.value = t.v.array + ", " + std::to_string(t.v.index);
         piece.coefficient = std::labs(q);
       } else {
         piece.value = std::string(narrow ? "obsctl_fx_mulu16(" : "obsctl_fx_mulu(") + t.v.code + ", " + std::to_string(std::labs(q)) + "u)";
@@ -191,7 +193,8 @@ std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& 
 
 std::vector<Signal> indexed(const std::string& name, const std::vector<int>& frac, const std::vector<double>& bound) {
   std::vector<Signal> s;
-  for (std::size_t i = 0; i < frac.size(); ++i) s.push_back({name + "[" + std::to_string(i) + "]", frac[i], bound[i], true});
+  for (std::size_t i = 0; i < frac.size(); ++i)
+    s.push_back({name + "[" + std::to_string(i) + "]", frac[i], bound[i], true, name, static_cast<int>(i)});
   return s;
 }
 
@@ -383,10 +386,35 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   h << "static inline void obsctl_fx_hot_control(const obsctl_fx_t xhat[OBSCTL_N], obsctl_fx_t u[OBSCTL_M]) {\n  (void)xhat;\n";
   for (int j = 0; j < m; ++j) h << "  u[" << j << "] = " << uCode[static_cast<std::size_t>(j)] << ";\n";
   h << "}\n\n";
-  h << "/* y = g(x, u) in the OBSCTL_FX_Y_FRAC formats. */\n";
-  h << "static inline void obsctl_fx_hot_g(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], obsctl_fx_t out[OBSCTL_P]) {\n  (void)x;\n  (void)u;\n";
-  for (int j = 0; j < p; ++j) h << "  out[" << j << "] = " << gCode[static_cast<std::size_t>(j)] << ";\n";
+  // An output no observer row reads (its column of L is below the hot path's threshold)
+  // is telemetry only: the step leaves it out, and it is computed from the record when
+  // read (obsctl_loop_field), which happens only for the samples sent.
+  std::vector<bool> inLoop(static_cast<std::size_t>(p), false);
+  for (int j = 0; j < p; ++j)
+    for (int i = 0; i < n; ++i)
+      if (keptInHotPath(L, i, j)) inLoop[static_cast<std::size_t>(j)] = true;
+  h << "/* 1 where the observer reads output j (the step computes it), 0 where it is computed\n"
+       "   when read (obsctl_fx_telemetry_y, from the record). */\n";
+  h << "#define OBSCTL_FX_Y_IN_LOOP {";
+  for (int j = 0; j < p; ++j) h << (j ? ", " : "") << (inLoop[static_cast<std::size_t>(j)] ? 1 : 0);
   h << "}\n\n";
+  h << "/* y = g(x, u) in the OBSCTL_FX_Y_FRAC formats, the outputs the observer reads. */\n";
+  h << "static inline void obsctl_fx_hot_g(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], obsctl_fx_t out[OBSCTL_P]) {\n  (void)x;\n  (void)u;\n  (void)out;\n";
+  for (int j = 0; j < p; ++j)
+    if (inLoop[static_cast<std::size_t>(j)]) h << "  out[" << j << "] = " << gCode[static_cast<std::size_t>(j)] << ";\n";
+  h << "}\n\n";
+  h << "/* Their noise, y (1 + as / 2^16) (the y formats leave room for it). */\n";
+  h << "static inline void obsctl_fx_hot_noise_y(obsctl_fx_t y[OBSCTL_P], int16_t as) {\n  (void)y;\n  (void)as;\n";
+  for (int j = 0; j < p; ++j)
+    if (inLoop[static_cast<std::size_t>(j)]) h << "  y[" << j << "] += obsctl_fx_mul(y[" << j << "], as);\n";
+  h << "}\n\n";
+  h << "/* Output j, noise included, of a step that started at x and used u and noise factor as:\n"
+       "   the same arithmetic as the step's for an output it computes. */\n";
+  h << "static inline obsctl_fx_t obsctl_fx_telemetry_y(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], int16_t as, uint8_t j) {\n"
+       "  obsctl_fx_t y;\n  (void)x;\n  (void)u;\n  switch (j) {\n";
+  for (int j = 0; j < p; ++j)
+    h << "    case " << j << ": y = " << gCode[static_cast<std::size_t>(j)] << "; break;\n";
+  h << "    default: return 0;\n  }\n  return as != 0 ? y + obsctl_fx_mul(y, as) : y;\n}\n\n";
   h << "static inline void obsctl_fx_hot_ghat(const obsctl_fx_t xhat[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], obsctl_fx_t out[OBSCTL_P]) {\n  (void)xhat;\n  (void)u;\n";
   for (int j = 0; j < p; ++j) h << "  out[" << j << "] = " << gHatCode[static_cast<std::size_t>(j)] << ";\n";
   h << "}\n\n";

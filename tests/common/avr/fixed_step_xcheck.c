@@ -40,9 +40,11 @@ int main(void)
         for (i = 0; i < OBSCTL_M; i++) {
           sum = fold(sum, r->u[i]);
         }
+        /* Through the accessor: an output the observer does not read is computed there. */
         for (i = 0; i < OBSCTL_P; i++) {
-          sum = fold(sum, r->y[i]);
+          sum = fold(sum, obsctl_loop_field(r, OBSCTL_SIGNAL_Y, i));
         }
+        sum = fold(sum, r->noise);
       }
       out_hex8(s);
       out_hex8((uint8_t)block);

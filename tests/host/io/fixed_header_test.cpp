@@ -60,10 +60,16 @@ TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
   EXPECT_NE(h.find("obsctl_fx_hot_euler_observer"), std::string::npos);
   // L's zero second column keeps sin(2 xhat2) out of the observer rows.
   const std::string observer = h.substr(h.find("obsctl_fx_hot_euler_observer"));
-  EXPECT_EQ(observer.find("&e[1]"), std::string::npos) << observer;
+  EXPECT_EQ(observer.find("e[1]"), std::string::npos) << observer;
 }
 
-// The multiply each read of operand (say "&x[2]" or "x[2]") is an argument of.
+// A product from memory names its operand as array and index: "x, 2" for x[2].
+std::string inMemory(const std::string& element) {
+  const std::size_t open = element.find('[');
+  return element.substr(0, open) + ", " + element.substr(open + 1, element.size() - open - 2);
+}
+
+// The multiply each read of operand (say "x, 2" or "x[2]") is an argument of.
 std::vector<std::string> productsOf(const std::string& header, const std::string& operand) {
   std::vector<std::string> names;
   for (std::size_t at = header.find(operand); at != std::string::npos; at = header.find(operand, at + 1)) {
@@ -88,14 +94,14 @@ TEST(FixedHeader, ReadsAStatesTop16BitsOnlyWhereItsResolutionAllows) {
   const Eigen::VectorXd peaks = (Eigen::VectorXd(4) << 0.5, 0.9, 0.01, 3.0).finished();
   const std::string h = io::fixedPointSection(fixedRobot(), someK(), someL(), peaks);
   for (const char* state : {"x[0]", "xhat[0]"}) {
-    const std::vector<std::string> uses = productsOf(h, "&" + std::string(state));
+    const std::vector<std::string> uses = productsOf(h, inMemory(state));
     ASSERT_FALSE(uses.empty()) << state;
-    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac16" || f == "obsctl_fx_msc16") << state << " in " << f;
+    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac16_at" || f == "obsctl_fx_msc16_at") << state << " in " << f;
   }
   for (const char* state : {"x[2]", "xhat[2]"}) {
-    const std::vector<std::string> uses = productsOf(h, "&" + std::string(state));
+    const std::vector<std::string> uses = productsOf(h, inMemory(state));
     ASSERT_FALSE(uses.empty()) << state;
-    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac" || f == "obsctl_fx_msc") << state << " in " << f;
+    for (const std::string& f : uses) EXPECT_TRUE(f == "obsctl_fx_mac_at" || f == "obsctl_fx_msc_at") << state << " in " << f;
     // sin(x3)'s argument as well, and the sine of a state that small is not narrowed either.
     for (const std::string& f : productsOf(h, state)) {
       if (f != "obsctl_fx_add_sat") {
