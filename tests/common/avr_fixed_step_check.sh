@@ -19,6 +19,8 @@ grep -q "OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED" "$work/gen/obsctl_gains.h"
 srcs="$src/tests/common/avr/fixed_step_xcheck.c $src/common/loop/*.c"
 incs="-I$work/gen -I$src/common -I$src/common/loop -I$src/tests/common/avr"
 "$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -ffp-contract=off $incs -o "$work/step_host" $srcs -lm
+# An output the step computes and the formula for one computed when read must agree.
+"$work/step_host" | grep -qx 'telemetry 0000' || { echo "the step's outputs and obsctl_fx_telemetry_y differ" >&2; exit 1; }
 # Plain -O2, and the firmware's own flags (Makefile.avr's OPT_FLAGS): the products read
 # memory from asm, so the step's ordering is worth checking under both optimisers.
 for flags in "-O2" "-O2 -flto -mstrict-X"; do

@@ -20,6 +20,10 @@ static uint32_t fold(uint32_t sum, int32_t v) { return ((sum << 5) | (sum >> 27)
 
 int main(void)
 {
+  static const uint8_t in_loop[OBSCTL_P] = OBSCTL_FX_Y_IN_LOOP;
+  /* Outputs the step computes against the formula that computes the others when read:
+     the same arithmetic, so none may differ (avr_fixed_step_check.sh wants 0). */
+  uint16_t telemetry_differs = 0;
   uint8_t s, i;
   uint16_t k, block;
   out_init();
@@ -43,6 +47,9 @@ int main(void)
         /* Through the accessor: an output the observer does not read is computed there. */
         for (i = 0; i < OBSCTL_P; i++) {
           sum = fold(sum, obsctl_loop_field(r, OBSCTL_SIGNAL_Y, i));
+          if (in_loop[i] && obsctl_fx_telemetry_y(r->x, r->u, r->noise, i) != r->y[i]) {
+            telemetry_differs++;
+          }
         }
         sum = fold(sum, r->noise);
       }
@@ -62,6 +69,9 @@ int main(void)
     out_hex16(obsctl_fx_saturations);
     out_char('\n');
   }
+  out_str("telemetry ");
+  out_hex16(telemetry_differs);
+  out_char('\n');
   out_str("end\n");
   out_done();
   return 0;
