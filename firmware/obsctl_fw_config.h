@@ -83,13 +83,17 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
    this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
-   (step-cycles under simavr) plus STEP_ALLOWANCE exceeds the share: the allowance is
-   what the firmware measures above the bare step: the tick interrupt, the idle loop's
-   last byte of work before it sees the tick (~150), and the RX interrupt (~46 cycles a
-   byte) of a command arriving meanwhile (10 bytes at most): measured up to 412 above the
-   bare step (docs/benchmarks.md). Makefile.avr reads these lines with sed: keep each
-   "#define NAME value". */
-#define OBSCTL_FW_STEP_ALLOWANCE_CYCLES 600UL
+   (step-cycles under simavr) does not meet both:
+   - step + LATENCY <= 80 % of the tick: LATENCY is what the firmware measures above the
+     bare step while it streams and receives nothing: the tick interrupt and the idle
+     loop's last piece of work before it sees the tick (docs/benchmarks.md);
+   - step + LATENCY + RX_BURST <= the tick: a command arriving during a step (10 wire
+     bytes at most, ~46 cycles of RX interrupt each) may eat into the jobs' 20 %, but the
+     step still ends before the next tick, so it is never an overrun (that tick's jobs
+     wait for the next one's slack).
+   Makefile.avr reads these lines with sed: keep each "#define NAME value". */
+#define OBSCTL_FW_STEP_LATENCY_CYCLES 160UL
+#define OBSCTL_FW_STEP_RX_BURST_CYCLES 460UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 

@@ -20,8 +20,9 @@ if make --no-print-directory -f "$src/Makefile.avr" OBSCTL="$obsctl" BUILD_DIR="
   exit 1
 fi
 cat "$work/make.log" | grep -v '^avr-gcc' | tail -3
-grep -q 'error: firmware.rate_hz = 5000 is more than this step can sustain: the step and its interrupts may use 2560 cycles (80 % of the 3200-cycle tick' "$work/make.log" \
+grep -q 'error: firmware.rate_hz = 5000 is more than this step can sustain (3200-cycle tick at 16000000 Hz)' "$work/make.log" \
   || { echo "no budget message"; exit 1; }
+grep -q ' of the 2560 cycles (80 %) the step may use' "$work/make.log" || { echo "no 80 % budget in the message"; exit 1; }
 grep -q 'measured [0-9][0-9]* (worst bare step' "$work/make.log" || { echo "no measured figure in the message"; exit 1; }
 if [ -e "$work/build/obsctl_fw.elf" ] || [ -e "$work/build/obsctl_fw.hex" ]; then
   echo "a refused build left a firmware behind"
