@@ -127,8 +127,10 @@ int main(void)
     uint32_t cycles = 0;
 
     while ((now = obsctl_tick_count()) == last) {
-      feed_one_byte();
-      obsctl_uart_tx_poll();
+      if (!obsctl_tick_imminent()) {
+        feed_one_byte();
+        obsctl_uart_tx_poll();
+      }
     }
     obsctl_app.overruns += (uint16_t)(now - last - 1u);
     last = now;

@@ -93,6 +93,9 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
      wait for the next one's slack).
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
 #define OBSCTL_FW_STEP_LATENCY_CYCLES 160UL
+/* The idle loop's longest piece of work (a byte decoded, a byte sent, the tick polled):
+   within this of the tick it only polls (obsctl_tick_imminent). */
+#define OBSCTL_FW_IDLE_GUARD_CYCLES 160UL
 #define OBSCTL_FW_STEP_RX_BURST_CYCLES 460UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)

@@ -312,10 +312,12 @@ static inline int32_t obsctl_fx_msc(int32_t acc, const int32_t *v, uint16_t c) {
 static inline int32_t obsctl_fx_mac16(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_mac16_at(acc, v, 0, c); }
 static inline int32_t obsctl_fx_msc16(int32_t acc, const int32_t *v, uint16_t c) { return obsctl_fx_msc16_at(acc, v, 0, c); }
 
-/* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. */
+/* g (1 + fnoise / 2^16): the scenario's noise on f, skipped when there is none. The
+   product reads g's top 16 bits (below |fnoise| units of g's last place off, a few 2^-17
+   of g: the generator's bounds count it). */
 static inline int32_t obsctl_fx_noisy(int32_t g, int16_t fnoise)
 {
-  return fnoise != 0 ? g + obsctl_fx_mul(g, fnoise) : g;
+  return fnoise != 0 ? g + obsctl_fx_mul16(g, fnoise) : g;
 }
 
 /* Counts saturations, so a test can show that the formats hold every scenario's range

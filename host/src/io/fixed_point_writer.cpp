@@ -77,6 +77,12 @@ struct Sum {
 
 double limit(int frac) { return std::ldexp(1.0, 31 - frac); }
 
+// obsctl_fx_noisy's product reads g's top 16 bits: floor(g / 2^16) fnoise is below
+// g fnoise / 2^16 by less than |fnoise| units of g's last place, and the Q16 noise factor
+// of amplitude a is at most a 2^16 + 1 (its mean over a scenario is 0, so no constant
+// puts it back).
+double noiseProductErrorUlp(double amplitude) { return amplitude * 65536.0 + 1.0; }
+
 // Whether products may read a signal's top 16 bits: half their resolution (the mean loss
 // is added back) is at most kNarrowResolution of the signal's peak.
 bool narrowEnough(int frac, double peak) { return std::ldexp(1.0, 15 - frac) <= kNarrowResolution * peak; }
@@ -179,7 +185,7 @@ std::vector<Term> expressionTerms(const Spec& spec, const symbolic::Expression& 
     if (t.kind == symbolic::SineTerm::Kind::Linear) {
       out.push_back({scale * t.coefficient, s});
     } else {
-      Signal sine{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0};
+      Signal sine{sinPhase(s, t.frequency, t.kind == symbolic::SineTerm::Kind::Cos), 31, 1.0, false, {}, 0};
       // |sin(a v)| reaches sin(|a| peak) when v reaches its peak (below a quarter turn),
       // so that is the sine's peak for the narrow test; a cosine's peak is 1.
       const double reach = std::min(std::fabs(t.frequency) * s.peak, M_PI / 2.0);
@@ -234,7 +240,7 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
       const auto sum = emit(g.terms, frac);
       if (!sum) continue;
       const double ulp = std::ldexp(1.0, -frac);
-      const double noiseUlp = g.noisy ? kMulErrorUlp : 0.0;
+      const double noiseUlp = g.noisy ? noiseProductErrorUlp(g.growth - 1.0) : 0.0;
       if (g.growth * (sum->bound + noiseUlp * ulp) + (2 * sum->bias + 2) * ulp < limit(frac)) best = Placement{*sum, frac};
     }
     if (!best) refuse(spec, "a term of the increment of " + state + " can exceed the state's format (step too large)");
@@ -249,7 +255,7 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
     for (std::size_t k = 0, g = 0; g < groups.size(); ++g) {
       if (groups[g].terms.empty()) continue;
       const double ulp = std::ldexp(1.0, -own[k].frac);
-      bound += groups[g].growth * (own[k].sum.bound + (groups[g].noisy ? kMulErrorUlp : 0.0) * ulp) +
+      bound += groups[g].growth * (own[k].sum.bound + (groups[g].noisy ? noiseProductErrorUlp(groups[g].growth - 1.0) : 0.0) * ulp) +
                (2 * own[k].sum.bias + 2) * ulp + std::ldexp(1.0, -frac);
       ++k;
     }
@@ -275,7 +281,7 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
 }  // namespace
 
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                              const Eigen::VectorXd& statePeak) {
+                              const Eigen::VectorXd& peaks) {
   const int n = spec.n(), m = spec.m(), p = spec.p();
   if (spec.firmware.integrator != "euler") refuse(spec, "only the Euler integrator has a fixed-point step");
   const double dt = 1.0 / spec.firmware.rateHz;
@@ -287,7 +293,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   std::vector<int> xFrac(static_cast<std::size_t>(n));
   std::vector<double> xBound(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const double peak = std::max(statePeak(i), std::ldexp(1.0, -20)) * kFixedHeadroom;
+    const double peak = std::max(peaks(i), std::ldexp(1.0, -20)) * kFixedHeadroom;
     xFrac[static_cast<std::size_t>(i)] = std::min(kFixedMaxFrac, 31 - static_cast<int>(std::ceil(std::log2(peak))));
     xBound[static_cast<std::size_t>(i)] = limit(xFrac[static_cast<std::size_t>(i)]);
   }
@@ -295,9 +301,9 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   for (int i = 0; i < n; ++i) {
     // Half the resolution of the state's top 16 bits (the mean loss is added back), against
     // its peak: the model terms then see the state within that fraction of its peak.
-    const bool narrow = narrowEnough(xFrac[static_cast<std::size_t>(i)], statePeak(i));
+    const bool narrow = narrowEnough(xFrac[static_cast<std::size_t>(i)], peaks(i));
     x[static_cast<std::size_t>(i)].narrow = xhat[static_cast<std::size_t>(i)].narrow = narrow;
-    x[static_cast<std::size_t>(i)].peak = xhat[static_cast<std::size_t>(i)].peak = statePeak(i);
+    x[static_cast<std::size_t>(i)].peak = xhat[static_cast<std::size_t>(i)].peak = peaks(i);
   }
 
   // u = -K xhat.
@@ -314,7 +320,16 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     uBound.push_back(placed->sum.bound);
     uCode.push_back(placed->sum.code());
   }
-  const std::vector<Signal> u = indexed("u", uFrac, uBound);
+  std::vector<Signal> u = indexed("u", uFrac, uBound);
+  // u's format comes from its proven bound, not its peak, so its top 16 bits may be
+  // coarse against what it reaches: narrow only when the reference's peak of u_j is
+  // known and the same test as a state's holds.
+  if (peaks.size() >= n + m)
+    for (int j = 0; j < m; ++j) {
+      Signal& s = u[static_cast<std::size_t>(j)];
+      s.peak = peaks(n + j);
+      s.narrow = narrowEnough(s.frac, s.peak);
+    }
 
   // y = g(x, u), with room for the noise and for e = y - g(xhat, u) in the same format.
   std::vector<int> yFrac;
@@ -332,7 +347,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   }
   std::vector<Signal> e;
   for (int j = 0; j < p; ++j)
-    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], false});
+    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], false, {}, 0});
 
   // Increments: dt (A v + B u + f(v)) (+ dt L e). Each group of terms is summed in the
   // finest format that holds it alone, so a coefficient keeps its precision when another

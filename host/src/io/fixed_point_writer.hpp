@@ -11,18 +11,20 @@
 namespace obsctl::io {
 
 // How far the state formats reach beyond the largest |x_i|, |xhat_i| seen: the format of
-// state i holds statePeak(i) * kFixedHeadroom at least.
+// state i holds peaks(i) * kFixedHeadroom at least.
 constexpr double kFixedHeadroom = 2.0;
 // At most this many fractional bits for a state: every state format holds +-1 at least.
 constexpr int kFixedMaxFrac = 30;
 
 // The header section (C source) of the fixed-point step for spec, K, L, with state i's
-// format sized for statePeak(i) (the largest |x_i| or |xhat_i| of the double reference
-// over every scenario). Throws InputError (field firmware.arithmetic) when the spec is
+// format sized for peaks(i) (the largest |x_i| or |xhat_i| of the double reference over
+// every scenario, reference::loopPeaks), and, where peaks has n + m entries, peaks(n + j)
+// the largest |u_j| (which decides whether products may read u_j's top 16 bits; with n
+// entries they never do). Throws InputError (field firmware.arithmetic) when the spec is
 // outside what the fixed step computes: an integrator other than Euler, an f or g that is
 // not a sum of c*v, c*sin(a*v), c*cos(a*v), or a step so large that an increment can
 // exceed its state's range.
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                              const Eigen::VectorXd& statePeak);
+                              const Eigen::VectorXd& peaks);
 
 }  // namespace obsctl::io

@@ -12,12 +12,11 @@ namespace obsctl::io {
 // Every float as a C literal that round-trips in 32-bit: 9 significant digits, 'f' suffix.
 std::string floatLiteral(double value);
 
-// With statePeak (the largest |x_i|, |xhat_i| of the double reference over every scenario,
-// see reference/state_peaks.hpp), the header also carries the fixed-point step
-// (io/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the firmware runs:
-// the spec's firmware.arithmetic, which needs statePeak when it is "fixed".
+// With peaks (the double reference's, see reference::loopPeaks), the header also carries
+// the fixed-point step (io/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
+// firmware runs: the spec's firmware.arithmetic, which needs peaks when it is "fixed".
 std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                        const Eigen::VectorXd* statePeak = nullptr);
+                        const Eigen::VectorXd* peaks = nullptr);
 
 // Whether entry (r, c) of M enters the unrolled hot path: not an exact zero and above the
 // float resolution of M (2^-24 of its largest magnitude), as header_writer.cpp explains.

@@ -42,7 +42,7 @@ DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K,
                                      Precision precision, const std::string& compiler)
     : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
   if (precision == Precision::Fixed) {
-    const Eigen::VectorXd peaks = statePeaks(spec, K, L, defaultPeakSteps(spec), compiler);
+    const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
     build(spec, K, L, precision, &peaks, compiler);
   } else {
     build(spec, K, L, precision, nullptr, compiler);
@@ -50,19 +50,19 @@ DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K,
 }
 
 DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                                     const Eigen::VectorXd& statePeak, const std::string& compiler)
+                                     const Eigen::VectorXd& peaks, const std::string& compiler)
     : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
-  build(spec, K, L, Precision::Fixed, &statePeak, compiler);
+  build(spec, K, L, Precision::Fixed, &peaks, compiler);
 }
 
 void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                              Precision precision, const Eigen::VectorXd* statePeak, const std::string& compiler) {
+                              Precision precision, const Eigen::VectorXd* peaks, const std::string& compiler) {
   TempDir dir("obsctl-reference");
   // The header as the spec's firmware would get it, with the fixed step when asked for;
   // which step is compiled is chosen here, whatever the spec's firmware.arithmetic.
   Spec asBuilt = spec;
   asBuilt.firmware.arithmetic = precision == Precision::Fixed ? "fixed" : "float";
-  dir.write("obsctl_gains.h", io::gainsHeader(asBuilt, K, L, statePeak));
+  dir.write("obsctl_gains.h", io::gainsHeader(asBuilt, K, L, peaks));
   std::vector<std::string> args = {"-O2", "-std=c11", "-shared", "-fPIC", "-fvisibility=hidden",
                                    // as the firmware and the in-tree loop libraries: no fused
                                    // multiply-add, so float results are the chip's bit for bit
@@ -99,21 +99,24 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                            const std::string& compiler) {
   if (spec.firmware.arithmetic != "fixed") return io::gainsHeader(spec, K, L, nullptr);
-  const Eigen::VectorXd peaks = statePeaks(spec, K, L, defaultPeakSteps(spec), compiler);
+  const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
   return io::gainsHeader(spec, K, L, &peaks);
 }
 
-Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
-                           const std::string& compiler) {
+Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
+                          const std::string& compiler) {
   const DiscreteReference ref(spec, K, L, Precision::Double, compiler);
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(spec.n());
+  const int n = spec.n(), m = spec.m();
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n + m);
   for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
     const trajectory::Trajectory t = ref.run(static_cast<int>(s), steps, 1);
-    for (const trajectory::Sample& row : t.samples)
-      for (int i = 0; i < spec.n(); ++i) {
+    for (const trajectory::Sample& row : t.samples) {
+      for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         peak(i) = std::max({peak(i), std::fabs(row.x[k]), std::fabs(row.xhat[k])});
       }
+      for (int j = 0; j < m; ++j) peak(n + j) = std::max(peak(n + j), std::fabs(row.u[static_cast<std::size_t>(j)]));
+    }
   }
   return peak;
 }

@@ -17,23 +17,25 @@ namespace obsctl::reference {
 
 // Float and Double run the float step (common/loop/obsctl_loop.c); Fixed runs the
 // fixed-point step (obsctl_loop_fixed.c) with formats sized from a Double run of every
-// scenario (statePeaks), bit for bit the chip's integer arithmetic.
+// scenario (loopPeaks), bit for bit the chip's integer arithmetic.
 enum class Precision { Float, Double, Fixed };
 
 class SharedLibrary;
 
-// The largest |x_i| or |xhat_i| of the Double reference over every noise scenario, for
-// steps steps from x0, xhat0: what the fixed-point state formats are sized from
-// (io/fixed_point_writer.hpp). Empirical, not a proof: the fixed step saturates.
-Eigen::VectorXd statePeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
-                           const std::string& compiler = {});
+// The peaks of the Double reference over every noise scenario, for steps steps from x0,
+// xhat0: n entries, the largest |x_i| or |xhat_i|, then m, the largest |u_j|. What the
+// fixed-point state formats are sized from and what decides which products may read a
+// signal's top 16 bits (io/fixed_point_writer.hpp). Empirical, not a proof: the fixed
+// step saturates.
+Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
+                          const std::string& compiler = {});
 
-// Steps statePeaks simulates by default: 10 s at the spec's rate.
+// Steps loopPeaks simulates by default: 10 s at the spec's rate.
 std::uint32_t defaultPeakSteps(const Spec& spec);
 
 // The generated header the firmware gets for these gains (io::gainsHeader), with the
-// fixed-point formats sized by statePeaks over defaultPeakSteps when the spec's arithmetic
-// is fixed. Throws CompileError as statePeaks does.
+// fixed-point formats sized by loopPeaks over defaultPeakSteps when the spec's arithmetic
+// is fixed. Throws CompileError as loopPeaks does.
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                            const std::string& compiler = {});
 
@@ -43,9 +45,10 @@ class DiscreteReference {
   // when the compiler fails, std::runtime_error when the library does not load.
   DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
                     const std::string& compiler = {});
-  // The fixed step with state peaks given (not measured here).
+  // The fixed step with the peaks given (not measured here): as loopPeaks returns them,
+  // or the n state peaks alone.
   DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                    const Eigen::VectorXd& statePeak, const std::string& compiler = {});
+                    const Eigen::VectorXd& peaks, const std::string& compiler = {});
   ~DiscreteReference();
   DiscreteReference(const DiscreteReference&) = delete;
   DiscreteReference& operator=(const DiscreteReference&) = delete;
@@ -68,7 +71,7 @@ class DiscreteReference {
   using RowFn = void (*)(void*, std::uint32_t, const double*);
   using RunFn = std::int32_t (*)(std::uint8_t, std::uint32_t, std::uint32_t, RowFn, void*);
   void build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
-             const Eigen::VectorXd* statePeak, const std::string& compiler);
+             const Eigen::VectorXd* peaks, const std::string& compiler);
   std::unique_ptr<SharedLibrary> library_;
   RunFn run_ = nullptr;
   std::uint32_t (*saturations_)() = nullptr;
