@@ -324,7 +324,8 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   // u's format comes from its proven bound, not its peak, so its top 16 bits may be
   // coarse against what it reaches: narrow only when the reference's peak of u_j is
   // known and the same test as a state's holds.
-  if (peaks.size() >= n + m)
+  const bool peaksOfUAndE = peaks.size() >= n + m + p;
+  if (peaksOfUAndE)
     for (int j = 0; j < m; ++j) {
       Signal& s = u[static_cast<std::size_t>(j)];
       s.peak = peaks(n + j);
@@ -345,9 +346,17 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     gCode.push_back(placed->sum.code());
     gHatCode.push_back(emit(expressionTerms(spec, g, what, xhat, u, 1.0), placed->frac)->code());
   }
+  // e_j's format is y_j's, sized by proven bounds: narrow by the reference's peak of e_j,
+  // as u.
   std::vector<Signal> e;
-  for (int j = 0; j < p; ++j)
-    e.push_back({"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], false, {}, 0});
+  for (int j = 0; j < p; ++j) {
+    Signal ej{"e[" + std::to_string(j) + "]", yFrac[static_cast<std::size_t>(j)], eBound[static_cast<std::size_t>(j)], false, {}, 0};
+    if (peaksOfUAndE) {
+      ej.peak = peaks(n + m + j);
+      ej.narrow = narrowEnough(ej.frac, ej.peak);
+    }
+    e.push_back(ej);
+  }
 
   // Increments: dt (A v + B u + f(v)) (+ dt L e). Each group of terms is summed in the
   // finest format that holds it alone, so a coefficient keeps its precision when another

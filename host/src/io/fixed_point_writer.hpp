@@ -18,9 +18,10 @@ constexpr int kFixedMaxFrac = 30;
 
 // The header section (C source) of the fixed-point step for spec, K, L, with state i's
 // format sized for peaks(i) (the largest |x_i| or |xhat_i| of the double reference over
-// every scenario, reference::loopPeaks), and, where peaks has n + m entries, peaks(n + j)
-// the largest |u_j| (which decides whether products may read u_j's top 16 bits; with n
-// entries they never do). Throws InputError (field firmware.arithmetic) when the spec is
+// every scenario, reference::loopPeaks), and, where peaks has n + m + p entries,
+// peaks(n + j) the largest |u_j| and peaks(n + m + j) the largest |e_j| (which decide
+// whether products may read u_j's or e_j's top 16 bits; with n entries they never do).
+// Throws InputError (field firmware.arithmetic) when the spec is
 // outside what the fixed step computes: an integrator other than Euler, an f or g that is
 // not a sum of c*v, c*sin(a*v), c*cos(a*v), or a step so large that an increment can
 // exceed its state's range.

@@ -106,16 +106,26 @@ std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eig
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                           const std::string& compiler) {
   const DiscreteReference ref(spec, K, L, Precision::Double, compiler);
-  const int n = spec.n(), m = spec.m();
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n + m);
+  const int n = spec.n(), m = spec.m(), p = spec.p();
+  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n + m + p);
+  std::vector<double> xhatU(static_cast<std::size_t>(n + m));
   for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
     const trajectory::Trajectory t = ref.run(static_cast<int>(s), steps, 1);
     for (const trajectory::Sample& row : t.samples) {
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         peak(i) = std::max({peak(i), std::fabs(row.x[k]), std::fabs(row.xhat[k])});
+        xhatU[k] = row.xhat[k];
       }
-      for (int j = 0; j < m; ++j) peak(n + j) = std::max(peak(n + j), std::fabs(row.u[static_cast<std::size_t>(j)]));
+      for (int j = 0; j < m; ++j) {
+        peak(n + j) = std::max(peak(n + j), std::fabs(row.u[static_cast<std::size_t>(j)]));
+        xhatU[static_cast<std::size_t>(n + j)] = row.u[static_cast<std::size_t>(j)];
+      }
+      // The innovation e = y - g(xhat, u), as the step forms it.
+      for (int j = 0; j < p; ++j) {
+        const double e = row.y[static_cast<std::size_t>(j)] - spec.g[static_cast<std::size_t>(j)].evaluate(xhatU);
+        peak(n + m + j) = std::max(peak(n + m + j), std::fabs(e));
+      }
     }
   }
   return peak;

@@ -23,7 +23,8 @@ enum class Precision { Float, Double, Fixed };
 class SharedLibrary;
 
 // The peaks of the Double reference over every noise scenario, for steps steps from x0,
-// xhat0: n entries, the largest |x_i| or |xhat_i|, then m, the largest |u_j|. What the
+// xhat0: n entries, the largest |x_i| or |xhat_i|, then m, the largest |u_j|, then p, the
+// largest |e_j| (the innovation y_j - g_j(xhat, u), noise included). What the
 // fixed-point state formats are sized from and what decides which products may read a
 // signal's top 16 bits (io/fixed_point_writer.hpp). Empirical, not a proof: the fixed
 // step saturates.
