@@ -9,8 +9,11 @@ static const int16_t noise_amplitude_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOIS
 
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
-  obsctl_loop_record_t *r = &loop->rec[loop->cur];
-  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  /* A select, not an index: the records are 50 bytes, and the multiply by that costs
+     more than a branch, every time avr-gcc has to recompute the pointers. */
+  const uint8_t cur = loop->cur;
+  obsctl_loop_record_t *r = cur ? &loop->rec[1] : &loop->rec[0];
+  obsctl_loop_record_t *next = cur ? &loop->rec[0] : &loop->rec[1];
   obsctl_fx_t ghat[OBSCTL_P];
   obsctl_fx_t e[OBSCTL_P];
   /* A local copy: the plant's stores to next->x cannot alias it, so the B u products the
@@ -50,7 +53,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);
-  loop->cur ^= 1u;
+  loop->cur = (uint8_t)(cur ^ 1u);
   return r;
 }
 
