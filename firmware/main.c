@@ -136,13 +136,20 @@ int main(void)
     last = now;
 
     if (obsctl_app.running) {
+      const uint16_t rx_mark = obsctl_uart_rx_mark();
       rec = obsctl_loop_step(&obsctl_app.loop);
       cycles = obsctl_tick_cycles_since(now);
       if (cycles < obsctl_app.min_cycles) {
         obsctl_app.min_cycles = cycles;
       }
-      if (cycles > obsctl_app.max_cycles) {
-        obsctl_app.max_cycles = cycles;
+      /* A step during which command bytes arrived carries their RX interrupts: kept
+         apart, so max_cycles (and the rate it gives) is what streaming costs. */
+      if (obsctl_uart_rx_mark() == rx_mark) {
+        if (cycles > obsctl_app.max_cycles) {
+          obsctl_app.max_cycles = cycles;
+        }
+      } else if (cycles > obsctl_app.max_cycles_rx) {
+        obsctl_app.max_cycles_rx = cycles;
       }
       if (--obsctl_app.until_sample == 0) {
         obsctl_app.until_sample = obsctl_app.decimation;

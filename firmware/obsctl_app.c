@@ -25,6 +25,7 @@ void obsctl_app_reset_loop(void)
   obsctl_app.until_sample = 1;
   obsctl_app.min_cycles = UINT32_MAX;
   obsctl_app.max_cycles = 0;
+  obsctl_app.max_cycles_rx = 0;
   obsctl_app.max_rate_hz = 0;
   obsctl_app.rate_of_cycles = 0;
   obsctl_fw_busy_max = 0;

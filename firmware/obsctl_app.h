@@ -22,9 +22,11 @@ typedef struct {
   uint32_t overruns;
   uint32_t drops;         /* frames of any type not sent: no free TX slot */
   uint32_t crc_errors;
-  /* Since power-up or RESET. */
+  /* Since power-up or RESET, from a step's tick to its end: max_cycles over the steps
+     during which no byte was received, max_cycles_rx over the others (STATUS_REPLY). */
   uint32_t min_cycles;
   uint32_t max_cycles;
+  uint32_t max_cycles_rx;
   /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by a background job when
      max_cycles has changed (a 32-bit division, ~650 cycles, is too long for the tick
      that measured the new worst): rate_of_cycles is the max_cycles it was computed for. */

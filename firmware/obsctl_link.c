@@ -191,6 +191,7 @@ static void pack(const frame_t *f, uint8_t *slot)
       r.rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
       r.min_cycles = obsctl_app.min_cycles;
       r.max_cycles = obsctl_app.max_cycles;
+      r.max_cycles_rx = obsctl_app.max_cycles_rx;
       /* As of the last refresh: at most a few ticks behind max_cycles (main.c). */
       r.max_rate_hz = obsctl_app.max_rate_hz;
       obsctl_proto_writer_status_reply(w, &r);

@@ -184,3 +184,9 @@ uint8_t obsctl_uart_rx_lost(void)
 {
   return rx_lost;
 }
+
+uint16_t obsctl_uart_rx_mark(void)
+{
+  /* Two single-byte reads, each atomic; a byte between them shows in the next mark. */
+  return (uint16_t)((uint16_t)rx_lost << 8 | rx_head);
+}

@@ -42,6 +42,10 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* 1 when received bytes wait in the ring. */
 uint8_t obsctl_uart_rx_waiting(void);
 
+/* Changes whenever the RX interrupt has run (a byte stored or lost): the main loop
+   compares two marks to tell whether bytes arrived in between. */
+uint16_t obsctl_uart_rx_mark(void);
+
 /* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
    frames they break are counted in STATUS). */
 uint8_t obsctl_uart_rx_lost(void);

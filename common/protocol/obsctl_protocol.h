@@ -100,7 +100,7 @@ extern "C" {
 #endif
 
 /* Bump on any change to the layout in this file. */
-#define OBSCTL_PROTO_VERSION 2u /* 2: STATUS_REPLY gained max_rate_hz */
+#define OBSCTL_PROTO_VERSION 3u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx */
 
 /* Message types. */
 #define OBSCTL_PROTO_MSG_PING            0x01u
@@ -152,7 +152,7 @@ extern "C" {
 #define OBSCTL_PROTO_ACK_PAYLOAD_BYTES            3u
 #define OBSCTL_PROTO_NAK_PAYLOAD_BYTES            4u
 #define OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES     (6u + OBSCTL_PROTO_SPEC_HASH_BYTES)
-#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   38u
+#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   42u
 
 /* Host -> firmware frames are tiny, so the firmware's RX buffer can be too. */
 #define OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES   OBSCTL_PROTO_SET_DECIMATION_PAYLOAD_BYTES
@@ -242,12 +242,14 @@ typedef struct {
 /* STATUS_REPLY payload, in wire order:
      cmd_seq u16, flags u8, scenario u8, decimation u16, step u32,
      overruns u32, drops u32, crc_errors u32, rx_errors u32,
-     min_cycles u32, max_cycles u32, max_rate_hz u32
+     min_cycles u32, max_cycles u32, max_rate_hz u32, max_cycles_rx u32
    rx_errors counts frames the COBS decoder dropped (overlong, truncated);
-   crc_errors those that decoded but failed the CRC. max_rate_hz is the highest
-   loop rate the firmware could sustain with the worst step it has measured
-   (max_cycles, interrupts included) at 80 % of the tick: 0.8 F_CPU / max_cycles,
-   rounded down; 0 before the first step. */
+   crc_errors those that decoded but failed the CRC. Cycles are from a step's tick to
+   its end, interrupts included: max_cycles over the steps during which no byte was
+   received (what streaming costs), max_cycles_rx over those during which one was (a
+   command's RX interrupts on top; 0 while there was none). max_rate_hz is the highest
+   loop rate the firmware could sustain with max_cycles at 80 % of the tick:
+   0.8 F_CPU / max_cycles, rounded down; 0 before the first step. */
 typedef struct {
   uint16_t cmd_seq;
   uint8_t flags;
@@ -261,6 +263,7 @@ typedef struct {
   uint32_t min_cycles;
   uint32_t max_cycles;
   uint32_t max_rate_hz;
+  uint32_t max_cycles_rx;
 } obsctl_proto_status_reply_t;
 
 typedef struct {

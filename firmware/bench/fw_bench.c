@@ -222,9 +222,9 @@ int main(int argc, char **argv)
            read_u32(busy_addr), got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
            seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
     if (got_status) {
-      printf("          STATUS: min %u max %u cycles, max rate %u Hz, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
-             status.min_cycles, status.max_cycles, status.max_rate_hz, status.crc_errors, status.rx_errors, last_step,
-             last_overruns, last_drops);
+      printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
+             status.min_cycles, status.max_cycles, status.max_cycles_rx, status.max_rate_hz, status.crc_errors,
+             status.rx_errors, last_step, last_overruns, last_drops);
     }
     if (job_addr != 0) {
       printf("          worst job cycles since power-up: sample copy %u, command %u, pwm %u, stuff+poll %u, rate %u, "

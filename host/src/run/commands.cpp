@@ -115,12 +115,13 @@ std::string describeReply(const sim::Frame& f) {
   if (obsctl_proto_status_reply_t s{}; obsctl_proto_decode_status_reply(&view, &s) == OBSCTL_PROTO_OK) {
     std::snprintf(buf, sizeof buf,
                   "STATUS_REPLY %s scenario %u decimation %u step %lu overruns %lu drops %lu crc_errors %lu "
-                  "rx_errors %lu cycles %lu..%lu max_rate %lu Hz",
+                  "rx_errors %lu cycles %lu..%lu max_rate %lu Hz cycles_with_rx %lu",
                   (s.flags & OBSCTL_PROTO_STATUS_RUNNING) ? "running" : "stopped", s.scenario, s.decimation,
                   static_cast<unsigned long>(s.step), static_cast<unsigned long>(s.overruns),
                   static_cast<unsigned long>(s.drops), static_cast<unsigned long>(s.crc_errors),
                   static_cast<unsigned long>(s.rx_errors), static_cast<unsigned long>(s.min_cycles),
-                  static_cast<unsigned long>(s.max_cycles), static_cast<unsigned long>(s.max_rate_hz));
+                  static_cast<unsigned long>(s.max_cycles), static_cast<unsigned long>(s.max_rate_hz),
+                  static_cast<unsigned long>(s.max_cycles_rx));
     return buf;
   }
   std::snprintf(buf, sizeof buf, "frame type 0x%02X (%zu payload bytes)", f.type, f.payload.size());

@@ -135,6 +135,7 @@ int main(void)
     r.min_cycles = 10900;
     r.max_cycles = 16100;
     r.max_rate_hz = 795u;
+    r.max_cycles_rx = 16600u;
     b = obsctl_proto_encode_status_reply(0x00ff, &r, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" status", len);
