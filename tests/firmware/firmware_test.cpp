@@ -474,6 +474,12 @@ TEST_F(FirmwareTest, RandomBytesOnRxLeaveTheLoopRunning) {
   EXPECT_GE(after.step - before.step, static_cast<std::uint32_t>(rate_) - 5);
   EXPECT_EQ(after.overruns, before.overruns);
   EXPECT_GT(after.crc_errors + after.rx_errors, before.crc_errors + before.rx_errors);
+  // The steps the garbage hit are measured apart: their RX interrupts are in
+  // max_cycles_rx, and none of them made it into max_cycles, the streaming figure.
+  EXPECT_GT(after.max_cycles_rx, before.max_cycles_rx);
+  EXPECT_GT(after.max_cycles_rx, after.max_cycles);
+  EXPECT_LT(after.max_cycles_rx, cyclesPerStep()) << "a step hit by line-rate RX must still end within its tick";
+  std::printf("[ fw  ] line-rate garbage: worst step %u cycles with RX, %u without\n", after.max_cycles_rx, after.max_cycles);
   // Samples kept coming and in order. Replies to garbage may crowd a few frames out of the
   // TX queue: drops are allowed here (a dropped frame may still have used up its seq),
   // frames lost or damaged on the line are not.
