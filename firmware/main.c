@@ -48,14 +48,16 @@
 static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
 
 /* make -f Makefile.avr profile: the worst cycles of each job, read from RAM by
-   fw_bench, are the measured budgets of obsctl_fw_config.h. Off in the shipped build
-   (each measurement costs a Timer1 read). */
+   fw_bench, are the measured budgets of obsctl_fw_config.h. Off in the shipped build.
+   Timed with obsctl_tick_left(), so a figure includes about one of its calls (~30
+   cycles); a job that ran past the next tick records UINT32_MAX. */
 #if OBSCTL_FW_PROFILE
 volatile uint32_t obsctl_fw_job_max[OBSCTL_FW_JOBS];
-#define PROFILE_START(tick) const uint32_t profile_t0 = obsctl_tick_cycles_since(tick)
+#define PROFILE_START(tick) const uint32_t profile_left = obsctl_tick_left(tick)
 #define PROFILE_END(tick, job) \
   do { \
-    const uint32_t d = obsctl_tick_cycles_since(tick) - profile_t0; \
+    const uint32_t left = obsctl_tick_left(tick); \
+    const uint32_t d = left == 0 ? UINT32_MAX : profile_left - left; \
     if (d > obsctl_fw_job_max[job]) { \
       obsctl_fw_job_max[job] = d; \
     } \
@@ -86,23 +88,131 @@ static void run_command(void)
   rx_event = OBSCTL_COBS_DEC_NONE;
 }
 
-/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next tick.
-   Received bytes waiting mean the RX interrupt is busy (up to ~23 % of the CPU at line
-   rate, and the COBS decoding of each in the idle loop): the job will take up to half
-   as long again (measured: a quarter was not enough under line-rate garbage). */
+/* Whether the line brought bytes in during the last tick or brings them now: the RX
+   interrupt (~46 cycles a byte, up to ~26 % of the CPU at line rate) will lengthen the
+   jobs. Bytes merely waiting in the ring are no sign of it: they wait for as long as a
+   decoded frame waits for its job, and taking them for traffic then makes every job
+   look too long to fit, so the frame never runs and the ring never drains (what
+   stopped the firmware answering at 4 kHz). */
+static uint8_t rx_arrived_at_tick;
+static uint8_t rx_busy_last_tick;
+
+static uint8_t rx_busy(void)
+{
+  return rx_busy_last_tick || obsctl_uart_rx_arrived() != rx_arrived_at_tick;
+}
+
+/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next
+   tick; half as long again while the line is busy (measured: a quarter was not enough
+   under line-rate garbage). */
 static uint8_t fits(uint16_t tick, uint32_t cost)
 {
-  if (obsctl_uart_rx_waiting()) {
+  if (rx_busy()) {
     cost += cost / 2u;
   }
-  return obsctl_tick_cycles_since(tick) + cost + OBSCTL_FW_TAIL_CYCLES <= OBSCTL_TICK_CYCLES;
+  return obsctl_tick_left(tick) >= cost + OBSCTL_FW_TAIL_CYCLES;
+}
+
+/* Slices of the oldest frame's packing, CRC and COBS, each when its cost fits, the UART
+   fed between them. */
+static void link_slices(uint16_t now)
+{
+  for (;;) {
+    const uint8_t next = obsctl_link_next();
+    uint8_t bytes = 0;
+    uint8_t job;
+    if (next == OBSCTL_LINK_NONE) {
+      return;
+    }
+    if (next == OBSCTL_LINK_STUFF) {
+      /* As many bytes as fit (a shift, not a division: this runs every slice). */
+      const uint32_t left = obsctl_tick_left(now);
+      const uint32_t fixed = OBSCTL_FW_TAIL_CYCLES + OBSCTL_FW_STUFF_BASE_CYCLES;
+      uint32_t n = left > fixed ? (left - fixed) >> OBSCTL_FW_STUFF_BYTE_SHIFT : 0u;
+      n -= n >> 2; /* 64 * 4 / 3 = ~85 cycles a byte */
+      if (rx_busy()) {
+        n -= n / 2u;
+      }
+      if (n < OBSCTL_FW_STUFF_CHUNK_BYTES) {
+        return;
+      }
+      bytes = (uint8_t)(n > 255u ? 255u : n);
+      job = OBSCTL_FW_JOB_STUFF;
+    } else if (next == OBSCTL_LINK_CONVERT) {
+      if (!fits(now, OBSCTL_FW_CONVERT_JOB_CYCLES)) {
+        return;
+      }
+      job = OBSCTL_FW_JOB_CONVERT;
+    } else {
+      if (!fits(now, OBSCTL_FW_PACK_JOB_CYCLES)) {
+        return;
+      }
+      job = OBSCTL_FW_JOB_PACK;
+    }
+    {
+      PROFILE_START(now);
+      const uint8_t progress = obsctl_link_stuff(bytes);
+      obsctl_uart_tx_poll();
+      PROFILE_END(now, job);
+      (void)job;
+      if (!progress) {
+        return;
+      }
+    }
+  }
+}
+
+/* Everything after the step, in the order of the header comment. Not inlined: main()
+   then stays small enough that LTO inlines the whole step into it as before (with these
+   jobs in main, avr-gcc outlined the observer and the step grew by ~250 cycles). */
+static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop_record_t *rec, uint8_t sample_due,
+                                                 uint32_t cycles)
+{
+  static uint8_t pwm_next;
+  {
+    const uint8_t arrived = obsctl_uart_rx_arrived();
+    rx_busy_last_tick = (uint8_t)(arrived != rx_arrived_at_tick);
+    rx_arrived_at_tick = arrived;
+  }
+
+  if (sample_due) {
+    PROFILE_START(now);
+    if (!fits(now, OBSCTL_FW_SAMPLE_COPY_CYCLES) || !obsctl_link_sample(rec, cycles)) {
+      obsctl_link_drop();
+    }
+    PROFILE_END(now, OBSCTL_FW_JOB_COPY);
+  }
+  if (obsctl_cmd_busy()) {
+    if (fits(now, OBSCTL_FW_DIV_JOB_CYCLES)) {
+      PROFILE_START(now);
+      obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
+      PROFILE_END(now, OBSCTL_FW_JOB_DIV);
+    }
+  } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
+    PROFILE_START(now);
+    run_command();
+    PROFILE_END(now, OBSCTL_FW_JOB_CMD);
+  }
+  if (obsctl_app_rate_stale() && fits(now, OBSCTL_FW_DIV_JOB_CYCLES)) {
+    PROFILE_START(now);
+    obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
+    PROFILE_END(now, OBSCTL_FW_JOB_DIV);
+  }
+  link_slices(now);
+  if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+    PROFILE_START(now);
+    obsctl_pwm_update(pwm_next, rec);
+    if (++pwm_next >= OBSCTL_PWM_COUNT) {
+      pwm_next = 0;
+    }
+    PROFILE_END(now, OBSCTL_FW_JOB_PWM);
+  }
 }
 
 int main(void)
 {
   const obsctl_loop_record_t *rec;
   uint16_t last;
-  uint8_t pwm_next = 0;
   uint8_t i;
 
   obsctl_loop_init(&obsctl_app.loop);
@@ -147,58 +257,7 @@ int main(void)
         sample_due = 1;
       }
     }
-
-    if (sample_due) {
-      PROFILE_START(now);
-      if (!fits(now, OBSCTL_FW_SAMPLE_PACK_CYCLES) || !obsctl_link_sample(rec, cycles)) {
-        obsctl_link_drop();
-      }
-      PROFILE_END(now, OBSCTL_FW_JOB_PACK);
-    }
-    if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
-      PROFILE_START(now);
-      run_command();
-      PROFILE_END(now, OBSCTL_FW_JOB_CMD);
-    }
-    if (obsctl_app.rate_of_cycles != obsctl_app.max_cycles && fits(now, OBSCTL_FW_RATE_JOB_CYCLES)) {
-      PROFILE_START(now);
-      obsctl_app_refresh_max_rate();
-      PROFILE_END(now, OBSCTL_FW_JOB_RATE);
-    }
-    while (obsctl_link_pending()) {
-      uint8_t bytes = 0;
-      if (obsctl_link_packed()) {
-        /* As many bytes as fit (a shift, not a division: this runs every slice). */
-        const uint32_t used = obsctl_tick_cycles_since(now) + OBSCTL_FW_TAIL_CYCLES + OBSCTL_FW_STUFF_BASE_CYCLES;
-        uint32_t n = used < OBSCTL_TICK_CYCLES ? (OBSCTL_TICK_CYCLES - used) >> OBSCTL_FW_STUFF_BYTE_SHIFT : 0u;
-        n -= n >> 2; /* 64 * 4 / 3 = ~85 cycles a byte */
-        if (obsctl_uart_rx_waiting()) {
-          n -= n / 2u;
-        }
-        if (n < OBSCTL_FW_STUFF_CHUNK_BYTES) {
-          break;
-        }
-        bytes = (uint8_t)(n > 255u ? 255u : n);
-      } else if (!fits(now, OBSCTL_FW_PACK_JOB_CYCLES)) {
-        break;
-      }
-      PROFILE_START(now);
-      const uint8_t progress = obsctl_link_stuff(bytes);
-      obsctl_uart_tx_poll();
-      PROFILE_END(now, bytes == 0 ? OBSCTL_FW_JOB_PACK_SLICE : OBSCTL_FW_JOB_STUFF);
-      if (!progress) {
-        break;
-      }
-    }
-    if (!obsctl_link_pending() && obsctl_app.running && OBSCTL_PWM_COUNT > 0 &&
-        fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
-      PROFILE_START(now);
-      obsctl_pwm_update(pwm_next, rec);
-      if (++pwm_next >= OBSCTL_PWM_COUNT) {
-        pwm_next = 0;
-      }
-      PROFILE_END(now, OBSCTL_FW_JOB_PWM);
-    }
+    background(now, rec, sample_due, cycles);
 
     cycles = obsctl_tick_cycles_since(now);
     if (cycles > obsctl_fw_busy_max) {

@@ -6,17 +6,35 @@
 obsctl_app_t obsctl_app;
 volatile uint32_t obsctl_fw_busy_max;
 
-uint16_t obsctl_app_until_sample(uint32_t k, uint16_t decimation)
+uint16_t obsctl_app_until_sample(uint16_t r, uint16_t decimation)
 {
-  const uint16_t r = (uint16_t)(k % decimation);
   return (uint16_t)((r == 0 ? 0u : (uint16_t)(decimation - r)) + 1u);
 }
 
-void obsctl_app_refresh_max_rate(void)
+uint8_t obsctl_app_rate_stale(void)
 {
-  const uint32_t worst = obsctl_app.max_cycles;
-  obsctl_app.max_rate_hz = worst == 0 ? 0u : OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / worst;
-  obsctl_app.rate_of_cycles = worst;
+  return obsctl_app.rate_dividing || obsctl_app.rate_of_cycles != obsctl_app.max_cycles;
+}
+
+void obsctl_app_rate_job(uint8_t bits)
+{
+  obsctl_div_t *d = &obsctl_app.rate_div;
+  if (!obsctl_app.rate_dividing) {
+    if (obsctl_app.max_cycles == 0) {
+      obsctl_app.max_rate_hz = 0;
+      obsctl_app.rate_of_cycles = 0;
+  obsctl_app.rate_dividing = 0;
+      return;
+    }
+    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, obsctl_app.max_cycles);
+    obsctl_app.rate_dividing = 1;
+    return;
+  }
+  if (obsctl_div_run(d, bits)) {
+    obsctl_app.max_rate_hz = d->num;
+    obsctl_app.rate_of_cycles = d->den;
+    obsctl_app.rate_dividing = 0;
+  }
 }
 
 void obsctl_app_reset_loop(void)
@@ -27,5 +45,6 @@ void obsctl_app_reset_loop(void)
   obsctl_app.max_cycles = 0;
   obsctl_app.max_rate_hz = 0;
   obsctl_app.rate_of_cycles = 0;
+  obsctl_app.rate_dividing = 0;
   obsctl_fw_busy_max = 0;
 }

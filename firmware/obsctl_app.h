@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "loop/obsctl_loop.h"
+#include "obsctl_div.h"
 #include "protocol/obsctl_cobs.h"
 
 typedef struct {
@@ -26,10 +27,13 @@ typedef struct {
   uint32_t min_cycles;
   uint32_t max_cycles;
   /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by a background job when
-     max_cycles has changed (a 32-bit division, ~650 cycles, is too long for the tick
-     that measured the new worst): rate_of_cycles is the max_cycles it was computed for. */
+     max_cycles has changed (a 32-bit division, ~600 cycles in one piece, is too long for
+     a 5 kHz tick's slack: it runs a few bits per tick, obsctl_div.h): rate_of_cycles is
+     the max_cycles it was computed for. */
   uint32_t max_rate_hz;
   uint32_t rate_of_cycles;
+  obsctl_div_t rate_div;
+  uint8_t rate_dividing;
   obsctl_cobs_decoder_t rx;
 } obsctl_app_t;
 
@@ -39,12 +43,15 @@ extern obsctl_app_t obsctl_app;
    Not on the wire: firmware/bench reads it from RAM (address from avr-nm). */
 extern volatile uint32_t obsctl_fw_busy_max;
 
-/* Steps until step k is next sampled, when step k is the next to run: sample step k
-   iff k % decimation == 0, whatever the decimation was before. */
-uint16_t obsctl_app_until_sample(uint32_t k, uint16_t decimation);
+/* Steps until step k is next sampled, when step k is the next to run and r = k %
+   decimation: sample step k iff k % decimation == 0, whatever the decimation was before. */
+uint16_t obsctl_app_until_sample(uint16_t r, uint16_t decimation);
 
-/* max_rate_hz for the current max_cycles. */
-void obsctl_app_refresh_max_rate(void);
+/* Whether max_rate_hz is behind max_cycles. */
+uint8_t obsctl_app_rate_stale(void);
+/* Up to `bits` quotient bits of max_rate_hz for the current max_cycles (a new division
+   starts when the last one is done and max_cycles has moved). */
+void obsctl_app_rate_job(uint8_t bits);
 
 /* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared. */
 void obsctl_app_reset_loop(void);

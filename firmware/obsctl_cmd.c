@@ -3,7 +3,54 @@
 
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
+#include "obsctl_div.h"
 #include "obsctl_link.h"
+
+/* A SET_DECIMATION being applied: step k0 % d in slices (obsctl_div.h), then the ACK. */
+static struct {
+  obsctl_div_t div;
+  uint32_t k0;
+  uint16_t seq;
+  uint8_t busy;
+} decimation;
+
+uint8_t obsctl_cmd_busy(void)
+{
+  return decimation.busy;
+}
+
+void obsctl_cmd_run(uint8_t bits)
+{
+  uint32_t k1;
+  uint32_t r;
+  uint16_t d;
+  if (!decimation.busy || !obsctl_div_run(&decimation.div, bits)) {
+    return;
+  }
+  /* Steps run meanwhile move the remainder on; a wait as long as d starts again. */
+  k1 = obsctl_loop_state(&obsctl_app.loop)->step;
+  d = (uint16_t)decimation.div.den;
+  if (k1 - decimation.k0 >= d) {
+    decimation.k0 = k1;
+    obsctl_div_start(&decimation.div, k1, d);
+    return;
+  }
+  r = decimation.div.rem + (k1 - decimation.k0);
+  if (r >= d) {
+    r -= d;
+  }
+  obsctl_app.decimation = d;
+  obsctl_app.until_sample = obsctl_app_until_sample((uint16_t)r, d);
+  decimation.busy = 0;
+  obsctl_link_ack(OBSCTL_PROTO_MSG_SET_DECIMATION, decimation.seq);
+}
+
+void obsctl_cmd_finish(void)
+{
+  while (decimation.busy) {
+    obsctl_cmd_run(32);
+  }
+}
 
 void obsctl_cmd_dropped(uint8_t event)
 {
@@ -69,9 +116,11 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len)
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
         return;
       }
-      obsctl_app.decimation = d;
-      obsctl_app.until_sample = obsctl_app_until_sample(obsctl_loop_state(&obsctl_app.loop)->step, d);
-      break;
+      decimation.k0 = obsctl_loop_state(&obsctl_app.loop)->step;
+      decimation.seq = f.seq;
+      decimation.busy = 1;
+      obsctl_div_start(&decimation.div, decimation.k0, d);
+      return; /* ACKed by obsctl_cmd_run() once applied */
     }
     case OBSCTL_PROTO_MSG_STATUS:
       obsctl_link_status_reply(f.seq);

@@ -45,19 +45,15 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
 /* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
-   (each figure includes one Timer1 read of the profiling, ~100 cycles, so they are
-   upper bounds): a job starts only if it ends, plus the bookkeeping after it, before
-   the next tick. SAMPLE_COPY: the record copied at its tick (524 measured); CMD: a
-   command parsed and applied, its reply described (824); PACK: one frame packed, the
-   longest a SAMPLE (1,021 with a UART poll); STUFF: CRC and COBS of STUFF_BYTES bytes
-   and a UART poll (823); PWM: one channel (820); RATE: the division of max_rate_hz
-   (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
-   1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
-#define OBSCTL_FW_SAMPLE_PACK_CYCLES 650UL
+   (MEASURED BELOW): a job starts only if it ends, plus the bookkeeping after it
+   (TAIL), before the next tick; at 5 kHz that leaves each job ~400 cycles after the
+   step, so every job is a slice of at most that. */
+#define OBSCTL_FW_SAMPLE_COPY_CYCLES 650UL
 #define OBSCTL_FW_CMD_JOB_CYCLES 1300UL
 #define OBSCTL_FW_PACK_JOB_CYCLES 1250UL
-/* Signals converted to float per slice (a slice within PACK_JOB_CYCLES). */
-#define OBSCTL_FW_CONVERT_SIGNALS 2u
+/* Signals converted to float per slice. */
+#define OBSCTL_FW_CONVERT_SIGNALS 1u
+#define OBSCTL_FW_CONVERT_JOB_CYCLES 1250UL
 #define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
 #define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
 /* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
@@ -65,20 +61,24 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    63-byte frame in one slice). */
 #define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
 #define OBSCTL_FW_PWM_JOB_CYCLES 1100UL
-#define OBSCTL_FW_RATE_JOB_CYCLES 750UL
+/* Quotient bits of a division (obsctl_div.h) per slice: the highest rate, a
+   SET_DECIMATION's step % decimation. */
+#define OBSCTL_FW_DIV_BITS 4u
+#define OBSCTL_FW_DIV_JOB_CYCLES 750UL
 #define OBSCTL_FW_TAIL_CYCLES 200UL
 
 /* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
 #ifndef OBSCTL_FW_PROFILE
 #define OBSCTL_FW_PROFILE 0
 #endif
-#define OBSCTL_FW_JOB_PACK 0
+#define OBSCTL_FW_JOB_COPY 0
 #define OBSCTL_FW_JOB_CMD 1
 #define OBSCTL_FW_JOB_PWM 2
 #define OBSCTL_FW_JOB_STUFF 3
-#define OBSCTL_FW_JOB_RATE 4
-#define OBSCTL_FW_JOB_PACK_SLICE 5
-#define OBSCTL_FW_JOBS 6
+#define OBSCTL_FW_JOB_DIV 4
+#define OBSCTL_FW_JOB_PACK 5
+#define OBSCTL_FW_JOB_CONVERT 6
+#define OBSCTL_FW_JOBS 7
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is

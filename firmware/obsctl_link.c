@@ -2,6 +2,7 @@
 #include "obsctl_link.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
@@ -29,21 +30,81 @@ typedef struct {
 
 static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
 
-/* Signal i of a sample in wire order (x, xhat, u, y), as a float. */
-static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+/* Signal i of a sample in wire order (x, xhat, u, y): kind and index. */
+static uint8_t sample_signal(uint8_t i, uint8_t *index)
 {
   if (i < OBSCTL_N) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_X, i);
+    *index = i;
+    return OBSCTL_SIGNAL_X;
   }
   i = (uint8_t)(i - OBSCTL_N);
   if (i < OBSCTL_N) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_XHAT, i);
+    *index = i;
+    return OBSCTL_SIGNAL_XHAT;
   }
   i = (uint8_t)(i - OBSCTL_N);
   if (i < OBSCTL_M) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_U, i);
+    *index = i;
+    return OBSCTL_SIGNAL_U;
   }
-  return obsctl_loop_value(r, OBSCTL_SIGNAL_Y, (uint8_t)(i - OBSCTL_M));
+  *index = (uint8_t)(i - OBSCTL_M);
+  return OBSCTL_SIGNAL_Y;
+}
+
+#if OBSCTL_LOOP_FIXED
+/* raw 2^-frac as float32 bits, in integers: what obsctl_loop_value() returns (the int32
+   rounded to nearest even, then scaled exactly), in ~100 cycles instead of ~200 for
+   avr-libc's conversion and ldexpf. |raw| 2^-frac is far from float's range limits
+   (frac <= 31), so there is no subnormal or infinite case. */
+static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
+{
+  uint32_t a;
+  uint32_t sign = 0;
+  int16_t e = 127 + 31 - (int16_t)frac; /* the exponent of a's bit 31 */
+  uint32_t m;
+  uint8_t low;
+  if (raw == 0) {
+    return 0;
+  }
+  if (raw < 0) {
+    sign = 0x80000000UL;
+    a = (uint32_t)0 - (uint32_t)raw;
+  } else {
+    a = (uint32_t)raw;
+  }
+  while (!(a & 0xFF000000UL)) {
+    a <<= 8;
+    e -= 8;
+  }
+  while (!(a & 0x80000000UL)) {
+    a <<= 1;
+    e--;
+  }
+  m = a >> 8;
+  low = (uint8_t)a;
+  if (low > 0x80u || (low == 0x80u && (m & 1u))) {
+    m++;
+    if (m == 0x01000000UL) {
+      m >>= 1;
+      e++;
+    }
+  }
+  return sign | ((uint32_t)e << 23) | (m & 0x007FFFFFUL);
+}
+#endif
+
+static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+{
+  uint8_t index;
+  const uint8_t kind = sample_signal(i, &index);
+#if OBSCTL_LOOP_FIXED
+  const uint32_t bits = fx_float_bits(obsctl_loop_field(r, kind, index), obsctl_loop_frac(kind, index));
+  float v;
+  memcpy(&v, &bits, sizeof v);
+  return v;
+#else
+  return obsctl_loop_value(r, kind, index);
+#endif
 }
 
 /* Two samples, so that the one produced while the previous is still on its way (a
@@ -207,6 +268,20 @@ uint8_t obsctl_link_pending(void)
 uint8_t obsctl_link_packed(void)
 {
   return packed;
+}
+
+uint8_t obsctl_link_next(void)
+{
+  const frame_t *f;
+  if (queue_len == 0) {
+    return OBSCTL_LINK_NONE;
+  }
+  if (packed) {
+    return OBSCTL_LINK_STUFF;
+  }
+  f = queue[0];
+  return f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS ? OBSCTL_LINK_CONVERT
+                                                                                   : OBSCTL_LINK_PACK;
 }
 
 uint8_t obsctl_link_stuff(uint8_t bytes)

@@ -37,6 +37,14 @@ void obsctl_link_status_reply(uint16_t cmd_seq);
 
 /* Whether a packed frame waits to be stuffed. */
 uint8_t obsctl_link_pending(void);
+/* What the next obsctl_link_stuff() does with the oldest frame, so that the caller can
+   ask whether its cost fits first. */
+#define OBSCTL_LINK_NONE 0u
+#define OBSCTL_LINK_CONVERT 1u /* a sample's next OBSCTL_FW_CONVERT_SIGNALS signals */
+#define OBSCTL_LINK_PACK 2u    /* claim a TX slot and pack the frame */
+#define OBSCTL_LINK_STUFF 3u   /* CRC and COBS of up to the bytes asked */
+uint8_t obsctl_link_next(void);
+
 /* Whether the oldest frame is packed (the next obsctl_link_stuff() stuffs bytes) or not
    (it packs). */
 uint8_t obsctl_link_packed(void);

@@ -2,6 +2,7 @@
 #include "obsctl_pwm.h"
 
 #include <avr/io.h>
+#include <math.h>
 
 #include "loop/obsctl_duty.h"
 #include "obsctl_fw_config.h"
@@ -21,8 +22,20 @@ typedef struct {
   volatile uint8_t *ocr;
   volatile uint8_t *tccra;
   uint8_t com;   /* non-inverting COMxy1 bit */
+#if OBSCTL_LOOP_FIXED
+  /* obsctl_duty() on the raw value, in integers (~100 cycles against ~800 for the float
+     conversion and map, which would not fit a 5 kHz tick's slack): with r16 the top 16
+     bits of the raw value, duty = (r16 * k + c) >> shift, clamped to 0..255, where
+     k = scale 2^(16 - frac + shift) and c = (1/2 - lo scale) 2^shift. Dropping the low
+     16 bits of a Q30 signal is 2^-14 of it, 1/128 of a duty step at the spec's
+     [-1, 1]: the duty is obsctl_duty()'s except within that of a rounding boundary. */
+  int16_t k;
+  int32_t c;
+  uint8_t shift;
+#else
   float lo;
   float scale;
+#endif
   uint8_t kind;  /* OBSCTL_SIGNAL_*: which signal of a loop record */
   uint8_t index;
 } channel_t;
@@ -47,8 +60,27 @@ void obsctl_pwm_init(void)
       case OBSCTL_PIN_D11: c->ocr = &OCR2A; c->tccra = &TCCR2A; c->com = (uint8_t)(1u << COM2A1); DDRB |= (uint8_t)(1u << DDB3); PORTB &= (uint8_t)~(1u << PORTB3); break;
       default: c->ocr = &OCR2B; c->tccra = &TCCR2A; c->com = (uint8_t)(1u << COM2B1); DDRD |= (uint8_t)(1u << DDD3); PORTD &= (uint8_t)~(1u << PORTD3); break;
     }
+#if OBSCTL_LOOP_FIXED
+    {
+      /* The largest shift (precision) with k in 16 bits and r16 k + c in 31. */
+      const float scale = 255.0f / (s->hi - s->lo);
+      const int frac = (int)obsctl_loop_frac(s->kind, s->index);
+      uint8_t shift = 24;
+      float k = ldexpf(scale, 16 - frac + shift);
+      float cc = ldexpf(0.5f - s->lo * scale, shift);
+      while (shift > 0 && (fabsf(k) > 32767.0f || fabsf(cc) > 1073741824.0f)) {
+        shift--;
+        k = ldexpf(scale, 16 - frac + shift);
+        cc = ldexpf(0.5f - s->lo * scale, shift);
+      }
+      c->k = (int16_t)lroundf(k);
+      c->c = lroundf(cc);
+      c->shift = shift;
+    }
+#else
     c->lo = s->lo;
     c->scale = 255.0f / (s->hi - s->lo);
+#endif
     c->kind = s->kind;
     c->index = s->index;
     *c->ocr = 0;
@@ -58,9 +90,14 @@ void obsctl_pwm_init(void)
 void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
 {
   const channel_t *c = &channels[ch];
-  /* Through the loop's accessor: a float step's field, or a fixed-point one scaled. */
-  const float v = obsctl_loop_value(r, c->kind, c->index);
-  const uint8_t duty = obsctl_duty(v, c->lo, c->scale);
+#if OBSCTL_LOOP_FIXED
+  const int16_t r16 = (int16_t)(obsctl_loop_field(r, c->kind, c->index) >> 16);
+  const int32_t t = ((int32_t)r16 * c->k + c->c) >> c->shift;
+  const uint8_t duty = t <= 0 ? 0u : t >= 255 ? 255u : (uint8_t)t;
+#else
+  /* Through the loop's accessor: the float step's field. */
+  const uint8_t duty = obsctl_duty(obsctl_loop_value(r, c->kind, c->index), c->lo, c->scale);
+#endif
   *c->ocr = duty;
   if (duty == 0) {
     *c->tccra &= (uint8_t)~c->com;

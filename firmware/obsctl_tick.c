@@ -64,3 +64,19 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
     return c;
   }
 }
+
+uint32_t obsctl_tick_left(uint16_t since)
+{
+  uint16_t t;
+  uint8_t late;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    t = TCNT1;
+    /* The low byte of the count suffices: a caller asks within a tick or two of its own. */
+    late = (uint8_t)((uint8_t)ticks != (uint8_t)since || (TIFR1 & (1u << OCF1A)));
+  }
+  if (late) {
+    return 0;
+  }
+  return (uint32_t)(uint16_t)(OBSCTL_TICK_TOP - t) * OBSCTL_TICK_PRESCALER;
+}

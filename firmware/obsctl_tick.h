@@ -20,4 +20,9 @@ uint16_t obsctl_tick_count(void);
    because interrupts are off or it is just pending, is accounted for). */
 uint32_t obsctl_tick_cycles_since(uint16_t since);
 
+/* CPU cycles left before the tick after `since`, 0 once it has come: what the schedule
+   asks before each job, a few dozen cycles instead of cycles_since()'s ~100 (no whole
+   ticks to add, no 32-bit arithmetic at prescaler 1). */
+uint32_t obsctl_tick_left(uint16_t since);
+
 #endif

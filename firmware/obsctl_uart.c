@@ -180,6 +180,11 @@ uint8_t obsctl_uart_rx_waiting(void)
   return rx_tail != rx_head;
 }
 
+uint8_t obsctl_uart_rx_arrived(void)
+{
+  return (uint8_t)(rx_head + rx_lost);
+}
+
 uint8_t obsctl_uart_rx_lost(void)
 {
   return rx_lost;

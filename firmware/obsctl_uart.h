@@ -42,6 +42,11 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* 1 when received bytes wait in the ring. */
 uint8_t obsctl_uart_rx_waiting(void);
 
+/* Bytes received since init, kept or lost, wrapping: a change says the line is busy
+   now, where bytes merely waiting in the ring do not (they wait as long as the main loop
+   leaves them, e.g. behind a frame not yet handled). */
+uint8_t obsctl_uart_rx_arrived(void);
+
 /* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
    frames they break are counted in STATUS). */
 uint8_t obsctl_uart_rx_lost(void);
