@@ -6,11 +6,6 @@
 obsctl_app_t obsctl_app;
 volatile uint32_t obsctl_fw_busy_max;
 
-uint16_t obsctl_app_until_sample(uint16_t r, uint16_t decimation)
-{
-  return (uint16_t)((r == 0 ? 0u : (uint16_t)(decimation - r)) + 1u);
-}
-
 uint8_t obsctl_app_rate_stale(void)
 {
   return obsctl_app.rate_dividing || obsctl_app.rate_of_cycles != obsctl_app.max_cycles;

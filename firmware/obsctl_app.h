@@ -16,7 +16,8 @@ typedef struct {
   obsctl_loop_t loop;
   uint8_t running;
   uint16_t decimation;
-  uint16_t until_sample;  /* steps until the next sampled one, counting it: 1 = the next */
+  uint16_t until_sample;  /* steps until the next sampled one, counting it: 1 = the next;
+                             step k is sampled iff k % decimation == 0 (obsctl_cmd.c) */
   uint16_t tx_seq;
   /* Totals since power-up (RESET keeps them; the host extends the 16-bit copies in
      each SAMPLE by their differences). */
@@ -42,10 +43,6 @@ extern obsctl_app_t obsctl_app;
 /* Worst cycles from a tick to the end of its background job, since power-up or RESET.
    Not on the wire: firmware/bench reads it from RAM (address from avr-nm). */
 extern volatile uint32_t obsctl_fw_busy_max;
-
-/* Steps until step k is next sampled, when step k is the next to run and r = k %
-   decimation: sample step k iff k % decimation == 0, whatever the decimation was before. */
-uint16_t obsctl_app_until_sample(uint16_t r, uint16_t decimation);
 
 /* Whether max_rate_hz is behind max_cycles. */
 uint8_t obsctl_app_rate_stale(void);

@@ -6,7 +6,7 @@
 #include "obsctl_div.h"
 #include "obsctl_link.h"
 
-/* A SET_DECIMATION being applied: step k0 % d in slices (obsctl_div.h), then the ACK. */
+/* A SET_DECIMATION being applied: k0 % d in slices (obsctl_div.h), then the ACK. */
 static struct {
   obsctl_div_t div;
   uint32_t k0;
@@ -19,28 +19,39 @@ uint8_t obsctl_cmd_busy(void)
   return decimation.busy;
 }
 
+/* The division is of a step a little ahead (k0), so that it is still ahead when the
+   slices are done: the steps until then, and from k0 to its next multiple of d, less
+   whole decimations, are the steps until the next sampled one. */
+#define DECIMATION_LEAD_STEPS 32u
+
+static void decimation_start(void)
+{
+  decimation.k0 = obsctl_loop_state(&obsctl_app.loop)->step + DECIMATION_LEAD_STEPS;
+  obsctl_div_start(&decimation.div, decimation.k0, decimation.div.den);
+}
+
 void obsctl_cmd_run(uint8_t bits)
 {
   uint32_t k1;
-  uint32_t r;
   uint16_t d;
+  uint16_t r;
+  uint16_t until;
   if (!decimation.busy || !obsctl_div_run(&decimation.div, bits)) {
     return;
   }
-  /* Steps run meanwhile move the remainder on; a wait as long as d starts again. */
   k1 = obsctl_loop_state(&obsctl_app.loop)->step;
-  d = (uint16_t)decimation.div.den;
-  if (k1 - decimation.k0 >= d) {
-    decimation.k0 = k1;
-    obsctl_div_start(&decimation.div, k1, d);
+  if (k1 > decimation.k0) {
+    decimation_start(); /* the slices took longer than the lead */
     return;
   }
-  r = decimation.div.rem + (k1 - decimation.k0);
-  if (r >= d) {
-    r -= d;
+  d = (uint16_t)decimation.div.den;
+  r = (uint16_t)decimation.div.rem;
+  until = (uint16_t)((uint16_t)(decimation.k0 - k1) + (r == 0 ? 0u : (uint16_t)(d - r)));
+  while (until >= d) { /* at most DECIMATION_LEAD_STEPS / d + 1 times */
+    until = (uint16_t)(until - d);
   }
   obsctl_app.decimation = d;
-  obsctl_app.until_sample = obsctl_app_until_sample((uint16_t)r, d);
+  obsctl_app.until_sample = (uint16_t)(until + 1u);
   decimation.busy = 0;
   obsctl_link_ack(OBSCTL_PROTO_MSG_SET_DECIMATION, decimation.seq);
 }
@@ -116,10 +127,10 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len)
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
         return;
       }
-      decimation.k0 = obsctl_loop_state(&obsctl_app.loop)->step;
       decimation.seq = f.seq;
       decimation.busy = 1;
-      obsctl_div_start(&decimation.div, decimation.k0, d);
+      decimation.div.den = d;
+      decimation_start();
       return; /* ACKed by obsctl_cmd_run() once applied */
     }
     case OBSCTL_PROTO_MSG_STATUS:

@@ -38,6 +38,19 @@ uint16_t obsctl_tick_count(void)
 
 uint32_t obsctl_tick_cycles_since(uint16_t since)
 {
+  {
+    /* Within the tick, as the schedule mostly asks: TCNT1 alone (~30 cycles of the ~100). */
+    uint16_t t;
+    uint8_t same;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+      t = TCNT1;
+      same = (uint8_t)((uint8_t)ticks == (uint8_t)since && !(TIFR1 & (1u << OCF1A)));
+    }
+    if (same) {
+      return (uint32_t)t * OBSCTL_TICK_PRESCALER;
+    }
+  }
   uint16_t n;
   uint16_t t;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
