@@ -12,12 +12,14 @@
     3. the SAMPLE of this step if it is due: its record copied now (it is only valid
        until the next step), packed and stuffed later; dropped and counted when the previous one is still
        waiting or when packing would not end before the next tick;
-    4. one pending command (when the previous reply has left its buffer);
-    5. when the worst step has grown, the highest sustainable rate (a division);
-    6. packing, CRC and COBS of the waiting frames, a slice at a time with the UART fed
-       between, for as long as that fits before the next tick;
-    7. when no frame waits, one PWM channel (round robin: at 5 kHz and decimation 10
-       each channel is still refreshed every few ms, against the RC filter's 129 ms).
+    4. one pending command (when the previous reply has left its buffer), or a slice of
+       the division a SET_DECIMATION needs (obsctl_cmd.h);
+    5. when the worst step has grown, a slice of the highest sustainable rate's
+       division (obsctl_div.h);
+    6. the waiting frames a slice at a time with the UART fed between (a SAMPLE's
+       signals to float one per slice, packing, then CRC and COBS), for as long as
+       that fits before the next tick;
+    7. one PWM channel, round robin, if it still fits.
   Every job starts only when its measured worst cost fits before the next tick, so
   heavy RX traffic cannot turn jobs into overruns.
 
