@@ -80,13 +80,25 @@ static void feed_one_byte(void)
   }
 }
 
-static void run_command(void)
+/* A decoded frame parsed, waiting for its apply slice (rx_buf untouched meanwhile). */
+static uint8_t cmd_parsed;
+
+static void parse_command(void)
 {
   if (rx_event == OBSCTL_COBS_DEC_FRAME) {
-    obsctl_cmd_frame(rx_buf, obsctl_app.rx.len);
+    cmd_parsed = obsctl_cmd_parse(rx_buf, obsctl_app.rx.len);
   } else {
     obsctl_cmd_dropped(rx_event);
   }
+  if (!cmd_parsed) {
+    rx_event = OBSCTL_COBS_DEC_NONE;
+  }
+}
+
+static void apply_command(void)
+{
+  obsctl_cmd_apply();
+  cmd_parsed = 0;
   rx_event = OBSCTL_COBS_DEC_NONE;
 }
 
@@ -145,6 +157,16 @@ static void link_slices(uint16_t now)
         return;
       }
       job = OBSCTL_FW_JOB_CONVERT;
+    } else if (next == OBSCTL_LINK_HEAD) {
+      if (!fits(now, OBSCTL_FW_HEAD_JOB_CYCLES)) {
+        return;
+      }
+      job = OBSCTL_FW_JOB_HEAD;
+    } else if (next == OBSCTL_LINK_FINISH) {
+      if (!fits(now, OBSCTL_FW_FINISH_JOB_CYCLES)) {
+        return;
+      }
+      job = OBSCTL_FW_JOB_FINISH;
     } else {
       if (!fits(now, OBSCTL_FW_PACK_JOB_CYCLES)) {
         return;
@@ -190,9 +212,15 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
       obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
       PROFILE_END(now, OBSCTL_FW_JOB_DIV);
     }
+  } else if (cmd_parsed) {
+    if (fits(now, OBSCTL_FW_CMD_APPLY_JOB_CYCLES)) {
+      PROFILE_START(now);
+      apply_command();
+      PROFILE_END(now, OBSCTL_FW_JOB_CMD_APPLY);
+    }
   } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
     PROFILE_START(now);
-    run_command();
+    parse_command();
     PROFILE_END(now, OBSCTL_FW_JOB_CMD);
   }
   if (obsctl_app_rate_stale() && fits(now, OBSCTL_FW_DIV_JOB_CYCLES)) {

@@ -74,7 +74,10 @@ static void nak(const obsctl_proto_frame_t *f, uint8_t rc)
   obsctl_link_nak(f->type, f->seq, obsctl_proto_nak_reason(rc));
 }
 
-void obsctl_cmd_frame(const uint8_t *frame, size_t len)
+/* A command parsed and checked, waiting for obsctl_cmd_apply(). */
+static obsctl_proto_frame_t pending;
+
+uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
 {
   obsctl_proto_frame_t f;
   uint8_t rc = obsctl_proto_parse(frame, len, &f);
@@ -86,18 +89,25 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len)
       obsctl_app.crc_errors++;
     }
     obsctl_link_nak(type, seq, obsctl_proto_nak_reason(rc));
-    return;
+    return 0;
   }
   if (f.type & OBSCTL_PROTO_DIR_TO_HOST_BIT) {
     /* A firmware-to-host type sent to the firmware is not a command. */
     obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
-    return;
+    return 0;
   }
   rc = obsctl_proto_check_length(&f, NULL);
   if (rc != OBSCTL_PROTO_OK) {
     nak(&f, rc);
-    return;
+    return 0;
   }
+  pending = f;
+  return 1;
+}
+
+void obsctl_cmd_apply(void)
+{
+  const obsctl_proto_frame_t f = pending;
   switch (f.type) {
     case OBSCTL_PROTO_MSG_PING:
       obsctl_link_ping_reply(f.seq);
@@ -141,4 +151,11 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len)
       return;
   }
   obsctl_link_ack(f.type, f.seq);
+}
+
+void obsctl_cmd_frame(const uint8_t *frame, size_t len)
+{
+  if (obsctl_cmd_parse(frame, len)) {
+    obsctl_cmd_apply();
+  }
 }

@@ -14,6 +14,12 @@
 /* A decoded (unstuffed) frame, as the COBS decoder hands it over. */
 void obsctl_cmd_frame(const uint8_t *frame, size_t len);
 
+/* The same in two slices, for a 5 kHz tick's slack: parse (CRC, type, length; a NAK and
+   0 for a bad frame) and, when it returned 1, apply (its effect and reply). The frame
+   must stay untouched in between (its payload is read in place). */
+uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len);
+void obsctl_cmd_apply(void);
+
 /* A frame the COBS decoder dropped (OBSCTL_COBS_DEC_OVERLONG or _MALFORMED): NAK,
    with type and seq 0, as nothing of it is left to echo. */
 void obsctl_cmd_dropped(uint8_t event);

@@ -45,34 +45,36 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
 /* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
-   on specs/flexible_joint.toml (1 s a scenario; each figure includes one
-   obsctl_tick_left() of the profiling, ~30 cycles): a job starts only if it ends, plus
-   the bookkeeping after it (TAIL), before the next tick. Measured: SAMPLE_COPY, the
-   record copied at its tick, 583; CMD, a command parsed and applied, its reply
-   described, 666; PACK, one frame packed into its TX slot (the longest a SAMPLE), 686;
-   CONVERT, one SAMPLE signal to float32 in integers (the longest y1 = sin(2 x2), computed
-   from the record), 780; STUFF, CRC and COBS of STUFF_BYTES bytes and a UART poll;
-   PWM, one channel in integers, 462; DIV, DIV_BITS bits of a division, 375.
-   NOT YET 5 kHz: a 5 kHz tick leaves ~200-400 cycles after the step and this
-   schedule's own checks, so CMD, PACK, CONVERT and COPY still do not fit it
-   (docs/benchmarks.md). */
-#define OBSCTL_FW_SAMPLE_COPY_CYCLES 650UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 750UL
+   (on the 5 kHz, decimation 20 copy of specs/flexible_joint.toml, 1 s a scenario,
+   docs/benchmarks.md; each figure includes ~40 cycles of profiling, so they are upper
+   bounds): a job starts only if it ends, plus the bookkeeping after it (TAIL), before the
+   next tick. Measured: SAMPLE_COPY, the record copied at its tick, 428; CMD, a command
+   parsed (CRC, type, length), 282; CMD_APPLY, its effect and reply described (RESET the
+   longest), 562; PACK, a reply packed into its TX slot, 712; HEAD, a slot claimed and a
+   SAMPLE's header, 249; CONVERT, one SAMPLE signal to float32 in integers (the longest
+   y1 = sin(2 x2), computed from the record), 479; FINISH, a SAMPLE's last fields, 243;
+   STUFF, CRC and COBS of STUFF_BYTES bytes and a UART poll; PWM, one channel in
+   integers, 276; DIV, DIV_BITS bits of a division, 289.
+   NOT YET 5 kHz: a 5 kHz tick leaves ~430 cycles after the step and TAIL, so CONVERT,
+   CMD_APPLY and PACK still do not fit it (docs/benchmarks.md). */
+#define OBSCTL_FW_SAMPLE_COPY_CYCLES 450UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 300UL
+#define OBSCTL_FW_CMD_APPLY_JOB_CYCLES 600UL
 #define OBSCTL_FW_PACK_JOB_CYCLES 750UL
-/* Signals converted to float per slice. */
-#define OBSCTL_FW_CONVERT_SIGNALS 1u
-#define OBSCTL_FW_CONVERT_JOB_CYCLES 850UL
+#define OBSCTL_FW_CONVERT_JOB_CYCLES 560UL
+#define OBSCTL_FW_FINISH_JOB_CYCLES 260UL
+#define OBSCTL_FW_HEAD_JOB_CYCLES 300UL
 #define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
 #define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
 /* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
    COBS, plus a UART poll and the loop per 4-byte chunk). */
 #define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
-#define OBSCTL_FW_PWM_JOB_CYCLES 500UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 300UL
 /* Quotient bits of a division (obsctl_div.h) per slice: the highest rate, a
    SET_DECIMATION's step % decimation. */
-#define OBSCTL_FW_DIV_BITS 4u
-#define OBSCTL_FW_DIV_JOB_CYCLES 420UL
-#define OBSCTL_FW_TAIL_CYCLES 200UL
+#define OBSCTL_FW_DIV_BITS 2u
+#define OBSCTL_FW_DIV_JOB_CYCLES 380UL
+#define OBSCTL_FW_TAIL_CYCLES 120UL
 
 /* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
 #ifndef OBSCTL_FW_PROFILE
@@ -85,7 +87,10 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_JOB_DIV 4
 #define OBSCTL_FW_JOB_PACK 5
 #define OBSCTL_FW_JOB_CONVERT 6
-#define OBSCTL_FW_JOBS 7
+#define OBSCTL_FW_JOB_FINISH 7
+#define OBSCTL_FW_JOB_CMD_APPLY 8
+#define OBSCTL_FW_JOB_HEAD 9
+#define OBSCTL_FW_JOBS 10
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is

@@ -14,10 +14,9 @@ typedef struct {
   uint8_t type;
   uint16_t seq;
   /* A sample: the record of its step, copied (the next step overwrites the loop's),
-     then its signals as the wire's floats, a few per slice (a fixed-point record's
-     int32 to float is ~200 cycles a signal). */
+     then packed into its TX slot in parts, one signal converted to the wire's float
+     per slice (fx_float_bits). */
   obsctl_loop_record_t rec;
-  float values[OBSCTL_SAMPLE_SIGNALS];
   uint8_t converted;
   uint32_t cycles;
   uint16_t overruns;
@@ -28,7 +27,6 @@ typedef struct {
   uint8_t reason;
 } frame_t;
 
-static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
 
 /* Signal i of a sample in wire order (x, xhat, u, y): kind and index. */
 static uint8_t sample_signal(uint8_t i, uint8_t *index)
@@ -59,22 +57,22 @@ static uint8_t sample_signal(uint8_t i, uint8_t *index)
 static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
 {
   uint32_t a;
-  uint32_t sign = 0;
-  int16_t e = 127 + 31 - (int16_t)frac; /* the exponent of a's bit 31 */
+  uint16_t hi = 0; /* sign, exponent and the mantissa's top 7 bits */
+  uint8_t e = (uint8_t)(127 + 31 - frac); /* the exponent of a's bit 31 */
   uint32_t m;
   uint8_t low;
   if (raw == 0) {
     return 0;
   }
   if (raw < 0) {
-    sign = 0x80000000UL;
+    hi = 0x8000u;
     a = (uint32_t)0 - (uint32_t)raw;
   } else {
     a = (uint32_t)raw;
   }
   while (!(a & 0xFF000000UL)) {
     a <<= 8;
-    e -= 8;
+    e = (uint8_t)(e - 8u);
   }
   while (!(a & 0x80000000UL)) {
     a <<= 1;
@@ -89,21 +87,29 @@ static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
       e++;
     }
   }
-  return sign | ((uint32_t)e << 23) | (m & 0x007FFFFFUL);
+  /* Whole bytes and one 7-bit shift of 16 bits: a 32-bit shift by 23 is a 23-turn loop. */
+  hi |= (uint16_t)((uint16_t)e << 7) | (uint16_t)((uint8_t)(m >> 16) & 0x7Fu);
+  return ((uint32_t)hi << 16) | (uint16_t)m;
 }
 #endif
 
-static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+/* Signal i of a sample, as the bits of the wire's float32. */
+static uint32_t sample_bits(const obsctl_loop_record_t *r, uint8_t i)
 {
   uint8_t index;
   const uint8_t kind = sample_signal(i, &index);
 #if OBSCTL_LOOP_FIXED
-  const uint32_t bits = fx_float_bits(obsctl_loop_field(r, kind, index), obsctl_loop_frac(kind, index));
-  float v;
-  memcpy(&v, &bits, sizeof v);
-  return v;
+  /* The record's own fields directly; obsctl_loop_field() for the outputs computed when read. */
+  const obsctl_loop_value_t raw = kind == OBSCTL_SIGNAL_X      ? r->x[index]
+                                  : kind == OBSCTL_SIGNAL_XHAT ? r->xhat[index]
+                                  : kind == OBSCTL_SIGNAL_U    ? r->u[index]
+                                                               : obsctl_loop_field(r, kind, index);
+  return fx_float_bits(raw, obsctl_loop_frac(kind, index));
 #else
-  return obsctl_loop_value(r, kind, index);
+  const float v = obsctl_loop_value(r, kind, index);
+  uint32_t bits;
+  memcpy(&bits, &v, sizeof bits);
+  return bits;
 #endif
 }
 
@@ -115,9 +121,11 @@ static frame_t reply_frame;
 /* Produced frames, oldest first. */
 static frame_t *queue[3];
 static uint8_t queue_len;
-/* queue[0], once packed: packed straight into the TX slot it claimed (not committed
-   yet, so the UART does not see it), then stuffed there in place. */
+/* queue[0], once started: packed straight into the TX slot it claimed (not committed
+   yet, so the UART does not see it), then, once packed, stuffed there in place. */
+static uint8_t started;
 static uint8_t packed;
+static uint8_t *slot;
 static obsctl_proto_writer_t writer;
 static obsctl_proto_stuffer_t stuffer;
 
@@ -138,6 +146,7 @@ static void dequeue(void)
   queue[0] = queue[1];
   queue[1] = queue[2];
   queue_len--;
+  started = 0;
   packed = 0;
 }
 
@@ -147,13 +156,30 @@ void obsctl_link_drop(void)
   obsctl_app.drops++;
 }
 
+/* The record of a step is only valid until the next step, so a sample's copy runs in
+   its tick's slack: unrolled, 4 cycles a byte against the ~7 of avr-gcc's copy loop. */
+static void copy_record(obsctl_loop_record_t *dst, const obsctl_loop_record_t *src)
+{
+#ifdef __AVR__
+  __asm__ volatile(".rept %[n]\n\t"
+                   "ld __tmp_reg__, Z+\n\t"
+                   "st X+, __tmp_reg__\n\t"
+                   ".endr"
+                   : "+z"(src), "+x"(dst)
+                   : [n] "i"(sizeof(obsctl_loop_record_t))
+                   : "memory");
+#else
+  *dst = *src;
+#endif
+}
+
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
 {
   frame_t *f = &samples[sample_next];
   if (f->queued) {
     return 0;
   }
-  f->rec = *r;
+  copy_record(&f->rec, r);
   f->cycles = cycles;
   f->overruns = (uint16_t)obsctl_app.overruns;
   f->drops = (uint16_t)obsctl_app.drops;
@@ -203,26 +229,13 @@ void obsctl_link_status_reply(uint16_t cmd_seq)
   reply(OBSCTL_PROTO_MSG_STATUS_REPLY, cmd_seq, 0, 0);
 }
 
-static void pack(const frame_t *f, uint8_t *slot)
+/* A reply, whole (a SAMPLE is packed in parts, obsctl_link_stuff()). */
+static void pack(const frame_t *f, uint8_t *out)
 {
   static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
   obsctl_proto_writer_t *w = &writer;
-  obsctl_proto_writer_begin(w, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+  obsctl_proto_writer_begin(w, out, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
   switch (f->type) {
-    case OBSCTL_PROTO_MSG_SAMPLE: {
-      obsctl_proto_sample_t s;
-      float *v = (float *)f->values;
-      s.step = f->rec.step;
-      s.x = v;
-      s.xhat = v + OBSCTL_N;
-      s.u = v + 2 * OBSCTL_N;
-      s.y = v + 2 * OBSCTL_N + OBSCTL_M;
-      s.cycles = f->cycles;
-      s.overruns = f->overruns;
-      s.drops = f->drops;
-      obsctl_proto_writer_sample(w, &dims, &s);
-      break;
-    }
     case OBSCTL_PROTO_MSG_ACK:
     case OBSCTL_PROTO_MSG_NAK:
       obsctl_proto_writer_u8(w, f->cmd_type);
@@ -265,11 +278,6 @@ uint8_t obsctl_link_pending(void)
   return queue_len != 0;
 }
 
-uint8_t obsctl_link_packed(void)
-{
-  return packed;
-}
-
 uint8_t obsctl_link_next(void)
 {
   const frame_t *f;
@@ -280,8 +288,20 @@ uint8_t obsctl_link_next(void)
     return OBSCTL_LINK_STUFF;
   }
   f = queue[0];
-  return f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS ? OBSCTL_LINK_CONVERT
-                                                                                   : OBSCTL_LINK_PACK;
+  if (!started) {
+    return f->type == OBSCTL_PROTO_MSG_SAMPLE ? OBSCTL_LINK_HEAD : OBSCTL_LINK_PACK;
+  }
+  return f->converted < OBSCTL_SAMPLE_SIGNALS ? OBSCTL_LINK_CONVERT : OBSCTL_LINK_FINISH;
+}
+
+static uint8_t begin_stuffing(void)
+{
+  if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
+    dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
+    return 1;
+  }
+  packed = 1;
+  return 1;
 }
 
 uint8_t obsctl_link_stuff(uint8_t bytes)
@@ -292,19 +312,8 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
     return 0;
   }
   f = queue[0];
-  if (f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS) {
-    uint8_t i = f->converted;
-    const uint8_t end = (uint8_t)(i + OBSCTL_FW_CONVERT_SIGNALS < OBSCTL_SAMPLE_SIGNALS ? i + OBSCTL_FW_CONVERT_SIGNALS
-                                                                                       : OBSCTL_SAMPLE_SIGNALS);
-    for (; i < end; i++) {
-      f->values[i] = sample_value(&f->rec, i);
-      obsctl_uart_tx_poll(); /* the line drains only when the main loop feeds it */
-    }
-    f->converted = end;
-    return 1;
-  }
-  if (!packed) {
-    uint8_t *slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
+  if (!started) {
+    slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
     if (slot == NULL) {
       if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
         return 0; /* a reply waits for the line to free a slot */
@@ -313,13 +322,23 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
       dequeue();
       return 1;
     }
-    pack(f, slot);
-    if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
-      dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
+    started = 1;
+    if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
+      obsctl_proto_writer_begin(&writer, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+      obsctl_proto_writer_sample_head(&writer, f->rec.step);
       return 1;
     }
-    packed = 1;
-    return 1;
+    pack(f, slot);
+    return begin_stuffing();
+  }
+  if (!packed) { /* a sample: its next signal, or its tail */
+    if (f->converted < OBSCTL_SAMPLE_SIGNALS) {
+      obsctl_proto_writer_u32(&writer, sample_bits(&f->rec, f->converted));
+      f->converted++;
+      return 1;
+    }
+    obsctl_proto_writer_sample_tail(&writer, f->cycles, f->overruns, f->drops);
+    return begin_stuffing();
   }
   /* In chunks, the UART fed between them, so that the line does not go idle. */
   while (bytes != 0) {

@@ -40,15 +40,15 @@ uint8_t obsctl_link_pending(void);
 /* What the next obsctl_link_stuff() does with the oldest frame, so that the caller can
    ask whether its cost fits first. */
 #define OBSCTL_LINK_NONE 0u
-#define OBSCTL_LINK_CONVERT 1u /* a sample's next OBSCTL_FW_CONVERT_SIGNALS signals */
-#define OBSCTL_LINK_PACK 2u    /* claim a TX slot and pack the frame */
-#define OBSCTL_LINK_STUFF 3u   /* CRC and COBS of up to the bytes asked */
+#define OBSCTL_LINK_PACK 1u    /* claim a TX slot and pack a reply */
+#define OBSCTL_LINK_HEAD 5u    /* claim a TX slot and pack a sample's header */
+#define OBSCTL_LINK_CONVERT 2u /* a sample's next signal to float32, packed */
+#define OBSCTL_LINK_FINISH 3u  /* a sample's last fields */
+#define OBSCTL_LINK_STUFF 4u   /* CRC and COBS of up to the bytes asked */
 uint8_t obsctl_link_next(void);
 
-/* Whether the oldest frame is packed (the next obsctl_link_stuff() stuffs bytes) or not
-   (it packs). */
-uint8_t obsctl_link_packed(void);
-/* Packs the oldest frame if it is not packed yet (one call), else stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
+/* The next slice of the oldest frame (obsctl_link_next()), up to `bytes` bytes when
+   stuffing; returns 0 when it could not
    make progress (a reply waiting for a free TX slot). A sample that finds no free
    slot (samples leave one for replies) is dropped and counted. */
 uint8_t obsctl_link_stuff(uint8_t bytes);

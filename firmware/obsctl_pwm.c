@@ -65,10 +65,10 @@ void obsctl_pwm_init(void)
       /* The largest shift (precision) with k in 16 bits and r16 k + c in 31. */
       const float scale = 255.0f / (s->hi - s->lo);
       const int frac = (int)obsctl_loop_frac(s->kind, s->index);
-      uint8_t shift = 24;
+      uint8_t shift = 24; /* >= 16 below: the update shifts whole bytes first */
       float k = ldexpf(scale, 16 - frac + shift);
       float cc = ldexpf(0.5f - s->lo * scale, shift);
-      while (shift > 0 && (fabsf(k) > 32767.0f || fabsf(cc) > 1073741824.0f)) {
+      while (shift > 16 && (fabsf(k) > 32767.0f || fabsf(cc) > 1073741824.0f)) {
         shift--;
         k = ldexpf(scale, 16 - frac + shift);
         cc = ldexpf(0.5f - s->lo * scale, shift);
@@ -91,8 +91,13 @@ void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
 {
   const channel_t *c = &channels[ch];
 #if OBSCTL_LOOP_FIXED
-  const int16_t r16 = (int16_t)(obsctl_loop_field(r, c->kind, c->index) >> 16);
-  const int32_t t = ((int32_t)r16 * c->k + c->c) >> c->shift;
+  const obsctl_loop_value_t raw = c->kind == OBSCTL_SIGNAL_X      ? r->x[c->index]
+                                  : c->kind == OBSCTL_SIGNAL_XHAT ? r->xhat[c->index]
+                                  : c->kind == OBSCTL_SIGNAL_U    ? r->u[c->index]
+                                                                  : obsctl_loop_field(r, c->kind, c->index);
+  const int16_t r16 = (int16_t)(raw >> 16);
+  /* >> 16 is whole bytes; the rest (shift - 16 <= 8) a 16-bit shift. */
+  const int16_t t = (int16_t)(((int32_t)r16 * c->k + c->c) >> 16) >> (uint8_t)(c->shift - 16u);
   const uint8_t duty = t <= 0 ? 0u : t >= 255 ? 255u : (uint8_t)t;
 #else
   /* Through the loop's accessor: the float step's field. */

@@ -404,28 +404,36 @@ static uint8_t *put_f32_array(uint8_t *p, const float *v, uint8_t count)
 
 /* Packs with a local pointer after one size check rather than field by field:
    this runs every sample period on the AVR. */
+void obsctl_proto_writer_sample_head(obsctl_proto_writer_t *w, uint32_t step)
+{
+  obsctl_proto_writer_u32(w, step);
+}
+
+void obsctl_proto_writer_sample_tail(obsctl_proto_writer_t *w, uint32_t cycles, uint16_t overruns, uint16_t drops)
+{
+  uint8_t *p = writer_room(w, 8);
+  if (p != NULL) {
+    put_u32(p, cycles);
+    put_u16(p + 4, overruns);
+    put_u16(p + 6, drops);
+  }
+}
+
 void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
                                 const obsctl_proto_sample_t *s)
 {
-  uint8_t *p;
   if (!sample_args_ok(dims, s)) {
     if (w->status == OBSCTL_PROTO_OK) {
       w->status = OBSCTL_PROTO_ERR_ARG;
     }
     return;
   }
-  p = writer_room(w, (uint8_t)OBSCTL_SAMPLE_PAYLOAD_BYTES(dims->n, dims->m, dims->p));
-  if (p == NULL) {
-    return;
-  }
-  put_u32(p, s->step);
-  p = put_f32_array(p + 4, s->x, dims->n);
-  p = put_f32_array(p, s->xhat, dims->n);
-  p = put_f32_array(p, s->u, dims->m);
-  p = put_f32_array(p, s->y, dims->p);
-  put_u32(p, s->cycles);
-  put_u16(p + 4, s->overruns);
-  put_u16(p + 6, s->drops);
+  obsctl_proto_writer_sample_head(w, s->step);
+  obsctl_proto_writer_f32_array(w, s->x, dims->n);
+  obsctl_proto_writer_f32_array(w, s->xhat, dims->n);
+  obsctl_proto_writer_f32_array(w, s->u, dims->m);
+  obsctl_proto_writer_f32_array(w, s->y, dims->p);
+  obsctl_proto_writer_sample_tail(w, s->cycles, s->overruns, s->drops);
 }
 
 uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,

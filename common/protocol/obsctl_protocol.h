@@ -300,6 +300,12 @@ void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, siz
    recorded for dims or pointers that do not fit. */
 void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
                                 const obsctl_proto_sample_t *s);
+/* The same payload in parts, for a sender that packs it over several calls (the
+   firmware, in a 5 kHz tick's slack): head, then the 2n + m + p signals in wire order
+   (x, xhat, u, y) with obsctl_proto_writer_f32 (or _u32 of their bits), then tail.
+   obsctl_proto_writer_sample() is these. */
+void obsctl_proto_writer_sample_head(obsctl_proto_writer_t *w, uint32_t step);
+void obsctl_proto_writer_sample_tail(obsctl_proto_writer_t *w, uint32_t cycles, uint16_t overruns, uint16_t drops);
 /* A STATUS_REPLY's payload (after begin with OBSCTL_PROTO_MSG_STATUS_REPLY). */
 void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_proto_status_reply_t *r);
 /* Appends the CRC, stuffs, appends the delimiter; *wire_len is the number of

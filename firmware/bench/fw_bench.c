@@ -227,9 +227,14 @@ int main(int argc, char **argv)
              last_overruns, last_drops);
     }
     if (job_addr != 0) {
-      printf("          worst job cycles since power-up: sample copy %u, command %u, pwm %u, stuff+poll %u, division "
-             "slice %u, pack+poll %u, convert+poll %u\n", read_u32(job_addr), read_u32(job_addr + 4), read_u32(job_addr + 8),
-             read_u32(job_addr + 12), read_u32(job_addr + 16), read_u32(job_addr + 20), read_u32(job_addr + 24));
+      static const char *jobs[] = {"sample copy", "command parse", "pwm", "stuff+poll", "division slice",
+                                   "pack+poll", "signal+poll", "sample tail+poll", "command apply", "sample head+poll"};
+      unsigned j;
+      printf("          worst job cycles since power-up:");
+      for (j = 0; j < sizeof jobs / sizeof jobs[0]; j++) {
+        printf("%s %s %u", j ? "," : "", jobs[j], read_u32(job_addr + 4 * j));
+      }
+      printf("\n");
     }
   }
   return 0;
