@@ -55,11 +55,11 @@ static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
    cycles); a job that ran past the next tick records UINT32_MAX. */
 #if OBSCTL_FW_PROFILE
 volatile uint32_t obsctl_fw_job_max[OBSCTL_FW_JOBS];
-#define PROFILE_START(tick) const uint32_t profile_left = obsctl_tick_left(tick)
+#define PROFILE_START(tick) const uint16_t profile_left = obsctl_tick_left(tick)
 #define PROFILE_END(tick, job) \
   do { \
-    const uint32_t left = obsctl_tick_left(tick); \
-    const uint32_t d = left == 0 ? UINT32_MAX : profile_left - left; \
+    const uint16_t left = obsctl_tick_left(tick); \
+    const uint32_t d = left == 0 ? UINT32_MAX : (uint32_t)(profile_left - left); \
     if (d > obsctl_fw_job_max[job]) { \
       obsctl_fw_job_max[job] = d; \
     } \
@@ -116,15 +116,37 @@ static uint8_t rx_busy(void)
   return rx_busy_last_tick || obsctl_uart_rx_arrived() != rx_arrived_at_tick;
 }
 
-/* Whether a job of `cost` cycles, and the bookkeeping after it, ends before the next
-   tick; half as long again while the line is busy (measured: a quarter was not enough
-   under line-rate garbage). */
-static uint8_t fits(uint16_t tick, uint32_t cost)
+/* The cycles this tick's jobs may still use: read from Timer1 when the jobs start and
+   before each frame slice (which also counts what interrupts took meanwhile), and
+   between those less each job's budget, so that asking whether a job fits is a
+   comparison, not a timer read: at 5 kHz a few timer reads per tick would take a
+   third of the slack. */
+static uint16_t avail;
+static uint8_t inflate;
+
+static void sync_avail(uint16_t tick)
 {
-  if (rx_busy()) {
-    cost += cost / 2u;
+  const uint16_t left = obsctl_tick_left(tick);
+  const uint16_t usable = left > OBSCTL_FW_TAIL_CYCLES ? (uint16_t)(left - OBSCTL_FW_TAIL_CYCLES) : 0u;
+  if (usable < avail) {
+    avail = usable;
   }
-  return obsctl_tick_left(tick) >= cost + OBSCTL_FW_TAIL_CYCLES;
+  inflate = rx_busy();
+}
+
+/* Whether a job of `cost` cycles fits what is left (half as long again while the line
+   is busy: measured, a quarter was not enough under line-rate garbage); if it does, it
+   is taken from what is left. */
+static uint8_t fits(uint16_t cost)
+{
+  if (inflate) {
+    cost = (uint16_t)(cost + cost / 2u);
+  }
+  if (cost > avail) {
+    return 0;
+  }
+  avail = (uint16_t)(avail - cost);
+  return 1;
 }
 
 /* Slices of the oldest frame's packing, CRC and COBS, each when its cost fits, the UART
@@ -138,41 +160,47 @@ static void link_slices(uint16_t now)
     if (next == OBSCTL_LINK_NONE) {
       return;
     }
+    sync_avail(now);
     if (next == OBSCTL_LINK_STUFF) {
-      /* As many bytes as fit (a shift, not a division: this runs every slice). */
-      const uint32_t left = obsctl_tick_left(now);
-      const uint32_t fixed = OBSCTL_FW_TAIL_CYCLES + OBSCTL_FW_STUFF_BASE_CYCLES;
-      uint32_t n = left > fixed ? (left - fixed) >> OBSCTL_FW_STUFF_BYTE_SHIFT : 0u;
-      n -= n >> 2; /* 64 * 4 / 3 = ~85 cycles a byte */
-      if (rx_busy()) {
+      /* As many bytes as fit, at OBSCTL_FW_STUFF_BYTE_CYCLES each (a shift and a
+         multiply, not a division: this runs every slice). */
+      uint16_t n = avail > OBSCTL_FW_STUFF_BASE_CYCLES
+                       ? (uint16_t)(((uint32_t)((avail - OBSCTL_FW_STUFF_BASE_CYCLES) >> 5) *
+                                     OBSCTL_FW_STUFF_BYTES_PER_32_CYCLES_Q8) >> 8)
+                       : 0u;
+      if (inflate) {
         n -= n / 2u;
       }
       if (n < OBSCTL_FW_STUFF_CHUNK_BYTES) {
         return;
       }
       bytes = (uint8_t)(n > 255u ? 255u : n);
+      avail = 0; /* the slice takes what is left; the next slice syncs again */
       job = OBSCTL_FW_JOB_STUFF;
     } else if (next == OBSCTL_LINK_CONVERT) {
-      if (!fits(now, OBSCTL_FW_CONVERT_JOB_CYCLES)) {
+      if (!fits(OBSCTL_FW_CONVERT_JOB_CYCLES)) {
         return;
       }
       job = OBSCTL_FW_JOB_CONVERT;
     } else if (next == OBSCTL_LINK_HEAD) {
-      if (!fits(now, OBSCTL_FW_HEAD_JOB_CYCLES)) {
+      if (!fits(OBSCTL_FW_HEAD_JOB_CYCLES)) {
         return;
       }
       job = OBSCTL_FW_JOB_HEAD;
     } else if (next == OBSCTL_LINK_FINISH) {
-      if (!fits(now, OBSCTL_FW_FINISH_JOB_CYCLES)) {
+      if (!fits(OBSCTL_FW_FINISH_JOB_CYCLES)) {
         return;
       }
       job = OBSCTL_FW_JOB_FINISH;
     } else {
-      if (!fits(now, OBSCTL_FW_PACK_JOB_CYCLES)) {
+      if (!fits(obsctl_link_pack_cycles())) {
         return;
       }
-      job = OBSCTL_FW_JOB_PACK;
+      job = obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_JOB_PACK_STATUS
+            : obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_PING_REPLY ? OBSCTL_FW_JOB_PACK_PING
+                                                                       : OBSCTL_FW_JOB_PACK;
     }
+    avail = UINT16_MAX; /* what the next sync reads */
     {
       PROFILE_START(now);
       const uint8_t progress = obsctl_link_stuff(bytes);
@@ -198,38 +226,43 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
     rx_busy_last_tick = (uint8_t)(arrived != rx_arrived_at_tick);
     rx_arrived_at_tick = arrived;
   }
+  avail = UINT16_MAX;
+  sync_avail(now);
 
   if (sample_due) {
     PROFILE_START(now);
-    if (!fits(now, OBSCTL_FW_SAMPLE_COPY_CYCLES) || !obsctl_link_sample(rec, cycles)) {
+    if (!fits(OBSCTL_FW_SAMPLE_COPY_CYCLES) || !obsctl_link_sample(rec, cycles)) {
       obsctl_link_drop();
     }
     PROFILE_END(now, OBSCTL_FW_JOB_COPY);
   }
   if (obsctl_cmd_busy()) {
-    if (fits(now, OBSCTL_FW_DIV_JOB_CYCLES)) {
+    if (fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
       PROFILE_START(now);
       obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
       PROFILE_END(now, OBSCTL_FW_JOB_DIV);
     }
   } else if (cmd_parsed) {
-    if (fits(now, OBSCTL_FW_CMD_APPLY_JOB_CYCLES)) {
+    const uint16_t cost = obsctl_cmd_apply_cycles();
+    if (fits(cost)) {
       PROFILE_START(now);
       apply_command();
-      PROFILE_END(now, OBSCTL_FW_JOB_CMD_APPLY);
+      PROFILE_END(now, obsctl_cmd_apply_long() ? OBSCTL_FW_JOB_CMD_APPLY_LONG : OBSCTL_FW_JOB_CMD_APPLY);
+      (void)cost;
     }
-  } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(now, OBSCTL_FW_CMD_JOB_CYCLES)) {
+  } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(OBSCTL_FW_CMD_JOB_CYCLES)) {
     PROFILE_START(now);
     parse_command();
     PROFILE_END(now, OBSCTL_FW_JOB_CMD);
   }
-  if (obsctl_app_rate_stale() && fits(now, OBSCTL_FW_DIV_JOB_CYCLES)) {
+  if (obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
     PROFILE_START(now);
     obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
     PROFILE_END(now, OBSCTL_FW_JOB_DIV);
   }
   link_slices(now);
-  if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(now, OBSCTL_FW_PWM_JOB_CYCLES)) {
+  sync_avail(now);
+  if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(OBSCTL_FW_PWM_JOB_CYCLES)) {
     PROFILE_START(now);
     obsctl_pwm_update(pwm_next, rec);
     if (++pwm_next >= OBSCTL_PWM_COUNT) {

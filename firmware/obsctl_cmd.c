@@ -105,6 +105,16 @@ uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
   return 1;
 }
 
+uint8_t obsctl_cmd_apply_long(void)
+{
+  return pending.type == OBSCTL_PROTO_MSG_RESET || pending.type == OBSCTL_PROTO_MSG_SET_SCENARIO;
+}
+
+uint16_t obsctl_cmd_apply_cycles(void)
+{
+  return obsctl_cmd_apply_long() ? OBSCTL_FW_CMD_APPLY_LONG_CYCLES : OBSCTL_FW_CMD_APPLY_CYCLES;
+}
+
 void obsctl_cmd_apply(void)
 {
   const obsctl_proto_frame_t f = pending;

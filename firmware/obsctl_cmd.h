@@ -19,6 +19,10 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len);
    must stay untouched in between (its payload is read in place). */
 uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len);
 void obsctl_cmd_apply(void);
+/* The budget of the parsed command's apply (obsctl_fw_config.h): RESET and
+   SET_SCENARIO restart the loop or its noise, the others set a flag or describe a reply. */
+uint16_t obsctl_cmd_apply_cycles(void);
+uint8_t obsctl_cmd_apply_long(void);
 
 /* A frame the COBS decoder dropped (OBSCTL_COBS_DEC_OVERLONG or _MALFORMED): NAK,
    with type and seq 0, as nothing of it is left to echo. */

@@ -157,17 +157,29 @@ void obsctl_link_drop(void)
 }
 
 /* The record of a step is only valid until the next step, so a sample's copy runs in
-   its tick's slack: unrolled, 4 cycles a byte against the ~7 of avr-gcc's copy loop. */
+   its tick's slack: ten bytes a turn, ~4.3 cycles a byte against the ~7 of avr-gcc's copy
+   loop. Written out, not with .rept: avr-gcc sizes an asm by its lines, and a .rept it
+   takes for one line puts its branches around it out of range. */
+#define COPY_BYTE "ld __tmp_reg__, Z+\n\tst X+, __tmp_reg__\n\t"
 static void copy_record(obsctl_loop_record_t *dst, const obsctl_loop_record_t *src)
 {
 #ifdef __AVR__
-  __asm__ volatile(".rept %[n]\n\t"
-                   "ld __tmp_reg__, Z+\n\t"
-                   "st X+, __tmp_reg__\n\t"
-                   ".endr"
-                   : "+z"(src), "+x"(dst)
-                   : [n] "i"(sizeof(obsctl_loop_record_t))
-                   : "memory");
+  uint8_t blocks = (uint8_t)(sizeof(obsctl_loop_record_t) / 10u);
+  uint8_t rest = (uint8_t)(sizeof(obsctl_loop_record_t) % 10u);
+  const uint8_t *s = (const uint8_t *)src;
+  uint8_t *d = (uint8_t *)dst;
+  _Static_assert(sizeof(obsctl_loop_record_t) / 10u < 256u, "a record copy counts its blocks in a byte");
+  if (blocks != 0) {
+    __asm__ volatile("1:\n\t" COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE
+                     COPY_BYTE "dec %[n]\n\t"
+                     "brne 1b\n\t"
+                     : "+z"(s), "+x"(d), [n] "+r"(blocks)
+                     :
+                     : "memory");
+  }
+  while (rest-- != 0) {
+    *d++ = *s++;
+  }
 #else
   *dst = *src;
 #endif
@@ -292,6 +304,20 @@ uint8_t obsctl_link_next(void)
     return f->type == OBSCTL_PROTO_MSG_SAMPLE ? OBSCTL_LINK_HEAD : OBSCTL_LINK_PACK;
   }
   return f->converted < OBSCTL_SAMPLE_SIGNALS ? OBSCTL_LINK_CONVERT : OBSCTL_LINK_FINISH;
+}
+
+uint8_t obsctl_link_oldest_type(void)
+{
+  return queue_len == 0 ? 0u : queue[0]->type;
+}
+
+uint16_t obsctl_link_pack_cycles(void)
+{
+  switch (obsctl_link_oldest_type()) {
+    case OBSCTL_PROTO_MSG_STATUS_REPLY: return OBSCTL_FW_PACK_STATUS_CYCLES;
+    case OBSCTL_PROTO_MSG_PING_REPLY: return OBSCTL_FW_PACK_PING_CYCLES;
+    default: return OBSCTL_FW_PACK_ACK_CYCLES;
+  }
 }
 
 static uint8_t begin_stuffing(void)

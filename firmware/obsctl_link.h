@@ -46,6 +46,10 @@ uint8_t obsctl_link_pending(void);
 #define OBSCTL_LINK_FINISH 3u  /* a sample's last fields */
 #define OBSCTL_LINK_STUFF 4u   /* CRC and COBS of up to the bytes asked */
 uint8_t obsctl_link_next(void);
+/* The budget of OBSCTL_LINK_PACK for the oldest frame's type (obsctl_fw_config.h). */
+uint16_t obsctl_link_pack_cycles(void);
+/* The oldest frame's message type, 0 when none waits. */
+uint8_t obsctl_link_oldest_type(void);
 
 /* The next slice of the oldest frame (obsctl_link_next()), up to `bytes` bytes when
    stuffing; returns 0 when it could not

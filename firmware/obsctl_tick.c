@@ -7,11 +7,11 @@
 
 #include "obsctl_fw_config.h"
 
-static volatile uint16_t ticks;
+volatile uint16_t obsctl_tick_ticks;
 
 ISR(TIMER1_COMPA_vect)
 {
-  ticks++;
+  obsctl_tick_ticks++;
 }
 
 void obsctl_tick_init(void)
@@ -31,7 +31,7 @@ uint16_t obsctl_tick_count(void)
   uint16_t n;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
-    n = ticks;
+    n = obsctl_tick_ticks;
   }
   return n;
 }
@@ -45,7 +45,7 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
     ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
     {
       t = TCNT1;
-      same = (uint8_t)((uint8_t)ticks == (uint8_t)since && !(TIFR1 & (1u << OCF1A)));
+      same = (uint8_t)((uint8_t)obsctl_tick_ticks == (uint8_t)since && !(TIFR1 & (1u << OCF1A)));
     }
     if (same) {
       return (uint32_t)t * OBSCTL_TICK_PRESCALER;
@@ -56,7 +56,7 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     t = TCNT1;
-    n = ticks;
+    n = obsctl_tick_ticks;
     if (TIFR1 & (1u << OCF1A)) {
       /* The counter wrapped but the interrupt has not run: count that tick and take
          TCNT1 again, after the wrap. */
@@ -78,18 +78,3 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
   }
 }
 
-uint32_t obsctl_tick_left(uint16_t since)
-{
-  uint16_t t;
-  uint8_t late;
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-  {
-    t = TCNT1;
-    /* The low byte of the count suffices: a caller asks within a tick or two of its own. */
-    late = (uint8_t)((uint8_t)ticks != (uint8_t)since || (TIFR1 & (1u << OCF1A)));
-  }
-  if (late) {
-    return 0;
-  }
-  return (uint32_t)(uint16_t)(OBSCTL_TICK_TOP - t) * OBSCTL_TICK_PRESCALER;
-}

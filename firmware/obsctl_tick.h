@@ -9,7 +9,11 @@
 #ifndef OBSCTL_TICK_H
 #define OBSCTL_TICK_H
 
+#include <avr/interrupt.h>
+#include <avr/io.h>
 #include <stdint.h>
+
+#include "obsctl_fw_config.h"
 
 void obsctl_tick_init(void);
 
@@ -20,9 +24,31 @@ uint16_t obsctl_tick_count(void);
    because interrupts are off or it is just pending, is accounted for). */
 uint32_t obsctl_tick_cycles_since(uint16_t since);
 
-/* CPU cycles left before the tick after `since`, 0 once it has come: what the schedule
-   asks before each job, a few dozen cycles instead of cycles_since()'s ~100 (no whole
-   ticks to add, no 32-bit arithmetic at prescaler 1). */
-uint32_t obsctl_tick_left(uint16_t since);
+/* CPU cycles left before the tick after `since`, 0 once it has come, at most
+   UINT16_MAX: what the schedule asks before its jobs, inline and in 16 bits (~20
+   cycles; at 5 kHz every timer read costs the jobs' slack). The low byte of the count
+   suffices: a caller asks within a tick or two of its own. */
+extern volatile uint16_t obsctl_tick_ticks;
+static inline uint16_t obsctl_tick_left(uint16_t since)
+{
+  const uint8_t sreg = SREG;
+  uint16_t t;
+  uint8_t late;
+  cli();
+  t = TCNT1;
+  late = (uint8_t)(((uint8_t)obsctl_tick_ticks != (uint8_t)since) | (TIFR1 & (1u << OCF1A)));
+  SREG = sreg;
+  if (late) {
+    return 0;
+  }
+#if OBSCTL_TICK_PRESCALER == 1
+  return (uint16_t)(OBSCTL_TICK_TOP - t);
+#else
+  {
+    const uint32_t left = (uint32_t)(uint16_t)(OBSCTL_TICK_TOP - t) * OBSCTL_TICK_PRESCALER;
+    return left > UINT16_MAX ? UINT16_MAX : (uint16_t)left;
+  }
+#endif
+}
 
 #endif

@@ -25,11 +25,11 @@ static const uint8_t *tx_p;
 static const uint8_t *tx_end;
 
 static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
-static volatile uint8_t rx_head; /* interrupt */
+volatile uint8_t obsctl_uart_rx_head; /* interrupt */
 static volatile uint8_t rx_tail; /* main loop */
 /* 8 bits, wrapping: a wider counter makes the interrupt save twice the registers.
    Lost bytes also show as malformed or CRC-failed frames, which are counted in full. */
-static volatile uint8_t rx_lost;
+volatile uint8_t obsctl_uart_rx_lost_count;
 
 #define SLOT_MASK (OBSCTL_FW_TX_SLOTS - 1u)
 #define RX_MASK (OBSCTL_FW_RX_RING_BYTES - 1u)
@@ -110,7 +110,7 @@ ISR(USART_RX_vect, ISR_NAKED)
       "pop  r24\n\t"
       "reti\n\t"
       :
-      : [udr] "n"(_SFR_MEM_ADDR(UDR0)), [head] "i"(&rx_head), [tail] "i"(&rx_tail), [lost] "i"(&rx_lost),
+      : [udr] "n"(_SFR_MEM_ADDR(UDR0)), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail), [lost] "i"(&obsctl_uart_rx_lost_count),
         [ring] "i"(rx_ring), [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
 }
 
@@ -167,7 +167,7 @@ void obsctl_uart_tx_grant(uint8_t bytes)
 uint8_t obsctl_uart_rx_pop(uint8_t *b)
 {
   const uint8_t t = rx_tail;
-  if (t == rx_head) {
+  if (t == obsctl_uart_rx_head) {
     return 0;
   }
   *b = rx_ring[t & RX_MASK];
@@ -177,15 +177,10 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b)
 
 uint8_t obsctl_uart_rx_waiting(void)
 {
-  return rx_tail != rx_head;
-}
-
-uint8_t obsctl_uart_rx_arrived(void)
-{
-  return (uint8_t)(rx_head + rx_lost);
+  return rx_tail != obsctl_uart_rx_head;
 }
 
 uint8_t obsctl_uart_rx_lost(void)
 {
-  return rx_lost;
+  return obsctl_uart_rx_lost_count;
 }

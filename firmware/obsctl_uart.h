@@ -45,7 +45,12 @@ uint8_t obsctl_uart_rx_waiting(void);
 /* Bytes received since init, kept or lost, wrapping: a change says the line is busy
    now, where bytes merely waiting in the ring do not (they wait as long as the main loop
    leaves them, e.g. behind a frame not yet handled). */
-uint8_t obsctl_uart_rx_arrived(void);
+extern volatile uint8_t obsctl_uart_rx_head;
+extern volatile uint8_t obsctl_uart_rx_lost_count;
+static inline uint8_t obsctl_uart_rx_arrived(void)
+{
+  return (uint8_t)(obsctl_uart_rx_head + obsctl_uart_rx_lost_count);
+}
 
 /* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
    frames they break are counted in STATUS). */
