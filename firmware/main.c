@@ -187,6 +187,11 @@ static void link_slices(uint16_t now)
         return;
       }
       job = OBSCTL_FW_JOB_HEAD;
+    } else if (next == OBSCTL_LINK_TELEMETRY) {
+      if (!fits(OBSCTL_FW_TELEMETRY_JOB_CYCLES)) {
+        return;
+      }
+      job = OBSCTL_FW_JOB_TELEMETRY;
     } else if (next == OBSCTL_LINK_FINISH) {
       if (!fits(OBSCTL_FW_FINISH_JOB_CYCLES)) {
         return;
@@ -196,9 +201,12 @@ static void link_slices(uint16_t now)
       if (!fits(obsctl_link_pack_cycles())) {
         return;
       }
-      job = obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_JOB_PACK_STATUS
-            : obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_PING_REPLY ? OBSCTL_FW_JOB_PACK_PING
-                                                                       : OBSCTL_FW_JOB_PACK;
+      job = next == OBSCTL_LINK_BODY ? (obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_STATUS_REPLY
+                                            ? OBSCTL_FW_JOB_STATUS_BODY
+                                            : OBSCTL_FW_JOB_PING_BODY)
+            : obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_JOB_PACK_STATUS
+            : obsctl_link_oldest_type() == OBSCTL_PROTO_MSG_PING_REPLY   ? OBSCTL_FW_JOB_PACK_PING
+                                                                         : OBSCTL_FW_JOB_PACK;
     }
     avail = UINT16_MAX; /* what the next sync reads */
     {

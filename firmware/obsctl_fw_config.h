@@ -57,29 +57,32 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    integers, 276; DIV, DIV_BITS bits of a division, 289.
    NOT YET 5 kHz: a 5 kHz tick leaves ~430 cycles after the step and TAIL, so CONVERT,
    CMD_APPLY and PACK still do not fit it (docs/benchmarks.md). */
-#define OBSCTL_FW_SAMPLE_COPY_CYCLES 450UL
+#define OBSCTL_FW_SAMPLE_COPY_CYCLES 380UL
 #define OBSCTL_FW_CMD_JOB_CYCLES 300UL
-#define OBSCTL_FW_CMD_APPLY_CYCLES 600UL
-#define OBSCTL_FW_CMD_APPLY_LONG_CYCLES 600UL
-#define OBSCTL_FW_PACK_ACK_CYCLES 750UL
-#define OBSCTL_FW_PACK_STATUS_CYCLES 750UL
-#define OBSCTL_FW_PACK_PING_CYCLES 850UL
-#define OBSCTL_FW_CONVERT_JOB_CYCLES 560UL
-#define OBSCTL_FW_FINISH_JOB_CYCLES 260UL
-#define OBSCTL_FW_HEAD_JOB_CYCLES 300UL
-#define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
-#define OBSCTL_FW_STUFF_BASE_CYCLES 250UL
+#define OBSCTL_FW_CMD_APPLY_CYCLES 220UL
+#define OBSCTL_FW_CMD_APPLY_LONG_CYCLES 580UL
+#define OBSCTL_FW_PACK_ACK_CYCLES 370UL
+#define OBSCTL_FW_PACK_STATUS_CYCLES 390UL
+#define OBSCTL_FW_PACK_PING_CYCLES 210UL
+#define OBSCTL_FW_STATUS_BODY_CYCLES 370UL
+#define OBSCTL_FW_PING_BODY_CYCLES 640UL
+#define OBSCTL_FW_TELEMETRY_JOB_CYCLES 400UL
+#define OBSCTL_FW_CONVERT_JOB_CYCLES 350UL
+#define OBSCTL_FW_FINISH_JOB_CYCLES 250UL
+#define OBSCTL_FW_HEAD_JOB_CYCLES 250UL
+#define OBSCTL_FW_STUFF_CHUNK_BYTES 2u
+#define OBSCTL_FW_STUFF_BASE_CYCLES 60UL
 /* Measured ~84 cycles a byte in the firmware (CRC and COBS ~40 in a bench of their own,
    plus a UART poll and the loop per 4-byte chunk): budgeted at 96, i.e. 32/96 bytes per
    32 cycles in Q8 (main.c). */
 #define OBSCTL_FW_STUFF_BYTE_CYCLES 96UL
 #define OBSCTL_FW_STUFF_BYTES_PER_32_CYCLES_Q8 (32UL * 256UL / OBSCTL_FW_STUFF_BYTE_CYCLES)
-#define OBSCTL_FW_PWM_JOB_CYCLES 300UL
+#define OBSCTL_FW_PWM_JOB_CYCLES 330UL
 /* Quotient bits of a division (obsctl_div.h) per slice: the highest rate, a
    SET_DECIMATION's step % decimation. */
 #define OBSCTL_FW_DIV_BITS 2u
-#define OBSCTL_FW_DIV_JOB_CYCLES 380UL
-#define OBSCTL_FW_TAIL_CYCLES 100UL
+#define OBSCTL_FW_DIV_JOB_CYCLES 370UL
+#define OBSCTL_FW_TAIL_CYCLES 150UL
 
 /* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
 #ifndef OBSCTL_FW_PROFILE
@@ -98,7 +101,10 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_JOB_PACK_STATUS 10
 #define OBSCTL_FW_JOB_PACK_PING 11
 #define OBSCTL_FW_JOB_CMD_APPLY_LONG 12
-#define OBSCTL_FW_JOBS 13
+#define OBSCTL_FW_JOB_STATUS_BODY 13
+#define OBSCTL_FW_JOB_PING_BODY 14
+#define OBSCTL_FW_JOB_TELEMETRY 15
+#define OBSCTL_FW_JOBS 16
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is

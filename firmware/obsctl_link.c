@@ -18,6 +18,9 @@ typedef struct {
      per slice (fx_float_bits). */
   obsctl_loop_record_t rec;
   uint8_t converted;
+  /* The signal `converted` is an output computed when read (obsctl_loop_field), and
+     that was done in a slice of its own, into rec.y: the record leaves it unset. */
+  uint8_t computed;
   uint32_t cycles;
   uint16_t overruns;
   uint16_t drops;
@@ -93,17 +96,30 @@ static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
 }
 #endif
 
+/* Whether signal i is an output the step does not compute (obsctl_loop_field computes
+   it from the record when read, a sine: too long to share a slice with its conversion). */
+static uint8_t computed_when_read(uint8_t i)
+{
+#if OBSCTL_LOOP_FIXED
+  static const uint8_t in_loop[OBSCTL_P] = OBSCTL_FX_Y_IN_LOOP;
+  return i >= 2u * OBSCTL_N + OBSCTL_M && !in_loop[i - 2u * OBSCTL_N - OBSCTL_M];
+#else
+  (void)i;
+  return 0;
+#endif
+}
+
 /* Signal i of a sample, as the bits of the wire's float32. */
 static uint32_t sample_bits(const obsctl_loop_record_t *r, uint8_t i)
 {
   uint8_t index;
   const uint8_t kind = sample_signal(i, &index);
 #if OBSCTL_LOOP_FIXED
-  /* The record's own fields directly; obsctl_loop_field() for the outputs computed when read. */
+  /* The record's own fields: an output computed when read is in y by now (its slice). */
   const obsctl_loop_value_t raw = kind == OBSCTL_SIGNAL_X      ? r->x[index]
                                   : kind == OBSCTL_SIGNAL_XHAT ? r->xhat[index]
                                   : kind == OBSCTL_SIGNAL_U    ? r->u[index]
-                                                               : obsctl_loop_field(r, kind, index);
+                                                               : r->y[index];
   return fx_float_bits(raw, obsctl_loop_frac(kind, index));
 #else
   const float v = obsctl_loop_value(r, kind, index);
@@ -196,6 +212,7 @@ uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
   f->overruns = (uint16_t)obsctl_app.overruns;
   f->drops = (uint16_t)obsctl_app.drops;
   f->converted = 0;
+  f->computed = 0;
   f->type = OBSCTL_PROTO_MSG_SAMPLE;
   f->seq = next_seq();
   enqueue(f);
@@ -242,9 +259,13 @@ void obsctl_link_status_reply(uint16_t cmd_seq)
 }
 
 /* A reply, whole (a SAMPLE is packed in parts, obsctl_link_stuff()). */
-static void pack(const frame_t *f, uint8_t *out)
+/* A reply in two slices: begin (a STATUS_REPLY's figures taken then) and, but for an
+   ACK or a NAK which are done at once, the body; a SAMPLE is packed in parts of its own
+   (obsctl_link_stuff()). */
+static obsctl_proto_status_reply_t status;
+
+static uint8_t pack_begin(const frame_t *f, uint8_t *out)
 {
-  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
   obsctl_proto_writer_t *w = &writer;
   obsctl_proto_writer_begin(w, out, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
   switch (f->type) {
@@ -255,33 +276,42 @@ static void pack(const frame_t *f, uint8_t *out)
       if (f->type == OBSCTL_PROTO_MSG_NAK) {
         obsctl_proto_writer_u8(w, f->reason);
       }
-      break;
+      return 1;
     case OBSCTL_PROTO_MSG_PING_REPLY:
-      obsctl_proto_writer_u16(w, f->cmd_seq);
-      obsctl_proto_writer_u8(w, OBSCTL_PROTO_VERSION);
-      obsctl_proto_writer_u8(w, OBSCTL_N);
-      obsctl_proto_writer_u8(w, OBSCTL_M);
-      obsctl_proto_writer_u8(w, OBSCTL_P);
-      obsctl_proto_writer_bytes(w, hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
-      break;
+      return 0;
     default: { /* STATUS_REPLY */
-      obsctl_proto_status_reply_t r;
-      r.cmd_seq = f->cmd_seq;
-      r.flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
-      r.scenario = obsctl_app.loop.noise.scenario;
-      r.decimation = obsctl_app.decimation;
-      r.step = obsctl_loop_state(&obsctl_app.loop)->step;
-      r.overruns = obsctl_app.overruns;
-      r.drops = obsctl_app.drops;
-      r.crc_errors = obsctl_app.crc_errors;
-      r.rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
-      r.min_cycles = obsctl_app.min_cycles;
-      r.max_cycles = obsctl_app.max_cycles;
+      obsctl_proto_status_reply_t *r = &status;
+      r->cmd_seq = f->cmd_seq;
+      r->flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
+      r->scenario = obsctl_app.loop.noise.scenario;
+      r->decimation = obsctl_app.decimation;
+      r->step = obsctl_loop_state(&obsctl_app.loop)->step;
+      r->overruns = obsctl_app.overruns;
+      r->drops = obsctl_app.drops;
+      r->crc_errors = obsctl_app.crc_errors;
+      r->rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
+      r->min_cycles = obsctl_app.min_cycles;
+      r->max_cycles = obsctl_app.max_cycles;
       /* As of the last refresh: at most a few ticks behind max_cycles (main.c). */
-      r.max_rate_hz = obsctl_app.max_rate_hz;
-      obsctl_proto_writer_status_reply(w, &r);
-      break;
+      r->max_rate_hz = obsctl_app.max_rate_hz;
+      return 0;
     }
+  }
+}
+
+static void pack_body(const frame_t *f)
+{
+  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
+  obsctl_proto_writer_t *w = &writer;
+  if (f->type == OBSCTL_PROTO_MSG_PING_REPLY) {
+    obsctl_proto_writer_u16(w, f->cmd_seq);
+    obsctl_proto_writer_u8(w, OBSCTL_PROTO_VERSION);
+    obsctl_proto_writer_u8(w, OBSCTL_N);
+    obsctl_proto_writer_u8(w, OBSCTL_M);
+    obsctl_proto_writer_u8(w, OBSCTL_P);
+    obsctl_proto_writer_bytes(w, hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
+  } else {
+    obsctl_proto_writer_status_reply(w, &status);
   }
 }
 
@@ -303,7 +333,13 @@ uint8_t obsctl_link_next(void)
   if (!started) {
     return f->type == OBSCTL_PROTO_MSG_SAMPLE ? OBSCTL_LINK_HEAD : OBSCTL_LINK_PACK;
   }
-  return f->converted < OBSCTL_SAMPLE_SIGNALS ? OBSCTL_LINK_CONVERT : OBSCTL_LINK_FINISH;
+  if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
+    return OBSCTL_LINK_BODY;
+  }
+  if (f->converted >= OBSCTL_SAMPLE_SIGNALS) {
+    return OBSCTL_LINK_FINISH;
+  }
+  return computed_when_read(f->converted) && !f->computed ? OBSCTL_LINK_TELEMETRY : OBSCTL_LINK_CONVERT;
 }
 
 uint8_t obsctl_link_oldest_type(void)
@@ -313,7 +349,11 @@ uint8_t obsctl_link_oldest_type(void)
 
 uint16_t obsctl_link_pack_cycles(void)
 {
-  switch (obsctl_link_oldest_type()) {
+  const uint8_t type = obsctl_link_oldest_type();
+  if (started) { /* the body */
+    return type == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_STATUS_BODY_CYCLES : OBSCTL_FW_PING_BODY_CYCLES;
+  }
+  switch (type) {
     case OBSCTL_PROTO_MSG_STATUS_REPLY: return OBSCTL_FW_PACK_STATUS_CYCLES;
     case OBSCTL_PROTO_MSG_PING_REPLY: return OBSCTL_FW_PACK_PING_CYCLES;
     default: return OBSCTL_FW_PACK_ACK_CYCLES;
@@ -354,13 +394,25 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
       obsctl_proto_writer_sample_head(&writer, f->rec.step);
       return 1;
     }
-    pack(f, slot);
+    return pack_begin(f, slot) ? begin_stuffing() : 1;
+  }
+  if (!packed && f->type != OBSCTL_PROTO_MSG_SAMPLE) {
+    pack_body(f);
     return begin_stuffing();
   }
   if (!packed) { /* a sample: its next signal, or its tail */
     if (f->converted < OBSCTL_SAMPLE_SIGNALS) {
+#if OBSCTL_LOOP_FIXED
+      if (computed_when_read(f->converted) && !f->computed) {
+        const uint8_t j = (uint8_t)(f->converted - 2u * OBSCTL_N - OBSCTL_M);
+        f->rec.y[j] = obsctl_loop_field(&f->rec, OBSCTL_SIGNAL_Y, j);
+        f->computed = 1;
+        return 1;
+      }
+#endif
       obsctl_proto_writer_u32(&writer, sample_bits(&f->rec, f->converted));
       f->converted++;
+      f->computed = 0;
       return 1;
     }
     obsctl_proto_writer_sample_tail(&writer, f->cycles, f->overruns, f->drops);

@@ -42,6 +42,8 @@ uint8_t obsctl_link_pending(void);
 #define OBSCTL_LINK_NONE 0u
 #define OBSCTL_LINK_PACK 1u    /* claim a TX slot and pack a reply */
 #define OBSCTL_LINK_HEAD 5u    /* claim a TX slot and pack a sample's header */
+#define OBSCTL_LINK_BODY 6u    /* a STATUS_REPLY's or PING_REPLY's payload */
+#define OBSCTL_LINK_TELEMETRY 7u /* a sample's next signal computed (an output the step does not) */
 #define OBSCTL_LINK_CONVERT 2u /* a sample's next signal to float32, packed */
 #define OBSCTL_LINK_FINISH 3u  /* a sample's last fields */
 #define OBSCTL_LINK_STUFF 4u   /* CRC and COBS of up to the bytes asked */

@@ -229,7 +229,8 @@ int main(int argc, char **argv)
     if (job_addr != 0) {
       static const char *jobs[] = {"sample copy", "command parse", "pwm", "stuff+poll", "division slice",
                                    "ack pack+poll", "signal+poll", "sample tail+poll", "command apply", "sample head+poll",
-                                   "status pack+poll", "ping pack+poll", "reset/scenario apply"};
+                                   "status begin+poll", "ping begin+poll", "reset/scenario apply",
+                                   "status body+poll", "ping body+poll", "telemetry y"};
       unsigned j;
       printf("          worst job cycles since power-up:");
       for (j = 0; j < sizeof jobs / sizeof jobs[0]; j++) {
