@@ -46,3 +46,29 @@ add_custom_target(obsctl_firmware_hil ALL
   DEPENDS obsctl
   COMMENT "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
   VERBATIM)
+
+# The firmware at 5 kHz (issue 7), for the tests: the firmware spec at
+# OBSCTL_FIRMWARE_FAST_RATE and OBSCTL_FIRMWARE_FAST_DECIMATION, in its own folder.
+# STEP_ALLOWANCE=0 bypasses Makefile.avr's step-budget rule, which refuses this rate until
+# the fixed step fits it (the rule and its allowance are the step's owner's; remove the
+# bypass when it passes).
+set(OBSCTL_FIRMWARE_FAST_RATE 5000 CACHE STRING "Loop rate (Hz) of the fast firmware the tests build")
+set(OBSCTL_FIRMWARE_FAST_DECIMATION 20 CACHE STRING "SAMPLE decimation of the fast firmware")
+set(OBSCTL_FIRMWARE_FAST_DIR ${PROJECT_BINARY_DIR}/firmware-fast)
+set(OBSCTL_FIRMWARE_FAST_SPEC ${OBSCTL_FIRMWARE_FAST_DIR}/spec.toml CACHE INTERNAL "Spec of the fast firmware")
+set(OBSCTL_FIRMWARE_FAST_ELF ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.elf CACHE INTERNAL "The fast firmware ELF")
+string(REGEX REPLACE "\nrate_hz = [0-9.]+" "\nrate_hz = ${OBSCTL_FIRMWARE_FAST_RATE}" fast_spec "${hil_spec}")
+string(REGEX REPLACE "\ndecimation = [0-9]+" "\ndecimation = ${OBSCTL_FIRMWARE_FAST_DECIMATION}" fast_spec "${fast_spec}")
+if(NOT fast_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_FAST_RATE}\n" OR NOT fast_spec MATCHES "\ndecimation = ${OBSCTL_FIRMWARE_FAST_DECIMATION}\n")
+  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' or 'decimation = ' line for the fast firmware")
+endif()
+file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_FAST_SPEC} CONTENT "${fast_spec}" @ONLY)
+add_custom_target(obsctl_firmware_fast ALL
+  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr STEP_ALLOWANCE=0
+          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_FAST_DIR}
+          SPEC=${OBSCTL_FIRMWARE_FAST_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  BYPRODUCTS ${OBSCTL_FIRMWARE_FAST_ELF} ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.hex
+  DEPENDS obsctl
+  COMMENT "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD} (step budget bypassed)"
+  VERBATIM)

@@ -124,7 +124,7 @@ static uint8_t rx_busy(void)
 static uint16_t avail;
 static uint8_t inflate;
 
-static void sync_avail(uint16_t tick)
+static inline __attribute__((always_inline)) void sync_avail(uint16_t tick)
 {
   const uint16_t left = obsctl_tick_left(tick);
   const uint16_t usable = left > OBSCTL_FW_TAIL_CYCLES ? (uint16_t)(left - OBSCTL_FW_TAIL_CYCLES) : 0u;
@@ -160,7 +160,9 @@ static void link_slices(uint16_t now)
     if (next == OBSCTL_LINK_NONE) {
       return;
     }
-    sync_avail(now);
+    if (avail == UINT16_MAX) { /* a slice ran since the last reading */
+      sync_avail(now);
+    }
     if (next == OBSCTL_LINK_STUFF) {
       /* As many bytes as fit, at OBSCTL_FW_STUFF_BYTE_CYCLES each (a shift and a
          multiply, not a division: this runs every slice). */
@@ -245,7 +247,7 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
     PROFILE_END(now, OBSCTL_FW_JOB_COPY);
   }
   if (obsctl_cmd_busy()) {
-    if (fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
+    while (obsctl_cmd_busy() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
       PROFILE_START(now);
       obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
       PROFILE_END(now, OBSCTL_FW_JOB_DIV);
@@ -263,13 +265,16 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
     parse_command();
     PROFILE_END(now, OBSCTL_FW_JOB_CMD);
   }
-  if (obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
+  /* As many slices as fit: a STATUS right after the worst step grew reads the rate of it. */
+  while (obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
     PROFILE_START(now);
     obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
     PROFILE_END(now, OBSCTL_FW_JOB_DIV);
   }
   link_slices(now);
-  sync_avail(now);
+  if (avail == UINT16_MAX) {
+    sync_avail(now);
+  }
   if (obsctl_app.running && OBSCTL_PWM_COUNT > 0 && fits(OBSCTL_FW_PWM_JOB_CYCLES)) {
     PROFILE_START(now);
     obsctl_pwm_update(pwm_next, rec);

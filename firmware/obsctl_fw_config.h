@@ -45,18 +45,18 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
 /* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
-   (on the 5 kHz, decimation 20 copy of specs/flexible_joint.toml, 1 s a scenario,
-   docs/benchmarks.md; each figure includes ~40 cycles of profiling, so they are upper
-   bounds): a job starts only if it ends, plus the bookkeeping after it (TAIL), before the
-   next tick. Measured: SAMPLE_COPY, the record copied at its tick, 428; CMD, a command
-   parsed (CRC, type, length), 282; CMD_APPLY, its effect and reply described (RESET the
-   longest), 562; PACK, a reply packed into its TX slot, 712; HEAD, a slot claimed and a
-   SAMPLE's header, 249; CONVERT, one SAMPLE signal to float32 in integers (the longest
-   y1 = sin(2 x2), computed from the record), 479; FINISH, a SAMPLE's last fields, 243;
-   STUFF, CRC and COBS of STUFF_BYTES bytes and a UART poll; PWM, one channel in
-   integers, 276; DIV, DIV_BITS bits of a division, 289.
-   NOT YET 5 kHz: a 5 kHz tick leaves ~430 cycles after the step and TAIL, so CONVERT,
-   CMD_APPLY and PACK still do not fit it (docs/benchmarks.md). */
+   on the 5 kHz, decimation 20 copy of specs/flexible_joint.toml (1 s a scenario,
+   docs/benchmarks.md; each figure includes ~20 cycles of profiling), with a few dozen
+   cycles of margin: a job starts only if its budget fits what is left of the tick before
+   TAIL (main.c). Measured: SAMPLE_COPY, the record copied at its tick, 361; CMD, a command
+   parsed (CRC, type, length), 277; CMD_APPLY, its effect and reply described, 187
+   (APPLY_LONG: RESET or SET_SCENARIO, 550); PACK_ACK, an ACK or NAK packed whole, 360;
+   PACK_STATUS / STATUS_BODY, a STATUS_REPLY's begin (its figures taken) and body, 379 /
+   354; PACK_PING / PING_BODY, 183 / 609; HEAD, a slot claimed and a SAMPLE's header, 239;
+   CONVERT, one SAMPLE signal to float32 in integers, 312; TELEMETRY, an output computed
+   when read (y1 = sin(2 x2)), 381; FINISH, a SAMPLE's last fields, 238; STUFF, CRC and
+   COBS, per byte and base; PWM, one channel in integers, 262; DIV, DIV_BITS bits of a
+   division, 287. NOT YET 5 kHz: the SAMPLE stream still drops there (docs/benchmarks.md). */
 #define OBSCTL_FW_SAMPLE_COPY_CYCLES 380UL
 #define OBSCTL_FW_CMD_JOB_CYCLES 300UL
 #define OBSCTL_FW_CMD_APPLY_CYCLES 220UL

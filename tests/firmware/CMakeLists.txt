@@ -78,6 +78,19 @@ if(TARGET obsctl_sim_fixtures)
     TIMEOUT 300)
 endif()
 
+# The same suite on the 5 kHz firmware (obsctl_firmware_fast, issue 7): the tests that hold
+# there so far. Commands are answered, also while the loop runs (RESET); the SAMPLE stream
+# at 5 kHz still drops frames and the tests that stream (and STATUS's drops == 0) are left
+# out until it does not (docs/benchmarks.md).
+if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
+  add_test(NAME firmware_test_at_5khz COMMAND firmware_test
+    --gtest_filter=FirmwareTest.PingReplyCarriesTheSpecHashAndDimensions:FirmwareTest.BadDecimationIsRefusedAndChangesNothing:FirmwareTest.SetScenarioAcceptsTheFourScenariosOnly:FirmwareTest.ResetReturnsToTheInitialState:FirmwareTest.UnknownAndMalformedCommandsAreNakedAndChangeNothing)
+  get_filename_component(fast_dir ${OBSCTL_FIRMWARE_FAST_ELF} DIRECTORY)
+  set_tests_properties(firmware_test_at_5khz PROPERTIES
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF};OBSCTL_GAINS_HEADER=${fast_dir}/gen/obsctl_gains.h"
+    TIMEOUT 300)
+endif()
+
 # The firmware directory may be added after tests/, so look for its target once the whole
 # project has been read.
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
@@ -95,6 +108,9 @@ add_test(NAME firmware_rate_refused_at_build_time
 set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
 
 function(obsctl_firmware_test_depend)
+  if(TARGET obsctl_firmware_fast)
+    add_dependencies(firmware_test obsctl_firmware_fast)
+  endif()
   if(TARGET obsctl_firmware)
     add_dependencies(firmware_test obsctl_firmware)
     add_dependencies(firmware_reference_test obsctl_firmware)
