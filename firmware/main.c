@@ -247,7 +247,7 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
     PROFILE_END(now, OBSCTL_FW_JOB_COPY);
   }
   if (obsctl_cmd_busy()) {
-    while (obsctl_cmd_busy() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
+    if (fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
       PROFILE_START(now);
       obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
       PROFILE_END(now, OBSCTL_FW_JOB_DIV);
@@ -265,11 +265,15 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
     parse_command();
     PROFILE_END(now, OBSCTL_FW_JOB_CMD);
   }
-  /* As many slices as fit: a STATUS right after the worst step grew reads the rate of it. */
-  while (obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
-    PROFILE_START(now);
-    obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
-    PROFILE_END(now, OBSCTL_FW_JOB_DIV);
+  /* One slice a tick while the loop runs (several in a row overshot the tick at 1 kHz, not
+     understood yet), all that fit once it is stopped: a STATUS after STOP then reads the
+     rate of the last worst step. */
+  if (obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES)) {
+    do {
+      PROFILE_START(now);
+      obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
+      PROFILE_END(now, OBSCTL_FW_JOB_DIV);
+    } while (!obsctl_app.running && obsctl_app_rate_stale() && fits(OBSCTL_FW_DIV_JOB_CYCLES));
   }
   link_slices(now);
   if (avail == UINT16_MAX) {

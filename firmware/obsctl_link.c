@@ -292,7 +292,8 @@ static uint8_t pack_begin(const frame_t *f, uint8_t *out)
       r->rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
       r->min_cycles = obsctl_app.min_cycles;
       r->max_cycles = obsctl_app.max_cycles;
-      /* As of the last refresh: at most a few ticks behind max_cycles (main.c). */
+      /* As of the last refresh: a few ticks behind max_cycles while the loop runs, none
+         once it is stopped (main.c). */
       r->max_rate_hz = obsctl_app.max_rate_hz;
       return 0;
     }
