@@ -97,9 +97,10 @@ static void parse_command(void)
 
 static void apply_command(void)
 {
-  obsctl_cmd_apply();
-  cmd_parsed = 0;
-  rx_event = OBSCTL_COBS_DEC_NONE;
+  if (obsctl_cmd_apply()) {
+    cmd_parsed = 0;
+    rx_event = OBSCTL_COBS_DEC_NONE;
+  }
 }
 
 /* Whether the line brought bytes in during the last tick or brings them now: the RX
@@ -253,13 +254,13 @@ static __attribute__((noinline)) void background(uint16_t now, const obsctl_loop
       PROFILE_END(now, OBSCTL_FW_JOB_DIV);
     }
   } else if (cmd_parsed) {
-    const uint16_t cost = obsctl_cmd_apply_cycles();
-    if (fits(cost)) {
+    const uint8_t job = obsctl_cmd_apply_long() ? OBSCTL_FW_JOB_CMD_APPLY_LONG : OBSCTL_FW_JOB_CMD_APPLY;
+    if (fits(obsctl_cmd_apply_cycles())) {
       PROFILE_START(now);
       apply_command();
-      PROFILE_END(now, obsctl_cmd_apply_long() ? OBSCTL_FW_JOB_CMD_APPLY_LONG : OBSCTL_FW_JOB_CMD_APPLY);
-      (void)cost;
+      PROFILE_END(now, job);
     }
+    (void)job;
   } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free() && fits(OBSCTL_FW_CMD_JOB_CYCLES)) {
     PROFILE_START(now);
     parse_command();

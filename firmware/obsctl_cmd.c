@@ -76,6 +76,10 @@ static void nak(const obsctl_proto_frame_t *f, uint8_t rc)
 
 /* A command parsed and checked, waiting for obsctl_cmd_apply(). */
 static obsctl_proto_frame_t pending;
+/* RESET and SET_SCENARIO restart the loop or its noise (~300 cycles) in one slice and
+   ACK in the next: both in one would not fit a 5 kHz tick's slack. */
+static uint8_t acked_next;
+
 
 uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
 {
@@ -107,7 +111,7 @@ uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
 
 uint8_t obsctl_cmd_apply_long(void)
 {
-  return pending.type == OBSCTL_PROTO_MSG_RESET || pending.type == OBSCTL_PROTO_MSG_SET_SCENARIO;
+  return !acked_next && (pending.type == OBSCTL_PROTO_MSG_RESET || pending.type == OBSCTL_PROTO_MSG_SET_SCENARIO);
 }
 
 uint16_t obsctl_cmd_apply_cycles(void)
@@ -115,13 +119,18 @@ uint16_t obsctl_cmd_apply_cycles(void)
   return obsctl_cmd_apply_long() ? OBSCTL_FW_CMD_APPLY_LONG_CYCLES : OBSCTL_FW_CMD_APPLY_CYCLES;
 }
 
-void obsctl_cmd_apply(void)
+uint8_t obsctl_cmd_apply(void)
 {
   const obsctl_proto_frame_t f = pending;
+  if (acked_next) {
+    acked_next = 0;
+    obsctl_link_ack(f.type, f.seq);
+    return 1;
+  }
   switch (f.type) {
     case OBSCTL_PROTO_MSG_PING:
       obsctl_link_ping_reply(f.seq);
-      return;
+      return 1;
     case OBSCTL_PROTO_MSG_START:
       obsctl_app.running = 1;
       break;
@@ -130,42 +139,46 @@ void obsctl_cmd_apply(void)
       break;
     case OBSCTL_PROTO_MSG_RESET:
       obsctl_app_reset_loop();
-      break;
+      acked_next = 1;
+      return 0;
     case OBSCTL_PROTO_MSG_SET_SCENARIO: {
       uint8_t s = 0;
       (void)obsctl_proto_decode_set_scenario(&f, &s);
       if (obsctl_loop_set_scenario(&obsctl_app.loop, s) != 0) {
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
-        return;
+        return 1;
       }
-      break;
+      acked_next = 1;
+      return 0;
     }
     case OBSCTL_PROTO_MSG_SET_DECIMATION: {
       uint16_t d = 0;
       (void)obsctl_proto_decode_set_decimation(&f, &d);
       if (d == 0) {
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
-        return;
+        return 1;
       }
       decimation.seq = f.seq;
       decimation.busy = 1;
       decimation.div.den = d;
       decimation_start();
-      return; /* ACKed by obsctl_cmd_run() once applied */
+      return 1; /* ACKed by obsctl_cmd_run() once applied */
     }
     case OBSCTL_PROTO_MSG_STATUS:
       obsctl_link_status_reply(f.seq);
-      return;
+      return 1;
     default:
       obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_UNKNOWN_TYPE);
-      return;
+      return 1;
   }
   obsctl_link_ack(f.type, f.seq);
+  return 1;
 }
 
 void obsctl_cmd_frame(const uint8_t *frame, size_t len)
 {
   if (obsctl_cmd_parse(frame, len)) {
-    obsctl_cmd_apply();
+    while (!obsctl_cmd_apply()) {
+    }
   }
 }

@@ -14,13 +14,15 @@
 /* A decoded (unstuffed) frame, as the COBS decoder hands it over. */
 void obsctl_cmd_frame(const uint8_t *frame, size_t len);
 
-/* The same in two slices, for a 5 kHz tick's slack: parse (CRC, type, length; a NAK and
-   0 for a bad frame) and, when it returned 1, apply (its effect and reply). The frame
-   must stay untouched in between (its payload is read in place). */
+/* The same in slices, for a 5 kHz tick's slack: parse (CRC, type, length; a NAK and 0
+   for a bad frame) and, when it returned 1, apply (its effect and reply) until it returns
+   1 (RESET and SET_SCENARIO take two). The frame must stay untouched until then (its
+   payload is read in place). */
 uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len);
-void obsctl_cmd_apply(void);
-/* The budget of the parsed command's apply (obsctl_fw_config.h): RESET and
-   SET_SCENARIO restart the loop or its noise, the others set a flag or describe a reply. */
+uint8_t obsctl_cmd_apply(void);
+/* The budget of the parsed command's next apply slice (obsctl_fw_config.h): the first of
+   RESET and SET_SCENARIO restarts the loop or its noise, the others set a flag or describe
+   a reply. */
 uint16_t obsctl_cmd_apply_cycles(void);
 uint8_t obsctl_cmd_apply_long(void);
 

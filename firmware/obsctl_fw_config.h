@@ -50,7 +50,8 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    cycles of margin: a job starts only if its budget fits what is left of the tick before
    TAIL (main.c). Measured: SAMPLE_COPY, the record copied at its tick, 361; CMD, a command
    parsed (CRC, type, length), 277; CMD_APPLY, its effect and reply described, 187
-   (APPLY_LONG: RESET or SET_SCENARIO, 550); PACK_ACK, an ACK or NAK packed whole, 360;
+   (APPLY_LONG: RESET's or SET_SCENARIO's restart of the loop or its noise, 483, its
+   ACK a slice of CMD_APPLY after); PACK_ACK, an ACK or NAK packed whole, 360;
    PACK_STATUS / STATUS_BODY, a STATUS_REPLY's begin (its figures taken) and body, 379 /
    354; PACK_PING / PING_BODY, 183 / 609; HEAD, a slot claimed and a SAMPLE's header, 239;
    CONVERT, one SAMPLE signal to float32 in integers, 312; TELEMETRY, an output computed
@@ -60,7 +61,7 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_SAMPLE_COPY_CYCLES 380UL
 #define OBSCTL_FW_CMD_JOB_CYCLES 300UL
 #define OBSCTL_FW_CMD_APPLY_CYCLES 220UL
-#define OBSCTL_FW_CMD_APPLY_LONG_CYCLES 580UL
+#define OBSCTL_FW_CMD_APPLY_LONG_CYCLES 500UL
 #define OBSCTL_FW_PACK_ACK_CYCLES 370UL
 #define OBSCTL_FW_PACK_STATUS_CYCLES 390UL
 #define OBSCTL_FW_PACK_PING_CYCLES 210UL

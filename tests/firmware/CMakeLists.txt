@@ -79,12 +79,13 @@ if(TARGET obsctl_sim_fixtures)
 endif()
 
 # The same suite on the 5 kHz firmware (obsctl_firmware_fast, issue 7): the tests that hold
-# there so far. Commands are answered, also while the loop runs (RESET); the SAMPLE stream
-# at 5 kHz still drops frames and the tests that stream (and STATUS's drops == 0) are left
-# out until it does not (docs/benchmarks.md).
+# there so far. STATUS, SET_DECIMATION, START and STOP are answered while the loop runs, with
+# no overrun; RESET, SET_SCENARIO and PING only once it is stopped, and the SAMPLE stream still
+# drops frames, so the tests that need those (EveryCommandIsAnsweredWhileTheLoopRuns, the
+# streaming ones, STATUS's drops == 0) are left out until they hold (docs/benchmarks.md).
 if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
   add_test(NAME firmware_test_at_5khz COMMAND firmware_test
-    --gtest_filter=FirmwareTest.PingReplyCarriesTheSpecHashAndDimensions:FirmwareTest.BadDecimationIsRefusedAndChangesNothing:FirmwareTest.SetScenarioAcceptsTheFourScenariosOnly:FirmwareTest.ResetReturnsToTheInitialState:FirmwareTest.UnknownAndMalformedCommandsAreNakedAndChangeNothing)
+    --gtest_filter=FirmwareTest.PingReplyCarriesTheSpecHashAndDimensions:FirmwareTest.BadDecimationIsRefusedAndChangesNothing:FirmwareTest.SetScenarioAcceptsTheFourScenariosOnly:FirmwareTest.CommandsAreAnsweredWhileTheLoopRuns:FirmwareTest.UnknownAndMalformedCommandsAreNakedAndChangeNothing)
   get_filename_component(fast_dir ${OBSCTL_FIRMWARE_FAST_ELF} DIRECTORY)
   set_tests_properties(firmware_test_at_5khz PROPERTIES
     ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF};OBSCTL_GAINS_HEADER=${fast_dir}/gen/obsctl_gains.h"

@@ -366,6 +366,45 @@ TEST_F(FirmwareTest, StaysControllableWhileSamplingEveryStep) {
   EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
 }
 
+// The commands a host needs to watch and stop a running loop are answered while it runs,
+// each within 50 ms (awaitReply), and the loop keeps every tick, whatever the stream does.
+TEST_F(FirmwareTest, CommandsAreAnsweredWhileTheLoopRuns) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.2);
+  for (int round = 0; round < 3; ++round) {
+    EXPECT_TRUE(status().flags & OBSCTL_PROTO_STATUS_RUNNING);
+    const auto d = static_cast<std::uint16_t>(decimation_ + round);
+    expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(d)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+    EXPECT_EQ(status().decimation, d);
+    expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+    sim_->runSeconds(0.05);
+  }
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  const obsctl_proto_status_reply_t s = status();
+  EXPECT_FALSE(s.flags & OBSCTL_PROTO_STATUS_RUNNING);
+  EXPECT_EQ(s.overruns, 0u);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] STATUS, SET_DECIMATION, START, STOP answered while running at %ld Hz; worst step %u cycles, "
+              "drops %u\n", rate_, s.max_cycles, s.drops);
+}
+
+// RESET, SET_SCENARIO and PING too (at 5 kHz their ~500-600-cycle slices do not fit a
+// running tick yet: docs/benchmarks.md).
+TEST_F(FirmwareTest, EveryCommandIsAnsweredWhileTheLoopRuns) {
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.1);
+  for (std::uint8_t round = 0; round < 3; ++round) {
+    expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {static_cast<std::uint8_t>(round + 1)}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+    EXPECT_EQ(command(OBSCTL_PROTO_MSG_PING).type, OBSCTL_PROTO_MSG_PING_REPLY);
+    expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
+    sim_->runSeconds(0.05);
+  }
+  const obsctl_proto_status_reply_t s = status();
+  EXPECT_TRUE(s.flags & OBSCTL_PROTO_STATUS_RUNNING);
+  EXPECT_EQ(s.scenario, 3u);
+  EXPECT_EQ(s.overruns, 0u);
+}
+
 TEST_F(FirmwareTest, BadDecimationIsRefusedAndChangesNothing) {
   const std::uint16_t before = status().decimation;
   expectNak(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(0)), OBSCTL_PROTO_MSG_SET_DECIMATION, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
