@@ -45,40 +45,67 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
 /* Worst cost of each background job under simavr, from `make -f Makefile.avr profile`
-   (each figure includes one Timer1 read of the profiling, ~100 cycles, so they are
-   upper bounds): a job starts only if it ends, plus the bookkeeping after it, before
-   the next tick. SAMPLE_COPY: the record copied at its tick (524 measured); CMD: a
-   command parsed and applied, its reply described (824); PACK: one frame packed, the
-   longest a SAMPLE (1,021 with a UART poll); STUFF: CRC and COBS of STUFF_BYTES bytes
-   and a UART poll (823); PWM: one channel (820); RATE: the division of max_rate_hz
-   (709). STUFF_BYTES keeps a slice near the two bytes the UART holds (352 cycles at
-   1 Mbaud), so the line seldom goes idle while the main loop stuffs. */
-#define OBSCTL_FW_SAMPLE_PACK_CYCLES 650UL
-#define OBSCTL_FW_CMD_JOB_CYCLES 1300UL
-#define OBSCTL_FW_PACK_JOB_CYCLES 1250UL
-/* Signals converted to float per slice (a slice within PACK_JOB_CYCLES). */
-#define OBSCTL_FW_CONVERT_SIGNALS 2u
-#define OBSCTL_FW_STUFF_CHUNK_BYTES 4u
-#define OBSCTL_FW_STUFF_BASE_CYCLES 450UL
-/* ~73 cycles a byte, as a shift and a subtraction in main.c (measured ~51 for CRC and
-   COBS, plus a UART poll and the loop per 4-byte chunk: 4,334 cycles for a whole
-   63-byte frame in one slice). */
-#define OBSCTL_FW_STUFF_BYTE_SHIFT 6u
-#define OBSCTL_FW_PWM_JOB_CYCLES 1100UL
-#define OBSCTL_FW_RATE_JOB_CYCLES 750UL
-#define OBSCTL_FW_TAIL_CYCLES 200UL
+   on the 5 kHz, decimation 20 copy of specs/flexible_joint.toml (1 s a scenario,
+   docs/benchmarks.md; each figure includes ~20 cycles of profiling), with a few dozen
+   cycles of margin: a job starts only if its budget fits what is left of the tick before
+   TAIL (main.c). Measured: SAMPLE_COPY, the record copied at its tick, 361; CMD, a command
+   parsed (CRC, type, length), 277; CMD_APPLY, its effect and reply described, 187
+   (APPLY_LONG: RESET's or SET_SCENARIO's restart of the loop or its noise, 483, its
+   ACK a slice of CMD_APPLY after); PACK_ACK, an ACK or NAK packed whole, 360;
+   PACK_STATUS / STATUS_BODY, a STATUS_REPLY's begin (its figures taken) and body, 379 /
+   354; PACK_PING / PING_BODY, 183 / 609; HEAD, a slot claimed and a SAMPLE's header, 239;
+   CONVERT, one SAMPLE signal to float32 in integers, 312; TELEMETRY, an output computed
+   when read (y1 = sin(2 x2)), 381; FINISH, a SAMPLE's last fields, 238; STUFF, CRC and
+   COBS, per byte and base; PWM, one channel in integers, 262; DIV, DIV_BITS bits of a
+   division, 287. NOT YET 5 kHz: the SAMPLE stream still drops there (docs/benchmarks.md). */
+#define OBSCTL_FW_SAMPLE_COPY_CYCLES 380UL
+#define OBSCTL_FW_CMD_JOB_CYCLES 300UL
+#define OBSCTL_FW_CMD_APPLY_CYCLES 220UL
+#define OBSCTL_FW_CMD_APPLY_LONG_CYCLES 500UL
+#define OBSCTL_FW_PACK_ACK_CYCLES 370UL
+#define OBSCTL_FW_PACK_STATUS_CYCLES 390UL
+#define OBSCTL_FW_PACK_PING_CYCLES 210UL
+#define OBSCTL_FW_STATUS_BODY_CYCLES 370UL
+#define OBSCTL_FW_PING_BODY_CYCLES 640UL
+#define OBSCTL_FW_TELEMETRY_JOB_CYCLES 400UL
+#define OBSCTL_FW_CONVERT_JOB_CYCLES 350UL
+#define OBSCTL_FW_FINISH_JOB_CYCLES 250UL
+#define OBSCTL_FW_HEAD_JOB_CYCLES 250UL
+#define OBSCTL_FW_STUFF_CHUNK_BYTES 2u
+#define OBSCTL_FW_STUFF_BASE_CYCLES 60UL
+/* Measured ~84 cycles a byte in the firmware (CRC and COBS ~40 in a bench of their own,
+   plus a UART poll and the loop per 4-byte chunk): budgeted at 96, i.e. 32/96 bytes per
+   32 cycles in Q8 (main.c). */
+#define OBSCTL_FW_STUFF_BYTE_CYCLES 96UL
+#define OBSCTL_FW_STUFF_BYTES_PER_32_CYCLES_Q8 (32UL * 256UL / OBSCTL_FW_STUFF_BYTE_CYCLES)
+#define OBSCTL_FW_PWM_JOB_CYCLES 330UL
+/* Quotient bits of a division (obsctl_div.h) per slice: the highest rate, a
+   SET_DECIMATION's step % decimation. */
+#define OBSCTL_FW_DIV_BITS 2u
+#define OBSCTL_FW_DIV_JOB_CYCLES 370UL
+#define OBSCTL_FW_TAIL_CYCLES 150UL
 
 /* Jobs as the profile build numbers them (obsctl_fw_job_max[], main.c). */
 #ifndef OBSCTL_FW_PROFILE
 #define OBSCTL_FW_PROFILE 0
 #endif
-#define OBSCTL_FW_JOB_PACK 0
+#define OBSCTL_FW_JOB_COPY 0
 #define OBSCTL_FW_JOB_CMD 1
 #define OBSCTL_FW_JOB_PWM 2
 #define OBSCTL_FW_JOB_STUFF 3
-#define OBSCTL_FW_JOB_RATE 4
-#define OBSCTL_FW_JOB_PACK_SLICE 5
-#define OBSCTL_FW_JOBS 6
+#define OBSCTL_FW_JOB_DIV 4
+#define OBSCTL_FW_JOB_PACK 5
+#define OBSCTL_FW_JOB_CONVERT 6
+#define OBSCTL_FW_JOB_FINISH 7
+#define OBSCTL_FW_JOB_CMD_APPLY 8
+#define OBSCTL_FW_JOB_HEAD 9
+#define OBSCTL_FW_JOB_PACK_STATUS 10
+#define OBSCTL_FW_JOB_PACK_PING 11
+#define OBSCTL_FW_JOB_CMD_APPLY_LONG 12
+#define OBSCTL_FW_JOB_STATUS_BODY 13
+#define OBSCTL_FW_JOB_PING_BODY 14
+#define OBSCTL_FW_JOB_TELEMETRY 15
+#define OBSCTL_FW_JOBS 16
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the jobs'. The highest rate a measured worst step of c cycles sustains is

@@ -2,6 +2,7 @@
 #include "obsctl_link.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
@@ -13,11 +14,13 @@ typedef struct {
   uint8_t type;
   uint16_t seq;
   /* A sample: the record of its step, copied (the next step overwrites the loop's),
-     then its signals as the wire's floats, a few per slice (a fixed-point record's
-     int32 to float is ~200 cycles a signal). */
+     then packed into its TX slot in parts, one signal converted to the wire's float
+     per slice (fx_float_bits). */
   obsctl_loop_record_t rec;
-  float values[OBSCTL_SAMPLE_SIGNALS];
   uint8_t converted;
+  /* The signal `converted` is an output computed when read (obsctl_loop_field), and
+     that was done in a slice of its own, into rec.y: the record leaves it unset. */
+  uint8_t computed;
   uint32_t cycles;
   uint16_t overruns;
   uint16_t drops;
@@ -27,23 +30,103 @@ typedef struct {
   uint8_t reason;
 } frame_t;
 
-static const obsctl_proto_dims_t dims = {OBSCTL_N, OBSCTL_M, OBSCTL_P};
 
-/* Signal i of a sample in wire order (x, xhat, u, y), as a float. */
-static float sample_value(const obsctl_loop_record_t *r, uint8_t i)
+/* Signal i of a sample in wire order (x, xhat, u, y): kind and index. */
+static uint8_t sample_signal(uint8_t i, uint8_t *index)
 {
   if (i < OBSCTL_N) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_X, i);
+    *index = i;
+    return OBSCTL_SIGNAL_X;
   }
   i = (uint8_t)(i - OBSCTL_N);
   if (i < OBSCTL_N) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_XHAT, i);
+    *index = i;
+    return OBSCTL_SIGNAL_XHAT;
   }
   i = (uint8_t)(i - OBSCTL_N);
   if (i < OBSCTL_M) {
-    return obsctl_loop_value(r, OBSCTL_SIGNAL_U, i);
+    *index = i;
+    return OBSCTL_SIGNAL_U;
   }
-  return obsctl_loop_value(r, OBSCTL_SIGNAL_Y, (uint8_t)(i - OBSCTL_M));
+  *index = (uint8_t)(i - OBSCTL_M);
+  return OBSCTL_SIGNAL_Y;
+}
+
+#if OBSCTL_LOOP_FIXED
+/* raw 2^-frac as float32 bits, in integers: what obsctl_loop_value() returns (the int32
+   rounded to nearest even, then scaled exactly), in ~100 cycles instead of ~200 for
+   avr-libc's conversion and ldexpf. |raw| 2^-frac is far from float's range limits
+   (frac <= 31), so there is no subnormal or infinite case. */
+static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
+{
+  uint32_t a;
+  uint16_t hi = 0; /* sign, exponent and the mantissa's top 7 bits */
+  uint8_t e = (uint8_t)(127 + 31 - frac); /* the exponent of a's bit 31 */
+  uint32_t m;
+  uint8_t low;
+  if (raw == 0) {
+    return 0;
+  }
+  if (raw < 0) {
+    hi = 0x8000u;
+    a = (uint32_t)0 - (uint32_t)raw;
+  } else {
+    a = (uint32_t)raw;
+  }
+  while (!(a & 0xFF000000UL)) {
+    a <<= 8;
+    e = (uint8_t)(e - 8u);
+  }
+  while (!(a & 0x80000000UL)) {
+    a <<= 1;
+    e--;
+  }
+  m = a >> 8;
+  low = (uint8_t)a;
+  if (low > 0x80u || (low == 0x80u && (m & 1u))) {
+    m++;
+    if (m == 0x01000000UL) {
+      m >>= 1;
+      e++;
+    }
+  }
+  /* Whole bytes and one 7-bit shift of 16 bits: a 32-bit shift by 23 is a 23-turn loop. */
+  hi |= (uint16_t)((uint16_t)e << 7) | (uint16_t)((uint8_t)(m >> 16) & 0x7Fu);
+  return ((uint32_t)hi << 16) | (uint16_t)m;
+}
+#endif
+
+/* Whether signal i is an output the step does not compute (obsctl_loop_field computes
+   it from the record when read, a sine: too long to share a slice with its conversion). */
+static uint8_t computed_when_read(uint8_t i)
+{
+#if OBSCTL_LOOP_FIXED
+  static const uint8_t in_loop[OBSCTL_P] = OBSCTL_FX_Y_IN_LOOP;
+  return i >= 2u * OBSCTL_N + OBSCTL_M && !in_loop[i - 2u * OBSCTL_N - OBSCTL_M];
+#else
+  (void)i;
+  return 0;
+#endif
+}
+
+/* Signal i of a sample, as the bits of the wire's float32. */
+static uint32_t sample_bits(const obsctl_loop_record_t *r, uint8_t i)
+{
+  uint8_t index;
+  const uint8_t kind = sample_signal(i, &index);
+#if OBSCTL_LOOP_FIXED
+  /* The record's own fields: an output computed when read is in y by now (its slice). */
+  const obsctl_loop_value_t raw = kind == OBSCTL_SIGNAL_X      ? r->x[index]
+                                  : kind == OBSCTL_SIGNAL_XHAT ? r->xhat[index]
+                                  : kind == OBSCTL_SIGNAL_U    ? r->u[index]
+                                                               : r->y[index];
+  return fx_float_bits(raw, obsctl_loop_frac(kind, index));
+#else
+  const float v = obsctl_loop_value(r, kind, index);
+  uint32_t bits;
+  memcpy(&bits, &v, sizeof bits);
+  return bits;
+#endif
 }
 
 /* Two samples, so that the one produced while the previous is still on its way (a
@@ -54,9 +137,11 @@ static frame_t reply_frame;
 /* Produced frames, oldest first. */
 static frame_t *queue[3];
 static uint8_t queue_len;
-/* queue[0], once packed: packed straight into the TX slot it claimed (not committed
-   yet, so the UART does not see it), then stuffed there in place. */
+/* queue[0], once started: packed straight into the TX slot it claimed (not committed
+   yet, so the UART does not see it), then, once packed, stuffed there in place. */
+static uint8_t started;
 static uint8_t packed;
+static uint8_t *slot;
 static obsctl_proto_writer_t writer;
 static obsctl_proto_stuffer_t stuffer;
 
@@ -77,6 +162,7 @@ static void dequeue(void)
   queue[0] = queue[1];
   queue[1] = queue[2];
   queue_len--;
+  started = 0;
   packed = 0;
 }
 
@@ -86,17 +172,47 @@ void obsctl_link_drop(void)
   obsctl_app.drops++;
 }
 
+/* The record of a step is only valid until the next step, so a sample's copy runs in
+   its tick's slack: ten bytes a turn, ~4.3 cycles a byte against the ~7 of avr-gcc's copy
+   loop. Written out, not with .rept: avr-gcc sizes an asm by its lines, and a .rept it
+   takes for one line puts its branches around it out of range. */
+#define COPY_BYTE "ld __tmp_reg__, Z+\n\tst X+, __tmp_reg__\n\t"
+static void copy_record(obsctl_loop_record_t *dst, const obsctl_loop_record_t *src)
+{
+#ifdef __AVR__
+  uint8_t blocks = (uint8_t)(sizeof(obsctl_loop_record_t) / 10u);
+  uint8_t rest = (uint8_t)(sizeof(obsctl_loop_record_t) % 10u);
+  const uint8_t *s = (const uint8_t *)src;
+  uint8_t *d = (uint8_t *)dst;
+  _Static_assert(sizeof(obsctl_loop_record_t) / 10u < 256u, "a record copy counts its blocks in a byte");
+  if (blocks != 0) {
+    __asm__ volatile("1:\n\t" COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE
+                     COPY_BYTE "dec %[n]\n\t"
+                     "brne 1b\n\t"
+                     : "+z"(s), "+x"(d), [n] "+r"(blocks)
+                     :
+                     : "memory");
+  }
+  while (rest-- != 0) {
+    *d++ = *s++;
+  }
+#else
+  *dst = *src;
+#endif
+}
+
 uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
 {
   frame_t *f = &samples[sample_next];
   if (f->queued) {
     return 0;
   }
-  f->rec = *r;
+  copy_record(&f->rec, r);
   f->cycles = cycles;
   f->overruns = (uint16_t)obsctl_app.overruns;
   f->drops = (uint16_t)obsctl_app.drops;
   f->converted = 0;
+  f->computed = 0;
   f->type = OBSCTL_PROTO_MSG_SAMPLE;
   f->seq = next_seq();
   enqueue(f);
@@ -142,26 +258,17 @@ void obsctl_link_status_reply(uint16_t cmd_seq)
   reply(OBSCTL_PROTO_MSG_STATUS_REPLY, cmd_seq, 0, 0);
 }
 
-static void pack(const frame_t *f, uint8_t *slot)
+/* A reply, whole (a SAMPLE is packed in parts, obsctl_link_stuff()). */
+/* A reply in two slices: begin (a STATUS_REPLY's figures taken then) and, but for an
+   ACK or a NAK which are done at once, the body; a SAMPLE is packed in parts of its own
+   (obsctl_link_stuff()). */
+static obsctl_proto_status_reply_t status;
+
+static uint8_t pack_begin(const frame_t *f, uint8_t *out)
 {
-  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
   obsctl_proto_writer_t *w = &writer;
-  obsctl_proto_writer_begin(w, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+  obsctl_proto_writer_begin(w, out, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
   switch (f->type) {
-    case OBSCTL_PROTO_MSG_SAMPLE: {
-      obsctl_proto_sample_t s;
-      float *v = (float *)f->values;
-      s.step = f->rec.step;
-      s.x = v;
-      s.xhat = v + OBSCTL_N;
-      s.u = v + 2 * OBSCTL_N;
-      s.y = v + 2 * OBSCTL_N + OBSCTL_M;
-      s.cycles = f->cycles;
-      s.overruns = f->overruns;
-      s.drops = f->drops;
-      obsctl_proto_writer_sample(w, &dims, &s);
-      break;
-    }
     case OBSCTL_PROTO_MSG_ACK:
     case OBSCTL_PROTO_MSG_NAK:
       obsctl_proto_writer_u8(w, f->cmd_type);
@@ -169,34 +276,44 @@ static void pack(const frame_t *f, uint8_t *slot)
       if (f->type == OBSCTL_PROTO_MSG_NAK) {
         obsctl_proto_writer_u8(w, f->reason);
       }
-      break;
+      return 1;
     case OBSCTL_PROTO_MSG_PING_REPLY:
-      obsctl_proto_writer_u16(w, f->cmd_seq);
-      obsctl_proto_writer_u8(w, OBSCTL_PROTO_VERSION);
-      obsctl_proto_writer_u8(w, OBSCTL_N);
-      obsctl_proto_writer_u8(w, OBSCTL_M);
-      obsctl_proto_writer_u8(w, OBSCTL_P);
-      obsctl_proto_writer_bytes(w, hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
-      break;
+      return 0;
     default: { /* STATUS_REPLY */
-      obsctl_proto_status_reply_t r;
-      r.cmd_seq = f->cmd_seq;
-      r.flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
-      r.scenario = obsctl_app.loop.noise.scenario;
-      r.decimation = obsctl_app.decimation;
-      r.step = obsctl_loop_state(&obsctl_app.loop)->step;
-      r.overruns = obsctl_app.overruns;
-      r.drops = obsctl_app.drops;
-      r.crc_errors = obsctl_app.crc_errors;
-      r.rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
-      r.min_cycles = obsctl_app.min_cycles;
-      r.max_cycles = obsctl_app.max_cycles;
-      r.max_cycles_rx = obsctl_app.max_cycles_rx;
-      /* As of the last refresh: at most a few ticks behind max_cycles (main.c). */
-      r.max_rate_hz = obsctl_app.max_rate_hz;
-      obsctl_proto_writer_status_reply(w, &r);
-      break;
+      obsctl_proto_status_reply_t *r = &status;
+      r->cmd_seq = f->cmd_seq;
+      r->flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
+      r->scenario = obsctl_app.loop.noise.scenario;
+      r->decimation = obsctl_app.decimation;
+      r->step = obsctl_loop_state(&obsctl_app.loop)->step;
+      r->overruns = obsctl_app.overruns;
+      r->drops = obsctl_app.drops;
+      r->crc_errors = obsctl_app.crc_errors;
+      r->rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
+      r->min_cycles = obsctl_app.min_cycles;
+      r->max_cycles = obsctl_app.max_cycles;
+      r->max_cycles_rx = obsctl_app.max_cycles_rx;
+      /* As of the last refresh: a few ticks behind max_cycles while the loop runs, none
+         once it is stopped (main.c). */
+      r->max_rate_hz = obsctl_app.max_rate_hz;
+      return 0;
     }
+  }
+}
+
+static void pack_body(const frame_t *f)
+{
+  static const uint8_t hash[OBSCTL_PROTO_SPEC_HASH_BYTES] = OBSCTL_SPEC_HASH_BYTES;
+  obsctl_proto_writer_t *w = &writer;
+  if (f->type == OBSCTL_PROTO_MSG_PING_REPLY) {
+    obsctl_proto_writer_u16(w, f->cmd_seq);
+    obsctl_proto_writer_u8(w, OBSCTL_PROTO_VERSION);
+    obsctl_proto_writer_u8(w, OBSCTL_N);
+    obsctl_proto_writer_u8(w, OBSCTL_M);
+    obsctl_proto_writer_u8(w, OBSCTL_P);
+    obsctl_proto_writer_bytes(w, hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
+  } else {
+    obsctl_proto_writer_status_reply(w, &status);
   }
 }
 
@@ -205,9 +322,54 @@ uint8_t obsctl_link_pending(void)
   return queue_len != 0;
 }
 
-uint8_t obsctl_link_packed(void)
+uint8_t obsctl_link_next(void)
 {
-  return packed;
+  const frame_t *f;
+  if (queue_len == 0) {
+    return OBSCTL_LINK_NONE;
+  }
+  if (packed) {
+    return OBSCTL_LINK_STUFF;
+  }
+  f = queue[0];
+  if (!started) {
+    return f->type == OBSCTL_PROTO_MSG_SAMPLE ? OBSCTL_LINK_HEAD : OBSCTL_LINK_PACK;
+  }
+  if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
+    return OBSCTL_LINK_BODY;
+  }
+  if (f->converted >= OBSCTL_SAMPLE_SIGNALS) {
+    return OBSCTL_LINK_FINISH;
+  }
+  return computed_when_read(f->converted) && !f->computed ? OBSCTL_LINK_TELEMETRY : OBSCTL_LINK_CONVERT;
+}
+
+uint8_t obsctl_link_oldest_type(void)
+{
+  return queue_len == 0 ? 0u : queue[0]->type;
+}
+
+uint16_t obsctl_link_pack_cycles(void)
+{
+  const uint8_t type = obsctl_link_oldest_type();
+  if (started) { /* the body */
+    return type == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_STATUS_BODY_CYCLES : OBSCTL_FW_PING_BODY_CYCLES;
+  }
+  switch (type) {
+    case OBSCTL_PROTO_MSG_STATUS_REPLY: return OBSCTL_FW_PACK_STATUS_CYCLES;
+    case OBSCTL_PROTO_MSG_PING_REPLY: return OBSCTL_FW_PACK_PING_CYCLES;
+    default: return OBSCTL_FW_PACK_ACK_CYCLES;
+  }
+}
+
+static uint8_t begin_stuffing(void)
+{
+  if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
+    dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
+    return 1;
+  }
+  packed = 1;
+  return 1;
 }
 
 uint8_t obsctl_link_stuff(uint8_t bytes)
@@ -218,19 +380,8 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
     return 0;
   }
   f = queue[0];
-  if (f->type == OBSCTL_PROTO_MSG_SAMPLE && f->converted < OBSCTL_SAMPLE_SIGNALS) {
-    uint8_t i = f->converted;
-    const uint8_t end = (uint8_t)(i + OBSCTL_FW_CONVERT_SIGNALS < OBSCTL_SAMPLE_SIGNALS ? i + OBSCTL_FW_CONVERT_SIGNALS
-                                                                                       : OBSCTL_SAMPLE_SIGNALS);
-    for (; i < end; i++) {
-      f->values[i] = sample_value(&f->rec, i);
-      obsctl_uart_tx_poll(); /* the line drains only when the main loop feeds it */
-    }
-    f->converted = end;
-    return 1;
-  }
-  if (!packed) {
-    uint8_t *slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
+  if (!started) {
+    slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
     if (slot == NULL) {
       if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
         return 0; /* a reply waits for the line to free a slot */
@@ -239,13 +390,35 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
       dequeue();
       return 1;
     }
-    pack(f, slot);
-    if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
-      dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
+    started = 1;
+    if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
+      obsctl_proto_writer_begin(&writer, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+      obsctl_proto_writer_sample_head(&writer, f->rec.step);
       return 1;
     }
-    packed = 1;
-    return 1;
+    return pack_begin(f, slot) ? begin_stuffing() : 1;
+  }
+  if (!packed && f->type != OBSCTL_PROTO_MSG_SAMPLE) {
+    pack_body(f);
+    return begin_stuffing();
+  }
+  if (!packed) { /* a sample: its next signal, or its tail */
+    if (f->converted < OBSCTL_SAMPLE_SIGNALS) {
+#if OBSCTL_LOOP_FIXED
+      if (computed_when_read(f->converted) && !f->computed) {
+        const uint8_t j = (uint8_t)(f->converted - 2u * OBSCTL_N - OBSCTL_M);
+        f->rec.y[j] = obsctl_loop_field(&f->rec, OBSCTL_SIGNAL_Y, j);
+        f->computed = 1;
+        return 1;
+      }
+#endif
+      obsctl_proto_writer_u32(&writer, sample_bits(&f->rec, f->converted));
+      f->converted++;
+      f->computed = 0;
+      return 1;
+    }
+    obsctl_proto_writer_sample_tail(&writer, f->cycles, f->overruns, f->drops);
+    return begin_stuffing();
   }
   /* In chunks, the UART fed between them, so that the line does not go idle. */
   while (bytes != 0) {

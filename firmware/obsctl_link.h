@@ -37,10 +37,24 @@ void obsctl_link_status_reply(uint16_t cmd_seq);
 
 /* Whether a packed frame waits to be stuffed. */
 uint8_t obsctl_link_pending(void);
-/* Whether the oldest frame is packed (the next obsctl_link_stuff() stuffs bytes) or not
-   (it packs). */
-uint8_t obsctl_link_packed(void);
-/* Packs the oldest frame if it is not packed yet (one call), else stuffs up to `bytes` more of the oldest packed frame; returns 0 when it could not
+/* What the next obsctl_link_stuff() does with the oldest frame, so that the caller can
+   ask whether its cost fits first. */
+#define OBSCTL_LINK_NONE 0u
+#define OBSCTL_LINK_PACK 1u    /* claim a TX slot and pack a reply */
+#define OBSCTL_LINK_HEAD 5u    /* claim a TX slot and pack a sample's header */
+#define OBSCTL_LINK_BODY 6u    /* a STATUS_REPLY's or PING_REPLY's payload */
+#define OBSCTL_LINK_TELEMETRY 7u /* a sample's next signal computed (an output the step does not) */
+#define OBSCTL_LINK_CONVERT 2u /* a sample's next signal to float32, packed */
+#define OBSCTL_LINK_FINISH 3u  /* a sample's last fields */
+#define OBSCTL_LINK_STUFF 4u   /* CRC and COBS of up to the bytes asked */
+uint8_t obsctl_link_next(void);
+/* The budget of OBSCTL_LINK_PACK for the oldest frame's type (obsctl_fw_config.h). */
+uint16_t obsctl_link_pack_cycles(void);
+/* The oldest frame's message type, 0 when none waits. */
+uint8_t obsctl_link_oldest_type(void);
+
+/* The next slice of the oldest frame (obsctl_link_next()), up to `bytes` bytes when
+   stuffing; returns 0 when it could not
    make progress (a reply waiting for a free TX slot). A sample that finds no free
    slot (samples leave one for replies) is dropped and counted. */
 uint8_t obsctl_link_stuff(uint8_t bytes);

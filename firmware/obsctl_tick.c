@@ -7,11 +7,11 @@
 
 #include "obsctl_fw_config.h"
 
-static volatile uint16_t ticks;
+volatile uint16_t obsctl_tick_ticks;
 
 ISR(TIMER1_COMPA_vect)
 {
-  ticks++;
+  obsctl_tick_ticks++;
 }
 
 void obsctl_tick_init(void)
@@ -31,19 +31,32 @@ uint16_t obsctl_tick_count(void)
   uint16_t n;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
-    n = ticks;
+    n = obsctl_tick_ticks;
   }
   return n;
 }
 
 uint32_t obsctl_tick_cycles_since(uint16_t since)
 {
+  {
+    /* Within the tick, as the schedule mostly asks: TCNT1 alone (~30 cycles of the ~100). */
+    uint16_t t;
+    uint8_t same;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+      t = TCNT1;
+      same = (uint8_t)((uint8_t)obsctl_tick_ticks == (uint8_t)since && !(TIFR1 & (1u << OCF1A)));
+    }
+    if (same) {
+      return (uint32_t)t * OBSCTL_TICK_PRESCALER;
+    }
+  }
   uint16_t n;
   uint16_t t;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     t = TCNT1;
-    n = ticks;
+    n = obsctl_tick_ticks;
     if (TIFR1 & (1u << OCF1A)) {
       /* The counter wrapped but the interrupt has not run: count that tick and take
          TCNT1 again, after the wrap. */
@@ -64,3 +77,4 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
     return c;
   }
 }
+

@@ -42,9 +42,15 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* 1 when received bytes wait in the ring. */
 uint8_t obsctl_uart_rx_waiting(void);
 
-/* Changes whenever the RX interrupt has run (a byte stored or lost): the main loop
-   compares two marks to tell whether bytes arrived in between. */
-uint16_t obsctl_uart_rx_mark(void);
+/* Bytes received since init, kept or lost, wrapping: a change says the line is busy
+   now, where bytes merely waiting in the ring do not (they wait as long as the main loop
+   leaves them, e.g. behind a frame not yet handled). */
+extern volatile uint8_t obsctl_uart_rx_head;
+extern volatile uint8_t obsctl_uart_rx_lost_count;
+static inline uint8_t obsctl_uart_rx_arrived(void)
+{
+  return (uint8_t)(obsctl_uart_rx_head + obsctl_uart_rx_lost_count);
+}
 
 /* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
    frames they break are counted in STATUS). */
