@@ -21,9 +21,17 @@ option(OBSCTL_BUILD_BENCH "Build the Google Benchmark programs" ON)
 add_library(obsctl_warnings INTERFACE)
 target_compile_options(obsctl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
+# Every program (obsctl, the tests, the benchmarks) links obsctl_program; in the sanitizer
+# build it carries LeakSanitizer's suppressions for the libraries' own leaks.
+add_library(obsctl_program INTERFACE)
+
 if(OBSCTL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's manual: sanitizers raise the rate of false -Wmaybe-uninitialized warnings (here
+  # inside libstdc++'s <regex>); the ordinary build keeps the warning.
+  target_compile_options(obsctl_warnings INTERFACE -Wno-maybe-uninitialized)
+  target_sources(obsctl_program INTERFACE ${PROJECT_SOURCE_DIR}/cmake/lsan_suppressions.cpp)
 endif()
 
 include(cmake/Dependencies.cmake)

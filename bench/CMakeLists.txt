@@ -1,12 +1,12 @@
 # Benchmarks are built with the rest but never run by the tests: speed is measured here
 # and reported in docs/benchmarks.md, never asserted.
 add_executable(synth_bench synth_bench.cpp)
-target_link_libraries(synth_bench PRIVATE obsctl_synth obsctl_util benchmark::benchmark obsctl_warnings)
+target_link_libraries(synth_bench PRIVATE obsctl_synth obsctl_util benchmark::benchmark obsctl_warnings obsctl_program)
 target_compile_definitions(synth_bench PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(chain_spec chain_spec_main.cpp)
-target_link_libraries(chain_spec PRIVATE obsctl_warnings)
+target_link_libraries(chain_spec PRIVATE obsctl_warnings obsctl_program)
 
 # The AVR step benchmark's host side (make -f Makefile.avr step-bench runs it).
 add_executable(step_bench step_bench.cpp)
-target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_reference obsctl_io obsctl_spec obsctl_warnings)
+target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_reference obsctl_io obsctl_spec obsctl_warnings obsctl_program)

@@ -5,7 +5,7 @@ include(GoogleTest)
 function(obsctl_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main obsctl_warnings)
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main obsctl_warnings obsctl_program)
   target_compile_definitions(${name} PRIVATE
     OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OBSCTL_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -49,7 +49,7 @@ if(OBSCTL_AVR_GCC)
 endif()
 
 obsctl_test(simavr_harness_test
-  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp lsan_suppressions.cpp
+  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp
   DEPS obsctl_simavr)
 target_compile_definitions(simavr_harness_test PRIVATE OBSCTL_SIM_FIXTURE_DIR="${OBSCTL_SIM_FIXTURE_DIR}")
 if(TARGET obsctl_sim_fixtures)
@@ -63,7 +63,7 @@ if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()
 get_filename_component(obsctl_fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
-obsctl_test(firmware_test SOURCES firmware_test.cpp lsan_suppressions.cpp DEPS obsctl_simavr)
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
 target_compile_definitions(firmware_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_DIR="${obsctl_fw_dir}")
@@ -82,7 +82,7 @@ endif()
 # project has been read.
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
 # the gains its build synthesised (gen/gains.json next to the ELF).
-obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp lsan_suppressions.cpp
+obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
   DEPS obsctl_simavr obsctl_reference obsctl_io)
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"

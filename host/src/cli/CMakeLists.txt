@@ -5,5 +5,5 @@ obsctl_module(obsctl_cli SOURCES report.cpp synth_command.cpp verify_command.cpp
   DEPS obsctl_report obsctl_hil obsctl_log obsctl_demo obsctl_run obsctl_reference obsctl_sweep obsctl_io obsctl_pipeline
        obsctl_verify obsctl_synth obsctl_spec)
 add_executable(obsctl main.cpp)
-target_link_libraries(obsctl PRIVATE obsctl_cli CLI11::CLI11 obsctl_warnings)
+target_link_libraries(obsctl PRIVATE obsctl_cli CLI11::CLI11 obsctl_warnings obsctl_program)
 set_target_properties(obsctl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

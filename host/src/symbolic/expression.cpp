@@ -4,15 +4,6 @@
 
 #include "symbolic/detail.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-// LeakSanitizer would fail every program that uses this module: CLN allocates a string while
-// loading (cl_prin_globals_init_helper) and never frees it, and GiNaC loses the object under
-// construction when evaluation throws (1/0 raises pole_error from power::eval). Neither
-// library has frame pointers, so a report names only the library. Leaks of our own
-// allocations still show our frames and stay reported. This file is linked into every user.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libcln.so\nleak:libginac.so\n"; }
-#endif
-
 namespace obsctl::symbolic {
 
 bool Interval::isFinite() const { return std::isfinite(lo) && std::isfinite(hi); }

@@ -1,0 +1,26 @@
+// LeakSanitizer's suppressions for the sanitizer build (OBSCTL_SANITIZE): leaks inside the
+// libraries, which our code can neither free nor fix. Compiled into every program through
+// obsctl_program (CMakeLists.txt), because LeakSanitizer reads this function from the
+// executable and it may be defined only once: a module's copy reaches only the programs that
+// happen to pull that object file in, and two copies do not link.
+//
+// - libcln.so: CLN allocates a string while loading (cl_prin_globals_init_helper) and never
+//   frees it. Every program linked with GiNaC loads CLN, whether or not it calls it. CLN has
+//   neither frame pointers nor exported names for that helper, so a report names only the
+//   library; our code never calls CLN directly.
+// - libginac.so: GiNaC loses the object under construction when evaluation throws (1/0
+//   raises pole_error from power::eval); the same missing frames.
+// - simavr 1.6's avr_terminate leaves each core's IRQ pool (names, notify hooks) and the
+//   EEPROM and flash peripherals' buffers allocated, and simavr has no call to free them.
+//   Listed by function, so that a core we forget to terminate still shows up.
+// Leaks of our own allocations show our frames and stay reported.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libcln.so\n"
+         "leak:libginac.so\n"
+         "leak:avr_init_irq\n"
+         "leak:avr_alloc_irq\n"
+         "leak:avr_irq_register_notify\n"
+         "leak:avr_eeprom_init\n"
+         "leak:avr_flash_init\n";
+}
