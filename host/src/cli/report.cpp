@@ -56,7 +56,7 @@ void printCertificate(std::ostream& out, const verify::Certificate& cert, bool l
     for (const auto& v : cert.vertices)
       out << "  vertex " << std::left << std::setw(28) << v.label << std::right << " largest eigenvalue "
           << std::setw(13) << v.largestEigenvalue << "  proven relative margin "
-          << (v.margin >= 0 ? number(v.relativeMargin) : std::string("none")) << (v.ok ? "" : "  FAIL") << "\n";
+          << (v.margin >= 0 ? number(v.relativeMargin) : std::string("none")) << (v.ok() ? "" : "  FAIL") << "\n";
   else
     out << "  " << cert.vertices.size() << " vertices, smallest proven relative margin " << cert.minRelativeMargin
         << " (absolute " << cert.minMargin << ")\n";

@@ -55,7 +55,7 @@ json vertices(const verify::Certificate& cert) {
                    {"largest_eigenvalue", v.largestEigenvalue},
                    {"margin", v.margin},
                    {"relative_margin", v.relativeMargin},
-                   {"ok", v.ok}});
+                   {"ok", v.ok()}});
   }
   return out;
 }

@@ -34,24 +34,14 @@ void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const s
   out.reason = why.str();
 }
 
-// Every failure is a vertex whose block is still proven negative definite (only its margin is
-// short of verify_margin), and nothing else failed (Pc, P0 > 0 were proven): the LMIs hold
-// for these exact gains, which is what Table I's feasibility question asks.
-bool provenButThin(const verify::Certificate& cert) {
-  std::size_t thin = 0;
-  for (const verify::VertexReport& v : cert.vertices) {
-    if (v.relativeMargin <= 0.0) return false;
-    if (!v.ok) ++thin;
-  }
-  return !cert.vertices.empty() && thin == cert.failures.size();
-}
-
 void classifyCertificate(MethodOutcome& out, const verify::Certificate& cert) {
   out.margin = cert.minRelativeMargin;
   if (cert.certified) {
     out.verdict = Verdict::Certified;
     out.reason = "exact LDL^T at every vertex, original coordinates";
-  } else if (provenButThin(cert)) {
+  } else if (cert.worst == verify::CheckResult::ThinMargin) {
+    // Every vertex block proven negative definite and the Lyapunov matrices proven > 0, only
+    // a margin short of verify_margin: the LMIs hold for these exact gains, which is Table I's question.
     out.verdict = Verdict::CertifiedThin;
     out.reason = "exact LDL^T at every vertex, original coordinates, but thinner than verify_margin: " + cert.failures.front();
   } else {

@@ -50,6 +50,8 @@ double frobenius(const Q& s) {
   return static_cast<double>(std::sqrt(sum));
 }
 
+void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.worst, result); }
+
 // Proves block < 0 with a margin relative to the block's size, and records the outcome.
 void judge(VertexReport& r, const Q& block, double required, Certificate& cert) {
   r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
@@ -57,8 +59,11 @@ void judge(VertexReport& r, const Q& block, double required, Certificate& cert) 
   r.size = scale;
   r.margin = provenNegativeMargin(block, -r.largestEigenvalue);
   r.relativeMargin = r.margin >= 0.0 ? r.margin / scale : -1.0;
-  r.ok = r.relativeMargin >= required;
-  if (!r.ok)
+  r.result = r.margin < 0.0                   ? CheckResult::NotDefinite
+             : r.relativeMargin >= required ? CheckResult::Proven
+                                            : CheckResult::ThinMargin;
+  record(cert, r.result);
+  if (!r.ok())
     cert.failures.push_back("vertex " + r.label + ": largest eigenvalue " + number(r.largestEigenvalue) +
                             (r.margin >= 0.0 ? ", proven margin " + number(r.relativeMargin) + " (relative) below the required " + number(required)
                                              : ", not proven negative definite"));
@@ -70,13 +75,26 @@ void requirePositive(const Q& m, const std::string& what, Certificate& cert) {
     for (int c = 0; c < r; ++c)
       if (m(r, c) != m(c, r)) {
         cert.failures.push_back(what + " is not symmetric");
+        record(cert, CheckResult::NotDefinite);
         return;
       }
-  if (!isPositiveDefinite(m)) cert.failures.push_back(what + " is not positive definite (exact check)");
+  if (!isPositiveDefinite(m)) {
+    cert.failures.push_back(what + " is not positive definite (exact check)");
+    record(cert, CheckResult::NotDefinite);
+  }
+}
+
+// Each certify* starts from Proven (record() only worsens it); no vertex proves nothing.
+Certificate start(std::string claim) {
+  Certificate cert;
+  cert.claim = std::move(claim);
+  cert.worst = CheckResult::Proven;
+  return cert;
 }
 
 void finish(Certificate& cert) {
-  cert.certified = cert.failures.empty() && !cert.vertices.empty();
+  if (cert.vertices.empty()) record(cert, CheckResult::NotDefinite);
+  cert.certified = cert.worst == CheckResult::Proven;
   cert.minMargin = std::numeric_limits<double>::infinity();
   cert.minRelativeMargin = std::numeric_limits<double>::infinity();
   for (const auto& v : cert.vertices) {
@@ -109,8 +127,7 @@ std::string vertexLabel(const std::string& prefix, const std::vector<PolytopeCoo
 Certificate certifyAugmented(const Polytope& poly, const CostTerms& cost, const Eigen::MatrixXd& K,
                              const Eigen::MatrixXd& L, const Eigen::MatrixXd& Pc, const Eigen::MatrixXd& P0,
                              double required) {
-  Certificate cert;
-  cert.claim = "dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system";
+  Certificate cert = start("dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system");
   const int n = static_cast<int>(poly.A.rows());
   const int m = static_cast<int>(poly.B.cols());
   const Q pc = exact(Pc), p0 = exact(P0), k = exact(K), l = exact(L), b = exact(poly.B);
@@ -155,8 +172,7 @@ Certificate certifyAugmented(const Polytope& poly, const CostTerms& cost, const 
 
 Certificate certifyController(const Polytope& poly, const CostTerms& cost, const Eigen::MatrixXd& K,
                               const Eigen::MatrixXd& Pc, double required) {
-  Certificate cert;
-  cert.claim = "He(Pc (A(a_c) - B K)) + [I; -K]^T M+ [I; -K] + 2 mu Pc < 0 at every vertex a_c";
+  Certificate cert = start("He(Pc (A(a_c) - B K)) + [I; -K]^T M+ [I; -K] + 2 mu Pc < 0 at every vertex a_c");
   const int n = static_cast<int>(poly.A.rows());
   const Q pc = exact(Pc), k = exact(K), b = exact(poly.B);
   requirePositive(pc, "Pc", cert);
@@ -177,8 +193,7 @@ Certificate certifyController(const Polytope& poly, const CostTerms& cost, const
 
 Certificate certifyObserver(const Polytope& poly, double mu, const Eigen::MatrixXd& L, const Eigen::MatrixXd& P0,
                             double required) {
-  Certificate cert;
-  cert.claim = "He(P0 (A(a_o) - L G(b))) + 2 mu P0 < 0 at every vertex (a_o, b)";
+  Certificate cert = start("He(P0 (A(a_o) - L G(b))) + 2 mu P0 < 0 at every vertex (a_o, b)");
   const Q p0 = exact(P0), l = exact(L);
   requirePositive(p0, "P0", cert);
   for (int ao = 0; ao < poly.fVertexCount(); ++ao)

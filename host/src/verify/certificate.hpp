@@ -12,6 +12,15 @@
 
 namespace obsctl::verify {
 
+// How one sign check of a certificate ended, worst last. The LDL^T is exact, so NotDefinite
+// proves the claim false for these matrices; ThinMargin proves it true, only without the
+// relative margin the spec asks for (verify_margin).
+enum class CheckResult {
+  Proven,       // definite, with at least the required relative margin
+  ThinMargin,   // proven definite, but its proven relative margin is below the required one
+  NotDefinite,  // proven not definite (a vertex block not < 0, Pc or P0 not > 0, not symmetric)
+};
+
 struct VertexReport {
   // Polytope coordinate values of this vertex, e.g. {"a_c df4/dx3", -3.33}.
   std::vector<std::pair<std::string, double>> parameters;
@@ -20,12 +29,16 @@ struct VertexReport {
   double margin = -1.0;            // proven: block <= -margin I; negative when not proven
   double relativeMargin = -1.0;    // margin / ||block||_F
   double size = 0.0;               // ||block||_F (estimate): the scale the margin is relative to
-  bool ok = false;
+  CheckResult result = CheckResult::NotDefinite;
+  bool ok() const { return result == CheckResult::Proven; }
 };
 
 struct Certificate {
   std::string claim;  // what is being proven, one line
   bool certified = false;
+  // The worst result over every check (Pc, P0, M+ - M, each vertex): Proven exactly when
+  // certified; ThinMargin when every failure is a vertex proven definite but too thin.
+  CheckResult worst = CheckResult::NotDefinite;
   std::vector<VertexReport> vertices;
   double minMargin = 0.0;
   double minRelativeMargin = 0.0;

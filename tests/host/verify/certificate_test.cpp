@@ -97,5 +97,66 @@ TEST(Certificate, SingleVertexLinearObserverKnownAnswer) {
   EXPECT_FALSE(verify::certifyObserver(poly, 1.5, L, P0, 1e-9).certified);
 }
 
+// One vertex (no polytope coordinates), C = 0 and L = 0: the observer block is He(P0 A), so
+// a diagonal A and P0 give a block whose sign and margin are known by hand.
+Polytope diagonalPlant(double a1, double a2) {
+  Polytope poly;
+  poly.A = (Eigen::MatrixXd(2, 2) << a1, 0, 0, a2).finished();
+  poly.B = Eigen::MatrixXd::Zero(2, 1);
+  poly.C = Eigen::MatrixXd::Zero(1, 2);
+  return poly;
+}
+
+TEST(Certificate, ADefiniteButThinBlockIsThinMarginNotNotDefinite) {
+  // He(A) = diag(-2, -2e-3): proven negative definite, relative margin about 1e-3.
+  const Polytope poly = diagonalPlant(-1.0, -1e-3);
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Zero(2, 1);
+  const Eigen::MatrixXd P0 = Eigen::MatrixXd::Identity(2, 2);
+
+  const verify::Certificate thin = verify::certifyObserver(poly, 0.0, L, P0, 1e-2);
+  ASSERT_EQ(thin.vertices.size(), 1U);
+  EXPECT_EQ(thin.vertices[0].result, verify::CheckResult::ThinMargin);
+  EXPECT_FALSE(thin.vertices[0].ok());
+  EXPECT_NEAR(thin.vertices[0].relativeMargin, 1e-3, 1e-6);
+  EXPECT_EQ(thin.worst, verify::CheckResult::ThinMargin);
+  EXPECT_FALSE(thin.certified);
+  ASSERT_EQ(thin.failures.size(), 1U);
+
+  // The same block passes a requirement below its margin.
+  const verify::Certificate proven = verify::certifyObserver(poly, 0.0, L, P0, 1e-4);
+  ASSERT_EQ(proven.vertices.size(), 1U);
+  EXPECT_EQ(proven.vertices[0].result, verify::CheckResult::Proven);
+  EXPECT_EQ(proven.worst, verify::CheckResult::Proven);
+  EXPECT_TRUE(proven.certified);
+}
+
+TEST(Certificate, AnIndefiniteBlockIsNotDefiniteWhateverTheRequiredMargin) {
+  // He(A) = diag(-2, 2e-3): one positive eigenvalue, so no margin at all.
+  const Polytope poly = diagonalPlant(-1.0, 1e-3);
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Zero(2, 1);
+  for (double required : {1e-2, 1e-12}) {
+    const verify::Certificate cert =
+        verify::certifyObserver(poly, 0.0, L, Eigen::MatrixXd::Identity(2, 2), required);
+    ASSERT_EQ(cert.vertices.size(), 1U);
+    EXPECT_EQ(cert.vertices[0].result, verify::CheckResult::NotDefinite) << required;
+    EXPECT_LT(cert.vertices[0].margin, 0.0);
+    EXPECT_EQ(cert.worst, verify::CheckResult::NotDefinite);
+    EXPECT_FALSE(cert.certified);
+  }
+}
+
+TEST(Certificate, AThinVertexWithAnIndefiniteLyapunovMatrixIsNotDefinite) {
+  // P0 = diag(1, -1) turns the unstable mode's block negative: He(P0 A) = diag(-2, -2e-3) is
+  // thin at the vertex, but P0 > 0 fails, so the certificate as a whole proves nothing.
+  const Polytope poly = diagonalPlant(-1.0, 1e-3);
+  const Eigen::MatrixXd P0 = (Eigen::MatrixXd(2, 2) << 1, 0, 0, -1).finished();
+  const verify::Certificate cert = verify::certifyObserver(poly, 0.0, Eigen::MatrixXd::Zero(2, 1), P0, 1e-2);
+  ASSERT_EQ(cert.vertices.size(), 1U);
+  EXPECT_EQ(cert.vertices[0].result, verify::CheckResult::ThinMargin);
+  EXPECT_EQ(cert.worst, verify::CheckResult::NotDefinite);
+  EXPECT_FALSE(cert.certified);
+  EXPECT_EQ(cert.failures.size(), 2U);  // P0, and the thin vertex
+}
+
 }  // namespace
 }  // namespace obsctl
