@@ -24,3 +24,9 @@ extern "C" const char* __lsan_default_suppressions() {
          "leak:avr_eeprom_init\n"
          "leak:avr_flash_init\n";
 }
+
+// LeakSanitizer prints a table of the suppressions it used when a program exits, on stderr,
+// which would break every test of a command's exact one-line error. Leaks it reports are
+// printed regardless; LSAN_OPTIONS=print_suppressions=1 brings the table back.
+extern "C" const char* __lsan_default_options();
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
