@@ -8,16 +8,24 @@ set(OBSCTL_FIRMWARE_ELF ${OBSCTL_FIRMWARE_DIR}/obsctl_fw.elf CACHE INTERNAL "The
 set(OBSCTL_FIRMWARE_SPEC ${PROJECT_SOURCE_DIR}/specs/flexible_joint.toml CACHE FILEPATH "Spec the firmware is built from")
 set(OBSCTL_FIRMWARE_BOARD duemilanove CACHE STRING "Board header (boards/BOARD.h) of the firmware")
 
-# Always run: make itself knows whether anything changed (sources, header, obsctl).
-add_custom_target(obsctl_firmware ALL
-  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr
-          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_DIR}
-          SPEC=${OBSCTL_FIRMWARE_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  BYPRODUCTS ${OBSCTL_FIRMWARE_ELF} ${OBSCTL_FIRMWARE_DIR}/obsctl_fw.hex
-  DEPENDS obsctl
-  COMMENT "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}"
-  VERBATIM)
+# One firmware build by Makefile.avr into its own folder: target NAME, from SPEC, ELF
+# named ELF_NAME, extra make arguments after MAKE_ARGS. Always run: make itself knows
+# whether anything changed (sources, header, obsctl).
+function(obsctl_firmware_build name dir spec elf_name comment)
+  cmake_parse_arguments(ARG "" "" "MAKE_ARGS" ${ARGN})
+  add_custom_target(${name} ALL
+    COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr ${ARG_MAKE_ARGS}
+            OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${dir}
+            SPEC=${spec} BOARD=${OBSCTL_FIRMWARE_BOARD}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    BYPRODUCTS ${dir}/${elf_name}.elf ${dir}/${elf_name}.hex
+    DEPENDS obsctl
+    COMMENT "${comment}"
+    VERBATIM)
+endfunction()
+
+obsctl_firmware_build(obsctl_firmware ${OBSCTL_FIRMWARE_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
+  "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}")
 
 # The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1) for the
 # tests: the firmware spec at OBSCTL_FIRMWARE_HIL_RATE, in its own folder (its own
@@ -37,15 +45,9 @@ if(hil_spec_rated STREQUAL hil_spec AND NOT hil_spec MATCHES "\nrate_hz = ${OBSC
 endif()
 file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_HIL_SPEC} CONTENT "${hil_spec_rated}" @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OBSCTL_FIRMWARE_SPEC})
-add_custom_target(obsctl_firmware_hil ALL
-  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr HIL=1
-          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_HIL_DIR}
-          SPEC=${OBSCTL_FIRMWARE_HIL_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  BYPRODUCTS ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.hex
-  DEPENDS obsctl
-  COMMENT "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
-  VERBATIM)
+obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FIRMWARE_HIL_SPEC} obsctl_fw_hil
+  "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
+  MAKE_ARGS HIL=1)
 
 # The firmware at 5 kHz (issue 7), for the tests: the firmware spec at
 # OBSCTL_FIRMWARE_FAST_RATE and OBSCTL_FIRMWARE_FAST_DECIMATION, in its own folder; its
@@ -61,12 +63,5 @@ if(NOT fast_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_FAST_RATE}\n" OR NOT fas
   message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' or 'decimation = ' line for the fast firmware")
 endif()
 file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_FAST_SPEC} CONTENT "${fast_spec}" @ONLY)
-add_custom_target(obsctl_firmware_fast ALL
-  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr
-          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${OBSCTL_FIRMWARE_FAST_DIR}
-          SPEC=${OBSCTL_FIRMWARE_FAST_SPEC} BOARD=${OBSCTL_FIRMWARE_BOARD}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  BYPRODUCTS ${OBSCTL_FIRMWARE_FAST_ELF} ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.hex
-  DEPENDS obsctl
-  COMMENT "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
-  VERBATIM)
+obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_FAST_SPEC} obsctl_fw
+  "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}")
