@@ -15,25 +15,14 @@
     S <scenario> <step> <hex>...     (printing is outside the timed region)
     T <scenario> <min> <max> <mean>
 */
-#include <avr/interrupt.h>
-#include <avr/io.h>
-#include <avr/sleep.h>
-#include <stdio.h>
 #include <string.h>
+
+#include "bench_io.h"
 
 #include "loop/obsctl_loop.h"
 
 #define DECIMATION 10u
 
-static int put(char c, FILE *f)
-{
-  (void)f;
-  while (!(UCSR0A & (1 << UDRE0))) {
-  }
-  UDR0 = (uint8_t)c;
-  return 0;
-}
-static FILE out = FDEV_SETUP_STREAM(put, NULL, _FDEV_SETUP_WRITE);
 
 #if STEP_DENSE
 static const float A[OBSCTL_N][OBSCTL_N] = OBSCTL_A_INIT;
@@ -164,12 +153,7 @@ int main(void)
 {
   const uint32_t steps = 10UL * OBSCTL_RATE_HZ;
   uint8_t s;
-  UCSR0B = 1 << TXEN0;
-  UCSR0C = 3 << UCSZ00;
-  UBRR0L = 0;
-  stdout = &out;
-  TCCR1A = 0;
-  TCCR1B = 1 << CS10;
+  bench_start();
 #if STEP_DENSE
   static dense_t loop;
 #else
@@ -205,9 +189,5 @@ int main(void)
     printf("T %u %u %u %lu\n", s, mn, mx, (unsigned long)(sum / steps));
   }
   printf("end\n");
-  while (!(UCSR0A & (1 << TXC0))) {
-  }
-  cli();
-  sleep_enable();
-  sleep_cpu();
+  bench_end();
 }

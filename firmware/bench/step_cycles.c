@@ -5,26 +5,12 @@
   fixed-point step (firmware.arithmetic = "fixed") one fixed sine and one multiply-add.
   make -f Makefile.avr step-cycles
 */
-#include <avr/io.h>
-#include <avr/interrupt.h>
-#include <avr/sleep.h>
-#include <stdio.h>
+#include "bench_io.h"
 #include "loop/obsctl_loop.h"
-static int put(char c, FILE *f)
-{
-  (void)f;
-  while (!(UCSR0A & (1 << UDRE0))) {
-  }
-  UDR0 = (uint8_t)c;
-  return 0;
-}
-static FILE out = FDEV_SETUP_STREAM(put, NULL, _FDEV_SETUP_WRITE);
 static obsctl_loop_t loop;
 volatile float sink;
 int main(void) {
-  UCSR0B = 1 << TXEN0; UCSR0C = 3 << UCSZ00; UBRR0L = 0;
-  stdout = &out;
-  TCCR1A = 0; TCCR1B = 1 << CS10;
+  bench_start();
   obsctl_loop_init(&loop);
   for (uint8_t s = 0; s < 4; s++) {
     obsctl_loop_set_scenario(&loop, s);
@@ -57,6 +43,5 @@ int main(void) {
 #else
   printf("arithmetic float\n");
 #endif
-  while (!(UCSR0A & (1 << TXC0))) {}
-  cli(); sleep_enable(); sleep_cpu();
+  bench_end();
 }
