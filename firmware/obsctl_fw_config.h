@@ -112,14 +112,17 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
    (step-cycles under simavr) does not meet both:
    - step + LATENCY <= 80 % of the tick: LATENCY is what the firmware measures above the
-     bare step while it streams and receives nothing: the tick interrupt and the idle
-     loop's last piece of work before it sees the tick (docs/benchmarks.md);
+     bare step while it streams and receives nothing: the tick interrupt, the idle loop
+     noticing the tick, the bookkeeping before and after the step, and the step inlined
+     into main() against step-cycles' harness. Measured at 1 kHz, where no background job
+     runs late: STATUS max_cycles minus step-cycles' max, per scenario, 202-204
+     (docs/benchmarks.md, "The shipped firmware"); 220 with a margin;
    - step + LATENCY + RX_BURST <= the tick: a command arriving during a step (10 wire
      bytes at most, ~46 cycles of RX interrupt each) may eat into the jobs' 20 %, but the
      step still ends before the next tick, so it is never an overrun (that tick's jobs
      wait for the next one's slack).
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
-#define OBSCTL_FW_STEP_LATENCY_CYCLES 160UL
+#define OBSCTL_FW_STEP_LATENCY_CYCLES 220UL
 /* The idle loop's longest piece of work (a byte decoded, a byte sent, the tick polled):
    within this of the tick it only polls (obsctl_tick_imminent). */
 #define OBSCTL_FW_IDLE_GUARD_CYCLES 160UL
