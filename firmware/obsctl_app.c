@@ -1,27 +1,59 @@
 /* obsctl_app.c - see obsctl_app.h */
 #include "obsctl_app.h"
 
+#include <util/atomic.h>
+
 #include "obsctl_fw_config.h"
 
 obsctl_app_t obsctl_app;
-volatile uint32_t obsctl_fw_busy_max;
+
+/* max_cycles, read within one tick. */
+static uint32_t max_cycles_now(void)
+{
+  uint8_t t;
+  uint32_t c;
+  do {
+    t = obsctl_app_tick8();
+    c = obsctl_app.max_cycles;
+  } while (t != obsctl_app_tick8());
+  return c;
+}
+
+uint32_t obsctl_app_next_step(void)
+{
+  uint8_t t;
+  uint32_t k;
+  do {
+    t = obsctl_app_tick8();
+    k = obsctl_loop_state(&obsctl_app.loop)->step;
+  } while (t != obsctl_app_tick8());
+  return k;
+}
+
+void obsctl_app_count_drop(void)
+{
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    obsctl_app.drops++;
+  }
+}
 
 uint8_t obsctl_app_rate_stale(void)
 {
-  return obsctl_app.rate_dividing || obsctl_app.rate_of_cycles != obsctl_app.max_cycles;
+  return obsctl_app.rate_dividing || obsctl_app.rate_of_cycles != max_cycles_now();
 }
 
 void obsctl_app_rate_job(uint8_t bits)
 {
   obsctl_div_t *d = &obsctl_app.rate_div;
   if (!obsctl_app.rate_dividing) {
-    if (obsctl_app.max_cycles == 0) {
+    const uint32_t c = max_cycles_now();
+    if (c == 0) {
       obsctl_app.max_rate_hz = 0;
       obsctl_app.rate_of_cycles = 0;
-  obsctl_app.rate_dividing = 0;
       return;
     }
-    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, obsctl_app.max_cycles);
+    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, c);
     obsctl_app.rate_dividing = 1;
     return;
   }
@@ -35,12 +67,20 @@ void obsctl_app_rate_job(uint8_t bits)
 void obsctl_app_reset_loop(void)
 {
   obsctl_loop_reset(&obsctl_app.loop);
+  obsctl_app.last = NULL;
   obsctl_app.until_sample = 1;
-  obsctl_app.min_cycles = UINT32_MAX;
+  obsctl_app.min_cycles = (obsctl_fw_cycles_t)-1;
   obsctl_app.max_cycles = 0;
   obsctl_app.max_cycles_rx = 0;
-  obsctl_app.max_rate_hz = 0;
-  obsctl_app.rate_of_cycles = 0;
-  obsctl_app.rate_dividing = 0;
-  obsctl_fw_busy_max = 0;
+  /* max_rate_hz follows max_cycles through the main loop's division (it sees 0). */
+}
+
+void obsctl_app_serve_request(void)
+{
+  if (obsctl_app.request == OBSCTL_APP_REQ_RESET) {
+    obsctl_app_reset_loop();
+  } else if (obsctl_app.request == OBSCTL_APP_REQ_SCENARIO) {
+    (void)obsctl_loop_set_scenario(&obsctl_app.loop, obsctl_app.request_scenario);
+  }
+  obsctl_app.request = OBSCTL_APP_REQ_NONE;
 }

@@ -1,7 +1,12 @@
 /*
-  obsctl_app.h - the firmware's state, shared by the main loop (main.c), the command
-  handler (obsctl_cmd.c) and the frame builders (obsctl_link.c). Main-loop context
-  only: no interrupt touches it.
+  obsctl_app.h - the firmware's state, shared by the tick interrupt that runs the step
+  (main.c), the main loop, the command handler (obsctl_cmd.c) and the frame builders
+  (obsctl_link.c).
+
+  The interrupt writes the loop, the cycle figures, overruns and the sample handoff; the
+  main loop reads them within one tick count (obsctl_app_tick8) and never writes them,
+  except through the handoff flags below and the two-byte writes named at their field,
+  which it does with interrupts off.
 */
 #ifndef OBSCTL_APP_H
 #define OBSCTL_APP_H
@@ -10,11 +15,34 @@
 
 #include "loop/obsctl_loop.h"
 #include "obsctl_div.h"
+#include "obsctl_fw_config.h"
 #include "protocol/obsctl_cobs.h"
+
+/* What the main loop asks the interrupt to do at the next tick instead of a step. */
+#define OBSCTL_APP_REQ_NONE 0u
+#define OBSCTL_APP_REQ_RESET 1u
+#define OBSCTL_APP_REQ_SCENARIO 2u
 
 typedef struct {
   obsctl_loop_t loop;
-  uint8_t running;
+  volatile uint8_t running;
+  /* Set by the main loop (request_scenario first), cleared by the interrupt once done. */
+  volatile uint8_t request;
+  uint8_t request_scenario;
+  /* The record of the last step, NULL before the first after a reset (the PWM's). */
+  const obsctl_loop_record_t *volatile last;
+  /* A step to sample, held in the loop's spare record: the interrupt sets the figures and
+     then sample_ready; the main loop hands it to the link and clears sample_ready; the
+     link releases the record (obsctl_loop_release, interrupts off) once it is packed. */
+  obsctl_loop_record_t *sample;
+  obsctl_fw_cycles_t sample_cycles;
+  uint16_t sample_overruns;
+  uint16_t sample_drops;
+  volatile uint8_t sample_ready;
+  /* Samples the interrupt dropped (no record to hold, or the last not taken yet): the
+     frame seqs they would have taken, which the main loop skips (wrapping). */
+  volatile uint8_t seq_skipped;
+  /* Both written by the main loop with interrupts off (obsctl_cmd.c). */
   uint16_t decimation;
   uint16_t until_sample;  /* steps until the next sampled one, counting it: 1 = the next;
                              step k is sampled iff k % decimation == 0 (obsctl_cmd.c) */
@@ -22,17 +50,17 @@ typedef struct {
   /* Totals since power-up (RESET keeps them; the host extends the 16-bit copies in
      each SAMPLE by their differences). */
   uint32_t overruns;
-  uint32_t drops;         /* frames of any type not sent: no free TX slot */
+  uint32_t drops;         /* frames of any type not sent; the main loop's counts go
+                             through obsctl_app_count_drop() */
   uint32_t crc_errors;
   /* Since power-up or RESET, from a step's tick to its end: max_cycles over the steps
      during which no byte was received, max_cycles_rx over the others (STATUS_REPLY). */
-  uint32_t min_cycles;
-  uint32_t max_cycles;
-  uint32_t max_cycles_rx;
-  /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by a background job when
-     max_cycles has changed (a 32-bit division, ~600 cycles in one piece, is too long for
-     a 5 kHz tick's slack: it runs a few bits per tick, obsctl_div.h): rate_of_cycles is
-     the max_cycles it was computed for. */
+  obsctl_fw_cycles_t min_cycles;
+  obsctl_fw_cycles_t max_cycles;
+  obsctl_fw_cycles_t max_cycles_rx;
+  /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by the main loop when
+     max_cycles has changed (obsctl_div.h, a few bits a call): rate_of_cycles is the
+     max_cycles it was computed for. Main loop only. */
   uint32_t max_rate_hz;
   uint32_t rate_of_cycles;
   obsctl_div_t rate_div;
@@ -42,9 +70,29 @@ typedef struct {
 
 extern obsctl_app_t obsctl_app;
 
-/* Worst cycles from a tick to the end of its background job, since power-up or RESET.
-   Not on the wire: firmware/bench reads it from RAM (address from avr-nm). */
-extern volatile uint32_t obsctl_fw_busy_max;
+/* The tick count's low byte, which the interrupt advances before it changes anything
+   else: a read of its state that starts and ends on the same count is consistent. The
+   barrier keeps the compiler from moving that read across it. */
+extern volatile uint16_t obsctl_tick_ticks;
+static inline uint8_t obsctl_app_tick8(void)
+{
+  uint8_t t;
+  __asm__ volatile("" ::: "memory");
+  t = *(volatile const uint8_t *)&obsctl_tick_ticks;
+  __asm__ volatile("" ::: "memory");
+  return t;
+}
+
+/* The step the next tick runs (a consistent read of the loop's step index). */
+uint32_t obsctl_app_next_step(void);
+
+/* A frame the main loop gives up: counted with interrupts off (the interrupt counts its
+   own drops in the same counter). */
+void obsctl_app_count_drop(void);
+
+/* The request posted in obsctl_app.request, done: by the tick interrupt in the main
+   firmware, in place by a firmware that runs its loop from the main loop (HIL). */
+void obsctl_app_serve_request(void);
 
 /* Whether max_rate_hz is behind max_cycles. */
 uint8_t obsctl_app_rate_stale(void);
@@ -52,7 +100,8 @@ uint8_t obsctl_app_rate_stale(void);
    starts when the last one is done and max_cycles has moved). */
 void obsctl_app_rate_job(uint8_t bits);
 
-/* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared. */
+/* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared: in the
+   context that steps the loop (obsctl_app_serve_request). */
 void obsctl_app_reset_loop(void);
 
 #endif

@@ -1,6 +1,8 @@
 /* obsctl_cmd.c - see obsctl_cmd.h */
 #include "obsctl_cmd.h"
 
+#include <util/atomic.h>
+
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
 #include "obsctl_div.h"
@@ -26,32 +28,52 @@ uint8_t obsctl_cmd_busy(void)
 
 static void decimation_start(void)
 {
-  decimation.k0 = obsctl_loop_state(&obsctl_app.loop)->step + DECIMATION_LEAD_STEPS;
+  decimation.k0 = obsctl_app_next_step() + DECIMATION_LEAD_STEPS;
   obsctl_div_start(&decimation.div, decimation.k0, decimation.div.den);
+}
+
+/* Steps until the next sampled one, counting it, when step k1 runs next. */
+static uint16_t until_sample_at(uint32_t k1)
+{
+  const uint16_t d = (uint16_t)decimation.div.den;
+  const uint16_t r = (uint16_t)decimation.div.rem;
+  uint16_t until = (uint16_t)((uint16_t)(decimation.k0 - k1) + (r == 0 ? 0u : (uint16_t)(d - r)));
+  while (until >= d) { /* at most DECIMATION_LEAD_STEPS / d + 1 times */
+    until = (uint16_t)(until - d);
+  }
+  return (uint16_t)(until + 1u);
 }
 
 void obsctl_cmd_run(uint8_t bits)
 {
-  uint32_t k1;
-  uint16_t d;
-  uint16_t r;
-  uint16_t until;
   if (!decimation.busy || !obsctl_div_run(&decimation.div, bits)) {
     return;
   }
-  k1 = obsctl_loop_state(&obsctl_app.loop)->step;
-  if (k1 > decimation.k0) {
-    decimation_start(); /* the slices took longer than the lead */
-    return;
+  /* Computed for the step that runs next and written with interrupts off only if no
+     tick came meanwhile (the tick interrupt counts until_sample down): a few cycles with
+     interrupts off instead of the whole computation. */
+  for (;;) {
+    const uint8_t t = obsctl_app_tick8();
+    const uint32_t k1 = obsctl_app_next_step();
+    uint16_t until;
+    uint8_t done = 0;
+    if (k1 > decimation.k0) {
+      decimation_start(); /* the slices took longer than the lead */
+      return;
+    }
+    until = until_sample_at(k1);
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+      if (obsctl_app_tick8() == t) {
+        obsctl_app.decimation = (uint16_t)decimation.div.den;
+        obsctl_app.until_sample = until;
+        done = 1;
+      }
+    }
+    if (done) {
+      break;
+    }
   }
-  d = (uint16_t)decimation.div.den;
-  r = (uint16_t)decimation.div.rem;
-  until = (uint16_t)((uint16_t)(decimation.k0 - k1) + (r == 0 ? 0u : (uint16_t)(d - r)));
-  while (until >= d) { /* at most DECIMATION_LEAD_STEPS / d + 1 times */
-    until = (uint16_t)(until - d);
-  }
-  obsctl_app.decimation = d;
-  obsctl_app.until_sample = (uint16_t)(until + 1u);
   decimation.busy = 0;
   obsctl_link_ack(OBSCTL_PROTO_MSG_SET_DECIMATION, decimation.seq);
 }
@@ -76,9 +98,14 @@ static void nak(const obsctl_proto_frame_t *f, uint8_t rc)
 
 /* A command parsed and checked, waiting for obsctl_cmd_apply(). */
 static obsctl_proto_frame_t pending;
-/* RESET and SET_SCENARIO restart the loop or its noise (~300 cycles) in one slice and
-   ACK in the next: both in one would not fit a 5 kHz tick's slack. */
+/* RESET and SET_SCENARIO: posted, ACKed once served. */
 static uint8_t acked_next;
+
+static void post(uint8_t request)
+{
+  obsctl_app.request = request;
+  acked_next = 1;
+}
 
 
 uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
@@ -109,20 +136,13 @@ uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
   return 1;
 }
 
-uint8_t obsctl_cmd_apply_long(void)
-{
-  return !acked_next && (pending.type == OBSCTL_PROTO_MSG_RESET || pending.type == OBSCTL_PROTO_MSG_SET_SCENARIO);
-}
-
-uint16_t obsctl_cmd_apply_cycles(void)
-{
-  return obsctl_cmd_apply_long() ? OBSCTL_FW_CMD_APPLY_LONG_CYCLES : OBSCTL_FW_CMD_APPLY_CYCLES;
-}
-
 uint8_t obsctl_cmd_apply(void)
 {
   const obsctl_proto_frame_t f = pending;
   if (acked_next) {
+    if (obsctl_app.request != OBSCTL_APP_REQ_NONE) {
+      return 0;
+    }
     acked_next = 0;
     obsctl_link_ack(f.type, f.seq);
     return 1;
@@ -138,17 +158,17 @@ uint8_t obsctl_cmd_apply(void)
       obsctl_app.running = 0;
       break;
     case OBSCTL_PROTO_MSG_RESET:
-      obsctl_app_reset_loop();
-      acked_next = 1;
+      post(OBSCTL_APP_REQ_RESET);
       return 0;
     case OBSCTL_PROTO_MSG_SET_SCENARIO: {
       uint8_t s = 0;
       (void)obsctl_proto_decode_set_scenario(&f, &s);
-      if (obsctl_loop_set_scenario(&obsctl_app.loop, s) != 0) {
+      if (s >= OBSCTL_SCENARIO_COUNT) {
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
         return 1;
       }
-      acked_next = 1;
+      obsctl_app.request_scenario = s;
+      post(OBSCTL_APP_REQ_SCENARIO);
       return 0;
     }
     case OBSCTL_PROTO_MSG_SET_DECIMATION: {
@@ -179,6 +199,7 @@ void obsctl_cmd_frame(const uint8_t *frame, size_t len)
 {
   if (obsctl_cmd_parse(frame, len)) {
     while (!obsctl_cmd_apply()) {
+      obsctl_app_serve_request(); /* this firmware steps its loop from the main loop */
     }
   }
 }

@@ -14,26 +14,22 @@
 /* A decoded (unstuffed) frame, as the COBS decoder hands it over. */
 void obsctl_cmd_frame(const uint8_t *frame, size_t len);
 
-/* The same in slices, for a 5 kHz tick's slack: parse (CRC, type, length; a NAK and 0
-   for a bad frame) and, when it returned 1, apply (its effect and reply) until it returns
-   1 (RESET and SET_SCENARIO take two). The frame must stay untouched until then (its
-   payload is read in place). */
+/* The same in two calls: parse (CRC, type, length; a NAK and 0 for a bad frame) and,
+   when it returned 1, apply (its effect and reply) until it returns 1: RESET and
+   SET_SCENARIO post a request (obsctl_app.h) that the context stepping the loop serves
+   at its next tick, and are ACKed once it has. The frame must stay untouched until then
+   (its payload is read in place). */
 uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len);
 uint8_t obsctl_cmd_apply(void);
-/* The budget of the parsed command's next apply slice (obsctl_fw_config.h): the first of
-   RESET and SET_SCENARIO restarts the loop or its noise, the others set a flag or describe
-   a reply. */
-uint16_t obsctl_cmd_apply_cycles(void);
-uint8_t obsctl_cmd_apply_long(void);
 
 /* A frame the COBS decoder dropped (OBSCTL_COBS_DEC_OVERLONG or _MALFORMED): NAK,
    with type and seq 0, as nothing of it is left to echo. */
 void obsctl_cmd_dropped(uint8_t event);
 
-/* A SET_DECIMATION needs step % decimation, a 32-bit division too long for a 5 kHz
-   tick's slack: obsctl_cmd_frame() starts it, and while obsctl_cmd_busy() the caller
-   runs it with obsctl_cmd_run(), `bits` quotient bits at a time, before it hands over
-   another frame; the last call applies the decimation and sends the ACK.
+/* A SET_DECIMATION needs step % decimation, a 32-bit division: obsctl_cmd_frame()
+   starts it, and while obsctl_cmd_busy() the caller runs it with obsctl_cmd_run(),
+   `bits` quotient bits at a time (the HIL firmware's slack is short), before it hands
+   over another frame; the last call applies the decimation and sends the ACK.
    obsctl_cmd_finish() runs it to the end at once. */
 uint8_t obsctl_cmd_busy(void);
 void obsctl_cmd_run(uint8_t bits);

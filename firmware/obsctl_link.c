@@ -3,6 +3,7 @@
 
 #include <stddef.h>
 #include <string.h>
+#include <util/atomic.h>
 
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
@@ -13,10 +14,10 @@ typedef struct {
   uint8_t queued;
   uint8_t type;
   uint16_t seq;
-  /* A sample: the record of its step, copied (the next step overwrites the loop's),
-     then packed into its TX slot in parts, one signal converted to the wire's float
-     per slice (fx_float_bits). */
-  obsctl_loop_record_t rec;
+  /* A sample: the record of its step, held in the loop's spare record until the
+     signals are packed (then released), packed into its TX slot in parts, one signal
+     converted to the wire's float per call (fx_float_bits). */
+  obsctl_loop_record_t *rec;
   uint8_t converted;
   /* The signal `converted` is an output computed when read (obsctl_loop_field), and
      that was done in a slice of its own, into rec.y: the record leaves it unset. */
@@ -130,7 +131,7 @@ static uint32_t sample_bits(const obsctl_loop_record_t *r, uint8_t i)
 }
 
 /* Two samples, so that the one produced while the previous is still on its way (a
-   reply ahead of it, a RESET right after a sample) is not dropped; one reply. */
+   reply ahead of it) is not dropped; one reply. */
 static frame_t samples[2];
 static uint8_t sample_next;
 static frame_t reply_frame;
@@ -145,9 +146,27 @@ static uint8_t *slot;
 static obsctl_proto_writer_t writer;
 static obsctl_proto_stuffer_t stuffer;
 
+/* The seqs of samples the tick interrupt dropped are skipped first, so that the host
+   sees the gap. */
+static uint8_t seq_skipped_seen;
+
 static uint16_t next_seq(void)
 {
+  const uint8_t skipped = obsctl_app.seq_skipped;
+  obsctl_app.tx_seq = (uint16_t)(obsctl_app.tx_seq + (uint8_t)(skipped - seq_skipped_seen));
+  seq_skipped_seen = skipped;
   return obsctl_app.tx_seq++;
+}
+
+static void release(frame_t *f)
+{
+  if (f->type == OBSCTL_PROTO_MSG_SAMPLE && f->rec != NULL) {
+    f->rec = NULL;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+      obsctl_loop_release(&obsctl_app.loop);
+    }
+  }
 }
 
 static void enqueue(frame_t *f)
@@ -158,6 +177,7 @@ static void enqueue(frame_t *f)
 
 static void dequeue(void)
 {
+  release(queue[0]);
   queue[0]->queued = 0;
   queue[0] = queue[1];
   queue[1] = queue[2];
@@ -169,48 +189,19 @@ static void dequeue(void)
 void obsctl_link_drop(void)
 {
   (void)next_seq();
-  obsctl_app.drops++;
+  obsctl_app_count_drop();
 }
 
-/* The record of a step is only valid until the next step, so a sample's copy runs in
-   its tick's slack: ten bytes a turn, ~4.3 cycles a byte against the ~7 of avr-gcc's copy
-   loop. Written out, not with .rept: avr-gcc sizes an asm by its lines, and a .rept it
-   takes for one line puts its branches around it out of range. */
-#define COPY_BYTE "ld __tmp_reg__, Z+\n\tst X+, __tmp_reg__\n\t"
-static void copy_record(obsctl_loop_record_t *dst, const obsctl_loop_record_t *src)
-{
-#ifdef __AVR__
-  uint8_t blocks = (uint8_t)(sizeof(obsctl_loop_record_t) / 10u);
-  uint8_t rest = (uint8_t)(sizeof(obsctl_loop_record_t) % 10u);
-  const uint8_t *s = (const uint8_t *)src;
-  uint8_t *d = (uint8_t *)dst;
-  _Static_assert(sizeof(obsctl_loop_record_t) / 10u < 256u, "a record copy counts its blocks in a byte");
-  if (blocks != 0) {
-    __asm__ volatile("1:\n\t" COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE COPY_BYTE
-                     COPY_BYTE "dec %[n]\n\t"
-                     "brne 1b\n\t"
-                     : "+z"(s), "+x"(d), [n] "+r"(blocks)
-                     :
-                     : "memory");
-  }
-  while (rest-- != 0) {
-    *d++ = *s++;
-  }
-#else
-  *dst = *src;
-#endif
-}
-
-uint8_t obsctl_link_sample(const obsctl_loop_record_t *r, uint32_t cycles)
+uint8_t obsctl_link_sample(obsctl_loop_record_t *r)
 {
   frame_t *f = &samples[sample_next];
   if (f->queued) {
     return 0;
   }
-  copy_record(&f->rec, r);
-  f->cycles = cycles;
-  f->overruns = (uint16_t)obsctl_app.overruns;
-  f->drops = (uint16_t)obsctl_app.drops;
+  f->rec = r;
+  f->cycles = obsctl_app.sample_cycles;
+  f->overruns = obsctl_app.sample_overruns;
+  f->drops = obsctl_app.sample_drops;
   f->converted = 0;
   f->computed = 0;
   f->type = OBSCTL_PROTO_MSG_SAMPLE;
@@ -264,6 +255,8 @@ void obsctl_link_status_reply(uint16_t cmd_seq)
    (obsctl_link_stuff()). */
 static obsctl_proto_status_reply_t status;
 
+static void status_figures(obsctl_proto_status_reply_t *r);
+
 static uint8_t pack_begin(const frame_t *f, uint8_t *out)
 {
   obsctl_proto_writer_t *w = &writer;
@@ -281,24 +274,33 @@ static uint8_t pack_begin(const frame_t *f, uint8_t *out)
       return 0;
     default: { /* STATUS_REPLY */
       obsctl_proto_status_reply_t *r = &status;
+      uint8_t t;
+      do { /* the interrupt's figures, all of one tick */
+        t = obsctl_app_tick8();
+        status_figures(r);
+      } while (t != obsctl_app_tick8());
       r->cmd_seq = f->cmd_seq;
-      r->flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
-      r->scenario = obsctl_app.loop.noise.scenario;
-      r->decimation = obsctl_app.decimation;
-      r->step = obsctl_loop_state(&obsctl_app.loop)->step;
-      r->overruns = obsctl_app.overruns;
-      r->drops = obsctl_app.drops;
-      r->crc_errors = obsctl_app.crc_errors;
-      r->rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
-      r->min_cycles = obsctl_app.min_cycles;
-      r->max_cycles = obsctl_app.max_cycles;
-      r->max_cycles_rx = obsctl_app.max_cycles_rx;
       /* As of the last refresh: a few ticks behind max_cycles while the loop runs, none
          once it is stopped (main.c). */
       r->max_rate_hz = obsctl_app.max_rate_hz;
       return 0;
     }
   }
+}
+
+static void status_figures(obsctl_proto_status_reply_t *r)
+{
+  r->flags = (uint8_t)(obsctl_app.running ? OBSCTL_PROTO_STATUS_RUNNING : 0u);
+  r->scenario = obsctl_app.loop.noise.scenario;
+  r->decimation = obsctl_app.decimation;
+  r->step = obsctl_loop_state(&obsctl_app.loop)->step;
+  r->overruns = obsctl_app.overruns;
+  r->drops = obsctl_app.drops;
+  r->crc_errors = obsctl_app.crc_errors;
+  r->rx_errors = obsctl_app.rx.overlong + obsctl_app.rx.malformed;
+  r->min_cycles = obsctl_app.min_cycles;
+  r->max_cycles = obsctl_app.max_cycles;
+  r->max_cycles_rx = obsctl_app.max_cycles_rx;
 }
 
 static void pack_body(const frame_t *f)
@@ -320,46 +322,6 @@ static void pack_body(const frame_t *f)
 uint8_t obsctl_link_pending(void)
 {
   return queue_len != 0;
-}
-
-uint8_t obsctl_link_next(void)
-{
-  const frame_t *f;
-  if (queue_len == 0) {
-    return OBSCTL_LINK_NONE;
-  }
-  if (packed) {
-    return OBSCTL_LINK_STUFF;
-  }
-  f = queue[0];
-  if (!started) {
-    return f->type == OBSCTL_PROTO_MSG_SAMPLE ? OBSCTL_LINK_HEAD : OBSCTL_LINK_PACK;
-  }
-  if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
-    return OBSCTL_LINK_BODY;
-  }
-  if (f->converted >= OBSCTL_SAMPLE_SIGNALS) {
-    return OBSCTL_LINK_FINISH;
-  }
-  return computed_when_read(f->converted) && !f->computed ? OBSCTL_LINK_TELEMETRY : OBSCTL_LINK_CONVERT;
-}
-
-uint8_t obsctl_link_oldest_type(void)
-{
-  return queue_len == 0 ? 0u : queue[0]->type;
-}
-
-uint16_t obsctl_link_pack_cycles(void)
-{
-  const uint8_t type = obsctl_link_oldest_type();
-  if (started) { /* the body */
-    return type == OBSCTL_PROTO_MSG_STATUS_REPLY ? OBSCTL_FW_STATUS_BODY_CYCLES : OBSCTL_FW_PING_BODY_CYCLES;
-  }
-  switch (type) {
-    case OBSCTL_PROTO_MSG_STATUS_REPLY: return OBSCTL_FW_PACK_STATUS_CYCLES;
-    case OBSCTL_PROTO_MSG_PING_REPLY: return OBSCTL_FW_PACK_PING_CYCLES;
-    default: return OBSCTL_FW_PACK_ACK_CYCLES;
-  }
 }
 
 static uint8_t begin_stuffing(void)
@@ -386,14 +348,14 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
       if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
         return 0; /* a reply waits for the line to free a slot */
       }
-      obsctl_app.drops++; /* its seq is already used: the host sees the gap */
+      obsctl_app_count_drop(); /* its seq is already used: the host sees the gap */
       dequeue();
       return 1;
     }
     started = 1;
     if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
       obsctl_proto_writer_begin(&writer, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
-      obsctl_proto_writer_sample_head(&writer, f->rec.step);
+      obsctl_proto_writer_sample_head(&writer, f->rec->step);
       return 1;
     }
     return pack_begin(f, slot) ? begin_stuffing() : 1;
@@ -407,17 +369,18 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
 #if OBSCTL_LOOP_FIXED
       if (computed_when_read(f->converted) && !f->computed) {
         const uint8_t j = (uint8_t)(f->converted - 2u * OBSCTL_N - OBSCTL_M);
-        f->rec.y[j] = obsctl_loop_field(&f->rec, OBSCTL_SIGNAL_Y, j);
+        f->rec->y[j] = obsctl_loop_field(f->rec, OBSCTL_SIGNAL_Y, j);
         f->computed = 1;
         return 1;
       }
 #endif
-      obsctl_proto_writer_u32(&writer, sample_bits(&f->rec, f->converted));
+      obsctl_proto_writer_u32(&writer, sample_bits(f->rec, f->converted));
       f->converted++;
       f->computed = 0;
       return 1;
     }
     obsctl_proto_writer_sample_tail(&writer, f->cycles, f->overruns, f->drops);
+    release(f);
     return begin_stuffing();
   }
   /* In chunks, the UART fed between them, so that the line does not go idle. */

@@ -87,7 +87,7 @@ void obsctl_pwm_init(void)
   }
 }
 
-void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
+uint8_t obsctl_pwm_duty(uint8_t ch, const obsctl_loop_record_t *r)
 {
   const channel_t *c = &channels[ch];
 #if OBSCTL_LOOP_FIXED
@@ -98,11 +98,16 @@ void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
   const int16_t r16 = (int16_t)(raw >> 16);
   /* >> 16 is whole bytes; the rest (shift - 16 <= 8) a 16-bit shift. */
   const int16_t t = (int16_t)(((int32_t)r16 * c->k + c->c) >> 16) >> (uint8_t)(c->shift - 16u);
-  const uint8_t duty = t <= 0 ? 0u : t >= 255 ? 255u : (uint8_t)t;
+  return t <= 0 ? 0u : t >= 255 ? 255u : (uint8_t)t;
 #else
   /* Through the loop's accessor: the float step's field. */
-  const uint8_t duty = obsctl_duty(obsctl_loop_value(r, c->kind, c->index), c->lo, c->scale);
+  return obsctl_duty(obsctl_loop_value(r, c->kind, c->index), c->lo, c->scale);
 #endif
+}
+
+void obsctl_pwm_set(uint8_t ch, uint8_t duty)
+{
+  const channel_t *c = &channels[ch];
   *c->ocr = duty;
   if (duty == 0) {
     *c->tccra &= (uint8_t)~c->com;
@@ -114,6 +119,7 @@ void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r)
 #else
 
 void obsctl_pwm_init(void) {}
-void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r) { (void)ch; (void)r; }
+uint8_t obsctl_pwm_duty(uint8_t ch, const obsctl_loop_record_t *r) { (void)ch; (void)r; return 0; }
+void obsctl_pwm_set(uint8_t ch, uint8_t duty) { (void)ch; (void)duty; }
 
 #endif

@@ -15,7 +15,9 @@
 
 void obsctl_pwm_init(void);
 
-/* Recomputes the duty of channel ch (< OBSCTL_PWM_COUNT) from a loop record. */
-void obsctl_pwm_update(uint8_t ch, const obsctl_loop_record_t *r);
+/* The duty of channel ch (< OBSCTL_PWM_COUNT) for a loop record, and setting it: apart,
+   so that the main loop can redo the first when a step interrupted its read. */
+uint8_t obsctl_pwm_duty(uint8_t ch, const obsctl_loop_record_t *r);
+void obsctl_pwm_set(uint8_t ch, uint8_t duty);
 
 #endif

@@ -9,11 +9,6 @@
 
 volatile uint16_t obsctl_tick_ticks;
 
-ISR(TIMER1_COMPA_vect)
-{
-  obsctl_tick_ticks++;
-}
-
 void obsctl_tick_init(void)
 {
   TCCR1A = 0;

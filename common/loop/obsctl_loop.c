@@ -5,6 +5,10 @@
 
 void obsctl_loop_init(obsctl_loop_t *loop)
 {
+  loop->cur = 0;
+  loop->next = (uint16_t)sizeof(obsctl_loop_record_t);
+  loop->spare = (uint16_t)(2u * sizeof(obsctl_loop_record_t));
+  loop->held = loop->spare;
   obsctl_noise_start(&loop->noise, OBSCTL_SCENARIO);
   obsctl_loop_reset(loop);
 }
@@ -19,9 +23,8 @@ void obsctl_loop_reset(obsctl_loop_t *loop)
   static const obsctl_loop_value_t x0[OBSCTL_N] = OBSCTL_X0_INIT;
   static const obsctl_loop_value_t xhat0[OBSCTL_N] = OBSCTL_XHAT0_INIT;
 #endif
-  obsctl_loop_record_t *r = &loop->rec[0];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
   uint8_t i;
-  loop->cur = 0;
   r->step = 0;
   for (i = 0; i < OBSCTL_N; i++) {
     r->x[i] = x0[i];
@@ -41,7 +44,7 @@ uint8_t obsctl_loop_set_scenario(obsctl_loop_t *loop, uint8_t s)
 
 const obsctl_loop_record_t *obsctl_loop_state(const obsctl_loop_t *loop)
 {
-  return &loop->rec[loop->cur];
+  return (const obsctl_loop_record_t *)((const uint8_t *)loop->rec + loop->cur);
 }
 
 obsctl_loop_value_t obsctl_loop_field(const obsctl_loop_record_t *r, uint8_t kind, uint8_t index)
@@ -91,8 +94,8 @@ obsctl_real obsctl_loop_value(const obsctl_loop_record_t *r, uint8_t kind, uint8
 #if !OBSCTL_LOOP_FIXED
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
-  obsctl_loop_record_t *r = &loop->rec[loop->cur];
-  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
+  obsctl_loop_record_t *next = obsctl_loop_after(loop);
   obsctl_real bu[OBSCTL_N];
   obsctl_real nf;
 
@@ -104,7 +107,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);
-  loop->cur ^= 1u;
+  obsctl_loop_advance(loop);
   return r;
 }
 #endif

@@ -60,17 +60,64 @@ typedef struct {
 } obsctl_loop_record_t;
 
 typedef struct {
-  /* Two records, swapped each step: the one just finished stays readable (for the
-     sample frame) while the next step writes the other, with no copy. */
-  obsctl_loop_record_t rec[2];
-  uint8_t cur;
+  /* Three records, by index: a step reads rec[cur] (and stores its u and y there) and
+     writes the next state into rec[next], then the two swap, so the record a step
+     returned stays readable until the following step. The third, spare, lets a reader
+     keep one for longer (obsctl_loop_hold): the firmware packs a SAMPLE from it over
+     several ticks while the loop runs on, with no copy. */
+  obsctl_loop_record_t rec[3];
+  /* Byte offsets into rec, not indices: an index costs the step a multiply per record
+     pointer (measured 60 cycles more than a select in the fixed step; an add is ~4). */
+  uint16_t cur;
+  uint16_t next;
+  uint16_t spare; /* OBSCTL_LOOP_HELD while a record is held */
+  uint16_t held;
   obsctl_noise_t noise;
 } obsctl_loop_t;
+
+#define OBSCTL_LOOP_HELD 0xFFFFu
+#define OBSCTL_LOOP_REC_AT(loop, offset) ((obsctl_loop_record_t *)((uint8_t *)(loop)->rec + (offset)))
+
+/* The record the next step starts from, and the one it writes the state after into. */
+static inline obsctl_loop_record_t *obsctl_loop_now(obsctl_loop_t *loop)
+{
+  return OBSCTL_LOOP_REC_AT(loop, loop->cur);
+}
+static inline obsctl_loop_record_t *obsctl_loop_after(obsctl_loop_t *loop)
+{
+  return OBSCTL_LOOP_REC_AT(loop, loop->next);
+}
+/* The step's end: the state written becomes the one the next step starts from. */
+static inline void obsctl_loop_advance(obsctl_loop_t *loop)
+{
+  const uint16_t c = loop->cur;
+  loop->cur = loop->next;
+  loop->next = c;
+}
+
+/* Keeps the record the last step returned (call it before the next step) from being
+   written until obsctl_loop_release(); NULL when one is held already. */
+static inline obsctl_loop_record_t *obsctl_loop_hold(obsctl_loop_t *loop)
+{
+  if (loop->spare == OBSCTL_LOOP_HELD) {
+    return 0;
+  }
+  loop->held = loop->next;
+  loop->next = loop->spare;
+  loop->spare = OBSCTL_LOOP_HELD;
+  return OBSCTL_LOOP_REC_AT(loop, loop->held);
+}
+/* From a context the step may interrupt (the firmware's main loop, with the step in the
+   tick interrupt), with that interrupt off around it: spare is two bytes. */
+static inline void obsctl_loop_release(obsctl_loop_t *loop)
+{
+  loop->spare = loop->held;
+}
 
 /* Scenario OBSCTL_SCENARIO, then reset. */
 void obsctl_loop_init(obsctl_loop_t *loop);
 
-/* Back to x0, xhat0, step 0, noise phase 0; the scenario stays. */
+/* Back to x0, xhat0, step 0, noise phase 0; the scenario stays, and so does a held record. */
 void obsctl_loop_reset(obsctl_loop_t *loop);
 
 /* 0 and restarts the noise at phase 0 (the state carries on), or 1 when s is not a

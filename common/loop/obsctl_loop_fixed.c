@@ -9,11 +9,8 @@ static const int16_t noise_amplitude_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOIS
 
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
-  /* A select, not an index: the records are 50 bytes, and the multiply by that costs
-     more than a branch, every time avr-gcc has to recompute the pointers. */
-  const uint8_t cur = loop->cur;
-  obsctl_loop_record_t *r = cur ? &loop->rec[1] : &loop->rec[0];
-  obsctl_loop_record_t *next = cur ? &loop->rec[0] : &loop->rec[1];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
+  obsctl_loop_record_t *next = obsctl_loop_after(loop);
   obsctl_fx_t ghat[OBSCTL_P];
   obsctl_fx_t e[OBSCTL_P];
   /* A local copy: the plant's stores to next->x cannot alias it, so the B u products the
@@ -53,7 +50,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);
-  loop->cur = (uint8_t)(cur ^ 1u);
+  obsctl_loop_advance(loop);
   return r;
 }
 

@@ -1,14 +1,16 @@
 /*
   fw_bench.c - measures the firmware under simavr: per noise scenario, RESET,
   SET_SCENARIO, START, SECONDS simulated seconds of streaming, STOP, STATUS; prints
-  min/median/max cycles per step (from the SAMPLE frames and STATUS), the worst
-  tick-to-end-of-job time (obsctl_fw_busy_max, read from RAM), overruns, drops, seq
-  gaps and the UART load. Host-only; the numbers go in docs/benchmarks.md.
+  min/median/max cycles per step from tick to step end (from the SAMPLE frames and
+  STATUS), overruns, drops, seq gaps and the UART load; and, measured by simavr rather
+  than the firmware, the worst time from Timer1's compare match to the RETI of its
+  interrupt over the streaming run (the step plus every interrupt load of its tick, all
+  in: "all-in"), apart for the ticks in which the USART RX interrupt ran (a command
+  arriving).
+  Host-only; the numbers go in docs/benchmarks.md.
 
-  usage: fw_bench ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION] [JOB_MAX_ADDR]
-  (BUSY_MAX_ADDR: `avr-nm ELF | grep obsctl_fw_busy_max`; `make -f Makefile.avr bench`
-  does all this; JOB_MAX_ADDR, of obsctl_fw_job_max in a PROFILE=1 build, adds each job's
-  worst cycles.) FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
+  usage: fw_bench ELF [SECONDS] [DECIMATION]   (`make -f Makefile.avr bench`)
+  FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
 */
@@ -20,6 +22,7 @@
 #include <avr_uart.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
+#include <sim_interrupts.h>
 
 #include "protocol/obsctl_protocol.h"
 
@@ -110,6 +113,48 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
   }
 }
 
+/* The tick interrupt as simavr sees it: its vector's PENDING goes up at the compare
+   match and RUNNING down at its RETI (nested interrupts have vectors of their own). */
+#define TICK_VECTOR 11 /* TIMER1_COMPA on the ATmega328P */
+#define RX_VECTOR 18   /* USART_RX */
+static avr_cycle_count_t tick_matched;
+static int tick_rx;
+static int timing_on;
+static uint32_t tick_all_in_max, tick_all_in_max_rx, ticks_timed;
+
+static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+  (void)irq;
+  (void)param;
+  if (value) {
+    tick_matched = avr->cycle;
+    tick_rx = 0;
+  }
+}
+
+static void on_tick_running(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+  (void)irq;
+  (void)param;
+  if (!value && timing_on && tick_matched != 0) {
+    const uint32_t d = (uint32_t)(avr->cycle - tick_matched);
+    uint32_t *worst = tick_rx ? &tick_all_in_max_rx : &tick_all_in_max;
+    if (d > *worst) {
+      *worst = d;
+    }
+    ticks_timed++;
+  }
+}
+
+static void on_rx_running(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+  (void)irq;
+  (void)param;
+  if (value) {
+    tick_rx = 1;
+  }
+}
+
 static void run_cycles(uint64_t n)
 {
   const avr_cycle_count_t end = avr->cycle + n;
@@ -143,30 +188,22 @@ static int cmp_u32(const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
-static uint32_t read_u32(uint32_t addr)
-{
-  const uint8_t *d = avr->data + addr;
-  return (uint32_t)d[0] | (uint32_t)d[1] << 8 | (uint32_t)d[2] << 16 | (uint32_t)d[3] << 24;
-}
-
 int main(int argc, char **argv)
 {
   static const char *names[] = {"clean", "sine140", "sine240", "sweep"};
   elf_firmware_t fw;
   uint32_t flags = 0;
-  uint32_t busy_addr;
-  uint32_t job_addr;
   double seconds;
+  avr_irq_t *tick_irq;
+  avr_irq_t *rx_irq;
   uint16_t decimation;
   uint8_t s;
-  if (argc < 3) {
-    fprintf(stderr, "usage: %s ELF BUSY_MAX_ADDR [SECONDS] [DECIMATION] [JOB_MAX_ADDR]\n", argv[0]);
+  if (argc < 2) {
+    fprintf(stderr, "usage: %s ELF [SECONDS] [DECIMATION]\n", argv[0]);
     return 2;
   }
-  busy_addr = (uint32_t)strtoul(argv[2], NULL, 16) & 0xFFFFu;
-  seconds = argc > 3 ? atof(argv[3]) : 10.0;
-  decimation = (uint16_t)(argc > 4 ? atoi(argv[4]) : 0);
-  job_addr = argc > 5 ? (uint32_t)strtoul(argv[5], NULL, 16) & 0xFFFFu : 0;
+  seconds = argc > 2 ? atof(argv[2]) : 10.0;
+  decimation = (uint16_t)(argc > 3 ? atoi(argv[3]) : 0);
   memset(&fw, 0, sizeof fw);
   if (elf_read_firmware(argv[1], &fw) != 0 || fw.mmcu[0] == 0) {
     fprintf(stderr, "cannot read %s (or it has no .mmcu section)\n", argv[1]);
@@ -180,6 +217,15 @@ int main(int argc, char **argv)
   avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
   avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), on_uart_byte, NULL);
   uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+  tick_irq = avr_get_interrupt_irq(avr, TICK_VECTOR);
+  rx_irq = avr_get_interrupt_irq(avr, RX_VECTOR);
+  if (tick_irq == NULL || rx_irq == NULL) {
+    fprintf(stderr, "no Timer1 compare or USART RX vector in simavr's %s\n", fw.mmcu);
+    return 1;
+  }
+  avr_irq_register_notify(tick_irq + AVR_INT_IRQ_PENDING, on_tick_pending, NULL);
+  avr_irq_register_notify(tick_irq + AVR_INT_IRQ_RUNNING, on_tick_running, NULL);
+  avr_irq_register_notify(rx_irq + AVR_INT_IRQ_RUNNING, on_rx_running, NULL);
   obsctl_cobs_decoder_init(&dec, frame_buf, sizeof frame_buf);
   if (getenv("FW_BENCH_DUMP") != NULL) {
     dump = fopen(getenv("FW_BENCH_DUMP"), "w");
@@ -196,7 +242,7 @@ int main(int argc, char **argv)
     const uint8_t d[2] = {(uint8_t)decimation, (uint8_t)(decimation >> 8)};
     send_cmd(OBSCTL_PROTO_MSG_SET_DECIMATION, d, 2);
   }
-  printf("scenario  samples  min    median max    busy_max  overruns drops gaps bad  bytes/s  line%%  step\n");
+  printf("scenario  samples  min    median max    all-in    overruns drops gaps bad  bytes/s  line%%  step\n");
   for (s = 0; s < 4; s++) {
     avr_cycle_count_t t0;
     uint32_t bytes0;
@@ -210,7 +256,10 @@ int main(int argc, char **argv)
     bytes0 = bytes_out;
     t0 = avr->cycle;
     send_cmd(OBSCTL_PROTO_MSG_START, NULL, 0);
+    tick_all_in_max = tick_all_in_max_rx = ticks_timed = 0;
+    timing_on = 1;
     run_cycles((uint64_t)(seconds * fw.frequency));
+    timing_on = 0;
     rate = (bytes_out - bytes0) / ((double)(avr->cycle - t0) / fw.frequency);
     line = 100.0 * rate * 11.0 / 1e6; /* simavr: 11 bits a byte at 1 Mbaud */
     send_cmd(OBSCTL_PROTO_MSG_STOP, NULL, 0);
@@ -219,25 +268,16 @@ int main(int argc, char **argv)
     qsort(cycles, n_samples, sizeof cycles[0], cmp_u32);
     printf("%-9s %-8zu %-6u %-6u %-6u %-9u %-8u %-5u %-4u %-4u %-8.0f %-6.1f %u\n", names[s], n_samples,
            n_samples ? cycles[0] : 0, n_samples ? cycles[n_samples / 2] : 0, n_samples ? cycles[n_samples - 1] : 0,
-           read_u32(busy_addr), got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
+           tick_all_in_max, got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
            seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
     if (got_status) {
       printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
              status.min_cycles, status.max_cycles, status.max_cycles_rx, status.max_rate_hz, status.crc_errors,
              status.rx_errors, last_step, last_overruns, last_drops);
     }
-    if (job_addr != 0) {
-      static const char *jobs[] = {"sample copy", "command parse", "pwm", "stuff+poll", "division slice",
-                                   "ack pack+poll", "signal+poll", "sample tail+poll", "command apply", "sample head+poll",
-                                   "status begin+poll", "ping begin+poll", "reset/scenario apply",
-                                   "status body+poll", "ping body+poll", "telemetry y"};
-      unsigned j;
-      printf("          worst job cycles since power-up:");
-      for (j = 0; j < sizeof jobs / sizeof jobs[0]; j++) {
-        printf("%s %s %u", j ? "," : "", jobs[j], read_u32(job_addr + 4 * j));
-      }
-      printf("\n");
-    }
+    printf("          all-in (simavr, compare match to RETI) over the %u ticks streamed: worst %u cycles, %u in "
+           "a tick that received bytes\n",
+           ticks_timed, tick_all_in_max, tick_all_in_max_rx);
   }
   return 0;
 }

@@ -60,7 +60,7 @@ static uint32_t prev_cycles;
 
 static obsctl_loop_record_t *current(void)
 {
-  return &obsctl_app.loop.rec[obsctl_app.loop.cur];
+  return obsctl_loop_now(&obsctl_app.loop);
 }
 
 static void take_y(const obsctl_proto_frame_t *f)
@@ -157,7 +157,7 @@ static void send_u(const obsctl_loop_record_t *r, uint8_t fresh)
 static void step(uint16_t now)
 {
   obsctl_loop_record_t *r = current();
-  obsctl_loop_record_t *next = &obsctl_app.loop.rec[obsctl_app.loop.cur ^ 1u];
+  obsctl_loop_record_t *next = obsctl_loop_after(&obsctl_app.loop);
   obsctl_real bu[OBSCTL_N];
   const uint8_t fresh = (uint8_t)(y_step == r->step && y_in_time);
   uint32_t cycles;
@@ -173,7 +173,7 @@ static void step(uint16_t now)
     next->y[i] = r->y[i]; /* held until the next y arrives */
   }
   next->step = r->step + 1u;
-  obsctl_app.loop.cur ^= 1u;
+  obsctl_loop_advance(&obsctl_app.loop);
   prev_tick = now;
   cycles = obsctl_tick_cycles_since(now);
   prev_cycles = cycles;

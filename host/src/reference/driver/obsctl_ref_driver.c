@@ -134,8 +134,8 @@ OBSCTL_REF_EXPORT void obsctl_ref_hil_measure(const void *state, const double *u
 OBSCTL_REF_EXPORT void obsctl_ref_hil_plant_step(void *state, const double *u)
 {
   obsctl_loop_t *loop = (obsctl_loop_t *)state;
-  obsctl_loop_record_t *r = &loop->rec[loop->cur];
-  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
+  obsctl_loop_record_t *next = obsctl_loop_after(loop);
   obsctl_real y[OBSCTL_P];
   obsctl_real bu[OBSCTL_N];
   obsctl_real nf;
@@ -148,14 +148,14 @@ OBSCTL_REF_EXPORT void obsctl_ref_hil_plant_step(void *state, const double *u)
   obsctl_integrate_plant(r->x, r->u, bu, nf, next->x);
   next->step = r->step + 1u;
   obsctl_noise_advance(&loop->noise);
-  loop->cur ^= 1u;
+  obsctl_loop_advance(loop);
 }
 
 /* Controller: u_k = -K xhat_k, and xhat_k. */
 OBSCTL_REF_EXPORT void obsctl_ref_hil_control(void *state, double *u, double *xhat)
 {
   obsctl_loop_t *loop = (obsctl_loop_t *)state;
-  obsctl_loop_record_t *r = &loop->rec[loop->cur];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
   unsigned i;
   obsctl_hot_control(r->xhat, r->u);
   for (i = 0; i < OBSCTL_M; i++) {
@@ -170,8 +170,8 @@ OBSCTL_REF_EXPORT void obsctl_ref_hil_control(void *state, double *u, double *xh
 OBSCTL_REF_EXPORT void obsctl_ref_hil_observe(void *state, const double *y)
 {
   obsctl_loop_t *loop = (obsctl_loop_t *)state;
-  obsctl_loop_record_t *r = &loop->rec[loop->cur];
-  obsctl_loop_record_t *next = &loop->rec[loop->cur ^ 1u];
+  obsctl_loop_record_t *r = obsctl_loop_now(loop);
+  obsctl_loop_record_t *next = obsctl_loop_after(loop);
   obsctl_real bu[OBSCTL_N];
   unsigned i;
   for (i = 0; i < OBSCTL_P; i++) {
@@ -180,5 +180,5 @@ OBSCTL_REF_EXPORT void obsctl_ref_hil_observe(void *state, const double *y)
   obsctl_hot_dt_bu(r->u, bu);
   obsctl_loop_observe(r->xhat, r->u, bu, r->y, next->xhat);
   next->step = r->step + 1u;
-  loop->cur ^= 1u;
+  obsctl_loop_advance(loop);
 }
