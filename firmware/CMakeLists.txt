@@ -53,7 +53,7 @@ obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FI
 # OBSCTL_FIRMWARE_FAST_RATE and OBSCTL_FIRMWARE_FAST_DECIMATION, in its own folder; its
 # build passes Makefile.avr's step-budget rule like any other.
 set(OBSCTL_FIRMWARE_FAST_RATE 5000 CACHE STRING "Loop rate (Hz) of the fast firmware the tests build")
-set(OBSCTL_FIRMWARE_FAST_DECIMATION 20 CACHE STRING "SAMPLE decimation of the fast firmware")
+set(OBSCTL_FIRMWARE_FAST_DECIMATION 25 CACHE STRING "SAMPLE decimation of the fast firmware")
 set(OBSCTL_FIRMWARE_FAST_DIR ${PROJECT_BINARY_DIR}/firmware-fast)
 set(OBSCTL_FIRMWARE_FAST_SPEC ${OBSCTL_FIRMWARE_FAST_DIR}/spec.toml CACHE INTERNAL "Spec of the fast firmware")
 set(OBSCTL_FIRMWARE_FAST_ELF ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.elf CACHE INTERNAL "The fast firmware ELF")

@@ -97,18 +97,16 @@ static uint32_t fx_float_bits(int32_t raw, uint8_t frac)
 }
 #endif
 
+#if OBSCTL_LOOP_FIXED
 /* Whether signal i is an output the step does not compute (obsctl_loop_field computes
-   it from the record when read, a sine: too long to share a slice with its conversion). */
+   it from the record when read, a sine: a call of its own, so that the UART is fed
+   between it and its conversion). */
 static uint8_t computed_when_read(uint8_t i)
 {
-#if OBSCTL_LOOP_FIXED
   static const uint8_t in_loop[OBSCTL_P] = OBSCTL_FX_Y_IN_LOOP;
   return i >= 2u * OBSCTL_N + OBSCTL_M && !in_loop[i - 2u * OBSCTL_N - OBSCTL_M];
-#else
-  (void)i;
-  return 0;
-#endif
 }
+#endif
 
 /* Signal i of a sample, as the bits of the wire's float32. */
 static uint32_t sample_bits(const obsctl_loop_record_t *r, uint8_t i)

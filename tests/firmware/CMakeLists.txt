@@ -78,14 +78,9 @@ if(TARGET obsctl_sim_fixtures)
     TIMEOUT 300)
 endif()
 
-# The same suite on the 5 kHz firmware (obsctl_firmware_fast, issue 7): the tests that hold
-# there so far. STATUS, SET_DECIMATION, START and STOP are answered while the loop runs, with
-# no overrun; RESET, SET_SCENARIO and PING only once it is stopped, and the SAMPLE stream still
-# drops frames, so the tests that need those (EveryCommandIsAnsweredWhileTheLoopRuns, the
-# streaming ones, STATUS's drops == 0) are left out until they hold (docs/benchmarks.md).
+# The same suite on the 5 kHz firmware (obsctl_firmware_fast, issue 7).
 if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
-  add_test(NAME firmware_test_at_5khz COMMAND firmware_test
-    --gtest_filter=FirmwareTest.PingReplyCarriesTheSpecHashAndDimensions:FirmwareTest.BadDecimationIsRefusedAndChangesNothing:FirmwareTest.SetScenarioAcceptsTheFourScenariosOnly:FirmwareTest.CommandsAreAnsweredWhileTheLoopRuns:FirmwareTest.UnknownAndMalformedCommandsAreNakedAndChangeNothing)
+  add_test(NAME firmware_test_at_5khz COMMAND firmware_test)
   get_filename_component(fast_dir ${OBSCTL_FIRMWARE_FAST_ELF} DIRECTORY)
   set_tests_properties(firmware_test_at_5khz PROPERTIES
     ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF};OBSCTL_GAINS_HEADER=${fast_dir}/gen/obsctl_gains.h"
@@ -101,6 +96,14 @@ obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")
+# Issue 7's measurement: the same tests on the 5 kHz firmware, 10 s of every scenario with
+# the SAMPLE stream on (decimation OBSCTL_FIRMWARE_FAST_DECIMATION).
+if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
+  add_test(NAME firmware_reference_test_at_5khz COMMAND firmware_reference_test)
+  set_tests_properties(firmware_reference_test_at_5khz PROPERTIES
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF};OBSCTL_FIRMWARE_SPEC=${OBSCTL_FIRMWARE_FAST_SPEC}"
+    TIMEOUT 900)
+endif()
 
 # A rate the chip cannot sustain is refused by Makefile.avr with the measured budget.
 add_test(NAME firmware_rate_refused_at_build_time
@@ -111,6 +114,7 @@ set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
 function(obsctl_firmware_test_depend)
   if(TARGET obsctl_firmware_fast)
     add_dependencies(firmware_test obsctl_firmware_fast)
+    add_dependencies(firmware_reference_test obsctl_firmware_fast)
   endif()
   if(TARGET obsctl_firmware)
     add_dependencies(firmware_test obsctl_firmware)

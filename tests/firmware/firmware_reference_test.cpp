@@ -10,21 +10,30 @@
 //    exactly from the pin edges against the voltage predicted from the double reference,
 //    within 1% of full scale once 5 tau have passed;
 //  - no overrun, no dropped sample, no corrupt frame, no sequence gap;
-//  - the worst step of all 10 s, interrupts included (the firmware's own Timer1 count in
-//    STATUS), within 80 % of the tick at the spec's rate (issue 7: 2,560 of 3,200 cycles
-//    at 5 kHz), and the highest rate the firmware reports at least the one it runs at.
+//  - the worst tick of all 10 s, step plus every interrupt load, within 80 % of the tick at
+//    the spec's rate (issue 7: 2,560 of 3,200 cycles at 5 kHz): as simavr counts it, from
+//    Timer1's compare match to the RETI of the tick interrupt, and as the firmware counts
+//    it (its STATUS, tick to step end); and the highest rate the firmware reports at least
+//    the one it runs at.
+// The firmware and its spec are the build's (compile-time paths); OBSCTL_FIRMWARE_ELF and
+// OBSCTL_FIRMWARE_SPEC in the environment run the same tests on another build (CTest
+// firmware_reference_test_at_5khz).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
+#include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/spec.hpp"
 
@@ -34,6 +43,18 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kSeconds = 10.0;
+// ATmega328P vector numbers (the datasheet's, as simavr numbers them).
+constexpr std::uint8_t kTimer1CompAVector = 11;
+constexpr std::uint8_t kUsartRxVector = 18;
+
+std::string firmwareElf() {
+  const char* e = std::getenv("OBSCTL_FIRMWARE_ELF");
+  return e != nullptr && *e != 0 ? e : OBSCTL_FIRMWARE_ELF;
+}
+std::string firmwareSpec() {
+  const char* e = std::getenv("OBSCTL_FIRMWARE_SPEC");
+  return e != nullptr && *e != 0 ? e : OBSCTL_FIRMWARE_SPEC;
+}
 constexpr double kRcTau = 3.9e3 * 33e-6;  // 0.1287 s
 constexpr double kVcc = 5.0;
 
@@ -50,6 +71,7 @@ struct FwRun {
   std::uint64_t startCycle = 0;  // cycle of step 0's tick (estimated from the frames)
   std::uint64_t cyclesPerStep = 0;
   std::map<std::string, std::vector<double>> rc;  // pin -> RC voltage at each sample's tick
+  sim::InterruptTiming tick;                      // the tick interrupt over the streaming run
   obsctl_proto_status_reply_t status{};           // after STOP
   bool haveStatus = false;
 };
@@ -85,8 +107,8 @@ std::vector<double> rcVoltage(const sim::PinTrace& trace, const std::vector<std:
 class FirmwareReferenceTest : public testing::TestWithParam<int> {
  protected:
   static void SetUpTestSuite() {
-    if (!fs::exists(OBSCTL_FIRMWARE_ELF) || !fs::exists(gainsPath())) return;
-    spec_ = std::make_unique<Spec>(loadSpec(OBSCTL_FIRMWARE_SPEC));
+    if (!fs::exists(firmwareElf()) || !fs::exists(gainsPath())) return;
+    spec_ = std::make_unique<Spec>(loadSpec(firmwareSpec()));
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
     refFloat_ = std::make_unique<reference::DiscreteReference>(
@@ -99,10 +121,10 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     runs_.clear();
   }
   static bool fixedStep() { return spec_->firmware.arithmetic == "fixed"; }
-  static std::string gainsPath() { return (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "gains.json").string(); }
+  static std::string gainsPath() { return (fs::path(firmwareElf()).parent_path() / "gen" / "gains.json").string(); }
 
   void SetUp() override {
-    ASSERT_TRUE(fs::exists(OBSCTL_FIRMWARE_ELF)) << OBSCTL_FIRMWARE_ELF << " is not built (target obsctl_firmware)";
+    ASSERT_TRUE(fs::exists(firmwareElf())) << firmwareElf() << " is not built (target obsctl_firmware)";
     ASSERT_TRUE(spec_) << gainsPath() << " is missing: the firmware build writes it";
   }
 
@@ -114,7 +136,9 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     auto it = runs_.find(scenario);
     if (it != runs_.end()) return it->second;
     FwRun run;
-    sim::Simulator sim(OBSCTL_FIRMWARE_ELF);
+    sim::Simulator sim(firmwareElf());
+    if (sim.mcu() != "atmega328p") throw std::runtime_error("the tick's vector numbers are the ATmega328P's, not " + sim.mcu());
+    sim::InterruptTimer tick(sim, kTimer1CompAVector, kUsartRxVector);
     for (const auto& pwm : spec_->firmware.pwm) sim.tracePin(pwm.pin);
     sim.runSeconds(0.02);  // boot
     const auto command = [&](std::uint8_t type, const std::vector<std::uint8_t>& payload) {
@@ -131,6 +155,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     command(OBSCTL_PROTO_MSG_RESET, {});
     const std::size_t mark = sim.frames().size();
     command(OBSCTL_PROTO_MSG_START, {});
+    tick.reset();  // the streaming run from here to STOP: no command comes in meanwhile
     const std::uint32_t last = (steps() - 1) / decimation() * decimation();
     obsctl_proto_dims_t dims{static_cast<std::uint8_t>(spec_->n()), static_cast<std::uint8_t>(spec_->m()),
                              static_cast<std::uint8_t>(spec_->p())};
@@ -159,6 +184,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
       }
       return done;
     }, sim.cyclesFor(kSeconds + 1.0));
+    run.tick = tick.timing();
     {
       const auto reply = [&](std::uint8_t type, std::uint8_t replyType) {
         const std::size_t from = sim.frames().size();
@@ -232,7 +258,7 @@ TEST_P(FirmwareReferenceTest, StreamIsCompleteWithNoOverrunOrCorruptFrame) {
   EXPECT_EQ(run.stats.seqGaps, 0u);
 }
 
-TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick) {
+TEST_P(FirmwareReferenceTest, WorstTickWithInterruptsIsWithin80PercentOfTheTick) {
   const FwRun& run = firmwareRun(GetParam());
   ASSERT_TRUE(run.haveStatus) << "no STATUS_REPLY after the run";
   const std::uint64_t budget = run.cyclesPerStep * 8 / 10;
@@ -240,12 +266,19 @@ TEST_P(FirmwareReferenceTest, WorstStepWithInterruptsIsWithin80PercentOfTheTick)
   EXPECT_GT(run.status.step, run.samples.back().step) << "the whole run is in the figures";
   EXPECT_EQ(run.status.overruns, 0u);
   EXPECT_EQ(run.status.drops, 0u);
-  EXPECT_LE(run.status.max_cycles, budget) << "worst step + interrupts over 80 % of the " << run.cyclesPerStep
+  EXPECT_LE(run.status.max_cycles, budget) << "worst step (firmware's count) over 80 % of the " << run.cyclesPerStep
                                            << "-cycle tick";
   EXPECT_GE(run.status.max_rate_hz, static_cast<std::uint32_t>(spec_->firmware.rateHz));
-  std::printf("[ fw  ] %s: worst step + interrupts %u of %llu cycles (%.1f %% of the tick), highest rate %u Hz\n",
-              kScenarioNames[GetParam()], run.status.max_cycles, static_cast<unsigned long long>(run.cyclesPerStep),
-              100.0 * run.status.max_cycles / static_cast<double>(run.cyclesPerStep), run.status.max_rate_hz);
+  // Every tick up to the last sample's timed, none with a command's RX in it (none was sent).
+  EXPECT_GE(run.tick.count, std::uint64_t{run.samples.back().step});
+  EXPECT_EQ(run.tick.nestedCount, 0u);
+  EXPECT_LE(run.tick.worst, budget) << "worst tick interrupt (compare match to RETI) over 80 % of the "
+                                    << run.cyclesPerStep << "-cycle tick";
+  std::printf("[ fw  ] %s: worst tick, compare match to RETI (simavr) %u of %llu cycles (%.1f %% of the tick) over "
+              "%llu ticks; tick to step end (firmware) %u; highest rate %u Hz\n",
+              kScenarioNames[GetParam()], run.tick.worst, static_cast<unsigned long long>(run.cyclesPerStep),
+              100.0 * run.tick.worst / static_cast<double>(run.cyclesPerStep),
+              static_cast<unsigned long long>(run.tick.count), run.status.max_cycles, run.status.max_rate_hz);
 }
 
 TEST_P(FirmwareReferenceTest, HostBuildOfTheSameStepIsBitIdentical) {

@@ -338,9 +338,13 @@ TEST_F(FirmwareTest, StatusReportsTheHighestSustainableRate) {
 
 TEST_F(FirmwareTest, SetDecimationChangesTheFrameRate) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
-  // Not below 5: how dense a stream the firmware can carry is its own business (drops are
-  // counted); this is about the rate following the setting.
-  for (std::uint16_t d : {std::uint16_t{5}, std::uint16_t{20}, std::uint16_t{50}, static_cast<std::uint16_t>(decimation_)}) {
+  // Samples every 5, 20 and 50 ms (decimation 5, 20, 50 at 1 kHz, 25, 100, 250 at 5 kHz),
+  // no denser: how dense a stream the firmware can carry is its own business (drops are
+  // counted; at 5 kHz a SAMPLE every 5 steps is past what the main loop can pack,
+  // docs/benchmarks.md); this is about the rate following the setting.
+  const long perMs = std::max(1L, rate_ / 1000);
+  for (std::uint16_t d : {static_cast<std::uint16_t>(5 * perMs), static_cast<std::uint16_t>(20 * perMs),
+                          static_cast<std::uint16_t>(50 * perMs), static_cast<std::uint16_t>(decimation_)}) {
     expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(d)), OBSCTL_PROTO_MSG_SET_DECIMATION);
     EXPECT_EQ(status().decimation, d);
     sim_->runSeconds(0.01);
