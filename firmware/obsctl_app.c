@@ -53,13 +53,13 @@ void obsctl_app_rate_job(uint8_t bits)
       obsctl_app.rate_of_cycles = 0;
       return;
     }
-    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, c);
+    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, (uint32_t)c + OBSCTL_FW_TICK_EXIT_CYCLES);
     obsctl_app.rate_dividing = 1;
     return;
   }
   if (obsctl_div_run(d, bits)) {
     obsctl_app.max_rate_hz = d->num;
-    obsctl_app.rate_of_cycles = d->den;
+    obsctl_app.rate_of_cycles = d->den - OBSCTL_FW_TICK_EXIT_CYCLES;
     obsctl_app.rate_dividing = 0;
   }
 }

@@ -58,7 +58,8 @@ typedef struct {
   obsctl_fw_cycles_t min_cycles;
   obsctl_fw_cycles_t max_cycles;
   obsctl_fw_cycles_t max_cycles_rx;
-  /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / max_cycles, refreshed by the main loop when
+  /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / (max_cycles + OBSCTL_FW_TICK_EXIT_CYCLES), the
+     highest rate the worst tick so far sustains, refreshed by the main loop when
      max_cycles has changed (obsctl_div.h, a few bits a call): rate_of_cycles is the
      max_cycles it was computed for. Main loop only. */
   uint32_t max_rate_hz;

@@ -65,22 +65,32 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
 #define OBSCTL_FW_DIV_BITS 8u
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
-   rest is the jobs'. The highest rate a measured worst step of c cycles sustains is
+   rest is the main loop's. The highest rate a measured worst tick of c cycles sustains is
    this / c (STATUS_REPLY max_rate_hz). Makefile.avr refuses a build whose bare step
    (step-cycles under simavr) does not meet both:
-   - step + LATENCY <= 80 % of the tick: LATENCY is what the firmware measures above the
-     bare step while it streams and receives nothing: the tick interrupt, the idle loop
-     noticing the tick, the bookkeeping before and after the step, and the step inlined
-     into main() against step-cycles' harness. Measured at 1 kHz, where no background job
-     runs late: STATUS max_cycles minus step-cycles' max, per scenario, 202-204
-     (docs/benchmarks.md, "The shipped firmware"); 220 with a margin;
+   - step + LATENCY <= 80 % of the tick: LATENCY is what a whole tick interrupt takes
+     above the bare step while the firmware streams and receives nothing: the entry and
+     register saves, the step inlined into the interrupt against step-cycles' harness, the
+     bookkeeping, the restores and RETI. Measured as simavr's compare match to RETI
+     (CTests firmware_reference_test and firmware_reference_test_at_5khz) minus
+     step-cycles' max, per scenario: 292-305 at 1 kHz, 256-282 at 5 kHz
+     (docs/benchmarks.md); 320 with a margin;
    - step + LATENCY + RX_BURST <= the tick: a command arriving during a step (10 wire
-     bytes at most, ~46 cycles of RX interrupt each) may eat into the jobs' 20 %, but the
-     step still ends before the next tick, so it is never an overrun (that tick's jobs
-     wait for the next one's slack).
+     bytes at most, ~46 cycles of RX interrupt each, nested in the tick's) may eat into
+     the main loop's 20 %, but the tick still ends before the next one, so it is never
+     an overrun.
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
-#define OBSCTL_FW_STEP_LATENCY_CYCLES 220UL
+#define OBSCTL_FW_STEP_LATENCY_CYCLES 320UL
 #define OBSCTL_FW_STEP_RX_BURST_CYCLES 460UL
+/* What the tick interrupt spends after the step's figure is taken (its bookkeeping, the
+   sample handoff, the register restores and RETI): the firmware measures a step from its
+   tick to the step's end and cannot time its own RETI, so the highest rate it reports
+   (STATUS max_rate_hz) is OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / (max_cycles + this). Measured
+   by simavr, compare match to RETI minus the firmware's max_cycles: 189-191 in every
+   scenario at 5 kHz, up to 211 at 1 kHz (CTests firmware_reference_test_at_5khz and
+   firmware_reference_test print both); 230. firmware_reference_test fails if the rate
+   this gives is above what simavr's count allows, or more than 5 % below it. */
+#define OBSCTL_FW_TICK_EXIT_CYCLES 230UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 

@@ -70,6 +70,7 @@ struct FwRun {
   sim::FrameStats stats;
   std::uint64_t startCycle = 0;  // cycle of step 0's tick (estimated from the frames)
   std::uint64_t cyclesPerStep = 0;
+  std::uint32_t hz = 0;  // the MCU's clock
   std::map<std::string, std::vector<double>> rc;  // pin -> RC voltage at each sample's tick
   sim::InterruptTiming tick;                      // the tick interrupt over the streaming run
   obsctl_proto_status_reply_t status{};           // after STOP
@@ -205,6 +206,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
                        obsctl_proto_decode_status_reply(&v, &run.status) == OBSCTL_PROTO_OK;
     }
     run.stats = sim.frameStats();
+    run.hz = sim.frequency();
     run.cyclesPerStep = sim.frequency() / static_cast<std::uint64_t>(spec_->firmware.rateHz);
     // A sample leaves some time after its tick: the earliest one bounds the tick of step 0.
     run.startCycle = UINT64_MAX;
@@ -269,6 +271,12 @@ TEST_P(FirmwareReferenceTest, WorstTickWithInterruptsIsWithin80PercentOfTheTick)
   EXPECT_LE(run.status.max_cycles, budget) << "worst step (firmware's count) over 80 % of the " << run.cyclesPerStep
                                            << "-cycle tick";
   EXPECT_GE(run.status.max_rate_hz, static_cast<std::uint32_t>(spec_->firmware.rateHz));
+  // The highest rate the firmware reports is the one its worst whole tick, as simavr
+  // counts it, allows: never more, and not more than 5 % less.
+  ASSERT_GT(run.tick.worst, 0u);
+  const double allInRate = 0.8 * static_cast<double>(run.hz) / run.tick.worst;
+  EXPECT_LE(run.status.max_rate_hz, allInRate);
+  EXPECT_GE(run.status.max_rate_hz, 0.95 * allInRate);
   // Every tick up to the last sample's timed, none with a command's RX in it (none was sent).
   EXPECT_GE(run.tick.count, std::uint64_t{run.samples.back().step});
   EXPECT_EQ(run.tick.nestedCount, 0u);

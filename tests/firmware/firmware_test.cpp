@@ -330,7 +330,10 @@ TEST_F(FirmwareTest, StatusReportsTheHighestSustainableRate) {
   expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
   s = status();
   ASSERT_GT(s.max_cycles, 0u);
-  EXPECT_EQ(s.max_rate_hz, sim_->frequency() * 8 / 10 / s.max_cycles);
+  // At most what the worst step alone allows: the firmware also counts what its tick
+  // interrupt spends after the step (firmware_reference_test checks the figure against
+  // simavr's whole-interrupt count).
+  EXPECT_LE(s.max_rate_hz, sim_->frequency() * 8 / 10 / s.max_cycles);
   EXPECT_GE(s.max_rate_hz, static_cast<std::uint32_t>(rate_)) << "running at a rate it cannot sustain";
   std::printf("[ fw  ] worst step %u cycles: highest sustainable rate %u Hz (runs at %u Hz)\n", s.max_cycles,
               s.max_rate_hz, static_cast<unsigned>(rate_));
