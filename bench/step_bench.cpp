@@ -2,8 +2,8 @@
 // simavr (firmware/bench/step_bench.c, built twice by `make -f Makefile.avr step-bench`),
 // each against the host double reference of the same spec and gains at the same rate.
 // Per step variant: cycles per step (worst and mean over 10 s of every scenario, Timer1,
-// no interrupts), the highest rate it sustains at 80 % of the tick (its worst step plus
-// the firmware's interrupt allowance), flash and static RAM of the bench program, and the
+// no interrupts), the highest rate it sustains at 80 % of the tick (its worst step alone,
+// and with the build rule's allowance for the tick interrupt around it), flash and static RAM of the bench program, and the
 // worst |chip - double| / peak over every signal and scenario; then the ratio.
 //
 // usage: step_bench SPEC GAINS_JSON DENSE_ELF SHIPPED_ELF ALLOWANCE_CYCLES
@@ -171,13 +171,14 @@ int main(int argc, char** argv) {
     }
     std::printf("spec %s at %.0f Hz, 10 s of each scenario per step variant (simavr, Timer1, no interrupts)\n\n", argv[1],
                 rate);
-    std::printf("| step | worst cycles | mean cycles | highest rate (worst + %u at 80 %%) | flash | static RAM | max |chip - double| / peak |\n",
+    std::printf("| step | worst cycles | mean cycles | highest rate (worst at 80 %%) | with the tick allowance (worst + %u) | flash | static RAM | max |chip - double| / peak |\n",
                 allowance);
-    std::printf("| --- | --- | --- | --- | --- | --- | --- |\n");
+    std::printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (const Row& r : rows) {
+      const double bare = kClock * kStepShare / r.worst;
       const double top = kClock * kStepShare / (r.worst + allowance);
-      std::printf("| %s | %u | %u | %.0f Hz | %u B | %u B | %.2e (%s) |\n", r.name.c_str(), r.worst, r.mean, top, r.flash,
-                  r.ram, r.err, r.errAt.c_str());
+      std::printf("| %s | %u | %u | %.0f Hz | %.0f Hz | %u B | %u B | %.2e (%s) |\n", r.name.c_str(), r.worst, r.mean, bare,
+                  top, r.flash, r.ram, r.err, r.errAt.c_str());
     }
     std::printf("\nratio dense / shipped: worst %.2fx, mean %.2fx\n", double(rows[0].worst) / rows[1].worst,
                 double(rows[0].mean) / rows[1].mean);

@@ -248,8 +248,9 @@ typedef struct {
    its end, interrupts included: max_cycles over the steps during which no byte was
    received (what streaming costs), max_cycles_rx over those during which one was (a
    command's RX interrupts on top; 0 while there was none). max_rate_hz is the highest
-   loop rate the firmware could sustain with max_cycles at 80 % of the tick:
-   0.8 F_CPU / max_cycles, rounded down; 0 before the first step. */
+   loop rate the firmware could sustain with its worst whole tick at 80 % of the tick:
+   0.8 F_CPU / (max_cycles + what the firmware's tick spends after the step's figure,
+   a measured constant of its build), rounded down; 0 before the first step. */
 typedef struct {
   uint16_t cmd_seq;
   uint8_t flags;
