@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #define OBSCTL_REAL_DOUBLE
 extern "C" {

@@ -154,6 +154,50 @@ TEST(LOOP_SUITE, ResetAndScenarioChange) {
   }
 }
 
+// What the firmware does with a SAMPLE: hold the record a step returned while the loop
+// runs on, then release it. The held record must stay as it was, a second hold must be
+// refused, a reset must not touch it, and the loop's trajectory must not depend on it.
+// Field by field: the double build's record has padding after `step`.
+bool sameRecord(const obsctl_loop_record_t& a, const obsctl_loop_record_t& b) {
+  return a.step == b.step && std::memcmp(a.x, b.x, sizeof a.x) == 0 && std::memcmp(a.xhat, b.xhat, sizeof a.xhat) == 0 &&
+         std::memcmp(a.u, b.u, sizeof a.u) == 0 && std::memcmp(a.y, b.y, sizeof a.y) == 0;
+}
+
+TEST(LOOP_SUITE, HeldRecordStaysWhileTheLoopRunsOnAndChangesNothing) {
+  obsctl_loop_t plain, holding;
+  obsctl_loop_init(&plain);
+  obsctl_loop_init(&holding);
+  obsctl_loop_set_scenario(&plain, OBSCTL_SCENARIO_SINE240);
+  obsctl_loop_set_scenario(&holding, OBSCTL_SCENARIO_SINE240);
+  obsctl_loop_record_t copy{};
+  obsctl_loop_record_t* held = nullptr;
+  for (int k = 0; k < 200; ++k) {
+    const obsctl_loop_record_t* a = obsctl_loop_step(&plain);
+    const obsctl_loop_record_t* b = obsctl_loop_step(&holding);
+    ASSERT_TRUE(sameRecord(*a, *b)) << "step " << k;
+    if (k == 10 || k == 120) {
+      held = obsctl_loop_hold(&holding);
+      ASSERT_NE(held, nullptr) << "step " << k;
+      EXPECT_EQ(held, b);
+      copy = *held;
+    } else if (k == 20) {
+      EXPECT_EQ(obsctl_loop_hold(&holding), nullptr) << "one record at a time";
+    } else if (k == 60) {
+      obsctl_loop_release(&holding);
+      held = nullptr;
+    }
+    if (held != nullptr) {
+      ASSERT_TRUE(sameRecord(*held, copy)) << "held record written at step " << k;
+    }
+  }
+  ASSERT_NE(held, nullptr);
+  obsctl_loop_reset(&holding);
+  EXPECT_TRUE(sameRecord(*held, copy)) << "a reset wrote the held record";
+  EXPECT_EQ(obsctl_loop_state(&holding)->step, 0u);
+  obsctl_loop_release(&holding);
+  EXPECT_NE(obsctl_loop_hold(&holding), nullptr) << "released: it can be held again";
+}
+
 TEST(LOOP_SUITE, ObserverConvergesAndControlStabilises) {
   obsctl_loop_t loop;
   obsctl_loop_init(&loop);
