@@ -199,7 +199,13 @@ int main(void)
     if (obsctl_app_rate_stale()) {
       obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
     }
-    (void)obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u);
+    /* The waiting frames through to the UART, slice after slice while they make progress
+       (a reply waiting for a free TX slot does not), the line fed and received bytes
+       taken between slices: the rest of this pass can wait that long. */
+    while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+      obsctl_uart_tx_poll();
+      feed_one_byte();
+    }
     obsctl_uart_tx_poll();
     pwm_job();
   }

@@ -6,10 +6,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
 
 #include "trajectory/trajectory.hpp"
 
@@ -81,7 +83,13 @@ TEST(SimavrCli, TwoSecondsOfTheRealFirmware) {
   std::string text((std::istreambuf_iterator<char>(vcdIn)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.rfind("$version", 0), 0u);
   EXPECT_NE(text.find("$var wire 1 ! D6_x1 $end"), std::string::npos);
-  EXPECT_NE(text.find("\n#2000000000000\n"), std::string::npos);  // ends at 2 s
+  // Ends at 2 s, or as the instruction running then ends: simavr stops between instructions,
+  // and the longest (CALL, RET, RETI) take 4 cycles, 250,000 ps at 16 MHz.
+  const std::size_t lastStamp = text.rfind("\n#");
+  ASSERT_NE(lastStamp, std::string::npos);
+  const std::uint64_t endPs = std::stoull(text.substr(lastStamp + 2));
+  EXPECT_GE(endPs, 2000000000000ull);
+  EXPECT_LE(endPs, 2000000000000ull + 4 * 62500ull);
 
   // compare: the run against itself, then against a copy with a known offset.
   Result same = run("compare " + csv + " " + csv);
