@@ -1,10 +1,11 @@
 /*
   obsctl_div.h - a 32-bit unsigned division in slices
 
-  avr-gcc's 32-bit division (__udivmodsi4) takes ~600 cycles in one piece, more than
-  the slack a 5 kHz tick leaves after its step. This is the same restoring division,
-  a few quotient bits per call, so a background job can spread it over several ticks
-  (the highest sustainable rate, a SET_DECIMATION's step % decimation).
+  avr-gcc's 32-bit division (__udivmodsi4) takes ~600 cycles in one piece. This is the
+  same restoring division, a few quotient bits per call (the highest sustainable rate, a
+  SET_DECIMATION's step % decimation): the main loop, which the step preempts, runs it 8
+  bits a call between its other work; the HIL firmware, whose main loop also steps,
+  spreads it over its ticks.
 */
 #ifndef OBSCTL_DIV_H
 #define OBSCTL_DIV_H

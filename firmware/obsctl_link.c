@@ -214,8 +214,7 @@ uint8_t obsctl_link_reply_free(void)
   return !reply_frame.queued;
 }
 
-/* A reply is only described here (the command job must stay short at 5 kHz); it is
-   packed when its turn comes, from the state of that moment, which is still between
+/* A reply is only described here; it is packed when its turn comes, from the state of that moment, which is still between
    the command and the reply's arrival. */
 static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reason)
 {

@@ -24,7 +24,7 @@ typedef struct {
   uint8_t com;   /* non-inverting COMxy1 bit */
 #if OBSCTL_LOOP_FIXED
   /* obsctl_duty() on the raw value, in integers (~100 cycles against ~800 for the float
-     conversion and map, which would not fit a 5 kHz tick's slack): with r16 the top 16
+     conversion and map, a third of what a 5 kHz tick leaves the main loop): with r16 the top 16
      bits of the raw value, duty = (r16 * k + c) >> shift, clamped to 0..255, where
      k = scale 2^(16 - frac + shift) and c = (1/2 - lo scale) 2^shift. Dropping the low
      16 bits of a Q30 signal is 2^-14 of it, 1/128 of a duty step at the spec's

@@ -61,8 +61,8 @@ uint32_t obsctl_tick_cycles_since(uint16_t since)
   }
   {
     /* Whole ticks by addition: the caller asks about its own tick or one just past, and
-       a 32-bit multiply would cost ~100 cycles on every call (the schedule calls this
-       before each job). The prescaler is a power of 2: a shift. */
+       a 32-bit multiply would cost ~100 cycles on every call. The prescaler is a power
+       of 2: a shift. */
     uint16_t whole = (uint16_t)(n - since);
     uint32_t c = (uint32_t)t * OBSCTL_TICK_PRESCALER;
     while (whole != 0) {

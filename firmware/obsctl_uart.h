@@ -7,8 +7,8 @@
   is in the UART. With no free slot the caller drops the frame and counts it.
 
   Two ways to empty the slots; a firmware uses one of them, never both:
-  - obsctl_uart_tx_poll(), called from the main loop's slack, puts one byte in UDR0
-    when it is free: no interrupt at all, so nothing of TX runs during a loop step
+  - obsctl_uart_tx_poll(), called from the main loop, puts one byte in UDR0 when it is
+    free: no interrupt at all, so nothing of TX runs during a loop step
     (the main firmware, at 5 kHz: a tick is 18 byte times and the data-register-empty
     interrupt's ~70 cycles a byte would not fit);
   - obsctl_uart_tx_grant(): the data-register-empty interrupt sends as many bytes as

@@ -23,8 +23,8 @@
   SET_SCENARIO and SET_DECIMATION are accepted but do nothing here: the noise is the
   host's, and every step answers.
 
-  Frames are handled as soon as their last byte is popped, not one job per tick as
-  in main.c, so the round trip measured is the link's and the host's, not a queue's.
+  Frames are handled as soon as their last byte is popped, so the round trip measured
+  is the link's and the host's, not a queue's.
 */
 #include <avr/interrupt.h>
 #include <stddef.h>
@@ -87,9 +87,8 @@ static void take_y(const obsctl_proto_frame_t *f)
   y_in_time = (uint8_t)(h.step == r->step && y_cycles < OBSCTL_TICK_CYCLES);
 }
 
-/* Replies are only described by the command handler (obsctl_link.h); the normal
-   firmware stuffs them in slices of its ticks' slack, this one has slack enough at its
-   rates to pack and stuff one whole as soon as the link can take it. */
+/* Replies are only described by the command handler (obsctl_link.h); this firmware has
+   slack enough at its rates to pack and stuff one whole as soon as the link can take it. */
 static void send_replies(void)
 {
   while (obsctl_link_pending() && obsctl_link_stuff(255)) {
