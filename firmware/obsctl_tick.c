@@ -34,7 +34,7 @@ uint16_t obsctl_tick_count(void)
 uint32_t obsctl_tick_cycles_since(uint16_t since)
 {
   {
-    /* Within the tick, as the schedule mostly asks: TCNT1 alone (~30 cycles of the ~100). */
+    /* Within the tick, as the HIL loop mostly asks: TCNT1 alone (~30 cycles of the ~100). */
     uint16_t t;
     uint8_t same;
     ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
