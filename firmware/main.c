@@ -15,15 +15,19 @@
   spare record until its signals are packed: no copy), feeding the UART (polled: no TX
   interrupt ever lands in a step), one PWM channel a tick, the highest-rate division.
   What it reads of the interrupt's state it reads within one tick count (obsctl_app.h,
-  obsctl_app_tick8), so it needs no lock; the one write the interrupt reads in two
-  bytes (a SET_DECIMATION's counters, a record's release) is done with interrupts off
-  for a few cycles.
+  obsctl_app_tick8), so it needs no lock; what it writes that the interrupt reads in
+  more than one byte (a SET_DECIMATION's counters, a record's release, a drop count) it
+  writes with interrupts off for a few cycles.
 
-  Why not the step in the main loop, started when the tick interrupt has counted: the
-  loop's jobs then have to fit the slack before the next tick or delay the step, and at
-  5 kHz (~700 cycles of slack) planning them against measured budgets still left steps
-  starting up to ~500 cycles late (docs/benchmarks.md). The cost here is the interrupt's
-  register saves (~130 cycles a tick), measured into the build's latency allowance.
+  This is the firmware's one long interrupt, on purpose: it never blocks, its length is
+  bounded by the build rule (Makefile.avr measures the step and refuses a rate it does
+  not fit), and the RX interrupt nests in it, so received bytes wait no longer than
+  before. Why not the step in the main loop, started when the tick interrupt has
+  counted: the loop's jobs then have to fit the slack before the next tick or delay the
+  step, and at 5 kHz (~700 cycles of slack) planning them against measured budgets
+  still left steps starting up to ~500 cycles late (docs/benchmarks.md). The cost here is
+  the interrupt's register saves and restores (~140 cycles a tick), measured into the
+  build's latency allowance.
 
   An overrun is a step still running at the next tick: counted, and that tick skipped
   (the loop does not run twice to catch up; its step index counts steps actually run).
@@ -142,7 +146,13 @@ static void command_job(void)
    signals are packed); it stays ready while the link has no room for it. */
 static void sample_job(void)
 {
-  if (obsctl_app.sample_ready && obsctl_link_sample(obsctl_app.sample)) {
+  if (!obsctl_app.sample_ready) {
+    return;
+  }
+  /* The sample's pointer and figures only after the flag: the compiler must not load them
+     ahead of it. */
+  __asm__ volatile("" ::: "memory");
+  if (obsctl_link_sample(obsctl_app.sample)) {
     obsctl_app.sample_ready = 0;
   }
 }

@@ -103,6 +103,8 @@ static uint8_t acked_next;
 
 static void post(uint8_t request)
 {
+  /* request_scenario before the request: the compiler must not sink it past. */
+  __asm__ volatile("" ::: "memory");
   obsctl_app.request = request;
   acked_next = 1;
 }
