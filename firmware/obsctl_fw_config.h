@@ -40,9 +40,6 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    holds six while a step runs. Power of 2. */
 #define OBSCTL_FW_RX_RING_BYTES 64u
 
-/* CPU cycles per UART byte, at 11 bits a byte: simavr's count (the real line has 10,
-   so on a board this leaves 10 % spare). */
-#define OBSCTL_FW_CYCLES_PER_BYTE ((11UL * OBSCTL_BOARD_F_CPU + OBSCTL_BAUD - 1) / OBSCTL_BAUD)
 
 /* A step's cycles from its tick: 16 bits when two ticks fit them (an overrun's figure
    is at most one tick more), saving the tick interrupt's 32-bit compares. */

@@ -174,13 +174,3 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b)
   rx_tail = (uint8_t)(t + 1u);
   return 1;
 }
-
-uint8_t obsctl_uart_rx_waiting(void)
-{
-  return rx_tail != obsctl_uart_rx_head;
-}
-
-uint8_t obsctl_uart_rx_lost(void)
-{
-  return obsctl_uart_rx_lost_count;
-}

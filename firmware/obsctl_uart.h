@@ -39,21 +39,14 @@ void obsctl_uart_tx_grant(uint8_t bytes);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 
-/* 1 when received bytes wait in the ring. */
-uint8_t obsctl_uart_rx_waiting(void);
-
-/* Bytes received since init, kept or lost, wrapping: a change says the line is busy
-   now, where bytes merely waiting in the ring do not (they wait as long as the main loop
-   leaves them, e.g. behind a frame not yet handled). */
+/* Bytes received since init, kept or lost, wrapping: a change says bytes arrived (the
+   tick interrupt keeps the steps they hit apart), where bytes merely waiting in the ring
+   do not. Lost bytes (the ring full) break frames, which STATUS counts. */
 extern volatile uint8_t obsctl_uart_rx_head;
 extern volatile uint8_t obsctl_uart_rx_lost_count;
 static inline uint8_t obsctl_uart_rx_arrived(void)
 {
   return (uint8_t)(obsctl_uart_rx_head + obsctl_uart_rx_lost_count);
 }
-
-/* Bytes lost because the RX ring was full; 8 bits, wrapping (a debugging aid: the
-   frames they break are counted in STATUS). */
-uint8_t obsctl_uart_rx_lost(void);
 
 #endif
