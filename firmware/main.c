@@ -13,7 +13,7 @@
   step preempts it: feeding received bytes to the COBS decoder, commands, packing and
   stuffing frames (a SAMPLE is built from the step's own record, held in the loop's
   spare record until its signals are packed: no copy), feeding the UART (polled: no TX
-  interrupt ever lands in a step), one PWM channel a tick, the highest-rate division.
+  interrupt ever lands in a step), the PWM channels, the highest rate's division.
   What it reads of the interrupt's state it reads within one tick count (obsctl_app.h,
   obsctl_app_tick8), so it needs no lock; what it writes that the interrupt reads in
   more than one byte (a SET_DECIMATION's counters, a record's release, a drop count) it
@@ -123,9 +123,7 @@ static void feed_one_byte(void)
 
 static void command_job(void)
 {
-  if (obsctl_cmd_busy()) {
-    obsctl_cmd_run(OBSCTL_FW_DIV_BITS);
-  } else if (cmd_parsed) {
+  if (cmd_parsed) {
     if (obsctl_cmd_apply()) {
       cmd_parsed = 0;
       rx_event = OBSCTL_COBS_DEC_NONE;
@@ -206,9 +204,7 @@ int main(void)
     obsctl_uart_tx_poll();
     sample_job();
     command_job();
-    if (obsctl_app_rate_stale()) {
-      obsctl_app_rate_job(OBSCTL_FW_DIV_BITS);
-    }
+    obsctl_app_refresh_rate();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
        taken between slices: the rest of this pass can wait that long. */

@@ -8,10 +8,10 @@
 obsctl_app_t obsctl_app;
 
 /* max_cycles, read within one tick. */
-static uint32_t max_cycles_now(void)
+static obsctl_fw_cycles_t max_cycles_now(void)
 {
   uint8_t t;
-  uint32_t c;
+  obsctl_fw_cycles_t c;
   do {
     t = obsctl_app_tick8();
     c = obsctl_app.max_cycles;
@@ -38,30 +38,14 @@ void obsctl_app_count_drop(void)
   }
 }
 
-uint8_t obsctl_app_rate_stale(void)
+void obsctl_app_refresh_rate(void)
 {
-  return obsctl_app.rate_dividing || obsctl_app.rate_of_cycles != max_cycles_now();
-}
-
-void obsctl_app_rate_job(uint8_t bits)
-{
-  obsctl_div_t *d = &obsctl_app.rate_div;
-  if (!obsctl_app.rate_dividing) {
-    const uint32_t c = max_cycles_now();
-    if (c == 0) {
-      obsctl_app.max_rate_hz = 0;
-      obsctl_app.rate_of_cycles = 0;
-      return;
-    }
-    obsctl_div_start(d, OBSCTL_FW_BUDGET_CYCLES_AT_1HZ, (uint32_t)c + OBSCTL_FW_TICK_EXIT_CYCLES);
-    obsctl_app.rate_dividing = 1;
+  const obsctl_fw_cycles_t c = max_cycles_now();
+  if (c == obsctl_app.rate_of_cycles) {
     return;
   }
-  if (obsctl_div_run(d, bits)) {
-    obsctl_app.max_rate_hz = d->num;
-    obsctl_app.rate_of_cycles = d->den - OBSCTL_FW_TICK_EXIT_CYCLES;
-    obsctl_app.rate_dividing = 0;
-  }
+  obsctl_app.max_rate_hz = c == 0 ? 0u : OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / ((uint32_t)c + OBSCTL_FW_TICK_EXIT_CYCLES);
+  obsctl_app.rate_of_cycles = c;
 }
 
 void obsctl_app_reset_loop(void)

@@ -14,7 +14,6 @@
 #include <stdint.h>
 
 #include "loop/obsctl_loop.h"
-#include "obsctl_div.h"
 #include "obsctl_fw_config.h"
 #include "protocol/obsctl_cobs.h"
 
@@ -60,12 +59,10 @@ typedef struct {
   obsctl_fw_cycles_t max_cycles_rx;
   /* OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / (max_cycles + OBSCTL_FW_TICK_EXIT_CYCLES), the
      highest rate the worst tick so far sustains, refreshed by the main loop when
-     max_cycles has changed (obsctl_div.h, a few bits a call): rate_of_cycles is the
-     max_cycles it was computed for. Main loop only. */
+     max_cycles has changed (obsctl_app_refresh_rate): rate_of_cycles is the max_cycles
+     it was computed for. Main loop only. */
   uint32_t max_rate_hz;
-  uint32_t rate_of_cycles;
-  obsctl_div_t rate_div;
-  uint8_t rate_dividing;
+  obsctl_fw_cycles_t rate_of_cycles;
   obsctl_cobs_decoder_t rx;
 } obsctl_app_t;
 
@@ -95,11 +92,9 @@ void obsctl_app_count_drop(void);
    firmware, in place by a firmware that runs its loop from the main loop (HIL). */
 void obsctl_app_serve_request(void);
 
-/* Whether max_rate_hz is behind max_cycles. */
-uint8_t obsctl_app_rate_stale(void);
-/* Up to `bits` quotient bits of max_rate_hz for the current max_cycles (a new division
-   starts when the last one is done and max_cycles has moved). */
-void obsctl_app_rate_job(uint8_t bits);
+/* max_rate_hz for the current max_cycles, when that has moved (a 32-bit division, ~600
+   cycles, in the main loop, which the tick interrupt preempts). */
+void obsctl_app_refresh_rate(void);
 
 /* Loop back to x0, xhat0, step 0 (scenario kept), cycle extremes cleared: in the
    context that steps the loop (obsctl_app_serve_request). */

@@ -5,83 +5,54 @@
 
 #include "obsctl_app.h"
 #include "obsctl_fw_config.h"
-#include "obsctl_div.h"
 #include "obsctl_link.h"
 
-/* A SET_DECIMATION being applied: k0 % d in slices (obsctl_div.h), then the ACK. */
-static struct {
-  obsctl_div_t div;
-  uint32_t k0;
-  uint16_t seq;
-  uint8_t busy;
-} decimation;
-
-uint8_t obsctl_cmd_busy(void)
-{
-  return decimation.busy;
-}
-
-/* The division is of a step a little ahead (k0), so that it is still ahead when the
-   slices are done: the steps until then, and from k0 to its next multiple of d, less
-   whole decimations, are the steps until the next sampled one. */
+/* The decimation is computed for a step a little ahead (k0 = the next step + LEAD): the
+   division (~600 cycles, which the tick interrupt may cut into several times) then still
+   ends before k0, and the steps from the next one to k0, plus from k0 to its next
+   multiple of d, less whole decimations, are the steps until the next sampled one. */
 #define DECIMATION_LEAD_STEPS 32u
 
-static void decimation_start(void)
+/* Steps until the next sampled one, counting it, when step k1 runs next and k0 % d = r. */
+static uint16_t until_sample_at(uint32_t k0, uint16_t d, uint16_t r, uint32_t k1)
 {
-  decimation.k0 = obsctl_app_next_step() + DECIMATION_LEAD_STEPS;
-  obsctl_div_start(&decimation.div, decimation.k0, decimation.div.den);
-}
-
-/* Steps until the next sampled one, counting it, when step k1 runs next. */
-static uint16_t until_sample_at(uint32_t k1)
-{
-  const uint16_t d = (uint16_t)decimation.div.den;
-  const uint16_t r = (uint16_t)decimation.div.rem;
-  uint16_t until = (uint16_t)((uint16_t)(decimation.k0 - k1) + (r == 0 ? 0u : (uint16_t)(d - r)));
+  uint16_t until = (uint16_t)((uint16_t)(k0 - k1) + (r == 0 ? 0u : (uint16_t)(d - r)));
   while (until >= d) { /* at most DECIMATION_LEAD_STEPS / d + 1 times */
     until = (uint16_t)(until - d);
   }
   return (uint16_t)(until + 1u);
 }
 
-void obsctl_cmd_run(uint8_t bits)
+/* Step k is sampled iff k % d == 0 from the next step on. The counters are written with
+   interrupts off, and only if no tick came since the step they were computed for was
+   read (the tick interrupt counts until_sample down): a few cycles with interrupts off
+   instead of the whole computation. */
+static void set_decimation(uint16_t d)
 {
-  if (!decimation.busy || !obsctl_div_run(&decimation.div, bits)) {
-    return;
-  }
-  /* Computed for the step that runs next and written with interrupts off only if no
-     tick came meanwhile (the tick interrupt counts until_sample down): a few cycles with
-     interrupts off instead of the whole computation. */
   for (;;) {
-    const uint8_t t = obsctl_app_tick8();
-    const uint32_t k1 = obsctl_app_next_step();
-    uint16_t until;
-    uint8_t done = 0;
-    if (k1 > decimation.k0) {
-      decimation_start(); /* the slices took longer than the lead */
-      return;
-    }
-    until = until_sample_at(k1);
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-    {
-      if (obsctl_app_tick8() == t) {
-        obsctl_app.decimation = (uint16_t)decimation.div.den;
-        obsctl_app.until_sample = until;
-        done = 1;
+    const uint32_t k0 = obsctl_app_next_step() + DECIMATION_LEAD_STEPS;
+    const uint16_t r = (uint16_t)(k0 % d);
+    for (;;) {
+      const uint8_t t = obsctl_app_tick8();
+      const uint32_t k1 = obsctl_app_next_step();
+      uint16_t until;
+      uint8_t done = 0;
+      if (k1 > k0) {
+        break; /* slower than the lead: again from a new k0 */
+      }
+      until = until_sample_at(k0, d, r, k1);
+      ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+      {
+        if (obsctl_app_tick8() == t) {
+          obsctl_app.decimation = d;
+          obsctl_app.until_sample = until;
+          done = 1;
+        }
+      }
+      if (done) {
+        return;
       }
     }
-    if (done) {
-      break;
-    }
-  }
-  decimation.busy = 0;
-  obsctl_link_ack(OBSCTL_PROTO_MSG_SET_DECIMATION, decimation.seq);
-}
-
-void obsctl_cmd_finish(void)
-{
-  while (decimation.busy) {
-    obsctl_cmd_run(32);
   }
 }
 
@@ -180,11 +151,8 @@ uint8_t obsctl_cmd_apply(void)
         obsctl_link_nak(f.type, f.seq, OBSCTL_PROTO_NAK_BAD_ARGUMENT);
         return 1;
       }
-      decimation.seq = f.seq;
-      decimation.busy = 1;
-      decimation.div.den = d;
-      decimation_start();
-      return 1; /* ACKed by obsctl_cmd_run() once applied */
+      set_decimation(d);
+      break;
     }
     case OBSCTL_PROTO_MSG_STATUS:
       obsctl_link_status_reply(f.seq);

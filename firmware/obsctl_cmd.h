@@ -3,7 +3,7 @@
 
   A frame that fails its CRC, has an unknown type or the wrong length, or carries a bad
   argument gets a NAK and changes nothing. Every valid command gets an ACK (or its
-  reply) after it has taken effect (a SET_DECIMATION's, after obsctl_cmd_run()).
+  reply) after it has taken effect.
 */
 #ifndef OBSCTL_CMD_H
 #define OBSCTL_CMD_H
@@ -25,14 +25,5 @@ uint8_t obsctl_cmd_apply(void);
 /* A frame the COBS decoder dropped (OBSCTL_COBS_DEC_OVERLONG or _MALFORMED): NAK,
    with type and seq 0, as nothing of it is left to echo. */
 void obsctl_cmd_dropped(uint8_t event);
-
-/* A SET_DECIMATION needs step % decimation, a 32-bit division: obsctl_cmd_frame()
-   starts it, and while obsctl_cmd_busy() the caller runs it with obsctl_cmd_run(),
-   `bits` quotient bits at a time (the HIL firmware's slack is short), before it hands
-   over another frame; the last call applies the decimation and sends the ACK.
-   obsctl_cmd_finish() runs it to the end at once. */
-uint8_t obsctl_cmd_busy(void);
-void obsctl_cmd_run(uint8_t bits);
-void obsctl_cmd_finish(void);
 
 #endif

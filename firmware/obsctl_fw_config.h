@@ -57,9 +57,6 @@ typedef uint32_t obsctl_fw_cycles_t;
 #define OBSCTL_FW_PWM_TICKS (OBSCTL_RATE_HZ >= 2000UL ? OBSCTL_RATE_HZ / 1000UL : 1UL)
 _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
 
-/* Quotient bits of a division (obsctl_div.h) per call: the highest rate, a
-   SET_DECIMATION's step % decimation. */
-#define OBSCTL_FW_DIV_BITS 8u
 
 /* The loop may use 80 % of a tick for its step and the interrupts that hit it; the
    rest is the main loop's. The highest rate a measured worst tick of c cycles sustains is

@@ -107,7 +107,6 @@ static void frame(void)
       y_step = UINT32_MAX; /* wait for a new y_0 */
     }
     obsctl_cmd_frame(rx_buf, obsctl_app.rx.len);
-    obsctl_cmd_finish();
     send_replies();
   }
 }
