@@ -31,6 +31,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "build_override.hpp"
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/interrupt_timer.hpp"
@@ -47,14 +48,8 @@ constexpr double kSeconds = 10.0;
 constexpr std::uint8_t kTimer1CompAVector = 11;
 constexpr std::uint8_t kUsartRxVector = 18;
 
-std::string firmwareElf() {
-  const char* e = std::getenv("OBSCTL_FIRMWARE_ELF");
-  return e != nullptr && *e != 0 ? e : OBSCTL_FIRMWARE_ELF;
-}
-std::string firmwareSpec() {
-  const char* e = std::getenv("OBSCTL_FIRMWARE_SPEC");
-  return e != nullptr && *e != 0 ? e : OBSCTL_FIRMWARE_SPEC;
-}
+std::string firmwareElf() { return test::pathFromEnvironment("OBSCTL_FIRMWARE_ELF", OBSCTL_FIRMWARE_ELF); }
+std::string firmwareSpec() { return test::pathFromEnvironment("OBSCTL_FIRMWARE_SPEC", OBSCTL_FIRMWARE_SPEC); }
 constexpr double kRcTau = 3.9e3 * 33e-6;  // 0.1287 s
 constexpr double kVcc = 5.0;
 

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <string>
 
+#include "build_override.hpp"
 #include "simavr/simulator.hpp"
 
 namespace obsctl::sim {
@@ -27,10 +28,7 @@ namespace fs = std::filesystem;
 
 // OBSCTL_FIRMWARE_ELF (environment) runs the tests on another build of the firmware, or
 // on the stand-in tests/firmware/fixtures/protocol_fixture.c.
-std::string firmwareElf() {
-  const char* env = std::getenv("OBSCTL_FIRMWARE_ELF");
-  return env && *env ? env : OBSCTL_FIRMWARE_ELF;
-}
+std::string firmwareElf() { return obsctl::test::pathFromEnvironment("OBSCTL_FIRMWARE_ELF", OBSCTL_FIRMWARE_ELF); }
 
 // ---- the generated header the firmware was built from ----
 
