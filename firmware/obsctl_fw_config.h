@@ -53,7 +53,8 @@ typedef uint32_t obsctl_fw_cycles_t;
 #define OBSCTL_FW_STUFF_CHUNK_BYTES 2u
 /* Ticks between two PWM channel updates (one channel at a time, round robin): updates
    at about 1 kHz whatever the loop's rate. The RC filters average over 129 ms; at 5 kHz
-   a channel every tick (~260 cycles) took a third of the main loop's time. */
+   a channel every tick (~260 cycles, the profile build of 11e31a5) took a third of the
+   main loop's time. */
 #define OBSCTL_FW_PWM_TICKS (OBSCTL_RATE_HZ >= 2000UL ? OBSCTL_RATE_HZ / 1000UL : 1UL)
 _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
 
