@@ -2,7 +2,7 @@
   obsctl_sin_table.h - sin and cos from a 256-entry table with linear interpolation
 
   The AVR's libm sin costs ~1720 cycles and the loop needs four per step; this costs
-  about a third of that (DESIGN.md section 4). It is float-only and plain C arithmetic
+  about a third of that (docs/method.md, Target hardware). It is float-only and plain C arithmetic
   (one multiply, one float->int conversion, one multiply and one add in separate
   roundings), so the host float build and avr-gcc give bit-identical
   results; that is why the host float reference uses it too (obsctl_real.h).

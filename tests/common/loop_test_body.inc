@@ -24,7 +24,7 @@ struct Ref {
   long double x[N], xhat[N], u, y[P];
 };
 
-// Step k of the robot; noise factor ny on y and nf on f, as DESIGN.md section 3.
+// Step k of the robot; noise factor ny on y and nf on f, as docs/method.md, The sampled loop and noise.
 Ref refStep(const long double x[N], const long double xhat[N], long double ny, long double nf) {
   Ref r{};
   r.u = 0;

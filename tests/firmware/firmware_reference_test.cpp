@@ -2,7 +2,7 @@
 // gains (build/firmware/gen/gains.json, synthesised and certified by the firmware build):
 // 10 simulated seconds in each scenario at the default decimation.
 //  - the host build of the same step: for the float step the same C, float arithmetic and
-//    table sin as avr-gcc (DESIGN.md section 4); for the fixed-point step (firmware.arithmetic
+//    table sin as avr-gcc (docs/method.md, Target hardware); for the fixed-point step (firmware.arithmetic
 //    = "fixed") the same integer arithmetic; either way every sampled value bit-identical;
 //  - host double: within 1e-4 of each signal's peak for the float step (float rounding,
 //    amplified by the loop), 1e-3 for the fixed-point step (issue 7's bound);

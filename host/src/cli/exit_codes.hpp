@@ -1,6 +1,6 @@
 #pragma once
 
-// Documented in README.md and docs/cli.md.
+// Documented in README.md, "Exit codes".
 namespace obsctl::exit_code {
 constexpr int ok = 0;
 constexpr int internal = 1;       // a bug or an environment failure (cannot write, solver crashed)

@@ -65,7 +65,7 @@ std::string scenarioMacro(const std::string& s) {
 
 
 // ---- the loop's hot path --------------------------------------------------------
-// The 16 MHz AVR cannot afford dense products at 1 kHz (DESIGN.md section 4), so the
+// The 16 MHz AVR cannot afford dense products at 1 kHz (docs/method.md, Target hardware), so the
 // header also spells each product out: dt folded into the constants (one rounding of
 // dt*a in double, then to float), zero and sub-resolution entries left out, the diagonal
 // folded into 1 + dt a_ii.
@@ -197,7 +197,7 @@ void hotPath(std::ostringstream& h, const Spec& spec, const Eigen::MatrixXd& K, 
   h << "}\n\n";
 }
 
-// ---- noise scenarios (DESIGN.md section 3) ----------------------------------------
+// ---- noise scenarios (docs/method.md, The sampled loop and noise) ----------------------------------------
 // The table is spec/noise_scenarios.hpp's; this turns it into the firmware's integer
 // phase increments.
 

@@ -3,7 +3,7 @@
 // Each constraint is given as a function from the decision vector y to a symmetric
 // matrix, affine in y. The builder recovers the solver's data by evaluating it at y = 0
 // and at each unit vector (F_i = G(e_i) - G(0)), so the LMI is written once, in the
-// same notation as DESIGN.md, instead of being expanded by hand into coefficient lists.
+// same notation as docs/method.md, instead of being expanded by hand into coefficient lists.
 #pragma once
 
 #include <Eigen/Dense>

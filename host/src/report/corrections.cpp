@@ -7,7 +7,7 @@ namespace obsctl::report {
 Section correctionsSection(const DesignFacts& f, const sweep::SweepResult& table, const PaperClaims& paper) {
   Section s;
   s.title = "Corrections to the paper's LMIs";
-  s.intro = "What obsctl does differently from the paper, and why; the numbers are this run's (DESIGN.md section 2 "
+  s.intro = "What obsctl does differently from the paper, and why; the numbers are this run's (docs/method.md "
             "gives the derivations).";
   const pipeline::DesignRun& r = f.run;
   const Spec& spec = f.spec;

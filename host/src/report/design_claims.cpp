@@ -256,7 +256,7 @@ std::vector<Section> designSections(const DesignFacts& f, const PaperClaims& pap
     const pipeline::DesignRun& r = f.run;
     const synth::Synthesis& d = r.design;
     s.title = "obsctl's design for the same robot";
-    s.intro = "`obsctl synth " + spec.path + "`: the corrected two-step LMIs (DESIGN.md section 2) solved by CSDP, "
+    s.intro = "`obsctl synth " + spec.path + "`: the corrected two-step LMIs (docs/method.md) solved by CSDP, "
               "then every vertex block rebuilt in the original coordinates and proven negative definite by exact "
               "rational LDL^T. Gains that fail this check are never emitted.";
     s.claims.add(quoted("design.certified", "closed loop with the observer: guaranteed-cost certificate (exact check)",

@@ -1,4 +1,4 @@
-// The paper's noise scenarios (DESIGN.md section 3), the one table of them: the generated
+// The paper's noise scenarios (docs/method.md, The sampled loop and noise), the one table of them: the generated
 // header turns it into the firmware's phase increments (io/header_writer.cpp), the
 // continuous reference into signals (reference/noise_signal.hpp). The index is the
 // header's OBSCTL_SCENARIO_*.

@@ -1,4 +1,4 @@
-// The DMVT design of DESIGN.md section 2, as `obsctl synth` runs it (designAndCertify),
+// The DMVT design of docs/method.md, as `obsctl synth` runs it (designAndCertify),
 // with step 1 and step 2 reported separately.
 #pragma once
 

@@ -30,7 +30,7 @@ VectorXd values(const VectorXd& y, const std::vector<lmi::ScalarVar>& vars) {
 }
 
 // P >= sigma I and [[b sigma I, X^T], [X, b sigma I]] >= 0 give ||P^-1 X|| (or ||X P^-1||) <= b:
-// the gain bound of the DMVT steps (DESIGN.md section 2), in the solver's coordinates.
+// the gain bound of the DMVT steps (docs/method.md, Bounded objectives), in the solver's coordinates.
 // Without a bound the margin objective is degenerate: the gain grows without bound along
 // its optimal face. (Stating it in the original coordinates, Po >= sigma I with Po = D^-1 Ps D^-1,
 // is far more conservative: ||Z|| <= b sigma then bounds ||L|| by b times the condition

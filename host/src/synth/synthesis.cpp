@@ -47,7 +47,7 @@ StepOutcome run(const lmi::LmiBuilder& lmi, const solver::SdpSolver& solver, con
 }
 
 // Every vertex (a_c, a_o, b) of step 2: the controller's and the observer's mean-value
-// points are different, so they get independent coordinates (DESIGN.md section 2).
+// points are different, so they get independent coordinates (docs/method.md, Independent parameters).
 template <class Fn>
 void forEachAugmentedVertex(const Polytope& poly, Fn fn) {
   for (int ac = 0; ac < poly.fVertexCount(); ++ac)

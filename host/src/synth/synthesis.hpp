@@ -1,4 +1,4 @@
-// The two LMI steps of DESIGN.md section 2: step 1 gives K, step 2 (K fixed) gives L and
+// The two LMI steps of docs/method.md: step 1 gives K, step 2 (K fixed) gives L and
 // the Lyapunov matrices of the augmented system [x; e].
 #pragma once
 

@@ -29,7 +29,7 @@ TEST(AnalyticLimits, RobotObserverAndControllerLimits) {
   const AnalyticLimits limits = analyticLimits(spec.A, spec.B, poly.C);
   EXPECT_NEAR(limits.observer, generalisedLimit(spec.A, poly.C), 5e-3);
   EXPECT_NEAR(limits.controller, generalisedLimit(spec.A.transpose(), spec.B.transpose()), 5e-3);
-  EXPECT_NEAR(limits.observer, 5.85, 5e-3);    // DESIGN.md section 2
+  EXPECT_NEAR(limits.observer, 5.85, 5e-3);    // docs/method.md, Facts about the paper's example
   EXPECT_NEAR(limits.controller, 2.45, 5e-3);
 }
 

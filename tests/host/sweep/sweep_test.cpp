@@ -42,11 +42,11 @@ double limitOver(const Eigen::MatrixXd& a, const Eigen::MatrixXd& m) {
   return std::sqrt(ges.eigenvalues().minCoeff());
 }
 
-// Table I's pattern as DESIGN.md section 2 states it: the DMVT LMIs and the structured
+// Table I's pattern as docs/method.md states it: the DMVT LMIs and the structured
 // S-procedure are strictly feasible at every gamma (C); the classical Lipschitz observer and
 // controller need gamma below sigma_min(A N_C) and sigma_min(A^T N_B), so they are C below
 // their limit (the test's gamma = 3.33 is below the observer's) and D at or above it.
-// Where obsctl does not reproduce DESIGN.md (measured: DMVT steps 1 and 2 at 333300 solve but
+// Where obsctl does not reproduce docs/method.md (measured: DMVT steps 1 and 2 at 333300 solve but
 // their exact relative margins, 7.6e-11 and 4.2e-13, stay below verify_margin = 1e-9; the
 // S-procedure observer at 333300 gets only CSDP's claim of infeasibility, whose certificate
 // fails the exact check) the cell must say D? (no conclusion): never a D it cannot prove.
@@ -59,7 +59,7 @@ TEST(Sweep, TableOnePattern) {
   const double controllerLimit = limitOver(spec.A.transpose(), spec.B.transpose());
   EXPECT_NEAR(r.points[0].limits.observer, observerLimit, 1e-9);
   EXPECT_NEAR(r.points[0].limits.controller, controllerLimit, 1e-9);
-  // Where obsctl falls short of DESIGN.md: at 333300 the DMVT certificates are proven exactly
+  // Where obsctl falls short of docs/method.md: at 333300 the DMVT certificates are proven exactly
   // but thinner than verify_margin (C*), and CSDP's claim against the S-procedure observer
   // fails the exact check (D?). A change in either is news.
   const std::map<std::pair<std::string, double>, std::string> knownGaps{
@@ -70,7 +70,7 @@ TEST(Sweep, TableOnePattern) {
       const std::string at = method + " at gamma " + std::to_string(p.value);
       const auto gap = knownGaps.find({method, p.value});
       if (gap != knownGaps.end())
-        EXPECT_EQ(cells.at(method), gap->second) << at << ": DESIGN.md expects " << letter << "; a change here is news";
+        EXPECT_EQ(cells.at(method), gap->second) << at << ": docs/method.md expects " << letter << "; a change here is news";
       else
         EXPECT_EQ(cells.at(method), letter) << at;
     };

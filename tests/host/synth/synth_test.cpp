@@ -26,7 +26,7 @@ TEST(CostWeight, PaperWeightIsIndefiniteAndReplacedByItsPsdPart) {
   const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
   const synth::CostWeight w = synth::makeCostWeight(spec.design);
   EXPECT_TRUE(w.indefinite);
-  EXPECT_NEAR(w.minEigenvalue, -0.1946, 5e-4);  // DESIGN.md section 2
+  EXPECT_NEAR(w.minEigenvalue, -0.1946, 5e-4);  // docs/method.md, Cost weight
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> plus(w.Mplus);
   EXPECT_GT(plus.eigenvalues().minCoeff(), 0.0);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gap(w.Mplus - w.M);

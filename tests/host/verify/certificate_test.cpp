@@ -25,7 +25,7 @@ TEST(Audit, PaperControllerStabilisesEveryVertex) {
   ASSERT_EQ(modes.size(), 2U);
   double worst = -1e300;
   for (const auto& m : modes) worst = std::max(worst, m.spectralAbscissa);
-  EXPECT_NEAR(worst, -0.32, 0.01);  // DESIGN.md: max Re -0.32
+  EXPECT_NEAR(worst, -0.32, 0.01);  // docs/method.md, Facts about the paper's example
 }
 
 TEST(Audit, PaperObserverIsUnstableAtBEqualsMinusTwo) {
