@@ -49,7 +49,7 @@ obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FI
   "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
   MAKE_ARGS HIL=1)
 
-# The firmware at 5 kHz (issue 7), for the tests: the firmware spec at
+# The firmware at 5 kHz, for the tests: the firmware spec at
 # OBSCTL_FIRMWARE_FAST_RATE and OBSCTL_FIRMWARE_FAST_DECIMATION, in its own folder; its
 # build passes Makefile.avr's step-budget rule like any other.
 set(OBSCTL_FIRMWARE_FAST_RATE 5000 CACHE STRING "Loop rate (Hz) of the fast firmware the tests build")

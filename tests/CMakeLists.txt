@@ -13,13 +13,8 @@ function(obsctl_test name)
 endfunction()
 
 # A suite that runs the obsctl executable on the real firmware: it gets the ELF's path
-# (OBSCTL_FIRMWARE_ELF) and obsctl's (OBSCTL_EXE), and is built after both. The firmware
-# directory may be added after tests/, so its target is looked for at the end.
-function(obsctl_depend_on_firmware name)
-  if(TARGET obsctl_firmware)
-    add_dependencies(${name} obsctl_firmware)
-  endif()
-endfunction()
+# (OBSCTL_FIRMWARE_ELF) and obsctl's (OBSCTL_EXE), and is built after both (the top-level
+# CMakeLists.txt adds firmware/ before tests/; without avr-gcc there is no firmware target).
 function(obsctl_test_on_firmware name)
   set(elf ${OBSCTL_FIRMWARE_ELF})
   if(NOT elf)
@@ -27,8 +22,9 @@ function(obsctl_test_on_firmware name)
   endif()
   target_compile_definitions(${name} PRIVATE OBSCTL_FIRMWARE_ELF="${elf}" OBSCTL_EXE="$<TARGET_FILE:obsctl>")
   add_dependencies(${name} obsctl)
-  # A deferred call reads its arguments when it runs: EVAL puts the name in now.
-  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL obsctl_depend_on_firmware [[${name}]])")
+  if(TARGET obsctl_firmware)
+    add_dependencies(${name} obsctl_firmware)
+  endif()
 endfunction()
 
 file(GLOB OBSCTL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/host/* ${CMAKE_CURRENT_SOURCE_DIR}/common

@@ -78,7 +78,7 @@ if(TARGET obsctl_sim_fixtures)
     TIMEOUT 300)
 endif()
 
-# The same suite on the 5 kHz firmware (obsctl_firmware_fast, issue 7).
+# The same suite on the 5 kHz firmware (obsctl_firmware_fast).
 if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
   add_test(NAME firmware_test_at_5khz COMMAND firmware_test)
   get_filename_component(fast_dir ${OBSCTL_FIRMWARE_FAST_ELF} DIRECTORY)
@@ -87,8 +87,6 @@ if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
     TIMEOUT 300)
 endif()
 
-# The firmware directory may be added after tests/, so look for its target once the whole
-# project has been read.
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
 # the gains its build synthesised (gen/gains.json next to the ELF).
 obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
@@ -96,7 +94,7 @@ obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")
-# Issue 7's measurement: the same tests on the 5 kHz firmware, 10 s of every scenario with
+# The 5 kHz measurement: the same tests on the 5 kHz firmware, 10 s of every scenario with
 # the SAMPLE stream on (decimation OBSCTL_FIRMWARE_FAST_DECIMATION).
 if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
   add_test(NAME firmware_reference_test_at_5khz COMMAND firmware_reference_test)
@@ -111,17 +109,12 @@ add_test(NAME firmware_rate_refused_at_build_time
           ${CMAKE_CURRENT_BINARY_DIR}/rate_refused)
 set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
 
-function(obsctl_firmware_test_depend)
-  if(TARGET obsctl_firmware_fast)
-    add_dependencies(firmware_test obsctl_firmware_fast)
-    add_dependencies(firmware_reference_test obsctl_firmware_fast)
+foreach(firmware obsctl_firmware obsctl_firmware_fast)
+  if(TARGET ${firmware})
+    add_dependencies(firmware_test ${firmware})
+    add_dependencies(firmware_reference_test ${firmware})
   endif()
-  if(TARGET obsctl_firmware)
-    add_dependencies(firmware_test obsctl_firmware)
-    add_dependencies(firmware_reference_test obsctl_firmware)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_firmware_test_depend)
+endforeach()
 
 # Hardware in the loop end to end: obsctl hil against firmware/hil (obsctl_firmware_hil),
 # in simavr in process and through obsctl simavr --pty, against obsctl simulate --hil.
@@ -132,9 +125,6 @@ target_compile_definitions(hil_firmware_test PRIVATE
   OBSCTL_FIRMWARE_HIL_RATE=${OBSCTL_FIRMWARE_HIL_RATE}
   OBSCTL_EXE="$<TARGET_FILE:obsctl>")
 add_dependencies(hil_firmware_test obsctl)
-function(obsctl_hil_test_depend)
-  if(TARGET obsctl_firmware_hil)
-    add_dependencies(hil_firmware_test obsctl_firmware_hil)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_hil_test_depend)
+if(TARGET obsctl_firmware_hil)
+  add_dependencies(hil_firmware_test obsctl_firmware_hil)
+endif()

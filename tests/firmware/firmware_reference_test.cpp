@@ -5,13 +5,13 @@
 //    table sin as avr-gcc (docs/method.md, Target hardware); for the fixed-point step (firmware.arithmetic
 //    = "fixed") the same integer arithmetic; either way every sampled value bit-identical;
 //  - host double: within 1e-4 of each signal's peak for the float step (float rounding,
-//    amplified by the loop), 1e-3 for the fixed-point step (issue 7's bound);
+//    amplified by the loop), 1e-3 for the fixed-point step (the fixed step's accuracy bound, common/loop/FIXED_POINT.md);
 //  - the PWM outputs through the paper's RC filter (3.9 kOhm, 33 uF): the voltage rebuilt
 //    exactly from the pin edges against the voltage predicted from the double reference,
 //    within 1% of full scale once 5 tau have passed;
 //  - no overrun, no dropped sample, no corrupt frame, no sequence gap;
 //  - the worst tick of all 10 s, step plus every interrupt load, within 80 % of the tick at
-//    the spec's rate (issue 7: 2,560 of 3,200 cycles at 5 kHz): as simavr counts it, from
+//    the spec's rate (2,560 of 3,200 cycles at 5 kHz): as simavr counts it, from
 //    Timer1's compare match to the RETI of the tick interrupt, and as the firmware counts
 //    it (its STATUS, tick to step end); and the highest rate the firmware reports at least
 //    the one it runs at.
