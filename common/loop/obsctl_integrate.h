@@ -14,11 +14,23 @@
 
 #if OBSCTL_INTEGRATOR == OBSCTL_INTEGRATOR_EULER
 
+#if defined(OBSCTL_HOST_PLANT)
+/* Host campaigns only (host/src/campaign): the plant's model is set at run time, so one
+   build serves every drawn plant; the chip always runs the header's products. */
+void obsctl_host_plant(const obsctl_real x[OBSCTL_N], const obsctl_real u[OBSCTL_M], obsctl_real nf,
+                       obsctl_real out[OBSCTL_N]);
+#endif
+
 static inline void obsctl_integrate_plant(const obsctl_real x[OBSCTL_N], const obsctl_real u[OBSCTL_M],
                                           const obsctl_real bu[OBSCTL_N], obsctl_real nf, obsctl_real out[OBSCTL_N])
 {
+#if defined(OBSCTL_HOST_PLANT)
+  (void)bu;
+  obsctl_host_plant(x, u, nf, out);
+#else
   (void)u;
   obsctl_hot_euler_plant(x, bu, nf, out);
+#endif
 }
 
 static inline void obsctl_integrate_observer(const obsctl_real xhat[OBSCTL_N], const obsctl_real u[OBSCTL_M],

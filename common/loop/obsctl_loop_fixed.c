@@ -5,7 +5,19 @@
 
 #if OBSCTL_LOOP_FIXED
 
+#if defined(OBSCTL_HOST_PLANT)
+/* Host campaigns only (host/src/campaign): the plant's model and the noise amplitude are
+   set at run time, so one build serves every drawn run; the chip runs the header's. */
+extern int16_t obsctl_fx_host_noise_q15;
+void obsctl_fx_host_plant(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], int16_t fnoise,
+                          obsctl_fx_t out[OBSCTL_N]);
+#define OBSCTL_FX_NOISE_A(loop) obsctl_fx_host_noise_q15
+#define OBSCTL_FX_PLANT obsctl_fx_host_plant
+#else
 static const int16_t noise_amplitude_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOISE_A_Q15;
+#define OBSCTL_FX_NOISE_A(loop) noise_amplitude_q15[(loop)->noise.scenario]
+#define OBSCTL_FX_PLANT obsctl_fx_hot_euler_plant
+#endif
 
 const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
 {
@@ -18,7 +30,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   obsctl_fx_t u[OBSCTL_M];
   int16_t fnoise = 0;
   int16_t as = 0;
-  const int16_t a = noise_amplitude_q15[loop->noise.scenario];
+  const int16_t a = OBSCTL_FX_NOISE_A(loop);
   uint8_t i;
 
   obsctl_fx_hot_control(r->xhat, u);
@@ -45,7 +57,7 @@ const obsctl_loop_record_t *obsctl_loop_step(obsctl_loop_t *loop)
   for (i = 0; i < OBSCTL_P; i++) {
     e[i] = r->y[i] - ghat[i];
   }
-  obsctl_fx_hot_euler_plant(r->x, u, fnoise, next->x);
+  OBSCTL_FX_PLANT(r->x, u, fnoise, next->x);
   obsctl_fx_hot_euler_observer(r->xhat, u, e, next->xhat);
 
   next->step = r->step + 1u;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -121,6 +122,18 @@ struct HilOptions {
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);
+struct CampaignOptions {
+  std::string outDir;              // results folder: DIR/runs/, and the summary
+  std::optional<long> index, count;  // the shard (index also from the environment)
+  bool merge = false;
+  std::optional<long> run;         // replay this run alone
+  std::string csvPath;             // with run: its trajectory, every step
+  std::string compiler;            // empty: $OBSCTL_CC, else cc
+  std::string gainsPath;           // empty: the campaign file's gains
+};
+// Monte Carlo runs of the design (docs/campaigns.md): a shard's runs, one run replayed, or
+// the merge of every run's record into the summary.
+int runCampaign(const std::string& campaignPath, const CampaignOptions& options, const CommonOptions& common);
 // The paper's claims beside obsctl's measurements: DIR/paper-reproduction.md and figures.
 int runReport(const report::ReportOptions& options, const CommonOptions& common);
 

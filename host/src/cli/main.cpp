@@ -120,6 +120,21 @@ int main(int argc, char** argv) {
   reportCmd->add_option("--seconds", reportOptions.seconds, "Simulated seconds per scenario")->default_val(reportOptions.seconds);
   reportCmd->add_option("--values", reportOptions.values, "Table I's gamma values (default: the example's and the paper's)")->delimiter(',');
 
+  std::string campaignPath;
+  cli::CampaignOptions campaignOptions;
+  long campaignIndex = -1, campaignCount = 0, campaignRun = -1;
+  CLI::App* campaignCmd = app.add_subcommand("campaign", "Monte Carlo runs of the design: starts, plant mismatch, noise (docs/campaigns.md)");
+  campaignCmd->add_option("campaign", campaignPath, "Campaign file (TOML)")->required();
+  campaignCmd->add_option("-o,--out", campaignOptions.outDir, "Results folder (runs/ of records, the summary)");
+  CLI::Option* campaignIndexOption =
+      campaignCmd->add_option("--index", campaignIndex, "This shard, 0..count-1 (default: $SLURM_ARRAY_TASK_ID, $JOB_COMPLETION_INDEX, 0)");
+  CLI::Option* campaignCountOption = campaignCmd->add_option("--count", campaignCount, "Shards the runs are split into (default 1)");
+  campaignCmd->add_flag("--merge", campaignOptions.merge, "Merge every run's record: DIR/summary.md, results.csv, plots");
+  CLI::Option* campaignRunOption = campaignCmd->add_option("--run", campaignRun, "Replay this run alone; prints its record");
+  campaignCmd->add_option("--csv", campaignOptions.csvPath, "With --run: the run's trajectory CSV, every step");
+  campaignCmd->add_option("--gains", campaignOptions.gainsPath, "Gains file instead of the campaign file's gains");
+  campaignCmd->add_option("--cc", campaignOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -139,6 +154,12 @@ int main(int argc, char** argv) {
     if (*compare) return cli::runCompare(compareOptions, common);
     if (*hil) return cli::runHil(spec, hilOptions, common);
     if (*reportCmd) return cli::runReport(reportOptions, common);
+    if (*campaignCmd) {
+      if (campaignIndexOption->count() > 0) campaignOptions.index = campaignIndex;
+      if (campaignCountOption->count() > 0) campaignOptions.count = campaignCount;
+      if (campaignRunOption->count() > 0) campaignOptions.run = campaignRun;
+      return cli::runCampaign(campaignPath, campaignOptions, common);
+    }
     if (*simulate) {
       simulateOptions.precisionGiven = precisionOption->count() > 0;
       return cli::runSimulate(spec, simulateOptions, common);

@@ -286,7 +286,8 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   if (spec.firmware.integrator != "euler") refuse(spec, "only the Euler integrator has a fixed-point step");
   const double dt = 1.0 / spec.firmware.rateHz;
   double amax = 0.0;
-  for (const NoiseScenario& s : noiseScenarios()) amax = std::max(amax, s.amplitude);
+  const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
+  for (const NoiseScenario& s : scenarios) amax = std::max(amax, s.amplitude);
   if (amax >= 0.5) refuse(spec, "a noise amplitude of 0.5 or more does not fit the Q16 noise factor");
 
   // States: from the reference's peaks with headroom, saturating.
@@ -363,13 +364,14 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   // group (L e, with its loose proven bound) dominates the row; the groups then meet in
   // the finest format that holds their sum, and that rounds to the state's format.
   std::ostringstream plant, observer;
+  // The plant integrates its own model ([plant.true]), the observer the design's.
+  const Spec truth = plantModel(spec);
   for (int i = 0; i < n; ++i) {
     const int sf = xFrac[static_cast<std::size_t>(i)];
     std::vector<Term> model, modelHat, innovation;
     for (int c = 0; c < n; ++c) {
-      if (spec.A(i, c) == 0.0) continue;
-      model.push_back({dt * spec.A(i, c), x[static_cast<std::size_t>(c)]});
-      modelHat.push_back({dt * spec.A(i, c), xhat[static_cast<std::size_t>(c)]});
+      if (truth.A(i, c) != 0.0) model.push_back({dt * truth.A(i, c), x[static_cast<std::size_t>(c)]});
+      if (spec.A(i, c) != 0.0) modelHat.push_back({dt * spec.A(i, c), xhat[static_cast<std::size_t>(c)]});
     }
     for (int c = 0; c < m; ++c) {
       if (spec.B(i, c) == 0.0) continue;
@@ -379,7 +381,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
     for (int c = 0; c < p; ++c)
       if (keptInHotPath(L, i, c)) innovation.push_back({dt * L(i, c), e[static_cast<std::size_t>(c)]});
     const std::string what = "plant.f[" + std::to_string(i + 1) + "]";
-    const std::vector<Term> fx = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, x, u, dt);
+    const std::vector<Term> fx = expressionTerms(spec, truth.f[static_cast<std::size_t>(i)], what, x, u, dt);
     const std::vector<Term> fxh = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, xhat, u, dt);
     modelHat.insert(modelHat.end(), fxh.begin(), fxh.end());
 
@@ -403,8 +405,8 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   h << "#define OBSCTL_FX_X0_INIT " << rawInit(spec.design.x0, xFrac) << "\n";
   h << "#define OBSCTL_FX_XHAT0_INIT " << rawInit(spec.design.xhat0, xFrac) << "\n";
   h << "/* Noise amplitude per scenario in Q15. */\n#define OBSCTL_FX_NOISE_A_Q15 {";
-  for (std::size_t s = 0; s < noiseScenarios().size(); ++s)
-    h << (s ? ", " : "") << std::lround(std::ldexp(noiseScenarios()[s].amplitude, 15));
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    h << (s ? ", " : "") << std::lround(std::ldexp(scenarios[s].amplitude, 15));
   h << "}\n\n";
 
   h << "static inline void obsctl_fx_hot_control(const obsctl_fx_t xhat[OBSCTL_N], obsctl_fx_t u[OBSCTL_M]) {\n  (void)xhat;\n";

@@ -174,12 +174,14 @@ void hotPath(std::ostringstream& h, const Spec& spec, const Eigen::MatrixXd& K, 
        " * Diagonal entries fold into (1 + dt a_ii), saving an addition per row. */\n";
   h << "static inline void obsctl_hot_euler_plant(const obsctl_real x[OBSCTL_N], const obsctl_real bu[OBSCTL_N], obsctl_real nf, obsctl_real out[OBSCTL_N]) {\n  (void)bu;\n  (void)nf;\n";
   const auto xs = names("x", n, "u", m);
+  // The plant integrates its own model ([plant.true]), the observer below the design's.
+  const Spec plant = plantModel(spec);
   for (int i = 0; i < n; ++i) {
     std::vector<std::string> t;
     if (rowKept(spec.B, i)) t.push_back("bu[" + std::to_string(i) + "]");
-    if (!isZero(spec.f[static_cast<std::size_t>(i)]))
-      t.push_back("(nf * " + dtTimes(spec, spec.fText[static_cast<std::size_t>(i)], xs) + ")");
-    h << "  out[" << i << "] = " << eulerRow(spec.A, i, dt, "x", t) << ";\n";
+    if (!isZero(plant.f[static_cast<std::size_t>(i)]))
+      t.push_back("(nf * " + dtTimes(plant, spec.fText[static_cast<std::size_t>(i)], xs) + ")");
+    h << "  out[" << i << "] = " << eulerRow(plant.A, i, dt, "x", t) << ";\n";
   }
   h << "}\n\n";
 
@@ -211,7 +213,7 @@ double aliased(double f, double rate) { return std::fabs(f - rate * std::round(f
 
 void writeNoiseScenarios(std::ostringstream& h, const Spec& spec) {
   const double rate = spec.firmware.rateHz;
-  const std::vector<NoiseScenario>& sc = obsctl::noiseScenarios();
+  const std::vector<NoiseScenario> sc = obsctl::noiseScenarios(spec);
   const auto sweepSteps = [rate](const NoiseScenario& s) {
     return static_cast<std::uint32_t>(std::llround(s.sweepSeconds * rate));
   };
@@ -297,6 +299,15 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   h << "#define OBSCTL_L_INIT " << matrixInit(L) << "\n";
   h << "#define OBSCTL_X0_INIT " << vectorInit(spec.design.x0) << "\n";
   h << "#define OBSCTL_XHAT0_INIT " << vectorInit(spec.design.xhat0) << "\n\n";
+  if (spec.truePlant) {
+    h << "/* The emulated plant's own model ([plant.true]): the plant step integrates this A and\n"
+         " * f with these parameters; the observer and the controller keep the design's above. */\n";
+    h << "#define OBSCTL_PLANT_TRUE 1\n";
+    h << "#define OBSCTL_PLANT_A_INIT " << matrixInit(spec.truePlant->A) << "\n";
+    for (const auto& [name, value] : spec.truePlant->parameters)
+      h << "/* plant parameter " << name << " = " << floatLiteral(value) << " (design " << floatLiteral(spec.parameters.at(name)) << ") */\n";
+    h << "\n";
+  }
 
   h << "/* PWM outputs: {pin, signal kind, signal index, value at duty 0, value at duty 255}. */\n";
   h << "#define OBSCTL_SIGNAL_X 0\n#define OBSCTL_SIGNAL_XHAT 1\n#define OBSCTL_SIGNAL_U 2\n#define OBSCTL_SIGNAL_Y 3\n";

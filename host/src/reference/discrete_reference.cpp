@@ -55,8 +55,18 @@ DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K,
   build(spec, K, L, Precision::Fixed, &peaks, compiler);
 }
 
+DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                     Precision precision, const Eigen::VectorXd* peaks, const LoopExtras& extras,
+                                     const std::string& compiler)
+    : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
+  if (precision == Precision::Fixed && peaks == nullptr)
+    throw std::logic_error("DiscreteReference: the fixed step needs the peaks its formats are sized from");
+  build(spec, K, L, precision, precision == Precision::Fixed ? peaks : nullptr, compiler, extras);
+}
+
 void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                              Precision precision, const Eigen::VectorXd* peaks, const std::string& compiler) {
+                              Precision precision, const Eigen::VectorXd* peaks, const std::string& compiler,
+                              const LoopExtras& extras) {
   TempDir dir("obsctl-reference");
   // The header as the spec's firmware would get it, with the fixed step when asked for;
   // which step is compiled is chosen here, whatever the spec's firmware.arithmetic.
@@ -75,6 +85,11 @@ void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const 
     const std::string path = f.path;
     if (path.size() > 2 && path.compare(path.size() - 2, 2, ".c") == 0) args.push_back((dir.path() / path).string());
   }
+  for (const auto& [path, text] : extras.sources) {
+    dir.write(path, text);
+    args.push_back((dir.path() / path).string());
+  }
+  args.insert(args.end(), extras.flags.begin(), extras.flags.end());
   const std::string so = (dir.path() / "libobsctl_reference.so").string();
   args.insert(args.end(), {"-o", so, "-lm"});
   runCompiler(compilerCommand(compiler), args, dir.path());

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "spec/spec.hpp"
 #include "trajectory/trajectory.hpp"
@@ -21,6 +23,14 @@ namespace obsctl::reference {
 enum class Precision { Float, Double, Fixed };
 
 class SharedLibrary;
+
+// What a library that drives the loop its own way adds to the build (a campaign's run-time
+// plant, host/src/campaign): C sources written beside the loop's and compiled with them
+// (path relative to the build folder, text), and compiler flags.
+struct LoopExtras {
+  std::vector<std::pair<std::string, std::string>> sources;
+  std::vector<std::string> flags;
+};
 
 // The peaks of the Double reference over every noise scenario, for steps steps from x0,
 // xhat0: n entries, the largest |x_i| or |xhat_i|, then m, the largest |u_j|, then p, the
@@ -50,6 +60,9 @@ class DiscreteReference {
   // or the n state peaks alone.
   DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                     const Eigen::VectorXd& peaks, const std::string& compiler = {});
+  // Any precision with extras added to the build; peaks as above, required for Fixed.
+  DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
+                    const Eigen::VectorXd* peaks, const LoopExtras& extras, const std::string& compiler = {});
   ~DiscreteReference();
   DiscreteReference(const DiscreteReference&) = delete;
   DiscreteReference& operator=(const DiscreteReference&) = delete;
@@ -72,7 +85,7 @@ class DiscreteReference {
   using RowFn = void (*)(void*, std::uint32_t, const double*);
   using RunFn = std::int32_t (*)(std::uint8_t, std::uint32_t, std::uint32_t, RowFn, void*);
   void build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, Precision precision,
-             const Eigen::VectorXd* peaks, const std::string& compiler);
+             const Eigen::VectorXd* peaks, const std::string& compiler, const LoopExtras& extras = {});
   std::unique_ptr<SharedLibrary> library_;
   RunFn run_ = nullptr;
   std::uint32_t (*saturations_)() = nullptr;

@@ -1,6 +1,7 @@
 #include "spec/noise_scenarios.hpp"
 
 #include "spec/input_error.hpp"
+#include "spec/spec.hpp"
 
 namespace obsctl {
 
@@ -9,6 +10,15 @@ const std::vector<NoiseScenario>& noiseScenarios() {
                                              {"sine140", 0.10, false, 140.0, 140.0, 10.0},
                                              {"sine240", 0.30, true, 240.0, 240.0, 10.0},
                                              {"sweep", 0.45, true, 550.0, 3800.0, 10.0}};
+  return list;
+}
+
+std::vector<NoiseScenario> noiseScenarios(const Spec& spec) {
+  std::vector<NoiseScenario> list = noiseScenarios();
+  for (NoiseScenario& s : list) {
+    const auto it = spec.noiseAmplitudes.find(s.name);
+    if (it != spec.noiseAmplitudes.end()) s.amplitude = it->second;
+  }
   return list;
 }
 

@@ -20,6 +20,10 @@ struct NoiseScenario {
 // clean, sine140, sine240, sweep: the index is OBSCTL_SCENARIO_*.
 const std::vector<NoiseScenario>& noiseScenarios();
 
+struct Spec;
+// The table with the spec's noiseAmplitudes in place of the table's amplitudes.
+std::vector<NoiseScenario> noiseScenarios(const Spec& spec);
+
 // Index of a scenario name; throws InputError listing the names.
 int noiseScenarioIndex(const std::string& name);
 

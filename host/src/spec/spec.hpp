@@ -55,6 +55,16 @@ struct FirmwareSettings {
   std::vector<PwmChannel> pwm;
 };
 
+// The emulated plant's own model where it is not the design model ([plant.true]): the
+// plant step of the firmware and of the host reference integrates it, while the observer,
+// the controller and every certificate keep the design's A, f and parameters. B and g are
+// the design's: the actuator and the sensor are not modelled apart.
+struct TruePlant {
+  Eigen::MatrixXd A;
+  std::map<std::string, double> parameters;
+  std::vector<symbolic::Expression> f;  // plant.f with these parameters
+};
+
 struct Spec {
   std::string path;     // as given, for messages
   std::string sha256;   // of the file bytes and any parameter overrides
@@ -69,11 +79,19 @@ struct Spec {
   std::optional<StateBox> box;
   DesignSettings design;
   FirmwareSettings firmware;
+  std::optional<TruePlant> truePlant;
+  // Amplitudes that replace the noise table's, by scenario name (a campaign's draw; no
+  // spec key sets them): the generated header carries them as it carries the table's.
+  std::map<std::string, double> noiseAmplitudes;
 
   int n() const { return static_cast<int>(A.rows()); }
   int m() const { return static_cast<int>(B.cols()); }
   int p() const { return static_cast<int>(g.size()); }
 };
+
+// The spec as its plant sees it: A, f and the parameters of [plant.true] when there is
+// one, else the spec itself.
+Spec plantModel(const Spec& spec);
 
 // Reads and checks a spec. Parameter overrides replace values of [parameters] (used by
 // sweeps) and enter the hash. Throws InputError.

@@ -218,7 +218,7 @@ std::vector<JacobianBound> readUserBounds(const Reader& reader, const toml::node
 }
 
 void readPlant(const Reader& reader, const toml::table& plant, Spec& spec) {
-  reader.onlyKeys(plant, "plant", {"states", "inputs", "outputs", "A", "B", "f", "g", "jacobian_bounds", "box"});
+  reader.onlyKeys(plant, "plant", {"states", "inputs", "outputs", "A", "B", "f", "g", "jacobian_bounds", "box", "true"});
   const toml::node* a = plant.get("A");
   if (a == nullptr) reader.fail("plant.A", "missing");
   spec.A = reader.matrix(*a, "plant.A", -1, -1);
@@ -272,6 +272,40 @@ void readPlant(const Reader& reader, const toml::table& plant, Spec& spec) {
         reader.fail("plant.box", "must contain the origin in its interior (x" + std::to_string(i + 1) + ")", boxNode);
     spec.box = sb;
   }
+}
+
+// [plant.true]: the emulated plant's own parameters (each one of [parameters]) and A. An
+// A left out is plant.A read again with those parameters, so entries written in them follow.
+void readTruePlant(const Reader& design, const toml::table& plant, Spec& spec) {
+  const toml::node* node = plant.get("true");
+  if (node == nullptr) return;
+  if (!node->is_table()) design.fail("plant.true", "must be a table", node);
+  const toml::table& t = *node->as_table();
+  design.onlyKeys(t, "plant.true", {"parameters", "A"});
+  TruePlant tp;
+  tp.parameters = spec.parameters;
+  if (const toml::node* params = t.get("parameters")) {
+    if (!params->is_table()) design.fail("plant.true.parameters", "must be a table", params);
+    for (const auto& [key, value] : *params->as_table()) {
+      const std::string name(key.str());
+      if (spec.parameters.count(name) == 0) design.fail("plant.true.parameters." + name, "no such parameter in [parameters]", &value);
+      tp.parameters[name] = design.number(value, "plant.true.parameters." + name);
+    }
+  }
+  Reader reader = design;
+  reader.setParameters(tp.parameters);
+  const int n = spec.n();
+  if (const toml::node* a = t.get("A")) {
+    tp.A = reader.matrix(*a, "plant.true.A", n, n);
+  } else {
+    tp.A = reader.matrix(*plant.get("A"), "plant.A", n, n);
+  }
+  symbolic::SymbolTable symbols{{}, tp.parameters};
+  for (int i = 1; i <= n; ++i) symbols.variables.push_back("x" + std::to_string(i));
+  for (int i = 1; i <= spec.m(); ++i) symbols.variables.push_back("u" + std::to_string(i));
+  std::vector<std::string> texts;
+  tp.f = readExpressions(reader, *plant.get("f"), "plant.f", n, symbols, texts);
+  spec.truePlant = std::move(tp);
 }
 
 void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
@@ -383,12 +417,27 @@ Spec parseSpec(const std::string& text, const std::string& path, const std::map<
   spec.parameters = readParameters(reader, root, overrides);
   spec.name = reader.string(root, "name", "name", "unnamed");
   readPlant(reader, reader.table(root, "plant", "plant"), spec);
+  readTruePlant(reader, reader.table(root, "plant", "plant"), spec);
   readDesign(reader, reader.table(root, "design", "design"), spec);
   if (const toml::node* fw = root.get("firmware")) {
     if (!fw->is_table()) reader.fail("firmware", "must be a table", fw);
     readFirmware(reader, *fw->as_table(), spec);
   }
+  // The RK4 step is dense and shares its matrices between the plant and the observer.
+  if (spec.truePlant && spec.firmware.integrator != "euler")
+    reader.fail("plant.true", "needs [firmware] integrator = \"euler\" (the RK4 step has one model for plant and observer)");
   return spec;
+}
+
+Spec plantModel(const Spec& spec) {
+  Spec plant = spec;
+  if (spec.truePlant) {
+    plant.A = spec.truePlant->A;
+    plant.parameters = spec.truePlant->parameters;
+    plant.f = spec.truePlant->f;
+  }
+  plant.truePlant.reset();
+  return plant;
 }
 
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides) {
