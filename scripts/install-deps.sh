@@ -26,6 +26,9 @@ packages=(
   libsimavr-dev
   libelf-dev           # simavr harness reads ELF files
   gnuplot-nox          # plots
+  slurm-wlm            # CTest campaign_slurm: a one-node Slurm cluster runs a campaign as an array job
+  munge                # Slurm's authentication daemon, which that test starts too
+  parallel             # CTest campaign_parallel: GNU parallel splits a campaign, the docs' line
 )
 
 missing=()

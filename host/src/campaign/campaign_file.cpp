@@ -230,6 +230,7 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
   const fs::path dir = fs::path(path).parent_path();
   const auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string(); };
   c.specPath = resolve(r.string(root, "spec", "spec"));
+  if (gains.empty() && root.get("gains") == nullptr) r.fail("gains", "missing (or give --gains on the command line)");
   c.gainsPath = gains.empty() ? resolve(r.string(root, "gains", "gains")) : gains;
   c.runs = r.integer(root, "runs", "runs", 1, 100000000);
   c.seed = static_cast<std::uint64_t>(r.integer(root, "seed", "seed", 0, std::numeric_limits<long>::max()));

@@ -40,7 +40,8 @@ Shard resolveShard(std::optional<long> index, std::optional<long> count, long ru
     throw InputError(s.source == "--index" ? "command line" : "environment", s.source,
                      std::to_string(s.index) + " is not a shard of --count " + std::to_string(s.count) + " (0.." +
                          std::to_string(s.count - 1) + ")");
-  (void)runs;
+  if (s.count > runs)
+    throw InputError("command line", "--count", std::to_string(s.count) + " shards for " + std::to_string(runs) + " items: some would have nothing to do");
   std::tie(s.begin, s.end) = shardRange(runs, s.index, s.count);
   return s;
 }

@@ -49,6 +49,7 @@ struct SweepOptions {
   std::vector<double> values;
   std::string csvPath;       // empty: no CSV
   std::string markdownPath;  // empty: no markdown
+  std::optional<long> index, count;  // a shard of the values (docs/campaigns.md)
 };
 // Every method at every value of one spec parameter; exit 0 whenever the sweep ran.
 int runSweep(const std::string& specPath, const SweepOptions& sweep, const CommonOptions& common);

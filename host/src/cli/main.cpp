@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--values", sweepOptions.values, "Comma-separated values")->required()->delimiter(',');
   sweep->add_option("--csv", sweepOptions.csvPath, "Write one CSV row per value, method and step");
   sweep->add_option("--md", sweepOptions.markdownPath, "Write a markdown table");
+  long sweepIndex = -1, sweepCount = 0;
+  CLI::Option* sweepIndexOption =
+      sweep->add_option("--index", sweepIndex, "This shard of the values, 0..count-1 (default: $SLURM_ARRAY_TASK_ID, $JOB_COMPLETION_INDEX, 0)");
+  CLI::Option* sweepCountOption = sweep->add_option("--count", sweepCount, "Shards the values are split into (default 1)");
 
   cli::SimulateOptions simulateOptions;
   CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");
@@ -145,7 +149,11 @@ int main(int argc, char** argv) {
     if (*synth) return cli::runSynth(spec, out, common);
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
-    if (*sweep) return cli::runSweep(spec, sweepOptions, common);
+    if (*sweep) {
+      if (sweepIndexOption->count() > 0) sweepOptions.index = sweepIndex;
+      if (sweepCountOption->count() > 0) sweepOptions.count = sweepCount;
+      return cli::runSweep(spec, sweepOptions, common);
+    }
     if (*simavr) {
       simavrOptions.secondsGiven = simavrSeconds->count() > 0;
       return cli::runSimavr(simavrOptions, common);

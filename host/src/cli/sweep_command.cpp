@@ -3,6 +3,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "campaign/shard.hpp"
+#include "campaign/threads.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
@@ -16,13 +18,21 @@ namespace obsctl::cli {
 int runSweep(const std::string& specPath, const SweepOptions& sweepOptions, const CommonOptions& common) {
   for (double v : sweepOptions.values)
     if (!std::isfinite(v)) throw InputError("command line", "--values", "values must be finite");
+  // A shard sweeps its contiguous block of the values, as a campaign shard runs its runs.
+  campaign::useOneBlasThread();
+  const campaign::Shard shard = campaign::resolveShard(sweepOptions.index, sweepOptions.count,
+                                                       static_cast<long>(sweepOptions.values.size()));
+  const std::vector<double> values(sweepOptions.values.begin() + shard.begin, sweepOptions.values.begin() + shard.end);
+  if (shard.count > 1)
+    std::cout << "sweep: shard " << shard.index << " of " << shard.count << " (index from " << shard.source << "): values "
+              << shard.begin + 1 << " .. " << shard.end << " of " << sweepOptions.values.size() << "\n";
   const auto solver = solver::makeCsdpSolver();
   solver::SdpOptions options;
   options.verbose = common.verbose;
   sweep::SweepResult result;
   {
     sweep::ProgressBar bar(std::cerr, sweepOptions.parameter, ::isatty(STDERR_FILENO) != 0);
-    result = sweep::runSweep(specPath, sweepOptions.parameter, sweepOptions.values, *solver, options,
+    result = sweep::runSweep(specPath, sweepOptions.parameter, values, *solver, options,
                              [&bar](std::size_t done, std::size_t total, double value, double elapsed) {
                                bar.update(done, total, value, elapsed);
                              });

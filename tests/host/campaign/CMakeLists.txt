@@ -1,0 +1,10 @@
+# obsctl campaign: the module and command (campaign_test), and the campaign split by real
+# engines: a one-node Slurm cluster started by the test itself (campaign_slurm) and GNU
+# parallel (campaign_parallel); both skipped (exit 77) without their Debian packages.
+obsctl_test(campaign_test SOURCES campaign_test.cpp DEPS obsctl_campaign)
+add_dependencies(campaign_test obsctl)
+foreach(engine slurm parallel)
+  add_test(NAME campaign_${engine}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${engine}_test.sh $<TARGET_FILE:obsctl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(campaign_${engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()

@@ -1,0 +1,303 @@
+// obsctl campaign: draws, shards, records, the campaign file's errors, split against unsplit
+// merges, replay, the host plant against obsctl simulate, and [plant.true].
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "../run_command.hpp"
+#include "campaign/campaign_file.hpp"
+#include "campaign/draw.hpp"
+#include "campaign/shard.hpp"
+#include "spec/input_error.hpp"
+#include "spec/spec.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using obsctl::test::obsctl;
+using obsctl::test::Outcome;
+
+const std::string kRobot = OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void put(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+class Campaign : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = obsctl::test::scratchDir("campaign_test", "suite");
+    const Outcome r = obsctl("synth " + kRobot + " -o " + (dir_ / "gains").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    gains_ = (dir_ / "gains" / "gains.json").string();
+  }
+  // A campaign file in its own folder: spec and gains named absolutely, then body.
+  static fs::path campaign(const std::string& name, const std::string& body) {
+    const fs::path d = dir_ / name;
+    fs::create_directories(d);
+    put(d / "c.toml", "spec = \"" + kRobot + "\"\ngains = \"" + gains_ + "\"\n" + body);
+    return d / "c.toml";
+  }
+  static inline fs::path dir_;
+  static inline std::string gains_;
+};
+
+const std::string kMixed = R"(runs = 12
+seed = 5
+seconds = 2
+backend = "float"
+[x0]
+box = [[-1, 1], [-1, 1], [-1, 1], [-1, 1]]
+[[mismatch]]
+name = "stiffness"
+entries = ["A[2,1]", "A[2,3]", "A[4,3]"]
+uniform = [-0.3, 0.3]
+[[mismatch]]
+parameter = "gamma"
+normal = [0.0, 0.1]
+[noise]
+scenarios = ["clean", "sine240", "sweep"]
+amplitude = { uniform = [0.5, 1.5] }
+)";
+
+TEST_F(Campaign, DrawsDependOnSeedAndIndexAloneAndStayInTheirBoxes) {
+  const obsctl::campaign::Campaign c = obsctl::campaign::loadCampaign(campaign("draws", kMixed).string());
+  const obsctl::Spec spec = obsctl::loadSpec(kRobot);
+  std::set<std::string> scenarios;
+  for (long i = 0; i < 200; ++i) {
+    const auto a = obsctl::campaign::drawRun(c, spec, i);
+    const auto b = obsctl::campaign::drawRun(c, spec, i);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.x0, b.x0);
+    EXPECT_EQ(a.mismatch, b.mismatch);
+    EXPECT_EQ(a.amplitude, b.amplitude);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_GE(a.x0(k), -1.0);
+      EXPECT_LT(a.x0(k), 1.0);
+    }
+    EXPECT_EQ(a.xhat0, spec.design.xhat0);  // not drawn: the design's
+    EXPECT_GE(a.mismatch[0], -0.3);
+    EXPECT_LT(a.mismatch[0], 0.3);
+    scenarios.insert(a.scenario);
+    if (a.scenario == "clean") {
+      EXPECT_EQ(a.amplitude, 0.0);
+    }
+    if (a.scenario == "sweep") {
+      EXPECT_GE(a.amplitude, 0.45 * 0.5);
+      EXPECT_LE(a.amplitude, 0.45 * 1.5);
+    }
+    EXPECT_NE(obsctl::campaign::drawRun(c, spec, i + 1).x0, a.x0);
+  }
+  EXPECT_EQ(scenarios, (std::set<std::string>{"clean", "sine240", "sweep"}));
+  EXPECT_NE(obsctl::campaign::runSeed(5, 3), obsctl::campaign::runSeed(6, 3));
+}
+
+TEST(CampaignShard, BlocksCoverEveryRunOnce) {
+  for (long total : {1L, 7L, 200L, 1001L})
+    for (long count = 1; count <= std::min(total, 9L); ++count) {
+      long next = 0;
+      for (long i = 0; i < count; ++i) {
+        const auto [b, e] = obsctl::campaign::shardRange(total, i, count);
+        EXPECT_EQ(b, next);
+        EXPECT_GE(e - b, total / count);
+        EXPECT_LE(e - b, total / count + 1);
+        next = e;
+      }
+      EXPECT_EQ(next, total);
+    }
+}
+
+TEST(CampaignShard, IndexFromTheSchedulersEnvironment) {
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  ::setenv("JOB_COMPLETION_INDEX", "2", 1);
+  auto s = obsctl::campaign::resolveShard(std::nullopt, 4, 200);
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.begin, 100);
+  EXPECT_EQ(s.end, 150);
+  ::setenv("SLURM_ARRAY_TASK_ID", "3", 1);
+  EXPECT_EQ(obsctl::campaign::resolveShard(std::nullopt, 4, 200).index, 3);  // Slurm's first
+  EXPECT_EQ(obsctl::campaign::resolveShard(1L, 4, 200).index, 1);            // --index over both
+  EXPECT_THROW(obsctl::campaign::resolveShard(std::nullopt, 3, 200), obsctl::InputError);  // 3 of 3
+  ::setenv("SLURM_ARRAY_TASK_ID", "x", 1);
+  EXPECT_THROW(obsctl::campaign::resolveShard(std::nullopt, 4, 200), obsctl::InputError);
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  ::unsetenv("JOB_COMPLETION_INDEX");
+  EXPECT_THROW(obsctl::campaign::resolveShard(std::nullopt, 5, 4), obsctl::InputError);  // more shards than runs
+}
+
+TEST_F(Campaign, BadCampaignFilesAreOneLineAndExitTwo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"runs = 0\nseed = 1\n", "runs: must be an integer in 1.."},
+      {"runs = 5\n", "seed: missing"},
+      {"runs = 5\nseed = 1\ncolour = 3\n", "colour: unknown key"},
+      {"runs = 5\nseed = 1\nbackend = \"simd\"\n", "backend: 'simd' is not one of"},
+      {"runs = 5\nseed = 1\n[x0]\nbox = [[-1, 1]]\n", "x0.box: has 1 entries, the spec has 4 states"},
+      {"runs = 5\nseed = 1\n[x0]\nbox = [[1, -1], [0, 0], [0, 0], [0, 0]]\n", "x0.box[1]: lo must not exceed hi"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nparameter = \"beta\"\nuniform = [0, 1]\n", "mismatch[1].parameter: 'beta' is not in"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"A[1,3]\"]\nuniform = [0, 1]\n", "mismatch[1].entries[1]: is zero"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"B[1,1]\"]\nuniform = [0, 1]\n", "must be \"A[row,col]\""},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nparameter = \"gamma\"\nuniform = [-1.5, 0]\n", "must stay above -1"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nparameter = \"gamma\"\n", "needs one of uniform"},
+      {"runs = 5\nseed = 1\n[noise]\nscenarios = [\"loud\"]\n", "noise.scenarios[1]: unknown scenario 'loud'"},
+      {"runs = 5\nseed = 1\nbackend = \"fixed\"\n[noise]\nscenarios = [\"sweep\"]\namplitude = { uniform = [1, 2] }\n",
+       "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
+      {"runs = 5\nseed = 1\n[convergence]\nband = 2\n", "convergence.band: must be in (0, 1)"},
+      {"runs = [5\n", "malformed TOML"},
+  };
+  int k = 0;
+  for (const auto& [body, message] : cases) {
+    const fs::path c = campaign("bad" + std::to_string(k++), body);
+    const Outcome r = obsctl("campaign " + c.string() + " -o " + (c.parent_path() / "out").string());
+    EXPECT_EQ(r.code, 2) << body << r.output;
+    EXPECT_NE(r.output.find(c.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << body << "\n" << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_FALSE(fs::exists(c.parent_path() / "out")) << body;
+  }
+  const fs::path noGains = dir_ / "nogains.toml";
+  put(noGains, "spec = \"" + kRobot + "\"\nruns = 5\nseed = 1\n");
+  const Outcome r = obsctl("campaign " + noGains.string() + " -o " + (dir_ / "nogains").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("gains: missing (or give --gains"), std::string::npos) << r.output;
+  EXPECT_EQ(obsctl("campaign " + noGains.string() + " --gains " + gains_ + " --run 5").code, 2);  // runs 0..4
+  EXPECT_EQ(obsctl("campaign " + noGains.string() + " --gains " + gains_ + " -o x --index 4 --count 4").code, 2);
+  EXPECT_EQ(obsctl("campaign " + noGains.string() + " --gains " + gains_ + " --merge").code, 2);  // no -o
+}
+
+TEST_F(Campaign, SplitRunsMergeToTheUnsplitSummaryAndResumeSkipsRecords) {
+  const fs::path c = campaign("split", kMixed);
+  const std::string one = (c.parent_path() / "one").string(), three = (c.parent_path() / "three").string();
+  Outcome r = obsctl("campaign " + c.string() + " -o " + one);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("12 run, 0 skipped"), std::string::npos) << r.output;
+  for (int i = 2; i >= 0; --i) {  // any order
+    r = obsctl("campaign " + c.string() + " -o " + three + " --index " + std::to_string(i) + " --count 3");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("4 run, 0 skipped"), std::string::npos) << r.output;
+  }
+  // A record removed, the rest kept: the rerun runs that one only.
+  fs::remove(fs::path(three) / "runs" / "run-00000005.csv");
+  r = obsctl("campaign " + c.string() + " -o " + three + " --index 1 --count 3");
+  EXPECT_NE(r.output.find("1 run, 3 skipped"), std::string::npos) << r.output;
+  for (const std::string& d : {one, three}) {
+    r = obsctl("campaign " + c.string() + " --merge -o " + d);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  for (const char* f : {"summary.md", "results.csv", "convergence_stiffness.csv", "convergence_mismatch.png", "convergence_start.png"})
+    EXPECT_EQ(slurp(fs::path(one) / f), slurp(fs::path(three) / f)) << f;
+  const std::string summary = slurp(fs::path(one) / "summary.md");
+  EXPECT_NE(summary.find("obsctl campaign " + c.string() + " --run "), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| sweep |"), std::string::npos);
+
+  // Replay: the record's row again, alone, and the run's every step.
+  const std::string record = slurp(fs::path(one) / "runs" / "run-00000007.csv");
+  r = obsctl("campaign " + c.string() + " --run 7 --csv " + (c.parent_path() / "run7.csv").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.substr(0, record.size()), record);
+  EXPECT_EQ(std::count(std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(c.parent_path() / "run7.csv")), {}, '\n'), 2001);
+
+  // A record of another campaign (other gains) is refused, not mixed in.
+  put(c, slurp(c) + "# changed\n");
+  r = obsctl("campaign " + c.string() + " --merge -o " + one);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("another version of the campaign file"), std::string::npos) << r.output;
+}
+
+TEST_F(Campaign, MergeRefusesMissingRecords) {
+  const fs::path c = campaign("missing", "runs = 6\nseed = 1\nseconds = 1\n");
+  const std::string out = (c.parent_path() / "out").string();
+  ASSERT_EQ(obsctl("campaign " + c.string() + " -o " + out + " --index 0 --count 2").code, 0);
+  const Outcome r = obsctl("campaign " + c.string() + " --merge -o " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("3 of 6 runs have no record (the first is run 3)"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fs::path(out) / "summary.md"));
+}
+
+// With the design's start and no mismatch, a campaign run is obsctl simulate's run: the same
+// observer and controller step, the plant in double instead of the header's float products.
+TEST_F(Campaign, NominalRunIsTheReferenceWithinThePlantsRounding) {
+  for (const auto& [backend, tol] : std::vector<std::pair<std::string, std::string>>{
+           {"double", "1e-5"}, {"float", "1e-5"}, {"fixed", "5e-4"}}) {
+    const fs::path c = campaign("nominal-" + backend, "runs = 1\nseed = 1\nseconds = 5\nbackend = \"" + backend +
+                                                          "\"\n[noise]\nscenarios = [\"sine240\"]\n");
+    const fs::path d = c.parent_path();
+    ASSERT_EQ(obsctl("campaign " + c.string() + " --run 0 --csv " + (d / "campaign.csv").string()).code, 0);
+    ASSERT_EQ(obsctl("simulate " + kRobot + " --gains " + gains_ + " --precision " + backend +
+                     " --scenario sine240 --seconds 5 --decimation 1 --csv " + (d / "simulate.csv").string()).code, 0);
+    const Outcome r = obsctl("compare " + (d / "simulate.csv").string() + " " + (d / "campaign.csv").string() + " --tol " + tol);
+    EXPECT_EQ(r.code, 0) << backend << "\n" << r.output;
+    // And it is not the same run when the plant is off by 20 %.
+    const fs::path off = campaign("off-" + backend, "runs = 1\nseed = 1\nseconds = 5\nbackend = \"" + backend +
+                                                        "\"\n[noise]\nscenarios = [\"sine240\"]\n[[mismatch]]\nparameter = \"gamma\"\nuniform = [0.2, 0.2]\n");
+    ASSERT_EQ(obsctl("campaign " + off.string() + " --run 0 --csv " + (off.parent_path() / "campaign.csv").string()).code, 0);
+    EXPECT_EQ(obsctl("compare " + (d / "simulate.csv").string() + " " + (off.parent_path() / "campaign.csv").string() + " --tol " + tol).code, 1);
+  }
+}
+
+// [plant.true]: simulate integrates the plant's own model, the observer keeps the design's;
+// the same mismatch drawn by a campaign gives the same run within the plant's rounding.
+TEST_F(Campaign, TruePlantInTheSpecIsTheCampaignsMismatch) {
+  const fs::path d = dir_ / "true-plant";
+  fs::create_directories(d);
+  std::string text = slurp(kRobot);
+  const std::string anchor = "[design]";
+  text.insert(text.find(anchor), "[plant.true]\nparameters = { gamma = 4.329 }\n\n");
+  put(d / "robot_true.toml", text);
+  Outcome r = obsctl("simulate " + (d / "robot_true.toml").string() + " --gains " + gains_ +
+                     " --scenario sine240 --seconds 5 --decimation 1 --csv " + (d / "simulate.csv").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const fs::path c = campaign("true-plant-campaign", "runs = 1\nseed = 1\nseconds = 5\n[noise]\nscenarios = [\"sine240\"]\n"
+                                                     "[[mismatch]]\nparameter = \"gamma\"\nuniform = [0.3, 0.3]\n");
+  ASSERT_EQ(obsctl("campaign " + c.string() + " --run 0 --csv " + (d / "campaign.csv").string()).code, 0);
+  r = obsctl("compare " + (d / "simulate.csv").string() + " " + (d / "campaign.csv").string() + " --tol 1e-5");
+  EXPECT_EQ(r.code, 0) << r.output;
+  // The nominal spec's run is another one.
+  ASSERT_EQ(obsctl("simulate " + kRobot + " --gains " + gains_ + " --scenario sine240 --seconds 5 --decimation 1 --csv " +
+                   (d / "nominal.csv").string()).code, 0);
+  EXPECT_EQ(obsctl("compare " + (d / "nominal.csv").string() + " " + (d / "simulate.csv").string() + " --tol 1e-5").code, 1);
+
+  // The header carries both models; the design's parts are the nominal header's.
+  ASSERT_EQ(obsctl("synth " + (d / "robot_true.toml").string() + " -o " + (d / "synth").string()).code, 0);
+  const std::string header = slurp(d / "synth" / "obsctl_gains.h");
+  EXPECT_NE(header.find("#define OBSCTL_PLANT_TRUE 1"), std::string::npos);
+  EXPECT_NE(header.find("/* plant parameter gamma = 4.329f (design 3.32999992f) */"), std::string::npos) << header;
+  const std::string nominal = slurp(fs::path(gains_).parent_path() / "obsctl_gains.h");
+  const auto section = [](const std::string& h, const std::string& from, const std::string& to) {
+    const std::size_t a = h.find(from);
+    return h.substr(a, h.find(to, a) - a);
+  };
+  EXPECT_EQ(section(header, "static inline void obsctl_fx_hot_euler_observer", "}"),
+            section(nominal, "static inline void obsctl_fx_hot_euler_observer", "}"));
+  EXPECT_NE(section(header, "static inline void obsctl_fx_hot_euler_plant", "}"),
+            section(nominal, "static inline void obsctl_fx_hot_euler_plant", "}"));
+}
+
+TEST_F(Campaign, BadTruePlantIsBadInput) {
+  const std::string text = slurp(kRobot);
+  const auto with = [&](const std::string& name, const std::string& block, const std::string& extra = "") {
+    std::string t = text;
+    t.insert(t.find("[design]"), block + "\n");
+    if (!extra.empty()) t.replace(t.find("integrator = \"euler\""), 20, extra);
+    put(dir_ / name, t);
+    return obsctl("simulate " + (dir_ / name).string() + " --gains " + gains_ + " --csv " + (dir_ / (name + ".csv")).string());
+  };
+  Outcome r = with("tp1.toml", "[plant.true]\nparameters = { beta = 1.0 }");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("plant.true.parameters.beta: no such parameter"), std::string::npos) << r.output;
+  r = with("tp2.toml", "[plant.true]\nA = [[1.0]]");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("plant.true.A: has 1 rows, expected 4"), std::string::npos) << r.output;
+  r = with("tp3.toml", "[plant.true]\nB = [[1.0]]");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("plant.true.B: unknown key"), std::string::npos) << r.output;
+}
+
+}  // namespace
