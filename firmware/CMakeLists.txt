@@ -65,3 +65,18 @@ endif()
 file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_FAST_SPEC} CONTENT "${fast_spec}" @ONLY)
 obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_FAST_SPEC} obsctl_fw
   "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}")
+
+# The firmware with a plant that is not the design model, for the tests: the firmware spec
+# with a [plant.true] block (stiffness -30 %, gamma +30 %) in its own folder. The observer
+# and the controller are the design's; the emulated plant is the block's.
+set(OBSCTL_FIRMWARE_TRUE_DIR ${PROJECT_BINARY_DIR}/firmware-true-plant)
+set(OBSCTL_FIRMWARE_TRUE_SPEC ${OBSCTL_FIRMWARE_TRUE_DIR}/spec.toml CACHE INTERNAL "Spec of the true-plant firmware")
+set(OBSCTL_FIRMWARE_TRUE_ELF ${OBSCTL_FIRMWARE_TRUE_DIR}/obsctl_fw.elf CACHE INTERNAL "The true-plant firmware ELF")
+set(true_block "[plant.true]\nparameters = { gamma = \"1.3 * gamma\" }\nA = [[-10.0, 1.0, 0.0, 0.0], [-34.02, -1.26, 34.02, 0.0], [0.0, 0.0, -22.0, 1.0], [1.95, 0.0, -13.65, -6.0]]\n\n[design]")
+string(REPLACE "\n[design]" "\n${true_block}" true_spec "${hil_spec}")
+if(true_spec STREQUAL hil_spec)
+  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no [design] line to put the [plant.true] block before")
+endif()
+file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_TRUE_SPEC} CONTENT "${true_spec}" @ONLY)
+obsctl_firmware_build(obsctl_firmware_true_plant ${OBSCTL_FIRMWARE_TRUE_DIR} ${OBSCTL_FIRMWARE_TRUE_SPEC} obsctl_fw
+  "Makefile.avr: firmware with a [plant.true] plant for ${OBSCTL_FIRMWARE_BOARD}")

@@ -103,13 +103,23 @@ if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
     TIMEOUT 900)
 endif()
 
+# The firmware whose emulated plant is not the design model ([plant.true],
+# obsctl_firmware_true_plant) against the host reference of the same spec.
+if(DEFINED OBSCTL_FIRMWARE_TRUE_ELF)
+  add_test(NAME firmware_reference_test_true_plant COMMAND firmware_reference_test
+    --gtest_filter=*HostBuildOfTheSameStepIsBitIdentical*:*HostDoubleIsWithinToleranceOfEachPeak*:*StreamIsComplete*)
+  set_tests_properties(firmware_reference_test_true_plant PROPERTIES
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_TRUE_ELF};OBSCTL_FIRMWARE_SPEC=${OBSCTL_FIRMWARE_TRUE_SPEC}"
+    TIMEOUT 900)
+endif()
+
 # A rate the chip cannot sustain is refused by Makefile.avr with the measured budget.
 add_test(NAME firmware_rate_refused_at_build_time
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rate_refused.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:obsctl>
           ${CMAKE_CURRENT_BINARY_DIR}/rate_refused)
 set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
 
-foreach(firmware obsctl_firmware obsctl_firmware_fast)
+foreach(firmware obsctl_firmware obsctl_firmware_fast obsctl_firmware_true_plant)
   if(TARGET ${firmware})
     add_dependencies(firmware_test ${firmware})
     add_dependencies(firmware_reference_test ${firmware})
