@@ -17,9 +17,19 @@ std::string fmt(const char* f, double v) {
 
 std::string percent(long k, long n) { return n == 0 ? "-" : fmt("%.1f %%", 100.0 * static_cast<double>(k) / static_cast<double>(n)); }
 
+// A bin edge that is zero up to rounding prints as 0, not -0.
+double clean(double v) { return std::fabs(v) < 1e-9 ? 0.0 : v; }
+
 struct Bin {
   double lo = 0.0, hi = 0.0;
   long runs = 0, converged = 0;
+  std::vector<double> times;  // to the band, of the converged runs
+  std::string median() const {
+    if (times.empty()) return "-";
+    std::vector<double> t = times;
+    std::sort(t.begin(), t.end());
+    return fmt("%.3f", t[t.size() / 2]);
+  }
 };
 
 // count equal bins over [lo, hi]; a value outside goes to the nearest end bin.
@@ -32,29 +42,31 @@ std::vector<Bin> binsOf(double lo, double hi, int count) {
   return b;
 }
 
-void add(std::vector<Bin>& bins, double lo, double hi, double v, bool converged) {
+void add(std::vector<Bin>& bins, double lo, double hi, double v, const Record& r) {
   const int count = static_cast<int>(bins.size());
   int i = hi > lo ? static_cast<int>(std::floor((v - lo) / (hi - lo) * count)) : 0;
   i = std::clamp(i, 0, count - 1);
   Bin& b = bins[static_cast<std::size_t>(i)];
   ++b.runs;
-  if (converged) ++b.converged;
+  if (r.converged) ++b.converged;
+  if (r.timeToBand) b.times.push_back(*r.timeToBand);
 }
 
 std::string binTable(const std::string& what, const std::vector<Bin>& bins, double scale, const char* unit) {
-  std::string s = "| " + what + " | runs | converged | rate |\n| --- | ---: | ---: | ---: |\n";
+  std::string s = "| " + what + " | runs | converged | rate | median time to band [s] |\n| --- | ---: | ---: | ---: | ---: |\n";
   for (const Bin& b : bins)
-    s += "| " + fmt("%+.1f", b.lo * scale) + " .. " + fmt("%+.1f", b.hi * scale) + unit + " | " + std::to_string(b.runs) +
-         " | " + std::to_string(b.converged) + " | " + percent(b.converged, b.runs) + " |\n";
+    s += "| " + fmt("%+.1f", clean(b.lo * scale)) + " .. " + fmt("%+.1f", clean(b.hi * scale)) + unit + " | " + std::to_string(b.runs) +
+         " | " + std::to_string(b.converged) + " | " + percent(b.converged, b.runs) + " | " + b.median() + " |\n";
   return s;
 }
 
 std::string binData(const std::vector<Bin>& bins, double scale) {
-  std::string s = "# centre,rate_percent,runs\n";
+  std::string s = "# centre,rate_percent,runs,median_time_to_band_s\n";
   for (const Bin& b : bins) {
     if (b.runs == 0) continue;
     s += fmt("%.6g", 0.5 * (b.lo + b.hi) * scale) + "," +
-         fmt("%.6g", 100.0 * static_cast<double>(b.converged) / static_cast<double>(b.runs)) + "," + std::to_string(b.runs) + "\n";
+         fmt("%.6g", 100.0 * static_cast<double>(b.converged) / static_cast<double>(b.runs)) + "," + std::to_string(b.runs) +
+         "," + (b.times.empty() ? std::string("NaN") : b.median()) + "\n";
   }
   return s;
 }
@@ -70,20 +82,25 @@ std::string plotScript(const std::string& terminal, const std::string& png, cons
   std::string s = "# Written by obsctl campaign --merge; run in this folder: gnuplot -e \"set output '" + png + "'\" " +
                   png.substr(0, png.size() - 4) + ".gp\n";
   s += "set terminal " + terminal + " size 900,520 noenhanced\nset datafile separator ','\nset grid\n"
-       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%]'\n";
+       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%] (solid)'\n"
+       "set y2range [0:*]\nset y2tics\nset ytics nomirror\nset y2label 'median time to the band [s] (dashed)'\n";
   s += "set title " + quoted(title) + "\nset xlabel " + quoted(xlabel) + "\nplot ";
-  for (std::size_t i = 0; i < series.size(); ++i)
-    s += std::string(i ? ", \\\n     " : "") + quoted(series[i].first) + " using 1:2 with linespoints lw 2 pt 7 title " +
-         quoted(series[i].second);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string colour = "lc " + std::to_string(i + 1);
+    s += std::string(i ? ", \\\n     " : "") + quoted(series[i].first) + " using 1:2 with linespoints lw 2 pt 7 " + colour +
+         " title " + quoted(series[i].second + ": converged") + ", \\\n     " + quoted(series[i].first) +
+         " using 1:4 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 " + colour + " title " + quoted(series[i].second + ": time to band");
+  }
   return s + "\n";
 }
 
 double startSize(const Record& r) { return r.in.x0.cwiseAbs().maxCoeff(); }
 
-// Worst first: not converged before converged, then the larger final |x| against |x(0)|
-// (a NaN counts as the largest), then the run index.
+// Worst first: not converged before converged, then the slower into the band, then the
+// larger final |x| against |x(0)| (a NaN counts as the largest), then the run index.
 bool worse(const Record& a, const Record& b) {
   if (a.converged != b.converged) return !a.converged;
+  if (a.timeToBand && b.timeToBand && *a.timeToBand != *b.timeToBand) return *a.timeToBand > *b.timeToBand;
   const auto ratio = [](const Record& r) {
     const double v = r.finalX / std::max(r.in.x0.norm(), 1e-300);
     return std::isnan(v) ? HUGE_VAL : v;
@@ -136,7 +153,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
     const Mismatch& m = c.mismatch[k];
     const double lo = m.relative.lo(), hi = m.relative.hi();
     std::vector<Bin> bins = binsOf(lo, hi, m.bins);
-    for (const Record& r : records) add(bins, lo, hi, r.in.mismatch[k], r.converged);
+    for (const Record& r : records) add(bins, lo, hi, r.in.mismatch[k], r);
     std::string what = m.parameter.empty() ? "entries of A" : "parameter " + m.parameter;
     md << "## By " << m.name << " (" << what << ", plant value relative to the design)\n\n"
        << binTable(m.name + " mismatch", bins, 100.0, " %") << "\n";
@@ -154,7 +171,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
     double top = 0.0;
     for (const Distribution& d : c.x0.perState) top = std::max({top, std::fabs(d.lo()), std::fabs(d.hi())});
     std::vector<Bin> bins = binsOf(0.0, top, c.startBins);
-    for (const Record& r : records) add(bins, 0.0, top, startSize(r), r.converged);
+    for (const Record& r : records) add(bins, 0.0, top, startSize(r), r);
     md << "## By start size (largest abs(x0_i))\n\n" << binTable("max abs(x0_i)", bins, 1.0, "") << "\n";
     out.plotFiles.emplace_back("convergence_start.csv", binData(bins, 1.0));
     out.plotFiles.emplace_back("convergence_start.gp",
@@ -166,17 +183,18 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   std::vector<Record> sorted = records;
   std::sort(sorted.begin(), sorted.end(), worse);
   const std::size_t worst = std::min<std::size_t>(10, sorted.size());
-  md << "## The " << worst << " worst runs\n\nNot converged first, then by final |x| against |x(0)|. Each replays alone.\n\n";
+  md << "## The " << worst << " worst runs\n\nNot converged first, then the slowest into the band. Each replays alone.\n\n";
   md << "| run | scenario | amplitude |";
   for (const Mismatch& m : c.mismatch) md << " " << m.name << " |";
-  md << " abs(x0) | converged | final abs(x) | final abs(e) | peak abs(u) | cost | saturations | replay |\n| ---: | --- | ---: |";
+  md << " abs(x0) | converged | time to band | final abs(x) | final abs(e) | peak abs(u) | cost | saturations | replay |\n| ---: | --- | ---: |";
   for (std::size_t k = 0; k < c.mismatch.size(); ++k) md << " ---: |";
-  md << " ---: | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  md << " ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (std::size_t i = 0; i < worst; ++i) {
     const Record& r = sorted[i];
     md << "| " << r.in.index << " | " << r.in.scenario << " | " << fmt("%.3g", r.in.amplitude) << " |";
     for (double d : r.in.mismatch) md << " " << fmt("%+.1f %%", 100.0 * d) << " |";
-    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << (r.converged ? "yes" : "no") << " | " << fmt("%.3g", r.finalX) << " | "
+    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << (r.converged ? "yes" : "no") << " | "
+       << (r.timeToBand ? fmt("%.3f s", *r.timeToBand) : std::string("-")) << " | " << fmt("%.3g", r.finalX) << " | "
        << fmt("%.3g", r.finalE) << " | " << fmt("%.3g", r.peakU) << " | " << fmt("%.4g", r.cost) << " | " << r.saturations
        << " | `obsctl campaign " << replayCampaign << " --run " << r.in.index << " --csv run-" << r.in.index << ".csv` |\n";
   }
