@@ -128,7 +128,17 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   md << "| backend | " << c.backend << " (the firmware's observer and controller step; the plant an Euler step in double) |\n";
   md << "| runs | " << c.runs << " of " << fmt("%g", c.seconds) << " s, seed " << c.seed << " |\n";
   md << "| converged | " << out.converged << " of " << out.runs << " (" << percent(out.converged, out.runs)
-     << "): |x| within " << fmt("%g", 100.0 * c.band) << " % of |x(0)| from some time to the end |\n\n";
+     << "): |x| within " << fmt("%g", 100.0 * c.band) << " % of |x(0)| from some time to the end |\n";
+  long saturated = 0;
+  std::uint32_t most = 0;
+  for (const Record& r : records) {
+    if (r.saturations > 0) ++saturated;
+    most = std::max(most, r.saturations);
+  }
+  if (c.backend == "fixed")
+    md << "| fixed-step saturations | " << saturated << " runs saturated a state update (the formats are the design firmware's), at most "
+       << most << " updates in a run |\n";
+  md << "\n";
 
   md << "## By scenario\n\n| scenario | runs | converged | rate | median time to band | largest peak abs(u) |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
   for (const std::string& s : c.scenarios) {

@@ -50,19 +50,22 @@ trajectory::Trajectory runContinuous(const Spec& spec, const Eigen::MatrixXd& K,
   const int n = spec.n();
   const NoiseSignal noise(noiseScenarios()[static_cast<std::size_t>(options.scenario)]);
   Model model(spec);
+  // The plant integrates its own model ([plant.true]); the observer the design's.
+  const Spec plantSpec = plantModel(spec);
+  Model plant(plantSpec);
   Eigen::VectorXd fx(n), fxh(n), gx, gxh, u(spec.m());
 
   const auto rhs = [&](double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
     const Eigen::VectorXd x = z.head(n), xh = z.tail(n);
     u = -K * xh;
     const double nz = noise.factor(t);
-    model.f(x, u, fx);
+    plant.f(x, u, fx);
     model.f(xh, u, fxh);
     model.g(x, u, gx);
     model.g(xh, u, gxh);
     const Eigen::VectorXd bu = spec.B * u;
     dz.resize(2 * n);
-    dz.head(n) = spec.A * x + bu + (noise.onF() ? nz : 1.0) * fx;
+    dz.head(n) = plantSpec.A * x + bu + (noise.onF() ? nz : 1.0) * fx;
     dz.tail(n) = spec.A * xh + bu + fxh + L * (gx * nz - gxh);
   };
   Dopri5 solver(rhs, options.integrator);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "../run_command.hpp"
 #include "campaign/campaign_file.hpp"
@@ -280,6 +281,42 @@ TEST_F(Campaign, TruePlantInTheSpecIsTheCampaignsMismatch) {
             section(nominal, "static inline void obsctl_fx_hot_euler_plant", "}"));
 }
 
+// The largest |error| of signal relative to its peak, from obsctl compare's table.
+double relativeError(const std::string& compareOutput, const std::string& signal) {
+  std::istringstream in(compareOutput);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string name;
+    double absError = 0, step = 0, peak = 0, rel = -1;
+    if (row >> name >> absError >> step >> peak >> rel && name == signal) return rel;
+  }
+  return -1.0;
+}
+
+// simulate --continuous: the plant's half integrates [plant.true] too. Its plant states
+// stay within the Euler step's error of the discrete run of the same spec, and far from
+// the nominal spec's continuous run.
+TEST_F(Campaign, ContinuousReferenceIntegratesTheTruePlant) {
+  const fs::path d = dir_ / "true-continuous";
+  fs::create_directories(d);
+  std::string text = slurp(kRobot);
+  text.insert(text.find("[design]"), "[plant.true]\nparameters = { gamma = 4.329 }\nA = [[-10.0, 1.0, 0.0, 0.0], [-34.02, -1.26, 34.02, 0.0], "
+                                     "[0.0, 0.0, -22.0, 1.0], [1.95, 0.0, -13.65, -6.0]]\n\n");
+  put(d / "true.toml", text);
+  const std::string common = " --gains " + gains_ + " --scenario sine240 --seconds 5 --csv ";
+  ASSERT_EQ(obsctl("simulate " + (d / "true.toml").string() + " --continuous" + common + (d / "cont.csv").string()).code, 0);
+  ASSERT_EQ(obsctl("simulate " + (d / "true.toml").string() + common + (d / "disc.csv").string()).code, 0);
+  ASSERT_EQ(obsctl("simulate " + kRobot + " --continuous" + common + (d / "nominal.csv").string()).code, 0);
+  const Outcome same = obsctl("compare " + (d / "disc.csv").string() + " " + (d / "cont.csv").string());
+  const Outcome other = obsctl("compare " + (d / "nominal.csv").string() + " " + (d / "cont.csv").string());
+  for (const char* x : {"x1", "x2", "x3", "x4"}) {
+    EXPECT_GE(relativeError(same.output, x), 0.0) << same.output;
+    EXPECT_LT(relativeError(same.output, x), 0.01) << x << "\n" << same.output;
+  }
+  EXPECT_GT(relativeError(other.output, "x2"), 0.2) << other.output;
+}
+
 TEST_F(Campaign, BadTruePlantIsBadInput) {
   const std::string text = slurp(kRobot);
   const auto with = [&](const std::string& name, const std::string& block, const std::string& extra = "") {
@@ -298,6 +335,19 @@ TEST_F(Campaign, BadTruePlantIsBadInput) {
   r = with("tp3.toml", "[plant.true]\nB = [[1.0]]");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("plant.true.B: unknown key"), std::string::npos) << r.output;
+}
+
+// docs/campaigns.md shows the Slurm script and the GNU parallel line the engine tests run.
+TEST(CampaignDocs, ShowTheScriptAndTheLineTheTestsRun) {
+  const std::string docs = slurp(OBSCTL_SOURCE_DIR "/docs/campaigns.md");
+  EXPECT_NE(docs.find(slurp(OBSCTL_SOURCE_DIR "/scripts/campaign.sbatch")), std::string::npos)
+      << "docs/campaigns.md must quote scripts/campaign.sbatch as it is";
+  const std::string test = slurp(OBSCTL_SOURCE_DIR "/tests/host/campaign/parallel_test.sh");
+  for (const std::string& part : {std::string("parallel -j2 --joblog"), std::string("--resume-failed"),
+                                  std::string("--index {} --count"), std::string("::: 0 1 2 3")}) {
+    EXPECT_NE(docs.find(part), std::string::npos) << part;
+    EXPECT_NE(test.find(part), std::string::npos) << part;
+  }
 }
 
 }  // namespace
