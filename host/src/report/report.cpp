@@ -9,6 +9,7 @@
 #include "io/header_writer.hpp"
 #include "reference/discrete_reference.hpp"
 #include "reference/temp_dir.hpp"
+#include "solver/linear_algebra_libraries.hpp"
 #include "report/corrections.hpp"
 #include "report/design_claims.hpp"
 #include "report/markdown.hpp"
@@ -93,6 +94,7 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   if (o.values.empty()) o.values = defaultValues(paper);
 
   const auto solver = solver::makeCsdpSolver();
+  const solver::LinearAlgebraLibraries blasLapack = solver::linkedLinearAlgebra();
   solver::SdpOptions sdp;
   sdp.verbose = o.verbose;
 
@@ -132,7 +134,9 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
       {"quotations", o.claimsPath},       {"published gains", paper.gainsPath},
       {"robot spec", o.designSpec},       {"Table I spec", o.tableSpec},
       {"firmware image", firmwareImage(o.elf)},            {"firmware gains", scenarios.gainsSource},
-      {"firmware header", scenarios.headerPath}};
+      {"firmware header", scenarios.headerPath},
+      // CSDP's last digits, and so the margins printed here, depend on these two files.
+      {"BLAS", blasLapack.blas},          {"LAPACK", blasLapack.lapack}};
   for (const auto& [name, path] : inputs) header.inputs.push_back(name + ": `" + path + "`");
   header.inputs.push_back("options: `--seconds " + exactText(o.seconds) + " --values " + valuesText(o.values) + "`");
   header.inputsSha256 = inputsHash(inputs, header.inputs.back());
