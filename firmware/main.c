@@ -94,10 +94,12 @@ static inline __attribute__((always_inline)) void tick_step(void)
 ISR(TIMER1_COMPA_vect)
 {
   TIMSK1 = 0;
+  obsctl_uart_rx_step_begin();
   sei();
   obsctl_tick_ticks++;
   tick_step();
   cli();
+  obsctl_uart_rx_step_end();
   if (TIFR1 & (1u << OCF1A)) {
     TIFR1 = (uint8_t)(1u << OCF1A);
     obsctl_app.overruns++;
@@ -113,10 +115,13 @@ static uint8_t rx_event;
 /* A decoded frame parsed, waiting to be applied (rx_buf untouched meanwhile). */
 static uint8_t cmd_parsed;
 
-static void feed_one_byte(void)
+/* Every waiting byte up to the next decoder event: after a burst (or a flood) the ring
+   is decoded in one go (~40 cycles a byte), not a byte per pass behind the frames being
+   packed, so a command that follows it is answered within milliseconds. */
+static void feed_bytes(void)
 {
   uint8_t b;
-  if (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
+  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
   }
 }
@@ -200,7 +205,7 @@ int main(void)
   sei();
 
   for (;;) {
-    feed_one_byte();
+    feed_bytes();
     obsctl_uart_tx_poll();
     sample_job();
     command_job();
@@ -210,7 +215,7 @@ int main(void)
        taken between slices: the rest of this pass can wait that long. */
     while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_poll();
-      feed_one_byte();
+      feed_bytes();
     }
     obsctl_uart_tx_poll();
     pwm_job();

@@ -39,6 +39,17 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 /* Command bytes received but not decoded yet; commands are <= 10 wire bytes, so this
    holds six while a step runs. Power of 2. */
 #define OBSCTL_FW_RX_RING_BYTES 64u
+/* Bytes the receive interrupt takes during one loop step at most; then it masks itself
+   until the step ends, and the UART holds the next OBSCTL_FW_UART_RX_HELD (two in its
+   buffer, one in its shift register; the ATmega328P's), so a burst of this plus those
+   arriving during a step loses nothing. A command and the delimiter a host sends before it
+   fit. What it costs a step, at the interrupt's cycles a byte, is the build rule's
+   OBSCTL_FW_STEP_RX_BURST_CYCLES below. */
+#define OBSCTL_FW_RX_STEP_BYTES 7u
+#define OBSCTL_FW_UART_RX_HELD 3u
+_Static_assert(OBSCTL_FW_RX_STEP_BYTES + OBSCTL_FW_UART_RX_HELD >= OBSCTL_PROTO_MAX_CMD_WIRE_BYTES + 1u,
+               "a step must be able to receive a whole command and its leading delimiter");
+_Static_assert(OBSCTL_FW_RX_STEP_BYTES >= 1u && OBSCTL_FW_RX_STEP_BYTES <= 255u, "the step's RX budget is a byte, 0 = none");
 
 
 /* A step's cycles from its tick: 16 bits when two ticks fit them (an overrun's figure

@@ -277,6 +277,7 @@ static uint8_t pack_begin(const frame_t *f, uint8_t *out)
         status_figures(r);
       } while (t != obsctl_app_tick8());
       r->cmd_seq = f->cmd_seq;
+      obsctl_uart_rx_counts(&r->rx_bytes, &r->rx_dropped, &r->rx_overruns);
       /* As of the last refresh: a few ticks behind max_cycles while the loop runs, none
          once it is stopped (main.c). */
       r->max_rate_hz = obsctl_app.max_rate_hz;

@@ -26,10 +26,16 @@ static const uint8_t *tx_end;
 
 static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
 volatile uint8_t obsctl_uart_rx_head; /* interrupt */
-static volatile uint8_t rx_tail; /* main loop */
-/* 8 bits, wrapping: a wider counter makes the interrupt save twice the registers.
-   Lost bytes also show as malformed or CRC-failed frames, which are counted in full. */
-volatile uint8_t obsctl_uart_rx_lost_count;
+/* Main loop, and the interrupt when the ring is full (it drops the oldest byte): the
+   main loop pops with interrupts off. */
+static volatile uint8_t rx_tail;
+/* Bytes the interrupt may still take in this loop step; 0 outside a step (no limit). */
+volatile uint8_t obsctl_uart_rx_step_budget;
+/* The interrupt's counts, 32 bits: only their rare paths pay for the carries. */
+volatile uint32_t obsctl_uart_rx_dropped;
+volatile uint32_t obsctl_uart_rx_overruns;
+/* Main loop only. */
+static uint32_t rx_taken;
 
 #define SLOT_MASK (OBSCTL_FW_TX_SLOTS - 1u)
 #define RX_MASK (OBSCTL_FW_RX_RING_BYTES - 1u)
@@ -69,9 +75,18 @@ ISR(USART_UDRE_vect)
 }
 
 /* At 1 Mbaud line-rate input this runs every 176 cycles, so every cycle of it is ~90
-   cycles a tick at 1 kHz (~18 at 5 kHz) taken from the step. avr-gcc's version of the
-   four lines below saves ten registers (~70 cycles with entry and reti); this one saves
-   four and SREG (~46). Same logic: store the byte if the ring has room, else count it. */
+   cycles a tick at 1 kHz (~18 at 5 kHz). avr-gcc's version saves ten registers (~70
+   cycles with entry and reti); this one saves four and SREG. What it does:
+   - DOR0 (read before UDR0, which it describes) set: the UART lost bytes since the last
+     read, counted in obsctl_uart_rx_overruns;
+   - in a loop step (budget > 0) the budget is counted down, and when it is spent the
+     interrupt masks itself (RXCIE0) until the tick interrupt ends the step: the bytes of
+     the rest of the step wait in the UART's two-byte buffer and shift register, and the
+     ones after those are lost by the UART (DOR0). So a step pays for at most
+     OBSCTL_FW_RX_STEP_BYTES of these, whatever the line carries;
+   - the byte goes into the ring; a full ring drops its oldest byte for it (counted in
+     obsctl_uart_rx_dropped), so that after a flood the ring holds the newest bytes, a
+     host's command among them, not the stale start of the flood. */
 ISR(USART_RX_vect, ISR_NAKED)
 {
   __asm__ volatile(
@@ -81,13 +96,28 @@ ISR(USART_RX_vect, ISR_NAKED)
       "push r25\n\t"
       "push r30\n\t"
       "push r31\n\t"
+      "lds  r24, %[ucsra]\n\t"
       "lds  r25, %[udr]\n\t"
+      "sbrc r24, %[dor]\n\t"
+      "rjmp 5f\n"
+      "1:\n\t"
+      "lds  r24, %[budget]\n\t"
+      "tst  r24\n\t"
+      "breq 2f\n\t"
+      "dec  r24\n\t"
+      "sts  %[budget], r24\n\t"
+      "brne 2f\n\t"
+      "lds  r24, %[ucsrb]\n\t"
+      "andi r24, %[norxcie]\n\t"
+      "sts  %[ucsrb], r24\n"
+      "2:\n\t"
       "lds  r30, %[head]\n\t"
       "lds  r24, %[tail]\n\t"
       "mov  r31, r30\n\t"
       "sub  r31, r24\n\t"
       "cpi  r31, %[size]\n\t"
-      "brsh 1f\n\t"
+      "brsh 6f\n"
+      "3:\n\t"
       "mov  r24, r30\n\t"
       "andi r30, %[mask]\n\t"
       "ldi  r31, 0\n\t"
@@ -95,23 +125,60 @@ ISR(USART_RX_vect, ISR_NAKED)
       "sbci r31, hi8(-(%[ring]))\n\t"
       "st   Z, r25\n\t"
       "subi r24, 0xFF\n\t"
-      "sts  %[head], r24\n\t"
-      "rjmp 2f\n"
-      "1:\n\t"
-      "lds  r24, %[lost]\n\t"
-      "subi r24, 0xFF\n\t"
-      "sts  %[lost], r24\n"
-      "2:\n\t"
+      "sts  %[head], r24\n"
+      "4:\n\t"
       "pop  r31\n\t"
       "pop  r30\n\t"
       "pop  r25\n\t"
       "pop  r24\n\t"
       "out  __SREG__, r24\n\t"
       "pop  r24\n\t"
-      "reti\n\t"
+      "reti\n"
+      /* DOR0: one more overrun (32 bits, the carry by hand), then on as usual. */
+      "5:\n\t"
+      "lds  r24, %[ovr]\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr], r24\n\t"
+      "brne 1b\n\t"
+      "lds  r24, %[ovr]+1\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+1, r24\n\t"
+      "brne 1b\n\t"
+      "lds  r24, %[ovr]+2\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+2, r24\n\t"
+      "brne 1b\n\t"
+      "lds  r24, %[ovr]+3\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+3, r24\n\t"
+      "rjmp 1b\n"
+      /* Ring full: drop the oldest byte (tail + 1), count it, store as usual. */
+      "6:\n\t"
+      "lds  r24, %[tail]\n\t"
+      "subi r24, 0xFF\n\t"
+      "sts  %[tail], r24\n\t"
+      "lds  r24, %[drop]\n\t"
+      "inc  r24\n\t"
+      "sts  %[drop], r24\n\t"
+      "brne 3b\n\t"
+      "lds  r24, %[drop]+1\n\t"
+      "inc  r24\n\t"
+      "sts  %[drop]+1, r24\n\t"
+      "brne 3b\n\t"
+      "lds  r24, %[drop]+2\n\t"
+      "inc  r24\n\t"
+      "sts  %[drop]+2, r24\n\t"
+      "brne 3b\n\t"
+      "lds  r24, %[drop]+3\n\t"
+      "inc  r24\n\t"
+      "sts  %[drop]+3, r24\n\t"
+      "rjmp 3b\n\t"
       :
-      : [udr] "n"(_SFR_MEM_ADDR(UDR0)), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail), [lost] "i"(&obsctl_uart_rx_lost_count),
-        [ring] "i"(rx_ring), [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
+      : [ucsra] "n"(_SFR_MEM_ADDR(UCSR0A)), [udr] "n"(_SFR_MEM_ADDR(UDR0)), [dor] "I"(DOR0),
+        [ucsrb] "n"(_SFR_MEM_ADDR(UCSR0B)), [norxcie] "M"((uint8_t)~(1u << RXCIE0)),
+        [budget] "i"(&obsctl_uart_rx_step_budget), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail),
+        [ovr] "i"(&obsctl_uart_rx_overruns), [drop] "i"(&obsctl_uart_rx_dropped), [ring] "i"(rx_ring),
+        [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
 }
 
 uint8_t *obsctl_uart_tx_claim(uint8_t reserve)
@@ -166,11 +233,27 @@ void obsctl_uart_tx_grant(uint8_t bytes)
 
 uint8_t obsctl_uart_rx_pop(uint8_t *b)
 {
-  const uint8_t t = rx_tail;
-  if (t == obsctl_uart_rx_head) {
-    return 0;
+  uint8_t got = 0;
+  /* Interrupts off for these few cycles: the interrupt moves the tail too (full ring). */
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    const uint8_t t = rx_tail;
+    if (t != obsctl_uart_rx_head) {
+      *b = rx_ring[t & RX_MASK];
+      rx_tail = (uint8_t)(t + 1u);
+      got = 1;
+    }
   }
-  *b = rx_ring[t & RX_MASK];
-  rx_tail = (uint8_t)(t + 1u);
-  return 1;
+  rx_taken += got;
+  return got;
+}
+
+void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns)
+{
+  *taken = rx_taken;
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    *dropped = obsctl_uart_rx_dropped;
+    *overruns = obsctl_uart_rx_overruns;
+  }
 }

@@ -14,12 +14,17 @@
   - obsctl_uart_tx_grant(): the data-register-empty interrupt sends as many bytes as
     the main loop grants, e.g. what fits in the rest of the tick after its work.
 
-  RX: the receive interrupt only pushes bytes into a ring; the main loop pops them.
+  RX: the receive interrupt only pushes bytes into a ring; the main loop pops them. A
+  loop step pays for at most OBSCTL_FW_RX_STEP_BYTES of its receive interrupts
+  (obsctl_uart_rx_step_begin/_end): the loop's timing comes before the link's.
 */
 #ifndef OBSCTL_UART_H
 #define OBSCTL_UART_H
 
+#include <avr/io.h>
 #include <stdint.h>
+
+#include "obsctl_fw_config.h"
 
 void obsctl_uart_init(void);
 
@@ -39,14 +44,33 @@ void obsctl_uart_tx_grant(uint8_t bytes);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 
-/* Bytes received since init, kept or lost, wrapping: a change says bytes arrived (the
-   tick interrupt keeps the steps they hit apart), where bytes merely waiting in the ring
-   do not. Lost bytes (the ring full) break frames, which STATUS counts. */
+/* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
+   and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
+void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns);
+
+/* Bytes received since init, wrapping: every byte read from the UART advances the ring's
+   head, kept or dropping an older one. A change says bytes arrived (the tick interrupt
+   keeps the steps they hit apart), where bytes merely waiting in the ring do not. */
 extern volatile uint8_t obsctl_uart_rx_head;
-extern volatile uint8_t obsctl_uart_rx_lost_count;
 static inline uint8_t obsctl_uart_rx_arrived(void)
 {
-  return (uint8_t)(obsctl_uart_rx_head + obsctl_uart_rx_lost_count);
+  return obsctl_uart_rx_head;
+}
+
+/* A loop step's bounds on receiving, in the tick interrupt with interrupts off: begin
+   before it re-enables them, end after it has disabled them again. During the step the
+   receive interrupt takes OBSCTL_FW_RX_STEP_BYTES bytes at most, then masks itself until
+   end() (the UART holds the next three; later ones overrun and are counted). A firmware
+   that never calls these receives without a limit. */
+extern volatile uint8_t obsctl_uart_rx_step_budget;
+static inline void obsctl_uart_rx_step_begin(void)
+{
+  obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+}
+static inline void obsctl_uart_rx_step_end(void)
+{
+  obsctl_uart_rx_step_budget = 0;
+  UCSR0B |= (uint8_t)(1u << RXCIE0);
 }
 
 #endif

@@ -369,6 +369,9 @@ void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_pro
   put_u32(p + 30, r->max_cycles);
   put_u32(p + 34, r->max_rate_hz);
   put_u32(p + 38, r->max_cycles_rx);
+  put_u32(p + 42, r->rx_bytes);
+  put_u32(p + 46, r->rx_dropped);
+  put_u32(p + 50, r->rx_overruns);
 }
 
 uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status_reply_t *r,
@@ -739,6 +742,9 @@ uint8_t obsctl_proto_decode_status_reply(const obsctl_proto_frame_t *f, obsctl_p
   r->max_cycles = get_u32(p + 30);
   r->max_rate_hz = get_u32(p + 34);
   r->max_cycles_rx = get_u32(p + 38);
+  r->rx_bytes = get_u32(p + 42);
+  r->rx_dropped = get_u32(p + 46);
+  r->rx_overruns = get_u32(p + 50);
   return OBSCTL_PROTO_OK;
 }
 

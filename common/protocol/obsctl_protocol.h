@@ -100,7 +100,8 @@ extern "C" {
 #endif
 
 /* Bump on any change to the layout in this file. */
-#define OBSCTL_PROTO_VERSION 3u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx */
+#define OBSCTL_PROTO_VERSION 4u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx;
+                                   4: rx_bytes, rx_dropped, rx_overruns */
 
 /* Message types. */
 #define OBSCTL_PROTO_MSG_PING            0x01u
@@ -152,7 +153,7 @@ extern "C" {
 #define OBSCTL_PROTO_ACK_PAYLOAD_BYTES            3u
 #define OBSCTL_PROTO_NAK_PAYLOAD_BYTES            4u
 #define OBSCTL_PROTO_PING_REPLY_PAYLOAD_BYTES     (6u + OBSCTL_PROTO_SPEC_HASH_BYTES)
-#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   42u
+#define OBSCTL_PROTO_STATUS_REPLY_PAYLOAD_BYTES   54u
 
 /* Host -> firmware frames are tiny, so the firmware's RX buffer can be too. */
 #define OBSCTL_PROTO_MAX_CMD_PAYLOAD_BYTES   OBSCTL_PROTO_SET_DECIMATION_PAYLOAD_BYTES
@@ -242,7 +243,8 @@ typedef struct {
 /* STATUS_REPLY payload, in wire order:
      cmd_seq u16, flags u8, scenario u8, decimation u16, step u32,
      overruns u32, drops u32, crc_errors u32, rx_errors u32,
-     min_cycles u32, max_cycles u32, max_rate_hz u32, max_cycles_rx u32
+     min_cycles u32, max_cycles u32, max_rate_hz u32, max_cycles_rx u32,
+     rx_bytes u32, rx_dropped u32, rx_overruns u32
    rx_errors counts frames the COBS decoder dropped (overlong, truncated);
    crc_errors those that decoded but failed the CRC. Cycles are from a step's tick to
    its end, interrupts included: max_cycles over the steps during which no byte was
@@ -250,7 +252,14 @@ typedef struct {
    command's RX interrupts on top; 0 while there was none). max_rate_hz is the highest
    loop rate the firmware could sustain with its worst whole tick at 80 % of the tick:
    0.8 F_CPU / (max_cycles + what the firmware's tick spends after the step's figure,
-   a measured constant of its build), rounded down; 0 before the first step. */
+   a measured constant of its build), rounded down; 0 before the first step.
+   What the receiver shed, since power-up (RESET keeps them): every byte read from the
+   UART is either in rx_bytes (handed to the frame decoder) or in rx_dropped (discarded
+   because the receive buffer was full: exact); rx_overruns counts the UART's data
+   overruns, each one or more bytes the UART itself lost before the firmware read them
+   (the firmware takes at most a bounded number of bytes during a loop step, so under a
+   flood the rest of the step's bytes overrun). Every byte a frame lost shows as well in
+   crc_errors or rx_errors, or as a missing reply. */
 typedef struct {
   uint16_t cmd_seq;
   uint8_t flags;
@@ -265,6 +274,9 @@ typedef struct {
   uint32_t max_cycles;
   uint32_t max_rate_hz;
   uint32_t max_cycles_rx;
+  uint32_t rx_bytes;
+  uint32_t rx_dropped;
+  uint32_t rx_overruns;
 } obsctl_proto_status_reply_t;
 
 typedef struct {

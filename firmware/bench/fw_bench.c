@@ -271,9 +271,9 @@ int main(int argc, char **argv)
            tick_all_in_max, got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
            seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
     if (got_status) {
-      printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, last sample step %u (overruns %u drops %u)\n",
+      printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, rx bytes %u dropped %u overruns %u, last sample step %u (overruns %u drops %u)\n",
              status.min_cycles, status.max_cycles, status.max_cycles_rx, status.max_rate_hz, status.crc_errors,
-             status.rx_errors, last_step, last_overruns, last_drops);
+             status.rx_errors, status.rx_bytes, status.rx_dropped, status.rx_overruns, last_step, last_overruns, last_drops);
     }
     printf("          all-in (simavr, compare match to RETI) over the %u ticks streamed: worst %u cycles, %u in "
            "a tick that received bytes\n",

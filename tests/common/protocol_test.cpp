@@ -93,6 +93,9 @@ obsctl_proto_status_reply_t sample_status()
   r.max_cycles = 0x00010000;
   r.max_rate_hz = 0x00BBCCDD;
   r.max_cycles_rx = 0x0A0B0C0D;
+  r.rx_bytes = 0x10203040;
+  r.rx_dropped = 0x00000101;
+  r.rx_overruns = 0xFEDCBA98;
   return r;
 }
 
@@ -186,7 +189,7 @@ std::vector<Message> every_message()
     obsctl_proto_ping_reply_t r = sample_ping();
     return obsctl_proto_encode_ping_reply(6, &r, w, c, l);
   });
-  add("status_reply", OBSCTL_PROTO_MSG_STATUS_REPLY, 42, [](uint8_t* w, size_t c, size_t* l) {
+  add("status_reply", OBSCTL_PROTO_MSG_STATUS_REPLY, 54, [](uint8_t* w, size_t c, size_t* l) {
     obsctl_proto_status_reply_t r = sample_status();
     return obsctl_proto_encode_status_reply(7, &r, w, c, l);
   });
@@ -467,6 +470,9 @@ TEST(Protocol, RepliesRoundTrip)
   EXPECT_EQ(st2.max_cycles, st.max_cycles);
   EXPECT_EQ(st2.max_rate_hz, st.max_rate_hz);
   EXPECT_EQ(st2.max_cycles_rx, st.max_cycles_rx);
+  EXPECT_EQ(st2.rx_bytes, st.rx_bytes);
+  EXPECT_EQ(st2.rx_dropped, st.rx_dropped);
+  EXPECT_EQ(st2.rx_overruns, st.rx_overruns);
   // Wire order of the STATUS_REPLY payload: spot-check the ends.
   fr = unstuff(w);
   EXPECT_EQ(le16(fr, 3 + 0), st.cmd_seq);
@@ -475,7 +481,10 @@ TEST(Protocol, RepliesRoundTrip)
   EXPECT_EQ(le32(fr, 3 + 30), st.max_cycles);
   EXPECT_EQ(le32(fr, 3 + 34), st.max_rate_hz);
   EXPECT_EQ(le32(fr, 3 + 38), st.max_cycles_rx);
-  EXPECT_EQ(fr.size(), 3u + 42u + 2u);
+  EXPECT_EQ(le32(fr, 3 + 42), st.rx_bytes);
+  EXPECT_EQ(le32(fr, 3 + 46), st.rx_dropped);
+  EXPECT_EQ(le32(fr, 3 + 50), st.rx_overruns);
+  EXPECT_EQ(fr.size(), 3u + 54u + 2u);
 }
 
 TEST(Protocol, SamplesRoundTripBitExactForManyShapes)

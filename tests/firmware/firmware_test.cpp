@@ -19,6 +19,7 @@
 #include <string>
 
 #include "build_override.hpp"
+#include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 
 namespace obsctl::sim {
@@ -633,6 +634,108 @@ TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
+
+// A serial flood: 10 s of random bytes at line rate on RX while the loop runs a scenario,
+// delivered as a line delivers them (Simulator::sendAtLineRate: what the chip's receiver
+// cannot hold is lost with DOR0). The loop's timing has priority over the link: no tick
+// may be late, the bytes the firmware sheds are counted, and once the line is quiet the
+// host gets its answers within 10 ms, over the same lossy line.
+class FirmwareFloodTest : public FirmwareTest, public testing::WithParamInterface<int> {
+ protected:
+  // A command on the line at line rate, after a delimiter that ends whatever frame the
+  // bytes before it left open (as a host does before talking to a receiver in an unknown
+  // state); its reply, which must come within `deadline` of `from`.
+  Frame lineCommand(std::uint8_t type, std::uint16_t seq, std::uint64_t from, double deadline) {
+    std::vector<std::uint8_t> wire{0x00};
+    const std::vector<std::uint8_t> frame = stuff(unstuffed(type, seq, {}));
+    wire.insert(wire.end(), frame.begin(), frame.end());
+    const std::uint64_t sent = sim_->cycle();
+    sim_->sendAtLineRate(wire);
+    const Frame reply = awaitReply(seq);
+    EXPECT_LE(reply.cycle - sent, sim_->cyclesFor(deadline))
+        << "reply to type 0x" << std::hex << int(type) << std::dec << " " << (reply.cycle - sent) << " cycles after it was sent";
+    std::printf("[ fw  ] reply to type 0x%02X %.2f ms after it was sent, %.2f ms after the flood\n", type,
+                1e3 * static_cast<double>(reply.cycle - sent) / sim_->frequency(),
+                1e3 * static_cast<double>(reply.cycle - from) / sim_->frequency());
+    return reply;
+  }
+};
+
+constexpr std::uint8_t kTimer1CompAVector = 11;  // ATmega328P datasheet numbering, as simavr's
+constexpr std::uint8_t kUsartRxVector = 18;
+
+TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
+  const auto scenario = static_cast<std::uint8_t>(GetParam());
+  expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(0.01);
+  const obsctl_proto_status_reply_t before = status();
+
+  const std::uint64_t perByte = sim_->uartCyclesPerByte();
+  ASSERT_GT(perByte, 0u);
+  std::vector<std::uint8_t> junk(static_cast<std::size_t>(sim_->cyclesFor(10.0) / perByte));
+  std::mt19937 rng(1234u + scenario);
+  for (auto& b : junk) b = static_cast<std::uint8_t>(rng());
+  InterruptTimer tick(*sim_, kTimer1CompAVector, kUsartRxVector);
+  const std::size_t mark = sim_->frames().size();
+  const std::uint64_t start = sim_->cycle();
+  sim_->sendAtLineRate(junk);
+  sim_->runUntil([&] { return sim_->lineRatePending() == 0; }, sim_->cyclesFor(10.5));
+  ASSERT_EQ(sim_->lineRatePending(), 0u);
+  ASSERT_TRUE(sim_->running());
+  const std::uint64_t end = sim_->cycle();
+  const InterruptTiming flooded = tick.timing();
+
+  // The host speaks after 1 ms of quiet (a tick at 1 kHz): bytes that follow the flood
+  // within the step that has spent its RX budget on it are lost with the flood's.
+  sim_->runSeconds(0.001);
+  const std::size_t dbg = sim_->frames().size();
+  const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, 0.010);
+  if (std::getenv("FLOOD_DEBUG"))
+    for (std::size_t i = dbg; i < sim_->frames().size(); ++i)
+      std::printf("DBG %s at +%.3f ms\n", describe(sim_->frames()[i]).c_str(), 1e3 * double(sim_->frames()[i].cycle - end) / sim_->frequency());
+  EXPECT_EQ(ping.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(ping);
+  const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, 0.010);
+  ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);
+  obsctl_proto_status_reply_t after{};
+  const obsctl_proto_frame_t v = st.view();
+  ASSERT_EQ(obsctl_proto_decode_status_reply(&v, &after), OBSCTL_PROTO_OK);
+
+  // The loop: every tick on time, all the while.
+  EXPECT_TRUE(after.flags & OBSCTL_PROTO_STATUS_RUNNING);
+  EXPECT_EQ(after.overruns, before.overruns) << "ticks late under the flood";
+  EXPECT_GE(after.step - before.step, static_cast<std::uint32_t>((end - start) / cyclesPerStep()) - 2);
+  EXPECT_LT(flooded.worstNested, cyclesPerStep()) << "a tick interrupt hit by RX ran into the next tick";
+  const auto s = samplesSince(mark);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    ASSERT_GT(s[i].step, s[i - 1].step) << i;
+    ASSERT_EQ(s[i].overruns, static_cast<std::uint16_t>(before.overruns)) << "step " << s[i].step;
+  }
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+
+  // The link: what it shed is counted. Every byte the UART received was read, and is
+  // either a byte decoded or one the full ring dropped (the STATUS is built once its own
+  // bytes are decoded, and nothing came after them); each overrun the firmware counts is
+  // one or more bytes the line lost.
+  const std::uint64_t received = sim_->injectedBytes() + sim_->lineRateDelivered();
+  EXPECT_EQ(static_cast<std::uint64_t>(after.rx_bytes) + after.rx_dropped, received);
+  if (sim_->lineRateLost() > 0) EXPECT_GT(after.rx_overruns, before.rx_overruns) << "the UART lost bytes: DOR0 uncounted";
+  EXPECT_LE(after.rx_overruns - before.rx_overruns, sim_->lineRateLost());
+  EXPECT_GT(after.crc_errors + after.rx_errors, before.crc_errors + before.rx_errors);
+
+  std::printf("[ fw  ] flood, scenario %d: %zu bytes in %.2f s, %llu lost on the line (overrun); worst tick %u cycles with "
+              "RX (%llu ticks), %u without, of %llu; step with RX %u; %zu samples; replies %.2f / %.2f ms after; "
+              "overruns %u; STATUS rx_bytes %u rx_dropped %u rx_overruns %u\n",
+              GetParam(), junk.size(), static_cast<double>(end - start) / sim_->frequency(),
+              static_cast<unsigned long long>(sim_->lineRateLost()), flooded.worstNested,
+              static_cast<unsigned long long>(flooded.nestedCount), flooded.worst,
+              static_cast<unsigned long long>(cyclesPerStep()), after.max_cycles_rx, s.size(),
+              1e3 * static_cast<double>(ping.cycle - end) / sim_->frequency(),
+              1e3 * static_cast<double>(st.cycle - end) / sim_->frequency(), after.overruns - before.overruns,
+              after.rx_bytes, after.rx_dropped, after.rx_overruns);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareFloodTest, testing::Values(0, 1, 2, 3));
 
 }  // namespace
 }  // namespace obsctl::sim

@@ -98,7 +98,7 @@ std::uint16_t answeredSeq(const sim::Frame& f) {
 
 std::string describeReply(const sim::Frame& f) {
   const obsctl_proto_frame_t view = f.view();
-  char buf[256];
+  char buf[512];
   if (obsctl_proto_ack_t ack{}; obsctl_proto_decode_ack(&view, &ack) == OBSCTL_PROTO_OK) return "ACK";
   if (obsctl_proto_nak_t nak{}; obsctl_proto_decode_nak(&view, &nak) == OBSCTL_PROTO_OK)
     return std::string("NAK ") + nakReason(nak.reason);
@@ -115,13 +115,15 @@ std::string describeReply(const sim::Frame& f) {
   if (obsctl_proto_status_reply_t s{}; obsctl_proto_decode_status_reply(&view, &s) == OBSCTL_PROTO_OK) {
     std::snprintf(buf, sizeof buf,
                   "STATUS_REPLY %s scenario %u decimation %u step %lu overruns %lu drops %lu crc_errors %lu "
-                  "rx_errors %lu cycles %lu..%lu max_rate %lu Hz cycles_with_rx %lu",
+                  "rx_errors %lu cycles %lu..%lu max_rate %lu Hz cycles_with_rx %lu rx_bytes %lu rx_dropped %lu "
+                  "rx_overruns %lu",
                   (s.flags & OBSCTL_PROTO_STATUS_RUNNING) ? "running" : "stopped", s.scenario, s.decimation,
                   static_cast<unsigned long>(s.step), static_cast<unsigned long>(s.overruns),
                   static_cast<unsigned long>(s.drops), static_cast<unsigned long>(s.crc_errors),
                   static_cast<unsigned long>(s.rx_errors), static_cast<unsigned long>(s.min_cycles),
                   static_cast<unsigned long>(s.max_cycles), static_cast<unsigned long>(s.max_rate_hz),
-                  static_cast<unsigned long>(s.max_cycles_rx));
+                  static_cast<unsigned long>(s.max_cycles_rx), static_cast<unsigned long>(s.rx_bytes),
+                  static_cast<unsigned long>(s.rx_dropped), static_cast<unsigned long>(s.rx_overruns));
     return buf;
   }
   std::snprintf(buf, sizeof buf, "frame type 0x%02X (%zu payload bytes)", f.type, f.payload.size());

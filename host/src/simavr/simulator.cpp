@@ -239,6 +239,12 @@ void Simulator::wireUart() {
     return i;
   };
   uartIn_ = irq(UART_IRQ_INPUT);
+  // The UART's own state, for the line-rate input: simavr has no ioctl for its FIFO's fill
+  // or DOR0, but avr_uart_t is public and each io module starts with its avr_io_t.
+  for (avr_io_t* io = avr->io_port; io; io = io->next)
+    if (io->kind && std::strcmp(io->kind, "uart") == 0 && reinterpret_cast<avr_uart_t*>(io)->name == '0')
+      uart_ = reinterpret_cast<avr_uart_t*>(io);
+  if (!uart_) throw SimError(mcu_ + ": simavr's UART0 not found");
   avr_irq_register_notify(irq(UART_IRQ_OUTPUT), uartOutHook, this);
   avr_irq_register_notify(irq(UART_IRQ_OUT_XON), uartXonHook, this);
   avr_irq_register_notify(irq(UART_IRQ_OUT_XOFF), uartXoffHook, this);
@@ -308,6 +314,48 @@ void Simulator::send(const std::uint8_t* data, std::size_t len) {
   // From a callback (inside avr_run) the bytes wait for the end of the instruction in
   // progress, which the callback's event has made the end of the batch.
   if (!inRun_ && running()) pumpInput();
+}
+
+// The chip's receiver: two bytes in UDR0's buffer and one in the shift register. simavr's
+// FIFO counts a byte from the moment it is raised, one byte time before its RXC: the byte
+// raised at the previous tick, complete now, is the shift register's.
+constexpr std::size_t kChipRxHeld = 3;
+
+void Simulator::sendAtLineRate(const std::uint8_t* data, std::size_t len) {
+  line_.insert(line_.end(), data, data + len);
+  if (!lineTimer_ && !line_.empty() && avr_->flash) {
+    lineTimer_ = true;
+    avr_cycle_timer_register(avr_.get(), 1, lineTick, this);
+  }
+}
+
+std::uint64_t Simulator::uartCyclesPerByte() const { return uart_->cycles_per_byte; }
+
+std::uint64_t Simulator::lineTick(avr_t* avr, std::uint64_t when, void* param) {
+  auto* self = static_cast<Simulator*>(param);
+  avr_uart_t* u = self->uart_;
+  if (self->line_.empty()) {
+    self->lineTimer_ = false;
+    return 0;
+  }
+  const std::uint8_t b = self->line_.front();
+  self->line_.pop_front();
+  // uart_fifo_get_read_size, which simavr's header only defines with DEFINE_FIFO.
+  const std::size_t held = (u->input.write + uart_fifo_fifo_size - u->input.read) & (uart_fifo_fifo_size - 1);
+  if (avr_regbit_get(avr, u->rxen) && held < kChipRxHeld) {
+    ++self->lineDelivered_;
+    avr_raise_irq(self->uartIn_, b);
+  } else {
+    // Overrun (or the receiver off): the byte never reaches UDR0. simavr clears DOR0
+    // again at the next UDR0 read that leaves its FIFO not full, i.e. the next read.
+    ++self->lineLost_;
+    if (avr_regbit_get(avr, u->rxen)) avr_regbit_setto(avr, u->dor, 1);
+  }
+  if (self->line_.empty()) {
+    self->lineTimer_ = false;
+    return 0;
+  }
+  return when + u->cycles_per_byte;
 }
 
 std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload) {

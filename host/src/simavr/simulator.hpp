@@ -25,6 +25,7 @@
 // simavr's types stay out of this header (its headers are not warning-clean C++).
 struct avr_t;
 struct avr_irq_t;
+struct avr_uart_t;
 
 namespace obsctl::sim {
 
@@ -143,6 +144,20 @@ class Simulator {
   std::size_t pendingInput() const { return input_.size(); }
   std::uint64_t injectedBytes() const { return injected_; }
 
+  // Bytes on the RX line back to back, one every UART frame time (simavr's, 11 bits at
+  // the firmware's baud), whether or not the firmware keeps up, as a serial line delivers
+  // them to the chip: the ATmega328P's receiver holds two bytes in UDR0's buffer and one
+  // in its shift register, and a byte that starts arriving with all three full is lost
+  // and sets DOR0 (datasheet, "Data OverRun"). simavr's own 63-byte FIFO would hold them
+  // instead, which no chip does. Queued after anything still on the line; send() and
+  // this may be mixed, the line's bytes then count against the same three.
+  void sendAtLineRate(const std::uint8_t* data, std::size_t len);
+  void sendAtLineRate(const std::vector<std::uint8_t>& data) { sendAtLineRate(data.data(), data.size()); }
+  std::size_t lineRatePending() const { return line_.size(); }
+  std::uint64_t uartCyclesPerByte() const;  // simavr's byte time at UART0's current setting
+  std::uint64_t lineRateDelivered() const { return lineDelivered_; }  // into the receiver
+  std::uint64_t lineRateLost() const { return lineLost_; }            // overrun: never seen by the firmware
+
   // ---- pins ----
   // Starts recording edges on a pin; the name is free text, used to look it up again.
   PinTrace& tracePin(const std::string& name, char port, int bit);
@@ -177,6 +192,7 @@ class Simulator {
   static void uartXonHook(avr_irq_t* irq, std::uint32_t value, void* param);
   static void uartXoffHook(avr_irq_t* irq, std::uint32_t value, void* param);
   static void pinHook(avr_irq_t* irq, std::uint32_t value, void* param);
+  static std::uint64_t lineTick(avr_t* avr, std::uint64_t when, void* param);
 
   void load(const std::string& elfPath);
   void unregisterLog();
@@ -196,6 +212,13 @@ class Simulator {
   std::deque<std::uint8_t> input_;
   std::uint64_t injected_ = 0;
   std::uint16_t hostSeq_ = 0;
+
+  // simavr's UART0 (its FIFO, DOR0 bit and byte time), for the line-rate input.
+  ::avr_uart_t* uart_ = nullptr;
+  std::deque<std::uint8_t> line_;
+  bool lineTimer_ = false;
+  std::uint64_t lineDelivered_ = 0;
+  std::uint64_t lineLost_ = 0;
 
   FrameDecoder decoder_;
   std::vector<UartByte> tx_;

@@ -136,6 +136,9 @@ int main(void)
     r.max_cycles = 16100;
     r.max_rate_hz = 795u;
     r.max_cycles_rx = 16600u;
+    r.rx_bytes = 909090ul;
+    r.rx_dropped = 0x01020304ul;
+    r.rx_overruns = 0xfffffffeul;
     b = obsctl_proto_encode_status_reply(0x00ff, &r, wire, sizeof wire, &len);
     out_hex8(b);
     out_roundtrip(" status", len);
