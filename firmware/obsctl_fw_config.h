@@ -81,13 +81,15 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      (CTests firmware_reference_test and firmware_reference_test_at_5khz) minus
      step-cycles' max, per scenario: 292-305 at 1 kHz, 256-282 at 5 kHz
      (docs/benchmarks.md); 320 with a margin;
-   - step + LATENCY + RX_BURST <= the tick: a command arriving during a step (10 wire
-     bytes at most, ~46 cycles of RX interrupt each, nested in the tick's) may eat into
-     the main loop's 20 %, but the tick still ends before the next one, so it is never
-     an overrun.
+   - step + LATENCY + RX_BURST <= the tick: the RX interrupts a step may take
+     (OBSCTL_FW_RX_STEP_BYTES of them, nested in the tick's, and one already running at
+     the tick) may eat into the main loop's 20 %, but the tick still ends before the next
+     one, so it is never an overrun, whatever arrives. Measured under 10 s of line-rate
+     random bytes (tests/firmware FirmwareFloodTest): the step with RX minus the step
+     without, 580-609 cycles at 5 kHz, up to ~630 at 1 kHz; 640.
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
 #define OBSCTL_FW_STEP_LATENCY_CYCLES 320UL
-#define OBSCTL_FW_STEP_RX_BURST_CYCLES 460UL
+#define OBSCTL_FW_STEP_RX_BURST_CYCLES 640UL
 /* What the tick interrupt spends after the step's figure is taken (its bookkeeping, the
    sample handoff, the register restores and RETI): the firmware measures a step from its
    tick to the step's end and cannot time its own RETI, so the highest rate it reports
