@@ -7,6 +7,7 @@
 #include <random>
 #include <string>
 
+#include "simavr/simavr_c.hpp"
 #include "simavr/simulator.hpp"
 
 namespace obsctl::sim {
@@ -92,6 +93,49 @@ TEST(Harness, EchoesLongBurstsWithoutLosingAByte) {
   }
   for (const std::string& line : sim.log()) EXPECT_EQ(line.find("overrun"), std::string::npos) << line;
   EXPECT_EQ(sim.logErrors(), 0u);
+}
+
+// sendAtLineRate: one byte per byte time whatever the firmware does, and what the chip's
+// receiver (two buffered bytes and one in the shift register) cannot hold is lost, with
+// DOR0, as on the chip. The fixture's RX interrupt is switched off from outside for the
+// lossy half (RXCIE0 in the core's data space), so its echo shows exactly what was kept.
+TEST(Harness, LineRateInputKeepsWhatTheChipsReceiverHolds) {
+  REQUIRE_FIXTURE("harness_fixture");
+  Simulator sim(fixture("harness_fixture"));
+  boot(sim);
+  ASSERT_EQ(sim.uartCyclesPerByte(), kCyclesPerByte);
+  std::size_t echoed = sim.txBytes().size();
+
+  // Read as fast as they come: all of them, one byte time apart.
+  std::vector<std::uint8_t> burst(300);
+  for (std::size_t i = 0; i < burst.size(); ++i) burst[i] = static_cast<std::uint8_t>(i * 7 + 1);
+  sim.sendAtLineRate(burst);
+  RunResult r = sim.runUntil([&] { return sim.txBytes().size() == echoed + burst.size(); },
+                             burst.size() * kCyclesPerByte * 2 + 100'000);
+  ASSERT_EQ(r.reason, StopReason::Condition) << sim.txBytes().size() - echoed << " echoed";
+  EXPECT_EQ(sim.lineRateDelivered(), burst.size());
+  EXPECT_EQ(sim.lineRateLost(), 0u);
+  EXPECT_EQ(sim.lineRatePending(), 0u);
+  for (std::size_t i = 0; i < burst.size(); ++i) ASSERT_EQ(sim.txBytes()[echoed + i].value, burst[i]) << i;
+  EXPECT_GE(sim.txBytes().back().cycle - sim.txBytes()[echoed].cycle, (burst.size() - 2) * kCyclesPerByte);
+  echoed = sim.txBytes().size();
+
+  // Not read at all: three kept, the rest lost, DOR0 up until the next read.
+  constexpr std::uint16_t kUcsr0a = 0xC0, kUcsr0b = 0xC1;
+  constexpr std::uint8_t kDor0 = 1u << 3, kRxcie0 = 1u << 7;
+  sim.raw()->data[kUcsr0b] &= static_cast<std::uint8_t>(~kRxcie0);
+  const std::vector<std::uint8_t> ten{0x10, 0x11, 0x12, 0x13, 0x14, 0x15, 0x16, 0x17, 0x18, 0x19};
+  sim.sendAtLineRate(ten);
+  sim.runCycles(ten.size() * kCyclesPerByte * 2);
+  EXPECT_EQ(sim.lineRateLost(), ten.size() - 3);
+  EXPECT_EQ(sim.lineRateDelivered(), burst.size() + 3);
+  EXPECT_TRUE(sim.raw()->data[kUcsr0a] & kDor0);
+  EXPECT_EQ(sim.txBytes().size(), echoed);
+  sim.raw()->data[kUcsr0b] |= kRxcie0;
+  r = sim.runUntil([&] { return sim.txBytes().size() == echoed + 3; }, 100'000);
+  ASSERT_EQ(r.reason, StopReason::Condition);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(sim.txBytes()[echoed + i].value, ten[i]) << i;
+  EXPECT_FALSE(sim.raw()->data[kUcsr0a] & kDor0) << "DOR0 is cleared by the next read of UDR0";
 }
 
 TEST(Harness, BytesSentFromACallbackArePumpedToo) {
