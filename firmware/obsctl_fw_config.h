@@ -79,8 +79,10 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      register saves, the step inlined into the interrupt against step-cycles' harness, the
      bookkeeping, the restores and RETI. Measured as simavr's compare match to RETI
      (CTests firmware_reference_test and firmware_reference_test_at_5khz) minus
-     step-cycles' max, per scenario: 292-305 at 1 kHz, 256-282 at 5 kHz
-     (docs/benchmarks.md); 320 with a margin;
+     step-cycles' max, per scenario: 307-347 at 1 kHz, 291-335 at 5 kHz
+     (docs/benchmarks.md; `make -f Makefile.avr ... bench` against step-cycles); 340,
+     which covers 5 kHz, the rate it decides, with 5 cycles to spare (1 kHz's 347 is in
+     a tick with ~10,000 cycles left over);
    - step + LATENCY + RX_BURST <= the tick: the RX interrupts a step may take
      (OBSCTL_FW_RX_STEP_BYTES of them, nested in the tick's, and one already running at
      the tick) may eat into the main loop's 20 %, but the tick still ends before the next
@@ -88,7 +90,7 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      random bytes (tests/firmware FirmwareFloodTest): the step with RX minus the step
      without, 580-609 cycles at 5 kHz, up to ~630 at 1 kHz; 640.
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
-#define OBSCTL_FW_STEP_LATENCY_CYCLES 320UL
+#define OBSCTL_FW_STEP_LATENCY_CYCLES 340UL
 #define OBSCTL_FW_STEP_RX_BURST_CYCLES 640UL
 /* What the tick interrupt spends after the step's figure is taken (its bookkeeping, the
    sample handoff, the register restores and RETI): the firmware measures a step from its
