@@ -51,7 +51,6 @@ static inline __attribute__((always_inline)) void tick_step(void)
   obsctl_app_t *const app = &obsctl_app;
   const obsctl_loop_record_t *rec;
   obsctl_fw_cycles_t cycles;
-  uint8_t rx_mark;
   if (app->request != OBSCTL_APP_REQ_NONE) {
     obsctl_app_serve_request();
     return;
@@ -59,7 +58,6 @@ static inline __attribute__((always_inline)) void tick_step(void)
   if (!app->running) {
     return;
   }
-  rx_mark = obsctl_uart_rx_arrived();
   rec = obsctl_loop_step(&app->loop);
   cycles = obsctl_tick_cycles_in_tick();
   app->last = rec;
@@ -67,8 +65,9 @@ static inline __attribute__((always_inline)) void tick_step(void)
     app->min_cycles = cycles;
   }
   /* A step during which command bytes arrived carries their RX interrupts: kept apart,
-     so max_cycles (and the rate it gives) is what streaming costs. */
-  if (obsctl_uart_rx_arrived() == rx_mark) {
+     so max_cycles (and the rate it gives) is what streaming costs. Any byte taken in this
+     tick interrupt counted its budget down. */
+  if (!obsctl_uart_rx_step_received()) {
     if (cycles > app->max_cycles) {
       app->max_cycles = cycles;
     }
@@ -94,7 +93,6 @@ static inline __attribute__((always_inline)) void tick_step(void)
 ISR(TIMER1_COMPA_vect)
 {
   TIMSK1 = 0;
-  obsctl_uart_rx_step_begin();
   sei();
   obsctl_tick_ticks++;
   tick_step();

@@ -25,12 +25,13 @@ static const uint8_t *tx_p;
 static const uint8_t *tx_end;
 
 static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
-volatile uint8_t obsctl_uart_rx_head; /* interrupt */
+static volatile uint8_t obsctl_uart_rx_head; /* interrupt */
 /* Main loop, and the interrupt when the ring is full (it drops the oldest byte): the
    main loop pops with interrupts off. */
 static volatile uint8_t rx_tail;
-/* Bytes the interrupt may still take in this loop step; 0 outside a step (no limit). */
-volatile uint8_t obsctl_uart_rx_step_budget;
+/* Bytes the interrupt may still take in the loop step running or the next one (counted
+   only while TIMSK1 is clear, i.e. in a step; refilled at each step's end). */
+volatile uint8_t obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
 /* The interrupt's counts, 32 bits: only their rare paths pay for the carries. */
 volatile uint32_t obsctl_uart_rx_dropped;
 volatile uint32_t obsctl_uart_rx_overruns;
@@ -79,8 +80,9 @@ ISR(USART_UDRE_vect)
    cycles with entry and reti); this one saves four and SREG. What it does:
    - DOR0 (read before UDR0, which it describes) set: the UART lost bytes since the last
      read, counted in obsctl_uart_rx_overruns;
-   - in a loop step (budget > 0) the budget is counted down, and when it is spent the
-     interrupt masks itself (RXCIE0) until the tick interrupt ends the step: the bytes of
+   - in a loop step (TIMSK1 clear: the tick interrupt masks its own vector while its step
+     runs) the budget is counted down, and when it is spent the interrupt masks itself
+     (RXCIE0) until the tick interrupt ends the step: the bytes of
      the rest of the step wait in the UART's two-byte buffer and shift register, and the
      ones after those are lost by the UART (DOR0). So a step pays for at most
      OBSCTL_FW_RX_STEP_BYTES of these, whatever the line carries;
@@ -101,9 +103,10 @@ ISR(USART_RX_vect, ISR_NAKED)
       "sbrc r24, %[dor]\n\t"
       "rjmp 5f\n"
       "1:\n\t"
-      "lds  r24, %[budget]\n\t"
+      "lds  r24, %[timsk]\n\t"
       "tst  r24\n\t"
-      "breq 2f\n\t"
+      "brne 2f\n\t"
+      "lds  r24, %[budget]\n\t"
       "dec  r24\n\t"
       "sts  %[budget], r24\n\t"
       "brne 2f\n\t"
@@ -175,7 +178,7 @@ ISR(USART_RX_vect, ISR_NAKED)
       "rjmp 3b\n\t"
       :
       : [ucsra] "n"(_SFR_MEM_ADDR(UCSR0A)), [udr] "n"(_SFR_MEM_ADDR(UDR0)), [dor] "I"(DOR0),
-        [ucsrb] "n"(_SFR_MEM_ADDR(UCSR0B)), [norxcie] "M"((uint8_t)~(1u << RXCIE0)),
+        [ucsrb] "n"(_SFR_MEM_ADDR(UCSR0B)), [timsk] "n"(_SFR_MEM_ADDR(TIMSK1)), [norxcie] "M"((uint8_t)~(1u << RXCIE0)),
         [budget] "i"(&obsctl_uart_rx_step_budget), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail),
         [ovr] "i"(&obsctl_uart_rx_overruns), [drop] "i"(&obsctl_uart_rx_dropped), [ring] "i"(rx_ring),
         [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));

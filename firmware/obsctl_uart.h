@@ -16,7 +16,7 @@
 
   RX: the receive interrupt only pushes bytes into a ring; the main loop pops them. A
   loop step pays for at most OBSCTL_FW_RX_STEP_BYTES of its receive interrupts
-  (obsctl_uart_rx_step_begin/_end): the loop's timing comes before the link's.
+  (obsctl_uart_rx_step_end): the loop's timing comes before the link's.
 */
 #ifndef OBSCTL_UART_H
 #define OBSCTL_UART_H
@@ -48,28 +48,22 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b);
    and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
 void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns);
 
-/* Bytes received since init, wrapping: every byte read from the UART advances the ring's
-   head, kept or dropping an older one. A change says bytes arrived (the tick interrupt
-   keeps the steps they hit apart), where bytes merely waiting in the ring do not. */
-extern volatile uint8_t obsctl_uart_rx_head;
-static inline uint8_t obsctl_uart_rx_arrived(void)
-{
-  return obsctl_uart_rx_head;
-}
-
-/* A loop step's bounds on receiving, in the tick interrupt with interrupts off: begin
-   before it re-enables them, end after it has disabled them again. During the step the
-   receive interrupt takes OBSCTL_FW_RX_STEP_BYTES bytes at most, then masks itself until
-   end() (the UART holds the next three; later ones overrun and are counted). A firmware
-   that never calls these receives without a limit. */
+/* A loop step's bound on receiving. The tick interrupt clears TIMSK1 (its own vector)
+   while its step runs, and that is what the receive interrupt takes for "in a step": there
+   it takes OBSCTL_FW_RX_STEP_BYTES bytes at most, then masks itself until
+   obsctl_uart_rx_step_end() (the UART holds the next three; later ones overrun and are
+   counted). end() is called by the tick interrupt with interrupts off, after the step: it
+   re-enables the receive interrupt and refills the budget for the next step. A firmware
+   whose tick keeps TIMSK1 set receives without a limit. */
 extern volatile uint8_t obsctl_uart_rx_step_budget;
-static inline void obsctl_uart_rx_step_begin(void)
+/* Whether the receive interrupt took a byte in this step. */
+static inline uint8_t obsctl_uart_rx_step_received(void)
 {
-  obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+  return obsctl_uart_rx_step_budget != OBSCTL_FW_RX_STEP_BYTES;
 }
 static inline void obsctl_uart_rx_step_end(void)
 {
-  obsctl_uart_rx_step_budget = 0;
+  obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
   UCSR0B |= (uint8_t)(1u << RXCIE0);
 }
 
