@@ -96,11 +96,12 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
    sample handoff, the register restores and RETI): the firmware measures a step from its
    tick to the step's end and cannot time its own RETI, so the highest rate it reports
    (STATUS max_rate_hz) is OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / (max_cycles + this). Measured
-   by simavr, compare match to RETI minus the firmware's max_cycles: 189-191 in every
-   scenario at 5 kHz, up to 211 at 1 kHz (CTests firmware_reference_test_at_5khz and
-   firmware_reference_test print both); 230. firmware_reference_test fails if the rate
-   this gives is above what simavr's count allows, or more than 5 % below it. */
-#define OBSCTL_FW_TICK_EXIT_CYCLES 230UL
+   by simavr, compare match to RETI minus the firmware's max_cycles: 207-208 in every
+   scenario at 5 kHz, 206-211 at 1 kHz (CTests firmware_reference_test_at_5khz and
+   firmware_reference_test print both; 189-191 and up to 211 before the receive path's
+   step budget); 220. firmware_reference_test fails if the rate this gives is above what
+   simavr's count allows, or more than 5 % below it. */
+#define OBSCTL_FW_TICK_EXIT_CYCLES 220UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 
