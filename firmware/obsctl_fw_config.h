@@ -79,10 +79,8 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      register saves, the step inlined into the interrupt against step-cycles' harness, the
      bookkeeping, the restores and RETI. Measured as simavr's compare match to RETI
      (CTests firmware_reference_test and firmware_reference_test_at_5khz) minus
-     step-cycles' max, per scenario: 307-347 at 1 kHz, 291-335 at 5 kHz
-     (docs/benchmarks.md; `make -f Makefile.avr ... bench` against step-cycles); 340,
-     which covers 5 kHz, the rate it decides, with 5 cycles to spare (1 kHz's 347 is in
-     a tick with ~10,000 cycles left over);
+     step-cycles' max, per scenario: 296-314 at 1 kHz, 279-321 at 5 kHz
+     (docs/benchmarks.md; `make -f Makefile.avr ... bench` against step-cycles); 340;
    - step + LATENCY + RX_BURST <= the tick: the RX interrupts a step may take
      (OBSCTL_FW_RX_STEP_BYTES of them, nested in the tick's, and one already running at
      the tick) may eat into the main loop's 20 %, but the tick still ends before the next
