@@ -6,8 +6,9 @@
   wait: its statistics, the decision to sample it, and the two commands that rewrite the
   loop's state (RESET, SET_SCENARIO, posted by the main loop and done at a tick instead of
   a step). It re-enables interrupts first so that the RX interrupt still takes bytes
-  during the step (one every 176 cycles at 1 Mbaud, the UART holds two), with its own
-  compare interrupt masked so that a step that overran cannot nest.
+  during the step (one every 176 cycles at 1 Mbaud, the UART holds two), at most
+  OBSCTL_FW_RX_STEP_BYTES of them (obsctl_uart.h: the loop's timing comes before the
+  link's), with its own compare interrupt masked so that a step that overran cannot nest.
 
   The main loop does the rest, in any order and for as long as it likes, because the
   step preempts it: feeding received bytes to the COBS decoder, commands, packing and
@@ -114,8 +115,8 @@ static uint8_t rx_event;
 static uint8_t cmd_parsed;
 
 /* Every waiting byte up to the next decoder event: after a burst (or a flood) the ring
-   is decoded in one go (~40 cycles a byte), not a byte per pass behind the frames being
-   packed, so a command that follows it is answered within milliseconds. */
+   is decoded in one go, not a byte per pass behind the frames being packed, so a command
+   that follows it is answered within milliseconds (docs/benchmarks.md, "Serial flood"). */
 static void feed_bytes(void)
 {
   uint8_t b;
