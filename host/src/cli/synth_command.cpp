@@ -47,6 +47,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
   if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
+  std::cout << "relaxation: " << run.relaxation << " (" << run.relaxationReason << "), " << run.solves << " LMI solves\n";
   for (const auto& note : run.notes) std::cout << "retry: " << note << "\n";
   printStep(std::cout, "step 1 (controller K)", design.step1);
   if (design.step1.ok()) printStep(std::cout, "step 2 (observer L)", design.step2);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "relax/relaxed_design.hpp"
+
 namespace obsctl::pipeline {
 namespace {
 
@@ -63,7 +65,14 @@ void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, con
 
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options) {
+  const relax::Choice choice = relax::chooseRelaxation(spec, poly);
+  if (choice.relaxation == "d-scaling") {
+    DesignRun relaxed = relax::designRelaxed(spec, poly, solver, options);
+    relaxed.relaxationReason = choice.reason;
+    return relaxed;
+  }
   DesignRun run;
+  run.relaxationReason = choice.reason;
   run.strictnessUsed = spec.design.strictness;
   run.design = synth::synthesize(spec, poly, solver, options);
   if (!run.design.solved()) return run;

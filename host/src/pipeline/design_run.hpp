@@ -18,6 +18,11 @@ struct DesignRun {
   verify::Certificate controller;  // state feedback alone, with step 1's W^-1
   double strictnessUsed = 0.0;     // eps of the solves (the spec's)
   std::vector<std::string> notes;  // what was retried and why
+  // "vertices" (a block per vertex) or "d-scaling" (relax/relaxed_lmis.hpp), and why.
+  std::string relaxation = "vertices";
+  std::string relaxationReason;
+  Eigen::VectorXd multiplierController, multiplierAugmented;  // d-scaling only, original coordinates
+  int solves = 0;  // LMI solves run, retries included
   bool certified() const { return design.solved() && augmented.certified; }
 };
 

@@ -17,6 +17,7 @@
 #include <system_error>
 #include <type_traits>
 
+#include "solver/blas_threads.hpp"
 #include "solver/infeasibility_certificate.hpp"
 #include "solver/isolation.hpp"
 #include "solver/sdp.hpp"
@@ -347,6 +348,7 @@ RunOutcome runCsdpOnce(const Reduced& r, bool withObjective, const Eigen::Vector
     // CSDP reads param.csdp with fscanf("%le"): a parent that set a locale with a decimal
     // comma must not change what it reads.
     std::setlocale(LC_NUMERIC, "C");
+    limitBlasThreads();
     const auto start = std::chrono::steady_clock::now();
     double pobj = 0.0;
     double dobj = 0.0;

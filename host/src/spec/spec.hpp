@@ -43,6 +43,7 @@ struct DesignSettings {
   double strictness = 0.0;  // eps of "<= -eps I" imposed on the solver
   double verifyMargin = 0.0;  // relative margin the exact check must prove to certify
   std::string scaling = "auto";  // auto | on | off
+  std::string relaxation = "auto";  // auto | vertices | d-scaling
 };
 
 struct FirmwareSettings {

@@ -1,0 +1,19 @@
+// The BLAS under the solver: one thread in each solver child, and which library it is.
+#pragma once
+
+#include <string>
+
+namespace obsctl::solver {
+
+// Called in a solver child before it solves: the sweep runs several children at once on
+// a machine with few cores, and extra BLAS threads slowed CSDP's many small blocks. Sets
+// OPENBLAS_NUM_THREADS, OMP_NUM_THREADS and GOTO_NUM_THREADS to 1 for anything that reads
+// them late, and calls the BLAS's own openblas_set_num_threads(1) when it has one (a
+// BLAS loaded before the fork has read its environment already).
+void limitBlasThreads();
+
+// The shared library that provides dgemm_ in this process, symlinks resolved
+// (/usr/lib/x86_64-linux-gnu/blas/libblas.so.3.11.0 is the reference BLAS), or "unknown".
+std::string blasLibrary();
+
+}  // namespace obsctl::solver
