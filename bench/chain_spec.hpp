@@ -1,6 +1,8 @@
 // A chain of N flexible-joint robots, each link coupled by a spring to the next motor:
 // 4N states, N inputs, 2N linear outputs (y = [x1; x2] per robot, as in Table I) and
-// N varying Jacobian entries (gamma cos(x3) per robot), so step 2 has 4^N vertices.
+// N varying Jacobian entries (gamma cos(x3) per robot), so step 2 has 4^N vertices. With
+// nonlinear = k < N, only the first k robots have the sin term (q = k at n = 4N), which
+// separates the growth in q from the growth in n.
 #pragma once
 
 #include <sstream>
@@ -8,7 +10,8 @@
 
 namespace obsctl::bench {
 
-inline std::string chainSpec(int robots, double coupling = 0.5) {
+inline std::string chainSpec(int robots, double coupling = 0.5, int nonlinear = -1) {
+  if (nonlinear < 0) nonlinear = robots;
   const int n = 4 * robots;
   std::ostringstream s;
   s << "name = \"chain" << robots << "\"\n[parameters]\ngamma = 3.33\n[plant]\nA = [";
@@ -30,7 +33,7 @@ inline std::string chainSpec(int robots, double coupling = 0.5) {
     s << "]";
   }
   s << "]\nf = [";
-  for (int r = 0; r < n; ++r) s << (r ? ", " : "") << (r % 4 == 3 ? "\"gamma*sin(x" + std::to_string(r) + ")\"" : std::string("\"0\""));
+  for (int r = 0; r < n; ++r) s << (r ? ", " : "") << (r % 4 == 3 && r / 4 < nonlinear ? "\"gamma*sin(x" + std::to_string(r) + ")\"" : std::string("\"0\""));
   s << "]\ng = [";
   for (int k = 0; k < robots; ++k) s << (k ? ", " : "") << "\"x" << 4 * k + 1 << "\", \"x" << 4 * k + 2 << "\"";
   s << "]\n[design]\nQ = 0.001\nR = 0.01\nx0 = [";

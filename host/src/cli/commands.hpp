@@ -48,6 +48,8 @@ struct SweepOptions {
   std::vector<double> values;
   std::string csvPath;       // empty: no CSV
   std::string markdownPath;  // empty: no markdown
+  int jobs = 1;                // -j: values solved in parallel
+  bool relaxationRows = false; // --relaxation-rows: DMVT with vertices and with the D-scaled relaxation
 };
 // Every method at every value of one spec parameter; exit 0 whenever the sweep ran.
 int runSweep(const std::string& specPath, const SweepOptions& sweep, const CommonOptions& common);

@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--values", sweepOptions.values, "Comma-separated values")->required()->delimiter(',');
   sweep->add_option("--csv", sweepOptions.csvPath, "Write one CSV row per value, method and step");
   sweep->add_option("--md", sweepOptions.markdownPath, "Write a markdown table");
+  sweep->add_option("-j,--jobs", sweepOptions.jobs, "Values solved in parallel (output order stays the values' order)")
+      ->check(CLI::Range(1, 64));
+  sweep->add_flag("--relaxation-rows", sweepOptions.relaxationRows,
+                  "DMVT rows twice: every vertex, and the D-scaled relaxation (relaxation = \"d-scaling\")");
 
   cli::SimulateOptions simulateOptions;
   CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");

@@ -25,7 +25,8 @@ int runSweep(const std::string& specPath, const SweepOptions& sweepOptions, cons
     result = sweep::runSweep(specPath, sweepOptions.parameter, sweepOptions.values, *solver, options,
                              [&bar](std::size_t done, std::size_t total, double value, double elapsed) {
                                bar.update(done, total, value, elapsed);
-                             });
+                             },
+                             sweep::SweepSettings{sweepOptions.jobs, sweepOptions.relaxationRows});
   }
   sweep::printTable(std::cout, result);
   // Both renderings are made before either file is written, so a failure leaves neither.

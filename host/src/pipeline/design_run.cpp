@@ -17,6 +17,12 @@ double marginFor(const verify::Certificate& cert, double verifyMargin) {
   return 10.0 * verifyMargin * size;
 }
 
+// Solves synthesize() ran: each step once, twice when the unscaled attempt failed.
+int solvesOf(const synth::Synthesis& d) {
+  const int once = d.step1.ok() ? 2 : 1;
+  return d.scalingReason == "the unscaled solve failed" ? 2 * once : once;
+}
+
 void certify(DesignRun& run, const Spec& spec, const Polytope& poly) {
   const verify::CostTerms cost{run.design.cost.M, run.design.cost.Mplus, spec.design.decayRate};
   run.augmented = verify::certifyAugmented(poly, cost, run.design.K, run.design.L, run.design.Pc, run.design.P0,
@@ -36,9 +42,10 @@ void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, con
     if (run.augmented.certified && run.controller.certified) break;
     DesignRun candidate = run;
     std::string note;
-    if (!synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified, factor,
-                               solver, options, note))
-      continue;
+    const bool changed = synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified,
+                                               factor, solver, options, note);
+    run.solves += (run.controller.certified ? 0 : 1) + (run.augmented.certified ? 0 : 1);
+    if (!changed) continue;
     certify(candidate, spec, poly);
     if (candidate.controller.minRelativeMargin > run.controller.minRelativeMargin) {
       run.design.PcStateFeedback = candidate.design.PcStateFeedback;
@@ -75,6 +82,7 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
   run.relaxationReason = choice.reason;
   run.strictnessUsed = spec.design.strictness;
   run.design = synth::synthesize(spec, poly, solver, options);
+  run.solves += solvesOf(run.design);
   if (!run.design.solved()) return run;
   certifyOrCentre(run, spec, poly, solver, options);
   for (int attempt = 0; attempt < 3; ++attempt) {
@@ -87,6 +95,7 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
       return run;
     DesignRun next = run;
     next.design = synth::synthesize(spec, poly, solver, options, margins);
+    next.solves += solvesOf(next.design);
     std::ostringstream note;
     note << "relative margins " << run.controller.minRelativeMargin << " (state feedback) and "
          << run.augmented.minRelativeMargin << " (augmented) against verify_margin " << spec.design.verifyMargin
@@ -95,6 +104,7 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
     if (!next.design.solved()) {
       note << ", which failed (" << next.design.step1.solve.message << " / " << next.design.step2.solve.message
            << "); the previous design is kept";
+      run.solves = next.solves;
       run.notes.push_back(note.str());
       return run;
     }

@@ -58,11 +58,21 @@ void step2(pipeline::DesignRun& run, const synth::DesignData& data, const synth:
   run.multiplierAugmented = pass.scaled ? augmentedMultiplierBack(pass.scaling, d.poly, o.multiplier) : o.multiplier;
 }
 
-void certify(pipeline::DesignRun& run, const Spec& spec) {
+void certifyController(pipeline::DesignRun& run, const Spec& spec) {
   const synth::Synthesis& d = run.design;
   const verify::CostTerms cost{d.cost.M, d.cost.Mplus, spec.design.decayRate};
   run.controller = certifyControllerRelaxed(d.poly, cost, d.K, d.PcStateFeedback, run.multiplierController, spec.design.verifyMargin);
+}
+
+void certifyAugmented(pipeline::DesignRun& run, const Spec& spec) {
+  const synth::Synthesis& d = run.design;
+  const verify::CostTerms cost{d.cost.M, d.cost.Mplus, spec.design.decayRate};
   run.augmented = certifyAugmentedRelaxed(d.poly, cost, d.K, d.L, d.Pc, d.P0, run.multiplierAugmented, spec.design.verifyMargin);
+}
+
+void certify(pipeline::DesignRun& run, const Spec& spec) {
+  certifyController(run, spec);
+  certifyAugmented(run, spec);
 }
 
 // The margin, in the original coordinates, that meets the relative target with room to
@@ -112,7 +122,10 @@ pipeline::DesignRun designRelaxed(const Spec& spec, const Polytope& poly, const 
     scale = true;
     d.scalingReason = "the unscaled solve failed";
   }
-  if (!d.solved()) return run;
+  if (!d.solved()) {
+    if (d.step1.ok()) certifyController(run, spec);  // step 1 on its own, for reports
+    return run;
+  }
   d.scaled = pass.scaled;
   d.scaling = pass.scaling;
   certify(run, spec);

@@ -200,8 +200,14 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
   lmi.requirePositiveDefinite(
       [&](const VectorXd& y) { return normBound(Variables::value(y, Z), data.maxGainL * Variables::value(y, s)); }, 0.0);
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, s)); }, data.eps);
+  // V(0) sees Pc and P0 only along x0 and e0; in every other direction the optimum is
+  // degenerate, and the interior point ends wherever it stops, with blocks up to 1e5 times
+  // larger than V(0) needs (the chain of 8), whose relative margin is then too thin to
+  // prove. A trace term of 1e-3 of V(0)'s own weight per state keeps them bounded.
+  const double rho = 1e-3 * (data.x0.squaredNorm() + data.e0.squaredNorm()) / static_cast<double>(2 * n);
   lmi.minimise([&](const VectorXd& y) {
-    return data.x0.dot(Variables::value(y, Pc) * data.x0) + data.e0.dot(Variables::value(y, P0) * data.e0);
+    const MatrixXd pc = Variables::value(y, Pc), p0 = Variables::value(y, P0);
+    return data.x0.dot(pc * data.x0) + data.e0.dot(p0 * data.e0) + rho * (pc.trace() + p0.trace());
   });
 
   RelaxedObserver out;

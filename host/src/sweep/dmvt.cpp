@@ -34,16 +34,18 @@ void classifyFailure(MethodOutcome& out, const synth::StepOutcome& step, const s
   out.reason = why.str();
 }
 
-void classifyCertificate(MethodOutcome& out, const verify::Certificate& cert) {
+void classifyCertificate(MethodOutcome& out, const verify::Certificate& cert, bool relaxed = false) {
   out.margin = cert.minRelativeMargin;
+  const std::string what = relaxed ? "D-scaled LMI proven exactly (covers every vertex), original coordinates"
+                                   : "exact LDL^T at every vertex, original coordinates";
   if (cert.certified) {
     out.verdict = Verdict::Certified;
-    out.reason = "exact LDL^T at every vertex, original coordinates";
+    out.reason = what;
   } else if (cert.worst == verify::CheckResult::ThinMargin) {
     // Every vertex block proven negative definite and the Lyapunov matrices proven > 0, only
     // a margin short of verify_margin: the LMIs hold for these exact gains, which is Table I's question.
     out.verdict = Verdict::CertifiedThin;
-    out.reason = "exact LDL^T at every vertex, original coordinates, but thinner than verify_margin: " + cert.failures.front();
+    out.reason = what + ", but thinner than verify_margin: " + cert.failures.front();
   } else {
     out.verdict = Verdict::NotProven;
     out.reason = "solved but not proven: " + (cert.failures.empty() ? std::string("no vertex") : cert.failures.front());
@@ -81,7 +83,8 @@ DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSol
   const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, solver, options);
   const synth::Synthesis& d = run.design;
   DmvtOutcome out;
-  out.step1.method = out.step2.method = "dmvt";
+  const bool relaxed = run.relaxation == "d-scaling";
+  out.step1.method = out.step2.method = relaxed ? "dmvt d-scaling" : "dmvt";
   out.step1.step = "1";
   out.step2.step = "2";
   out.step1.status = solver::toString(d.step1.solve.status);
@@ -95,14 +98,19 @@ DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSol
   out.step2.status = solver::toString(d.step2.solve.status);
   out.step2.scaled = d.step2.scaled;
   if (!d.solved()) {
-    certifyStep1Alone(out.step1, spec, poly, run, solver, options);
+    if (relaxed) {
+      out.step1.normK = d.K.operatorNorm();
+      classifyCertificate(out.step1, run.controller, true);
+    } else {
+      certifyStep1Alone(out.step1, spec, poly, run, solver, options);
+    }
     classifyFailure(out.step2, d.step2, d.margins);
     return out;
   }
   out.step1.normK = out.step2.normK = d.K.operatorNorm();
   out.step2.normL = d.L.operatorNorm();
-  classifyCertificate(out.step1, run.controller);
-  classifyCertificate(out.step2, run.augmented);
+  classifyCertificate(out.step1, run.controller, relaxed);
+  classifyCertificate(out.step2, run.augmented, relaxed);
   return out;
 }
 

@@ -16,7 +16,7 @@ std::string number(double v, int precision = 4) {
 std::string optional(double v) { return v < 0.0 ? "-" : number(v); }
 
 std::string label(const MethodOutcome& o) {
-  if (o.method == "dmvt") return "dmvt step " + o.step + (o.step == "1" ? " (K)" : " (L)");
+  if (o.method.rfind("dmvt", 0) == 0) return o.method + " step " + o.step + (o.step == "1" ? " (K)" : " (L)");
   return o.method + " " + o.step;
 }
 

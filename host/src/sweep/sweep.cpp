@@ -1,7 +1,11 @@
 #include "sweep/sweep.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "polytope/polytope.hpp"
 #include "spec/input_error.hpp"
@@ -29,7 +33,7 @@ double seconds(std::chrono::steady_clock::time_point since) {
 }  // namespace
 
 SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& solver,
-                      const solver::SdpOptions& options) {
+                      const solver::SdpOptions& options, const SweepSettings& settings) {
   const auto start = std::chrono::steady_clock::now();
   const Polytope poly = buildPolytope(spec);
   SweepPoint point;
@@ -38,9 +42,18 @@ SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& s
   point.lipschitz = lipschitzConstant(spec, poly);
   point.limits = analyticLimits(spec.A, spec.B, poly.C);
 
-  const DmvtOutcome dmvt = runDmvt(spec, poly, solver, options);
+  Spec vertices = spec;
+  if (settings.relaxationRows) vertices.design.relaxation = "vertices";
+  const DmvtOutcome dmvt = runDmvt(vertices, poly, solver, options);
   point.outcomes.push_back(dmvt.step1);
   point.outcomes.push_back(dmvt.step2);
+  if (settings.relaxationRows) {
+    Spec relaxed = spec;
+    relaxed.design.relaxation = "d-scaling";
+    const DmvtOutcome r = runDmvt(relaxed, poly, solver, options);
+    point.outcomes.push_back(r.step1);
+    point.outcomes.push_back(r.step2);
+  }
 
   // The baselines are for y = C x: with a varying output Jacobian they do not apply.
   const bool linearOutput = poly.gCoords.empty();
@@ -70,17 +83,48 @@ SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& s
 }
 
 SweepResult runSweep(const std::string& specPath, const std::string& parameter, const std::vector<double>& values,
-                     const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress) {
+                     const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress,
+                     const SweepSettings& settings) {
   if (values.empty()) throw InputError("sweep", "--values", "no values given");
   SweepResult result;
   result.specPath = specPath;
   result.parameter = parameter;
   const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (progress) progress(i, values.size(), values[i], seconds(start));
-    const Spec spec = loadSpec(specPath, {{parameter, values[i]}});
-    result.points.push_back(sweepPoint(spec, values[i], solver, options));
-  }
+  // Every spec is loaded first, so that bad input fails before any solve and in order.
+  std::vector<Spec> specs;
+  for (double v : values) specs.push_back(loadSpec(specPath, {{parameter, v}}));
+  result.points.resize(values.size());
+  // Workers take the next value; each writes only its own slot, so the output order is the
+  // order of the values whatever finishes first.
+  std::mutex lock;
+  std::size_t next = 0, done = 0;
+  std::exception_ptr failure;
+  const auto work = [&]() {
+    for (;;) {
+      std::size_t i = 0;
+      {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (next == values.size() || failure) return;
+        i = next++;
+        if (progress) progress(done, values.size(), values[i], seconds(start));
+      }
+      try {
+        SweepPoint point = sweepPoint(specs[i], values[i], solver, options, settings);
+        const std::lock_guard<std::mutex> guard(lock);
+        result.points[i] = std::move(point);
+        ++done;
+      } catch (...) {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, settings.jobs)), values.size());
+  std::vector<std::thread> workers;
+  for (std::size_t k = 1; k < jobs; ++k) workers.emplace_back(work);
+  work();
+  for (auto& t : workers) t.join();
+  if (failure) std::rethrow_exception(failure);
   if (progress) progress(values.size(), values.size(), values.back(), seconds(start));
   return result;
 }

@@ -27,15 +27,21 @@ struct SweepResult {
   std::vector<SweepPoint> points;
 };
 
+struct SweepSettings {
+  int jobs = 1;                 // values solved at once (threads; each solve is its own child process)
+  bool relaxationRows = false;  // DMVT once with every vertex and once with the D-scaled relaxation
+};
+
 // Called before each value (done = values finished so far) and once at the end.
 using Progress = std::function<void(std::size_t done, std::size_t total, double value, double elapsedSeconds)>;
 
 // Throws InputError for an unknown parameter or a spec that does not load at some value.
 SweepResult runSweep(const std::string& specPath, const std::string& parameter, const std::vector<double>& values,
-                     const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress);
+                     const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress,
+                     const SweepSettings& settings = {});
 
 // One value, for tests and for callers that already hold the spec.
 SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& solver,
-                      const solver::SdpOptions& options);
+                      const solver::SdpOptions& options, const SweepSettings& settings = {});
 
 }  // namespace obsctl::sweep
