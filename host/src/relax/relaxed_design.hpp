@@ -12,9 +12,9 @@
 namespace obsctl::relax {
 
 // Above this many step-2 vertex blocks (4^q 2^r), `relaxation = "auto"` uses the D-scaled
-// LMI: measured by bench/relax_bench (docs/benchmarks.md, "Relaxations"), the vertex
-// enumeration is the faster of the two up to 16 blocks (two robots in a chain) and loses
-// by a growing factor from 64 on.
+// LMI. The vertex enumeration never loses against the relaxation (it is exact for the
+// polytope), and up to 16 blocks (two robots in a chain) it costs about half a CPU second;
+// at 64 blocks it costs a minute (bench/relax_bench, docs/benchmarks.md, "Relaxations").
 inline constexpr double kAutoVertexLimit = 16.0;
 
 struct Choice {

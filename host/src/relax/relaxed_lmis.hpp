@@ -1,5 +1,5 @@
 // Step 1 and step 2 with the D-scaled relaxation instead of one block per vertex
-// (docs/method.md, "Many varying entries"). With the varying entries written as
+// (docs/relaxation.md). With the varying entries written as
 // A(a) = Am + E diag(delta) F (relax/lft.hpp), a vertex block is N + He(U diag(delta) V);
 // for a diagonal D > 0 and |delta_k| <= 1,
 //   He(U diag(delta) V) <= U D^-1 U^T + V^T D V,

@@ -48,7 +48,8 @@ sweep::SweepResult measureTable(const std::string& specPath, const std::vector<d
   return sweep::runSweep(specPath, "gamma", values, solver, options,
                          [&log](std::size_t done, std::size_t total, double value, double) {
                            if (done < total) log << "  sweep: gamma = " << value << " (" << done + 1 << " of " << total << ")\n";
-                         });
+                         },
+                         sweep::SweepSettings{1, true});
 }
 
 Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
@@ -148,8 +149,30 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
   s.claims.add(measuredOnly("table1.scaled", "gamma values at which a DMVT step needed state and time scaling to solve",
                             Value::text(scaledAt.empty() ? "none" : scaledAt)));
 
+  // The D-scaled relaxation beside the vertices: every cell where it does worse, and why.
+  std::string losses;
+  int lost = 0;
+  for (const sweep::SweepPoint& p : r.points)
+    for (const std::string step : {"1", "2"}) {
+      const sweep::MethodOutcome* v = findOutcome(p, "dmvt", step);
+      const sweep::MethodOutcome* d = findOutcome(p, "dmvt d-scaling", step);
+      if (v == nullptr || d == nullptr) continue;
+      const bool worse = (certified(v) && !certified(d)) ||
+                         (v->verdict == sweep::Verdict::Certified && d->verdict == sweep::Verdict::CertifiedThin);
+      if (!worse) continue;
+      ++lost;
+      losses += "- gamma = " + formatNumber(p.value, 6) + ", step " + step + ": vertices " + letter(v) + ", d-scaling " +
+                letter(d) + ": " + (d->reason.empty() ? std::string("-") : d->reason) + "\n";
+    }
+  s.claims.add(measuredOnly("table1.relaxation.losses",
+                            "cells (value, step) where the D-scaled relaxation does worse than the vertex enumeration",
+                            Value::number(lost)));
+  const std::string relaxation =
+      "\nThe D-scaled relaxation (`relaxation = \"d-scaling\"`, rows `dmvt d-scaling`) beside the vertex enumeration "
+      "(rows `dmvt`), both from `obsctl sweep " + r.specPath + " --param gamma --values ... --relaxation-rows`. "
+      "Cells where the relaxation does worse:\n\n" + (losses.empty() ? std::string("- none\n") : losses);
   s.body = quotedTable + "Table I as obsctl reproduces it (`obsctl sweep " + r.specPath + " --param gamma --values ...`):\n\n" +
-           sweep::toMarkdown(r);
+           sweep::toMarkdown(r) + relaxation;
   return s;
 }
 

@@ -44,6 +44,28 @@ TEST(SweepCli, WritesTableCsvAndMarkdownAndProgressOnStderr) {
   EXPECT_EQ(r.output.find("done"), std::string::npos) << "progress belongs on stderr";
 }
 
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Values solved in parallel come out in the values' order, identical to the serial run;
+// --relaxation-rows adds the D-scaled DMVT rows beside the vertex ones.
+TEST(SweepCli, ParallelValuesGiveTheSerialTableAndRelaxationRows) {
+  const fs::path dir = fs::path(OBSCTL_BINARY_DIR) / "sweep_parallel_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string args = "sweep " + kTable1 + " --param gamma --values 33.3,3.33 --relaxation-rows --md ";
+  ASSERT_EQ(obsctl(args + (dir / "serial.md").string() + " 2>/dev/null").code, 0);
+  ASSERT_EQ(obsctl(args + (dir / "parallel.md").string() + " -j 2 2>/dev/null").code, 0);
+  const std::string serial = readAll(dir / "serial.md");
+  EXPECT_EQ(serial, readAll(dir / "parallel.md"));
+  EXPECT_LT(serial.find("gamma = 33.3"), serial.find("gamma = 3.33"));
+  EXPECT_NE(serial.find("| dmvt d-scaling step 2 (L) | C | C | "), std::string::npos) << serial;
+  EXPECT_NE(serial.find("| dmvt step 2 (L) | C | C | "), std::string::npos) << serial;
+  EXPECT_EQ(obsctl("sweep " + kTable1 + " --param gamma --values 1 -j 0 2>&1").code, 2);
+}
+
 TEST(SweepCli, UnknownParameterIsBadInput) {
   const Outcome r = obsctl("sweep " + kTable1 + " --param beta --values 1,2 2>&1");
   EXPECT_EQ(r.code, 2) << r.output;
