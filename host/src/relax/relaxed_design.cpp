@@ -13,6 +13,8 @@ namespace {
 
 using Eigen::MatrixXd;
 
+constexpr double kScaleSpread = 1e2;  // the vertex synthesis scales above 1e3
+
 std::string count(double v) {
   std::ostringstream s;
   s << v;
@@ -108,7 +110,10 @@ pipeline::DesignRun designRelaxed(const Spec& spec, const Polytope& poly, const 
 
   const std::string& mode = spec.design.scaling;
   const double spread = synth::Scaling::spread(poly);
-  bool scale = mode == "on" || (mode == "auto" && spread > 1e3);
+  // The relaxation's blocks carry the radii squared (V^T D V) beside the Lyapunov matrices'
+  // columns (U), so they are worse conditioned than a vertex block: Table I at gamma = 333
+  // (a spread of 333) solves unscaled and fails the exact check, and certifies scaled.
+  bool scale = mode == "on" || (mode == "auto" && spread > kScaleSpread);
   if (scale) d.scalingReason = mode == "on" ? "requested" : "entries of A span a ratio of " + std::to_string(spread);
 
   Pass pass;
