@@ -38,9 +38,13 @@ void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, con
                      const solver::SdpOptions& options) {
   certify(run, spec, poly);
   const double before[2] = {run.controller.minRelativeMargin, run.augmented.minRelativeMargin};
+  // Each re-centring may raise V(0) to twice the solve's own, never twice an earlier
+  // re-centring's (synth::centreLyapunov caps it relative to costBound).
+  const double solvedCost = run.design.costBound;
   for (const double factor : {1.0, 10.0, 100.0}) {
     if (run.augmented.certified && run.controller.certified) break;
     DesignRun candidate = run;
+    candidate.design.costBound = solvedCost;
     std::string note;
     const bool changed = synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified,
                                                factor, solver, options, note);

@@ -344,7 +344,11 @@ MatrixXd metricMatrix(const DesignData& data, int copies) {
 // cost-optimal solve sits on the boundary (margin ~ eps, absolute, in solver coordinates);
 // this moves the certificate to the centre for the same K and L, which is what the exact
 // check's relative margin (c / ||block||_F >= c / (sqrt(dim) size)) measures.
-LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& K, double size,
+// The cost the solve reached may grow by at most this factor in a re-centring: maximising
+// the margin alone drove the chain of 3's bound from 9e-3 to 8.8e3.
+constexpr double kCentringCostFactor = 2.0;
+
+LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& K, double size, double costCap,
                                         const solver::SdpSolver& solver, const solver::SdpOptions& options) {
   const Eigen::Index n = data.poly.A.rows();
   Variables v;
@@ -362,6 +366,8 @@ LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& 
     lmi.requirePositiveDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + size * metric); }, 0.0);
   }
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  lmi.requirePositiveDefinite(
+      [&](const VectorXd& y) { return MatrixXd::Constant(1, 1, costCap - data.x0.dot(Variables::value(y, Pc) * data.x0)); }, 0.0);
   lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
   LyapunovSearch out;
   out.outcome = run(lmi, solver, options);
@@ -370,7 +376,7 @@ LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& 
 }
 
 ObserverSolution centreAugmentedLyapunov(const DesignData& data, const MatrixXd& K, const MatrixXd& L, double size,
-                                         const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+                                         double costCap, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
   const Eigen::Index n = data.poly.A.rows();
   Variables v;
   const auto Pc = v.symmetric(static_cast<int>(n));
@@ -390,6 +396,8 @@ ObserverSolution centreAugmentedLyapunov(const DesignData& data, const MatrixXd&
   }
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
+  const lmi::AffineScalar cost = initialCost(data, Pc, P0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, costCap - cost(y)); }, 0.0);
   lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
   ObserverSolution out;
   out.outcome = run(lmi, solver, options);
@@ -412,7 +420,8 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
   bool changed = false;
   if (controller) {
     const double size = sizeFactor * largestBlock(controllerBlocks(original, design.K, design.PcStateFeedback));
-    const LyapunovSearch c = centreControllerLyapunov(data, Ks, size, solver, options);
+    const double cap = kCentringCostFactor * original.x0.dot(design.PcStateFeedback * original.x0);
+    const LyapunovSearch c = centreControllerLyapunov(data, Ks, size, cap, solver, options);
     out << "state feedback: " << solver::toString(c.outcome.solve.status);
     if (c.outcome.ok()) {
       design.PcStateFeedback = back(c.P);
@@ -421,7 +430,7 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
   }
   if (augmented) {
     const double size = sizeFactor * largestBlock(augmentedBlocks(original, design.K, design.L, design.Pc, design.P0));
-    const ObserverSolution o = centreAugmentedLyapunov(data, Ks, Ls, size, solver, options);
+    const ObserverSolution o = centreAugmentedLyapunov(data, Ks, Ls, size, kCentringCostFactor * design.costBound, solver, options);
     out << (controller ? "; " : "") << "augmented: " << solver::toString(o.outcome.solve.status);
     if (o.outcome.ok()) {
       design.Pc = back(o.Pc);

@@ -88,7 +88,8 @@ Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSo
 // sizeFactor times the largest block of the current certificate (a factor > 1 lets the
 // Lyapunov part outgrow the fixed cost term). Replaces PcStateFeedback (controller) and
 // Pc, P0 and costBound (augmented) when the search succeeds; returns whether anything
-// changed. The caller decides, by the exact check, whether the result is better.
+// changed. The caller decides, by the exact check, whether the result is better. The
+// re-centred V(0) stays within twice costBound (x0^T PcStateFeedback x0 likewise).
 bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool augmented, double sizeFactor,
                     const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note);
 
