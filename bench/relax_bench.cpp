@@ -25,7 +25,7 @@
 #include "pipeline/design_run.hpp"
 #include "polytope/polytope.hpp"
 #include "relax/lft.hpp"
-#include "solver/blas_threads.hpp"
+#include "solver/linear_algebra_libraries.hpp"
 #include "util/atomic_file.hpp"
 
 namespace {
@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::ostringstream csv;
-  csv << "# blas " << solver::blasLibrary() << "; load average at start " << loadAverage() << "; cores "
+  const solver::LinearAlgebraLibraries la = solver::linkedLinearAlgebra();
+  csv << "# blas " << la.blas << ", lapack " << la.lapack << "; load average at start " << loadAverage() << "; cores "
       << ::sysconf(_SC_NPROCESSORS_ONLN) << "\n";
   csv << "robots,n,q,relaxation,blocks,certified,solves,wall_s,cpu_s,solve_s,cost_bound,relative_margin\n";
   std::cout << csv.str();

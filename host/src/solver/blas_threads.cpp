@@ -3,8 +3,6 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <system_error>
 
 namespace obsctl::solver {
 
@@ -13,15 +11,6 @@ void limitBlasThreads() {
   using SetThreads = void (*)(int);
   for (const char* symbol : {"openblas_set_num_threads", "goto_set_num_threads"})
     if (void* f = ::dlsym(RTLD_DEFAULT, symbol)) reinterpret_cast<SetThreads>(f)(1);
-}
-
-std::string blasLibrary() {
-  void* f = ::dlsym(RTLD_DEFAULT, "dgemm_");
-  Dl_info info{};
-  if (f == nullptr || ::dladdr(f, &info) == 0 || info.dli_fname == nullptr) return "unknown";
-  std::error_code ec;
-  const std::filesystem::path resolved = std::filesystem::canonical(info.dli_fname, ec);
-  return ec ? std::string(info.dli_fname) : resolved.string();
 }
 
 }  // namespace obsctl::solver

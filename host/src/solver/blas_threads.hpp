@@ -1,7 +1,5 @@
-// The BLAS under the solver: one thread in each solver child, and which library it is.
+// One BLAS thread in each solver child.
 #pragma once
-
-#include <string>
 
 namespace obsctl::solver {
 
@@ -11,9 +9,5 @@ namespace obsctl::solver {
 // them late, and calls the BLAS's own openblas_set_num_threads(1) when it has one (a
 // BLAS loaded before the fork has read its environment already).
 void limitBlasThreads();
-
-// The shared library that provides dgemm_ in this process, symlinks resolved
-// (/usr/lib/x86_64-linux-gnu/blas/libblas.so.3.11.0 is the reference BLAS), or "unknown".
-std::string blasLibrary();
 
 }  // namespace obsctl::solver
