@@ -5,8 +5,8 @@
 //   relax_bench [--csv FILE] [--vertex-limit BLOCKS] CASE...
 //   CASE = N (a chain of N robots, q = N) or N:Q (N robots, the first Q nonlinear)
 //
-// The vertex method runs only where it has at most BLOCKS step-2 blocks (default 64: the
-// chain of 3 took 64 s before this benchmark existed). Prints the BLAS library, the load
+// The vertex method runs only where it has at most BLOCKS step-2 blocks (default 64, the
+// chain of 3, which takes over a minute of CPU). Prints the BLAS library, the load
 // average and the core count first: on a shared machine the wall time is the machine's, and
 // the CPU time (this process and its solver children) is the figure to compare.
 #include <sys/resource.h>
