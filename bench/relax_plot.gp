@@ -5,12 +5,13 @@ set terminal pngcairo size 800,500
 set output png
 set datafile separator ","
 set logscale y
-set xlabel "varying entries q (chain of q robots: n = 4q; 'n=16': 4 robots, the first q nonlinear)"
+set xlabel "varying entries q"
 set ylabel "CPU seconds (process + solver children)"
-set key top left
+set key bottom right
 set grid
 # columns: robots,n,q,relaxation,blocks,certified,solves,wall_s,cpu_s,...
-plot csv using (strcol(4) eq "vertices" && $2 == 4*$3 ? $3 : 1/0):9 with linespoints title "vertices, chain (n = 4q)", \
-     csv using (strcol(4) eq "d-scaling" && $2 == 4*$3 ? $3 : 1/0):9 with linespoints title "d-scaling, chain (n = 4q)", \
-     csv using (strcol(4) eq "vertices" && $2 == 16 ? $3 : 1/0):9 with points pt 6 ps 1.5 title "vertices, n = 16", \
-     csv using (strcol(4) eq "d-scaling" && $2 == 16 ? $3 : 1/0):9 with points pt 4 ps 1.5 title "d-scaling, n = 16"
+series(r, chain) = sprintf("< awk -F, '$4 == \"%s\" && ($2 == 4 * $3) == %d' %s", r, chain, csv)
+plot series("vertices", 1) using 3:9 with linespoints pt 7 title "vertices, chain of q robots (n = 4q)", \
+     series("d-scaling", 1) using 3:9 with linespoints pt 5 title "d-scaling, chain of q robots (n = 4q)", \
+     series("vertices", 0) using 3:9 with linespoints pt 6 title "vertices, 4 robots (n = 16), q of them nonlinear", \
+     series("d-scaling", 0) using 3:9 with linespoints pt 4 title "d-scaling, 4 robots (n = 16), q of them nonlinear"
