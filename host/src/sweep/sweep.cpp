@@ -5,6 +5,8 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "polytope/polytope.hpp"
@@ -12,7 +14,9 @@
 #include "spec/spec.hpp"
 #include "sweep/baseline.hpp"
 #include "sweep/dmvt.hpp"
+#include "sweep/point_wire.hpp"
 #include "sweep/sector_model.hpp"
+#include "solver/isolation.hpp"
 
 namespace obsctl::sweep {
 namespace {
@@ -29,6 +33,10 @@ MethodOutcome notApplicable(const std::string& method, const std::string& step, 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
+
+// One value in a child process (sweep/point_wire.hpp says why), its point sent back as bytes.
+SweepPoint isolatedPoint(const Spec& spec, double value, const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                         const SweepSettings& settings);
 
 }  // namespace
 
@@ -82,6 +90,24 @@ SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& s
   return point;
 }
 
+namespace {
+
+SweepPoint isolatedPoint(const Spec& spec, double value, const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                         const SweepSettings& settings) {
+  const solver::detail::IsolatedRun run = solver::detail::runIsolated(
+      {},
+      [&](int fd) {
+        const std::string bytes = encodePoint(sweepPoint(spec, value, solver, options, settings));
+        solver::detail::writeAll(fd, bytes.data(), bytes.size());
+      },
+      options.verbose);
+  if (!run.exited || run.exitCode != 0)
+    throw std::runtime_error("sweep: the child for " + std::to_string(value) + " " + solver::detail::describeEnd(run));
+  return decodePoint(run.result);
+}
+
+}  // namespace
+
 SweepResult runSweep(const std::string& specPath, const std::string& parameter, const std::vector<double>& values,
                      const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress,
                      const SweepSettings& settings) {
@@ -99,6 +125,8 @@ SweepResult runSweep(const std::string& specPath, const std::string& parameter, 
   std::mutex lock;
   std::size_t next = 0, done = 0;
   std::exception_ptr failure;
+  const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, settings.jobs)), values.size());
+  const bool parallel = jobs > 1;
   const auto work = [&]() {
     for (;;) {
       std::size_t i = 0;
@@ -109,7 +137,8 @@ SweepResult runSweep(const std::string& specPath, const std::string& parameter, 
         if (progress) progress(done, values.size(), values[i], seconds(start));
       }
       try {
-        SweepPoint point = sweepPoint(specs[i], values[i], solver, options, settings);
+        SweepPoint point = parallel ? isolatedPoint(specs[i], values[i], solver, options, settings)
+                                    : sweepPoint(specs[i], values[i], solver, options, settings);
         const std::lock_guard<std::mutex> guard(lock);
         result.points[i] = std::move(point);
         ++done;
@@ -119,7 +148,6 @@ SweepResult runSweep(const std::string& specPath, const std::string& parameter, 
       }
     }
   };
-  const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, settings.jobs)), values.size());
   std::vector<std::thread> workers;
   for (std::size_t k = 1; k < jobs; ++k) workers.emplace_back(work);
   work();

@@ -28,7 +28,7 @@ struct SweepResult {
 };
 
 struct SweepSettings {
-  int jobs = 1;                 // values solved at once (threads; each solve is its own child process)
+  int jobs = 1;                 // values solved at once, each in its own child process when > 1
   bool relaxationRows = false;  // DMVT once with every vertex and once with the D-scaled relaxation
 };
 
