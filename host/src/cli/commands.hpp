@@ -50,6 +50,8 @@ struct SweepOptions {
   std::string csvPath;       // empty: no CSV
   std::string markdownPath;  // empty: no markdown
   std::optional<long> index, count;  // a shard of the values (docs/campaigns.md)
+  int jobs = 1;                // -j: values solved in parallel
+  bool relaxationRows = false; // --relaxation-rows: DMVT with vertices and with the D-scaled relaxation
 };
 // Every method at every value of one spec parameter; exit 0 whenever the sweep ran.
 int runSweep(const std::string& specPath, const SweepOptions& sweep, const CommonOptions& common);

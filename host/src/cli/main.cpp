@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
   CLI::Option* sweepIndexOption =
       sweep->add_option("--index", sweepIndex, "This shard of the values, 0..count-1 (default: $SLURM_ARRAY_TASK_ID, $JOB_COMPLETION_INDEX, 0)");
   CLI::Option* sweepCountOption = sweep->add_option("--count", sweepCount, "Shards the values are split into (default 1)");
+  sweep->add_option("-j,--jobs", sweepOptions.jobs, "Values solved in parallel (output order stays the values' order)")
+      ->check(CLI::Range(1, 64));
+  sweep->add_flag("--relaxation-rows", sweepOptions.relaxationRows,
+                  "DMVT rows twice: every vertex, and the D-scaled relaxation (relaxation = \"d-scaling\")");
 
   cli::SimulateOptions simulateOptions;
   CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");

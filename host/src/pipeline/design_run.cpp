@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "relax/relaxed_design.hpp"
+
 namespace obsctl::pipeline {
 namespace {
 
@@ -13,6 +15,12 @@ double marginFor(const verify::Certificate& cert, double verifyMargin) {
   double size = 0.0;
   for (const auto& v : cert.vertices) size = std::max(size, v.size);
   return 10.0 * verifyMargin * size;
+}
+
+// Solves synthesize() ran: each step once, twice when the unscaled attempt failed.
+int solvesOf(const synth::Synthesis& d) {
+  const int once = d.step1.ok() ? 2 : 1;
+  return d.scalingReason == "the unscaled solve failed" ? 2 * once : once;
 }
 
 void certify(DesignRun& run, const Spec& spec, const Polytope& poly) {
@@ -30,13 +38,18 @@ void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, con
                      const solver::SdpOptions& options) {
   certify(run, spec, poly);
   const double before[2] = {run.controller.minRelativeMargin, run.augmented.minRelativeMargin};
+  // Each re-centring may raise V(0) to twice the solve's own, never twice an earlier
+  // re-centring's (synth::centreLyapunov caps it relative to costBound).
+  const double solvedCost = run.design.costBound;
   for (const double factor : {1.0, 10.0, 100.0}) {
     if (run.augmented.certified && run.controller.certified) break;
     DesignRun candidate = run;
+    candidate.design.costBound = solvedCost;
     std::string note;
-    if (!synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified, factor,
-                               solver, options, note))
-      continue;
+    const bool changed = synth::centreLyapunov(candidate.design, spec, !run.controller.certified, !run.augmented.certified,
+                                               factor, solver, options, note);
+    run.solves += (run.controller.certified ? 0 : 1) + (run.augmented.certified ? 0 : 1);
+    if (!changed) continue;
     certify(candidate, spec, poly);
     if (candidate.controller.minRelativeMargin > run.controller.minRelativeMargin) {
       run.design.PcStateFeedback = candidate.design.PcStateFeedback;
@@ -63,9 +76,17 @@ void certifyOrCentre(DesignRun& run, const Spec& spec, const Polytope& poly, con
 
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options) {
+  const relax::Choice choice = relax::chooseRelaxation(spec, poly);
+  if (choice.relaxation == "d-scaling") {
+    DesignRun relaxed = relax::designRelaxed(spec, poly, solver, options);
+    relaxed.relaxationReason = choice.reason;
+    return relaxed;
+  }
   DesignRun run;
+  run.relaxationReason = choice.reason;
   run.strictnessUsed = spec.design.strictness;
   run.design = synth::synthesize(spec, poly, solver, options);
+  run.solves += solvesOf(run.design);
   if (!run.design.solved()) return run;
   certifyOrCentre(run, spec, poly, solver, options);
   for (int attempt = 0; attempt < 3; ++attempt) {
@@ -78,6 +99,7 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
       return run;
     DesignRun next = run;
     next.design = synth::synthesize(spec, poly, solver, options, margins);
+    next.solves += solvesOf(next.design);
     std::ostringstream note;
     note << "relative margins " << run.controller.minRelativeMargin << " (state feedback) and "
          << run.augmented.minRelativeMargin << " (augmented) against verify_margin " << spec.design.verifyMargin
@@ -86,6 +108,7 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
     if (!next.design.solved()) {
       note << ", which failed (" << next.design.step1.solve.message << " / " << next.design.step2.solve.message
            << "); the previous design is kept";
+      run.solves = next.solves;
       run.notes.push_back(note.str());
       return run;
     }
