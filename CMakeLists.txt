@@ -15,6 +15,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(OBSCTL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(OBSCTL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OBSCTL_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OBSCTL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(OBSCTL_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "OBSCTL_FUZZ needs clang's libFuzzer: configure with CC=clang-14 CXX=clang++-14")
+endif()
 
 # Our own code builds warning-free; third-party headers are included as SYSTEM so
 # their warnings do not hide ours.
@@ -29,8 +33,11 @@ if(OBSCTL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # GCC's manual: sanitizers raise the rate of false -Wmaybe-uninitialized warnings (here
-  # inside libstdc++'s <regex>); the ordinary build keeps the warning.
-  target_compile_options(obsctl_warnings INTERFACE -Wno-maybe-uninitialized)
+  # inside libstdc++'s <regex>); the ordinary build keeps the warning. Clang has no such
+  # warning (and would warn about the option).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(obsctl_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   target_sources(obsctl_program INTERFACE ${PROJECT_SOURCE_DIR}/cmake/lsan_suppressions.cpp)
 endif()
 

@@ -26,6 +26,9 @@ packages=(
   libsimavr-dev
   libelf-dev           # simavr harness reads ELF files
   gnuplot-nox          # plots
+  clang-14             # the sanitizer build (scripts/test.sh --sanitize): libFuzzer needs clang
+  libclang-rt-14-dev   # clang's ASan, UBSan and libFuzzer (-fsanitize=fuzzer) runtimes; only
+                       # recommended by clang-14, so not installed with it here
 )
 
 missing=()

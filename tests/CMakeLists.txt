@@ -38,3 +38,6 @@ foreach(dir ${OBSCTL_TEST_DIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Fuzz targets and the replay of their corpora (docs/fuzzing.md).
+add_subdirectory(fuzz)

@@ -86,6 +86,10 @@ Gains readGains(const std::string& path, int n, int m, int p) {
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the gains file");
   }
+  return parseGains(text, path, n, m, p);
+}
+
+Gains parseGains(const std::string& text, const std::string& path, int n, int m, int p) {
   json doc;
   try {
     doc = json::parse(text);

@@ -17,6 +17,8 @@ struct Gains {
 
 // Throws InputError naming the file and field.
 Gains readGains(const std::string& path, int n, int m, int p);
+// The same on the file's text, which `path` names in messages.
+Gains parseGains(const std::string& text, const std::string& path, int n, int m, int p);
 
 std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run);
 

@@ -148,6 +148,10 @@ Trajectory readCsv(const std::string& path) {
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the file");
   }
+  return parseCsv(content, path);
+}
+
+Trajectory parseCsv(const std::string& content, const std::string& path) {
   std::istringstream in(content);
   std::string line;
   std::size_t lineNumber = 0;

@@ -33,5 +33,7 @@ struct Trajectory {
 void writeCsv(const std::string& path, const Trajectory& trajectory);
 // Throws InputError naming the file, the line and the column on a malformed file.
 Trajectory readCsv(const std::string& path);
+// The same on the file's text, which `path` names in messages.
+Trajectory parseCsv(const std::string& content, const std::string& path);
 
 }  // namespace obsctl::trajectory

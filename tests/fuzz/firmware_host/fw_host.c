@@ -1,0 +1,104 @@
+/* fw_host.c - see fw_host.h */
+#include "fw_host.h"
+
+#include <string.h>
+
+#include "obsctl_app.h"
+#include "obsctl_cmd.h"
+#include "obsctl_fw_config.h"
+#include "obsctl_link.h"
+#include "obsctl_uart.h"
+
+/* What obsctl_tick.c and obsctl_uart.c define on the chip. */
+volatile uint16_t obsctl_tick_ticks;
+volatile uint8_t obsctl_uart_rx_head;
+volatile uint8_t obsctl_uart_rx_lost_count;
+
+/* One TX slot, sent whole at commit: a line of infinite speed. */
+static uint8_t slot[OBSCTL_FW_SLOT_BYTES];
+static uint8_t sent[4096];
+static size_t sent_len;
+
+void obsctl_uart_init(void) {}
+
+uint8_t *obsctl_uart_tx_claim(uint8_t reserve)
+{
+  (void)reserve;
+  return slot;
+}
+
+void obsctl_uart_tx_commit(uint8_t len)
+{
+  if (len > sizeof slot || sent_len + len > sizeof sent) {
+    /* Only a reply per byte received is ever pending: the caller drains after each. */
+    __builtin_trap();
+  }
+  memcpy(sent + sent_len, slot, len);
+  sent_len += len;
+}
+
+void obsctl_uart_tx_poll(void) {}
+void obsctl_uart_tx_grant(uint8_t bytes) { (void)bytes; }
+uint8_t obsctl_uart_rx_pop(uint8_t *b)
+{
+  (void)b;
+  return 0;
+}
+
+static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
+
+void fw_host_power_up(void)
+{
+  /* The link's and the handler's own statics carry over; they are idle between bytes. */
+  memset(&obsctl_app, 0, sizeof obsctl_app);
+  obsctl_loop_init(&obsctl_app.loop);
+  obsctl_app.decimation = OBSCTL_DECIMATION;
+  obsctl_app_reset_loop();
+  obsctl_app.running = OBSCTL_FW_AUTOSTART;
+  obsctl_cobs_decoder_init(&obsctl_app.rx, rx_buf, sizeof rx_buf);
+  sent_len = 0;
+}
+
+uint8_t fw_host_receive(uint8_t byte)
+{
+  const uint8_t ev = obsctl_cobs_decoder_feed(&obsctl_app.rx, byte);
+  if (ev == OBSCTL_COBS_DEC_NONE) {
+    return ev;
+  }
+  if (!obsctl_link_reply_free()) {
+    __builtin_trap(); /* the last reply was not sent: cannot happen with this line */
+  }
+  if (ev == OBSCTL_COBS_DEC_FRAME) {
+    obsctl_cmd_frame(rx_buf, obsctl_app.rx.len);
+  } else {
+    obsctl_cmd_dropped(ev);
+  }
+  while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+  }
+  return ev;
+}
+
+fw_host_state_t fw_host_state(void)
+{
+  fw_host_state_t s;
+  s.running = obsctl_app.running;
+  s.scenario = obsctl_app.loop.noise.scenario;
+  s.request = obsctl_app.request;
+  s.decimation = obsctl_app.decimation;
+  s.crc_errors = obsctl_app.crc_errors;
+  return s;
+}
+
+size_t fw_host_take_sent(uint8_t *out, size_t cap)
+{
+  const size_t n = sent_len < cap ? sent_len : cap;
+  memcpy(out, sent, n);
+  memmove(sent, sent + n, sent_len - n);
+  sent_len -= n;
+  return n;
+}
+
+uint8_t fw_host_scenario_count(void) { return OBSCTL_SCENARIO_COUNT; }
+uint8_t fw_host_n(void) { return OBSCTL_N; }
+uint8_t fw_host_m(void) { return OBSCTL_M; }
+uint8_t fw_host_p(void) { return OBSCTL_P; }
