@@ -101,6 +101,11 @@ uint8_t obsctl_cmd_parse(const uint8_t *frame, size_t len)
     return 0;
   }
   rc = obsctl_proto_check_length(&f, NULL);
+  if (rc == OBSCTL_PROTO_ERR_ARG) {
+    /* A type whose length depends on the plant (HIL_Y): no command of this handler (the
+       HIL firmware takes HIL_Y before it), and ERR_ARG has no NAK reason of its own. */
+    rc = OBSCTL_PROTO_ERR_TYPE;
+  }
   if (rc != OBSCTL_PROTO_OK) {
     nak(&f, rc);
     return 0;

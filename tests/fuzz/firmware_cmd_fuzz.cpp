@@ -57,7 +57,10 @@ Expected expectedReply(const std::vector<std::uint8_t>& frame, fw_host_state_t& 
   const std::uint16_t seq = frame.size() >= 3 ? u16(&frame[1]) : 0;
   const auto nak = [&](std::uint8_t reason) { return Expected{OBSCTL_PROTO_MSG_NAK, type, seq, reason}; };
   obsctl_proto_frame_t f{};
-  const std::uint8_t rc = obsctl_proto_parse(frame.data(), frame.size(), &f);
+  // An empty vector's data() may be null, which parse refuses as an argument error: the
+  // firmware's buffer never is.
+  static const std::uint8_t none = 0;
+  const std::uint8_t rc = obsctl_proto_parse(frame.empty() ? &none : frame.data(), frame.size(), &f);
   if (rc == OBSCTL_PROTO_ERR_SHORT) return nak(OBSCTL_PROTO_NAK_BAD_LENGTH);
   if (rc == OBSCTL_PROTO_ERR_CRC) {
     ++state.crc_errors;

@@ -1,8 +1,8 @@
 // The host's frame decoder (what obsctl simavr, log and hil read the firmware's bytes
 // with) on any byte stream. The first byte picks the decoder's setup: bit 0, SAMPLE
 // dimensions known from the start (the robot's 4, 1, 2); bit 1, a resync first. Checked:
-// every event comes from a delimiter; every frame it hands over decodes with its type's
-// decoder, and re-encoded decodes to itself.
+// every event comes from a delimiter or a run too long for a frame; every frame it hands
+// over decodes with its type's decoder, and re-encoded decodes to itself.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -74,7 +74,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const obsctl::sim::FrameStats& st = decoder.stats();
   OBSCTL_FUZZ_CHECK(st.bytes == size - 1, "every byte counted");
   OBSCTL_FUZZ_CHECK(st.frames == frames.size(), "every good frame handed over");
-  OBSCTL_FUZZ_CHECK(st.frames + st.corrupt() <= zeros, "one event per delimiter at most");
+  // An event ends a frame at its delimiter, or counts a run too long for any frame
+  // (at most one per OBSCTL_PROTO_MAX_WIRE_BYTES bytes without a delimiter).
+  const std::uint64_t nonzero = (size - 1) - zeros;
+  OBSCTL_FUZZ_CHECK(st.frames + st.corrupt() <= zeros + nonzero / OBSCTL_PROTO_MAX_WIRE_BYTES,
+                    "one event per delimiter or overlong run at most");
 
   for (const auto& f : frames) {
     decodesByType(f, dimsKnown);
