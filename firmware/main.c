@@ -6,8 +6,9 @@
   wait: its statistics, the decision to sample it, and the two commands that rewrite the
   loop's state (RESET, SET_SCENARIO, posted by the main loop and done at a tick instead of
   a step). It re-enables interrupts first so that the RX interrupt still takes bytes
-  during the step (one every 176 cycles at 1 Mbaud, the UART holds two), with its own
-  compare interrupt masked so that a step that overran cannot nest.
+  during the step (one every 176 cycles at 1 Mbaud, the UART holds two), at most
+  OBSCTL_FW_RX_STEP_BYTES of them (obsctl_uart.h: the loop's timing comes before the
+  link's), with its own compare interrupt masked so that a step that overran cannot nest.
 
   The main loop does the rest, in any order and for as long as it likes, because the
   step preempts it: feeding received bytes to the COBS decoder, commands, packing and
@@ -51,7 +52,6 @@ static inline __attribute__((always_inline)) void tick_step(void)
   obsctl_app_t *const app = &obsctl_app;
   const obsctl_loop_record_t *rec;
   obsctl_fw_cycles_t cycles;
-  uint8_t rx_mark;
   if (app->request != OBSCTL_APP_REQ_NONE) {
     obsctl_app_serve_request();
     return;
@@ -59,7 +59,6 @@ static inline __attribute__((always_inline)) void tick_step(void)
   if (!app->running) {
     return;
   }
-  rx_mark = obsctl_uart_rx_arrived();
   rec = obsctl_loop_step(&app->loop);
   cycles = obsctl_tick_cycles_in_tick();
   app->last = rec;
@@ -67,8 +66,9 @@ static inline __attribute__((always_inline)) void tick_step(void)
     app->min_cycles = cycles;
   }
   /* A step during which command bytes arrived carries their RX interrupts: kept apart,
-     so max_cycles (and the rate it gives) is what streaming costs. */
-  if (obsctl_uart_rx_arrived() == rx_mark) {
+     so max_cycles (and the rate it gives) is what streaming costs. Any byte taken in this
+     tick interrupt counted its budget down. */
+  if (!obsctl_uart_rx_step_received()) {
     if (cycles > app->max_cycles) {
       app->max_cycles = cycles;
     }
@@ -98,6 +98,7 @@ ISR(TIMER1_COMPA_vect)
   obsctl_tick_ticks++;
   tick_step();
   cli();
+  obsctl_uart_rx_step_end();
   if (TIFR1 & (1u << OCF1A)) {
     TIFR1 = (uint8_t)(1u << OCF1A);
     obsctl_app.overruns++;
@@ -113,10 +114,13 @@ static uint8_t rx_event;
 /* A decoded frame parsed, waiting to be applied (rx_buf untouched meanwhile). */
 static uint8_t cmd_parsed;
 
-static void feed_one_byte(void)
+/* Every waiting byte up to the next decoder event: after a burst (or a flood) the ring
+   is decoded in one go, not a byte per pass behind the frames being packed, so a command
+   that follows it is answered within milliseconds (docs/benchmarks.md, "Serial flood"). */
+static void feed_bytes(void)
 {
   uint8_t b;
-  if (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
+  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
   }
 }
@@ -200,7 +204,7 @@ int main(void)
   sei();
 
   for (;;) {
-    feed_one_byte();
+    feed_bytes();
     obsctl_uart_tx_poll();
     sample_job();
     command_job();
@@ -210,7 +214,7 @@ int main(void)
        taken between slices: the rest of this pass can wait that long. */
     while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_poll();
-      feed_one_byte();
+      feed_bytes();
     }
     obsctl_uart_tx_poll();
     pwm_job();
