@@ -11,8 +11,9 @@
 
 /* What obsctl_tick.c and obsctl_uart.c define on the chip. */
 volatile uint16_t obsctl_tick_ticks;
-volatile uint8_t obsctl_uart_rx_head;
-volatile uint8_t obsctl_uart_rx_lost_count;
+volatile uint8_t obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+volatile uint8_t obsctl_host_ucsr0b;
+static uint32_t rx_taken;
 
 /* One TX slot, sent whole at commit: a line of infinite speed. */
 static uint8_t slot[OBSCTL_FW_SLOT_BYTES];
@@ -45,6 +46,14 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b)
   return 0;
 }
 
+/* Every byte is taken as it arrives: none dropped, no overrun. */
+void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns)
+{
+  *taken = rx_taken;
+  *dropped = 0;
+  *overruns = 0;
+}
+
 static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
 
 void fw_host_power_up(void)
@@ -57,11 +66,13 @@ void fw_host_power_up(void)
   obsctl_app.running = OBSCTL_FW_AUTOSTART;
   obsctl_cobs_decoder_init(&obsctl_app.rx, rx_buf, sizeof rx_buf);
   sent_len = 0;
+  rx_taken = 0;
 }
 
 uint8_t fw_host_receive(uint8_t byte)
 {
   const uint8_t ev = obsctl_cobs_decoder_feed(&obsctl_app.rx, byte);
+  rx_taken++;
   if (ev == OBSCTL_COBS_DEC_NONE) {
     return ev;
   }
