@@ -29,6 +29,9 @@ packages=(
   slurm-wlm            # CTest campaign_slurm: a one-node Slurm cluster runs a campaign as an array job
   munge                # Slurm's authentication daemon, which that test starts too
   parallel             # CTest campaign_parallel: GNU parallel splits a campaign, the docs' line
+  clang-14             # the sanitizer build (scripts/test.sh --sanitize): libFuzzer needs clang
+  libclang-rt-14-dev   # clang's ASan, UBSan and libFuzzer (-fsanitize=fuzzer) runtimes; only
+                       # recommended by clang-14, so not installed with it here
 )
 
 missing=()
