@@ -4,4 +4,4 @@ obsctl_module(obsctl_verify_exact
   DEPS Eigen3::Eigen PkgConfig::GMPXX)
 
 # Certificate composition: rebuilds the vertex blocks and proves their signs.
-obsctl_module(obsctl_verify SOURCES certificate.cpp DEPS obsctl_verify_exact obsctl_polytope)
+obsctl_module(obsctl_verify SOURCES certificate.cpp vertex_check.cpp DEPS obsctl_verify_exact obsctl_polytope)

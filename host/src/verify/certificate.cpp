@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "verify/exact.hpp"
+#include "verify/vertex_check.hpp"
 
 namespace obsctl::verify {
 namespace {
@@ -40,70 +41,6 @@ void addParameters(VertexReport& r, const std::string& prefix, const std::vector
   for (std::size_t k = 0; k < v.size(); ++k) r.parameters.emplace_back(prefix + " " + coords[k].label(), v[k]);
 }
 
-double frobenius(const Q& s) {
-  long double sum = 0.0L;
-  for (int r = 0; r < s.rows(); ++r)
-    for (int c = 0; c < s.cols(); ++c) {
-      const long double v = s(r, c).get_d();
-      sum += v * v;
-    }
-  return static_cast<double>(std::sqrt(sum));
-}
-
-void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.worst, result); }
-
-// Proves block < 0 with a margin relative to the block's size, and records the outcome.
-void judge(VertexReport& r, const Q& block, double required, Certificate& cert) {
-  r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
-  const double scale = std::max(frobenius(block), std::numeric_limits<double>::min());
-  r.size = scale;
-  r.margin = provenNegativeMargin(block, -r.largestEigenvalue);
-  r.relativeMargin = r.margin >= 0.0 ? r.margin / scale : -1.0;
-  r.result = r.margin < 0.0                   ? CheckResult::NotDefinite
-             : r.relativeMargin >= required ? CheckResult::Proven
-                                            : CheckResult::ThinMargin;
-  record(cert, r.result);
-  if (!r.ok())
-    cert.failures.push_back("vertex " + r.label + ": largest eigenvalue " + number(r.largestEigenvalue) +
-                            (r.margin >= 0.0 ? ", proven margin " + number(r.relativeMargin) + " (relative) below the required " + number(required)
-                                             : ", not proven negative definite"));
-  cert.vertices.push_back(r);
-}
-
-void requirePositive(const Q& m, const std::string& what, Certificate& cert) {
-  for (int r = 0; r < m.rows(); ++r)
-    for (int c = 0; c < r; ++c)
-      if (m(r, c) != m(c, r)) {
-        cert.failures.push_back(what + " is not symmetric");
-        record(cert, CheckResult::NotDefinite);
-        return;
-      }
-  if (!isPositiveDefinite(m)) {
-    cert.failures.push_back(what + " is not positive definite (exact check)");
-    record(cert, CheckResult::NotDefinite);
-  }
-}
-
-// Each certify* starts from Proven (record() only worsens it); no vertex proves nothing.
-Certificate start(std::string claim) {
-  Certificate cert;
-  cert.claim = std::move(claim);
-  cert.worst = CheckResult::Proven;
-  return cert;
-}
-
-void finish(Certificate& cert) {
-  if (cert.vertices.empty()) record(cert, CheckResult::NotDefinite);
-  cert.certified = cert.worst == CheckResult::Proven;
-  cert.minMargin = std::numeric_limits<double>::infinity();
-  cert.minRelativeMargin = std::numeric_limits<double>::infinity();
-  for (const auto& v : cert.vertices) {
-    cert.minMargin = std::min(cert.minMargin, v.margin);
-    cert.minRelativeMargin = std::min(cert.minRelativeMargin, v.relativeMargin);
-  }
-  if (cert.vertices.empty()) cert.minMargin = cert.minRelativeMargin = -1.0;
-}
-
 Q stack(const Q& top, const Q& bottom) {
   Q out(top.rows() + bottom.rows(), top.cols());
   out.setBlock(0, 0, top);
@@ -127,15 +64,15 @@ std::string vertexLabel(const std::string& prefix, const std::vector<PolytopeCoo
 Certificate certifyAugmented(const Polytope& poly, const CostTerms& cost, const Eigen::MatrixXd& K,
                              const Eigen::MatrixXd& L, const Eigen::MatrixXd& Pc, const Eigen::MatrixXd& P0,
                              double required) {
-  Certificate cert = start("dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system");
+  Certificate cert = startCertificate("dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system");
   const int n = static_cast<int>(poly.A.rows());
   const int m = static_cast<int>(poly.B.cols());
   const Q pc = exact(Pc), p0 = exact(P0), k = exact(K), l = exact(L), b = exact(poly.B);
   const Q mplus = exact(cost.Mplus);
   const mpq_class twoMu = 2 * mpq_class(cost.mu);
-  requirePositive(pc, "Pc", cert);
-  requirePositive(p0, "P0", cert);
-  if (!(cost.M.array() == cost.Mplus.array()).all()) requirePositive(mplus - exact(cost.M), "M+ - M", cert);
+  requirePositiveDefinite(pc, "Pc", cert);
+  requirePositiveDefinite(p0, "P0", cert);
+  if (!(cost.M.array() == cost.Mplus.array()).all()) requirePositiveDefinite(mplus - exact(cost.M), "M+ - M", cert);
 
   Q t(n + m, 2 * n);  // [x; u] = T [x; e]
   t.setBlock(0, 0, Q::identity(n));
@@ -163,19 +100,19 @@ Certificate certifyAugmented(const Polytope& poly, const CostTerms& cost, const 
                                         vertexLabel("b", poly.gCoords, static_cast<unsigned>(bm))})
           if (!part.empty()) r.label += (r.label.empty() ? "" : " ") + part;
         if (r.label.empty()) r.label = "(single vertex)";
-        judge(r, block + qt, required, cert);
+        judgeNegativeDefinite(r, block + qt, required, cert);
       }
   }
-  finish(cert);
+  finishCertificate(cert);
   return cert;
 }
 
 Certificate certifyController(const Polytope& poly, const CostTerms& cost, const Eigen::MatrixXd& K,
                               const Eigen::MatrixXd& Pc, double required) {
-  Certificate cert = start("He(Pc (A(a_c) - B K)) + [I; -K]^T M+ [I; -K] + 2 mu Pc < 0 at every vertex a_c");
+  Certificate cert = startCertificate("He(Pc (A(a_c) - B K)) + [I; -K]^T M+ [I; -K] + 2 mu Pc < 0 at every vertex a_c");
   const int n = static_cast<int>(poly.A.rows());
   const Q pc = exact(Pc), k = exact(K), b = exact(poly.B);
-  requirePositive(pc, "Pc", cert);
+  requirePositiveDefinite(pc, "Pc", cert);
   const Q ik = stack(Q::identity(n), Q(k.rows(), n) - k);
   const Q cross = ik.transpose() * exact(cost.Mplus) * ik;
   for (int ac = 0; ac < poly.fVertexCount(); ++ac) {
@@ -185,17 +122,17 @@ Certificate certifyController(const Polytope& poly, const CostTerms& cost, const
     addParameters(r, "a_c", poly.fCoords, static_cast<unsigned>(ac));
     r.label = vertexLabel("a_c", poly.fCoords, static_cast<unsigned>(ac));
     if (r.label.empty()) r.label = "(single vertex)";
-    judge(r, block, required, cert);
+    judgeNegativeDefinite(r, block, required, cert);
   }
-  finish(cert);
+  finishCertificate(cert);
   return cert;
 }
 
 Certificate certifyObserver(const Polytope& poly, double mu, const Eigen::MatrixXd& L, const Eigen::MatrixXd& P0,
                             double required) {
-  Certificate cert = start("He(P0 (A(a_o) - L G(b))) + 2 mu P0 < 0 at every vertex (a_o, b)");
+  Certificate cert = startCertificate("He(P0 (A(a_o) - L G(b))) + 2 mu P0 < 0 at every vertex (a_o, b)");
   const Q p0 = exact(P0), l = exact(L);
-  requirePositive(p0, "P0", cert);
+  requirePositiveDefinite(p0, "P0", cert);
   for (int ao = 0; ao < poly.fVertexCount(); ++ao)
     for (int bm = 0; bm < poly.gVertexCount(); ++bm) {
       const Q ao_ = vertexA(poly, static_cast<unsigned>(ao)) - l * vertexG(poly, static_cast<unsigned>(bm));
@@ -207,9 +144,9 @@ Certificate certifyObserver(const Polytope& poly, double mu, const Eigen::Matrix
                                       vertexLabel("b", poly.gCoords, static_cast<unsigned>(bm))})
         if (!part.empty()) r.label += (r.label.empty() ? "" : " ") + part;
       if (r.label.empty()) r.label = "(single vertex)";
-      judge(r, block, required, cert);
+      judgeNegativeDefinite(r, block, required, cert);
     }
-  finish(cert);
+  finishCertificate(cert);
   return cert;
 }
 

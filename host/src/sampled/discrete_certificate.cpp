@@ -1,0 +1,87 @@
+#include "sampled/discrete_certificate.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "verify/vertex_check.hpp"
+
+namespace obsctl::sampled {
+namespace {
+
+using Q = RationalMatrix;
+using MatrixL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+
+// The largest generalized eigenvalue of (Ad^T P Ad, P), in long double: an estimate only.
+long double decreaseEstimate(const Q& P, const Q& step) {
+  const MatrixL p = P.toLongDouble();
+  const MatrixL a = step.toLongDouble();
+  const Eigen::LLT<MatrixL> llt(p);
+  if (llt.info() != Eigen::Success) return std::numeric_limits<long double>::quiet_NaN();
+  const MatrixL l = llt.matrixL();
+  // L^-1 A^T P A L^-T has the same eigenvalues as P^-1 A^T P A.
+  const MatrixL x = llt.matrixL().solve(a.transpose() * p * a);
+  const MatrixL m = l.triangularView<Eigen::Lower>().solve(x.transpose());
+  const Eigen::SelfAdjointEigenSolver<MatrixL> es(0.5L * (m + m.transpose()), Eigen::EigenvaluesOnly);
+  return es.info() == Eigen::Success ? es.eigenvalues().maxCoeff() : std::numeric_limits<long double>::quiet_NaN();
+}
+
+}  // namespace
+
+RationalMatrix schurBlock(const DiscreteLoop& loop, const RationalMatrix& P, std::size_t v) {
+  const int N = loop.dimension;
+  const Q& step = loop.vertices.at(v).step;
+  const Q pa = P * step;
+  Q s(2 * N, 2 * N);
+  s.setBlock(0, 0, P - loop.costWeight);
+  s.setBlock(0, N, pa.transpose());
+  s.setBlock(N, 0, pa);
+  s.setBlock(N, N, P);
+  return s;
+}
+
+double provenDecreaseRate(const RationalMatrix& P, const RationalMatrix& step) {
+  const Q apa = step.transpose() * P * step;
+  const long double estimate = decreaseEstimate(P, step);
+  double start = std::isfinite(static_cast<double>(estimate)) ? static_cast<double>(estimate) : 1.0;
+  if (!(start > 0.0)) start = std::ldexp(1.0, -60);  // rho = 0 only when Ad = 0; start above it
+  std::vector<double> candidates;
+  for (int k = 40; k >= 1; k -= 10) candidates.push_back(start * (1.0 + std::ldexp(1.0, -k)));
+  for (int k = 1; k <= 8; ++k) candidates.push_back(std::ldexp(start, k));
+  for (const double rho : candidates) {
+    const Q gap = mpq_class(rho) * P - apa;
+    if (verify::isPositiveDefinite(gap)) return rho;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+DiscreteCertificate certifyDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double required) {
+  DiscreteCertificate out;
+  out.P = P;
+  out.check = verify::startCertificate(
+      "[[P - W, Ad^T P], [P Ad, P]] > 0 at every vertex of the sampled loop: V(z+) - V(z) <= -z^T W z");
+  const int N = loop.dimension;
+  if (P.rows() != N || P.cols() != N) throw std::invalid_argument("certifyDiscrete: P is not " + std::to_string(N) + " square");
+  const Q p = Q::fromDouble(P);
+  verify::requirePositiveDefinite(p, "P", out.check);
+  const bool positive = out.check.worst == verify::CheckResult::Proven;
+  // A P that is not exactly symmetric makes no block symmetric: nothing to prove then,
+  // and finishCertificate refuses a certificate without vertices.
+  const bool symmetric = (P.array() == P.transpose().array()).all();
+  for (std::size_t v = 0; symmetric && v < loop.vertices.size(); ++v) {
+    verify::VertexReport r;
+    r.label = loop.vertices[v].label;
+    r.parameters = loop.vertices[v].parameters;
+    // S_v > 0 is -S_v < 0: the shared check proves negative definiteness with a margin.
+    verify::judgeNegativeDefinite(r, mpq_class(-1) * schurBlock(loop, p, v), required, out.check);
+    if (positive) {
+      out.rho.push_back(provenDecreaseRate(p, loop.vertices[v].step));
+      out.rhoMax = std::max(out.rhoMax, out.rho.back());
+    }
+  }
+  verify::finishCertificate(out.check);
+  out.costBound = loop.z0.size() == N ? loop.z0.dot(P * loop.z0) : 0.0;
+  return out;
+}
+
+}  // namespace obsctl::sampled
