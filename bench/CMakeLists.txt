@@ -1,7 +1,7 @@
 # Benchmarks are built with the rest but never run by the tests: speed is measured here
 # and reported in docs/benchmarks.md, never asserted.
 add_executable(synth_bench synth_bench.cpp)
-target_link_libraries(synth_bench PRIVATE obsctl_synth obsctl_util benchmark::benchmark obsctl_warnings obsctl_program)
+target_link_libraries(synth_bench PRIVATE obsctl_synth obsctl_sampled obsctl_util benchmark::benchmark obsctl_warnings obsctl_program)
 target_compile_definitions(synth_bench PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(chain_spec chain_spec_main.cpp)

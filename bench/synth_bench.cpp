@@ -6,6 +6,9 @@
 
 #include "chain_spec.hpp"
 #include "polytope/polytope.hpp"
+#include "sampled/discrete_certificate.hpp"
+#include "sampled/discrete_lyapunov.hpp"
+#include "sampled/rate_range.hpp"
 #include "synth/synthesis.hpp"
 #include "util/atomic_file.hpp"
 
@@ -52,6 +55,69 @@ BENCHMARK(BM_SynthRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SynthChain(benchmark::State& state) { runSynthesis(state, bench::chainSpec(static_cast<int>(state.range(0)))); }
 BENCHMARK(BM_SynthChain)->DenseRange(1, 4)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+// The sampled-data certificate of the robot's design at 1 kHz: the P search alone, the
+// exact check alone (margins and decrease rates), and the whole certified-rate bisection.
+struct RobotLoop {
+  Spec spec;
+  Polytope poly;
+  synth::Synthesis design;
+  sampled::DiscreteLoop loopAt(double rate) const {
+    Eigen::VectorXd z0(2 * spec.n());
+    z0 << spec.design.x0, spec.design.x0 - spec.design.xhat0;
+    return sampled::augmentedLoop(sampled::idealModel(poly, design.K, design.L, rate), design.cost.Mplus, z0);
+  }
+};
+const RobotLoop& robotLoop() {
+  static const RobotLoop r = [] {
+    RobotLoop out{parseSpec(readFile(OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml"), "bench.toml"), {}, {}};
+    out.poly = buildPolytope(out.spec);
+    out.design = synth::synthesize(out.spec, out.poly, *solver::makeCsdpSolver(), {});
+    return out;
+  }();
+  return r;
+}
+
+void BM_SampledSearchRobot(benchmark::State& state) {
+  const RobotLoop& r = robotLoop();
+  const sampled::DiscreteLoop loop = r.loopAt(1000.0);
+  const auto solver = solver::makeCsdpSolver();
+  const double cpuStart = cpuSeconds();
+  for (auto _ : state) {
+    const auto found = sampled::findDiscreteLyapunov(loop, sampled::LyapunovShape::BlockDiagonal, {}, *solver, {});
+    if (!found.solved()) state.SkipWithError("no P");
+  }
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_SampledSearchRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SampledExactCheckRobot(benchmark::State& state) {
+  const RobotLoop& r = robotLoop();
+  const sampled::DiscreteLoop loop = r.loopAt(1000.0);
+  const auto found = sampled::findDiscreteLyapunov(loop, sampled::LyapunovShape::BlockDiagonal, {}, *solver::makeCsdpSolver(), {});
+  for (auto _ : state) {
+    const auto cert = sampled::certifyDiscrete(loop, found.P, r.spec.design.verifyMargin);
+    if (!cert.certified()) state.SkipWithError("not certified");
+  }
+}
+BENCHMARK(BM_SampledExactCheckRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SampledRateRangeRobot(benchmark::State& state) {
+  const RobotLoop& r = robotLoop();
+  const auto solver = solver::makeCsdpSolver();
+  sampled::RateRangeOptions options;
+  options.requiredRelativeMargin = r.spec.design.verifyMargin;
+  int solves = 0;
+  const double cpuStart = cpuSeconds();
+  for (auto _ : state) {
+    const auto range = sampled::certifiedRateRange([&](double rate) { return r.loopAt(rate); }, options, *solver, {});
+    if (!range.found) state.SkipWithError("no certified rate");
+    solves = range.solves;
+  }
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+  state.counters["solves"] = solves;
+}
+BENCHMARK(BM_SampledRateRangeRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

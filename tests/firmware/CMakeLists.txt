@@ -111,6 +111,12 @@ add_test(NAME firmware_rate_refused_at_build_time
           ${CMAKE_CURRENT_BINARY_DIR}/rate_refused)
 set_tests_properties(firmware_rate_refused_at_build_time PROPERTIES TIMEOUT 300)
 
+# A rate outside the gains' certified range is refused by Makefile.avr, the range named.
+add_test(NAME firmware_uncertified_rate_refused
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/uncertified_rate_refused.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:obsctl>
+          ${CMAKE_CURRENT_BINARY_DIR}/uncertified_rate_refused)
+set_tests_properties(firmware_uncertified_rate_refused PROPERTIES TIMEOUT 300)
+
 function(obsctl_firmware_test_depend)
   if(TARGET obsctl_firmware_fast)
     add_dependencies(firmware_test obsctl_firmware_fast)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "report/report.hpp"
+#include "sampled/verdict.hpp"
 
 namespace obsctl::cli {
 
@@ -28,12 +29,16 @@ struct VerifySummary {
   bool closedLoop = false;
   std::string worstObserverVertex;  // the most unstable vertex, when there is one
   double worstObserverAbscissa = 0.0;
+  sampled::SampledVerdict sampled;  // the gains' sampled-data verdict at the spec's rate
 };
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
              SynthSummary* summary = nullptr);
 int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
               VerifySummary* summary = nullptr);
+// The firmware build's rate policy: exit 0 when gains.json's sampled-data certificate holds
+// at its rate, 3 (naming the certified range) when not.
+int runRateCheck(const std::string& gainsPath, const CommonOptions& common);
 struct DemoOptions {
   std::string elf;       // empty: no firmware stage
   double seconds = 10.0; // simulated, per scenario

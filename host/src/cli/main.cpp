@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   verify->add_option("spec", spec, "Plant spec (TOML)")->required();
   verify->add_option("--gains", gains, "Gains file (JSON with K and L, optionally Pc and P0)")->required();
 
+  CLI::App* rateCheck = app.add_subcommand("rate-check", "The firmware build's rate rule: refuse a rate_hz the gains' sampled-data certificate does not cover");
+  rateCheck->add_option("gains", gains, "gains.json written by obsctl synth")->required();
+
   cli::DemoOptions demoOptions;
   CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains, "
                                               "and with --elf the firmware under simavr against the host reference, with plots");
@@ -129,6 +132,7 @@ int main(int argc, char** argv) {
   try {
     if (*synth) return cli::runSynth(spec, out, common);
     if (*verify) return cli::runVerify(spec, gains, common);
+    if (*rateCheck) return cli::runRateCheck(gains, common);
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) return cli::runSweep(spec, sweepOptions, common);
     if (*simavr) {

@@ -9,10 +9,13 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/report.hpp"
+#include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "pipeline/design_run.hpp"
+#include "sampled/discrete_design.hpp"
+#include "spec/input_error.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/discrete_reference.hpp"
 
@@ -30,6 +33,42 @@ void makeDirectories(const std::string& dir) {
   }
 }
 
+// design.loop = "sampled": steps 1 and 2 for the Euler loop at the spec's rate. The
+// result is shaped like the continuous pipeline's so that the rest of synth is shared;
+// its continuous certificate is searched for with the same gains and reported beside the
+// sampled one, which is the claim this design makes.
+pipeline::DesignRun designForRate(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                                  const solver::SdpOptions& options) {
+  pipeline::DesignRun run;
+  run.strictnessUsed = spec.design.strictness;
+  synth::Synthesis& d = run.design;
+  d.poly = poly;
+  d.cost = synth::makeCostWeight(spec.design);
+  d.scaling.d = Eigen::VectorXd::Ones(poly.A.rows());
+  const synth::DesignData data = synth::makeDesignData(spec, poly, d.cost);
+  const sampled::DiscreteDesign dd = sampled::designDiscrete(data, spec.firmware.rateHz, solver, options);
+  d.step1.solve = dd.step1;
+  d.step2.solve = dd.step2;
+  if (!dd.solved()) return run;
+  d.K = dd.K;
+  d.L = dd.L;
+  d.Pc = dd.Pc;
+  d.P0 = dd.P0;
+  const verify::CostTerms cost{d.cost.M, d.cost.Mplus, spec.design.decayRate};
+  const synth::ObserverSolution found = synth::findLyapunov(data, d.K, d.L, solver, options);
+  if (found.outcome.ok()) {
+    d.Pc = found.Pc;
+    d.P0 = found.P0;
+    d.costBound = data.x0.dot(d.Pc * data.x0) + data.e0.dot(d.P0 * data.e0);
+    run.augmented = verify::certifyAugmented(poly, cost, d.K, d.L, d.Pc, d.P0, spec.design.verifyMargin);
+  } else {
+    run.augmented = verify::Certificate{};
+    run.augmented.claim = "dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system";
+    run.augmented.failures.push_back("no continuous Lyapunov matrix found for these gains (" + found.outcome.solve.message + ")");
+  }
+  return run;
+}
+
 }  // namespace
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
@@ -43,9 +82,14 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   std::cout << "spec " << spec.path << " (" << spec.name << ", n=" << spec.n() << " m=" << spec.m() << " p=" << spec.p()
             << ", sha256 " << spec.sha256.substr(0, 16) << "...)\n";
   printPolytope(std::cout, poly);
-  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, options);
+  const bool forRate = spec.design.loop == "sampled";
+  if (forRate && spec.firmware.integrator != "euler")
+    throw InputError(spec.path, "design.loop", "\"sampled\" designs for the Euler loop; firmware.integrator is \"" +
+                                                   spec.firmware.integrator + "\"");
+  const pipeline::DesignRun run = forRate ? designForRate(spec, poly, *solver, options) : pipeline::designAndCertify(spec, poly, *solver, options);
   const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
+  if (forRate) std::cout << "design.loop = \"sampled\": steps 1 and 2 for the Euler loop at " << spec.firmware.rateHz << " Hz\n";
   if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
   for (const auto& note : run.notes) std::cout << "retry: " << note << "\n";
   printStep(std::cout, "step 1 (controller K)", design.step1);
@@ -59,15 +103,30 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   const verify::Certificate& augmented = run.augmented;
   std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
   std::cout << "L = " << formatMatrix(design.L) << "  (||L|| = " << design.L.operatorNorm() << ", bound " << spec.design.maxGainL << ")\n";
-  std::cout << "cost bound J <= x0^T Pc x0 + e0^T P0 e0 = " << design.costBound << (poly.regional ? " (regional)" : "") << "\n";
+  if (!forRate)
+    std::cout << "cost bound J <= x0^T Pc x0 + e0^T P0 e0 = " << design.costBound << (poly.regional ? " (regional)" : "") << "\n";
+  std::cout << "continuous certificate:\n";
   printCertificate(std::cout, augmented, common.verbose);
-  if (!augmented.certified) {
+  if (!forRate && !augmented.certified) {
     std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
     return exit_code::notCertified;
   }
 
+  // The loop the firmware runs, side by side with the continuous certificate above. Its
+  // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
+  const sampled::SampledVerdict sampledVerdict =
+      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, *solver, options, false);
+  printSampled(std::cout, sampledVerdict, common.verbose);
+  std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampledSummary(sampledVerdict)
+            << "\n";
+  if (forRate && !sampledVerdict.certifiedAtRate()) {
+    std::cerr << "obsctl synth: " << spec.path << ": the design for the sampled loop did not verify at " << spec.firmware.rateHz
+              << " Hz; nothing written\n";
+    return exit_code::notCertified;
+  }
+
   makeDirectories(outDir);
-  const std::string json = io::gainsJson(spec, run);
+  const std::string json = io::gainsJson(spec, run, &sampledVerdict);
   std::string header;
   try {
     // A fixed-point header's formats are sized from the double reference of every scenario.

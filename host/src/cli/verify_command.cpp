@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/report.hpp"
+#include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
 #include "verify/certificate.hpp"
 
@@ -94,11 +95,16 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   } else {
     std::cout << "augmented closed loop: not attempted, a part above is not certified\n";
   }
+  // The loop the firmware would run with these gains, at the spec's rate; the refused end
+  // of the range is proven (CSDP's infeasibility certificate checked exactly).
+  const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
+  printSampled(std::cout, sampledVerdict, common.verbose);
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
             << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
-            << "\n";
+            << " (continuous); " << sampledSummary(sampledVerdict) << "\n";
   if (summary != nullptr) {
-    *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0};
+    *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0, {}};
+    summary->sampled = sampledVerdict;
     for (const auto& m : oModes)
       if (m.spectralAbscissa >= 0.0 && m.spectralAbscissa > summary->worstObserverAbscissa) {
         summary->worstObserverVertex = m.label;

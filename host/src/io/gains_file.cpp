@@ -77,6 +77,49 @@ json coordinates(const std::vector<PolytopeCoordinate>& coords) {
   return out;
 }
 
+json rateVerdictJson(const sampled::RateVerdict& r) {
+  json out = {{"certified", r.certified}, {"solver_status", solver::toString(r.search.solve.status)}};
+  if (r.search.solved()) {
+    out["min_margin"] = r.cert.check.minRelativeMargin;
+    out["rho_max"] = r.cert.rhoMax;
+    out["rho"] = r.cert.rho;
+    out["cost_bound"] = r.cert.costBound;
+    out["P"] = rows(r.cert.P);
+    out["failures"] = r.cert.check.failures;
+  }
+  return out;
+}
+
+json sampledJson(const sampled::SampledVerdict& v) {
+  json out;
+  out["claim"] = "P > 0 and [[P - h T^T M+ T, Ad^T P], [P Ad, P]] > 0 at every vertex of the Euler loop z+ = Ad z, z = (x, e), exact";
+  out["rate_hz"] = v.rateHz;
+  out["covered"] = v.covered;
+  if (!v.covered) {
+    out["not_covered"] = v.notCovered;
+    out["firmware_rate_certified"] = false;
+    return out;
+  }
+  out["firmware_rate_certified"] = v.certifiedAtRate();
+  out["solve"] = rateVerdictJson(v.solve);
+  if (v.headerChecked) {
+    out["header"] = rateVerdictJson(v.header);
+    out["header"]["differences"] = v.headerDifferences;
+    out["header"]["approximations"] = v.headerApproximations;
+  }
+  out["not_covered"] = v.arithmeticNote;
+  const sampled::RateRange& r = v.range;
+  // highest_hz null: every rate above lowest_hz is certified (monotone in the step).
+  out["certified_rates"] = {{"found", r.found},
+                            {"lowest_hz", r.found ? json(r.lowestHz) : json(nullptr)},
+                            {"highest_hz", nullptr},
+                            {"refused_hz", r.refusedHz},
+                            {"refusal_proven", r.refusalProven},
+                            {"refusal", r.refusalReason},
+                            {"solves", r.solves}};
+  return out;
+}
+
 }  // namespace
 
 Gains readGains(const std::string& path, int n, int m, int p) {
@@ -106,7 +149,7 @@ Gains readGains(const std::string& path, int n, int m, int p) {
   return g;
 }
 
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled) {
   const synth::Synthesis& d = run.design;
   const verify::Certificate& augmented = run.augmented;
   const verify::Certificate& controller = run.controller;
@@ -118,8 +161,14 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
   doc["regional"] = d.poly.regional;
   doc["K"] = rows(d.K);
   doc["L"] = rows(d.L);
-  doc["Pc"] = rows(d.Pc);
-  doc["P0"] = rows(d.P0);
+  // Pc and P0 are the continuous certificate's: left out when it does not hold (a design
+  // for the sampled loop whose gains the continuous check refuses), so that verify does
+  // not read them as one.
+  if (augmented.certified) {
+    doc["Pc"] = rows(d.Pc);
+    doc["P0"] = rows(d.P0);
+  }
+  doc["design_loop"] = spec.design.loop;
   doc["norm_K"] = d.K.operatorNorm();
   doc["norm_L"] = d.L.operatorNorm();
   doc["cost_bound"] = d.costBound;
@@ -136,6 +185,7 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
   doc["solver"][1]["step"] = "observer";
   doc["vertices"] = vertices(augmented);
   doc["controller_certificate"] = {{"certified", controller.certified}, {"min_margin", controller.minRelativeMargin}, {"vertices", vertices(controller)}};
+  if (sampled != nullptr) doc["sampled"] = sampledJson(*sampled);
   return doc.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pipeline/design_run.hpp"
+#include "sampled/verdict.hpp"
 
 namespace obsctl::io {
 
@@ -18,6 +19,8 @@ struct Gains {
 // Throws InputError naming the file and field.
 Gains readGains(const std::string& path, int n, int m, int p);
 
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run);
+// With sampled, the sampled-data verdict as "sampled" (the firmware build reads
+// "sampled"."firmware_rate_certified" and the certified range from it).
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled = nullptr);
 
 }  // namespace obsctl::io

@@ -70,22 +70,12 @@ std::string scenarioMacro(const std::string& s) {
 // dt*a in double, then to float), zero and sub-resolution entries left out, the diagonal
 // folded into 1 + dt a_ii.
 
-// dt*(expr) as C: parsed again with dt as an exact factor so the constants fold into
-// one literal instead of costing the AVR a multiply per step.
+// dt*(expr) as C, from dtTimesExpression: the constants fold into one literal instead of
+// costing the AVR a multiply per step.
 std::string dtTimes(const Spec& spec, const std::string& text, const std::vector<std::string>& names) {
-  symbolic::SymbolTable table{{}, spec.parameters};
-  for (int i = 1; i <= spec.n(); ++i) table.variables.push_back("x" + std::to_string(i));
-  for (int i = 1; i <= spec.m(); ++i) table.variables.push_back("u" + std::to_string(i));
-  const double rate = spec.firmware.rateHz;
-  char dt[64];
-  if (rate == std::floor(rate) && rate < 1e15) {
-    std::snprintf(dt, sizeof dt, "(1/%.0f)", rate);
-  } else {
-    std::snprintf(dt, sizeof dt, "(%.17g)", 1.0 / rate);
-  }
   symbolic::CodegenOptions opts;
   opts.variableNames = names;
-  return symbolic::Expression::parse(std::string(dt) + "*(" + text + ")", table).toC(opts);
+  return dtTimesExpression(spec, text).toC(opts);
 }
 
 bool isZero(const symbolic::Expression& e) { return e.isConstant() && e.evaluate({}) == 0.0; }
@@ -333,6 +323,20 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
 }
 
 }  // namespace
+
+symbolic::Expression dtTimesExpression(const Spec& spec, const std::string& text) {
+  symbolic::SymbolTable table{{}, spec.parameters};
+  for (int i = 1; i <= spec.n(); ++i) table.variables.push_back("x" + std::to_string(i));
+  for (int i = 1; i <= spec.m(); ++i) table.variables.push_back("u" + std::to_string(i));
+  const double rate = spec.firmware.rateHz;
+  char dt[64];
+  if (rate == std::floor(rate) && rate < 1e15) {
+    std::snprintf(dt, sizeof dt, "(1/%.0f)", rate);
+  } else {
+    std::snprintf(dt, sizeof dt, "(%.17g)", 1.0 / rate);
+  }
+  return symbolic::Expression::parse(std::string(dt) + "*(" + text + ")", table);
+}
 
 std::string floatLiteral(double value) {
   char buf[40];

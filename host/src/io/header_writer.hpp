@@ -18,6 +18,10 @@ std::string floatLiteral(double value);
 std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                         const Eigen::VectorXd* peaks = nullptr);
 
+// dt * (text), text an expression of the spec over x1..xn, u1..um: parsed again with dt as
+// an exact factor (1/rate), so that the constants fold into one before they are printed.
+symbolic::Expression dtTimesExpression(const Spec& spec, const std::string& text);
+
 // Whether entry (r, c) of M enters the unrolled hot path: not an exact zero and above the
 // float resolution of M (2^-24 of its largest magnitude), as header_writer.cpp explains.
 bool keptInHotPath(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c);

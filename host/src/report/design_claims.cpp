@@ -1,5 +1,7 @@
 #include "report/design_claims.hpp"
 
+#include "sampled_check/sampled_check.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -123,7 +125,12 @@ DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper,
   const reference::DiscreteReference discrete(spec, gains.K, gains.L, reference::Precision::Double);
   f.paperDiscrete = slopes(discrete.run(0, steps, 1), sensor, dt);
 
+  f.paperSampled = sampled::checkSampled(spec, f.poly, gains.K, gains.L, weight.Mplus, solver, options, false);
+
   f.run = pipeline::designAndCertify(spec, f.poly, solver, options);
+  if (f.run.certified())
+    f.designSampled = sampled::checkSampled(spec, f.poly, f.run.design.K, f.run.design.L, f.run.design.cost.Mplus, solver,
+                                            options, false);
 
   // Without gain bounds the cost-minimising objective has no useful optimum; a bound a
   // million times the spec's stands in for none (an SDP needs a finite one).
@@ -243,6 +250,10 @@ std::vector<Section> designSections(const DesignFacts& f, const PaperClaims& pap
       s.claims.add(measuredOnly(id + ".final_error", "same run: largest |x_i - xhat_i| at its end",
                                 Value::text(formatNumber(run->finalError, 3) + " at t = " + formatNumber(run->seconds) + " s")));
     }
+    s.claims.add(measuredOnly("audit.discrete",
+                              "the paper's gains in the Euler loop the firmware runs: sampled-data certificate "
+                              "(P > 0, [[P - h Qt, Ad^T P], [P Ad, P]] > 0 at every vertex, exact check) and the certified rates",
+                              Value::text(sampled::sampledSummary(f.paperSampled))));
     std::string table = "Every vertex of the published observer (spectral abscissa of A(a_o) - L G(b)):\n\n| vertex | max Re(eig) |\n|---|---|\n";
     for (const auto& m : f.observerModes) table += "| " + m.label + " | " + formatNumber(m.spectralAbscissa) + " |\n";
     table += "\nand of the published controller (A(a_c) - B K):\n\n| vertex | max Re(eig) |\n|---|---|\n";
@@ -275,6 +286,10 @@ std::vector<Section> designSections(const DesignFacts& f, const PaperClaims& pap
                                 Value::number(d.costBound)));
       s.claims.add(measuredOnly("design.margin", "smallest proven relative margin over the vertex blocks",
                                 Value::number(r.augmented.minRelativeMargin, 3)));
+      s.claims.add(measuredOnly("design.discrete",
+                                "the same gains in the Euler loop the firmware runs: sampled-data certificate (exact check, "
+                                "the solve's gains and the float header's constants) and the certified rates",
+                                Value::text(sampled::sampledSummary(f.designSampled))));
       if (d.L.cols() == 2) {
         const double ratio = d.L.col(1).cwiseAbs().maxCoeff() / d.L.col(0).cwiseAbs().maxCoeff();
         s.claims.add(measuredOnly("design.sensor_column",

@@ -10,6 +10,7 @@
 #include "polytope/polytope.hpp"
 #include "report/paper_claims.hpp"
 #include "report/section.hpp"
+#include "sampled/verdict.hpp"
 #include "solver/sdp.hpp"
 #include "spec/spec.hpp"
 #include "verify/certificate.hpp"
@@ -43,6 +44,9 @@ struct DesignFacts {
   std::string paperControllerSearch;                    // the solver's message otherwise
   // The paper's gains simulated (clean scenario), continuous and as the 1 kHz loop.
   RunSlopes paperContinuous, paperDiscrete;
+  // The sampled-data certificate (the Euler loop at the spec's rate, exact) for the
+  // paper's gains and for obsctl's design.
+  sampled::SampledVerdict paperSampled, designSampled;
   // obsctl's design
   pipeline::DesignRun run;
   // the same design without gain bounds: the objective's optimum

@@ -40,6 +40,22 @@ RationalMatrix schurBlock(const DiscreteLoop& loop, const RationalMatrix& P, std
   return s;
 }
 
+bool provenDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double required) {
+  if (P.rows() != loop.dimension || P.cols() != loop.dimension || !(P.array() == P.transpose().array()).all()) return false;
+  if (loop.vertices.empty()) return false;
+  const Q p = Q::fromDouble(P);
+  for (std::size_t v = 0; v < loop.vertices.size(); ++v) {
+    Q s = schurBlock(loop, p, v);
+    long double sum = 0.0L;
+    for (int r = 0; r < s.rows(); ++r)
+      for (int c = 0; c < s.cols(); ++c) sum += static_cast<long double>(s(r, c).get_d()) * s(r, c).get_d();
+    const mpq_class m(required * static_cast<double>(std::sqrt(sum)));
+    for (int i = 0; i < s.rows(); ++i) s(i, i) -= m;
+    if (!verify::isPositiveDefinite(s)) return false;
+  }
+  return true;
+}
+
 double provenDecreaseRate(const RationalMatrix& P, const RationalMatrix& step) {
   const Q apa = step.transpose() * P * step;
   const long double estimate = decreaseEstimate(P, step);

@@ -40,6 +40,11 @@ RationalMatrix schurBlock(const DiscreteLoop& loop, const RationalMatrix& P, std
 // (a non-symmetric P is refused as not certified).
 DiscreteCertificate certifyDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double requiredRelativeMargin);
 
+// The same claim, yes or no, at one factorization per vertex: every S_v - m_v I > 0 with
+// m_v = requiredRelativeMargin ||S_v||_F (so S_v > 0, and P > 0 as its corner). No
+// margins or decrease rates are reported; for searches that try many candidates.
+bool provenDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double requiredRelativeMargin);
+
 // A rho with rho P - Ad^T P Ad > 0 proven exactly: the first that proves of an estimate
 // (the generalized eigenvalue, in long double) raised by 2^-40, 2^-30, ... 2^-1 and then
 // doubled, so within about 2^-40 of the smallest when the estimate is good. +infinity

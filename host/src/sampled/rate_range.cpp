@@ -6,12 +6,16 @@
 namespace obsctl::sampled {
 
 RateVerdict certifyAtRate(const DiscreteLoop& loop, const RateRangeOptions& options, const solver::SdpSolver& solver,
-                          const solver::SdpOptions& sdp) {
+                          const solver::SdpOptions& sdp, bool full) {
   RateVerdict v;
   v.search = findDiscreteLyapunov(loop, options.shape, options.scale, solver, sdp);
   if (!v.search.solved()) return v;
-  v.cert = certifyDiscrete(loop, v.search.P, options.requiredRelativeMargin);
-  v.certified = v.cert.certified();
+  if (full) {
+    v.cert = certifyDiscrete(loop, v.search.P, options.requiredRelativeMargin);
+    v.certified = v.cert.certified();
+  } else {
+    v.certified = provenDiscrete(loop, v.search.P, options.requiredRelativeMargin);
+  }
   return v;
 }
 
@@ -23,7 +27,7 @@ std::string reasonOf(double rate, const RateVerdict& v) {
   if (!v.search.solved()) {
     s << "no P (" << solver::toString(v.search.solve.status)
       << (v.search.provenImpossible() ? ", infeasibility proven exactly: no quadratic certificate exists"
-                                      : v.search.solve.status == solver::SdpStatus::Infeasible ? ", infeasibility not proven" : "")
+                                      : v.search.solve.status == solver::SdpStatus::Infeasible ? ", as CSDP claims; not proven exactly" : "")
       << ")";
   } else {
     s << "the P found does not pass the exact check"
@@ -37,10 +41,23 @@ std::string reasonOf(double rate, const RateVerdict& v) {
 RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& options, const solver::SdpSolver& solver,
                              const solver::SdpOptions& sdp) {
   RateRange out;
+  solver::SdpOptions quick = sdp;
+  quick.checkInfeasibility = false;
   const auto tryRate = [&](double rate, RateVerdict& verdict) {
     ++out.solves;
-    verdict = certifyAtRate(loopAt(rate), options, solver, sdp);
+    verdict = certifyAtRate(loopAt(rate), options, solver, quick, false);
     return verdict.certified;
+  };
+  const auto refuse = [&](double rate, RateVerdict& verdict) {
+    if (options.proveRefusal && verdict.search.solve.status == solver::SdpStatus::Infeasible) {
+      solver::SdpOptions checked = sdp;
+      checked.checkInfeasibility = true;
+      ++out.solves;
+      verdict = certifyAtRate(loopAt(rate), options, solver, checked, false);
+    }
+    out.refusedHz = rate;
+    out.refusalProven = verdict.search.provenImpossible();
+    out.refusalReason = reasonOf(rate, verdict);
   };
   // Whole rates: the firmware's rate is a whole number of Hz.
   double ok = 0.0, bad = 0.0;
@@ -74,9 +91,7 @@ RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& o
     }
   }
   if (ok == 0.0) {
-    out.refusedHz = bad;
-    out.refusalProven = badVerdict.search.provenImpossible();
-    out.refusalReason = reasonOf(bad, badVerdict);
+    refuse(bad, badVerdict);
     return out;
   }
   // Bisect (bad, ok] in whole Hz, geometrically, to the resolution.
@@ -94,12 +109,9 @@ RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& o
   }
   out.found = true;
   out.lowestHz = ok;
-  out.atLowest = okVerdict.cert;
-  out.refusedHz = bad;
-  if (bad > 0.0) {
-    out.refusalProven = badVerdict.search.provenImpossible();
-    out.refusalReason = reasonOf(bad, badVerdict);
-  }
+  // The reported certificate at the lowest rate: the full check of the P found there.
+  out.atLowest = certifyDiscrete(loopAt(ok), okVerdict.search.P, options.requiredRelativeMargin);
+  if (bad > 0.0) refuse(bad, badVerdict);
   return out;
 }
 

@@ -24,6 +24,9 @@ struct RateRangeOptions {
   double requiredRelativeMargin = 0.0;
   LyapunovShape shape = LyapunovShape::BlockDiagonal;
   Eigen::VectorXd scale;        // state scaling for the solves (findDiscreteLyapunov)
+  // The search's solves do not check a claim of infeasibility (seconds each); with this,
+  // the refused end's claim is solved again and checked exactly (refusalProven).
+  bool proveRefusal = false;
 };
 
 struct RateRange {
@@ -45,9 +48,10 @@ RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& o
 struct RateVerdict {
   bool certified = false;
   DiscreteLyapunovSearch search;
-  DiscreteCertificate cert;  // set when the search solved
+  DiscreteCertificate cert;  // set when the search solved (full: false leaves it empty)
 };
+// full: certifyDiscrete (margins, decrease rates); otherwise provenDiscrete only.
 RateVerdict certifyAtRate(const DiscreteLoop& loop, const RateRangeOptions& options, const solver::SdpSolver& solver,
-                          const solver::SdpOptions& sdp);
+                          const solver::SdpOptions& sdp, bool full = true);
 
 }  // namespace obsctl::sampled

@@ -43,6 +43,9 @@ struct DesignSettings {
   double strictness = 0.0;  // eps of "<= -eps I" imposed on the solver
   double verifyMargin = 0.0;  // relative margin the exact check must prove to certify
   std::string scaling = "auto";  // auto | on | off
+  // Which loop steps 1 and 2 design for: "continuous" (the ODE), or "sampled" (the
+  // firmware's Euler loop at firmware.rate_hz, sampled/discrete_design.hpp).
+  std::string loop = "continuous";
 };
 
 struct FirmwareSettings {

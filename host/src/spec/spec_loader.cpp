@@ -276,7 +276,7 @@ void readPlant(const Reader& reader, const toml::table& plant, Spec& spec) {
 
 void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   reader.onlyKeys(design, "design", {"Q", "R", "S", "x0", "xhat0", "K_max", "L_max", "decay_rate",
-                                     "strictness", "verify_margin", "scaling"});
+                                     "strictness", "verify_margin", "scaling", "loop"});
   const int n = spec.n();
   const int m = spec.m();
   DesignSettings& d = spec.design;
@@ -303,6 +303,7 @@ void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   d.verifyMargin = reader.number(design, "verify_margin", "design.verify_margin", 1e-9);
   if (!(d.verifyMargin > 0)) reader.fail("design.verify_margin", "must be positive", design.get("verify_margin"));
   d.scaling = reader.string(design, "scaling", "design.scaling", "auto", {"auto", "on", "off"});
+  d.loop = reader.string(design, "loop", "design.loop", "continuous", {"continuous", "sampled"});
 }
 
 bool isSignalName(const Spec& spec, const std::string& s) {

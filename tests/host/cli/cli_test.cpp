@@ -67,6 +67,91 @@ TEST(Cli, PaperGainsAuditControllerCertifiedObserverNot) {
   EXPECT_NE(r.output.find("observer NOT certified"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("b=-2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("39."), std::string::npos) << r.output;
+  // The loop the firmware would run with them: not certified at 1 kHz, nor at any rate.
+  EXPECT_NE(r.output.find("discrete (Euler, 1000 Hz): NOT certified; no certified rate up to"), std::string::npos) << r.output;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The robot spec at another rate, float step (the fixed step's formats are sized for 1 kHz).
+std::string robotAtRate(const fs::path& dir, long rate) {
+  std::string text = readText(kSpec);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) return false;
+    text.replace(at, from.size(), to);
+    return true;
+  };
+  EXPECT_TRUE(replace("rate_hz = 1000", "rate_hz = " + std::to_string(rate)));
+  EXPECT_TRUE(replace("arithmetic = \"fixed\"", "arithmetic = \"float\""));
+  return write(dir, "robot_" + std::to_string(rate) + ".toml", text);
+}
+
+// The first number after key in text (gains.json's layout: "key": value).
+double jsonNumber(const std::string& text, const std::string& key) {
+  const auto at = text.find("\"" + key + "\": ");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(text.substr(at + key.size() + 4));
+}
+
+TEST(Cli, SynthProvesTheSampledLoopAndTheBuildRuleRefusesARateJustBelowItsRange) {
+  const fs::path dir = scratch("sampled");
+  const Outcome r = obsctl("synth " + kSpec + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("continuous: CERTIFIED; discrete (Euler, 1000 Hz): certified; certified rates >= "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the header's constants: CERTIFIED"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("header differs from the solve: K: 4 of 4 entries rounded to float"), std::string::npos) << r.output;
+  const std::string json = readText(dir / "out/gains.json");
+  EXPECT_NE(json.find("\"firmware_rate_certified\": true"), std::string::npos);
+  const double lowest = jsonNumber(json, "lowest_hz");
+  ASSERT_GT(lowest, 1.0);
+  ASSERT_LT(lowest, 1000.0);
+  EXPECT_EQ(obsctl("rate-check " + (dir / "out/gains.json").string()).code, 0);
+
+  // One Hz below the proven end: synth still writes the continuous design, the build's
+  // rule refuses it and names the range; at the end itself it passes.
+  const auto low = static_cast<long>(lowest);
+  for (const long rate : {low - 1, low}) {
+    const std::string out = (dir / ("at" + std::to_string(rate))).string();
+    const Outcome s = obsctl("synth " + robotAtRate(dir, rate) + " -o " + out);
+    ASSERT_EQ(s.code, 0) << s.output;
+    const Outcome c = obsctl("rate-check " + out + "/gains.json");
+    if (rate < low) {
+      EXPECT_EQ(c.code, 3) << c.output;
+      EXPECT_NE(c.output.find("error: firmware.rate_hz = " + std::to_string(rate) +
+                              " Hz is outside the range these gains are certified for: certified rates are every rate >= " +
+                              std::to_string(low) + " Hz"),
+                std::string::npos)
+          << c.output;
+    } else {
+      EXPECT_EQ(c.code, 0) << c.output;
+    }
+  }
+}
+
+TEST(Cli, DesignForTheRateIsCertifiedWhereTheContinuousDesignIsRefused) {
+  // docs/sampled-data.md's example: the robot at 40 Hz.
+  const fs::path dir = scratch("for_rate");
+  const std::string slow = OBSCTL_SOURCE_DIR "/docs/examples/robot_40hz.toml";
+  const Outcome s = obsctl("synth " + slow + " -o " + (dir / "slow").string());
+  ASSERT_EQ(s.code, 0) << s.output;
+  EXPECT_NE(s.output.find("discrete (Euler, 40 Hz): certified"), std::string::npos) << s.output;
+  EXPECT_EQ(obsctl("rate-check " + (dir / "slow/gains.json").string()).code, 0);
+  // The continuous design's gains at the same 40 Hz: refused.
+  ASSERT_EQ(obsctl("synth " + kSpec + " -o " + (dir / "continuous").string()).code, 0);
+  const Outcome v = obsctl("verify " + slow + " --gains " + (dir / "continuous/gains.json").string());
+  EXPECT_NE(v.output.find("discrete (Euler, 40 Hz): NOT certified"), std::string::npos) << v.output;
+}
+
+TEST(Cli, RateCheckWithoutASampledVerdictIsBadInput) {
+  const fs::path dir = scratch("ratecheck");
+  const Outcome r = obsctl("rate-check " + write(dir, "g.json", "{\"K\": [[1]]}"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("sampled"), std::string::npos) << r.output;
 }
 
 TEST(Cli, BadInputExitsTwoWithOneLineAndWritesNothing) {

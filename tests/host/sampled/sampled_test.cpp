@@ -4,7 +4,9 @@
 
 #include "../test_specs.hpp"
 #include "sampled/discrete_certificate.hpp"
+#include "sampled/discrete_design.hpp"
 #include "sampled/discrete_lyapunov.hpp"
+#include "sampled/rate_range.hpp"
 #include "synth/synthesis.hpp"
 
 namespace obsctl {
@@ -149,6 +151,49 @@ TEST(DiscreteCertificate, TooSlowARateIsRefused) {
   const auto fast = search(robotLoop(r.design.K, r.design.L, 1000.0));
   ASSERT_TRUE(fast.solved());
   EXPECT_FALSE(sampled::certifyDiscrete(loop, fast.P, r.spec.design.verifyMargin).certified());
+}
+
+TEST(RateRange, EachEndIsWhatItSays) {
+  const Robot& r = robot();
+  sampled::RateRangeOptions options;
+  options.requiredRelativeMargin = r.spec.design.verifyMargin;
+  const auto loopAt = [&](double rate) { return robotLoop(r.design.K, r.design.L, rate); };
+  const auto solver = solver::makeCsdpSolver();
+  const sampled::RateRange range = sampled::certifiedRateRange(loopAt, options, *solver, {});
+  ASSERT_TRUE(range.found);
+  EXPECT_TRUE(range.atLowest.certified());
+  EXPECT_LT(range.lowestHz, 1000.0);
+  EXPECT_EQ(range.refusedHz, range.lowestHz - 1.0);  // whole Hz, to the resolution
+  // Checked again from scratch: certified at the lowest end, refused one Hz below it.
+  EXPECT_TRUE(sampled::certifyAtRate(loopAt(range.lowestHz), options, *solver, {}).certified);
+  EXPECT_FALSE(sampled::certifyAtRate(loopAt(range.refusedHz), options, *solver, {}).certified);
+  // Monotone: the lowest end's P holds at a faster rate too (the claim above the end).
+  EXPECT_TRUE(sampled::certifyDiscrete(loopAt(4 * range.lowestHz), range.atLowest.P, options.requiredRelativeMargin).certified());
+  EXPECT_FALSE(sampled::certifyDiscrete(loopAt(range.refusedHz), range.atLowest.P, options.requiredRelativeMargin).certified());
+}
+
+TEST(DiscreteDesign, CertifiedWhereTheContinuousDesignIsNot) {
+  // The robot at 40 Hz: the continuous design's gains are refused there (its certified
+  // rates start above 40 Hz), the design for the rate is proven.
+  const Robot& r = robot();
+  constexpr double kRate = 40.0;
+  sampled::RateRangeOptions options;
+  options.requiredRelativeMargin = r.spec.design.verifyMargin;
+  const auto solver = solver::makeCsdpSolver();
+  EXPECT_FALSE(sampled::certifyAtRate(robotLoop(r.design.K, r.design.L, kRate), options, *solver, {}).certified);
+  const synth::DesignData data = synth::makeDesignData(r.spec, r.poly, r.design.cost);
+  const sampled::DiscreteDesign d = sampled::designDiscrete(data, kRate, *solver, {});
+  ASSERT_TRUE(d.solved());
+  EXPECT_LE(d.K.operatorNorm(), r.spec.design.maxGainK * (1 + 1e-6));
+  EXPECT_LE(d.L.operatorNorm(), r.spec.design.maxGainL * (1 + 1e-6));
+  EXPECT_TRUE(sampled::certifyAtRate(robotLoop(d.K, d.L, kRate), options, *solver, {}).certified);
+  // Its own P (diag(Pc, P0) of step 2) is a certificate too, and a perturbed gain is not.
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(8, 8);
+  p.topLeftCorner(4, 4) = d.Pc;
+  p.bottomRightCorner(4, 4) = d.P0;
+  p = 0.5 * (p + p.transpose()).eval();
+  EXPECT_TRUE(sampled::certifyDiscrete(robotLoop(d.K, d.L, kRate), p, 0.0).certified());
+  EXPECT_FALSE(sampled::certifyDiscrete(robotLoop(3.0 * d.K, d.L, kRate), p, 0.0).certified());
 }
 
 }  // namespace

@@ -1,0 +1,80 @@
+#include "sampled_check/sampled_check.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+#include "io/header_model.hpp"
+#include "synth/scaling.hpp"
+
+namespace obsctl::sampled {
+namespace {
+
+Eigen::VectorXd z0Of(const Spec& spec) {
+  Eigen::VectorXd z0(2 * spec.n());
+  z0 << spec.design.x0, spec.design.x0 - spec.design.xhat0;
+  return z0;
+}
+
+}  // namespace
+
+std::string hz(double v) {
+  std::ostringstream s;
+  s << std::setprecision(v < 1e7 ? 10 : 4) << v << " Hz";
+  return s.str();
+}
+
+SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
+                                     const Eigen::MatrixXd& L, const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver,
+                                     const solver::SdpOptions& options, bool proveRefusal) {
+  SampledVerdict v;
+  v.rateHz = spec.firmware.rateHz;
+  if (spec.firmware.integrator != "euler") {
+    v.notCovered = "firmware.integrator = \"" + spec.firmware.integrator +
+                   "\": the sampled-data certificate is for the Euler step only; nothing is claimed for this integrator";
+    return v;
+  }
+  v.covered = true;
+  const Eigen::VectorXd z0 = z0Of(spec);
+  RateRangeOptions opts;
+  opts.startHz = v.rateHz;
+  opts.requiredRelativeMargin = spec.design.verifyMargin;
+  opts.proveRefusal = proveRefusal;
+  // The same diagonal state scaling as the continuous solve uses for badly conditioned data.
+  if (spec.design.scaling == "on" || (spec.design.scaling == "auto" && synth::Scaling::spread(poly) > 1e3))
+    opts.scale = synth::Scaling::balance(poly).d;
+  solver::SdpOptions quick = options;
+  quick.checkInfeasibility = false;
+
+  const auto idealAt = [&](double rate) {
+    return augmentedLoop(idealModel(poly, K, L, rate), Mplus, z0);
+  };
+  v.solve = certifyAtRate(idealAt(v.rateHz), opts, solver, quick);
+  v.range = certifiedRateRange(idealAt, opts, solver, options);
+
+  const io::HeaderModel header = io::floatHeaderModel(spec, poly, K, L);
+  v.headerChecked = true;
+  v.headerDifferences = header.differences;
+  v.headerApproximations = header.approximations;
+  v.header = certifyAtRate(augmentedLoop(header.model, Mplus, z0), opts, solver, quick);
+  if (spec.firmware.arithmetic == "fixed")
+    v.arithmeticNote =
+        "firmware.arithmetic = \"fixed\": the chip multiplies by 16-bit fixed-point coefficients, not by these float "
+        "constants; their quantisation and every rounding of the step are not in this certificate";
+  else
+    v.arithmeticNote = "the float step's rounding of each product and sum is not in this certificate, only its constants";
+  return v;
+}
+
+std::string sampledSummary(const SampledVerdict& v) {
+  std::ostringstream s;
+  s << "discrete (Euler, " << hz(v.rateHz) << "): ";
+  if (!v.covered) return s.str() + "not covered (" + v.notCovered + ")";
+  s << (v.certifiedAtRate() ? "certified" : "NOT certified");
+  if (v.range.found)
+    s << "; certified rates >= " << hz(v.range.lowestHz);
+  else
+    s << "; no certified rate up to " << hz(v.range.refusedHz);
+  return s.str();
+}
+
+}  // namespace obsctl::sampled

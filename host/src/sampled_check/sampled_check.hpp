@@ -1,0 +1,28 @@
+// The sampled-data verdict on a design (sampled/verdict.hpp): the certificate at the spec's
+// rate for the solve's gains and for the float header's constants, and the certified rate
+// range. What synth, verify and report run.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+
+#include "polytope/polytope.hpp"
+#include "sampled/verdict.hpp"
+#include "solver/sdp.hpp"
+#include "spec/spec.hpp"
+
+namespace obsctl::sampled {
+
+// proveRefusal: check CSDP's claim of infeasibility at the refused end of the range
+// exactly (seconds), so that "refused" means "no certificate exists" and not "none found".
+SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                            const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                            bool proveRefusal);
+
+// One line: "discrete (Euler, 1000 Hz): certified; certified rates >= 51 Hz".
+std::string sampledSummary(const SampledVerdict& v);
+
+// "1000 Hz", with more digits than a default stream gives.
+std::string hz(double v);
+
+}  // namespace obsctl::sampled
