@@ -40,18 +40,24 @@ RationalMatrix schurBlock(const DiscreteLoop& loop, const RationalMatrix& P, std
   return s;
 }
 
+RationalMatrix decreaseBlock(const DiscreteLoop& loop, const RationalMatrix& P, std::size_t v) {
+  const Q& step = loop.vertices.at(v).step;
+  return (1 / loop.h) * (step.transpose() * P * step - P + loop.costWeight);
+}
+
 bool provenDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double required) {
   if (P.rows() != loop.dimension || P.cols() != loop.dimension || !(P.array() == P.transpose().array()).all()) return false;
   if (loop.vertices.empty()) return false;
   const Q p = Q::fromDouble(P);
   for (std::size_t v = 0; v < loop.vertices.size(); ++v) {
-    Q s = schurBlock(loop, p, v);
+    if (!verify::isPositiveDefinite(schurBlock(loop, p, v))) return false;
+    Q d = mpq_class(-1) * decreaseBlock(loop, p, v);
     long double sum = 0.0L;
-    for (int r = 0; r < s.rows(); ++r)
-      for (int c = 0; c < s.cols(); ++c) sum += static_cast<long double>(s(r, c).get_d()) * s(r, c).get_d();
+    for (int r = 0; r < d.rows(); ++r)
+      for (int c = 0; c < d.cols(); ++c) sum += static_cast<long double>(d(r, c).get_d()) * d(r, c).get_d();
     const mpq_class m(required * static_cast<double>(std::sqrt(sum)));
-    for (int i = 0; i < s.rows(); ++i) s(i, i) -= m;
-    if (!verify::isPositiveDefinite(s)) return false;
+    for (int i = 0; i < d.rows(); ++i) d(i, i) -= m;
+    if (!verify::isPositiveDefinite(d)) return false;
   }
   return true;
 }
@@ -88,8 +94,13 @@ DiscreteCertificate certifyDiscrete(const DiscreteLoop& loop, const Eigen::Matri
     verify::VertexReport r;
     r.label = loop.vertices[v].label;
     r.parameters = loop.vertices[v].parameters;
-    // S_v > 0 is -S_v < 0: the shared check proves negative definiteness with a margin.
-    verify::judgeNegativeDefinite(r, mpq_class(-1) * schurBlock(loop, p, v), required, out.check);
+    // The Schur form itself, exactly; then the margin on D_v, whose scale does not shrink
+    // with h as S_v's Schur complement (O(h)) does.
+    if (!verify::isPositiveDefinite(schurBlock(loop, p, v))) {
+      out.check.failures.push_back("vertex " + r.label + ": [[P - W, Ad^T P], [P Ad, P]] not positive definite (exact check)");
+      out.check.worst = verify::CheckResult::NotDefinite;
+    }
+    verify::judgeNegativeDefinite(r, decreaseBlock(loop, p, v), required, out.check);
     if (positive) {
       out.rho.push_back(provenDecreaseRate(p, loop.vertices[v].step));
       out.rhoMax = std::max(out.rhoMax, out.rho.back());

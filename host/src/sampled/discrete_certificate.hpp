@@ -18,9 +18,11 @@
 namespace obsctl::sampled {
 
 struct DiscreteCertificate {
-  // P > 0 and every S_v > 0 with the required relative margin (S_v >= margin I, margin
-  // relative to ||S_v||_F), one VertexReport per vertex in loop order. A VertexReport's
-  // largestEigenvalue is that of -S_v (negative when S_v > 0), as for every certificate.
+  // P > 0 and every S_v > 0, exactly; and the required relative margin on
+  //   D_v = (Ad_v^T P Ad_v - P + W) / h  <=  -margin I,  margin relative to ||D_v||_F
+  // (D_v < 0 is the same claim as S_v > 0 given P > 0; its scale does not shrink with h,
+  // while S_v's Schur complement is O(h), so a margin relative to S_v would fail any fast
+  // enough loop). One VertexReport per vertex, in loop order, with D_v's margins.
   verify::Certificate check;
   Eigen::MatrixXd P;  // the certificate's P; the exact check used exactly these doubles
   // Per vertex, in loop order: a proven rho_v with Ad_v^T P Ad_v <= rho_v P, that is
@@ -34,15 +36,17 @@ struct DiscreteCertificate {
 
 // S_v for vertex index v of loop, exactly.
 RationalMatrix schurBlock(const DiscreteLoop& loop, const RationalMatrix& P, std::size_t v);
+// D_v = (Ad_v^T P Ad_v - P + W) / h, exactly.
+RationalMatrix decreaseBlock(const DiscreteLoop& loop, const RationalMatrix& P, std::size_t v);
 
 // Proves P > 0 and every S_v > 0 (relative margin at least requiredRelativeMargin), and
 // the per-vertex decrease rates. P must be loop.dimension square and exactly symmetric
 // (a non-symmetric P is refused as not certified).
 DiscreteCertificate certifyDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double requiredRelativeMargin);
 
-// The same claim, yes or no, at one factorization per vertex: every S_v - m_v I > 0 with
-// m_v = requiredRelativeMargin ||S_v||_F (so S_v > 0, and P > 0 as its corner). No
-// margins or decrease rates are reported; for searches that try many candidates.
+// The same claim, yes or no, at two factorizations per vertex: every S_v > 0 (so P > 0, its
+// corner) and D_v + m_v I < 0 with m_v = requiredRelativeMargin ||D_v||_F. No margins or
+// decrease rates are reported; for searches that try many candidates.
 bool provenDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double requiredRelativeMargin);
 
 // A rho with rho P - Ad^T P Ad > 0 proven exactly: the first that proves of an estimate

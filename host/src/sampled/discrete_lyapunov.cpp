@@ -21,7 +21,8 @@ MatrixXd rateMatrix(const RationalMatrix& step, const mpq_class& h) {
 }  // namespace
 
 DiscreteLyapunovSearch findDiscreteLyapunov(const DiscreteLoop& loop, LyapunovShape shape, const VectorXd& scale,
-                                            const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+                                            const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                            double tau) {
   const int N = loop.dimension;
   if (shape == LyapunovShape::BlockDiagonal && N % 2 != 0) throw std::invalid_argument("findDiscreteLyapunov: odd dimension");
   if (scale.size() != 0 && scale.size() != N / 2 && scale.size() != N)
@@ -32,10 +33,10 @@ DiscreteLyapunovSearch findDiscreteLyapunov(const DiscreteLoop& loop, LyapunovSh
   if (scale.size() == N) d = scale;
   const MatrixXd D = d.asDiagonal();
   const MatrixXd Dinv = d.cwiseInverse().asDiagonal();
-  const double h = loop.h.get_d();
-  const MatrixXd Ws = D * (loop.costWeight.toLongDouble().cast<double>() / h) * D;  // W / h, scaled
+  const double h = loop.h.get_d() / tau;
+  const MatrixXd Ws = D * (loop.costWeight.toLongDouble().cast<double>() / h) * D;  // tau W / h, scaled
   std::vector<MatrixXd> phis;
-  for (const DiscreteVertex& v : loop.vertices) phis.push_back(Dinv * rateMatrix(v.step, loop.h) * D);
+  for (const DiscreteVertex& v : loop.vertices) phis.push_back(tau * (Dinv * rateMatrix(v.step, loop.h) * D));
 
   Variables vars;
   const int half = N / 2;

@@ -29,8 +29,10 @@ struct DiscreteLyapunovSearch {
 //   (Ad_v^T P Ad_v - P) / h + W / h <= -I
 // (divided by h so that a fast loop, where Ad_v is near I, is as well conditioned as a
 // slow one). Solved in the coordinates z = D zs, D = diag(d, d) with d from `scale`
-// (empty: none), P mapped back to the original coordinates.
+// (empty: none), and in time t = tau ts (Phi_s = tau Phi, h_s = h / tau: the LMI times
+// tau, so the same feasibility), P mapped back to the original coordinates.
 DiscreteLyapunovSearch findDiscreteLyapunov(const DiscreteLoop& loop, LyapunovShape shape, const Eigen::VectorXd& scale,
-                                            const solver::SdpSolver& solver, const solver::SdpOptions& options);
+                                            const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                            double timeScale = 1.0);
 
 }  // namespace obsctl::sampled

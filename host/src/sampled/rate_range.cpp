@@ -8,7 +8,7 @@ namespace obsctl::sampled {
 RateVerdict certifyAtRate(const DiscreteLoop& loop, const RateRangeOptions& options, const solver::SdpSolver& solver,
                           const solver::SdpOptions& sdp, bool full) {
   RateVerdict v;
-  v.search = findDiscreteLyapunov(loop, options.shape, options.scale, solver, sdp);
+  v.search = findDiscreteLyapunov(loop, options.shape, options.scale, solver, sdp, options.timeScale);
   if (!v.search.solved()) return v;
   if (full) {
     v.cert = certifyDiscrete(loop, v.search.P, options.requiredRelativeMargin);

@@ -24,6 +24,7 @@ struct RateRangeOptions {
   double requiredRelativeMargin = 0.0;
   LyapunovShape shape = LyapunovShape::BlockDiagonal;
   Eigen::VectorXd scale;        // state scaling for the solves (findDiscreteLyapunov)
+  double timeScale = 1.0;       // and time scaling
   // The search's solves do not check a claim of infeasibility (seconds each); with this,
   // the refused end's claim is solved again and checked exactly (refusalProven).
   bool proveRefusal = false;

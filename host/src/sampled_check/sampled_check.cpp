@@ -40,8 +40,11 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
   opts.requiredRelativeMargin = spec.design.verifyMargin;
   opts.proveRefusal = proveRefusal;
   // The same diagonal state scaling as the continuous solve uses for badly conditioned data.
-  if (spec.design.scaling == "on" || (spec.design.scaling == "auto" && synth::Scaling::spread(poly) > 1e3))
-    opts.scale = synth::Scaling::balance(poly).d;
+  if (spec.design.scaling == "on" || (spec.design.scaling == "auto" && synth::Scaling::spread(poly) > 1e3)) {
+    const synth::Scaling scaling = synth::Scaling::balance(poly);
+    opts.scale = scaling.d;
+    opts.timeScale = scaling.tau;
+  }
   solver::SdpOptions quick = options;
   quick.checkInfeasibility = false;
 
