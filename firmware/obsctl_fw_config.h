@@ -39,6 +39,17 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 /* Command bytes received but not decoded yet; commands are <= 10 wire bytes, so this
    holds six while a step runs. Power of 2. */
 #define OBSCTL_FW_RX_RING_BYTES 64u
+/* Bytes the receive interrupt takes during one loop step at most; then it masks itself
+   until the step ends, and the UART holds the next OBSCTL_FW_UART_RX_HELD (two in its
+   buffer, one in its shift register; the ATmega328P's), so a burst of this plus those
+   arriving during a step loses nothing. A command and the delimiter a host sends before it
+   fit. What it costs a step, at the interrupt's cycles a byte, is the build rule's
+   OBSCTL_FW_STEP_RX_BURST_CYCLES below. */
+#define OBSCTL_FW_RX_STEP_BYTES 7u
+#define OBSCTL_FW_UART_RX_HELD 3u
+_Static_assert(OBSCTL_FW_RX_STEP_BYTES + OBSCTL_FW_UART_RX_HELD >= OBSCTL_PROTO_MAX_CMD_WIRE_BYTES + 1u,
+               "a step must be able to receive a whole command and its leading delimiter");
+_Static_assert(OBSCTL_FW_RX_STEP_BYTES >= 1u && OBSCTL_FW_RX_STEP_BYTES <= 255u, "the step's RX budget is a byte, 0 = none");
 
 
 /* A step's cycles from its tick: 16 bits when two ticks fit them (an overrun's figure
@@ -68,24 +79,27 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      register saves, the step inlined into the interrupt against step-cycles' harness, the
      bookkeeping, the restores and RETI. Measured as simavr's compare match to RETI
      (CTests firmware_reference_test and firmware_reference_test_at_5khz) minus
-     step-cycles' max, per scenario: 292-305 at 1 kHz, 256-282 at 5 kHz
-     (docs/benchmarks.md); 320 with a margin;
-   - step + LATENCY + RX_BURST <= the tick: a command arriving during a step (10 wire
-     bytes at most, ~46 cycles of RX interrupt each, nested in the tick's) may eat into
-     the main loop's 20 %, but the tick still ends before the next one, so it is never
-     an overrun.
+     step-cycles' max, per scenario: 296-314 at 1 kHz, 279-321 at 5 kHz
+     (docs/benchmarks.md; `make -f Makefile.avr ... bench` against step-cycles); 340;
+   - step + LATENCY + RX_BURST <= the tick: the RX interrupts a step may take
+     (OBSCTL_FW_RX_STEP_BYTES of them, nested in the tick's, and one already running at
+     the tick) may eat into the main loop's 20 %, but the tick still ends before the next
+     one, so it is never an overrun, whatever arrives. Measured under 10 s of line-rate
+     random bytes (tests/firmware FirmwareFloodTest): the step with RX minus the step
+     without, 580-609 cycles at 5 kHz, up to ~630 at 1 kHz; 640.
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
-#define OBSCTL_FW_STEP_LATENCY_CYCLES 320UL
-#define OBSCTL_FW_STEP_RX_BURST_CYCLES 460UL
+#define OBSCTL_FW_STEP_LATENCY_CYCLES 340UL
+#define OBSCTL_FW_STEP_RX_BURST_CYCLES 640UL
 /* What the tick interrupt spends after the step's figure is taken (its bookkeeping, the
    sample handoff, the register restores and RETI): the firmware measures a step from its
    tick to the step's end and cannot time its own RETI, so the highest rate it reports
    (STATUS max_rate_hz) is OBSCTL_FW_BUDGET_CYCLES_AT_1HZ / (max_cycles + this). Measured
-   by simavr, compare match to RETI minus the firmware's max_cycles: 189-191 in every
-   scenario at 5 kHz, up to 211 at 1 kHz (CTests firmware_reference_test_at_5khz and
-   firmware_reference_test print both); 230. firmware_reference_test fails if the rate
-   this gives is above what simavr's count allows, or more than 5 % below it. */
-#define OBSCTL_FW_TICK_EXIT_CYCLES 230UL
+   by simavr, compare match to RETI minus the firmware's max_cycles: 207-208 in every
+   scenario at 5 kHz, 206-211 at 1 kHz (CTests firmware_reference_test_at_5khz and
+   firmware_reference_test print both; 189-191 and up to 211 before the receive path's
+   step budget); 220. firmware_reference_test fails if the rate this gives is above what
+   simavr's count allows, or more than 5 % below it. */
+#define OBSCTL_FW_TICK_EXIT_CYCLES 220UL
 #define OBSCTL_FW_STEP_SHARE_PERCENT 80UL
 #define OBSCTL_FW_BUDGET_CYCLES_AT_1HZ (OBSCTL_BOARD_F_CPU / 100UL * OBSCTL_FW_STEP_SHARE_PERCENT)
 
