@@ -310,7 +310,7 @@ void readTruePlant(const Reader& design, const toml::table& plant, Spec& spec) {
 
 void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   reader.onlyKeys(design, "design", {"Q", "R", "S", "x0", "xhat0", "K_max", "L_max", "decay_rate",
-                                     "strictness", "verify_margin", "scaling", "relaxation"});
+                                     "strictness", "verify_margin", "scaling", "relaxation", "loop"});
   const int n = spec.n();
   const int m = spec.m();
   DesignSettings& d = spec.design;
@@ -338,6 +338,7 @@ void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   if (!(d.verifyMargin > 0)) reader.fail("design.verify_margin", "must be positive", design.get("verify_margin"));
   d.scaling = reader.string(design, "scaling", "design.scaling", "auto", {"auto", "on", "off"});
   d.relaxation = reader.string(design, "relaxation", "design.relaxation", "auto", {"auto", "vertices", "d-scaling"});
+  d.loop = reader.string(design, "loop", "design.loop", "continuous", {"continuous", "sampled"});
 }
 
 bool isSignalName(const Spec& spec, const std::string& s) {
