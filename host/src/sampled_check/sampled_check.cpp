@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "io/header_model.hpp"
+#include "relax/relaxed_design.hpp"
 #include "synth/scaling.hpp"
 
 namespace obsctl::sampled {
@@ -31,6 +32,15 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
   if (spec.firmware.integrator != "euler") {
     v.notCovered = "firmware.integrator = \"" + spec.firmware.integrator +
                    "\": the sampled-data certificate is for the Euler step only; nothing is claimed for this integrator";
+    return v;
+  }
+  // The discrete certificate enumerates the step-2 vertices (4^q 2^r Schur blocks, each
+  // solved about a dozen times by the rate bisection): where the design itself left the
+  // vertices for the D-scaled LMI because they cost too much, so would this check.
+  const relax::Choice relaxation = relax::chooseRelaxation(spec, poly);
+  if (relaxation.relaxation != "vertices") {
+    v.notCovered = "design.relaxation = \"" + relaxation.relaxation + "\" (" + relaxation.reason +
+                   "): the sampled-data certificate is checked at the vertices only, so it is not checked for this design";
     return v;
   }
   v.covered = true;
