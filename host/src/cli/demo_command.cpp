@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/run_length.hpp"
 #include "cli/report.hpp"
 #include "demo/firmware_stage.hpp"
 #include "demo/gnuplot.hpp"
@@ -37,6 +38,7 @@ void printDesign(int synth, const SynthSummary& designed, const VerifySummary& a
 // its content, not a failure: the exit code is synthesis's, then the firmware runs'.
 int runDemo(const std::string& specPath, const std::string& auditGainsPath, const std::string& outDir,
             const DemoOptions& options, const CommonOptions& common) {
+  if (!options.elf.empty()) checkSeconds(options.seconds);
   std::cout << "== 1. synthesis and exact verification of new gains\n";
   SynthSummary designed;
   const int synth = runSynth(specPath, outDir, common, &designed);

@@ -11,6 +11,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
 #include "log/logger.hpp"
+#include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
@@ -87,6 +88,12 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
         break;
       }
       printReply(c.text, *reply);
+      if (logger.lastRefused()) {
+        // A refused START would log nothing and look like a quiet board.
+        std::cerr << "obsctl log: " << o.port << ": the firmware refused '" << c.text << "': " << *reply << "\n";
+        code = logger.lastNakReason() == OBSCTL_PROTO_NAK_BAD_ARGUMENT ? exit_code::badInput : exit_code::internal;
+        break;
+      }
     }
     if (code == exit_code::ok)
       logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt,

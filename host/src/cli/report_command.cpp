@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/run_length.hpp"
 #include "demo/gnuplot.hpp"
 #include "reference/c_compiler.hpp"
 #include "report/claim.hpp"
@@ -12,6 +13,7 @@ namespace obsctl::cli {
 // A stage that cannot run, or a claim left without its value, is a run failure (exit 1):
 // the report is never written with a hole in it.
 int runReport(const report::ReportOptions& options, const CommonOptions& common) {
+  checkSeconds(options.seconds);
   report::ReportOptions o = options;
   o.verbose = common.verbose;
   try {

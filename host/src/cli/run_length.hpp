@@ -1,12 +1,16 @@
-// The number of loop steps a command runs: --seconds at the spec's rate, shared by the
-// commands that run the loop (simulate, hil) so they refuse the same lengths the same way.
+// The length of a run: --seconds, checked the same way by every command that runs the loop
+// (simulate, hil, simavr, demo, report), and the number of loop steps it makes.
 #pragma once
 
 #include <cstdint>
 
 namespace obsctl::cli {
 
-// round(seconds * rateHz); throws InputError on --seconds when that is not 1 .. 2^32-1.
+// Throws InputError on --seconds unless 0 < seconds <= limits::kMaxSimulatedSeconds.
+void checkSeconds(double seconds);
+
+// round(seconds * rateHz) after checkSeconds; throws InputError on --seconds when that is
+// not 1 .. 2^32-1.
 std::uint32_t stepsFor(double seconds, double rateHz);
 
 }  // namespace obsctl::cli

@@ -1,16 +1,20 @@
 // obsctl simavr: thin front end over run::runFirmware; options -> run -> files -> verdict.
+#include <cmath>
 #include <iostream>
-#include <utility>
 #include <set>
+#include <sstream>
+#include <utility>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/run_length.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "run/firmware_run.hpp"
 #include "run/pins_csv.hpp"
 #include "run/pty_bridge.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "trajectory/trajectory.hpp"
 #include "util/atomic_file.hpp"
 
@@ -19,11 +23,18 @@ namespace obsctl::cli {
 namespace {
 
 run::FirmwareRunOptions toRunOptions(const SimavrOptions& o) {
-  if (!(o.seconds > 0)) throw InputError("--seconds", "", "must be positive");
-  if (!(o.resistanceOhm > 0)) throw InputError("--rc-r", "", "must be positive");
-  if (!(o.capacitanceF > 0)) throw InputError("--rc-c", "", "must be positive");
-  if (!(o.pinsInterval > 0)) throw InputError("--pins-interval", "", "must be positive");
-  if (o.rateHz < 0) throw InputError("--rate", "", "must be positive");
+  checkSeconds(o.seconds);
+  if (!(o.resistanceOhm > 0 && std::isfinite(o.resistanceOhm))) throw InputError("command line", "--rc-r", "must be positive and finite");
+  if (!(o.capacitanceF > 0 && std::isfinite(o.capacitanceF))) throw InputError("command line", "--rc-c", "must be positive and finite");
+  if (!(o.pinsInterval > 0)) throw InputError("command line", "--pins-interval", "must be positive");
+  // The RC filter keeps every output point: seconds / interval of them per pin.
+  if (!(o.seconds / o.pinsInterval <= limits::kMaxPinRows)) {
+    std::ostringstream why;
+    why << "gives " << o.seconds / o.pinsInterval << " rows per pin over --seconds " << o.seconds << "; at most "
+        << limits::kMaxPinRows << " (raise --pins-interval)";
+    throw InputError("command line", "--pins-interval", why.str());
+  }
+  if (o.rateHz < 0 || !std::isfinite(o.rateHz)) throw InputError("command line", "--rate", "must be positive");
   run::FirmwareRunOptions r;
   r.elf = o.elf;
   r.seconds = o.seconds;
@@ -59,7 +70,11 @@ int runPty(const SimavrOptions& o) {
                                              "logs (obsctl log --port PTY)");
   run::PtyBridgeOptions b;
   b.elf = o.elf;
-  if (o.secondsGiven) b.seconds = o.seconds;
+  if (o.secondsGiven) {
+    checkSeconds(o.seconds);
+    b.seconds = o.seconds;
+  }
+  if (!(o.ptySlice >= 1e-6 && o.ptySlice <= 1.0)) throw InputError("command line", "--pty-slice", "must be in 1e-06 .. 1 simulated seconds");
   b.sliceSeconds = o.ptySlice;
   run::PtyBridge bridge(b);
   // Handlers before the path goes out: a script that reads it may signal at once.
@@ -84,7 +99,10 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
       throw InputError("--tolerate", t, "expected crash, corrupt or overrun");
     tolerated.insert(t);
   }
-  const run::FirmwareRunOptions runOptions = toRunOptions(options);
+  run::FirmwareRunOptions runOptions = toRunOptions(options);
+  // Ctrl-C (or SIGTERM) ends the run between chunks; what was logged is still written.
+  serial::StopSignals stopSignals;
+  runOptions.stopRequested = [] { return serial::StopSignals::requested(); };
 
   run::FirmwareRun result;
   try {
@@ -92,9 +110,13 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
       std::cout << "t=" << r.t << " s  " << r.command << " -> " << r.reply.value_or("no reply") << "\n";
     });
   } catch (const run::RunFailure& e) {
+    // The ELF is the input: one that does not answer PING is not an obsctl firmware.
     std::cerr << "obsctl simavr: " << e.what() << "\n";
-    return exit_code::internal;
+    return exit_code::badInput;
   }
+  if (result.stopped)
+    std::cerr << "obsctl simavr: " << (serial::StopSignals::received() == SIGTERM ? "SIGTERM" : "SIGINT")
+              << ": stopped at t=" << result.summary.simulatedSeconds << " s of simulated time; writing what was logged\n";
 
   // Files first: a failed run's data is what one looks at to see why.
   if (!options.csvPath.empty()) trajectory::writeCsv(options.csvPath, result.trajectory);
@@ -109,6 +131,13 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
     std::cerr << "obsctl simavr: " << why << " (--tolerate " << what << " to accept)\n";
     code = exit_code::internal;
   };
+  // A command the firmware refused: the user's argument (exit 2) or the link (exit 1).
+  for (const run::CommandReply& r : result.replies) {
+    if (!r.refused) continue;
+    std::cerr << "obsctl simavr: the firmware refused '" << r.command << "': " << r.reply.value_or("NAK") << "\n";
+    if (code == exit_code::ok)
+      code = r.nakReason == OBSCTL_PROTO_NAK_BAD_ARGUMENT ? exit_code::badInput : exit_code::internal;
+  }
   if (s.crashed) fail("crash", "the firmware stopped: " + s.stopReason);
   if (s.corrupt > 0) fail("corrupt", std::to_string(s.corrupt) + " corrupt frame(s)");
   if (s.overruns > 0) fail("overrun", std::to_string(s.overruns) + " overrun(s)");

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
@@ -65,19 +66,27 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
     return exit_code::notCertified;
   }
+  const std::vector<std::string> overBound = gainBoundViolations(spec, design.K, design.L);
+  if (!overBound.empty()) {
+    std::cerr << "obsctl synth: " << spec.path << ": " << overBound.front() << " (the solver's tolerance); nothing written\n";
+    return exit_code::notCertified;
+  }
+  // What the certificate relies on without proof travels with the gains: gains.json
+  // carries it ("caveats"), and so does the header's banner.
+  for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
 
-  makeDirectories(outDir);
   const std::string json = io::gainsJson(spec, run);
   std::string header;
   try {
     // A fixed-point header's formats are sized from the double reference of every scenario.
-    header = reference::firmwareHeader(spec, design.K, design.L);
+    header = reference::firmwareHeader(spec, design.K, design.L, {}, poly.warnings);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
-  writeFileAtomically(outDir + "/obsctl_gains.h", header);
-  writeFileAtomically(outDir + "/gains.json", json);
+  makeDirectories(outDir);
+  // The header is generated from the same gains as gains.json: both land, or neither.
+  writeFilesTogether({{outDir + "/obsctl_gains.h", header}, {outDir + "/gains.json", json}});
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
   if (summary != nullptr)
     *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,

@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "io/gains_file.hpp"
 #include "verify/certificate.hpp"
@@ -94,8 +95,16 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   } else {
     std::cout << "augmented closed loop: not attempted, a part above is not certified\n";
   }
+  // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
+  const std::vector<std::string> overBound = gainBoundViolations(spec, gains.K, gains.L);
+  for (const std::string& line : overBound) std::cout << "NOT WITHIN THE SPEC'S BOUNDS: " << line << "\n";
+  for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
             << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
+            << (overBound.empty() ? "" : ", gains over the spec's bounds")
+            << (poly.warnings.empty() ? ""
+                                      : ", assuming " + std::to_string(poly.warnings.size()) +
+                                            " user Jacobian bound(s) not proven (CAVEAT above)")
             << "\n";
   if (summary != nullptr) {
     *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0};
@@ -105,7 +114,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
         summary->worstObserverAbscissa = m.spectralAbscissa;
       }
   }
-  return augmentedOk ? exit_code::ok : exit_code::notCertified;
+  return augmentedOk && overBound.empty() ? exit_code::ok : exit_code::notCertified;
 }
 
 }  // namespace obsctl::cli

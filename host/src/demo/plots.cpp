@@ -8,9 +8,15 @@ std::string stateUnit(int i) { return i % 2 == 1 ? "rad" : "rad/s"; }
 
 namespace {
 
+// A gnuplot single-quoted string: '' for a quote, and no line break (which would end the
+// string and start a command).
 std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (char c : s) {
+    if (c == '\'') out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += ' ';
+    else out += c;
+  }
   return out + "'";
 }
 

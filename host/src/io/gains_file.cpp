@@ -2,7 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
 #ifndef OBSCTL_VERSION
@@ -40,6 +43,10 @@ Eigen::MatrixXd readMatrix(const json& doc, const std::string& path, const std::
       if (!e.is_number()) throw InputError(path, field + "[" + std::to_string(c + 1) + "]", "must be a number");
       out(r, c) = e.get<double>();
       if (!std::isfinite(out(r, c))) throw InputError(path, field + "[" + std::to_string(c + 1) + "]", "must be finite");
+      // The same bound as a spec's numbers: products of gains and model stay finite.
+      if (std::fabs(out(r, c)) > limits::kMaxMagnitude)
+        throw InputError(path, field + "[" + std::to_string(c + 1) + "]",
+                         "magnitude above the limit " + std::to_string(static_cast<long long>(limits::kMaxMagnitude)));
     }
   }
   return out;
@@ -82,14 +89,17 @@ json coordinates(const std::vector<PolytopeCoordinate>& coords) {
 Gains readGains(const std::string& path, int n, int m, int p) {
   std::string text;
   try {
-    text = readFile(path);
+    text = readFile(path, limits::kMaxSpecBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the gains file");
   }
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number past the double range (1e400).
     throw InputError(path, "", std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
@@ -128,6 +138,9 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
   doc["verify_margin"] = spec.design.verifyMargin;
   doc["strictness"] = run.strictnessUsed;
   doc["notes"] = run.notes;
+  // What "certified" relies on without proof: a user Jacobian bound narrower than the
+  // proven enclosure, which sampling did not refute.
+  doc["caveats"] = d.poly.warnings;
   doc["cost_weight"] = {{"indefinite", d.cost.indefinite}, {"min_eigenvalue", d.cost.minEigenvalue}, {"M_plus", rows(d.cost.Mplus)}};
   doc["polytope"] = {{"f", coordinates(d.poly.fCoords)}, {"g", coordinates(d.poly.gCoords)}, {"A_folded", rows(d.poly.A)}, {"C_folded", rows(d.poly.C)}};
   doc["scaling"] = {{"applied", d.scaled}, {"reason", d.scalingReason}, {"d", std::vector<double>(d.scaling.d.data(), d.scaling.d.data() + d.scaling.d.size())}, {"tau", d.scaling.tau}};

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 #include "spec/spec.hpp"
 
@@ -15,8 +16,10 @@ std::string floatLiteral(double value);
 // With peaks (the double reference's, see reference::loopPeaks), the header also carries
 // the fixed-point step (io/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
 // firmware runs: the spec's firmware.arithmetic, which needs peaks when it is "fixed".
+// Caveats (what the certificate relies on without proof: a user Jacobian bound sampling
+// did not refute) are written into the banner, one per line.
 std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                        const Eigen::VectorXd* peaks = nullptr);
+                        const Eigen::VectorXd* peaks = nullptr, const std::vector<std::string>& caveats = {});
 
 // Whether entry (r, c) of M enters the unrolled hot path: not an exact zero and above the
 // float resolution of M (2^-24 of its largest magnitude), as header_writer.cpp explains.

@@ -16,7 +16,7 @@ Logger::Clock::duration toDuration(double seconds) {
 }  // namespace
 
 Logger::Logger(serial::SerialPort& port, const LoggerOptions& options, std::function<bool()> stop)
-    : link_(port), options_(options), stop_(std::move(stop)), start_(Clock::now()) {}
+    : link_(port), options_(options), stop_(std::move(stop)), start_(Clock::now()), portPath_(port.path()) {}
 
 double Logger::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
@@ -74,6 +74,7 @@ std::string Logger::ping() {
     throw NoReply(std::string("no PING reply within ") + within +
                   " s: not an obsctl firmware, a different baud rate, or the board is still in its bootloader");
   }
+  run::requireProtocolVersion(*reply, portPath_);
   const auto dims = run::dimsFromPingReply(*reply);
   if (!dims) throw NoReply("malformed PING reply");
   dims_ = dims;
@@ -98,7 +99,15 @@ std::optional<std::string> Logger::exchange(const run::Command& command) {
     return reply.has_value();
   };
   receiveUntil(answered, Clock::now() + toDuration(options_.replyTimeout));
+  lastRefused_ = false;
+  lastNakReason_ = 0;
   if (!reply) return std::nullopt;
+  if (reply->type == OBSCTL_PROTO_MSG_NAK) {
+    lastRefused_ = true;
+    const obsctl_proto_frame_t view = reply->view();
+    obsctl_proto_nak_t nak{};
+    if (obsctl_proto_decode_nak(&view, &nak) == OBSCTL_PROTO_OK) lastNakReason_ = nak.reason;
+  }
   return run::describeReply(*reply);
 }
 

@@ -44,6 +44,9 @@ class Logger {
   std::string ping();
   // Sends one command and waits for its reply, streaming meanwhile. nullopt on timeout.
   std::optional<std::string> exchange(const run::Command& command);
+  // Whether the last exchange's reply was a NAK, and its OBSCTL_PROTO_NAK_* reason.
+  bool lastRefused() const { return lastRefused_; }
+  std::uint8_t lastNakReason() const { return lastNakReason_; }
   // Streams until `seconds` have passed (none: until stop), or stop. Calls onTick about
   // every 50 ms with the seconds since this logger began. Returns true if it was stopped.
   bool stream(std::optional<double> seconds, const std::function<void(double)>& onTick = {});
@@ -70,6 +73,9 @@ class Logger {
   std::vector<sim::Frame> early_;    // samples before the PING reply (a board already streaming)
   std::vector<sim::Frame> replies_;  // not yet matched to a command
   trajectory::Trajectory empty_;
+  bool lastRefused_ = false;
+  std::uint8_t lastNakReason_ = 0;
+  std::string portPath_;  // for messages
 };
 
 }  // namespace obsctl::log

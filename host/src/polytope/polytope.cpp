@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 
 namespace obsctl {
 namespace {
@@ -75,6 +76,9 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
       const double atOrigin = d.isConstant() ? d.evaluate(std::vector<double>(box.size(), 0.0)) : 0.0;
       const Interval computed = d.isConstant() ? Interval{atOrigin, atOrigin} : d.bound(box);
       if (computed.isPoint() && user == nullptr) {
+        if (!(std::fabs(computed.lo) <= limits::kMaxMagnitude))
+          throw InputError(spec.path, field, entry + " = " + formatNumber(computed.lo) + " is past the magnitude limit " +
+                                                 formatNumber(limits::kMaxMagnitude));
         constant(static_cast<Eigen::Index>(i), j) += computed.lo;
         continue;
       }
@@ -108,6 +112,12 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
         c.lo = computed.lo;
         c.hi = computed.hi;
       }
+      // The same bound as the spec's own numbers: these entries go into the LMIs as they are.
+      if (std::fabs(c.lo) > limits::kMaxMagnitude || std::fabs(c.hi) > limits::kMaxMagnitude)
+        throw InputError(spec.path, user != nullptr ? "plant.jacobian_bounds[" + std::to_string(userIndex + 1) + "]" : field,
+                         entry + " = " + c.derivative + " ranges over [" + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
+                             "], past the magnitude limit " + formatNumber(limits::kMaxMagnitude) +
+                             (spec.box ? "; narrow [plant.box]" : "; restrict the state with [plant.box]"));
       if (c.lo == c.hi) {
         constant(static_cast<Eigen::Index>(i), j) += c.lo;
         continue;

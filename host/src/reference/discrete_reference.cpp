@@ -97,10 +97,10 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
 }
 
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                           const std::string& compiler) {
-  if (spec.firmware.arithmetic != "fixed") return io::gainsHeader(spec, K, L, nullptr);
+                           const std::string& compiler, const std::vector<std::string>& caveats) {
+  if (spec.firmware.arithmetic != "fixed") return io::gainsHeader(spec, K, L, nullptr, caveats);
   const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
-  return io::gainsHeader(spec, K, L, &peaks);
+  return io::gainsHeader(spec, K, L, &peaks, caveats);
 }
 
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,

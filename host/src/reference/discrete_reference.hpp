@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spec/spec.hpp"
 #include "trajectory/trajectory.hpp"
@@ -36,9 +37,9 @@ std::uint32_t defaultPeakSteps(const Spec& spec);
 
 // The generated header the firmware gets for these gains (io::gainsHeader), with the
 // fixed-point formats sized by loopPeaks over defaultPeakSteps when the spec's arithmetic
-// is fixed. Throws CompileError as loopPeaks does.
+// is fixed; caveats go into its banner (io::gainsHeader). Throws CompileError as loopPeaks does.
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                           const std::string& compiler = {});
+                           const std::string& compiler = {}, const std::vector<std::string>& caveats = {});
 
 class DiscreteReference {
  public:

@@ -1,6 +1,7 @@
 #include "run/commands.hpp"
 
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -18,11 +19,14 @@ const std::vector<std::string>& scenarioNames() {
 }
 
 unsigned long parseUnsigned(const std::string& text, const std::string& option, const std::string& what,
-                            unsigned long max) {
+                            unsigned long min, unsigned long max) {
   char* end = nullptr;
+  errno = 0;
   const unsigned long v = std::strtoul(text.c_str(), &end, 10);
-  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || v > max)
-    throw InputError(option, what, "expected an integer 0.." + std::to_string(max) + ", got '" + text + "'");
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text[0])) || *end != '\0' || errno == ERANGE ||
+      v < min || v > max)
+    throw InputError(option, what,
+                     "expected an integer " + std::to_string(min) + ".." + std::to_string(max) + ", got '" + text + "'");
   return v;
 }
 
@@ -49,7 +53,7 @@ std::uint8_t parseScenario(const std::string& text, const std::string& option) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (name == names[i]) return static_cast<std::uint8_t>(i);
   if (!name.empty() && std::isdigit(static_cast<unsigned char>(name[0])))
-    return static_cast<std::uint8_t>(parseUnsigned(name, option, "scenario", 255));
+    return static_cast<std::uint8_t>(parseUnsigned(name, option, "scenario", 0, 255));
   throw InputError(option, "scenario", "'" + text + "' is not clean, sine140, sine240, sweep or a number");
 }
 
@@ -76,7 +80,8 @@ Command parseCommand(const std::string& text, const std::string& option) {
     c.payload = {parseScenario(arg, option)};
   } else if (name == "decimation") {
     c.type = OBSCTL_PROTO_MSG_SET_DECIMATION;
-    const auto d = static_cast<std::uint16_t>(parseUnsigned(arg, option, "decimation", 65535));
+    // The protocol has no decimation 0 (every 0th step): the firmware refuses it too.
+    const auto d = static_cast<std::uint16_t>(parseUnsigned(arg, option, "decimation", 1, 65535));
     c.payload = {static_cast<std::uint8_t>(d & 0xFF), static_cast<std::uint8_t>(d >> 8)};
   } else {
     throw InputError(option, text, "only scenario= and decimation= take an argument");

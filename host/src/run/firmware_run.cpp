@@ -8,6 +8,7 @@
 #include "run/vcd_writer.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 
 namespace obsctl::run {
 
@@ -39,10 +40,10 @@ class Session {
       throw RunFailure(options_.elf + ": no PING reply within " + std::to_string(pingTimeout) +
                        " s of simulated time: not an obsctl firmware, or it crashed");
     for (const Command& c : options_.commands) {
-      if (!alive() || sim_->cycle() >= end_) break;
+      if (!alive() || sim_->cycle() >= end_ || stopped()) break;
       exchange(c, options_.replyTimeout);
     }
-    while (alive() && sim_->cycle() < end_) {
+    while (alive() && sim_->cycle() < end_ && !stopped()) {
       sim_->runCycles(std::min(end_ - sim_->cycle(), sim_->cyclesFor(options_.chunkSeconds)));
       foldPins();
     }
@@ -51,6 +52,10 @@ class Session {
 
  private:
   bool alive() const { return sim_->running(); }
+  bool stopped() {
+    if (!result_.stopped && options_.stopRequested && options_.stopRequested()) result_.stopped = true;
+    return result_.stopped;
+  }
 
   void loadHeader() {
     std::optional<std::string> path = options_.headerPath;
@@ -65,7 +70,9 @@ class Session {
                        "no generated header beside the ELF (gen/obsctl_gains.h) to read the loop rate from: "
                        "pass --header FILE or --rate HZ");
     }
-    if (!(rate_ > 0)) throw InputError(path.value_or(options_.elf), "OBSCTL_RATE_HZ", "must be positive");
+    if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
+      throw InputError(options_.rateHz ? "--rate" : path.value_or(options_.elf), options_.rateHz ? "" : "OBSCTL_RATE_HZ",
+                       "must be in 1.." + std::to_string(static_cast<long>(limits::kMaxRateHz)) + " Hz");
   }
 
   void setUpPins() {
@@ -137,12 +144,19 @@ class Session {
     foldPins();
     if (c.type == OBSCTL_PROTO_MSG_PING && reply && !rows_) startRows(*reply);
     CommandReply r{c.text, sim_->seconds(), reply ? std::optional<std::string>(describeReply(*reply)) : std::nullopt};
+    if (reply && reply->type == OBSCTL_PROTO_MSG_NAK) {
+      r.refused = true;
+      const obsctl_proto_frame_t view = reply->view();
+      obsctl_proto_nak_t nak{};
+      if (obsctl_proto_decode_nak(&view, &nak) == OBSCTL_PROTO_OK) r.nakReason = nak.reason;
+    }
     if (onReply_) onReply_(r);
     result_.replies.push_back(std::move(r));
     return reply;
   }
 
   void startRows(const sim::Frame& pingReply) {
+    requireProtocolVersion(pingReply, options_.elf);
     const auto dims = dimsFromPingReply(pingReply);
     if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
     if (result_.header) {

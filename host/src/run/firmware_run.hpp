@@ -3,6 +3,7 @@
 // trajectory rows, the PWM pins' edges become RC filter outputs and, if asked, a VCD.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <optional>
@@ -30,12 +31,16 @@ struct FirmwareRunOptions {
   double outputInterval = 1e-3;  // seconds between RC output points
   double replyTimeout = 0.1;     // simulated seconds to wait for each reply
   double chunkSeconds = 0.05;    // pin edges are folded in and dropped after each chunk
+  // Asked between chunks: true ends the run early, keeping what it has (Ctrl-C).
+  std::function<bool()> stopRequested;
 };
 
 struct CommandReply {
   std::string command;
   double t = 0.0;  // simulated seconds when the reply arrived (or the wait ended)
   std::optional<std::string> reply;  // nullopt: none within the timeout
+  bool refused = false;              // the reply is a NAK
+  std::uint8_t nakReason = 0;        // OBSCTL_PROTO_NAK_*, when refused
 };
 
 struct PinSeries {
@@ -52,6 +57,7 @@ struct FirmwareRun {
   std::vector<CommandReply> replies;
   RunSummary summary;
   std::optional<GainsHeader> header;
+  bool stopped = false;  // stopRequested ended the run before --seconds
 };
 
 class RunFailure : public std::runtime_error {

@@ -1,11 +1,14 @@
 #include "run/gains_header.hpp"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <sstream>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::run {
@@ -23,6 +26,7 @@ double parseFloat(const GainsHeader& h, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(t.c_str(), &end);
   if (t.empty() || *end != '\0') throw InputError(h.path, "OBSCTL_PWM_CHANNELS", "not a number: '" + text + "'");
+  if (!std::isfinite(v)) throw InputError(h.path, "OBSCTL_PWM_CHANNELS", "not finite: '" + text + "'");
   return v;
 }
 
@@ -34,8 +38,10 @@ std::optional<long> GainsHeader::integer(const std::string& name) const {
   std::string t = it->second;
   while (!t.empty() && (t.back() == 'u' || t.back() == 'U' || t.back() == 'l' || t.back() == 'L')) t.pop_back();
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(t.c_str(), &end, 0);
   if (t.empty() || *end != '\0') throw InputError(path, name, "not an integer: '" + it->second + "'");
+  if (errno == ERANGE) throw InputError(path, name, "out of range: '" + it->second + "'");
   return v;
 }
 
@@ -44,14 +50,20 @@ GainsHeader readGainsHeader(const std::string& path) {
   h.path = path;
   std::string text;
   try {
-    text = readFile(path);
+    text = readFile(path, limits::kMaxSpecBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the generated header");
   }
   static const std::regex define(R"(^#define\s+(OBSCTL_\w+)\s+(.*?)\s*$)");
+  // std::regex recurses once per character it matches: a line longer than any define this
+  // reads is skipped rather than matched.
+  constexpr std::size_t kLongestDefine = 4096;
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
+    if (line.size() > kLongestDefine || line.rfind("#define", 0) != 0) continue;
     std::smatch m;
     if (std::regex_match(line, m, define)) h.defines[m[1]] = m[2];
   }
@@ -64,6 +76,7 @@ GainsHeader readGainsHeader(const std::string& path) {
     const std::string& list = channels->second;
     for (auto it = std::sregex_iterator(list.begin(), list.end(), entry); it != std::sregex_iterator(); ++it) {
       const auto& m = *it;
+      if (m[3].length() > 4) throw InputError(path, "OBSCTL_PWM_CHANNELS", "signal index out of range: " + m[3].str());
       h.pwm.push_back({m[1], signalName(m[2], std::stoi(m[3])), parseFloat(h, m[4]), parseFloat(h, m[5])});
     }
     const auto count = h.integer("OBSCTL_PWM_COUNT");

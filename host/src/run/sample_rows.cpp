@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "spec/input_error.hpp"
+
 namespace obsctl::run {
 
 std::uint32_t SampleRows::Extended::update(std::uint16_t low) {
@@ -52,6 +54,17 @@ std::optional<obsctl_proto_dims_t> dimsFromPingReply(const sim::Frame& frame) {
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK) return std::nullopt;
   return obsctl_proto_dims_t{reply.n, reply.m, reply.p};
+}
+
+void requireProtocolVersion(const sim::Frame& pingReply, const std::string& source) {
+  const obsctl_proto_frame_t view = pingReply.view();
+  obsctl_proto_ping_reply_t reply{};
+  if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK)
+    throw InputError(source, "PING_REPLY", "malformed");
+  if (reply.version != OBSCTL_PROTO_VERSION)
+    throw InputError(source, "PING_REPLY",
+                     "the firmware speaks protocol version " + std::to_string(reply.version) + ", this obsctl " +
+                         std::to_string(OBSCTL_PROTO_VERSION) + ": build the firmware and obsctl from the same tree");
 }
 
 }  // namespace obsctl::run

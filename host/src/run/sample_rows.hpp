@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "protocol/obsctl_protocol.h"
 #include "simavr/frame_decoder.hpp"
@@ -40,5 +41,9 @@ class SampleRows {
 
 // The dimensions a PING_REPLY announces; nullopt for any other frame.
 std::optional<obsctl_proto_dims_t> dimsFromPingReply(const sim::Frame& frame);
+
+// Throws InputError(source, "PING_REPLY", ...) when the reply is malformed or announces a
+// protocol version other than this obsctl's: its frames would be read with the wrong layout.
+void requireProtocolVersion(const sim::Frame& pingReply, const std::string& source);
 
 }  // namespace obsctl::run

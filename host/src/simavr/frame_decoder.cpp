@@ -39,7 +39,23 @@ void FrameDecoder::resync() { obsctl_cobs_decoder_resync(&dec_); }
 
 std::optional<Frame> FrameDecoder::feed(std::uint8_t byte, std::uint64_t cycle) {
   ++stats_.bytes;
-  switch (obsctl_cobs_decoder_feed(&dec_, byte)) {
+  if (byte != 0) {
+    // No frame's encoding is this long: count it now rather than at a delimiter that may
+    // never come.
+    if (++sinceDelimiter_ % OBSCTL_PROTO_MAX_WIRE_BYTES == 0) {
+      ++stats_.overlong;
+      runCounted_ = true;
+    }
+  }
+  const bool counted = runCounted_;
+  if (byte == 0) {
+    sinceDelimiter_ = 0;
+    runCounted_ = false;
+  }
+  const std::uint8_t event = obsctl_cobs_decoder_feed(&dec_, byte);
+  // Whatever the decoder makes of the end of a run already counted, it is that run.
+  if (counted) return std::nullopt;
+  switch (event) {
     case OBSCTL_COBS_DEC_NONE:
       return std::nullopt;
     case OBSCTL_COBS_DEC_OVERLONG:

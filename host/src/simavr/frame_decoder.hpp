@@ -30,7 +30,10 @@ struct FrameStats {
   std::uint64_t crcErrors = 0;  // decoded, but CRC wrong
   std::uint64_t shortFrames = 0;  // decoded to fewer bytes than header + CRC
   std::uint64_t malformed = 0;  // COBS: delimiter inside a block (a truncated frame)
-  std::uint64_t overlong = 0;   // COBS: larger than any protocol frame
+  // COBS: larger than any protocol frame. A run of bytes without a delimiter counts here
+  // once per OBSCTL_PROTO_MAX_WIRE_BYTES of it as it arrives, so a stream that never
+  // delimits a frame is corrupt too, not merely quiet.
+  std::uint64_t overlong = 0;
   // CRC right, but the payload length is not the one its type requires (or the type is
   // unknown). The CRC alone cannot catch a zero byte gained or lost at the end of a frame
   // (CRC-16/MCRF4XX has no final XOR: a frame followed by its CRC leaves the register at
@@ -80,6 +83,8 @@ class FrameDecoder {
   FrameStats stats_;
   std::optional<std::uint16_t> lastSeq_;
   std::optional<obsctl_proto_dims_t> sampleDims_;
+  std::size_t sinceDelimiter_ = 0;  // bytes since the last 0x00
+  bool runCounted_ = false;         // this undelimited run is already in overlong
 };
 
 }  // namespace obsctl::sim

@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "simavr/elf_check.hpp"
 #include "simavr/simavr_c.hpp"
 
 namespace obsctl::sim {
@@ -78,15 +79,6 @@ struct FirmwareImage {
   }
 };
 
-void checkElf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SimError("cannot open firmware " + path);
-  char magic[4] = {};
-  in.read(magic, sizeof magic);
-  // elf_read_firmware "succeeds" with an empty image on anything that is not ELF.
-  if (in.gcount() != 4 || std::memcmp(magic, "\x7f" "ELF", 4) != 0) throw SimError(path + " is not an ELF file");
-}
-
 // simavr flags a firmware load or store beyond RAMEND as a crash but performs it anyway,
 // on its ramend+1 byte heap block: a buggy firmware would corrupt the harness's heap.
 // Give the core the whole 16-bit data space instead, so such accesses stay inside memory
@@ -143,7 +135,7 @@ void Simulator::AvrDeleter::operator()(avr_t* avr) const {
 }
 
 Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : options_(options) {
-  checkElf(elfPath);
+  checkAvrElf(elfPath);
   // Held for the object's lifetime (released in ~Simulator), and from here on so that
   // loading messages are routed too. The destructor does not run for a throwing
   // constructor, hence the catch.
@@ -189,6 +181,17 @@ void Simulator::load(const std::string& elfPath) {
     gLogTargets[raw] = this;
   }
   avr_init(raw);
+  // avr_loadcode aborts on an image larger than the flash, and .fuse is copied into a
+  // fixed array: both checked against this MCU before simavr sees them.
+  const std::uint64_t flashEnd = static_cast<std::uint64_t>(image.fw.flashbase) + image.fw.flashsize;
+  if (flashEnd > static_cast<std::uint64_t>(raw->flashend) + 1)
+    throw SimError(elfPath + ": the image ends at flash byte " + std::to_string(flashEnd) + ", past the " +
+                   std::to_string(raw->flashend + 1) + " bytes of the " + mcu_);
+  if (image.fw.fusesize > sizeof raw->fuse)
+    throw SimError(elfPath + ": .fuse holds " + std::to_string(image.fw.fusesize) + " bytes, the " + mcu_ + " has " +
+                   std::to_string(sizeof raw->fuse));
+  if (image.fw.eesize > static_cast<std::uint32_t>(raw->e2end) + 1)
+    throw SimError(elfPath + ": .eeprom holds " + std::to_string(image.fw.eesize) + " bytes, more than the " + mcu_ + "'s");
   guardDataSpace(raw);
   raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
   image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core

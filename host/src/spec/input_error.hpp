@@ -20,7 +20,24 @@ class InputError : public std::runtime_error {
   static std::string format(const std::string& file, const std::string& field, const std::string& reason) {
     std::string out = file;
     if (!field.empty()) out += ": " + field;
-    return out + ": " + reason;
+    return oneLine(out + ": " + reason);
+  }
+  // A file name, key or quoted value may hold a newline or a terminal escape; the message
+  // stays one line, with such bytes written as \xNN.
+  static std::string oneLine(const std::string& text) {
+    static const char* const hex = "0123456789abcdef";
+    std::string out;
+    for (const char ch : text) {
+      const auto c = static_cast<unsigned char>(ch);
+      if (c < 0x20 || c == 0x7f) {
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      } else {
+        out += ch;
+      }
+    }
+    return out;
   }
   std::string file_;
   std::string field_;

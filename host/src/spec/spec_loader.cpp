@@ -2,17 +2,40 @@
 // reason, so a user can fix the spec from the message alone.
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "spec/spec.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
 namespace obsctl {
 namespace {
+
+std::string shortNumber(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// toml++ keeps a table's keys sorted; the spec's meaning follows the file's order.
+std::vector<std::pair<std::string, const toml::node*>> inFileOrder(const toml::table& table) {
+  std::vector<std::pair<std::string, const toml::node*>> entries;
+  for (const auto& [key, node] : table) entries.emplace_back(std::string(key.str()), &node);
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    const auto& pa = a.second->source().begin;
+    const auto& pb = b.second->source().begin;
+    return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+  });
+  return entries;
+}
 
 class Reader {
  public:
@@ -59,6 +82,10 @@ class Reader {
       fail(field, "must be a number or an expression string", &node);
     }
     if (!std::isfinite(value)) fail(field, "must be finite", &node);
+    // Squares and products of the spec's numbers reach the solver and the exact check:
+    // a bound here keeps every one of them a finite double.
+    if (std::fabs(value) > limits::kMaxMagnitude)
+      fail(field, "magnitude " + shortNumber(value) + " is above the limit " + shortNumber(limits::kMaxMagnitude), &node);
     return value;
   }
 
@@ -140,6 +167,15 @@ class Reader {
     return s->get();
   }
 
+  // Names reach the generated header, gnuplot scripts and one-line messages: no control
+  // characters, and short.
+  void printable(const std::string& text, const std::string& field, const toml::node* at) const {
+    constexpr std::size_t kMaxNameLength = 200;
+    if (text.size() > kMaxNameLength) fail(field, "longer than " + std::to_string(kMaxNameLength) + " characters", at);
+    for (const char ch : text)
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) fail(field, "must not hold control characters", at);
+  }
+
   const std::map<std::string, double>& parameters() const { return parameters_; }
   void setParameters(std::map<std::string, double> p) { parameters_ = std::move(p); }
 
@@ -148,25 +184,31 @@ class Reader {
   std::map<std::string, double> parameters_;
 };
 
+// In file order, so that a parameter may use those above it (docs/spec.md); an override
+// takes the place of the file's value where it stands, so those below it see it too.
 std::map<std::string, double> readParameters(Reader& reader, const toml::table& root,
                                              const std::map<std::string, double>& overrides) {
+  for (const auto& [name, value] : overrides) {
+    if (!std::isfinite(value)) reader.fail("parameters." + name, "override must be finite");
+    if (std::fabs(value) > limits::kMaxMagnitude)
+      reader.fail("parameters." + name, "override magnitude " + shortNumber(value) + " is above the limit " +
+                                            shortNumber(limits::kMaxMagnitude));
+  }
   std::map<std::string, double> params;
   if (const toml::node* node = root.get("parameters")) {
     if (!node->is_table()) reader.fail("parameters", "must be a table", node);
-    for (const auto& [key, value] : *node->as_table()) {
-      const std::string name(key.str());
+    for (const auto& [name, valueNode] : inFileOrder(*node->as_table())) {
+      const toml::node& value = *valueNode;
       if (name.size() >= 2 && (name[0] == 'x' || name[0] == 'u') &&
           name.find_first_not_of("0123456789", 1) == std::string::npos)
         reader.fail("parameters." + name, "name is reserved for a state or input", &value);
-      params[name] = reader.number(value, "parameters." + name);
-      reader.setParameters(params);  // later parameters may use earlier ones
+      const auto overridden = overrides.find(name);
+      params[name] = overridden != overrides.end() ? overridden->second : reader.number(value, "parameters." + name);
+      reader.setParameters(params);
     }
   }
-  for (const auto& [name, value] : overrides) {
+  for (const auto& [name, value] : overrides)
     if (params.count(name) == 0) reader.fail("parameters." + name, "cannot override: no such parameter");
-    if (!std::isfinite(value)) reader.fail("parameters." + name, "override must be finite");
-    params[name] = value;
-  }
   reader.setParameters(params);
   return params;
 }
@@ -259,6 +301,11 @@ void readPlant(const Reader& reader, const toml::table& plant, Spec& spec) {
   spec.stateNames = names("states", n, "x");
   spec.inputNames = names("inputs", m, "u");
   spec.outputNames = names("outputs", p, "y");
+  for (const auto& [key, list] : {std::pair<const char*, const std::vector<std::string>*>{"states", &spec.stateNames},
+                                  {"inputs", &spec.inputNames},
+                                  {"outputs", &spec.outputNames}})
+    for (std::size_t i = 0; i < list->size(); ++i)
+      reader.printable((*list)[i], std::string("plant.") + key + "[" + std::to_string(i + 1) + "]", plant.get(key));
 
   if (const toml::node* bounds = plant.get("jacobian_bounds")) spec.userBounds = readUserBounds(reader, *bounds, n, p);
   if (const toml::node* boxNode = plant.get("box")) {
@@ -310,6 +357,7 @@ bool isSignalName(const Spec& spec, const std::string& s) {
     if (s.rfind(prefix, 0) != 0 || s.size() == prefix.size()) return false;
     const std::string digits = s.substr(prefix.size());
     if (digits.find_first_not_of("0123456789") != std::string::npos || digits[0] == '0') return false;
+    if (digits.size() > 4) return false;  // no dimension reaches 10^4; std::stoi must not overflow
     const int k = std::stoi(digits);
     return k >= 1 && k <= count;
   };
@@ -320,13 +368,19 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
   reader.onlyKeys(fw, "firmware", {"rate_hz", "integrator", "arithmetic", "baud", "decimation", "scenario", "pwm"});
   FirmwareSettings& s = spec.firmware;
   s.rateHz = reader.number(fw, "rate_hz", "firmware.rate_hz", 1000.0);
-  if (!(s.rateHz > 0)) reader.fail("firmware.rate_hz", "must be positive", fw.get("rate_hz"));
+  // The header carries the rate as an integer (OBSCTL_RATE_HZ), and the host references
+  // hold every step of a scenario in memory.
+  if (s.rateHz != std::floor(s.rateHz) || s.rateHz < 1 || s.rateHz > limits::kMaxRateHz)
+    reader.fail("firmware.rate_hz", "must be an integer in 1.." + std::to_string(static_cast<long>(limits::kMaxRateHz)),
+                fw.get("rate_hz"));
   s.integrator = reader.string(fw, "integrator", "firmware.integrator", "euler", {"euler", "rk4"});
   s.arithmetic = reader.string(fw, "arithmetic", "firmware.arithmetic", "float", {"float", "fixed"});
   if (s.arithmetic == "fixed" && s.integrator != "euler")
     reader.fail("firmware.arithmetic", "\"fixed\" needs integrator = \"euler\" (the fixed-point step is Euler only)", fw.get("arithmetic"));
   const double baud = reader.number(fw, "baud", "firmware.baud", 1000000.0);
-  if (baud != std::floor(baud) || baud <= 0) reader.fail("firmware.baud", "must be a positive integer", fw.get("baud"));
+  if (baud != std::floor(baud) || baud < 1 || baud > limits::kMaxBaud)
+    reader.fail("firmware.baud", "must be an integer in 1.." + std::to_string(static_cast<long>(limits::kMaxBaud)),
+                fw.get("baud"));
   s.baud = static_cast<long>(baud);
   const double decimation = reader.number(fw, "decimation", "firmware.decimation", 10.0);
   if (decimation != std::floor(decimation) || decimation < 1 || decimation > 65535)
@@ -382,6 +436,7 @@ Spec parseSpec(const std::string& text, const std::string& path, const std::map<
   reader.onlyKeys(root, "", {"name", "parameters", "plant", "design", "firmware"});
   spec.parameters = readParameters(reader, root, overrides);
   spec.name = reader.string(root, "name", "name", "unnamed");
+  reader.printable(spec.name, "name", root.get("name"));
   readPlant(reader, reader.table(root, "plant", "plant"), spec);
   readDesign(reader, reader.table(root, "design", "design"), spec);
   if (const toml::node* fw = root.get("firmware")) {
@@ -394,7 +449,9 @@ Spec parseSpec(const std::string& text, const std::string& path, const std::map<
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides) {
   std::string text;
   try {
-    text = readFile(path);
+    text = readFile(path, limits::kMaxSpecBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
   } catch (const std::runtime_error& e) {
     throw InputError(path, "", "cannot read the spec file");
   }

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "spec/limits.hpp"
 #include "symbolic/detail.hpp"
 
 namespace obsctl::symbolic::detail {
@@ -104,6 +105,8 @@ std::vector<Token> tokenize(const std::string& text) {
   return tokens;
 }
 
+bool isSignToken(const Token& t) { return t.kind == Token::Operator && (t.text == "+" || t.text == "-"); }
+
 bool endsOperand(Token::Kind k) { return k == Token::Name || k == Token::Number || k == Token::Close; }
 bool startsOperand(Token::Kind k) {
   return k == Token::Name || k == Token::Call || k == Token::Number || k == Token::Open;
@@ -117,8 +120,15 @@ void checkTokens(const std::vector<Token>& tokens, const GiNaC::symtab& syms,
     std::size_t arguments;
   };
   std::vector<Frame> open;
+  // GiNaC's parser, the sign rewrite and every pass over the tree recurse once per level of
+  // parentheses and per sign, so the nesting is bounded before any of them runs.
+  std::size_t signs = 0;
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     const Token& t = tokens[k];
+    signs = isSignToken(t) ? signs + 1 : 0;
+    if (open.size() + signs > static_cast<std::size_t>(limits::kMaxExpressionDepth))
+      fail("nested deeper than " + std::to_string(limits::kMaxExpressionDepth) +
+           " levels (parentheses, function calls and signs)");
     if (k > 0 && endsOperand(tokens[k - 1].kind) && startsOperand(t.kind)) {
       fail("missing operator between '" + tokens[k - 1].text + "' and '" + t.text + "'");
     }
@@ -301,6 +311,8 @@ GiNaC::numeric decimalValue(const std::string& literal) {
 }
 
 GiNaC::ex parseText(const std::string& text, const SymbolTable& table, Symbols& symbols) {
+  if (text.size() > limits::kMaxExpressionLength)
+    fail("longer than " + std::to_string(limits::kMaxExpressionLength) + " characters");
   const GiNaC::symtab syms = symbolTable(table, symbols);
   const std::vector<Token> tokens = tokenize(text);
   checkTokens(tokens, syms, table);

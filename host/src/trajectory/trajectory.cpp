@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::trajectory {
@@ -144,7 +145,9 @@ void writeCsv(const std::string& path, const Trajectory& trajectory) {
 Trajectory readCsv(const std::string& path) {
   std::string content;
   try {
-    content = readFile(path);
+    content = readFile(path, limits::kMaxCsvBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the file");
   }
