@@ -78,6 +78,26 @@ TEST(FrameDecoder, CountsEachKindOfDamage) {
   EXPECT_EQ(d.stats().seqGaps, 1u);  // seq 2 never arrived intact
 }
 
+// A stream that never delimits a frame is corrupt as it arrives, one count per longest
+// frame's worth of bytes, and its eventual delimiter does not count it again.
+TEST(FrameDecoder, BytesWithoutDelimiterAreCorrupt) {
+  FrameDecoder d;
+  std::vector<std::uint8_t> bytes(10 * OBSCTL_PROTO_MAX_WIRE_BYTES + 7);
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(1 + i % 255);
+  EXPECT_TRUE(feedAll(d, bytes).empty());
+  EXPECT_EQ(d.stats().overlong, 10u);
+  EXPECT_EQ(d.stats().corrupt(), 10u);
+  bytes = {0x00};
+  const auto good = wire(OBSCTL_PROTO_MSG_PING, 1, {});
+  bytes.insert(bytes.end(), good.begin(), good.end());
+  EXPECT_EQ(feedAll(d, bytes).size(), 1u);
+  EXPECT_EQ(d.stats().corrupt(), 10u);
+  // A run of exactly the longest frame's encoding is not yet corrupt by length alone.
+  FrameDecoder e;
+  feedAll(e, std::vector<std::uint8_t>(OBSCTL_PROTO_MAX_WIRE_BYTES - 1, 0x01));
+  EXPECT_EQ(e.stats().overlong, 0u);
+}
+
 TEST(FrameDecoder, SeqGapsWrapAndCanBeReset) {
   FrameDecoder d;
   std::vector<std::uint8_t> bytes;

@@ -4,10 +4,12 @@
 #include "../run_command.hpp"
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "../test_specs.hpp"
 
@@ -95,6 +97,94 @@ TEST(Cli, InfeasibleDesignExitsThreeAndWritesNothing) {
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("step 1"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Every entry under dir, so a test can say nothing (no temporary either) was left.
+std::vector<std::string> entries(const fs::path& dir) {
+  std::vector<std::string> out;
+  if (fs::exists(dir))
+    for (const auto& e : fs::recursive_directory_iterator(dir)) out.push_back(fs::relative(e.path(), dir).string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// gains.json and obsctl_gains.h land together or not at all: with gains.json impossible to
+// write (a directory of that name), the header is not left behind either.
+TEST(Cli, SynthWritesBothOutputsOrNeither) {
+  const fs::path dir = scratch("pair");
+  const std::string spec = write(dir, "s.toml", obsctl::test::robotSpecText());
+  fs::create_directories(dir / "out/gains.json/inside");
+  const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
+  EXPECT_EQ(r.code, 1) << r.output;  // a file that cannot be written (README, exit codes)
+  EXPECT_NE(r.output.find("gains.json"), std::string::npos) << r.output;
+  EXPECT_EQ(entries(dir / "out"), (std::vector<std::string>{"gains.json", "gains.json/inside"})) << r.output;
+}
+
+// The spec's name reaches the header as a C string and inside comments: whatever it holds,
+// the header compiles (ISO C, trigraphs on) and OBSCTL_SPEC_NAME is the name itself.
+TEST(Cli, SpecNameIsEscapedIntoTheHeader) {
+  const fs::path dir = scratch("name");
+  const std::string name = "a */ #error injected /* \" \\ ??/ \\\" end";
+  const std::string spec =
+      write(dir, "s.toml", obsctl::test::robotWith("name = \"robot\"", "name = '" + name + "'"));
+  const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  write(dir, "name.c", "#include <stdio.h>\n#include \"obsctl_gains.h\"\nint main(void) { fputs(OBSCTL_SPEC_NAME, stdout); return 0; }\n");
+  const Outcome cc = obsctl::test::runCommand("cc -std=c11 -trigraphs -I" + (dir / "out").string() + " -I" OBSCTL_SOURCE_DIR "/common -o " +
+                                              (dir / "name").string() + " " + (dir / "name.c").string() + " 2>&1");
+  ASSERT_EQ(cc.code, 0) << cc.output;
+  const Outcome run = obsctl::test::runCommand((dir / "name").string());
+  EXPECT_EQ(run.output, name);
+}
+
+// A user Jacobian bound that sampling cannot refute is an assumption of the certificate:
+// it travels with the gains (gains.json, the header's banner) and verify repeats it.
+TEST(Cli, UnrefutedUserBoundTravelsWithTheGains) {
+  const fs::path dir = scratch("caveat");
+  // d/dx3 of gamma sin(x3) cos(x3)^2 lies in [-gamma, gamma]; interval arithmetic encloses
+  // it in [-3 gamma, 3 gamma], so the user's [-5, 5] is narrower than what obsctl proves.
+  std::string text = obsctl::test::robotWith(
+      "g = [\"x1\", \"sin(2*x2)\"]",
+      "g = [\"x1\", \"sin(2*x2)\"]\njacobian_bounds = [{ function = \"f\", row = 4, col = 3, lo = -5, hi = 5 }]");
+  text.replace(text.find("gamma*sin(x3)"), 13, "gamma*sin(x3)*cos(x3)^2");
+  const std::string spec = write(dir, "s.toml", text);
+  const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = readText(dir / "out/gains.json");
+  EXPECT_NE(json.find("\"caveats\": [\n    \"plant.jacobian_bounds[1]: df4/dx3 bound [-5, 5] is narrower than the proven enclosure"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(readText(dir / "out/obsctl_gains.h").find(" * CAVEAT: plant.jacobian_bounds[1]: df4/dx3 bound [-5, 5]"),
+            std::string::npos);
+  const Outcome v = obsctl("verify " + spec + " --gains " + (dir / "out/gains.json").string());
+  EXPECT_EQ(v.code, 0) << v.output;
+  EXPECT_NE(v.output.find("CAVEAT: plant.jacobian_bounds[1]"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("closed loop certified, assuming 1 user Jacobian bound(s) not proven"), std::string::npos) << v.output;
+  // Without the user's bound there is no caveat.
+  const Outcome plain = obsctl("synth " + write(dir, "plain.toml", obsctl::test::robotSpecText()) + " -o " + (dir / "plain").string());
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_NE(readText(dir / "plain/gains.json").find("\"caveats\": []"), std::string::npos);
+}
+
+// K_max and L_max hold for the gains themselves, not only inside the solver's tolerance.
+TEST(Cli, GainBoundsAreCheckedAfterTheSolveAndInVerify) {
+  const fs::path dir = scratch("bounds");
+  const Outcome tiny = obsctl("synth " + write(dir, "tiny.toml", obsctl::test::robotWith("K_max = 100.0", "K_max = 1e-20")) +
+                              " -o " + (dir / "tiny").string());
+  EXPECT_EQ(tiny.code, 3) << tiny.output;
+  EXPECT_FALSE(fs::exists(dir / "tiny"));
+  const Outcome good = obsctl("synth " + write(dir, "s.toml", obsctl::test::robotSpecText()) + " -o " + (dir / "out").string());
+  ASSERT_EQ(good.code, 0) << good.output;
+  const std::string low = write(dir, "low.toml", obsctl::test::robotWith("K_max = 100.0", "K_max = 1.0"));
+  const Outcome v = obsctl("verify " + low + " --gains " + (dir / "out/gains.json").string());
+  EXPECT_EQ(v.code, 3) << v.output;
+  EXPECT_NE(v.output.find("exceeds design.K_max = 1"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("gains over the spec's bounds"), std::string::npos) << v.output;
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ TEST(Commands, NamesAndArguments) {
   const Command d = parseCommand("decimation=300");
   EXPECT_EQ(d.type, OBSCTL_PROTO_MSG_SET_DECIMATION);
   EXPECT_EQ(d.payload, (std::vector<std::uint8_t>{44, 1}));
-  for (const char* bad : {"go", "start=1", "scenario=loud", "decimation=-1", "decimation=70000", "decimation="})
+  for (const char* bad : {"go", "start=1", "scenario=loud", "decimation=-1", "decimation=70000", "decimation=",
+                          "decimation=0", "decimation=99999999999999999999999", "scenario=99999999999999999999"})
     EXPECT_THROW(parseCommand(bad), InputError) << bad;
 }
 
@@ -38,6 +39,26 @@ TEST(Commands, RepliesAreDescribed) {
   EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0})), "ACK");
   EXPECT_EQ(answeredSeq(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 1})), 261);
   EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_NAK, {5, 1, 0, OBSCTL_PROTO_NAK_BAD_ARGUMENT})), "NAK BAD_ARGUMENT");
+}
+
+// cmd_seq, version, n, m, p, then the 32-byte spec hash.
+sim::Frame pingReply(std::uint8_t version) {
+  std::vector<std::uint8_t> payload{9, 0, version, 4, 1, 2};
+  payload.resize(payload.size() + 32, 0xAB);
+  return frameOf(OBSCTL_PROTO_MSG_PING_REPLY, payload);
+}
+
+TEST(Commands, PingReplyOfAnotherProtocolVersionIsRefused) {
+  EXPECT_NO_THROW(requireProtocolVersion(pingReply(OBSCTL_PROTO_VERSION), "fw.elf"));
+  for (const unsigned other : {0u, OBSCTL_PROTO_VERSION + 1u, 255u}) {
+    try {
+      requireProtocolVersion(pingReply(static_cast<std::uint8_t>(other)), "fw.elf");
+      ADD_FAILURE() << "version " << other << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("protocol version " + std::to_string(other)), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(requireProtocolVersion(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), "fw.elf"), InputError);
 }
 
 TEST(SampleRows, CountersAreExtendedAcrossWraps) {

@@ -82,6 +82,56 @@ TEST(Spec, PwmSignalsAreChecked) {
   expectError(robotSpecText() + "[firmware]\n[[firmware.pwm]]\npin = \"D9\"\nsignal = \"x1\"\nmin = 0\nmax = 1\n",
               {"firmware.pwm[1].pin", "D9"});
 }
+// docs/spec.md: later parameters may use earlier ones, in the file's order (toml++ keeps
+// keys sorted, which would evaluate "a" before "z").
+TEST(Spec, ParametersAreEvaluatedInFileOrder) {
+  const Spec s = parseSpec(robotWith("gamma = 3.33", "z = 2\na = \"z*3\"\ngamma = \"a/2\""), "t.toml");
+  EXPECT_EQ(s.parameters.at("a"), 6.0);
+  EXPECT_EQ(s.parameters.at("gamma"), 3.0);
+  expectError(robotWith("gamma = 3.33", "a = \"z*3\"\nz = 2\ngamma = 1"), {"parameters.a", "unknown symbol 'z'"});
+  // An override stands where its parameter stands: those below see it.
+  const Spec o = parseSpec(robotWith("gamma = 3.33", "z = 2\na = \"z*3\"\ngamma = 1"), "t.toml", {{"z", 5.0}});
+  EXPECT_EQ(o.parameters.at("a"), 15.0);
+}
+TEST(Spec, NumbersAreRangeChecked) {
+  expectError(robotWith("B = [[0.0], [1.0]", "B = [[0.0], [1e308]"), {"plant.B[2][1]", "magnitude"});
+  expectError(robotWith("S = [[0.1]", "S = [[4294967296]"), {"design.S[1][1]", "magnitude"});
+  expectError(robotWith("gamma = 3.33", "gamma = \"1e10\""), {"parameters.gamma", "magnitude"});
+  expectError(robotSpecText() + "[firmware]\nrate_hz = 1e9\n", {"firmware.rate_hz", "1..100000"});
+  expectError(robotSpecText() + "[firmware]\nrate_hz = 999.5\n", {"firmware.rate_hz", "integer"});
+  expectError(robotSpecText() + "[firmware]\nbaud = 1e300\n", {"firmware.baud"});
+  expectError(robotSpecText() + "[firmware]\n[[firmware.pwm]]\npin = \"D6\"\nsignal = \"x4294967296\"\nmin = 0\nmax = 1\n",
+              {"firmware.pwm[1].signal", "not a signal"});
+  EXPECT_THROW(parseSpec(robotSpecText(), "t.toml", {{"gamma", 1e300}}), InputError);
+}
+TEST(Spec, ExpressionDepthAndLengthAreBounded) {
+  const auto nested = [](const std::string& open, const std::string& close, int depth) {
+    std::string s;
+    for (int i = 0; i < depth; ++i) s += open;
+    s += "x3";
+    for (int i = 0; i < depth; ++i) s += close;
+    return s;
+  };
+  // 64 levels are fine, 65 are not, and neither are thousands (which overflowed GiNaC's stack).
+  EXPECT_NO_THROW(parseSpec(robotWith("gamma*sin(x3)", "gamma*" + nested("(", ")", 63)), "t.toml"));
+  expectError(robotWith("gamma*sin(x3)", "gamma*" + nested("(", ")", 65)), {"plant.f[4]", "nested deeper than 64"});
+  expectError(robotWith("gamma*sin(x3)", nested("(", ")", 20000)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma*sin(x3)", nested("-", "", 20000)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma*sin(x3)", nested("sin(", ")", 5000)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma = 3.33", "gamma = \"" + nested("(", ")", 5000) + "\""), {"parameters.gamma", "nested"});
+  std::string sum = "x3";
+  while (sum.size() <= 10000) sum += "+x3";
+  expectError(robotWith("gamma*sin(x3)", sum), {"plant.f[4]", "longer than 10000"});
+}
+TEST(Spec, NamesHoldNoControlCharacters) {
+  expectError(robotWith("name = \"robot\"", "name = \"a\\n#error x\""), {"name", "control characters"});
+  expectError(robotWith("name = \"robot\"", "name = \"" + std::string(300, 'n') + "\""), {"name", "longer than 200"});
+  // Quotes, backslashes and comment ends are text, escaped where they are written.
+  EXPECT_EQ(parseSpec(robotWith("name = \"robot\"", "name = 'a */ \" \\ ?\?/'"), "t.toml").name, "a */ \" \\ ?\?/");
+}
+TEST(Spec, MessagesAreOneLine) {
+  expectError(robotWith("K_max = 100.0", "\"K\\nmax\" = 1\nK_max = 100.0"), {"design.K\\x0amax", "unknown key"});
+}
 TEST(Spec, MissingFileIsInputError) { EXPECT_THROW(loadSpec("/nonexistent/spec.toml"), InputError); }
 
 }  // namespace

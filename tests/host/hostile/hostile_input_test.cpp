@@ -1,0 +1,438 @@
+// The promise of docs/input-promise.md, checked on the obsctl executable with hostile
+// input: the corpus in corpus/ (small files, one hostile change each, the first line or a
+// .expect file naming what the message must say) and inputs generated here (large files,
+// deep nesting, damaged ELFs, bad option values). Every case must end without a signal or
+// a hang, with exit 2 (bad input) unless it says otherwise, with exactly one line on
+// stderr, and with nothing new left in its folder.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCorpus = fs::path(OBSCTL_SOURCE_DIR) / "tests/host/hostile/corpus";
+const std::string kSpec = OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml";
+const std::string kPaperGains = OBSCTL_SOURCE_DIR "/specs/paper_gains.json";
+const std::string kElf = OBSCTL_FIRMWARE_ELF;
+// The header beside the ELF gives the loop rate; damaged copies live elsewhere.
+const std::string kHeader = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen/obsctl_gains.h").string();
+constexpr int kTimeoutSeconds = 300;  // a hang, not a slow machine
+
+struct Run {
+  int code = -1;        // exit code, -1 when it did not exit
+  int signal = 0;       // the signal that ended it, 0 when it exited
+  bool timedOut = false;
+  std::string out, err;
+};
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+void writeBytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
+
+fs::path scratch(const std::string& name) { return obsctl::test::scratchDir("hostile_input_test", name); }
+
+// obsctl with these arguments, stdout and stderr apart, killed after kTimeoutSeconds.
+Run obsctl(const std::vector<std::string>& args, const fs::path& work) {
+  const fs::path outPath = work / ".stdout", errPath = work / ".stderr";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int out = ::open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = ::open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(err, STDERR_FILENO);
+    std::vector<char*> argv;
+    std::string exe = OBSCTL_EXE;
+    argv.push_back(exe.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(exe.c_str(), argv.data());
+    ::_exit(127);
+  }
+  Run r;
+  int status = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kTimeoutSeconds);
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      r.timedOut = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!r.timedOut) {
+    if (WIFEXITED(status)) r.code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  }
+  r.out = readText(outPath);
+  r.err = readText(errPath);
+  fs::remove(outPath);
+  fs::remove(errPath);
+  return r;
+}
+
+// Every entry under dir (the test's own files included), to see that a run added none.
+std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) out.insert(fs::relative(e.path(), dir).string());
+  return out;
+}
+
+std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+std::string show(const std::vector<std::string>& args, const Run& r) {
+  std::string s = "obsctl";
+  for (const auto& a : args) s += " " + (a.size() > 120 ? a.substr(0, 120) + "..." : a);
+  return s + "\n  exit " + std::to_string(r.code) + (r.signal ? " signal " + std::to_string(r.signal) : "") +
+         (r.timedOut ? " TIMED OUT" : "") + "\n  stderr: " + r.err.substr(0, 2000) + "\n  stdout: " + r.out.substr(0, 2000);
+}
+
+// The promise for one run in its own folder `work`: no signal, no hang, the expected exit
+// code; on failure one stderr line holding `expect` and no new file in work.
+Run expectPromise(const std::vector<std::string>& args, const fs::path& work, int expectedCode = 2,
+                  const std::string& expect = "") {
+  const std::set<std::string> before = entries(work);
+  const Run r = obsctl(args, work);
+  EXPECT_FALSE(r.timedOut) << show(args, r);
+  EXPECT_EQ(r.signal, 0) << show(args, r);
+  EXPECT_EQ(r.code, expectedCode) << show(args, r);
+  if (expectedCode != 0) {
+    EXPECT_EQ(lines(r.err), 1u) << "one line per message\n" << show(args, r);
+    EXPECT_NE(r.err.rfind("obsctl", 0), std::string::npos) << show(args, r);
+    if (!expect.empty()) EXPECT_NE(r.err.find(expect), std::string::npos) << "expected '" << expect << "'\n" << show(args, r);
+    EXPECT_EQ(entries(work), before) << "files left behind\n" << show(args, r);
+  }
+  return r;
+}
+
+std::vector<fs::path> corpus(const std::string& kind, const std::string& ext) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(kCorpus / kind))
+    if (e.path().extension() == ext) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string firstLineExpect(const fs::path& p) {
+  std::istringstream in(readText(p));
+  std::string line;
+  std::getline(in, line);
+  const std::string tag = "# expect: ";
+  return line.rfind(tag, 0) == 0 ? line.substr(tag.size()) : "";
+}
+
+// ---- specs ---------------------------------------------------------------------------
+
+TEST(HostileInput, SpecCorpusIsRefused) {
+  const auto files = corpus("spec", ".toml");
+  ASSERT_GE(files.size(), 20u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const fs::path work = scratch("spec_" + file.stem().string());
+    const std::string expect = firstLineExpect(file);
+    ASSERT_FALSE(expect.empty()) << file << " has no '# expect:' line";
+    expectPromise({"synth", file.string(), "-o", (work / "out").string()}, work, 2, expect);
+    expectPromise({"verify", file.string(), "--gains", kPaperGains}, work, 2, expect);
+  }
+}
+
+std::string robotWith(const std::string& from, const std::string& to) {
+  std::string text = readText(kSpec);
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+std::string repeated(const std::string& s, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += s;
+  return out;
+}
+
+// Too large to keep as files: nesting thousands deep (it overflowed GiNaC's stack, and
+// nested sin( took minutes), expressions past the length limit, files past the size limit.
+TEST(HostileInput, GeneratedSpecsAreRefused) {
+  const fs::path work = scratch("generated_specs");
+  const std::string f4 = "\"gamma*sin(x3)\"";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"parens", robotWith(f4, "\"" + repeated("(", 10000) + "x3" + repeated(")", 10000) + "\"")},
+      {"minus", robotWith(f4, "\"" + repeated("-", 20000) + "x3\"")},
+      {"minus_spaced", robotWith(f4, "\"" + repeated("- ", 9000) + "x3\"")},
+      {"sin", robotWith(f4, "\"" + repeated("sin(", 3000) + "x3" + repeated(")", 3000) + "\"")},
+      {"parameter", robotWith("gamma = 3.33", "gamma = \"" + repeated("(", 5000) + "1" + repeated(")", 5000) + "\"")},
+      {"matrix_entry", robotWith("[0.0], [1.0], [0.0], [0.5]]", "[\"" + repeated("-", 5000) + "1\"], [1.0], [0.0], [0.5]]")},
+  };
+  for (const auto& [name, text] : cases) {
+    SCOPED_TRACE(name);
+    const fs::path file = work / (name + ".toml");
+    writeBytes(file, text);
+    expectPromise({"synth", file.string(), "-o", (work / "out").string()}, work, 2, "nested deeper than 64");
+  }
+  const fs::path longExpr = work / "long.toml";
+  writeBytes(longExpr, robotWith(f4, "\"x3" + repeated("+x3", 4000) + "\""));
+  expectPromise({"synth", longExpr.string(), "-o", (work / "out").string()}, work, 2, "longer than 10000 characters");
+  const fs::path big = work / "big.toml";
+  writeBytes(big, readText(kSpec) + "\n" + repeated("# padding padding padding padding padding padding padding\n", 40000));
+  expectPromise({"synth", big.string(), "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  expectPromise({"synth", "/dev/zero", "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  expectPromise({"verify", "/dev/zero", "--gains", kPaperGains}, work, 2, "larger than the limit");
+  expectPromise({"synth", work.string(), "-o", (work / "out").string()}, work, 2, "cannot read");
+}
+
+// ---- gains files ----------------------------------------------------------------------
+
+TEST(HostileInput, GainsCorpusIsRefused) {
+  const auto files = corpus("gains", ".json");
+  ASSERT_GE(files.size(), 8u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const fs::path work = scratch("gains_" + file.stem().string());
+    std::string expect = readText(fs::path(file).replace_extension(".expect"));
+    while (!expect.empty() && expect.back() == '\n') expect.pop_back();
+    ASSERT_FALSE(expect.empty()) << file << " has no .expect";
+    expectPromise({"verify", kSpec, "--gains", file.string()}, work, 2, expect);
+    expectPromise({"simulate", kSpec, "--gains", file.string(), "--csv", (work / "t.csv").string(), "--seconds", "0.01"},
+                  work, 2, expect);
+  }
+  const fs::path work = scratch("gains_generated");
+  const fs::path big = work / "big.json";
+  writeBytes(big, "{\"K\": [[1, 2, 3, 4]], \"pad\": \"" + std::string(2u << 20, 'x') + "\"}");
+  expectPromise({"verify", kSpec, "--gains", big.string()}, work, 2, "larger than the limit");
+  expectPromise({"verify", kSpec, "--gains", "/dev/zero"}, work, 2, "larger than the limit");
+}
+
+// ---- trajectory CSVs ------------------------------------------------------------------
+
+std::string csvHeader() { return "seq,step,t,x1,x2,x3,x4,xhat1,xhat2,xhat3,xhat4,u1,y1,y2,cycles,overruns,dropped\n"; }
+
+std::string csvRows(std::size_t from, std::size_t to) {
+  std::string s;
+  for (std::size_t k = from; k < to; ++k) {
+    const std::string v = std::to_string(0.001 * static_cast<double>(k));
+    s += std::to_string(k) + "," + std::to_string(10 * k) + "," + std::to_string(0.01 * static_cast<double>(k));
+    for (int i = 0; i < 11; ++i) s += "," + v;
+    s += ",100,0,0\n";
+  }
+  return s;
+}
+
+TEST(HostileInput, CompareRefusesWhatItCannotJudge) {
+  const fs::path work = scratch("compare");
+  const fs::path full = work / "full.csv", two = work / "two.csv", shifted = work / "shifted.csv";
+  writeBytes(full, csvHeader() + csvRows(0, 1000));
+  writeBytes(two, csvHeader() + csvRows(0, 2));
+  writeBytes(shifted, csvHeader() + csvRows(1, 1001));
+  expectPromise({"compare", full.string(), full.string()}, work, 0);
+  // 2 rows of the other's 1000 is not a pass on the 2 they share.
+  expectPromise({"compare", full.string(), two.string()}, work, 2, "998 step(s) only in");
+  expectPromise({"compare", two.string(), full.string()}, work, 2, "only in");
+  expectPromise({"compare", full.string(), shifted.string()}, work, 2, "only in");
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"header_only", csvHeader()},
+      {"no_header", csvRows(0, 3)},
+      {"bad_number", csvHeader() + "0,0,0,1e400,0,0,0,0,0,0,0,0,0,0,0,0,0\n"},
+      {"short_row", csvHeader() + "0,0,0\n"},
+      {"binary", std::string("\x00\x01\x02\xff", 4) + csvHeader()},
+  };
+  for (const auto& [name, text] : bad) {
+    SCOPED_TRACE(name);
+    const fs::path file = work / (name + ".csv");
+    writeBytes(file, text);
+    expectPromise({"compare", full.string(), file.string()}, work, 2, name + ".csv");
+  }
+  expectPromise({"compare", full.string(), full.string(), "--tol", "inf"}, work, 2, "--tol");
+  expectPromise({"compare", full.string(), full.string(), "--tol", "nan"}, work, 2, "--tol");
+}
+
+// ---- command-line values ----------------------------------------------------------------
+
+TEST(HostileInput, OptionValuesAreRangeChecked) {
+  const fs::path work = scratch("options");
+  const std::string csv = (work / "t.csv").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "inf"}, "--seconds"},
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "1e300"}, "--seconds"},
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "-1"}, "--seconds"},
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "nan"}, "--seconds"},
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "1e5"}, "--seconds"},
+      {{"simavr", kElf, "--seconds", "inf", "--csv", csv}, "--seconds"},
+      {{"simavr", kElf, "--seconds", "1e9", "--csv", csv}, "--seconds"},
+      {{"simavr", kElf, "--seconds", "nan", "--csv", csv}, "--seconds"},
+      {{"simavr", kElf, "--seconds", "1e9", "--pty"}, "--seconds"},
+      {{"simavr", kElf, "--seconds", "1", "--pins-interval", "1e-12", "--pins-csv", csv}, "--pins-interval"},
+      {{"simavr", kElf, "--seconds", "1", "--pins-interval", "nan", "--pins-csv", csv}, "--pins-interval"},
+      {{"simavr", kElf, "--seconds", "0.1", "--rate", "1e300", "--csv", csv}, "--rate"},
+      {{"simavr", kElf, "--seconds", "0.1", "--rate", "inf", "--csv", csv}, "--rate"},
+      {{"simavr", kElf, "--seconds", "0.1", "--rc-r", "inf", "--csv", csv}, "--rc-r"},
+      {{"simavr", kElf, "--seconds", "0.1", "--send", "decimation=0", "--csv", csv}, "decimation"},
+      {{"simavr", kElf, "--seconds", "0.1", "--send", "scenario=99999999999999999999", "--csv", csv}, "scenario"},
+      {{"log", "--port", (work / "no-such-port").string(), "--seconds", "inf"}, "--seconds"},
+      {{"log", "--port", (work / "no-such-port").string(), "--send", "decimation=0"}, "decimation"},
+      {{"hil", kSpec, "--gains", kPaperGains, "--simavr", kElf, "--seconds", "inf"}, "--seconds"},
+      {{"hil", kSpec, "--gains", kPaperGains, "--simavr", kElf, "--seconds", "1e9"}, "--seconds"},
+      {{"demo", kSpec, "--audit", kPaperGains, "-o", (work / "demo").string(), "--elf", kElf, "--seconds", "inf"}, "--seconds"},
+      {{"report", "-o", (work / "report").string(), "--seconds", "1e300"}, "--seconds"},
+      {{"sweep", kSpec, "--param", "gamma", "--values", "1e300"}, "parameters.gamma"},
+      {{"sweep", kSpec, "--param", "gamma", "--values", "inf"}, "parameters.gamma"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args[0] + " " + c.expect);
+    expectPromise(c.args, work, 2, c.expect);
+  }
+}
+
+// ---- firmware ELFs --------------------------------------------------------------------
+
+std::vector<std::string> simavrArgs(const fs::path& elf, const fs::path& work) {
+  return {"simavr", elf.string(), "--seconds", "0.02", "--header", kHeader, "--csv", (work / "t.csv").string()};
+}
+
+TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
+  const fs::path work = scratch("elf_foreign");
+  // An x86-64 ELF: obsctl itself.
+  expectPromise(simavrArgs(OBSCTL_EXE, work), work, 2, "not a 32-bit ELF");
+  const std::string image = readText(kElf);
+  ASSERT_GT(image.size(), 4096u);
+  for (const std::size_t length : {std::size_t{0}, std::size_t{3}, std::size_t{40}, std::size_t{52}, std::size_t{500},
+                                   image.size() / 2, image.size() - 1}) {
+    SCOPED_TRACE(length);
+    const fs::path cut = work / "cut.elf";
+    writeBytes(cut, image.substr(0, length));
+    expectPromise(simavrArgs(cut, work), work, 2, "cut.elf");
+    fs::remove(cut);
+  }
+  std::string arm = image;
+  arm[18] = 40;  // e_machine EM_ARM
+  writeBytes(work / "arm.elf", arm);
+  expectPromise(simavrArgs(work / "arm.elf", work), work, 2, "e_machine 40");
+  writeBytes(work / "random.elf", "\x7f" "ELF" + std::string(4000, '\xa5'));
+  expectPromise(simavrArgs(work / "random.elf", work), work, 2, "random.elf");
+}
+
+// What libsimavr's reader walks: the ELF header, the section table, the name and symbol
+// tables and .mmcu. Random bytes of those flipped, in a fixed sequence: each copy either
+// still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it. The code
+// and data themselves are left alone: a damaged program is the firmware's own behaviour.
+TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
+  const fs::path work = scratch("elf_flips");
+  const std::string image = readText(kElf);
+  ASSERT_GT(image.size(), 4096u);
+  // Regions from the image's own tables (ELF32, little-endian: checked above by the run).
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, image.data() + at, 4);
+    return v;
+  };
+  const auto u16 = [&](std::size_t at) {
+    std::uint16_t v = 0;
+    std::memcpy(&v, image.data() + at, 2);
+    return v;
+  };
+  const std::uint32_t shoff = u32(32);
+  const std::uint16_t shnum = u16(48), shstrndx = u16(50);
+  std::vector<std::pair<std::size_t, std::size_t>> regions{{0, 52}, {shoff, std::size_t{shnum} * 40}};
+  const std::size_t names = u32(shoff + shstrndx * 40u + 16);
+  for (std::uint16_t i = 0; i < shnum; ++i) {
+    const std::size_t sh = shoff + i * 40u;
+    const std::uint32_t type = u32(sh + 4), offset = u32(sh + 16), size = u32(sh + 20);
+    const std::string name(image.c_str() + names + u32(sh));
+    if (type == 2 /* SYMTAB */ || type == 3 /* STRTAB */ || name == ".mmcu")
+      regions.emplace_back(offset, std::min<std::size_t>(size, 4096));
+  }
+  std::mt19937 rng(20261221);
+  int ran = 0, refused = 0;
+  for (int k = 0; k < 120; ++k) {
+    std::string copy = image;
+    const auto& [begin, size] = regions[static_cast<std::size_t>(k) % regions.size()];
+    const int flips = 1 + static_cast<int>(rng() % 4);
+    for (int f = 0; f < flips; ++f)
+      copy[begin + rng() % size] ^= static_cast<char>(1u << (rng() % 8));
+    const fs::path elf = work / "flipped.elf";
+    writeBytes(elf, copy);
+    const std::vector<std::string> args = simavrArgs(elf, work);
+    const std::set<std::string> before = entries(work);
+    const Run r = obsctl(args, work);
+    SCOPED_TRACE("mutation " + std::to_string(k));
+    EXPECT_FALSE(r.timedOut) << show(args, r);
+    ASSERT_EQ(r.signal, 0) << show(args, r);
+    ASSERT_TRUE(r.code == 0 || r.code == 2) << show(args, r);
+    if (r.code == 2) {
+      ++refused;
+      EXPECT_EQ(lines(r.err), 1u) << show(args, r);
+      EXPECT_EQ(entries(work), before) << show(args, r);
+    } else {
+      ++ran;
+      fs::remove(work / "t.csv");
+    }
+    fs::remove(elf);
+  }
+  std::printf("damaged ELFs: %d ran, %d refused\n", ran, refused);
+  EXPECT_GT(refused, 0);
+}
+
+// ---- the firmware's answers ------------------------------------------------------------
+
+TEST(HostileInput, RefusedCommandsAreNotSuccess) {
+  const fs::path work = scratch("nak");
+  // The host sends scenario numbers the firmware may know; its NAK is the answer.
+  const Run r = expectPromise({"simavr", kElf, "--seconds", "0.2", "--send", "scenario=99", "--csv", (work / "t.csv").string()},
+                              work, 2, "refused 'scenario=99'");
+  EXPECT_NE(r.out.find("NAK BAD_ARGUMENT"), std::string::npos) << r.out;
+}
+
+// Ctrl-C in an unpaced run keeps what was logged: the CSV is written from the rows so far.
+TEST(HostileInput, InterruptedSimavrRunKeepsItsRows) {
+  const fs::path work = scratch("sigint");
+  const fs::path csv = work / "t.csv";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int out = ::open((work / "out.txt").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(out, STDERR_FILENO);
+    ::execl(OBSCTL_EXE, OBSCTL_EXE, "simavr", kElf.c_str(), "--seconds", "3600", "--csv", csv.c_str(), nullptr);
+    ::_exit(127);
+  }
+  // Signal once the run streams (START acknowledged) and has had a moment to log rows.
+  for (int i = 0; i < 6000 && readText(work / "out.txt").find("start -> ACK") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string log = readText(work / "out.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+  EXPECT_NE(log.find("SIGINT: stopped at t="), std::string::npos) << log;
+  ASSERT_TRUE(fs::exists(csv)) << log;
+  const std::string rows = readText(csv);
+  EXPECT_GT(lines(rows), 2u) << log;
+}
+
+}  // namespace
