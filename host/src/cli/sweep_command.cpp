@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "sweep/format.hpp"
 #include "sweep/progress.hpp"
 #include "sweep/sweep.hpp"
@@ -15,7 +16,8 @@ namespace obsctl::cli {
 
 int runSweep(const std::string& specPath, const SweepOptions& sweepOptions, const CommonOptions& common) {
   for (double v : sweepOptions.values)
-    if (!std::isfinite(v)) throw InputError("command line", "--values", "values must be finite");
+    if (!std::isfinite(v) || std::fabs(v) > limits::kMaxMagnitude)
+      throw InputError("command line", "--values", "values must be finite, of magnitude at most 1e9");
   const auto solver = solver::makeCsdpSolver();
   solver::SdpOptions options;
   options.verbose = common.verbose;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::hil {
@@ -42,7 +43,15 @@ Spread spread(const std::vector<StepTiming>& timing, const std::function<double(
 }  // namespace
 
 std::vector<std::uint32_t> readYSteps(const std::string& path) {
-  std::istringstream in(readFile(path));
+  std::string text;
+  try {
+    text = readFile(path, limits::kMaxCsvBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
+  } catch (const std::runtime_error&) {
+    throw InputError(path, "", "cannot read the file");
+  }
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line.rfind("step,fresh,lost,y_step,", 0) != 0)
     throw InputError(path, "line 1", "not a HIL timing CSV (obsctl hil --timing-csv)");

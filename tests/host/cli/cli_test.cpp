@@ -129,7 +129,7 @@ TEST(Cli, SynthWritesBothOutputsOrNeither) {
 // the header compiles (ISO C, trigraphs on) and OBSCTL_SPEC_NAME is the name itself.
 TEST(Cli, SpecNameIsEscapedIntoTheHeader) {
   const fs::path dir = scratch("name");
-  const std::string name = "a */ #error injected /* \" \\ ??/ \\\" end";
+  const std::string name = "a */ #error injected /* \" \\ ?\?/ \\\" end";
   const std::string spec =
       write(dir, "s.toml", obsctl::test::robotWith("name = \"robot\"", "name = '" + name + "'"));
   const Outcome r = obsctl("synth " + spec + " -o " + (dir / "out").string());
@@ -180,10 +180,10 @@ TEST(Cli, GainBoundsAreCheckedAfterTheSolveAndInVerify) {
   EXPECT_FALSE(fs::exists(dir / "tiny"));
   const Outcome good = obsctl("synth " + write(dir, "s.toml", obsctl::test::robotSpecText()) + " -o " + (dir / "out").string());
   ASSERT_EQ(good.code, 0) << good.output;
-  const std::string low = write(dir, "low.toml", obsctl::test::robotWith("K_max = 100.0", "K_max = 1.0"));
+  const std::string low = write(dir, "low.toml", obsctl::test::robotWith("K_max = 100.0", "K_max = 0.5"));  // its K has norm 0.97
   const Outcome v = obsctl("verify " + low + " --gains " + (dir / "out/gains.json").string());
   EXPECT_EQ(v.code, 3) << v.output;
-  EXPECT_NE(v.output.find("exceeds design.K_max = 1"), std::string::npos) << v.output;
+  EXPECT_NE(v.output.find("exceeds design.K_max = 0.5"), std::string::npos) << v.output;
   EXPECT_NE(v.output.find("gains over the spec's bounds"), std::string::npos) << v.output;
 }
 

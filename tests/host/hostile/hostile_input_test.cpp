@@ -37,7 +37,7 @@ const std::string kElf = OBSCTL_FIRMWARE_ELF;
 const std::string kHeader = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen/obsctl_gains.h").string();
 constexpr int kTimeoutSeconds = 300;  // a hang, not a slow machine
 
-struct Run {
+struct Outcome {
   int code = -1;        // exit code, -1 when it did not exit
   int signal = 0;       // the signal that ended it, 0 when it exited
   bool timedOut = false;
@@ -54,7 +54,7 @@ void writeBytes(const fs::path& p, const std::string& bytes) { std::ofstream(p, 
 fs::path scratch(const std::string& name) { return obsctl::test::scratchDir("hostile_input_test", name); }
 
 // obsctl with these arguments, stdout and stderr apart, killed after kTimeoutSeconds.
-Run obsctl(const std::vector<std::string>& args, const fs::path& work) {
+Outcome obsctl(const std::vector<std::string>& args, const fs::path& work) {
   const fs::path outPath = work / ".stdout", errPath = work / ".stderr";
   const pid_t pid = ::fork();
   if (pid == 0) {
@@ -71,7 +71,7 @@ Run obsctl(const std::vector<std::string>& args, const fs::path& work) {
     ::execv(exe.c_str(), argv.data());
     ::_exit(127);
   }
-  Run r;
+  Outcome r;
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kTimeoutSeconds);
   while (::waitpid(pid, &status, WNOHANG) == 0) {
@@ -103,7 +103,7 @@ std::set<std::string> entries(const fs::path& dir) {
 
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
-std::string show(const std::vector<std::string>& args, const Run& r) {
+std::string show(const std::vector<std::string>& args, const Outcome& r) {
   std::string s = "obsctl";
   for (const auto& a : args) s += " " + (a.size() > 120 ? a.substr(0, 120) + "..." : a);
   return s + "\n  exit " + std::to_string(r.code) + (r.signal ? " signal " + std::to_string(r.signal) : "") +
@@ -112,17 +112,19 @@ std::string show(const std::vector<std::string>& args, const Run& r) {
 
 // The promise for one run in its own folder `work`: no signal, no hang, the expected exit
 // code; on failure one stderr line holding `expect` and no new file in work.
-Run expectPromise(const std::vector<std::string>& args, const fs::path& work, int expectedCode = 2,
+Outcome expectPromise(const std::vector<std::string>& args, const fs::path& work, int expectedCode = 2,
                   const std::string& expect = "") {
   const std::set<std::string> before = entries(work);
-  const Run r = obsctl(args, work);
+  const Outcome r = obsctl(args, work);
   EXPECT_FALSE(r.timedOut) << show(args, r);
   EXPECT_EQ(r.signal, 0) << show(args, r);
   EXPECT_EQ(r.code, expectedCode) << show(args, r);
   if (expectedCode != 0) {
     EXPECT_EQ(lines(r.err), 1u) << "one line per message\n" << show(args, r);
     EXPECT_NE(r.err.rfind("obsctl", 0), std::string::npos) << show(args, r);
-    if (!expect.empty()) EXPECT_NE(r.err.find(expect), std::string::npos) << "expected '" << expect << "'\n" << show(args, r);
+    if (!expect.empty()) {
+      EXPECT_NE(r.err.find(expect), std::string::npos) << "expected '" << expect << "'\n" << show(args, r);
+    }
     EXPECT_EQ(entries(work), before) << "files left behind\n" << show(args, r);
   }
   return r;
@@ -178,11 +180,12 @@ TEST(HostileInput, GeneratedSpecsAreRefused) {
   const fs::path work = scratch("generated_specs");
   const std::string f4 = "\"gamma*sin(x3)\"";
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"parens", robotWith(f4, "\"" + repeated("(", 10000) + "x3" + repeated(")", 10000) + "\"")},
-      {"minus", robotWith(f4, "\"" + repeated("-", 20000) + "x3\"")},
-      {"minus_spaced", robotWith(f4, "\"" + repeated("- ", 9000) + "x3\"")},
-      {"sin", robotWith(f4, "\"" + repeated("sin(", 3000) + "x3" + repeated(")", 3000) + "\"")},
-      {"parameter", robotWith("gamma = 3.33", "gamma = \"" + repeated("(", 5000) + "1" + repeated(")", 5000) + "\"")},
+      // Each within the length limit, so that the depth is what refuses it.
+      {"parens", robotWith(f4, "\"" + repeated("(", 4900) + "x3" + repeated(")", 4900) + "\"")},
+      {"minus", robotWith(f4, "\"" + repeated("-", 9900) + "x3\"")},
+      {"minus_spaced", robotWith(f4, "\"" + repeated("- ", 4900) + "x3\"")},
+      {"sin", robotWith(f4, "\"" + repeated("sin(", 1900) + "x3" + repeated(")", 1900) + "\"")},
+      {"parameter", robotWith("gamma = 3.33", "gamma = \"" + repeated("(", 4900) + "1" + repeated(")", 4900) + "\"")},
       {"matrix_entry", robotWith("[0.0], [1.0], [0.0], [0.5]]", "[\"" + repeated("-", 5000) + "1\"], [1.0], [0.0], [0.5]]")},
   };
   for (const auto& [name, text] : cases) {
@@ -282,6 +285,8 @@ TEST(HostileInput, OptionValuesAreRangeChecked) {
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "-1"}, "--seconds"},
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "nan"}, "--seconds"},
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "1e5"}, "--seconds"},
+      {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--hil", "--replay", (work / "none.csv").string()},
+       "none.csv: cannot read"},
       {{"simavr", kElf, "--seconds", "inf", "--csv", csv}, "--seconds"},
       {{"simavr", kElf, "--seconds", "1e9", "--csv", csv}, "--seconds"},
       {{"simavr", kElf, "--seconds", "nan", "--csv", csv}, "--seconds"},
@@ -299,8 +304,8 @@ TEST(HostileInput, OptionValuesAreRangeChecked) {
       {{"hil", kSpec, "--gains", kPaperGains, "--simavr", kElf, "--seconds", "1e9"}, "--seconds"},
       {{"demo", kSpec, "--audit", kPaperGains, "-o", (work / "demo").string(), "--elf", kElf, "--seconds", "inf"}, "--seconds"},
       {{"report", "-o", (work / "report").string(), "--seconds", "1e300"}, "--seconds"},
-      {{"sweep", kSpec, "--param", "gamma", "--values", "1e300"}, "parameters.gamma"},
-      {{"sweep", kSpec, "--param", "gamma", "--values", "inf"}, "parameters.gamma"},
+      {{"sweep", kSpec, "--param", "gamma", "--values", "1e300"}, "--values"},
+      {{"sweep", kSpec, "--param", "gamma", "--values", "inf"}, "--values"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args[0] + " " + c.expect);
@@ -378,7 +383,7 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
     writeBytes(elf, copy);
     const std::vector<std::string> args = simavrArgs(elf, work);
     const std::set<std::string> before = entries(work);
-    const Run r = obsctl(args, work);
+    const Outcome r = obsctl(args, work);
     SCOPED_TRACE("mutation " + std::to_string(k));
     EXPECT_FALSE(r.timedOut) << show(args, r);
     ASSERT_EQ(r.signal, 0) << show(args, r);
@@ -402,7 +407,7 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
 TEST(HostileInput, RefusedCommandsAreNotSuccess) {
   const fs::path work = scratch("nak");
   // The host sends scenario numbers the firmware may know; its NAK is the answer.
-  const Run r = expectPromise({"simavr", kElf, "--seconds", "0.2", "--send", "scenario=99", "--csv", (work / "t.csv").string()},
+  const Outcome r = expectPromise({"simavr", kElf, "--seconds", "0.2", "--send", "scenario=99", "--csv", (work / "t.csv").string()},
                               work, 2, "refused 'scenario=99'");
   EXPECT_NE(r.out.find("NAK BAD_ARGUMENT"), std::string::npos) << r.out;
 }

@@ -115,10 +115,10 @@ TEST(Spec, ExpressionDepthAndLengthAreBounded) {
   // 64 levels are fine, 65 are not, and neither are thousands (which overflowed GiNaC's stack).
   EXPECT_NO_THROW(parseSpec(robotWith("gamma*sin(x3)", "gamma*" + nested("(", ")", 63)), "t.toml"));
   expectError(robotWith("gamma*sin(x3)", "gamma*" + nested("(", ")", 65)), {"plant.f[4]", "nested deeper than 64"});
-  expectError(robotWith("gamma*sin(x3)", nested("(", ")", 20000)), {"plant.f[4]", "nested deeper"});
-  expectError(robotWith("gamma*sin(x3)", nested("-", "", 20000)), {"plant.f[4]", "nested deeper"});
-  expectError(robotWith("gamma*sin(x3)", nested("sin(", ")", 5000)), {"plant.f[4]", "nested deeper"});
-  expectError(robotWith("gamma = 3.33", "gamma = \"" + nested("(", ")", 5000) + "\""), {"parameters.gamma", "nested"});
+  expectError(robotWith("gamma*sin(x3)", nested("(", ")", 4000)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma*sin(x3)", nested("-", "", 9000)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma*sin(x3)", nested("sin(", ")", 1500)), {"plant.f[4]", "nested deeper"});
+  expectError(robotWith("gamma = 3.33", "gamma = \"" + nested("(", ")", 4000) + "\""), {"parameters.gamma", "nested"});
   std::string sum = "x3";
   while (sum.size() <= 10000) sum += "+x3";
   expectError(robotWith("gamma*sin(x3)", sum), {"plant.f[4]", "longer than 10000"});
