@@ -110,7 +110,8 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
     std::cerr << "obsctl log: " << signalName(serial::StopSignals::received()) << ": stopping\n";
 
   // What arrived is kept even when the run failed: it is what shows why.
-  if (!o.csvPath.empty() && pinged) trajectory::writeCsv(o.csvPath, logger.trajectory());
+  // A command refused for its argument was bad input: nothing is written for it.
+  if (!o.csvPath.empty() && pinged && code != exit_code::badInput) trajectory::writeCsv(o.csvPath, logger.trajectory());
   const log::LinkCounters c = logger.counters();
   std::cout << formatLogSummary(c, logger.elapsed()) << std::endl;
   const auto fail = [&](const char* what, const std::string& why) {

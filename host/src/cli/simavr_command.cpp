@@ -107,7 +107,8 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
   run::FirmwareRun result;
   try {
     result = run::runFirmware(runOptions, [](const run::CommandReply& r) {
-      std::cout << "t=" << r.t << " s  " << r.command << " -> " << r.reply.value_or("no reply") << "\n";
+      // Flushed: a long run's replies are how one sees it started.
+      std::cout << "t=" << r.t << " s  " << r.command << " -> " << r.reply.value_or("no reply") << std::endl;
     });
   } catch (const run::RunFailure& e) {
     // The ELF is the input: one that does not answer PING is not an obsctl firmware.
@@ -117,6 +118,15 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
   if (result.stopped)
     std::cerr << "obsctl simavr: " << (serial::StopSignals::received() == SIGTERM ? "SIGTERM" : "SIGINT")
               << ": stopped at t=" << result.summary.simulatedSeconds << " s of simulated time; writing what was logged\n";
+
+  // A command refused for its argument is bad input: the run is not the one asked for, and
+  // nothing is written. Any other NAK is the link's or the firmware's fault, reported below.
+  for (const run::CommandReply& r : result.replies)
+    if (r.refused && r.nakReason == OBSCTL_PROTO_NAK_BAD_ARGUMENT) {
+      std::cerr << "obsctl simavr: the firmware refused '" << r.command << "': " << r.reply.value_or("NAK")
+                << "; nothing written\n";
+      return exit_code::badInput;
+    }
 
   // Files first: a failed run's data is what one looks at to see why.
   if (!options.csvPath.empty()) trajectory::writeCsv(options.csvPath, result.trajectory);
@@ -131,13 +141,11 @@ int runSimavr(const SimavrOptions& options, const CommonOptions& /*common*/) {
     std::cerr << "obsctl simavr: " << why << " (--tolerate " << what << " to accept)\n";
     code = exit_code::internal;
   };
-  // A command the firmware refused: the user's argument (exit 2) or the link (exit 1).
-  for (const run::CommandReply& r : result.replies) {
-    if (!r.refused) continue;
-    std::cerr << "obsctl simavr: the firmware refused '" << r.command << "': " << r.reply.value_or("NAK") << "\n";
-    if (code == exit_code::ok)
-      code = r.nakReason == OBSCTL_PROTO_NAK_BAD_ARGUMENT ? exit_code::badInput : exit_code::internal;
-  }
+  for (const run::CommandReply& r : result.replies)
+    if (r.refused) {
+      std::cerr << "obsctl simavr: the firmware refused '" << r.command << "': " << r.reply.value_or("NAK") << "\n";
+      code = exit_code::internal;
+    }
   if (s.crashed) fail("crash", "the firmware stopped: " + s.stopReason);
   if (s.corrupt > 0) fail("corrupt", std::to_string(s.corrupt) + " corrupt frame(s)");
   if (s.overruns > 0) fail("overrun", std::to_string(s.overruns) + " overrun(s)");

@@ -343,8 +343,8 @@ TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
 
 // What libsimavr's reader walks: the ELF header, the section table, the name and symbol
 // tables and .mmcu. Random bytes of those flipped, in a fixed sequence: each copy either
-// still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it. The code
-// and data themselves are left alone: a damaged program is the firmware's own behaviour.
+// still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it (about one
+// in ten of them crashed libsimavr's reader before the check).
 TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   const fs::path work = scratch("elf_flips");
   const std::string image = readText(kElf);
@@ -398,8 +398,34 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
     }
     fs::remove(elf);
   }
-  std::printf("damaged ELFs: %d ran, %d refused\n", ran, refused);
+  std::printf("damaged ELF tables: %d ran, %d refused\n", ran, refused);
   EXPECT_GT(refused, 0);
+
+  // Anywhere in the file, code and data included: still no signal and no hang. A program
+  // damaged into crashing or garbling its frames gets the run's verdict (README: exit 1,
+  // the message says which), and one that no longer answers PING is refused (exit 2).
+  int verdicts = 0;
+  for (int k = 0; k < 40; ++k) {
+    std::string copy = image;
+    for (int f = 0; f < 4; ++f) copy[rng() % copy.size()] ^= static_cast<char>(1u << (rng() % 8));
+    const fs::path elf = work / "flipped.elf";
+    writeBytes(elf, copy);
+    const std::vector<std::string> args = simavrArgs(elf, work);
+    const Outcome r = obsctl(args, work);
+    SCOPED_TRACE("anywhere " + std::to_string(k));
+    EXPECT_FALSE(r.timedOut) << show(args, r);
+    ASSERT_EQ(r.signal, 0) << show(args, r);
+    ASSERT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << show(args, r);
+    if (r.code == 1) {
+      ++verdicts;
+      EXPECT_TRUE(r.err.find("the firmware stopped") != std::string::npos || r.err.find("corrupt frame") != std::string::npos ||
+                  r.err.find("overrun") != std::string::npos)
+          << show(args, r);
+    }
+    fs::remove(work / "t.csv");
+    fs::remove(elf);
+  }
+  std::printf("damaged ELFs anywhere: %d ended in a run verdict\n", verdicts);
 }
 
 // ---- the firmware's answers ------------------------------------------------------------
