@@ -428,6 +428,39 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   std::printf("damaged ELFs anywhere: %d ended in a run verdict\n", verdicts);
 }
 
+// The generated header beside an ELF (or --header) is read back for the rate and the PWM
+// channels: a damaged or foreign one is bad input too.
+TEST(HostileInput, DamagedHeadersAreRefused) {
+  const fs::path work = scratch("headers");
+  const std::string header = readText(kHeader);
+  ASSERT_NE(header.find("#define OBSCTL_RATE_HZ 1000UL"), std::string::npos);
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string h = header;
+    const auto at = h.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? h : h.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
+      {"rate_overflow", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 99999999999999999999999UL"), "OBSCTL_RATE_HZ: out of range"}},
+      {"rate_zero", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 0UL"), "OBSCTL_RATE_HZ"}},
+      {"rate_huge", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 4000000000UL"), "OBSCTL_RATE_HZ"}},
+      {"pwm_index", {with("OBSCTL_SIGNAL_X, 0, -1.0f", "OBSCTL_SIGNAL_X, 99999999999, -1.0f"), "signal index out of range"}},
+      {"pwm_infinite", {with("OBSCTL_SIGNAL_X, 0, -1.0f", "OBSCTL_SIGNAL_X, 0, -1e999f"), "not finite"}},
+      // std::regex recurses per character: a define this long overflowed the stack.
+      {"long_line", {with("#define OBSCTL_N 4", "#define OBSCTL_N " + std::string(500000, '4')), "OBSCTL_N: missing"}},
+      {"too_large", {header + std::string(2u << 20, ' '), "larger than the limit"}},
+      {"not_a_header", {"int main(void) { return 0; }\n", "OBSCTL_N: missing"}},
+  };
+  for (const auto& [name, c] : cases) {
+    SCOPED_TRACE(name);
+    const fs::path h = work / (name + ".h");
+    writeBytes(h, c.first);
+    expectPromise({"simavr", kElf, "--seconds", "0.02", "--header", h.string(), "--csv", (work / "t.csv").string()}, work, 2,
+                  c.second);
+  }
+  expectPromise({"simavr", kElf, "--seconds", "0.02", "--header", "/dev/zero"}, work, 2, "larger than the limit");
+}
+
 // ---- the firmware's answers ------------------------------------------------------------
 
 TEST(HostileInput, RefusedCommandsAreNotSuccess) {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <mutex>
+#include <map>
 #include <set>
 #include <thread>
 #include <vector>
@@ -24,6 +25,8 @@ struct FakeBoardBehaviour {
   std::vector<std::uint8_t> preamble;  // written just before the first reply: what a port opened mid-stream sees
   std::set<std::uint32_t> corruptSteps;  // these samples go out with one payload bit flipped
   std::uint32_t stopAfterSamples = 0;    // 0: stream until destroyed
+  std::uint8_t version = OBSCTL_PROTO_VERSION;  // announced in the PING reply
+  std::map<std::uint8_t, std::uint8_t> nak;     // command type -> NAK reason it is refused with
 };
 
 class FakeBoard {
@@ -59,11 +62,17 @@ class FakeBoard {
       if (!behaviour_.answerPing) return;
       obsctl_proto_ping_reply_t r{};
       r.cmd_seq = cmd.seq;
-      r.version = OBSCTL_PROTO_VERSION;
+      r.version = behaviour_.version;
       r.n = r.m = r.p = 1;
       obsctl_proto_encode_ping_reply(seq_++, &r, wire, sizeof wire, &len);
     } else {
       if (!behaviour_.answerCommands) return;
+      if (const auto refused = behaviour_.nak.find(cmd.type); refused != behaviour_.nak.end()) {
+        const obsctl_proto_nak_t n{cmd.type, cmd.seq, refused->second};
+        obsctl_proto_encode_nak(seq_++, &n, wire, sizeof wire, &len);
+        write(std::vector<std::uint8_t>(wire, wire + len));
+        return;
+      }
       if (cmd.type == OBSCTL_PROTO_MSG_START) streaming_ = true;
       if (cmd.type == OBSCTL_PROTO_MSG_STOP) streaming_ = false;
       const obsctl_proto_ack_t a{cmd.type, cmd.seq};

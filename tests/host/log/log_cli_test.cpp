@@ -326,6 +326,46 @@ TEST(LogCli, UnansweredCommandTimesOut) {
       << r.output;
 }
 
+// A refused command is not a quiet board: a NAKed START fails the run, a refused argument
+// is bad input and writes nothing.
+TEST(LogCli, RefusedCommandsFailTheRun) {
+  const fs::path dir = tempDir("nak");
+  {
+    obsctl::test::FakeBoardBehaviour b;
+    b.nak[OBSCTL_PROTO_MSG_START] = OBSCTL_PROTO_NAK_UNKNOWN_TYPE;
+    obsctl::test::FakeBoard board(b);
+    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + (dir / "start.csv").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": the firmware refused 'start': NAK UNKNOWN_TYPE"),
+              std::string::npos)
+        << r.output;
+  }
+  {
+    obsctl::test::FakeBoardBehaviour b;
+    b.nak[OBSCTL_PROTO_MSG_SET_SCENARIO] = OBSCTL_PROTO_NAK_BAD_ARGUMENT;
+    obsctl::test::FakeBoard board(b);
+    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --send scenario=99 --send start --csv " +
+                               (dir / "arg.csv").string());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find("refused 'scenario=99': NAK BAD_ARGUMENT"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "arg.csv"));
+  }
+}
+
+// A board speaking another protocol version would be read with the wrong frame layout.
+TEST(LogCli, OtherProtocolVersionIsRefused) {
+  obsctl::test::FakeBoardBehaviour b;
+  b.version = OBSCTL_PROTO_VERSION + 1;
+  obsctl::test::FakeBoard board(b);
+  const fs::path csv = tempDir("version") / "v.csv";
+  const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + csv.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("PING_REPLY: the firmware speaks protocol version " + std::to_string(OBSCTL_PROTO_VERSION + 1)),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(csv));
+}
+
 TEST(LogCli, CorruptFrameFailsTheRunUnlessTolerated) {
   obsctl::test::FakeBoardBehaviour b;
   b.corruptSteps = {100};

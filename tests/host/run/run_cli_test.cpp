@@ -105,7 +105,9 @@ TEST(SimavrCli, TwoSecondsOfTheRealFirmware) {
 TEST(SimavrCli, SendsTheGivenCommandsInOrder) {
   const Result r = run(std::string("simavr ") + OBSCTL_FIRMWARE_ELF +
                        " --seconds 0.3 --send scenario=2 --send decimation=5 --send start --send status --send scenario=9");
-  ASSERT_EQ(r.code, 0) << r.out;
+  // The last one is refused for its argument: every reply is shown, and the run is bad input.
+  ASSERT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("obsctl simavr: the firmware refused 'scenario=9': NAK BAD_ARGUMENT"), std::string::npos) << r.out;
   const auto a = r.out.find("scenario=2 -> ACK");
   const auto b = r.out.find("decimation=5 -> ACK");
   const auto c = r.out.find("start -> ACK");
