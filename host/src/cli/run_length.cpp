@@ -20,8 +20,11 @@ void checkSeconds(double seconds) {
 std::uint32_t stepsFor(double seconds, double rateHz) {
   checkSeconds(seconds);
   const double steps = std::round(seconds * rateHz);
-  if (!(steps >= 1.0 && steps <= 4294967295.0))
-    throw InputError("command line", "--seconds", "gives " + std::to_string(steps) + " steps at the spec's rate; needs 1 .. 2^32-1");
+  if (!(steps >= 1.0 && steps <= limits::kMaxSteps)) {
+    std::ostringstream why;
+    why << "gives " << steps << " steps at the spec's rate " << rateHz << " Hz; needs 1 .. " << limits::kMaxSteps;
+    throw InputError("command line", "--seconds", why.str());
+  }
   return static_cast<std::uint32_t>(steps);
 }
 

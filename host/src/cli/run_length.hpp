@@ -10,7 +10,7 @@ namespace obsctl::cli {
 void checkSeconds(double seconds);
 
 // round(seconds * rateHz) after checkSeconds; throws InputError on --seconds when that is
-// not 1 .. 2^32-1.
+// not 1 .. limits::kMaxSteps.
 std::uint32_t stepsFor(double seconds, double rateHz);
 
 }  // namespace obsctl::cli

@@ -9,6 +9,7 @@
 #include "run/firmware_run.hpp"
 #include "run/pins_csv.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace obsctl::demo {
@@ -46,8 +47,9 @@ ScenarioResult runScenario(const Spec& spec, int scenario, const ScenarioOptions
   for (const run::PinSeries& p : fw.pins) r.pins.emplace_back(p.pin, p.label);
 
   const double stepsD = std::round(options.seconds * spec.firmware.rateHz);
-  if (stepsD < 1.0 || stepsD > 4294967295.0)
-    throw InputError("command line", "--seconds", "gives " + std::to_string(stepsD) + " steps; needs 1 .. 2^32-1");
+  if (!(stepsD >= 1.0 && stepsD <= limits::kMaxSteps))
+    throw InputError("command line", "--seconds",
+                     "gives " + std::to_string(stepsD) + " steps; needs 1 .. " + std::to_string(static_cast<long>(limits::kMaxSteps)));
   const auto steps = static_cast<std::uint32_t>(stepsD);
   const auto decimation = static_cast<std::uint32_t>(spec.firmware.decimation);
   const trajectory::Trajectory dbl = refDouble.run(scenario, steps, decimation);

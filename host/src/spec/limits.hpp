@@ -20,12 +20,16 @@ constexpr std::size_t kMaxSpecBytes = 1u << 20;
 constexpr std::size_t kMaxCsvBytes = std::size_t{1} << 30;
 // A firmware ELF (an ATmega328P image is some 30 kB; with symbols and debug info a few MB).
 constexpr std::size_t kMaxElfBytes = std::size_t{64} << 20;
-// firmware.rate_hz: the host references hold every step of a scenario in memory.
-constexpr double kMaxRateHz = 100000;
+// firmware.rate_hz: the host references hold every step of a scenario in memory (sizing a
+// fixed-point header runs 10 s of each), and a 16 MHz AVR runs the loop at a few kHz at most.
+constexpr double kMaxRateHz = 20000;
 // firmware.baud: F_CPU / 8 of a 16 MHz AVR is the fastest its UART runs.
 constexpr double kMaxBaud = 2000000;
 // --seconds of a simulated run (simavr, simulate, hil, demo, report).
 constexpr double kMaxSimulatedSeconds = 3600;
+// Loop steps of one host run (simulate, hil, the demo's references): each may be a row in
+// memory. An hour at 1 kHz fits.
+constexpr double kMaxSteps = 4000000;
 // Rows of the pins CSV per pin (--seconds / --pins-interval).
 constexpr double kMaxPinRows = 1e7;
 

@@ -275,6 +275,8 @@ TEST(HostileInput, CompareRefusesWhatItCannotJudge) {
 TEST(HostileInput, OptionValuesAreRangeChecked) {
   const fs::path work = scratch("options");
   const std::string csv = (work / "t.csv").string();
+  const std::string fast = (work / "fast.toml").string();
+  writeBytes(fast, robotWith("rate_hz = 1000", "rate_hz = 20000"));
   struct Case {
     std::vector<std::string> args;
     std::string expect;
@@ -285,6 +287,9 @@ TEST(HostileInput, OptionValuesAreRangeChecked) {
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "-1"}, "--seconds"},
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "nan"}, "--seconds"},
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--seconds", "1e5"}, "--seconds"},
+      // Within the seconds limit, but an hour at 20 kHz is more steps than a run may hold.
+      {{"simulate", fast, "--gains", kPaperGains, "--csv", csv, "--seconds", "3600"}, "steps at the spec's rate 20000 Hz"},
+      {{"hil", fast, "--gains", kPaperGains, "--simavr", kElf, "--seconds", "3600"}, "steps at the spec's rate 20000 Hz"},
       {{"simulate", kSpec, "--gains", kPaperGains, "--csv", csv, "--hil", "--replay", (work / "none.csv").string()},
        "none.csv: cannot read"},
       {{"simavr", kElf, "--seconds", "inf", "--csv", csv}, "--seconds"},

@@ -97,7 +97,7 @@ TEST(Spec, NumbersAreRangeChecked) {
   expectError(robotWith("B = [[0.0], [1.0]", "B = [[0.0], [1e308]"), {"plant.B[2][1]", "magnitude"});
   expectError(robotWith("S = [[0.1]", "S = [[4294967296]"), {"design.S[1][1]", "magnitude"});
   expectError(robotWith("gamma = 3.33", "gamma = \"1e10\""), {"parameters.gamma", "magnitude"});
-  expectError(robotSpecText() + "[firmware]\nrate_hz = 1e9\n", {"firmware.rate_hz", "1..100000"});
+  expectError(robotSpecText() + "[firmware]\nrate_hz = 1e9\n", {"firmware.rate_hz", "1..20000"});
   expectError(robotSpecText() + "[firmware]\nrate_hz = 999.5\n", {"firmware.rate_hz", "integer"});
   expectError(robotSpecText() + "[firmware]\nbaud = 1e300\n", {"firmware.baud"});
   expectError(robotSpecText() + "[firmware]\n[[firmware.pwm]]\npin = \"D6\"\nsignal = \"x4294967296\"\nmin = 0\nmax = 1\n",
