@@ -26,7 +26,8 @@ run::FirmwareRunOptions toRunOptions(const SimavrOptions& o) {
   checkSeconds(o.seconds);
   if (!(o.resistanceOhm > 0 && std::isfinite(o.resistanceOhm))) throw InputError("command line", "--rc-r", "must be positive and finite");
   if (!(o.capacitanceF > 0 && std::isfinite(o.capacitanceF))) throw InputError("command line", "--rc-c", "must be positive and finite");
-  if (!(o.pinsInterval > 0)) throw InputError("command line", "--pins-interval", "must be positive");
+  if (!(o.pinsInterval > 0 && std::isfinite(o.pinsInterval)))
+    throw InputError("command line", "--pins-interval", "must be positive and finite");
   // The RC filter keeps every output point: seconds / interval of them per pin.
   if (!(o.seconds / o.pinsInterval <= limits::kMaxPinRows)) {
     std::ostringstream why;

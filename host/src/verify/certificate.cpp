@@ -54,6 +54,17 @@ void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.
 
 // Proves block < 0 with a margin relative to the block's size, and records the outcome.
 void judge(VertexReport& r, const Q& block, double required, Certificate& cert) {
+  // A block built from a Pc or P0 that is not exactly symmetric (requirePositive has said
+  // so) has no sign to prove: the vertex fails instead of the check stopping.
+  for (int i = 0; i < block.rows(); ++i)
+    for (int j = 0; j < i; ++j)
+      if (block(i, j) != block(j, i)) {
+        r.result = CheckResult::NotDefinite;
+        record(cert, r.result);
+        cert.failures.push_back("vertex " + r.label + ": the block is not symmetric");
+        cert.vertices.push_back(r);
+        return;
+      }
   r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
   const double scale = std::max(frobenius(block), std::numeric_limits<double>::min());
   r.size = scale;

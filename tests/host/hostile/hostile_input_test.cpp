@@ -205,6 +205,40 @@ TEST(HostileInput, GeneratedSpecsAreRefused) {
   expectPromise({"synth", work.string(), "-o", (work / "out").string()}, work, 2, "cannot read");
 }
 
+// Inside every limit, yet extreme: these specs are valid, so each ends in a verdict, gains
+// (exit 0) or none (exit 3, nothing written), and never in an internal error. Before the
+// exact check refused asymmetric blocks itself, R = -1e3 stopped it with exit 1.
+TEST(HostileInput, ExtremeValidSpecsEndInAVerdict) {
+  const fs::path work = scratch("extreme");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"R_negative", robotWith("R = [[0.01]]", "R = [[-1e3]]")},
+      {"R_very_negative", robotWith("R = [[0.01]]", "R = [[-1e9]]")},
+      {"Q_huge", robotWith("Q = 0.001", "Q = 1e9")},
+      {"B_huge", robotWith("B = [[0.0], [1.0], [0.0], [0.5]]", "B = [[0.0], [1e9], [0.0], [0.5]]")},
+      {"A_huge", robotWith("[-10.0,   1.0,   0.0,  0.0]", "[1e9, 1e9, 1e9, 1e9]")},
+      {"gamma_huge", robotWith("gamma = 3.33 ", "gamma = 1e9 ")},
+      {"K_max_tiny", robotWith("K_max = 100.0", "K_max = 1e-20")},
+      {"L_max_tiny", robotWith("L_max = 200.0", "L_max = 1e-300")},
+      {"strictness_huge", robotWith("strictness = 1e-6", "strictness = 1e9")},
+      {"verify_margin_huge", robotWith("verify_margin = 1e-9", "verify_margin = 1e9")},
+  };
+  for (const auto& [name, text] : cases) {
+    SCOPED_TRACE(name);
+    const fs::path file = work / (name + ".toml");
+    writeBytes(file, text);
+    const std::vector<std::string> args = {"synth", file.string(), "-o", (work / "out").string()};
+    const std::set<std::string> before = entries(work);
+    const Outcome r = obsctl(args, work);
+    EXPECT_FALSE(r.timedOut) << show(args, r);
+    EXPECT_EQ(r.signal, 0) << show(args, r);
+    EXPECT_TRUE(r.code == 0 || r.code == 3) << show(args, r);
+    if (r.code == 3) {
+      EXPECT_EQ(entries(work), before) << show(args, r);
+    }
+    fs::remove_all(work / "out");
+  }
+}
+
 // ---- gains files ----------------------------------------------------------------------
 
 TEST(HostileInput, GainsCorpusIsRefused) {
