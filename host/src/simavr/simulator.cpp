@@ -149,10 +149,11 @@ Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : op
     unregisterLog();
     avr_.reset();
     releaseLogger();
-    // simavr's own explanation, when it gave one, is worth more than ours alone.
+    // simavr's own explanation, when it gave one, is worth more than ours alone (on the
+    // same line: a message is one line).
     std::string why = e.what();
     for (const std::string& line : log_)
-      if (!line.empty()) why += "\n  simavr: " + line;
+      if (!line.empty()) why += "; simavr: " + line;
     throw SimError(why);
   } catch (...) {
     tLoading = nullptr;
