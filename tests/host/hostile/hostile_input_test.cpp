@@ -382,8 +382,8 @@ TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
 
 // What libsimavr's reader walks: the ELF header, the section table, the name and symbol
 // tables and .mmcu. Random bytes of those flipped, in a fixed sequence: each copy either
-// still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it (about one
-// in ten of them crashed libsimavr's reader before the check).
+// still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it (without
+// the check, some of them crash libsimavr's reader with SIGSEGV).
 TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   const fs::path work = scratch("elf_flips");
   const std::string image = readText(kElf);
