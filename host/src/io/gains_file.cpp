@@ -67,12 +67,13 @@ json vertices(const verify::Certificate& cert) {
   return out;
 }
 
+// No wall-clock time: gains.json is a generated file, the same bytes for the same inputs
+// (obsctl report hashes the firmware's); synth prints the solve times instead.
 json solverJson(const std::string& name, const synth::StepOutcome& step) {
   return {{"name", name},
           {"status", solver::toString(step.solve.status)},
           {"code", step.solve.solverCode},
           {"iterations", step.solve.iterations},
-          {"seconds", step.solve.seconds},
           {"scaled", step.scaled},
           {"message", step.solve.message}};
 }

@@ -60,6 +60,9 @@ TEST(Cli, SynthIsDeterministic) {
   const std::string ha((std::istreambuf_iterator<char>(a)), {}), hb((std::istreambuf_iterator<char>(b)), {});
   EXPECT_EQ(ha, hb);
   EXPECT_FALSE(ha.empty());
+  // gains.json too: obsctl report hashes the firmware's, so no wall-clock time may be in it.
+  std::ifstream ja(dir / "a/gains.json"), jb(dir / "b/gains.json");
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(ja)), {}), std::string((std::istreambuf_iterator<char>(jb)), {}));
 }
 
 TEST(Cli, PaperGainsAuditControllerCertifiedObserverNot) {
