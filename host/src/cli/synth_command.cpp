@@ -68,7 +68,8 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   }
   const std::vector<std::string> overBound = gainBoundViolations(spec, design.K, design.L);
   if (!overBound.empty()) {
-    std::cerr << "obsctl synth: " << spec.path << ": " << overBound.front() << " (the solver's tolerance); nothing written\n";
+    std::cerr << "obsctl synth: " << spec.path << ": " << overBound.front()
+              << " (the solver meets the bound only to its tolerance); nothing written\n";
     return exit_code::notCertified;
   }
   // What the certificate relies on without proof travels with the gains: gains.json

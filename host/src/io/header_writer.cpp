@@ -50,8 +50,8 @@ std::string cStringContent(const std::string& text) {
   return out;
 }
 
-// Text inside a /* */ comment: no "*/" to end it early, no "/*" to nest one, no line break or other control
-// character to start a line of code, no "??/" to splice a line.
+// Text inside a /* */ comment: no "*/" to end it early, no "/*" to nest one, no line break
+// or other control character to start a line of code, no "??/" to splice a line.
 std::string commentText(const std::string& text) {
   std::string out;
   for (const char ch : text) {
