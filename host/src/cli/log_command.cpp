@@ -11,6 +11,7 @@
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
 #include "log/logger.hpp"
+#include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
@@ -87,6 +88,12 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
         break;
       }
       printReply(c.text, *reply);
+      if (logger.lastRefused()) {
+        // A refused START would log nothing and look like a quiet board.
+        std::cerr << "obsctl log: " << o.port << ": the firmware refused '" << c.text << "': " << *reply << "\n";
+        code = logger.lastNakReason() == OBSCTL_PROTO_NAK_BAD_ARGUMENT ? exit_code::badInput : exit_code::internal;
+        break;
+      }
     }
     if (code == exit_code::ok)
       logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt,
@@ -103,7 +110,8 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
     std::cerr << "obsctl log: " << signalName(serial::StopSignals::received()) << ": stopping\n";
 
   // What arrived is kept even when the run failed: it is what shows why.
-  if (!o.csvPath.empty() && pinged) trajectory::writeCsv(o.csvPath, logger.trajectory());
+  // A command refused for its argument was bad input: nothing is written for it.
+  if (!o.csvPath.empty() && pinged && code != exit_code::badInput) trajectory::writeCsv(o.csvPath, logger.trajectory());
   const log::LinkCounters c = logger.counters();
   std::cout << formatLogSummary(c, logger.elapsed()) << std::endl;
   const auto fail = [&](const char* what, const std::string& why) {

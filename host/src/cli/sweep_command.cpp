@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "sweep/format.hpp"
 #include "sweep/progress.hpp"
 #include "sweep/sweep.hpp"
@@ -17,7 +18,8 @@ namespace obsctl::cli {
 
 int runSweep(const std::string& specPath, const SweepOptions& sweepOptions, const CommonOptions& common) {
   for (double v : sweepOptions.values)
-    if (!std::isfinite(v)) throw InputError("command line", "--values", "values must be finite");
+    if (!std::isfinite(v) || std::fabs(v) > limits::kMaxMagnitude)
+      throw InputError("command line", "--values", "values must be finite, of magnitude at most 1e9");
   // A shard sweeps its contiguous block of the values, as a campaign shard runs its runs.
   campaign::useOneBlasThread();
   const campaign::Shard shard = campaign::resolveShard(sweepOptions.index, sweepOptions.count,

@@ -2,6 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
@@ -99,9 +100,18 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   // of the range is proven (CSDP's infeasibility certificate checked exactly).
   const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
   printSampled(std::cout, sampledVerdict, common.verbose);
+  // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
+  const std::vector<std::string> overBound = gainBoundViolations(spec, gains.K, gains.L);
+  for (const std::string& line : overBound) std::cout << "NOT WITHIN THE SPEC'S BOUNDS: " << line << "\n";
+  for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
             << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
-            << " (continuous); " << sampledSummary(sampledVerdict) << "\n";
+            << " (continuous); " << sampledSummary(sampledVerdict)
+            << (overBound.empty() ? "" : ", gains over the spec's bounds")
+            << (poly.warnings.empty() ? ""
+                                      : ", assuming " + std::to_string(poly.warnings.size()) +
+                                            " user Jacobian bound(s) not proven (CAVEAT above)")
+            << "\n";
   if (summary != nullptr) {
     *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0, {}};
     summary->sampled = sampledVerdict;
@@ -111,7 +121,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
         summary->worstObserverAbscissa = m.spectralAbscissa;
       }
   }
-  return augmentedOk ? exit_code::ok : exit_code::notCertified;
+  return augmentedOk && overBound.empty() ? exit_code::ok : exit_code::notCertified;
 }
 
 }  // namespace obsctl::cli
