@@ -22,6 +22,7 @@ packages=(
   binutils-avr
   avr-libc
   avrdude              # flashing a real board (make -f Makefile.avr flash)
+  arduino-core-avr     # the Duemilanove's bootloader (ATmegaBOOT) that obsctl board runs
   simavr               # runs the real firmware in tests
   libsimavr-dev
   libelf-dev           # simavr harness reads ELF files

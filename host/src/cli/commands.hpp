@@ -86,6 +86,18 @@ struct SimavrOptions {
 // The firmware ELF under simavr: trajectory CSV, pins CSV through the RC filter, VCD, summary.
 int runSimavr(const SimavrOptions& options, const CommonOptions& common);
 
+struct BoardOptions {
+  bool pty = false;                  // the only mode: UART0 on a pseudo-terminal
+  std::string board = "duemilanove"; // board::boardProfile
+  std::string bootloader;            // empty: the board's, from Debian's arduino-core-avr
+  std::string flashFile;             // empty: an erased flash every run
+  double seconds = 0.0;
+  bool secondsGiven = false;
+  double ptySlice = 100e-6;
+};
+// A virtual Arduino on a pseudo-terminal: its bootloader, auto-reset on open, the UART's rate.
+int runBoard(const BoardOptions& options, const CommonOptions& common);
+
 struct LogOptions {
   std::string port;
   std::uint32_t baud = 1000000;

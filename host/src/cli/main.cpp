@@ -93,6 +93,15 @@ int main(int argc, char** argv) {
   simavr->add_option("--pins-interval", simavrOptions.pinsInterval, "Seconds between pins CSV rows (default 0.001)");
   simavr->add_option("--tolerate", simavrOptions.tolerate, "Exit 0 despite: crash, corrupt, overrun (repeatable)");
 
+  cli::BoardOptions boardOptions;
+  CLI::App* boardCmd = app.add_subcommand("board", "A virtual Arduino on a pseudo-terminal: the real bootloader, auto-reset on open (avrdude flashes it)");
+  boardCmd->add_flag("--pty", boardOptions.pty, "UART0 on a pseudo-terminal in real time; prints 'pty: PATH' (required)");
+  boardCmd->add_option("--board", boardOptions.board, "duemilanove (default) or uno");
+  boardCmd->add_option("--bootloader", boardOptions.bootloader, "Bootloader HEX (default: the board's from arduino-core-avr)");
+  boardCmd->add_option("--flash-file", boardOptions.flashFile, "Keep the flash in this file between runs (read at start, written at exit)");
+  CLI::Option* boardSeconds = boardCmd->add_option("--seconds", boardOptions.seconds, "Seconds to run (default: until Ctrl-C)");
+  boardCmd->add_option("--pty-slice", boardOptions.ptySlice, "Simulated seconds per bridge slice (default 1e-4)");
+
   cli::LogOptions logOptions;
   CLI::App* logCmd = app.add_subcommand("log", "Log a board's frames over a serial port (or obsctl simavr --pty) to the trajectory CSV");
   logCmd->add_option("--port", logOptions.port, "Serial port: /dev/ttyUSB0, /dev/ttyACM0, a pty")->required();
@@ -136,6 +145,10 @@ int main(int argc, char** argv) {
       return cli::runSimavr(simavrOptions, common);
     }
     if (*logCmd) return cli::runLog(logOptions, common);
+    if (*boardCmd) {
+      boardOptions.secondsGiven = boardSeconds->count() > 0;
+      return cli::runBoard(boardOptions, common);
+    }
     if (*compare) return cli::runCompare(compareOptions, common);
     if (*hil) return cli::runHil(spec, hilOptions, common);
     if (*reportCmd) return cli::runReport(reportOptions, common);

@@ -57,7 +57,16 @@ void LinkChip::handshake(const std::string& specSha256Hex) {
   // A delimiter first: whatever the chip's decoder holds (line noise, a board that just
   // reset) ends there, and an empty frame is ignored.
   link_.send({0x00});
-  const sim::Frame ping = command(OBSCTL_PROTO_MSG_PING);
+  const double bootUntil = link_.seconds() + options_.bootTimeout;
+  sim::Frame ping;
+  for (;;) {
+    try {
+      ping = command(OBSCTL_PROTO_MSG_PING);
+      break;
+    } catch (const run::RunFailure&) {
+      if (link_.seconds() >= bootUntil) throw;
+    }
+  }
   obsctl_proto_ping_reply_t r{};
   const obsctl_proto_frame_t v = ping.view();
   if (obsctl_proto_decode_ping_reply(&v, &r) != OBSCTL_PROTO_OK) throw run::RunFailure("HIL: malformed PING reply");

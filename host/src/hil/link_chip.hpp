@@ -18,6 +18,9 @@ struct LinkChipOptions {
   double rateHz = 1000.0;
   double cpuHz = 16e6;        // the chip's clock, to turn its cycle counts into time
   double replyTimeout = 0.5;  // seconds for a command's reply
+  // Seconds the first PING is repeated for (every replyTimeout): a board that resets when
+  // its port is opened sits in its bootloader first.
+  double bootTimeout = 5.0;
   double stallTimeout = 1.0;  // seconds without any HIL_U: the run fails
 };
 

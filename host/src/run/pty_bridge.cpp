@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <thread>
+#include <utility>
 
 #include "serial/pseudo_terminal.hpp"
 #include "simavr/simulator.hpp"
@@ -25,8 +26,60 @@ PtyBridge::PtyBridge(const PtyBridgeOptions& options) : options_(options) {
   } catch (const sim::SimError& e) {
     throw InputError(options_.elf, "", e.what());
   }
+  attach();
+}
+
+PtyBridge::PtyBridge(std::unique_ptr<sim::Simulator> chip, const PtyBridgeOptions& options)
+    : options_(options), sim_(std::move(chip)) {
+  if (options_.seconds && !(*options_.seconds > 0)) throw InputError("--seconds", "", "must be positive");
+  if (!(options_.sliceSeconds > 0)) throw InputError("slice", "", "must be positive");
+  attach();
+}
+
+void PtyBridge::attach() {
   sim_->onByte([this](const sim::UartByte& b) { toHost(b.value); });
-  pty_ = std::make_unique<serial::PseudoTerminal>();
+  pty_ = std::make_unique<serial::PseudoTerminal>(!options_.resetOnOpen);
+  clientOpen_ = pty_->clientOpen();
+}
+
+void PtyBridge::event(const std::string& what) const {
+  if (options_.onEvent) options_.onEvent(what);
+}
+
+void PtyBridge::dropBacklog() {
+  summary_.droppedToHost += out_.size() - outStart_;
+  out_.clear();
+  outStart_ = 0;
+}
+
+// Opens, closes and rate changes of the client, once a slice.
+void PtyBridge::watchClient() {
+  if (options_.resetOnOpen) {
+    const bool open = pty_->clientOpen();
+    if (open && !clientOpen_) {
+      sim_->externalReset();
+      ++summary_.resets;
+      dropBacklog();
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "t=%.3f s  port opened: reset", sim_->seconds());
+      event(buf);
+    }
+    clientOpen_ = open;
+  }
+  if (options_.baudTolerance > 0 && clientOpen_) {
+    const double uart = sim_->uartBaud();
+    const std::uint32_t client = pty_->baud();
+    const double off = (static_cast<double>(client) - uart) / uart;
+    const bool matches = client > 0 && (off < 0 ? -off : off) <= options_.baudTolerance;
+    if (matches != rateMatches_ || (!matches && client != clientBaud_)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "t=%.3f s  port at %u baud, UART0 at %.0f (%+.1f %%): %s", sim_->seconds(),
+                    client, uart, 100 * off, matches ? "bytes pass" : "bytes dropped");
+      event(buf);
+    }
+    rateMatches_ = matches;
+    clientBaud_ = client;
+  }
 }
 
 PtyBridge::~PtyBridge() = default;
@@ -35,17 +88,17 @@ const std::string& PtyBridge::path() const { return pty_->slavePath(); }
 
 void PtyBridge::toHost(std::uint8_t byte) {
   ++summary_.bytesToHost;
-  if (out_.size() - outStart_ < options_.maxBacklog) out_.push_back(static_cast<char>(byte));
+  if (!clientOpen_) {
+    ++summary_.droppedToHost;  // nothing holds the port: the bytes go nowhere
+  } else if (!rateMatches_) {
+    ++summary_.garbledToHost;
+  } else if (out_.size() - outStart_ < options_.maxBacklog) out_.push_back(static_cast<char>(byte));
   else ++summary_.droppedToHost;
 }
 
 void PtyBridge::flushToHost() {
-  if (pty_->takeClientFlush()) {
-    // Held back for a reader that was not there; the new one asked for fresh bytes.
-    summary_.droppedToHost += out_.size() - outStart_;
-    out_.clear();
-    outStart_ = 0;
-  }
+  // Held back for a reader that was not there; the new one asked for fresh bytes.
+  if (pty_->takeClientFlush()) dropBacklog();
   const auto* data = reinterpret_cast<const std::uint8_t*>(out_.data());
   outStart_ += pty_->writeSome(data + outStart_, out_.size() - outStart_);
   // Compact once the sent part dominates: amortised O(1) per byte.
@@ -67,6 +120,13 @@ PtyBridgeSummary PtyBridge::run(const std::function<bool()>& stopRequested) {
   const auto wall0 = Clock::now();
   std::uint8_t in[256];
   summary_.stopReason = "seconds";
+  const auto fromHost = [this](const std::uint8_t* data, std::size_t n) {
+    // A UART with its receiver off (a chip in reset, a bootloader not yet listening) hears
+    // nothing, whatever the rate.
+    if (options_.baudTolerance > 0 && !sim_->uartReceiving()) summary_.deafFromHost += n;
+    else if (rateMatches_) sim_->send(data, n);
+    else summary_.garbledFromHost += n;
+  };
 
   while (sim_->cycle() < end) {
     if (stopRequested && stopRequested()) {
@@ -84,13 +144,14 @@ PtyBridgeSummary PtyBridge::run(const std::function<bool()>& stopRequested) {
       if (!wantInput) {
         std::this_thread::sleep_for(wait);
       } else if (const std::size_t n = pty_->read(in, sizeof in, wait); n > 0) {
-        sim_->send(in, n);
+        fromHost(in, n);
       }
       continue;
     }
     if (-ahead > summary_.maxLagSeconds) summary_.maxLagSeconds = -ahead;
     if (wantInput)
-      if (const std::size_t n = pty_->read(in, sizeof in, microseconds(0)); n > 0) sim_->send(in, n);
+      if (const std::size_t n = pty_->read(in, sizeof in, microseconds(0)); n > 0) fromHost(in, n);
+    watchClient();
     sim_->runCycles(std::min(slice, end - sim_->cycle()));
     flushToHost();
   }
@@ -114,7 +175,18 @@ std::string formatSummary(const PtyBridgeSummary& s) {
                 s.simulatedSeconds, s.wallSeconds, s.maxLagSeconds * 1e3, static_cast<unsigned long long>(s.frames),
                 static_cast<unsigned long long>(s.corrupt), static_cast<unsigned long long>(s.bytesToHost),
                 static_cast<unsigned long long>(s.droppedToHost), static_cast<unsigned long long>(s.bytesFromHost));
-  return buf;
+  std::string line = buf;
+  if (s.resets > 0 || s.garbledToHost > 0 || s.garbledFromHost > 0 || s.deafFromHost > 0) {
+    std::snprintf(buf, sizeof buf,
+                  ", %llu resets, %llu bytes dropped for a mismatched rate (%llu to the host, %llu from it), %llu from the "
+                  "host with UART0's receiver off",
+                  static_cast<unsigned long long>(s.resets),
+                  static_cast<unsigned long long>(s.garbledToHost + s.garbledFromHost),
+                  static_cast<unsigned long long>(s.garbledToHost), static_cast<unsigned long long>(s.garbledFromHost),
+                  static_cast<unsigned long long>(s.deafFromHost));
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace obsctl::run

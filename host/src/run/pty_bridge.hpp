@@ -11,6 +11,15 @@
 //
 // The pty's master runs in packet mode, so the bridge sees the client's tcflush(TCIFLUSH)
 // and drops its backlog then, as a board's stale bytes vanish when a port is opened.
+//
+// As a board (obsctl board, host/src/board): the chip starts from a flash image, the pty
+// keeps no slave open so that a client's open is seen, and two things a real board does
+// are added. Auto-reset: opening the port pulses DTR, which resets the chip through a
+// capacitor, so every open resets the core (EXTRF set). Line rate: a pty carries bytes
+// at any rate, so the bridge compares the rate the client set (its termios, read on the
+// master) with the UART's (UBRR0, U2X0) and, past a UART's tolerance, drops the bytes a
+// real UART would garble, both ways; bytes for a UART whose receiver is off (RXEN0 clear:
+// the chip just reset) are dropped too.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +50,13 @@ struct PtyBridgeOptions {
   // overflows. Discarded when the client flushes its input, as SerialPort does on open, so
   // a new client gets fresh bytes.
   std::size_t maxBacklog = 64 * 1024;
+  // Board behaviours (above); off for obsctl simavr --pty.
+  bool resetOnOpen = false;
+  // Largest relative difference between the client's rate and the UART's at which bytes
+  // still pass; 0: no comparison.
+  double baudTolerance = 0.0;
+  // Told of each reset and of each change between a matching and a mismatched rate.
+  std::function<void(const std::string&)> onEvent;
 };
 
 struct PtyBridgeSummary {
@@ -52,6 +68,11 @@ struct PtyBridgeSummary {
   // Firmware bytes the host never got: over the backlog because nothing read the pty, or
   // held back and then discarded by a client that flushed its input on open.
   std::uint64_t droppedToHost = 0;
+  // Board: auto-resets, and bytes dropped for a mismatched rate (to the host, from it).
+  std::uint64_t resets = 0;
+  std::uint64_t garbledToHost = 0;
+  std::uint64_t garbledFromHost = 0;
+  std::uint64_t deafFromHost = 0;  // arrived while UART0's receiver was off (RXEN0 clear)
   std::uint64_t frames = 0;        // good frames the firmware sent
   std::uint64_t corrupt = 0;       // should stay 0: the simulated UART does not corrupt
   bool crashed = false;
@@ -62,6 +83,8 @@ class PtyBridge {
  public:
   // Throws InputError for a bad ELF, serial::SerialError when no pty can be had.
   explicit PtyBridge(const PtyBridgeOptions& options);
+  // A chip made by the caller (a board's flash image); options.elf is not used.
+  PtyBridge(std::unique_ptr<sim::Simulator> chip, const PtyBridgeOptions& options);
   ~PtyBridge();
   PtyBridge(const PtyBridge&) = delete;
   PtyBridge& operator=(const PtyBridge&) = delete;
@@ -73,9 +96,15 @@ class PtyBridge {
   // whenever a wait is interrupted by a signal).
   PtyBridgeSummary run(const std::function<bool()>& stopRequested);
 
+  const sim::Simulator& chip() const { return *sim_; }
+
  private:
+  void attach();
   void toHost(std::uint8_t byte);
   void flushToHost();
+  void dropBacklog();
+  void watchClient();
+  void event(const std::string& what) const;
 
   PtyBridgeOptions options_;
   std::unique_ptr<serial::PseudoTerminal> pty_;
@@ -83,10 +112,15 @@ class PtyBridge {
   std::string out_;  // firmware bytes for the host, oldest first; [0, outStart_) already sent
   std::size_t outStart_ = 0;
   PtyBridgeSummary summary_;
+  bool clientOpen_ = false;
+  bool rateMatches_ = true;
+  std::uint32_t clientBaud_ = 0;
 };
 
 // One line: "simavr --pty: S s simulated in W s wall (max lag L ms), F frames (C corrupt),
-// B bytes to the host (D dropped), H from the host".
+// B bytes to the host (D dropped), H from the host"; a board's adds
+// ", R resets, G bytes dropped for a mismatched rate (T to the host, F from it), O from the
+// host with UART0's receiver off".
 std::string formatSummary(const PtyBridgeSummary& s);
 
 }  // namespace obsctl::run

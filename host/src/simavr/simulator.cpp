@@ -144,13 +144,22 @@ void Simulator::AvrDeleter::operator()(avr_t* avr) const {
 
 Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : options_(options) {
   checkElf(elfPath);
+  construct([&] { load(elfPath); });
+}
+
+Simulator::Simulator(const FlashImage& image, const SimOptions& options) : options_(options) {
+  construct([&] { loadImage(image); });
+}
+
+template <typename Load>
+void Simulator::construct(const Load& loadCore) {
   // Held for the object's lifetime (released in ~Simulator), and from here on so that
   // loading messages are routed too. The destructor does not run for a throwing
   // constructor, hence the catch.
   acquireLogger();
   tLoading = this;
   try {
-    load(elfPath);
+    loadCore();
     tLoading = nullptr;
   } catch (const SimError& e) {
     tLoading = nullptr;
@@ -171,16 +180,8 @@ Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : op
   }
 }
 
-void Simulator::load(const std::string& elfPath) {
-  FirmwareImage image;
-  if (elf_read_firmware(elfPath.c_str(), &image.fw) != 0) throw SimError("simavr cannot read " + elfPath);
-  if (image.fw.flashsize == 0) throw SimError(elfPath + " has no .text");
-
-  mcu_ = image.fw.mmcu[0] ? std::string(image.fw.mmcu) : options_.mcu;
-  frequency_ = image.fw.frequency ? image.fw.frequency : options_.frequencyHz;
-  if (mcu_.empty()) throw SimError(elfPath + " has no .mmcu section naming the MCU, and no MCU was given");
-  if (frequency_ == 0) throw SimError(elfPath + " has no .mmcu section giving F_CPU, and no frequency was given");
-
+// The core for mcu_, initialised and registered for logging; no program yet.
+void Simulator::makeCore() {
   avr_t* raw = avr_make_mcu_by_name(mcu_.c_str());
   if (!raw) throw SimError("simavr does not know MCU '" + mcu_ + "'");
   avr_.reset(raw);
@@ -191,18 +192,86 @@ void Simulator::load(const std::string& elfPath) {
   avr_init(raw);
   guardDataSpace(raw);
   raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
+}
+
+void Simulator::load(const std::string& elfPath) {
+  FirmwareImage image;
+  if (elf_read_firmware(elfPath.c_str(), &image.fw) != 0) throw SimError("simavr cannot read " + elfPath);
+  if (image.fw.flashsize == 0) throw SimError(elfPath + " has no .text");
+
+  mcu_ = image.fw.mmcu[0] ? std::string(image.fw.mmcu) : options_.mcu;
+  frequency_ = image.fw.frequency ? image.fw.frequency : options_.frequencyHz;
+  if (mcu_.empty()) throw SimError(elfPath + " has no .mmcu section naming the MCU, and no MCU was given");
+  if (frequency_ == 0) throw SimError(elfPath + " has no .mmcu section giving F_CPU, and no frequency was given");
+
+  makeCore();
   image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core
-  avr_load_firmware(raw, &image.fw);
-  raw->sleep = sleepUnpaced;
-  if (!options_.strictLevelInterrupts) {
-    // While INT0/INT1 (PD2/PD3) are low in low-level mode, which is the reset default,
-    // simavr polls them with a cycle timer every cycle, even with the interrupt masked.
-    // PD3 is also OC2B, a PWM output: a low PWM phase would cut every SLEEP to one cycle
-    // and run the whole core at a fraction of its speed.
-    for (std::uint8_t i = 0; i < 2; ++i) avr_extint_set_strict_lvl_trig(raw, i, 0);
-  }
+  avr_load_firmware(avr_.get(), &image.fw);
+  finishCore();
+}
+
+void Simulator::loadImage(const FlashImage& image) {
+  mcu_ = image.mcu;
+  frequency_ = image.frequencyHz;
+  if (frequency_ == 0) throw SimError("no clock frequency given for the flash image");
+  makeCore();
+  avr_t* raw = avr_.get();
+  const std::size_t size = static_cast<std::size_t>(raw->flashend) + 1;
+  if (image.bytes.size() != size)
+    throw SimError("flash image of " + std::to_string(image.bytes.size()) + " bytes for " + mcu_ + "'s " +
+                   std::to_string(size));
+  if (image.resetAddress >= size || image.resetAddress % 2 != 0)
+    throw SimError("reset address " + std::to_string(image.resetAddress) + " is not a word in the flash");
+  std::memcpy(raw->flash, image.bytes.data(), size);
+  raw->frequency = frequency_;
+  // The whole flash is code: what runs is whatever the bootloader wrote there.
+  raw->codeend = raw->flashend;
+  raw->reset_pc = image.resetAddress;
+  raw->pc = image.resetAddress;
+  finishCore();
+}
+
+void Simulator::finishCore() {
+  avr_->sleep = sleepUnpaced;
+  if (!options_.strictLevelInterrupts) relaxLevelInterrupts();
   wireUart();
 }
+
+void Simulator::relaxLevelInterrupts() {
+  // While INT0/INT1 (PD2/PD3) are low in low-level mode, which is the reset default,
+  // simavr polls them with a cycle timer every cycle, even with the interrupt masked.
+  // PD3 is also OC2B, a PWM output: a low PWM phase would cut every SLEEP to one cycle
+  // and run the whole core at a fraction of its speed.
+  for (std::uint8_t i = 0; i < 2; ++i) avr_extint_set_strict_lvl_trig(avr_.get(), i, 0);
+}
+
+void Simulator::externalReset() {
+  avr_t* avr = avr_.get();
+  avr_reset(avr);
+  avr_regbit_set(avr, avr->reset_flags.extrf);
+  // simavr's reset turns its per-cycle level polling back on.
+  if (!options_.strictLevelInterrupts) relaxLevelInterrupts();
+  input_.clear();
+  xon_ = false;
+}
+
+double Simulator::uartBaud() const {
+  // The ATmega328P's USART0 registers (the only MCU the boards name): UCSR0A 0xC0 (U2X0
+  // bit 1), UBRR0L 0xC4, UBRR0H 0xC5 (low nibble). simavr keeps the rate to itself.
+  if (mcu_.rfind("atmega328", 0) != 0) throw SimError("UART0 rate: only the ATmega328(P)'s registers are known");
+  const std::uint8_t* d = avr_->data;
+  const unsigned ubrr = d[0xC4] | ((d[0xC5] & 0x0Fu) << 8);
+  const unsigned divisor = (d[0xC0] & 0x02u) ? 8u : 16u;
+  return static_cast<double>(frequency_) / (divisor * (ubrr + 1.0));
+}
+
+bool Simulator::uartReceiving() const {
+  if (mcu_.rfind("atmega328", 0) != 0) throw SimError("UART0 state: only the ATmega328(P)'s registers are known");
+  return (avr_->data[0xC1] & 0x10u) != 0;  // UCSR0B, RXEN0 = bit 4
+}
+
+const std::uint8_t* Simulator::flash() const { return avr_->flash; }
+std::size_t Simulator::flashSize() const { return static_cast<std::size_t>(avr_->flashend) + 1; }
 
 void Simulator::unregisterLog() {
   std::lock_guard<std::mutex> lock(gLogMutex);

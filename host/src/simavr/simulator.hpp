@@ -75,6 +75,14 @@ struct RunResult {
   double simulatedMHz() const { return wallSeconds > 0 ? static_cast<double>(cycles) / wallSeconds / 1e6 : 0.0; }
 };
 
+// A whole flash image to start from instead of an ELF: a board with its bootloader, say.
+struct FlashImage {
+  std::string mcu;                 // simavr's name, "atmega328p"
+  std::uint32_t frequencyHz = 0;
+  std::vector<std::uint8_t> bytes; // the whole flash (0xFF where erased), as large as the MCU's
+  std::uint32_t resetAddress = 0;  // byte address the core starts and resets at (BOOTRST)
+};
+
 // A pin as (port letter, bit), from "PD6", or an Arduino Uno/Duemilanove name "D6".
 struct PinRef {
   char port = 'D';
@@ -88,6 +96,8 @@ class Simulator {
   using ByteCallback = std::function<void(const UartByte&)>;
 
   explicit Simulator(const std::string& elfPath, const SimOptions& options = {});
+  // Throws SimError when the MCU is unknown or the image is not its flash size.
+  explicit Simulator(const FlashImage& image, const SimOptions& options = {});
   ~Simulator();
   // simavr holds `this` in its IRQ hooks: the object must not move.
   Simulator(const Simulator&) = delete;
@@ -112,6 +122,11 @@ class Simulator {
   RunResult runUntil(const std::function<bool()>& until, std::uint64_t maxCycles);
   // From a callback: the current run*() returns after the instruction in progress.
   void requestStop();
+
+  // A reset through the RESET pin, as a board's auto-reset pulses it: the core and its I/O
+  // restart at the reset address with EXTRF set in MCUSR (simavr's reset clears it), flash
+  // kept. Bytes queued for UART0 are lost, as a real chip loses what arrives while reset.
+  void externalReset();
 
   bool running() const;  // neither crashed nor done
   bool crashed() const;
@@ -143,6 +158,11 @@ class Simulator {
   std::size_t pendingInput() const { return input_.size(); }
   std::uint64_t injectedBytes() const { return injected_; }
 
+  // The rate UART0 is set to (UBRR0, U2X0), in bits per second.
+  double uartBaud() const;
+  // Whether UART0's receiver is on (RXEN0). simavr takes input either way.
+  bool uartReceiving() const;
+
   // ---- pins ----
   // Starts recording edges on a pin; the name is free text, used to look it up again.
   PinTrace& tracePin(const std::string& name, char port, int bit);
@@ -157,6 +177,10 @@ class Simulator {
   // ---- diagnostics ----
   const std::vector<std::string>& log() const { return log_; }
   std::size_t logErrors() const { return logErrors_; }
+
+  // The flash as it is now (the firmware may have rewritten it through SPM).
+  const std::uint8_t* flash() const;
+  std::size_t flashSize() const;
 
   // Escape hatch for what this class does not wrap.
   avr_t* raw() { return avr_.get(); }
@@ -178,7 +202,13 @@ class Simulator {
   static void uartXoffHook(avr_irq_t* irq, std::uint32_t value, void* param);
   static void pinHook(avr_irq_t* irq, std::uint32_t value, void* param);
 
+  template <typename Load>
+  void construct(const Load& load);
   void load(const std::string& elfPath);
+  void loadImage(const FlashImage& image);
+  void makeCore();
+  void finishCore();
+  void relaxLevelInterrupts();
   void unregisterLog();
   RunResult run(std::uint64_t maxCycles, const std::function<bool()>* until);
   void pumpInput();
