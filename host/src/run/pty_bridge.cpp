@@ -71,7 +71,7 @@ void PtyBridge::watchClient() {
     const std::uint32_t client = pty_->baud();
     const double off = (static_cast<double>(client) - uart) / uart;
     const bool matches = client > 0 && (off < 0 ? -off : off) <= options_.baudTolerance;
-    if (matches != rateMatches_ || (!matches && client != clientBaud_)) {
+    if (matches != rateMatches_ || (!matches && (client != clientBaud_ || uart != uartBaud_))) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "t=%.3f s  port at %u baud, UART0 at %.0f (%+.1f %%): %s", sim_->seconds(),
                     client, uart, 100 * off, matches ? "bytes pass" : "bytes dropped");
@@ -79,6 +79,7 @@ void PtyBridge::watchClient() {
     }
     rateMatches_ = matches;
     clientBaud_ = client;
+    uartBaud_ = uart;
   }
 }
 

@@ -115,6 +115,7 @@ class PtyBridge {
   bool clientOpen_ = false;
   bool rateMatches_ = true;
   std::uint32_t clientBaud_ = 0;
+  double uartBaud_ = 0.0;
 };
 
 // One line: "simavr --pty: S s simulated in W s wall (max lag L ms), F frames (C corrupt),

@@ -145,7 +145,8 @@ TEST(VirtualBoard, AWrongBaudFailsAsOnARealBoard) {
   const fs::path dir = tempDir("baud");
   Board board((dir / "flash.bin").string());
   ASSERT_FALSE(board.path().empty());
-  const Outcome r = avrdude(board.path(), "-U flash:w:" + kHex + ":i", 115200);
+  // Two sync attempts, not avrdude's ten: each waits out its own time-out (about 5 s).
+  const Outcome r = avrdude(board.path(), "-x attempts=2 -U flash:w:" + kHex + ":i", 115200);
   EXPECT_NE(r.code, 0) << r.output;
   EXPECT_NE(r.code, 124) << "avrdude timed out instead of failing: " << r.output;
   EXPECT_NE(r.output.find("not in sync"), std::string::npos) << r.output;
@@ -182,9 +183,17 @@ TEST(VirtualBoard, LogAfterFlashingIsCleanAndAgainAfterASecondReset) {
   int code = -1;
   const std::string out = board.stop(code);
   EXPECT_EQ(code, 0) << out;
-  // avrdude's open, then one per obsctl log.
+  // avrdude's open, then one per obsctl log; after each log's open the bootloader ran
+  // (UART0 at its 57,600 baud setting) before the firmware set 1 Mbaud: the firmware
+  // started from the bootloader, not from a cold reset.
   EXPECT_GE(count(out, R"(, (\d+) resets)"), 3) << out;
-  EXPECT_EQ(count(out, R"(\((\d+) corrupt\))"), 0) << out;
+  const auto occurrences = [&](const std::string& what) {
+    long n = 0;
+    for (std::size_t at = out.find(what); at != std::string::npos; at = out.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(occurrences("port at 1000000 baud, UART0 at 58824 (+1600.0 %): bytes dropped"), 2) << out;
+  EXPECT_EQ(occurrences("port at 1000000 baud, UART0 at 1000000 (+0.0 %): bytes pass"), 2) << out;
 }
 
 TEST(VirtualBoard, HilOverTheVirtualBoardFlashedTheSameWay) {
