@@ -65,3 +65,14 @@ endif()
 file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_FAST_SPEC} CONTENT "${fast_spec}" @ONLY)
 obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_FAST_SPEC} obsctl_fw
   "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}")
+
+# The Uno's optiboot built from Debian's source so that it fits its boot section
+# (Makefile.avr says why), for obsctl board --board uno in the tests.
+set(OBSCTL_OPTIBOOT_HEX ${PROJECT_BINARY_DIR}/optiboot/optiboot_atmega328.hex CACHE INTERNAL "optiboot that fits the Uno")
+add_custom_target(obsctl_optiboot ALL
+  COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr optiboot
+          BUILD_DIR=${PROJECT_BINARY_DIR}/optiboot BOARD=uno
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  BYPRODUCTS ${OBSCTL_OPTIBOOT_HEX}
+  COMMENT "Makefile.avr optiboot: the Uno's bootloader from Debian's optiboot source"
+  VERBATIM)

@@ -29,7 +29,8 @@ void checkFitsBootSection(const BoardProfile& board, const HexImage& bootloader,
   throw InputError(path, "", "does not fit " + board.name + "'s boot section " + section + " (" +
                                  std::to_string(board.flashBytes - board.bootStart) + " bytes): it spans " + hex(first) +
                                  "-" + hex(last) + ", " + std::to_string(outside) + " of its " +
-                                 std::to_string(bootloader.size()) + " bytes outside");
+                                 std::to_string(bootloader.size()) + " bytes outside" +
+                                 (board.whenItDoesNotFit.empty() ? "" : "; " + board.whenItDoesNotFit));
 }
 
 sim::FlashImage boardFlash(const BoardProfile& board, const std::string& bootloaderPath, const std::string& flashFile) {

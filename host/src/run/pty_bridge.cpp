@@ -64,6 +64,8 @@ void PtyBridge::watchClient() {
       std::snprintf(buf, sizeof buf, "t=%.3f s  port opened: reset", sim_->seconds());
       event(buf);
     }
+    // Closed: what waits for it would reach the next client as stale bytes.
+    if (!open && clientOpen_) dropBacklog();
     clientOpen_ = open;
   }
   if (options_.baudTolerance > 0 && clientOpen_) {

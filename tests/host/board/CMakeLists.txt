@@ -9,10 +9,14 @@ target_compile_definitions(virtual_board_test PRIVATE
   OBSCTL_FIRMWARE_BOARD="${OBSCTL_FIRMWARE_BOARD}"
   OBSCTL_FIRMWARE_HIL_ELF="${OBSCTL_FIRMWARE_HIL_ELF}"
   OBSCTL_FIRMWARE_HIL_SPEC="${OBSCTL_FIRMWARE_HIL_SPEC}"
-  OBSCTL_FIRMWARE_HIL_RATE=${OBSCTL_FIRMWARE_HIL_RATE})
+  OBSCTL_FIRMWARE_HIL_RATE=${OBSCTL_FIRMWARE_HIL_RATE}
+  OBSCTL_OPTIBOOT_HEX="${PROJECT_BINARY_DIR}/optiboot/optiboot_atmega328.hex")
 function(obsctl_virtual_board_test_depend)
   if(TARGET obsctl_firmware_hil)
     add_dependencies(virtual_board_test obsctl_firmware_hil)
+  endif()
+  if(TARGET obsctl_optiboot)
+    add_dependencies(virtual_board_test obsctl_optiboot)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL obsctl_virtual_board_test_depend)

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "../child_process.hpp"
 #include "../run_command.hpp"
@@ -38,8 +39,8 @@ std::string readBinary(const fs::path& p) {
 // obsctl board --pty until the guard goes (SIGTERM: it saves the flash file and exits 0).
 class Board {
  public:
-  explicit Board(const std::string& flashFile)
-      : child_({OBSCTL_EXE, "board", "--pty", "--flash-file", flashFile}) {
+  explicit Board(const std::string& flashFile, const std::vector<std::string>& extra = {})
+      : child_(argv(flashFile, extra)) {
     if (auto line = child_.readLine(20s); line && line->rfind("pty: ", 0) == 0) path_ = line->substr(5);
   }
   const std::string& path() const { return path_; }
@@ -50,6 +51,11 @@ class Board {
   }
 
  private:
+  static std::vector<std::string> argv(const std::string& flashFile, const std::vector<std::string>& extra) {
+    std::vector<std::string> a{OBSCTL_EXE, "board", "--pty", "--flash-file", flashFile};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
   ChildProcess child_;
   std::string path_;
 };
@@ -219,6 +225,33 @@ TEST(VirtualBoard, HilOverTheVirtualBoardFlashedTheSameWay) {
   ASSERT_EQ(s.code, 0) << s.output;
   const Outcome c = runCommand(std::string(OBSCTL_EXE " compare ") + ref + " " + csv + " --tol 1e-4 2>&1");
   EXPECT_EQ(c.code, 0) << c.output;
+}
+
+TEST(VirtualBoard, UnoWithAnOptibootThatFitsFlashesAndLogs) {
+  ASSERT_TRUE(fs::exists(OBSCTL_OPTIBOOT_HEX)) << OBSCTL_OPTIBOOT_HEX << " (make -f Makefile.avr optiboot)";
+  ASSERT_TRUE(fs::exists(kHex)) << kHex;
+  const fs::path dir = tempDir("uno");
+  Board board((dir / "flash.bin").string(), {"--board", "uno", "--bootloader", OBSCTL_OPTIBOOT_HEX});
+  ASSERT_FALSE(board.path().empty());
+  // The Uno's rate (boards/uno.h: optiboot at 115200). The HEX is the Duemilanove build's:
+  // the two board headers differ only in what Makefile.avr checks (the flash limit, the
+  // rate avrdude uses), none of it compiled into the firmware.
+  const Outcome f = avrdude(board.path(), "-D -U flash:w:" + kHex + ":i", 115200);
+  ASSERT_EQ(f.code, 0) << f.output;
+  EXPECT_TRUE(std::regex_search(f.output, std::regex(R"(\d+ bytes of flash verified)"))) << f.output;
+  const Outcome r = runCommand(std::string("timeout 30 " OBSCTL_EXE " log --port ") + board.path() +
+                               " --seconds 3 --timeout 5 2>&1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, kCleanLog)) << r.output;
+  int code = -1;
+  const std::string out = board.stop(code);
+  EXPECT_EQ(code, 0) << out;
+  // optiboot ran at its rate (16 MHz / 8 / (UBRR0 + 1) with U2X0: 117,647) before the firmware.
+  EXPECT_NE(out.find("port at 1000000 baud, UART0 at 117647 (+750.0 %): bytes dropped"), std::string::npos) << out;
+  const std::string flash = readBinary(dir / "flash.bin");
+  const std::string app = hexBytes(kHex, dir);
+  ASSERT_EQ(flash.size(), 32768u);
+  EXPECT_EQ(flash.substr(0, app.size()), app);
 }
 
 TEST(VirtualBoard, ABootloaderThatDoesNotFitItsBootSectionIsRefused) {

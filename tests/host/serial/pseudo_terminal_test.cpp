@@ -138,3 +138,36 @@ TEST(PseudoTerminal, SeesTheClientFlushItsInputOnOpen) {
 }
 
 }  // namespace
+
+namespace {
+
+// A board's pty keeps no slave of its own: it sees each client come and go (the open is
+// a board's reset), reads nothing without one, and the client's rate and raw mode are
+// still there for the next.
+TEST(PseudoTerminal, WithoutItsOwnSlaveItSeesEachClientOpenAndClose) {
+  PseudoTerminal pty(false);
+  EXPECT_FALSE(pty.clientOpen());
+  std::uint8_t got = 0;
+  EXPECT_EQ(pty.read(&got, 1, 20ms), 0u);  // no client: waits it out, reads nothing
+  for (int round = 0; round < 2; ++round) {
+    UniqueFd client(::open(pty.slavePath().c_str(), O_RDWR | O_NOCTTY));
+    ASSERT_TRUE(client);
+    EXPECT_TRUE(pty.clientOpen()) << round;
+    termios t{};
+    ASSERT_EQ(::tcgetattr(client.get(), &t), 0);
+    EXPECT_EQ(t.c_lflag & (ECHO | ICANON | ISIG), 0u) << round;
+    if (round == 0) {
+      ::cfsetspeed(&t, B57600);
+      ASSERT_EQ(::tcsetattr(client.get(), TCSANOW, &t), 0);
+    }
+    EXPECT_EQ(pty.baud(), 57600u) << round;  // the client's rate, read on the master
+    const std::uint8_t b = static_cast<std::uint8_t>(0x40 + round);
+    ASSERT_EQ(::write(client.get(), &b, 1), 1);
+    ASSERT_EQ(pty.read(&got, 1, 1000ms), 1u);
+    EXPECT_EQ(got, b);
+    client.reset();
+    EXPECT_FALSE(pty.clientOpen()) << round;
+  }
+}
+
+}  // namespace
