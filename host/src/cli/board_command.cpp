@@ -49,9 +49,7 @@ int runBoard(const BoardOptions& o, const CommonOptions& /*common*/) {
   std::cout << "pty: " << bridge.path() << std::endl;
   const run::PtyBridgeSummary s = bridge.run([] { return serial::StopSignals::requested(); });
   if (!o.flashFile.empty()) board::saveFlash(o.flashFile, bridge.chip());
-  std::string line = run::formatSummary(s);
-  line.replace(0, line.find(':'), "board");
-  std::cout << line << std::endl;
+  std::cout << run::formatSummary(s, "board") << std::endl;
   if (s.crashed) {
     std::cerr << "obsctl board: the chip stopped: " << s.stopReason << "\n";
     return exit_code::internal;

@@ -16,8 +16,7 @@ using Clock = std::chrono::steady_clock;
 }
 
 PtyBridge::PtyBridge(const PtyBridgeOptions& options) : options_(options) {
-  if (options_.seconds && !(*options_.seconds > 0)) throw InputError("--seconds", "", "must be positive");
-  if (!(options_.sliceSeconds > 0)) throw InputError("slice", "", "must be positive");
+  validate();
   sim::SimOptions simOptions;
   simOptions.keepFrames = false;
   simOptions.keepTxBytes = false;
@@ -31,9 +30,13 @@ PtyBridge::PtyBridge(const PtyBridgeOptions& options) : options_(options) {
 
 PtyBridge::PtyBridge(std::unique_ptr<sim::Simulator> chip, const PtyBridgeOptions& options)
     : options_(options), sim_(std::move(chip)) {
+  validate();
+  attach();
+}
+
+void PtyBridge::validate() const {
   if (options_.seconds && !(*options_.seconds > 0)) throw InputError("--seconds", "", "must be positive");
   if (!(options_.sliceSeconds > 0)) throw InputError("slice", "", "must be positive");
-  attach();
 }
 
 void PtyBridge::attach() {
@@ -170,12 +173,12 @@ PtyBridgeSummary PtyBridge::run(const std::function<bool()>& stopRequested) {
   return summary_;
 }
 
-std::string formatSummary(const PtyBridgeSummary& s) {
+std::string formatSummary(const PtyBridgeSummary& s, const std::string& label) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "simavr --pty: %.3f s simulated in %.3f s wall (max lag %.1f ms), %llu frames (%llu corrupt), "
+                "%s: %.3f s simulated in %.3f s wall (max lag %.1f ms), %llu frames (%llu corrupt), "
                 "%llu bytes to the host (%llu dropped), %llu from the host",
-                s.simulatedSeconds, s.wallSeconds, s.maxLagSeconds * 1e3, static_cast<unsigned long long>(s.frames),
+                label.c_str(), s.simulatedSeconds, s.wallSeconds, s.maxLagSeconds * 1e3, static_cast<unsigned long long>(s.frames),
                 static_cast<unsigned long long>(s.corrupt), static_cast<unsigned long long>(s.bytesToHost),
                 static_cast<unsigned long long>(s.droppedToHost), static_cast<unsigned long long>(s.bytesFromHost));
   std::string line = buf;

@@ -99,6 +99,7 @@ class PtyBridge {
   const sim::Simulator& chip() const { return *sim_; }
 
  private:
+  void validate() const;
   void attach();
   void toHost(std::uint8_t byte);
   void flushToHost();
@@ -118,10 +119,11 @@ class PtyBridge {
   double uartBaud_ = 0.0;
 };
 
-// One line: "simavr --pty: S s simulated in W s wall (max lag L ms), F frames (C corrupt),
+// One line: "LABEL: S s simulated in W s wall (max lag L ms), F frames (C corrupt),
 // B bytes to the host (D dropped), H from the host"; a board's adds
 // ", R resets, G bytes dropped for a mismatched rate (T to the host, F from it), O from the
 // host with UART0's receiver off".
-std::string formatSummary(const PtyBridgeSummary& s);
+// `label` starts the line ("board" for obsctl board).
+std::string formatSummary(const PtyBridgeSummary& s, const std::string& label = "simavr --pty");
 
 }  // namespace obsctl::run
