@@ -98,8 +98,11 @@ void PtyBridge::toHost(std::uint8_t byte) {
     ++summary_.droppedToHost;  // nothing holds the port: the bytes go nowhere
   } else if (!rateMatches_) {
     ++summary_.garbledToHost;
-  } else if (out_.size() - outStart_ < options_.maxBacklog) out_.push_back(static_cast<char>(byte));
-  else ++summary_.droppedToHost;
+  } else if (out_.size() - outStart_ < options_.maxBacklog) {
+    out_.push_back(static_cast<char>(byte));
+  } else {
+    ++summary_.droppedToHost;
+  }
 }
 
 void PtyBridge::flushToHost() {
