@@ -264,3 +264,23 @@ TEST(VirtualBoard, ABootloaderThatDoesNotFitItsBootSectionIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(VirtualBoard, BadInputIsRefusedWithOneLineAndExit2) {
+  const fs::path dir = tempDir("bad");
+  const auto refused = [](const std::string& args, const std::string& why) {
+    const Outcome r = runCommand(std::string(OBSCTL_EXE " board ") + args + " 2>&1");
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_NE(r.output.find(why), std::string::npos) << args << ": " << r.output;
+    EXPECT_EQ(r.output.find("pty: "), std::string::npos) << args << ": " << r.output;
+  };
+  refused("--seconds 1", "--pty: is required");
+  refused("--pty --board leonardo", "--board: leonardo: unknown board (duemilanove or uno)");
+  const fs::path shortFlash = dir / "short.bin";
+  std::ofstream(shortFlash, std::ios::binary) << "0123456789";
+  refused("--pty --flash-file " + shortFlash.string(), "is 10 bytes, not a duemilanove's 32768-byte flash");
+  refused("--pty --bootloader " + (dir / "none.hex").string(), "none.hex: cannot open");
+}
+
+}  // namespace
