@@ -273,7 +273,7 @@ TEST(VirtualBoard, BadInputIsRefusedWithOneLineAndExit2) {
     const Outcome r = runCommand(std::string(OBSCTL_EXE " board ") + args + " 2>&1");
     EXPECT_EQ(r.code, 2) << args << ": " << r.output;
     EXPECT_NE(r.output.find(why), std::string::npos) << args << ": " << r.output;
-    EXPECT_EQ(r.output.find("pty: "), std::string::npos) << args << ": " << r.output;
+    EXPECT_FALSE(std::regex_search(r.output, std::regex("(^|\n)pty: "))) << "a board was started: " << r.output;
   };
   refused("--seconds 1", "--pty: is required");
   refused("--pty --board leonardo", "--board: leonardo: unknown board (duemilanove or uno)");
