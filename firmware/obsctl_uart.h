@@ -14,12 +14,17 @@
   - obsctl_uart_tx_grant(): the data-register-empty interrupt sends as many bytes as
     the main loop grants, e.g. what fits in the rest of the tick after its work.
 
-  RX: the receive interrupt only pushes bytes into a ring; the main loop pops them.
+  RX: the receive interrupt only pushes bytes into a ring; the main loop pops them. A
+  loop step pays for at most OBSCTL_FW_RX_STEP_BYTES of its receive interrupts
+  (obsctl_uart_rx_step_end): the loop's timing comes before the link's.
 */
 #ifndef OBSCTL_UART_H
 #define OBSCTL_UART_H
 
+#include <avr/io.h>
 #include <stdint.h>
+
+#include "obsctl_fw_config.h"
 
 void obsctl_uart_init(void);
 
@@ -39,14 +44,27 @@ void obsctl_uart_tx_grant(uint8_t bytes);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 
-/* Bytes received since init, kept or lost, wrapping: a change says bytes arrived (the
-   tick interrupt keeps the steps they hit apart), where bytes merely waiting in the ring
-   do not. Lost bytes (the ring full) break frames, which STATUS counts. */
-extern volatile uint8_t obsctl_uart_rx_head;
-extern volatile uint8_t obsctl_uart_rx_lost_count;
-static inline uint8_t obsctl_uart_rx_arrived(void)
+/* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
+   and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
+void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns);
+
+/* A loop step's bound on receiving. The tick interrupt clears TIMSK1 (its own vector)
+   while its step runs, and that is what the receive interrupt takes for "in a step": there
+   it takes OBSCTL_FW_RX_STEP_BYTES bytes at most, then masks itself until
+   obsctl_uart_rx_step_end() (the UART holds the next three; later ones overrun and are
+   counted). end() is called by the tick interrupt with interrupts off, after the step: it
+   re-enables the receive interrupt and refills the budget for the next step. A firmware
+   whose tick keeps TIMSK1 set receives without a limit. */
+extern volatile uint8_t obsctl_uart_rx_step_budget;
+/* Whether the receive interrupt took a byte in this step. */
+static inline uint8_t obsctl_uart_rx_step_received(void)
 {
-  return (uint8_t)(obsctl_uart_rx_head + obsctl_uart_rx_lost_count);
+  return obsctl_uart_rx_step_budget != OBSCTL_FW_RX_STEP_BYTES;
+}
+static inline void obsctl_uart_rx_step_end(void)
+{
+  obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+  UCSR0B |= (uint8_t)(1u << RXCIE0);
 }
 
 #endif
