@@ -198,8 +198,18 @@ TEST(VirtualBoard, LogAfterFlashingIsCleanAndAgainAfterASecondReset) {
     for (std::size_t at = out.find(what); at != std::string::npos; at = out.find(what, at + 1)) ++n;
     return n;
   };
+  // (Right at a reset UBRR0 is 0, which is 1 Mbaud too: a "bytes pass" may be printed before
+  // the bootloader sets its rate, with the receiver still off. Hence the order, not counts.)
   EXPECT_EQ(occurrences("port at 1000000 baud, UART0 at 58824 (+1600.0 %): bytes dropped"), 2) << out;
-  EXPECT_EQ(occurrences("port at 1000000 baud, UART0 at 1000000 (+0.0 %): bytes pass"), 2) << out;
+  std::size_t at = out.find("port opened: reset");
+  at = out.find("port opened: reset", at + 1);  // the first log's open (avrdude's was first)
+  for (int session = 1; session <= 2; ++session) {
+    ASSERT_NE(at, std::string::npos) << session << ":\n" << out;
+    const std::size_t boot = out.find("UART0 at 58824 (+1600.0 %): bytes dropped", at);
+    ASSERT_NE(boot, std::string::npos) << session << ":\n" << out;
+    EXPECT_NE(out.find("UART0 at 1000000 (+0.0 %): bytes pass", boot), std::string::npos) << session << ":\n" << out;
+    at = out.find("port opened: reset", at + 1);
+  }
 }
 
 TEST(VirtualBoard, HilOverTheVirtualBoardFlashedTheSameWay) {
