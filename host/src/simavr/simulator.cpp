@@ -136,13 +136,22 @@ void Simulator::AvrDeleter::operator()(avr_t* avr) const {
 
 Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : options_(options) {
   checkAvrElf(elfPath);
+  construct([&] { load(elfPath); });
+}
+
+Simulator::Simulator(const FlashImage& image, const SimOptions& options) : options_(options) {
+  construct([&] { loadImage(image); });
+}
+
+template <typename Load>
+void Simulator::construct(const Load& loadCore) {
   // Held for the object's lifetime (released in ~Simulator), and from here on so that
   // loading messages are routed too. The destructor does not run for a throwing
   // constructor, hence the catch.
   acquireLogger();
   tLoading = this;
   try {
-    load(elfPath);
+    loadCore();
     tLoading = nullptr;
   } catch (const SimError& e) {
     tLoading = nullptr;
@@ -164,6 +173,20 @@ Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : op
   }
 }
 
+// The core for mcu_, initialised and registered for logging; no program yet.
+void Simulator::makeCore() {
+  avr_t* raw = avr_make_mcu_by_name(mcu_.c_str());
+  if (!raw) throw SimError("simavr does not know MCU '" + mcu_ + "'");
+  avr_.reset(raw);
+  {
+    std::lock_guard<std::mutex> lock(gLogMutex);
+    gLogTargets[raw] = this;
+  }
+  avr_init(raw);
+  guardDataSpace(raw);
+  raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
+}
+
 void Simulator::load(const std::string& elfPath) {
   FirmwareImage image;
   if (elf_read_firmware(elfPath.c_str(), &image.fw) != 0) throw SimError("simavr cannot read " + elfPath);
@@ -174,14 +197,8 @@ void Simulator::load(const std::string& elfPath) {
   if (mcu_.empty()) throw SimError(elfPath + " has no .mmcu section naming the MCU, and no MCU was given");
   if (frequency_ == 0) throw SimError(elfPath + " has no .mmcu section giving F_CPU, and no frequency was given");
 
-  avr_t* raw = avr_make_mcu_by_name(mcu_.c_str());
-  if (!raw) throw SimError("simavr does not know MCU '" + mcu_ + "'");
-  avr_.reset(raw);
-  {
-    std::lock_guard<std::mutex> lock(gLogMutex);
-    gLogTargets[raw] = this;
-  }
-  avr_init(raw);
+  makeCore();
+  const avr_t* raw = avr_.get();
   // avr_loadcode aborts on an image larger than the flash, and .fuse is copied into a
   // fixed array: both checked against this MCU before simavr sees them.
   const std::uint64_t flashEnd = static_cast<std::uint64_t>(image.fw.flashbase) + image.fw.flashsize;
@@ -193,20 +210,71 @@ void Simulator::load(const std::string& elfPath) {
                    std::to_string(sizeof raw->fuse));
   if (image.fw.eesize > static_cast<std::uint32_t>(raw->e2end) + 1)
     throw SimError(elfPath + ": .eeprom holds " + std::to_string(image.fw.eesize) + " bytes, more than the " + mcu_ + "'s");
-  guardDataSpace(raw);
-  raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
   image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core
-  avr_load_firmware(raw, &image.fw);
-  raw->sleep = sleepUnpaced;
-  if (!options_.strictLevelInterrupts) {
-    // While INT0/INT1 (PD2/PD3) are low in low-level mode, which is the reset default,
-    // simavr polls them with a cycle timer every cycle, even with the interrupt masked.
-    // PD3 is also OC2B, a PWM output: a low PWM phase would cut every SLEEP to one cycle
-    // and run the whole core at a fraction of its speed.
-    for (std::uint8_t i = 0; i < 2; ++i) avr_extint_set_strict_lvl_trig(raw, i, 0);
-  }
+  avr_load_firmware(avr_.get(), &image.fw);
+  finishCore();
+}
+
+void Simulator::loadImage(const FlashImage& image) {
+  mcu_ = image.mcu;
+  frequency_ = image.frequencyHz;
+  if (frequency_ == 0) throw SimError("no clock frequency given for the flash image");
+  makeCore();
+  avr_t* raw = avr_.get();
+  const std::size_t size = static_cast<std::size_t>(raw->flashend) + 1;
+  if (image.bytes.size() != size)
+    throw SimError("flash image of " + std::to_string(image.bytes.size()) + " bytes for " + mcu_ + "'s " +
+                   std::to_string(size));
+  if (image.resetAddress >= size || image.resetAddress % 2 != 0)
+    throw SimError("reset address " + std::to_string(image.resetAddress) + " is not a word in the flash");
+  std::memcpy(raw->flash, image.bytes.data(), size);
+  raw->frequency = frequency_;
+  // The whole flash is code: what runs is whatever the bootloader wrote there.
+  raw->codeend = raw->flashend;
+  raw->reset_pc = image.resetAddress;
+  raw->pc = image.resetAddress;
+  finishCore();
+}
+
+void Simulator::finishCore() {
+  avr_->sleep = sleepUnpaced;
+  if (!options_.strictLevelInterrupts) relaxLevelInterrupts();
   wireUart();
 }
+
+void Simulator::relaxLevelInterrupts() {
+  // While INT0/INT1 (PD2/PD3) are low in low-level mode, which is the reset default,
+  // simavr polls them with a cycle timer every cycle, even with the interrupt masked.
+  // PD3 is also OC2B, a PWM output: a low PWM phase would cut every SLEEP to one cycle
+  // and run the whole core at a fraction of its speed.
+  for (std::uint8_t i = 0; i < 2; ++i) avr_extint_set_strict_lvl_trig(avr_.get(), i, 0);
+}
+
+void Simulator::externalReset() {
+  avr_t* avr = avr_.get();
+  avr_reset(avr);
+  avr_regbit_set(avr, avr->reset_flags.extrf);
+  // simavr's reset turns its per-cycle level polling back on.
+  if (!options_.strictLevelInterrupts) relaxLevelInterrupts();
+  input_.clear();
+  xon_ = false;
+  // The reset cancelled every cycle timer, the line's among them.
+  line_.clear();
+  lineTimer_ = false;
+}
+
+// simavr keeps the rate to itself (cycles per byte only): from UART0's own register bits.
+double Simulator::uartBaud() const {
+  avr_t* avr = avr_.get();
+  const unsigned ubrr = avr_regbit_get(avr, uart_->ubrrl) | (avr_regbit_get(avr, uart_->ubrrh) << 8);
+  const unsigned divisor = avr_regbit_get(avr, uart_->u2x) ? 8u : 16u;
+  return static_cast<double>(frequency_) / (divisor * (ubrr + 1.0));
+}
+
+bool Simulator::uartReceiving() const { return avr_regbit_get(avr_.get(), uart_->rxen) != 0; }
+
+const std::uint8_t* Simulator::flash() const { return avr_->flash; }
+std::size_t Simulator::flashSize() const { return static_cast<std::size_t>(avr_->flashend) + 1; }
 
 void Simulator::unregisterLog() {
   std::lock_guard<std::mutex> lock(gLogMutex);
