@@ -1,6 +1,5 @@
 #!/usr/bin/env bash
-# Builds everything and runs every test: see README.md. CI runs it twice, plain then with
-# --sanitize (.ci/run).
+# Builds everything and runs every test: see README.md. CI runs the plain suite (.ci/run).
 #   scripts/test.sh              the Release build in build/
 #   scripts/test.sh --sanitize   ASan + UBSan with clang in build-asan/, the libFuzzer
 #                                targets included and run (docs/fuzzing.md)
