@@ -187,11 +187,6 @@ TEST(Cli, InfeasibleDesignExitsThreeAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string((std::istreambuf_iterator<char>(in)), {});
-}
-
 // Every entry under dir, so a test can say nothing (no temporary either) was left.
 std::vector<std::string> entries(const fs::path& dir) {
   std::vector<std::string> out;
