@@ -106,12 +106,11 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
             << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
-            << " (continuous); " << sampledSummary(sampledVerdict)
             << (overBound.empty() ? "" : ", gains over the spec's bounds")
             << (poly.warnings.empty() ? ""
                                       : ", assuming " + std::to_string(poly.warnings.size()) +
                                             " user Jacobian bound(s) not proven (CAVEAT above)")
-            << "\n";
+            << " (continuous); " << sampledSummary(sampledVerdict) << "\n";
   if (summary != nullptr) {
     *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0, {}};
     summary->sampled = sampledVerdict;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <algorithm>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -140,10 +141,14 @@ inline GeneratedStream generateStream(std::uint32_t seed, std::size_t count, dou
     if (unit.empty()) continue;
     const auto it = byEncoding.find(unit);
     if (it != byEncoding.end()) g.intactInOrder.push_back(it->second);
-    else ++g.rejectedUnits;
+    // A run longer than any frame's encoding is counted once per longest frame's worth of
+    // bytes as it arrives (a stream that never delimits is corrupt too), and not again at
+    // its delimiter.
+    else g.rejectedUnits += std::max<std::uint64_t>(1, unit.size() / OBSCTL_PROTO_MAX_WIRE_BYTES);
     unit.clear();
   }
-  // A unit without its final zero is still in progress at the end: no outcome yet.
+  // A unit without its final zero counts only the longest-frame lengths it has passed.
+  g.rejectedUnits += unit.size() / OBSCTL_PROTO_MAX_WIRE_BYTES;
   for (std::size_t k = 1; k < g.intactInOrder.size(); ++k)
     g.seqGaps += static_cast<std::uint16_t>(g.frames[g.intactInOrder[k]].seq - g.frames[g.intactInOrder[k - 1]].seq - 1u);
   return g;
