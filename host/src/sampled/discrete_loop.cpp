@@ -1,5 +1,7 @@
 #include "sampled/discrete_loop.hpp"
 
+#include "verify/vertex_check.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -8,13 +10,6 @@ namespace obsctl::sampled {
 namespace {
 
 using Q = RationalMatrix;
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 // 1 / rate exactly: rate is a double, so an exact rational too.
 mpq_class stepOf(double rateHz) {
@@ -43,7 +38,7 @@ std::string label(const std::string& prefix, const std::vector<StepCoordinate>& 
   for (std::size_t k = 0; k < v.size(); ++k) {
     s += (s.empty() ? "" : " ") + prefix;
     if (coords.size() > 1) s += "(" + coords[k].label + ")";
-    s += "=" + number(mpq_class(h == 0 ? v[k] : v[k] / h).get_d());
+    s += "=" + verify::shortNumber(mpq_class(h == 0 ? v[k] : v[k] / h).get_d());
   }
   return s;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "verify/exact.hpp"
+#include "verify/vertex_check.hpp"
 
 namespace obsctl::sweep {
 namespace {
@@ -28,16 +29,6 @@ Q assemble(const Q& topLeft, const Q& topRight, const Q& bottomRight) {
   return out;
 }
 
-double frobenius(const Q& s) {
-  long double sum = 0.0L;
-  for (int r = 0; r < s.rows(); ++r)
-    for (int c = 0; c < s.cols(); ++c) {
-      const long double v = s(r, c).get_d();
-      sum += v * v;
-    }
-  return static_cast<double>(std::sqrt(sum));
-}
-
 SectorProof judge(const Q& block, const Q& lyapunov, const std::string& lyapunovName, double required) {
   SectorProof p;
   if (!verify::isPositiveDefinite(lyapunov)) {
@@ -46,7 +37,7 @@ SectorProof judge(const Q& block, const Q& lyapunov, const std::string& lyapunov
   }
   const double estimate = -static_cast<double>(verify::largestEigenvalue(block));
   p.margin = verify::provenNegativeMargin(block, std::isfinite(estimate) ? estimate : 0.0);
-  const double scale = std::max(frobenius(block), std::numeric_limits<double>::min());
+  const double scale = std::max(verify::frobeniusNorm(block), std::numeric_limits<double>::min());
   p.relativeMargin = p.margin >= 0.0 ? p.margin / scale : -1.0;
   p.proven = p.relativeMargin >= required;
   if (!p.proven) {

@@ -12,13 +12,6 @@ namespace {
 
 using Q = RationalMatrix;
 
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 Q exact(const Eigen::MatrixXd& m) { return Q::fromDouble(m); }
 
 Q vertexA(const Polytope& poly, unsigned mask) {
@@ -56,7 +49,7 @@ std::string vertexLabel(const std::string& prefix, const std::vector<PolytopeCoo
   for (std::size_t k = 0; k < v.size(); ++k) {
     s += (s.empty() ? "" : " ") + prefix;
     if (coords.size() > 1) s += "(" + coords[k].label() + ")";
-    s += "=" + number(v[k]);
+    s += "=" + shortNumber(v[k]);
   }
   return s;
 }

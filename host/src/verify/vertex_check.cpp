@@ -10,14 +10,18 @@ namespace {
 
 using Q = RationalMatrix;
 
-std::string number(double v) {
+void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.worst, result); }
+
+}  // namespace
+
+std::string shortNumber(double v) {
   std::ostringstream s;
   s.precision(6);
   s << v;
   return s.str();
 }
 
-double frobenius(const Q& s) {
+double frobeniusNorm(const Q& s) {
   long double sum = 0.0L;
   for (int r = 0; r < s.rows(); ++r)
     for (int c = 0; c < s.cols(); ++c) {
@@ -27,9 +31,6 @@ double frobenius(const Q& s) {
   return static_cast<double>(std::sqrt(sum));
 }
 
-void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.worst, result); }
-
-}  // namespace
 
 // Proves block < 0 with a margin relative to the block's size, and records the outcome.
 void judgeNegativeDefinite(VertexReport r, const Q& block, double required, Certificate& cert) {
@@ -45,7 +46,7 @@ void judgeNegativeDefinite(VertexReport r, const Q& block, double required, Cert
         return;
       }
   r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
-  const double scale = std::max(frobenius(block), std::numeric_limits<double>::min());
+  const double scale = std::max(frobeniusNorm(block), std::numeric_limits<double>::min());
   r.size = scale;
   r.margin = provenNegativeMargin(block, -r.largestEigenvalue);
   r.relativeMargin = r.margin >= 0.0 ? r.margin / scale : -1.0;
@@ -54,8 +55,8 @@ void judgeNegativeDefinite(VertexReport r, const Q& block, double required, Cert
                                             : CheckResult::ThinMargin;
   record(cert, r.result);
   if (!r.ok())
-    cert.failures.push_back("vertex " + r.label + ": largest eigenvalue " + number(r.largestEigenvalue) +
-                            (r.margin >= 0.0 ? ", proven margin " + number(r.relativeMargin) + " (relative) below the required " + number(required)
+    cert.failures.push_back("vertex " + r.label + ": largest eigenvalue " + shortNumber(r.largestEigenvalue) +
+                            (r.margin >= 0.0 ? ", proven margin " + shortNumber(r.relativeMargin) + " (relative) below the required " + shortNumber(required)
                                              : ", not proven negative definite"));
   cert.vertices.push_back(r);
 }

@@ -10,6 +10,11 @@
 
 namespace obsctl::verify {
 
+// A figure for a message: six significant digits.
+std::string shortNumber(double v);
+// The Frobenius norm of an exact matrix, in long double: the scale of a relative margin.
+double frobeniusNorm(const RationalMatrix& m);
+
 Certificate startCertificate(std::string claim);
 
 // Proves block < 0 with at least the required margin relative to ||block||_F; fills r's
