@@ -4,6 +4,7 @@
 #include <util/atomic.h>
 
 #include "obsctl_fw_config.h"
+#include "obsctl_start.h"
 
 obsctl_app_t obsctl_app;
 
@@ -51,6 +52,7 @@ void obsctl_app_refresh_rate(void)
 void obsctl_app_reset_loop(void)
 {
   obsctl_loop_reset(&obsctl_app.loop);
+  obsctl_start_apply(&obsctl_app.loop, 1);
   obsctl_app.last = NULL;
   obsctl_app.until_sample = 1;
   obsctl_app.min_cycles = (obsctl_fw_cycles_t)-1;
@@ -65,6 +67,7 @@ void obsctl_app_serve_request(void)
     obsctl_app_reset_loop();
   } else if (obsctl_app.request == OBSCTL_APP_REQ_SCENARIO) {
     (void)obsctl_loop_set_scenario(&obsctl_app.loop, obsctl_app.request_scenario);
+    obsctl_start_apply(&obsctl_app.loop, 0);
   }
   obsctl_app.request = OBSCTL_APP_REQ_NONE;
 }

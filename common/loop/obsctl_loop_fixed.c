@@ -13,6 +13,12 @@ void obsctl_fx_host_plant(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBS
                           obsctl_fx_t out[OBSCTL_N]);
 #define OBSCTL_FX_NOISE_A(loop) obsctl_fx_host_noise_q15
 #define OBSCTL_FX_PLANT obsctl_fx_host_plant
+#elif defined(OBSCTL_FW_START_BLOCK)
+/* The firmware's campaign build (firmware/obsctl_start.h): the amplitudes in RAM, where a
+   run's amplitude is written without a rebuild. */
+int16_t obsctl_fx_noise_a_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOISE_A_Q15;
+#define OBSCTL_FX_NOISE_A(loop) obsctl_fx_noise_a_q15[(loop)->noise.scenario]
+#define OBSCTL_FX_PLANT obsctl_fx_hot_euler_plant
 #else
 static const int16_t noise_amplitude_q15[OBSCTL_SCENARIO_COUNT] = OBSCTL_FX_NOISE_A_Q15;
 #define OBSCTL_FX_NOISE_A(loop) noise_amplitude_q15[(loop)->noise.scenario]
