@@ -167,7 +167,7 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
     const std::string field = "mismatch[" + std::to_string(k + 1) + "]";
     if (!items[k].is_table()) r.fail(field, "must be a table ([[mismatch]])", &items[k]);
     const toml::table& t = *items[k].as_table();
-    r.onlyKeys(t, field, {"name", "parameter", "entries", "uniform", "normal", "bins"});
+    r.onlyKeys(t, field, {"name", "parameter", "entries", "uniform", "normal", "bins", "levels"});
     Mismatch m;
     const bool byParameter = t.get("parameter") != nullptr;
     const bool byEntries = t.get("entries") != nullptr;
@@ -200,6 +200,8 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
     m.relative = r.distribution(t, field, &items[k]);
     if (m.relative.lo() <= -1.0) r.fail(field, "a relative mismatch must stay above -1 (the value would change sign)", &items[k]);
     m.bins = static_cast<int>(r.integer(t, "bins", field + ".bins", 1, 100, 6));
+    m.levels = static_cast<int>(r.integer(t, "levels", field + ".levels", 0, 1000, 0));
+    if (m.levels == 1) r.fail(field + ".levels", "must be 0 (none) or at least 2: the ends of the range and the values between", t.get("levels"));
     out.push_back(m);
   }
   return out;
@@ -223,7 +225,7 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
                      "malformed TOML: " + std::string(e.description()));
   }
   const Reader r(path);
-  r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "x0", "xhat0", "mismatch", "noise", "convergence"});
+  r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "decimation", "x0", "xhat0", "mismatch", "noise", "convergence"});
   Campaign c;
   c.path = path;
   c.sha256 = sha256Hex(text);
@@ -239,8 +241,11 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
     if (!(c.seconds > 0.0 && c.seconds <= 3600.0)) r.fail("seconds", "must be in (0, 3600] simulated seconds", s);
   }
   c.backend = r.string(root, "backend", "backend", std::string("double"));
-  if (c.backend != "double" && c.backend != "float" && c.backend != "fixed")
-    r.fail("backend", "'" + c.backend + "' is not one of: double, float, fixed", root.get("backend"));
+  if (c.backend != "double" && c.backend != "float" && c.backend != "fixed" && c.backend != "simavr")
+    r.fail("backend", "'" + c.backend + "' is not one of: double, float, fixed, simavr", root.get("backend"));
+  if (root.get("decimation") != nullptr && c.backend != "simavr")
+    r.fail("decimation", "only the simavr backend streams samples (the host backends see every step)", root.get("decimation"));
+  c.decimation = static_cast<int>(r.integer(root, "decimation", "decimation", 1, 1000, 2));
 
   const Spec spec = loadSpec(c.specPath);
   // A record is of these three files: the same campaign with other gains is another one.
@@ -285,7 +290,8 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
     }
   }
   // The fixed step's output formats leave room for the table's largest amplitude only.
-  if (c.backend == "fixed" && c.amplitude) {
+  const bool fixedStep = c.backend == "fixed" || (c.backend == "simavr" && spec.firmware.arithmetic == "fixed");
+  if (fixedStep && c.amplitude) {
     double largest = 0.0, chosen = 0.0;
     for (const NoiseScenario& s : noiseScenarios()) {
       largest = std::max(largest, s.amplitude);

@@ -34,6 +34,10 @@ struct Mismatch {
   std::vector<std::pair<int, int>> entries;  // of A, 0-based
   Distribution relative;
   int bins = 6;
+  // 0: d as drawn; K >= 2: d moved to the nearest of K values evenly spaced over the
+  // distribution's [lo, hi], so a campaign has K plants of this mismatch (the simavr
+  // backend builds one firmware per plant).
+  int levels = 0;
 };
 
 struct Campaign {
@@ -43,7 +47,10 @@ struct Campaign {
   std::uint64_t seed = 0;
   long runs = 0;
   double seconds = 10.0;
-  std::string backend = "double";  // double | float | fixed
+  std::string backend = "double";  // double | float | fixed | simavr
+  // simavr: the firmware streams every decimation-th step (the UART does not carry every
+  // step at the robot's 1 kHz); the record's sums are over those.
+  int decimation = 2;
   StartDistribution x0, xhat0;
   std::vector<Mismatch> mismatch;
   std::vector<std::string> scenarios;    // drawn with equal probability

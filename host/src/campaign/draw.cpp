@@ -49,7 +49,15 @@ RunInputs drawRun(const Campaign& c, const Spec& spec, long index) {
   };
   in.x0 = start(c.x0, spec.design.x0);
   in.xhat0 = start(c.xhat0, spec.design.xhat0);
-  for (const Mismatch& m : c.mismatch) in.mismatch.push_back(rng.draw(m.relative));
+  for (const Mismatch& m : c.mismatch) {
+    double d = rng.draw(m.relative);
+    if (m.levels >= 2 && m.relative.hi() > m.relative.lo()) {
+      const double lo = m.relative.lo(), hi = m.relative.hi(), step = (hi - lo) / (m.levels - 1);
+      const double k = std::clamp(std::round((d - lo) / step), 0.0, static_cast<double>(m.levels - 1));
+      d = lo + k * step;
+    }
+    in.mismatch.push_back(d);
+  }
   const auto k = static_cast<std::size_t>(std::floor(rng.uniform() * static_cast<double>(c.scenarios.size())));
   in.scenario = c.scenarios[std::min(k, c.scenarios.size() - 1)];
   // A normal factor is clipped at 0: a negative amplitude is the same noise, phase-shifted.

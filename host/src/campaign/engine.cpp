@@ -4,6 +4,8 @@
 #include <limits>
 
 #include "campaign/driver_source.hpp"
+#include "campaign/firmware_engine.hpp"
+#include "campaign/tally.hpp"
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
 #include "spec/noise_scenarios.hpp"
@@ -24,33 +26,17 @@ reference::Precision precisionOf(const std::string& backend) {
   return reference::Precision::Double;
 }
 
-// What a run's steps add up to, one step at a time.
-struct Tally {
-  const Eigen::MatrixXd* M = nullptr;
+// The steps into the tally, and into the trajectory when one is asked for.
+struct Rows {
+  Tally* tally = nullptr;
   int n = 0, m = 0, p = 0;
   double dt = 0.0;
-  double bandAbs = 0.0;
-  long lastOutside = -1;  // last step with |x| outside the band (or not finite)
-  std::uint32_t last = 0;
-  double finalX = 0.0, finalE = 0.0, peakU = 0.0, cost = 0.0;
   trajectory::Trajectory* out = nullptr;
 };
 
 extern "C" void tallyRow(void* ctx, std::uint32_t step, const double* v) {
-  auto& t = *static_cast<Tally*>(ctx);
-  const Eigen::Map<const Eigen::VectorXd> x(v, t.n), xhat(v + t.n, t.n), u(v + 2 * t.n, t.m);
-  const double nx = x.norm();
-  if (!(nx <= t.bandAbs)) t.lastOutside = static_cast<long>(step);
-  for (int j = 0; j < t.m; ++j) {
-    const double a = std::fabs(u(j));
-    if (!(a <= t.peakU)) t.peakU = a;  // a NaN sticks
-  }
-  Eigen::VectorXd z(t.n + t.m);
-  z << x, u;
-  t.cost += t.dt * z.dot(*t.M * z);
-  t.finalX = nx;
-  t.finalE = (x - xhat).norm();
-  t.last = step;
+  auto& t = *static_cast<Rows*>(ctx);
+  t.tally->step(step, v, v + t.n, v + 2 * t.n);
   if (t.out != nullptr) {
     trajectory::Sample s;
     s.seq = static_cast<std::uint32_t>(t.out->samples.size());
@@ -120,15 +106,24 @@ Engine::Engine(const Campaign& campaign, const std::string& compiler) : campaign
 
 Engine::~Engine() = default;
 
-Record Engine::run(const RunInputs& in, trajectory::Trajectory* trajectory) const {
-  // The plant: the spec's (its [plant.true] when it has one) with the run's mismatches.
-  Spec plant = plantModel(spec_);
-  for (std::size_t k = 0; k < campaign_.mismatch.size(); ++k) {
-    const Mismatch& m = campaign_.mismatch[k];
+Spec runPlant(const Spec& spec, const Campaign& campaign, const RunInputs& in) {
+  Spec plant = plantModel(spec);
+  for (std::size_t k = 0; k < campaign.mismatch.size(); ++k) {
+    const Mismatch& m = campaign.mismatch[k];
     const double factor = 1.0 + in.mismatch[k];
     if (!m.parameter.empty()) plant.parameters[m.parameter] *= factor;
     for (const auto& [r, c] : m.entries) plant.A(r, c) *= factor;
   }
+  return plant;
+}
+
+std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& work) {
+  if (campaign.backend == "simavr") return std::make_unique<FirmwareEngine>(campaign, compiler, work);
+  return std::make_unique<Engine>(campaign, compiler);
+}
+
+Record Engine::run(const RunInputs& in, trajectory::Trajectory* trajectory) const {
+  const Spec plant = runPlant(spec_, campaign_, in);
   const int n = spec_.n(), mIn = spec_.m();
   std::vector<double> a(static_cast<std::size_t>(n * n)), b(static_cast<std::size_t>(n * mIn)), p;
   for (int r = 0; r < n; ++r) {
@@ -141,13 +136,13 @@ Record Engine::run(const RunInputs& in, trajectory::Trajectory* trajectory) cons
                                                                                static_cast<std::uint32_t>(p.size()), dt) != 0)
     throw std::runtime_error("campaign: the plant has more parameters than the driver holds (64)");
 
-  Tally t;
-  t.M = &M_;
+  Tally tally(M_, n, mIn, dt, campaign_.band * in.x0.norm());
+  Rows t;
+  t.tally = &tally;
   t.n = n;
   t.m = mIn;
   t.p = spec_.p();
   t.dt = dt;
-  t.bandAbs = campaign_.band * in.x0.norm();
   if (trajectory != nullptr) {
     trajectory->n = n;
     trajectory->m = mIn;
@@ -163,13 +158,8 @@ Record Engine::run(const RunInputs& in, trajectory::Trajectory* trajectory) cons
 
   Record r;
   r.in = in;
-  r.finalX = t.finalX;
-  r.finalE = t.finalE;
-  r.peakU = t.peakU;
-  r.cost = t.cost;
+  tally.finish(r);
   r.saturations = reinterpret_cast<SaturationsFn>(loop_->symbol("obsctl_campaign_saturations"))();
-  r.converged = steps > 0 && t.lastOutside < static_cast<long>(t.last) && std::isfinite(t.cost);
-  if (r.converged) r.timeToBand = static_cast<double>(t.lastOutside + 1) * dt;
   return r;
 }
 

@@ -20,19 +20,37 @@ class DiscreteReference;
 
 namespace obsctl::campaign {
 
-class Engine {
+// What runs a campaign's runs: the host loop (Engine, below) or the firmware under simavr
+// (firmware_engine.hpp).
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual const Spec& spec() const = 0;
+  virtual RunInputs draw(long index) const = 0;
+  // One run; with trajectory, every step of it as well.
+  virtual Record run(const RunInputs& in, trajectory::Trajectory* trajectory = nullptr) const = 0;
+};
+
+// The campaign's backend. work is the folder a backend may keep builds in (the results
+// folder; the simavr backend's firmware builds go to work/firmware).
+std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& work);
+
+// The plant of run in: the spec's (its [plant.true] when it has one) with the run's
+// mismatches applied to its parameters and A.
+Spec runPlant(const Spec& spec, const Campaign& campaign, const RunInputs& in);
+
+class Engine : public Backend {
  public:
   // Loads the spec and gains, compiles the loop. Throws InputError (spec, gains) and
   // reference::CompileError.
   explicit Engine(const Campaign& campaign, const std::string& compiler = {});
-  ~Engine();
+  ~Engine() override;
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
-  const Spec& spec() const { return spec_; }
-  RunInputs draw(long index) const { return drawRun(campaign_, spec_, index); }
-  // One run; with trajectory, every step of it as well.
-  Record run(const RunInputs& in, trajectory::Trajectory* trajectory = nullptr) const;
+  const Spec& spec() const override { return spec_; }
+  RunInputs draw(long index) const override { return drawRun(campaign_, spec_, index); }
+  Record run(const RunInputs& in, trajectory::Trajectory* trajectory = nullptr) const override;
 
  private:
   Campaign campaign_;

@@ -125,7 +125,10 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
         "however the runs were split. Campaign sha256 `" << c.sha256 << "`.\n\n";
   md << "| | |\n| --- | --- |\n";
   md << "| spec | `" << std::filesystem::path(c.specPath).filename().string() << "` |\n";
-  md << "| backend | " << c.backend << " (the firmware's observer and controller step; the plant an Euler step in double) |\n";
+  if (c.backend == "simavr")
+    md << "| backend | simavr (the firmware under simavr, its plant the run's, compiled in as [plant.true]) |\n";
+  else
+    md << "| backend | " << c.backend << " (the firmware's observer and controller step; the plant an Euler step in double) |\n";
   md << "| runs | " << c.runs << " of " << fmt("%g", c.seconds) << " s, seed " << c.seed << " |\n";
   md << "| converged | " << out.converged << " of " << out.runs << " (" << percent(out.converged, out.runs)
      << "): |x| within " << fmt("%g", 100.0 * c.band) << " % of |x(0)| from some time to the end |\n";
@@ -134,6 +137,15 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   for (const Record& r : records) {
     if (r.saturations > 0) ++saturated;
     most = std::max(most, r.saturations);
+  }
+  if (c.backend == "simavr") {
+    long late = 0;
+    std::uint32_t worstLate = 0;
+    for (const Record& r : records) {
+      if (r.overruns > 0) ++late;
+      worstLate = std::max(worstLate, r.overruns);
+    }
+    md << "| overruns | " << late << " runs had a tick overrun (STATUS), at most " << worstLate << " in a run |\n";
   }
   if (c.backend == "fixed")
     md << "| fixed-step saturations | " << saturated << " runs saturated a state update (the formats are the design firmware's), at most "

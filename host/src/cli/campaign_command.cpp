@@ -1,10 +1,14 @@
 // obsctl campaign: a shard of a campaign's runs (skipping those with a record), one run
 // replayed alone, or the merge of every record into the summary (docs/campaigns.md).
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "campaign/campaign_file.hpp"
 #include "campaign/engine.hpp"
+#include "campaign/firmware_engine.hpp"
 #include "campaign/merge.hpp"
 #include "campaign/record.hpp"
 #include "campaign/shard.hpp"
@@ -22,6 +26,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A folder of this process's, removed with everything in it when it goes.
+struct TempFolder {
+  std::string path;
+  TempFolder() {
+    std::string pattern = (fs::temp_directory_path() / "obsctl-campaign-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
+    path = pattern;
+  }
+  ~TempFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+};
+
 std::string replayCommand(const std::string& campaignPath, long index) {
   return "obsctl campaign " + campaignPath + " --run " + std::to_string(index) + " --csv run-" + std::to_string(index) + ".csv";
 }
@@ -29,8 +49,8 @@ std::string replayCommand(const std::string& campaignPath, long index) {
 int runShard(const campaign::Campaign& c, const std::string& campaignPath, const CampaignOptions& o) {
   const campaign::Shard shard = campaign::resolveShard(o.index, o.count, c.runs);
   fs::create_directories(fs::path(o.outDir) / "runs");
-  const campaign::Engine engine(c, o.compiler);
-  const int n = engine.spec().n();
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, o.outDir);
+  const int n = engine->spec().n();
   long ran = 0, skipped = 0, failed = 0;
   std::cout << "campaign: " << c.path << ", shard " << shard.index << " of " << shard.count << " (index from " << shard.source
             << "): runs " << shard.begin << " .. " << shard.end - 1 << " of " << c.runs << ", backend " << c.backend << "\n";
@@ -40,7 +60,7 @@ int runShard(const campaign::Campaign& c, const std::string& campaignPath, const
       ++skipped;
       continue;
     }
-    const campaign::Record r = engine.run(engine.draw(i));
+    const campaign::Record r = engine->run(engine->draw(i));
     writeFileAtomically(path, campaign::formatRecord(c, r));
     ++ran;
     if (!r.converged) {
@@ -52,15 +72,22 @@ int runShard(const campaign::Campaign& c, const std::string& campaignPath, const
   std::cout << "campaign: shard " << shard.index << " of " << shard.count << ": " << ran << " run, " << skipped
             << " skipped (record present), " << failed << " of those run not converged -> " << (fs::path(o.outDir) / "runs").string()
             << "\n";
+  if (const auto* fw = dynamic_cast<const campaign::FirmwareEngine*>(engine.get()))
+    std::cout << "campaign: firmware: " << fw->builds() << " built, " << fw->reused() << " found built in "
+              << (fs::path(o.outDir) / "firmware").string() << "\n";
   return exit_code::ok;
 }
 
 int replay(const campaign::Campaign& c, const CampaignOptions& o) {
   if (*o.run < 0 || *o.run >= c.runs)
     throw InputError("command line", "--run", std::to_string(*o.run) + " is not a run of " + c.path + " (0.." + std::to_string(c.runs - 1) + ")");
-  const campaign::Engine engine(c, o.compiler);
+  // The simavr backend's firmware builds: in the results folder when one is given, else in
+  // a temporary one.
+  std::optional<TempFolder> scratch;
+  if (o.outDir.empty() && c.backend == "simavr") scratch.emplace();
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, scratch ? scratch->path : o.outDir);
   trajectory::Trajectory t;
-  const campaign::Record r = engine.run(engine.draw(*o.run), o.csvPath.empty() ? nullptr : &t);
+  const campaign::Record r = engine->run(engine->draw(*o.run), o.csvPath.empty() ? nullptr : &t);
   std::cout << campaign::formatRecord(c, r);
   if (!o.csvPath.empty()) {
     trajectory::writeCsv(o.csvPath, t);

@@ -39,6 +39,7 @@ class Session {
     if (!ping)
       throw RunFailure(options_.elf + ": no PING reply within " + std::to_string(pingTimeout) +
                        " s of simulated time: not an obsctl firmware, or it crashed");
+    if (options_.afterPing) options_.afterPing(*sim_);
     for (const Command& c : options_.commands) {
       if (!alive() || sim_->cycle() >= end_ || stopped()) break;
       exchange(c, options_.replyTimeout);

@@ -16,6 +16,10 @@
 #include "run/summary.hpp"
 #include "trajectory/trajectory.hpp"
 
+namespace obsctl::sim {
+class Simulator;
+}
+
 namespace obsctl::run {
 
 struct FirmwareRunOptions {
@@ -33,6 +37,9 @@ struct FirmwareRunOptions {
   double chunkSeconds = 0.05;    // pin edges are folded in and dropped after each chunk
   // Asked between chunks: true ends the run early, keeping what it has (Ctrl-C).
   std::function<bool()> stopRequested;
+  // Called once the firmware has answered the PING, before the commands: what a debugger
+  // would set in its memory (obsctl campaign's run start, firmware/obsctl_start.h).
+  std::function<void(sim::Simulator&)> afterPing;
 };
 
 struct CommandReply {

@@ -1,5 +1,6 @@
 #include "simavr/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdarg>
 #include <cstdio>
@@ -210,6 +211,11 @@ void Simulator::load(const std::string& elfPath) {
                    std::to_string(sizeof raw->fuse));
   if (image.fw.eesize > static_cast<std::uint32_t>(raw->e2end) + 1)
     throw SimError(elfPath + ": .eeprom holds " + std::to_string(image.fw.eesize) + " bytes, more than the " + mcu_ + "'s");
+  // simavr keeps a symbol's ELF value: data space is 0x800000 up in an AVR ELF.
+  for (std::uint32_t i = 0; i < image.fw.symbolcount; ++i) {
+    const avr_symbol_t* sym = image.fw.symbol[i];
+    if (sym != nullptr && sym->addr >= 0x800000u && sym->addr < 0x810000u) dataSymbols_[sym->symbol] = sym->addr - 0x800000u;
+  }
   image.fw.frequency = frequency_;  // avr_load_firmware copies it into the core
   avr_load_firmware(avr_.get(), &image.fw);
   finishCore();
@@ -274,6 +280,22 @@ double Simulator::uartBaud() const {
 bool Simulator::uartReceiving() const { return avr_regbit_get(avr_.get(), uart_->rxen) != 0; }
 
 const std::uint8_t* Simulator::flash() const { return avr_->flash; }
+
+std::optional<std::uint32_t> Simulator::dataSymbol(const std::string& name) const {
+  const auto it = dataSymbols_.find(name);
+  if (it == dataSymbols_.end()) return std::nullopt;
+  return it->second;
+}
+
+void Simulator::writeData(std::uint32_t address, const std::vector<std::uint8_t>& bytes) {
+  // SRAM only: below it are the registers and I/O, whose writes have side effects that a
+  // plain store into data[] would skip.
+  const std::uint32_t sram = static_cast<std::uint32_t>(avr_->ioend) + 1u;  // 0x100 on the ATmega328P
+  if (address < sram || static_cast<std::uint64_t>(address) + bytes.size() > static_cast<std::uint64_t>(avr_->ramend) + 1)
+    throw SimError("writeData: bytes " + std::to_string(address) + ".." + std::to_string(address + bytes.size()) +
+                   " are not within the SRAM of the " + mcu_);
+  std::copy(bytes.begin(), bytes.end(), avr_->data + address);
+}
 std::size_t Simulator::flashSize() const { return static_cast<std::size_t>(avr_->flashend) + 1; }
 
 void Simulator::unregisterLog() {

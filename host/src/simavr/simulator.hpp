@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -192,6 +193,14 @@ class Simulator {
   const std::vector<std::string>& log() const { return log_; }
   std::size_t logErrors() const { return logErrors_; }
 
+  // ---- data memory, as a debugger sees it ----
+  // The data-space address of an ELF symbol (a static variable: its ELF value less the
+  // 0x800000 data offset), nullopt when the ELF has none of that name.
+  std::optional<std::uint32_t> dataSymbol(const std::string& name) const;
+  // Writes bytes into SRAM at a data-space address, between instructions. Throws SimError
+  // for a range outside SRAM.
+  void writeData(std::uint32_t address, const std::vector<std::uint8_t>& bytes);
+
   // The flash as it is now (the firmware may have rewritten it through SPM).
   const std::uint8_t* flash() const;
   std::size_t flashSize() const;
@@ -267,6 +276,7 @@ class Simulator {
 
   std::vector<std::string> log_;
   std::size_t logErrors_ = 0;
+  std::map<std::string, std::uint32_t> dataSymbols_;  // of the ELF, data space only
 };
 
 }  // namespace obsctl::sim
