@@ -117,8 +117,8 @@ Spec runPlant(const Spec& spec, const Campaign& campaign, const RunInputs& in) {
   return plant;
 }
 
-std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& work) {
-  if (campaign.backend == "simavr") return std::make_unique<FirmwareEngine>(campaign, compiler, work);
+std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& builds) {
+  if (campaign.backend == "simavr") return std::make_unique<FirmwareEngine>(campaign, compiler, builds);
   return std::make_unique<Engine>(campaign, compiler);
 }
 

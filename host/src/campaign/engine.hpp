@@ -31,9 +31,8 @@ class Backend {
   virtual Record run(const RunInputs& in, trajectory::Trajectory* trajectory = nullptr) const = 0;
 };
 
-// The campaign's backend. work is the folder a backend may keep builds in (the results
-// folder; the simavr backend's firmware builds go to work/firmware).
-std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& work);
+// The campaign's backend; builds is the folder the simavr backend keeps its firmware builds in.
+std::unique_ptr<Backend> makeBackend(const Campaign& campaign, const std::string& compiler, const std::string& builds);
 
 // The plant of run in: the spec's (its [plant.true] when it has one) with the run's
 // mismatches applied to its parameters and A.

@@ -121,8 +121,8 @@ void writeSymbol(sim::Simulator& sim, const std::string& elf, const std::string&
 
 }  // namespace
 
-FirmwareEngine::FirmwareEngine(const Campaign& campaign, const std::string& compiler, const std::string& work)
-    : campaign_(campaign), spec_(loadSpec(campaign.specPath)), work_(work), source_(sourceDir()) {
+FirmwareEngine::FirmwareEngine(const Campaign& campaign, const std::string& compiler, const std::string& builds)
+    : campaign_(campaign), spec_(loadSpec(campaign.specPath)), buildsDir_(builds), source_(sourceDir()) {
   const io::Gains gains = io::readGains(campaign.gainsPath, spec_.n(), spec_.m(), spec_.p());
   K_ = gains.K;
   L_ = gains.L;
@@ -138,7 +138,7 @@ std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plan
   const std::string header = io::gainsHeader(s, K_, L_, peaks_.size() > 0 ? &peaks_ : nullptr);
   const std::string key = sha256Hex(header).substr(0, 16);
   if (const auto it = built_.find(key); it != built_.end()) return it->second;
-  const fs::path dir = fs::path(work_) / "firmware" / key;
+  const fs::path dir = fs::path(buildsDir_) / key;
   fs::create_directories(dir / "gen");
   const FolderLock lock(dir);
   const fs::path headerPath = dir / "gen" / "obsctl_gains.h";
@@ -155,7 +155,7 @@ std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plan
     throw reference::CompileError("campaign: the firmware build in " + dir.string() + " failed (" + (dir / "compile.log").string() +
                                   "): " + e.what());
   }
-  ++(had ? reused_ : builds_);
+  ++(had ? reused_ : builtCount_);
   return built_[key] = {elf.string(), headerPath.string()};
 }
 

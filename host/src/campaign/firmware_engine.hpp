@@ -1,7 +1,7 @@
 // The simavr backend: each run on the firmware itself (firmware/, Makefile.avr CAMPAIGN=1)
 // under simavr, in this process. A run's plant is compiled in: the header carries the
 // run's mismatched plant as its [plant.true], and one build serves every run with that
-// plant (cached in WORK/firmware/<hash of the header>/, where make also notices changed
+// plant (cached in BUILDS/<hash of the header>/, BUILDS the results folder's firmware/ or --builds, where make also notices changed
 // firmware sources). Its start and noise amplitude are written into the firmware's start
 // tables through the simulator before RESET (firmware/obsctl_start.h), so they cost no
 // build. The observer, the controller, their arithmetic and the fixed-point formats are the
@@ -22,7 +22,7 @@ class FirmwareEngine : public Backend {
   // Loads the spec and gains; sizes the fixed-point formats when the spec's arithmetic is
   // fixed (a host compile). The firmware source folder (Makefile.avr, firmware/, common/,
   // boards/) is $OBSCTL_SOURCE_DIR, else the one obsctl was built from. Throws InputError.
-  FirmwareEngine(const Campaign& campaign, const std::string& compiler, const std::string& work);
+  FirmwareEngine(const Campaign& campaign, const std::string& compiler, const std::string& builds);
 
   const Spec& spec() const override { return spec_; }
   RunInputs draw(long index) const override { return drawRun(campaign_, spec_, index); }
@@ -31,7 +31,7 @@ class FirmwareEngine : public Backend {
   Record run(const RunInputs& in, trajectory::Trajectory* trajectory = nullptr) const override;
 
   // Firmware builds this process made and ones it found already built.
-  int builds() const { return builds_; }
+  int builds() const { return builtCount_; }
   int reused() const { return reused_; }
 
  private:
@@ -42,9 +42,9 @@ class FirmwareEngine : public Backend {
   Spec spec_;
   Eigen::MatrixXd K_, L_, M_;
   Eigen::VectorXd peaks_;  // of the fixed-point formats; empty for the float step
-  std::string work_, source_;
+  std::string buildsDir_, source_;
   mutable std::map<std::string, std::pair<std::string, std::string>> built_;  // header hash -> ELF, header
-  mutable int builds_ = 0, reused_ = 0;
+  mutable int builtCount_ = 0, reused_ = 0;
 };
 
 }  // namespace obsctl::campaign

@@ -49,7 +49,8 @@ std::string replayCommand(const std::string& campaignPath, long index) {
 int runShard(const campaign::Campaign& c, const std::string& campaignPath, const CampaignOptions& o) {
   const campaign::Shard shard = campaign::resolveShard(o.index, o.count, c.runs);
   fs::create_directories(fs::path(o.outDir) / "runs");
-  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, o.outDir);
+  const std::string builds = o.buildsDir.empty() ? (fs::path(o.outDir) / "firmware").string() : o.buildsDir;
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, builds);
   const int n = engine->spec().n();
   long ran = 0, skipped = 0, failed = 0;
   std::cout << "campaign: " << c.path << ", shard " << shard.index << " of " << shard.count << " (index from " << shard.source
@@ -74,18 +75,20 @@ int runShard(const campaign::Campaign& c, const std::string& campaignPath, const
             << "\n";
   if (const auto* fw = dynamic_cast<const campaign::FirmwareEngine*>(engine.get()))
     std::cout << "campaign: firmware: " << fw->builds() << " built, " << fw->reused() << " found built in "
-              << (fs::path(o.outDir) / "firmware").string() << "\n";
+              << builds << "\n";
   return exit_code::ok;
 }
 
 int replay(const campaign::Campaign& c, const CampaignOptions& o) {
   if (*o.run < 0 || *o.run >= c.runs)
     throw InputError("command line", "--run", std::to_string(*o.run) + " is not a run of " + c.path + " (0.." + std::to_string(c.runs - 1) + ")");
-  // The simavr backend's firmware builds: in the results folder when one is given, else in
-  // a temporary one.
+  // The simavr backend's firmware builds: --builds, else the results folder's when one is
+  // given, else a temporary folder's.
   std::optional<TempFolder> scratch;
-  if (o.outDir.empty() && c.backend == "simavr") scratch.emplace();
-  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, scratch ? scratch->path : o.outDir);
+  if (o.buildsDir.empty() && o.outDir.empty() && c.backend == "simavr") scratch.emplace();
+  const std::string builds =
+      !o.buildsDir.empty() ? o.buildsDir : scratch ? scratch->path : (fs::path(o.outDir) / "firmware").string();
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, builds);
   trajectory::Trajectory t;
   const campaign::Record r = engine->run(engine->draw(*o.run), o.csvPath.empty() ? nullptr : &t);
   std::cout << campaign::formatRecord(c, r);

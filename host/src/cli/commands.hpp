@@ -150,6 +150,7 @@ struct CampaignOptions {
   std::string csvPath;             // with run: its trajectory, every step
   std::string compiler;            // empty: $OBSCTL_CC, else cc
   std::string gainsPath;           // empty: the campaign file's gains
+  std::string buildsDir;           // the simavr backend's firmware builds; empty: DIR/firmware
 };
 // Monte Carlo runs of the design (docs/campaigns.md): a shard's runs, one run replayed, or
 // the merge of every run's record into the summary.

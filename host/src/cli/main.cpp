@@ -153,6 +153,8 @@ int main(int argc, char** argv) {
   CLI::Option* campaignRunOption = campaignCmd->add_option("--run", campaignRun, "Replay this run alone; prints its record");
   campaignCmd->add_option("--csv", campaignOptions.csvPath, "With --run: the run's trajectory CSV, every step");
   campaignCmd->add_option("--gains", campaignOptions.gainsPath, "Gains file instead of the campaign file's gains");
+  campaignCmd->add_option("--builds", campaignOptions.buildsDir,
+                          "backend simavr: folder of the firmware builds, one per plant (default: DIR/firmware; campaigns may share one)");
   campaignCmd->add_option("--cc", campaignOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
 
   try {
