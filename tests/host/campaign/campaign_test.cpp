@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -101,6 +102,34 @@ TEST_F(Campaign, DrawsDependOnSeedAndIndexAloneAndStayInTheirBoxes) {
   EXPECT_NE(obsctl::campaign::runSeed(5, 3), obsctl::campaign::runSeed(6, 3));
 }
 
+// levels: every drawn mismatch is one of the K values over the range, each of them drawn.
+TEST_F(Campaign, LevelsMoveDrawsToTheirGrid) {
+  std::string body = kMixed;
+  body.insert(body.find("uniform = [-0.3, 0.3]\n") + std::string("uniform = [-0.3, 0.3]\n").size(), "levels = 3\n");
+  body.insert(body.find("normal = [0.0, 0.1]\n") + std::string("normal = [0.0, 0.1]\n").size(), "levels = 2\n");
+  const obsctl::campaign::Campaign c = obsctl::campaign::loadCampaign(campaign("levels", body).string());
+  const obsctl::campaign::Campaign plain = obsctl::campaign::loadCampaign(campaign("nolevels", kMixed).string());
+  const obsctl::Spec spec = obsctl::loadSpec(kRobot);
+  std::set<double> stiffness, gamma;
+  for (long i = 0; i < 100; ++i) {
+    const auto a = obsctl::campaign::drawRun(c, spec, i);
+    const auto b = obsctl::campaign::drawRun(plain, spec, i);
+    stiffness.insert(a.mismatch[0]);
+    gamma.insert(a.mismatch[1]);
+    EXPECT_EQ(a.x0, b.x0);  // the same draws, moved: the stream is unchanged
+    EXPECT_LE(std::fabs(a.mismatch[0] - b.mismatch[0]), 0.15 + 1e-12);
+  }
+  const auto near = [](const std::set<double>& got, const std::vector<double>& want) {
+    if (got.size() != want.size()) return false;
+    std::size_t k = 0;
+    for (double v : got)
+      if (std::fabs(v - want[k++]) > 1e-12) return false;
+    return true;
+  };
+  EXPECT_TRUE(near(stiffness, {-0.3, 0.0, 0.3}));
+  EXPECT_TRUE(near(gamma, {-0.3, 0.3}));  // mean +- 3 sd
+}
+
 TEST(CampaignShard, BlocksCoverEveryRunOnce) {
   for (long total : {1L, 7L, 200L, 1001L})
     for (long count = 1; count <= std::min(total, 9L); ++count) {
@@ -151,6 +180,11 @@ TEST_F(Campaign, BadCampaignFilesAreOneLineAndExitTwo) {
       {"runs = 5\nseed = 1\nbackend = \"fixed\"\n[noise]\nscenarios = [\"sweep\"]\namplitude = { uniform = [1, 2] }\n",
        "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
       {"runs = 5\nseed = 1\n[convergence]\nband = 2\n", "convergence.band: must be in (0, 1)"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nparameter = \"gamma\"\nuniform = [0, 1]\nlevels = 1\n", "mismatch[1].levels: must be 0 (none) or at least 2"},
+      {"runs = 5\nseed = 1\ndecimation = 4\n", "decimation: only the simavr backend streams samples"},
+      {"runs = 5\nseed = 1\nbackend = \"simavr\"\ndecimation = 0\n", "decimation: must be an integer in 1..1000"},
+      {"runs = 5\nseed = 1\nbackend = \"simavr\"\n[noise]\nscenarios = [\"sweep\"]\namplitude = { uniform = [1, 2] }\n",
+       "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
       {"runs = [5\n", "malformed TOML"},
   };
   int k = 0;
