@@ -16,6 +16,8 @@
 
 /* Generated (obsctl_campaign_plant.c): f(x) of the plant with parameters p. */
 void obsctl_campaign_f(const double *x, const double *p, double *out);
+/* The reference driver's (compiled into the same library): a record's x, xhat, u, y. */
+void obsctl_ref_values(const obsctl_loop_record_t *r, double *v);
 
 typedef void (*obsctl_campaign_row_fn)(void *ctx, uint32_t step, const double *values);
 
@@ -101,18 +103,6 @@ void obsctl_fx_host_plant(const obsctl_fx_t x[OBSCTL_N], const obsctl_fx_t u[OBS
   }
 }
 
-static double value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t i)
-{
-  return ldexp((double)obsctl_loop_field(r, kind, i), -(int)obsctl_loop_frac(kind, i));
-}
-
-#else
-
-static double value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t i)
-{
-  return (double)obsctl_loop_field(r, kind, i);
-}
-
 #endif
 
 /* The float step's plant; in a fixed build only the float halves of the reference driver
@@ -178,16 +168,7 @@ OBSCTL_CAMPAIGN_EXPORT int32_t obsctl_campaign_run(uint8_t scenario, double ampl
 #endif
   for (k = 0; k < steps; k++) {
     const obsctl_loop_record_t *r = obsctl_loop_step(&loop);
-    for (i = 0; i < OBSCTL_N; i++) {
-      v[i] = value(r, OBSCTL_SIGNAL_X, (uint8_t)i);
-      v[OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_XHAT, (uint8_t)i);
-    }
-    for (i = 0; i < OBSCTL_M; i++) {
-      v[2 * OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_U, (uint8_t)i);
-    }
-    for (i = 0; i < OBSCTL_P; i++) {
-      v[2 * OBSCTL_N + OBSCTL_M + i] = value(r, OBSCTL_SIGNAL_Y, (uint8_t)i);
-    }
+    obsctl_ref_values(r, v);
     row(ctx, r->step, v);
   }
   return 0;

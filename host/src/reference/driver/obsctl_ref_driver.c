@@ -49,6 +49,24 @@ static double value(const obsctl_loop_record_t *r, uint8_t kind, uint8_t i)
 #endif
 }
 
+/* A record's x, xhat, u, y as doubles into v (2n + m + p values). Hidden, but not static:
+   a driver compiled into the same library (obsctl campaign's) reports rows with it too. */
+void obsctl_ref_values(const obsctl_loop_record_t *r, double *v);
+void obsctl_ref_values(const obsctl_loop_record_t *r, double *v)
+{
+  unsigned i;
+  for (i = 0; i < OBSCTL_N; i++) {
+    v[i] = value(r, OBSCTL_SIGNAL_X, (uint8_t)i);
+    v[OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_XHAT, (uint8_t)i);
+  }
+  for (i = 0; i < OBSCTL_M; i++) {
+    v[2 * OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_U, (uint8_t)i);
+  }
+  for (i = 0; i < OBSCTL_P; i++) {
+    v[2 * OBSCTL_N + OBSCTL_M + i] = value(r, OBSCTL_SIGNAL_Y, (uint8_t)i);
+  }
+}
+
 /* Runs steps 0 .. steps-1 of scenario s from x0, xhat0 (as the firmware after
    SET_SCENARIO s, RESET, START) and reports every step k with k % decimation == 0.
    Returns 1 for a scenario the header does not have or decimation 0, else 0. */
@@ -58,7 +76,6 @@ OBSCTL_REF_EXPORT int32_t obsctl_ref_run(uint8_t scenario, uint32_t steps, uint3
   obsctl_loop_t loop;
   double v[2 * OBSCTL_N + OBSCTL_M + OBSCTL_P];
   uint32_t k;
-  unsigned i;
   if (decimation == 0) {
     return 1;
   }
@@ -72,16 +89,7 @@ OBSCTL_REF_EXPORT int32_t obsctl_ref_run(uint8_t scenario, uint32_t steps, uint3
     if (r->step % decimation != 0) {
       continue;
     }
-    for (i = 0; i < OBSCTL_N; i++) {
-      v[i] = value(r, OBSCTL_SIGNAL_X, (uint8_t)i);
-      v[OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_XHAT, (uint8_t)i);
-    }
-    for (i = 0; i < OBSCTL_M; i++) {
-      v[2 * OBSCTL_N + i] = value(r, OBSCTL_SIGNAL_U, (uint8_t)i);
-    }
-    for (i = 0; i < OBSCTL_P; i++) {
-      v[2 * OBSCTL_N + OBSCTL_M + i] = value(r, OBSCTL_SIGNAL_Y, (uint8_t)i);
-    }
+    obsctl_ref_values(r, v);
     row(ctx, r->step, v);
   }
   return 0;
