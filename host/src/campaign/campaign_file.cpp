@@ -13,6 +13,7 @@
 #include "spec/input_error.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
+#include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
@@ -21,23 +22,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Reader {
+class Reader : public TomlReader {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason, const toml::node* at = nullptr) const {
-    std::string where = path_;
-    if (at != nullptr && at->source().begin.line > 0)
-      where += ":" + std::to_string(at->source().begin.line) + ":" + std::to_string(at->source().begin.column);
-    throw InputError(where, field, reason);
-  }
-
-  void onlyKeys(const toml::table& t, const std::string& field, const std::set<std::string>& known) const {
-    for (const auto& [key, node] : t) {
-      const std::string name(key.str());
-      if (known.count(name) == 0) fail(field.empty() ? name : field + "." + name, "unknown key", &node);
-    }
-  }
+  using TomlReader::TomlReader;
 
   double number(const toml::node& node, const std::string& field) const {
     double v = 0.0;
@@ -84,11 +71,6 @@ class Reader {
     return node->as_table();
   }
 
-  const toml::array& array(const toml::node& node, const std::string& field) const {
-    if (!node.is_array()) fail(field, "must be an array", &node);
-    return *node.as_array();
-  }
-
   // [a, b] of two numbers.
   std::pair<double, double> pair(const toml::node& node, const std::string& field) const {
     const toml::array& a = array(node, field);
@@ -113,8 +95,6 @@ class Reader {
     return d;
   }
 
- private:
-  std::string path_;
 };
 
 // [x0] or [xhat0]: box = [[lo, hi], ...] or mean = [...] with sd = [...].
@@ -216,14 +196,7 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
   } catch (const std::runtime_error&) {
     throw InputError(path, "", "cannot read the campaign file");
   }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column), "",
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parseToml(text, path);
   const Reader r(path);
   r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "decimation", "x0", "xhat0", "mismatch", "noise", "convergence"});
   Campaign c;

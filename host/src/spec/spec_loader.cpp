@@ -12,6 +12,7 @@
 #include "spec/input_error.hpp"
 #include "spec/limits.hpp"
 #include "spec/spec.hpp"
+#include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
@@ -37,25 +38,10 @@ std::vector<std::pair<std::string, const toml::node*>> inFileOrder(const toml::t
   return entries;
 }
 
-class Reader {
+class Reader : public TomlReader {
  public:
   Reader(std::string path, const std::map<std::string, double>& parameters)
-      : path_(std::move(path)), parameters_(parameters) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason, const toml::node* at = nullptr) const {
-    std::string where = path_;
-    if (at != nullptr && at->source().begin.line > 0)
-      where += ":" + std::to_string(at->source().begin.line) + ":" + std::to_string(at->source().begin.column);
-    throw InputError(where, field, reason);
-  }
-
-  // Rejects keys the schema does not know, so a typo is not silently ignored.
-  void onlyKeys(const toml::table& table, const std::string& field, const std::set<std::string>& known) const {
-    for (const auto& [key, node] : table) {
-      const std::string name(key.str());
-      if (known.count(name) == 0) fail(field.empty() ? name : field + "." + name, "unknown key", &node);
-    }
-  }
+      : TomlReader(std::move(path)), parameters_(parameters) {}
 
   const toml::table& table(const toml::table& parent, const std::string& key, const std::string& field) const {
     const toml::node* node = parent.get(key);
@@ -97,11 +83,6 @@ class Reader {
       fail(field, "missing");
     }
     return number(*node, field);
-  }
-
-  const toml::array& array(const toml::node& node, const std::string& field) const {
-    if (!node.is_array()) fail(field, "must be an array", &node);
-    return *node.as_array();
   }
 
   Eigen::VectorXd vector(const toml::node& node, const std::string& field, int expected) const {
@@ -180,7 +161,6 @@ class Reader {
   void setParameters(std::map<std::string, double> p) { parameters_ = std::move(p); }
 
  private:
-  std::string path_;
   std::map<std::string, double> parameters_;
 };
 
@@ -449,14 +429,7 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
 }  // namespace
 
 Spec parseSpec(const std::string& text, const std::string& path, const std::map<std::string, double>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column), "",
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parseToml(text, path);
   Spec spec;
   spec.path = path;
   std::string hashed = text;
