@@ -9,8 +9,8 @@ if(NOT clash EQUAL -1)
 endif()
 configure_file(driver_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/driver_source.cpp @ONLY)
 obsctl_module(obsctl_campaign
-  SOURCES campaign_file.cpp draw.cpp record.cpp shard.cpp threads.cpp tally.cpp engine.cpp firmware_engine.cpp
+  SOURCES campaign_file.cpp draw.cpp record.cpp shard.cpp threads.cpp tally.cpp engine.cpp firmware_engine.cpp certificate.cpp
           merge.cpp ${CMAKE_CURRENT_BINARY_DIR}/driver_source.cpp
-  DEPS obsctl_reference obsctl_run obsctl_io obsctl_synth obsctl_spec obsctl_util ${CMAKE_DL_LIBS})
+  DEPS obsctl_reference obsctl_run obsctl_io obsctl_synth obsctl_spec obsctl_util nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # The simavr backend builds the firmware from this tree (firmware_engine.hpp).
 target_compile_definitions(obsctl_campaign PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -113,7 +113,13 @@ bool worse(const Record& a, const Record& b) {
 }  // namespace
 
 MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, const std::string& replayCampaign,
-                         const std::string& terminal) {
+                         const std::string& terminal, const Certificate& cert, const std::map<std::string, bool>& onF) {
+  const auto yesNo = [](std::optional<bool> v) { return v ? (*v ? "yes" : "no") : "-"; };
+  const auto inside = [&](const Record& r) { return cert.startInside(r.in.x0, r.in.xhat0); };
+  const auto certifiedNoise = [&](const Record& r) {
+    const auto it = onF.find(r.in.scenario);
+    return cert.amplitudeCertified(r.in.amplitude, it != onF.end() && it->second);
+  };
   MergeOutput out;
   out.runs = static_cast<long>(records.size());
   for (const Record& r : records) out.converged += r.converged ? 1 : 0;
@@ -150,6 +156,30 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   if (c.backend == "fixed")
     md << "| fixed-step saturations | " << saturated << " runs saturated a state update (the formats are the design firmware's), at most "
        << most << " updates in a run |\n";
+  md << "\n";
+
+  md << "## Beside the certificate\n\n"
+        "What the design's certificate proves for its Euler loop at rate_hz (gains.json): the starts of the\n"
+        "proven region V(x0, x0 - xhat0) <= c ("
+     << (cert.global ? "every start: the spec has no box, its bounds hold everywhere"
+                     : cert.P ? "c = " + fmt("%.6g", cert.c) : std::string("not known"))
+     << ") and the noise amplitudes certified (on y: " << (cert.amplitudeY ? fmt("%.4g", *cert.amplitudeY) : std::string("not known"))
+     << ", on y and f: " << (cert.amplitudeYF ? fmt("%.4g", *cert.amplitudeYF) : std::string("not known"))
+     << ").\nThey are claims about the design model: a run whose plant is mismatched is beyond them whatever its\n"
+        "start and amplitude."
+     << (cert.note.empty() ? std::string() : " " + cert.note + ".") << "\n\n";
+  md << "| start in the proven region | amplitude certified | runs | converged | rate |\n| --- | --- | ---: | ---: | ---: |\n";
+  for (const char* in : {"yes", "no", "-"})
+    for (const char* amp : {"yes", "no", "-"}) {
+      long runs = 0, conv = 0;
+      for (const Record& r : records) {
+        if (std::string(yesNo(inside(r))) != in || std::string(yesNo(certifiedNoise(r))) != amp) continue;
+        ++runs;
+        if (r.converged) ++conv;
+      }
+      if (runs > 0)
+        md << "| " << in << " | " << amp << " | " << runs << " | " << conv << " | " << percent(conv, runs) << " |\n";
+    }
   md << "\n";
 
   md << "## By scenario\n\n| scenario | runs | converged | rate | median time to band | largest peak abs(u) |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
@@ -208,17 +238,19 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   md << "## The " << worst << " worst runs\n\nNot converged first, then the slowest into the band. Each replays alone.\n\n";
   md << "| run | scenario | amplitude |";
   for (const Mismatch& m : c.mismatch) md << " " << m.name << " |";
-  md << " abs(x0) | converged | time to band | final abs(x) | final abs(e) | peak abs(u) | cost | saturations | replay |\n| ---: | --- | ---: |";
+  md << " abs(x0) | in region | amplitude certified | converged | time to band | final abs(x) | final abs(e) | peak abs(u) | cost | "
+        "saturations | overruns | replay |\n| ---: | --- | ---: |";
   for (std::size_t k = 0; k < c.mismatch.size(); ++k) md << " ---: |";
-  md << " ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  md << " ---: | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (std::size_t i = 0; i < worst; ++i) {
     const Record& r = sorted[i];
     md << "| " << r.in.index << " | " << r.in.scenario << " | " << fmt("%.3g", r.in.amplitude) << " |";
     for (double d : r.in.mismatch) md << " " << fmt("%+.1f %%", 100.0 * d) << " |";
-    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << (r.converged ? "yes" : "no") << " | "
+    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << yesNo(inside(r)) << " | " << yesNo(certifiedNoise(r)) << " | "
+       << (r.converged ? "yes" : "no") << " | "
        << (r.timeToBand ? fmt("%.3f s", *r.timeToBand) : std::string("-")) << " | " << fmt("%.3g", r.finalX) << " | "
        << fmt("%.3g", r.finalE) << " | " << fmt("%.3g", r.peakU) << " | " << fmt("%.4g", r.cost) << " | " << r.saturations
-       << " | `obsctl campaign " << replayCampaign << " --run " << r.in.index << " --csv run-" << r.in.index << ".csv` |\n";
+       << " | " << r.overruns << " | `obsctl campaign " << replayCampaign << " --run " << r.in.index << " --csv run-" << r.in.index << ".csv` |\n";
   }
   md << "\n";
   for (const std::string& p : out.plots) md << "![" << p << "](" << p << ".png)\n";

@@ -3,10 +3,12 @@
 // however the runs were split between processes and machines.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "campaign/campaign_file.hpp"
+#include "campaign/certificate.hpp"
 #include "campaign/record.hpp"
 
 namespace obsctl::campaign {
@@ -21,8 +23,10 @@ struct MergeOutput {
 };
 
 // Throws InputError naming the results folder when records are missing. replayCampaign is
-// the campaign file as the replay commands should name it; terminal gnuplot's.
+// the campaign file as the replay commands should name it; terminal gnuplot's. cert: what
+// the design's certificate covers, each run set beside it; onF: per scenario name, whether
+// its noise is on f too.
 MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, const std::string& replayCampaign,
-                         const std::string& terminal);
+                         const std::string& terminal, const Certificate& cert, const std::map<std::string, bool>& onF);
 
 }  // namespace obsctl::campaign

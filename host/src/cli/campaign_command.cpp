@@ -2,6 +2,7 @@
 // replayed alone, or the merge of every record into the summary (docs/campaigns.md).
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "demo/gnuplot.hpp"
 #include "reference/c_compiler.hpp"
 #include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "trajectory/trajectory.hpp"
 #include "util/atomic_file.hpp"
 
@@ -119,7 +121,10 @@ int merge(const campaign::Campaign& c, const std::string& campaignPath, const Ca
                          std::to_string(first) + "): run the campaign's shards again to finish them");
   const std::optional<demo::Gnuplot> gnuplot = demo::findGnuplot();
   if (!gnuplot) throw demo::PlotError("gnuplot not found on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
-  const campaign::MergeOutput m = campaign::mergeRecords(c, records, campaignPath, gnuplot->terminal);
+  std::map<std::string, bool> onF;
+  for (const NoiseScenario& s : noiseScenarios()) onF[s.name] = s.onF;
+  const campaign::MergeOutput m =
+      campaign::mergeRecords(c, records, campaignPath, gnuplot->terminal, campaign::readCertificate(c.gainsPath, spec), onF);
   for (const auto& [name, text] : m.plotFiles) writeFileAtomically((fs::path(o.outDir) / name).string(), text);
   for (const std::string& p : m.plots) demo::runGnuplot(*gnuplot, o.outDir, p + ".gp", p + ".png");
   writeFileAtomically((fs::path(o.outDir) / "results.csv").string(), m.csv);

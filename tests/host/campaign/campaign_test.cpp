@@ -11,6 +11,7 @@
 
 #include "../run_command.hpp"
 #include "campaign/campaign_file.hpp"
+#include "campaign/certificate.hpp"
 #include "campaign/draw.hpp"
 #include "campaign/shard.hpp"
 #include "spec/input_error.hpp"
@@ -128,6 +129,42 @@ TEST_F(Campaign, LevelsMoveDrawsToTheirGrid) {
   };
   EXPECT_TRUE(near(stiffness, {-0.3, 0.0, 0.3}));
   EXPECT_TRUE(near(gamma, {-0.3, 0.3}));  // mean +- 3 sd
+}
+
+// The certificate's sections of gains.json: a box spec's proven region and the largest
+// certified amplitudes; a spec without a box is certified from every start.
+TEST_F(Campaign, CertificateSectionsSetRunsBesideTheProof) {
+  obsctl::Spec spec = obsctl::loadSpec(kRobot);
+  const fs::path g = dir_ / "certificate.json";
+  std::string P = "[";
+  for (int r = 0; r < 8; ++r) {
+    P += r ? ", [" : "[";
+    for (int c = 0; c < 8; ++c) P += std::string(c ? ", " : "") + (r == c ? "2.0" : "0.0");
+    P += "]";
+  }
+  P += "]";
+  put(g, R"({"sampled": {"firmware_rate_certified": true},
+             "proven_region": {"discrete": {"proven": true, "c": 1.0, "P": )" + P + R"(}},
+             "noise": {"largest_amplitude": {"y": {"discrete": {"proven": 0.5, "refused": 0.51}},
+                                             "y_and_f": {"discrete": {"proven": 0.25, "refused": 0.26}}}}})");
+  Eigen::VectorXd x0 = Eigen::VectorXd::Constant(4, 0.3), xhat0 = x0;  // V = 2 * 4 * 0.09 = 0.72
+  const auto global = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_TRUE(global.global);  // the robot has no box
+  EXPECT_EQ(global.startInside(10.0 * x0, -x0), std::optional<bool>(true));
+  spec.box = obsctl::StateBox{Eigen::VectorXd::Constant(4, -1.0), Eigen::VectorXd::Constant(4, 1.0)};
+  const auto boxed = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_FALSE(boxed.global);
+  EXPECT_EQ(boxed.startInside(x0, xhat0), std::optional<bool>(true));
+  EXPECT_EQ(boxed.startInside(x0, -x0), std::optional<bool>(false));  // V = 0.72 + 2 * 4 * 0.36
+  EXPECT_EQ(boxed.amplitudeCertified(0.45, false), std::optional<bool>(true));
+  EXPECT_EQ(boxed.amplitudeCertified(0.45, true), std::optional<bool>(false));
+  EXPECT_EQ(boxed.amplitudeCertified(0.0, true), std::optional<bool>(true));
+  put(g, R"({"sampled": {"firmware_rate_certified": false}})");
+  const auto none = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_EQ(none.startInside(x0, xhat0), std::nullopt);
+  EXPECT_EQ(none.amplitudeCertified(0.1, false), std::nullopt);
+  put(g, R"({"sampled": {"firmware_rate_certified": true}, "proven_region": {"discrete": {"proven": true, "c": 1, "P": [[1]]}}})");
+  EXPECT_THROW(obsctl::campaign::readCertificate(g.string(), spec), obsctl::InputError);
 }
 
 TEST(CampaignShard, BlocksCoverEveryRunOnce) {
