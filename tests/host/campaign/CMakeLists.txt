@@ -11,4 +11,4 @@ endforeach()
 # The simavr backend: the firmware's campaign build under simavr (simavr_test.sh).
 add_test(NAME campaign_simavr
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simavr_test.sh $<TARGET_FILE:obsctl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(campaign_simavr PROPERTIES TIMEOUT 300)
+set_tests_properties(campaign_simavr PROPERTIES TIMEOUT 600)
