@@ -62,7 +62,7 @@ std::string sourceDir() {
   if (!fs::exists(fs::path(dir) / "Makefile.avr"))
     throw InputError(env != nullptr && *env != '\0' ? "environment" : "obsctl", "OBSCTL_SOURCE_DIR",
                      "no Makefile.avr in " + dir + ": the simavr backend builds the firmware from its source tree");
-  return dir;
+  return fs::absolute(dir).string();
 }
 
 // The plant's model in the form [plant.true] gives it: A, parameters, and f read again
@@ -138,7 +138,8 @@ std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plan
   const std::string header = io::gainsHeader(s, K_, L_, peaks_.size() > 0 ? &peaks_ : nullptr);
   const std::string key = sha256Hex(header).substr(0, 16);
   if (const auto it = built_.find(key); it != built_.end()) return it->second;
-  const fs::path dir = fs::path(buildsDir_) / key;
+  // Absolute: make runs in it, and BUILD_DIR and the target are read from there.
+  const fs::path dir = fs::absolute(fs::path(buildsDir_) / key);
   fs::create_directories(dir / "gen");
   const FolderLock lock(dir);
   const fs::path headerPath = dir / "gen" / "obsctl_gains.h";
