@@ -1,8 +1,8 @@
 obsctl_module(obsctl_cli SOURCES report.cpp synth_command.cpp verify_command.cpp demo_command.cpp sweep_command.cpp
   simulate_command.cpp
   simavr_command.cpp compare_command.cpp hil_command.cpp run_length.cpp log_command.cpp port_errors.cpp
-  report_command.cpp
-  DEPS obsctl_report obsctl_hil obsctl_log obsctl_demo obsctl_run obsctl_reference obsctl_sweep obsctl_io obsctl_pipeline
+  report_command.cpp loop_bounds.cpp
+  DEPS obsctl_bounds obsctl_report obsctl_hil obsctl_log obsctl_demo obsctl_run obsctl_reference obsctl_sweep obsctl_io obsctl_pipeline
        obsctl_verify obsctl_synth obsctl_spec)
 add_executable(obsctl main.cpp)
 target_link_libraries(obsctl PRIVATE obsctl_cli CLI11::CLI11 obsctl_warnings obsctl_program)

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/loop_bounds.hpp"
 #include "cli/report.hpp"
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
@@ -67,15 +68,22 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   }
 
   makeDirectories(outDir);
-  const std::string json = io::gainsJson(spec, run);
   std::string header;
+  Eigen::VectorXd peaks;
   try {
     // A fixed-point header's formats are sized from the double reference of every scenario.
-    header = reference::firmwareHeader(spec, design.K, design.L);
+    if (spec.firmware.arithmetic == "fixed") peaks = reference::loopPeaks(spec, design.K, design.L, reference::defaultPeakSteps(spec));
+    header = io::gainsHeader(spec, design.K, design.L, peaks.size() ? &peaks : nullptr);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
+  const std::vector<bounds::ScenarioBound> fixedBounds =
+      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, *solver, options);
+  printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
+  const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, *solver, options);
+  printNoiseReport(std::cout, spec, noise);
+  const std::string json = io::gainsJson(spec, run, loopBoundsJson(spec, fixedBounds, peaks, &noise));
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <gmpxx.h>
 #include <string>
+#include <vector>
 
 #include "spec/spec.hpp"
 
@@ -27,5 +29,27 @@ constexpr int kFixedMaxFrac = 30;
 // exceed its state's range.
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks);
+
+// The error of one fixed-point step against the exact Euler step it implements
+// (FIXED_POINT.md, "Rounding bound"), derived by the generator from its own formats,
+// coefficients and roundings, in exact rationals. With z = (x, e), e = x - xhat, and z+ the
+// exact step from the same held state (the spec's A, B, f, g, the given K, L, dt = 1 / rate,
+// and the noise factor the step applies, 1 + a s with |a s| <= amplitude):
+//   w = z_fixed+ - z+,  w_i in [lo_i - r_i, hi_i + r_i],  r_i = sum_j rel[i][j] |z_j|,
+// for every state the formats hold, as long as no state update saturates.
+// rel carries what grows with the state (coefficient rounding, the entries the hot path
+// drops, the noise factor's effect on a rounding); lo, hi what does not (the floors of the
+// products and shifts, the sine table's OBSCTL_FX_SIN_ERR).
+struct FixedPointRounding {
+  std::vector<mpq_class> lo, hi;            // 2n, value units
+  std::vector<std::vector<mpq_class>> rel;  // 2n x 2n
+  std::vector<int> stateFrac;               // n: x_i and xhat_i are raw 2^-frac, within +-2^(31 - frac)
+  mpq_class amplitudeY, amplitudeF;         // the largest |a s| the step applies to y and to f
+};
+
+// The rounding of the step fixedPointSection generates for these arguments, in noise
+// scenario `scenario` (OBSCTL_SCENARIO_* index). Throws as fixedPointSection.
+FixedPointRounding fixedPointRounding(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                      const Eigen::VectorXd& peaks, int scenario);
 
 }  // namespace obsctl::io

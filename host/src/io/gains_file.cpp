@@ -106,7 +106,7 @@ Gains readGains(const std::string& path, int n, int m, int p) {
   return g;
 }
 
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const std::string& extraSections) {
   const synth::Synthesis& d = run.design;
   const verify::Certificate& augmented = run.augmented;
   const verify::Certificate& controller = run.controller;
@@ -136,6 +136,10 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run) {
   doc["solver"][1]["step"] = "observer";
   doc["vertices"] = vertices(augmented);
   doc["controller_certificate"] = {{"certified", controller.certified}, {"min_margin", controller.minRelativeMargin}, {"vertices", vertices(controller)}};
+  if (!extraSections.empty()) {
+    const json extra = json::parse(extraSections);
+    for (const auto& [key, value] : extra.items()) doc[key] = value;
+  }
   return doc.dump(2) + "\n";
 }
 

@@ -18,6 +18,8 @@ struct Gains {
 // Throws InputError naming the file and field.
 Gains readGains(const std::string& path, int n, int m, int p);
 
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run);
+// extraSections: a JSON object (text) whose members are added to the document (the
+// loop's bounds, cli/loop_bounds.hpp); empty for none.
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const std::string& extraSections = {});
 
 }  // namespace obsctl::io

@@ -1,0 +1,118 @@
+#include "bounds/decay_lyapunov.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "lmi/lmi_builder.hpp"
+
+namespace obsctl::bounds {
+namespace {
+
+using Q = verify::RationalMatrix;
+
+Eigen::MatrixXd toDouble(const Q& m) { return m.toLongDouble().cast<double>(); }
+
+// One SDP: P >= I, -He(P Phi_v) - h Phi_v^T P Phi_v - lambda P >= eps I, least trace (a
+// well-conditioned P keeps the ultimate bound tight). Empty when no P was found.
+std::optional<Eigen::MatrixXd> solveFor(const std::vector<Eigen::MatrixXd>& phis, double h, double lambda,
+                                        const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  const int n2 = static_cast<int>(phis.front().rows());
+  lmi::Variables vars;
+  const lmi::SymmetricVar p = vars.symmetric(n2);
+  lmi::LmiBuilder b(vars);
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n2, n2);
+  b.requirePositiveDefinite([=](const Eigen::VectorXd& y) { return Eigen::MatrixXd(lmi::Variables::value(y, p) - I); }, 0.0);
+  for (const Eigen::MatrixXd& phi : phis)
+    b.requirePositiveDefinite(
+        [=](const Eigen::VectorXd& y) {
+          const Eigen::MatrixXd P = lmi::Variables::value(y, p);
+          const Eigen::MatrixXd pphi = P * phi;
+          return Eigen::MatrixXd(-(pphi + pphi.transpose()) - h * phi.transpose() * P * phi - lambda * P);
+        },
+        1e-7);
+  b.minimise([=](const Eigen::VectorXd& y) { return lmi::Variables::value(y, p).trace(); });
+  // A failed try is a step of a search, never a claim: its infeasibility is not proven.
+  solver::SdpOptions quick = options;
+  quick.checkInfeasibility = false;
+  const solver::SdpResult r = solver.solve(b.problem(), quick);
+  if (r.status != solver::SdpStatus::Optimal && r.status != solver::SdpStatus::NearOptimal) return std::nullopt;
+  return lmi::Variables::value(r.y, p);
+}
+
+}  // namespace
+
+std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, const Q& P, const mpq_class& lambda) {
+  const mpq_class h = rateHz > 0 ? mpq_class(1 / mpq_class(rateHz)) : mpq_class(0);
+  for (int r = 0; r < P.rows(); ++r)
+    for (int c = 0; c < r; ++c)
+      if (P(r, c) != P(c, r)) return "P is not symmetric";
+  if (!verify::isPositiveDefinite(P)) return "P is not positive definite (exact check)";
+  for (const LoopVertex& v : vertices) {
+    const Q pphi = P * v.phi;
+    const Q block = Q(P.rows(), P.cols()) - verify::hermitianPart(pphi) - h * (v.phi.transpose() * pphi) - lambda * P;
+    if (!verify::isPositiveDefinite(block)) return "the decay fails at vertex " + v.label + " (exact check)";
+  }
+  return {};
+}
+
+bool solvedDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,
+                 const solver::SdpOptions& options) {
+  std::vector<Eigen::MatrixXd> phis;
+  for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
+  return !vertices.empty() && solveFor(phis, rateHz > 0 ? 1.0 / rateHz : 0.0, 0.0, solver, options).has_value();
+}
+
+DecayCertificate fastestDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,
+                              const solver::SdpOptions& options, bool fastest) {
+  DecayCertificate best;
+  best.failure = "no common Lyapunov matrix found by the solver";
+  if (vertices.empty()) return best;
+  const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
+  const mpq_class hq = rateHz > 0 ? mpq_class(1 / mpq_class(rateHz)) : mpq_class(0);
+  std::vector<Eigen::MatrixXd> phis;
+  for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
+  // The search trusts the solver; only its answers are proven exactly afterwards (an
+  // exact check costs far more than a solve), the fastest first.
+  std::vector<std::pair<double, Eigen::MatrixXd>> found;
+  auto attempt = [&](double lambda) {
+    auto P = solveFor(phis, h, lambda, solver, options);
+    if (P) found.emplace_back(lambda, std::move(*P));
+    return P.has_value();
+  };
+  // lambda = (1 - rho) / h lies in [0, 1 / h); the search brackets it from 1 upward.
+  double lo = 0.0, hi = 1.0;
+  if (attempt(lo) && fastest) {
+    const double ceiling = h > 0 ? 0.5 / h : 1e6;
+    while (hi < ceiling && attempt(hi)) {
+      lo = hi;
+      hi *= 4.0;
+    }
+    for (int i = 0; i < 8; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      if (attempt(mid))
+        lo = mid;
+      else
+        hi = mid;
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [lambda, P] : found) {
+    const Q Pq = Q::fromDouble(P);
+    const mpq_class lq(lambda);
+    const std::string failure = checkDecay(vertices, rateHz, Pq, lq);
+    if (!failure.empty()) {
+      best.failure = "the solver's P is refused by the exact check: " + failure;
+      continue;
+    }
+    best.proven = true;
+    best.P = Pq;
+    best.lambda = lq;
+    best.rho = 1 - hq * lq;
+    best.failure.clear();
+    break;
+  }
+  return best;
+}
+
+}  // namespace obsctl::bounds

@@ -1,0 +1,57 @@
+// What obsctl synth and verify prove about the loop beyond the certificate of the design:
+// per noise scenario, the fixed-point step's ultimate bound (ultimate_bound.hpp), and the
+// noise as polytope coordinates: is the loop certified for every noise sequence of a
+// scenario's amplitude, and up to which amplitude (docs/sampled-data.md).
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "bounds/decay_lyapunov.hpp"
+#include "bounds/ultimate_bound.hpp"
+#include "polytope/polytope.hpp"
+#include "solver/sdp.hpp"
+#include "spec/spec.hpp"
+
+namespace obsctl::bounds {
+
+struct ScenarioBound {
+  std::string scenario;
+  Noise noise;             // as the chip applies it (its Q15 amplitude)
+  DecayCertificate decay;  // the Euler loop at rate_hz over the scenario's vertices
+  UltimateBound bound;     // of the fixed-point step with that decay
+};
+
+// peaks as for the fixed-point header (reference::loopPeaks). An empty list when the spec's
+// arithmetic is not fixed.
+std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
+                                            const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
+                                            const solver::SdpSolver& solver, const solver::SdpOptions& options);
+
+struct NoiseVerdict {
+  std::string scenario;
+  Noise noise;
+  bool continuous = false;  // a common V with dV/dt < 0 at every vertex, noise included
+  bool discrete = false;    // a common V with V(z+) < V(z) for the Euler loop at rate_hz
+};
+
+// The largest amplitude certified, found by bisection to 1/256, each end proven: `proven`
+// is certified exactly, `refused` (when below 1) is where the search found no certificate
+// (not a proof that none exists).
+struct AmplitudeRange {
+  double proven = 0.0;
+  double refused = 1.0;
+};
+
+struct NoiseReport {
+  std::string notCovered;  // why the noise model does not apply to this spec; empty when it does
+  std::vector<NoiseVerdict> scenarios;
+  AmplitudeRange yContinuous, yDiscrete;    // noise on y only (sine140's shape)
+  AmplitudeRange yfContinuous, yfDiscrete;  // on y and f by the same factor (sine240, sweep)
+};
+
+NoiseReport noiseReport(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                        const solver::SdpSolver& solver, const solver::SdpOptions& options);
+
+}  // namespace obsctl::bounds

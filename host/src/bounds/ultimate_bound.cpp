@@ -1,0 +1,170 @@
+#include "bounds/ultimate_bound.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace obsctl::bounds {
+namespace {
+
+using Q = verify::RationalMatrix;
+
+// max of w^T P w over the box [lo, hi] (a convex function: a vertex attains it).
+mpq_class maxOverBox(const Q& P, const std::vector<mpq_class>& lo, const std::vector<mpq_class>& hi) {
+  const int n = P.rows();
+  mpq_class best = 0;
+  std::vector<mpq_class> w(static_cast<std::size_t>(n));
+  if (n > 20) {  // 2^n vertices would be too many: |w|^T |P| |w| is above every one
+    for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = std::max(abs(lo[static_cast<std::size_t>(i)]), abs(hi[static_cast<std::size_t>(i)]));
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) best += w[static_cast<std::size_t>(r)] * abs(P(r, c)) * w[static_cast<std::size_t>(c)];
+    return best;
+  }
+  for (unsigned long mask = 0; mask < (1UL << n); ++mask) {
+    for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = (mask >> i) & 1UL ? hi[static_cast<std::size_t>(i)] : lo[static_cast<std::size_t>(i)];
+    mpq_class v = 0;
+    for (int r = 0; r < n; ++r) {
+      if (w[static_cast<std::size_t>(r)] == 0) continue;
+      mpq_class row = 0;
+      for (int c = 0; c < n; ++c) row += P(r, c) * w[static_cast<std::size_t>(c)];
+      v += w[static_cast<std::size_t>(r)] * row;
+    }
+    if (v > best) best = v;
+  }
+  return best;
+}
+
+mpq_class quadratic(const Q& P, const std::vector<mpq_class>& z) {
+  mpq_class v = 0;
+  for (int r = 0; r < P.rows(); ++r)
+    for (int c = 0; c < P.cols(); ++c) v += z[static_cast<std::size_t>(r)] * P(r, c) * z[static_cast<std::size_t>(c)];
+  return v;
+}
+
+// a^T M a for a = e_i (+ sign e_j when j >= 0).
+mpq_class along(const Q& M, int i, int j, int sign) {
+  mpq_class v = M(i, i);
+  if (j >= 0) v += M(j, j) + 2 * sign * M(i, j);
+  return v;
+}
+
+}  // namespace
+
+Q inverse(const Q& P) {
+  const int n = P.rows();
+  Q a = P, inv = Q::identity(n);
+  for (int col = 0; col < n; ++col) {
+    int pivot = col;
+    while (pivot < n && a(pivot, col) == 0) ++pivot;
+    if (pivot == n) throw std::runtime_error("singular matrix");
+    if (pivot != col)
+      for (int c = 0; c < n; ++c) {
+        std::swap(a(pivot, c), a(col, c));
+        std::swap(inv(pivot, c), inv(col, c));
+      }
+    const mpq_class d = a(col, col);
+    for (int c = 0; c < n; ++c) {
+      a(col, c) /= d;
+      inv(col, c) /= d;
+    }
+    for (int r = 0; r < n; ++r) {
+      if (r == col || a(r, col) == 0) continue;
+      const mpq_class f = a(r, col);
+      for (int c = 0; c < n; ++c) {
+        a(r, c) -= f * a(col, c);
+        inv(r, c) -= f * inv(col, c);
+      }
+    }
+  }
+  return inv;
+}
+
+mpq_class sqrtAbove(const mpq_class& v) {
+  if (v <= 0) return 0;
+  double r = std::sqrt(v.get_d());
+  mpq_class q(r);
+  while (q * q < v) {
+    r = std::nextafter(r, HUGE_VAL) * (1.0 + 1e-15);
+    q = mpq_class(r);
+  }
+  return q;
+}
+
+mpq_class largestLevelInside(const Q& Pinv, const std::vector<mpq_class>& limit, const std::optional<StateBox>& box) {
+  const int n = Pinv.rows() / 2;
+  bool any = false;
+  mpq_class best = 0;
+  auto face = [&](const mpq_class& h, int i, int j) {  // a = e_i - e_j (j < 0: e_i)
+    const mpq_class level = h * h / along(Pinv, i, j, -1);
+    if (!any || level < best) best = level;
+    any = true;
+  };
+  for (int i = 0; i < n; ++i) {
+    std::vector<mpq_class> reach;  // each a distance from 0 to a face of x_i's and xhat_i's slab
+    if (!limit.empty()) reach.push_back(limit[static_cast<std::size_t>(i)]);
+    if (box) {
+      reach.push_back(mpq_class(box->hi(i)));
+      reach.push_back(-mpq_class(box->lo(i)));
+    }
+    for (const mpq_class& h : reach) {
+      face(h, i, -1);     // x_i
+      face(h, i, n + i);  // xhat_i = x_i - e_i
+    }
+  }
+  return best;
+}
+
+UltimateBound ultimateBound(const Spec& spec, const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
+  UltimateBound out;
+  const int n2 = P.rows(), n = n2 / 2;
+  out.rho = rho.get_d();
+  const Q Pinv = inverse(P);
+  std::vector<mpq_class> beta(static_cast<std::size_t>(n2));
+  for (int i = 0; i < n2; ++i) beta[static_cast<std::size_t>(i)] = sqrtAbove(Pinv(i, i));
+  // The part of w that grows with z: |w_i| <= sum_j rel_ij |z_j| <= sqrt(V) (rel beta)_i.
+  std::vector<mpq_class> g(static_cast<std::size_t>(n2)), minusG(static_cast<std::size_t>(n2));
+  for (int i = 0; i < n2; ++i) {
+    for (int j = 0; j < n2; ++j) g[static_cast<std::size_t>(i)] += w.rel[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * beta[static_cast<std::size_t>(j)];
+    minusG[static_cast<std::size_t>(i)] = -g[static_cast<std::size_t>(i)];
+    out.delta.push_back(mpq_class(std::max(mpq_class(abs(w.lo[static_cast<std::size_t>(i)])), mpq_class(abs(w.hi[static_cast<std::size_t>(i)])))).get_d());
+  }
+  const mpq_class kappa = sqrtAbove(maxOverBox(P, minusG, g));
+  const mpq_class m = sqrtAbove(maxOverBox(P, w.lo, w.hi));
+  const mpq_class lambda = sqrtAbove(rho) + kappa;
+  out.kappa = kappa.get_d();
+  out.noiseNorm = m.get_d();
+  out.lambda = lambda.get_d();
+
+  std::vector<mpq_class> limit;
+  for (int i = 0; i < n; ++i) {
+    mpq_class top(2147483647);
+    mpq_div_2exp(top.get_mpq_t(), top.get_mpq_t(), static_cast<mp_bitcnt_t>(w.stateFrac[static_cast<std::size_t>(i)]));
+    limit.push_back(top);
+  }
+  const mpq_class cValid = largestLevelInside(Pinv, limit, spec.box);
+  out.cValid = cValid.get_d();
+  std::vector<mpq_class> z0(static_cast<std::size_t>(n2));
+  for (int i = 0; i < n; ++i) {
+    z0[static_cast<std::size_t>(i)] = mpq_class(spec.design.x0(i));
+    z0[static_cast<std::size_t>(n + i)] = mpq_class(spec.design.x0(i)) - mpq_class(spec.design.xhat0(i));
+  }
+  const mpq_class v0 = quadratic(P, z0);
+  out.v0 = v0.get_d();
+  out.startInside = v0 <= cValid;
+  if (lambda >= 1) {
+    out.failure = "the rounding's state-proportional part (kappa = " + std::to_string(out.kappa) +
+                  ") uses up the decay (1 - sqrt(rho) = " + std::to_string(1 - std::sqrt(out.rho)) + ")";
+    return out;
+  }
+  const mpq_class sqrtC = m / (1 - lambda);
+  const mpq_class c = sqrtC * sqrtC;
+  out.c = c.get_d();
+  for (int i = 0; i < n2; ++i) out.bound.push_back(mpq_class(sqrtC * beta[static_cast<std::size_t>(i)]).get_d());
+  if (c > cValid) {
+    out.failure = "the invariant level reaches a state's saturation";
+    return out;
+  }
+  out.proven = true;
+  return out;
+}
+
+}  // namespace obsctl::bounds

@@ -1,0 +1,117 @@
+#include "cli/loop_bounds.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace obsctl::cli {
+namespace {
+
+using nlohmann::json;
+
+std::string num(double v, int digits = 4) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string stateName(const Spec& spec, int i) {
+  const int n = spec.n();
+  return i < n ? "x" + std::to_string(i + 1) : "e" + std::to_string(i - n + 1);
+}
+
+// The peak a bound is compared with: the reference's largest |x_i| (or |xhat_i|) for x_i,
+// the start's |x0_i - xhat0_i| for e_i.
+double peakOf(const Spec& spec, const Eigen::VectorXd& peaks, int i) {
+  const int n = spec.n();
+  return i < n ? peaks(i) : std::fabs(spec.design.x0(i - n) - spec.design.xhat0(i - n));
+}
+
+std::string range(const bounds::AmplitudeRange& r) {
+  if (r.refused == 0.0) return "none (not certified without noise)";
+  return num(r.proven) + (r.refused < 1.0 ? " (" + num(r.refused) + " not certified)" : " (the whole search range)");
+}
+
+}  // namespace
+
+void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vector<bounds::ScenarioBound>& all,
+                           const Eigen::VectorXd& peaks) {
+  if (all.empty()) return;
+  out << "fixed-point ultimate bound at " << spec.firmware.rateHz << " Hz (V = z^T P z, z = (x, x - xhat), exact check):\n";
+  for (const bounds::ScenarioBound& b : all) {
+    const bounds::UltimateBound& u = b.bound;
+    out << "  " << b.scenario << (b.noise.amplitudeY > 0 ? " (noise " + num(b.noise.amplitudeY, 6) + (b.noise.onF ? " on y and f)" : " on y)") : "") << ": ";
+    if (!b.decay.proven) {
+      out << "not proven: " << u.failure << "\n";
+      continue;
+    }
+    out << "V(z+) <= " << num(u.rho, 8) << " V(z) at every vertex; rounding ||w||_P <= " << num(u.noiseNorm) << " + "
+        << num(u.kappa) << " sqrt(V)";
+    if (!u.proven) {
+      out << "; no bound: " << u.failure << "\n";
+      continue;
+    }
+    out << "\n    invariant {V <= " << num(u.c) << "}, approached from every start with V <= " << num(u.cValid)
+        << " (no state saturates); the spec's start V = " << num(u.v0) << (u.startInside ? " is inside" : " is NOT inside") << "\n    ";
+    for (std::size_t i = 0; i < u.bound.size(); ++i)
+      out << (i ? ", " : "") << "|" << stateName(spec, static_cast<int>(i)) << "| <= " << num(u.bound[i], 3) << " ("
+          << num(u.bound[i] / peakOf(spec, peaks, static_cast<int>(i)), 2) << " of peak)";
+    out << "\n";
+  }
+}
+
+void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseReport& r) {
+  out << "noise as polytope coordinates (y, and f where the scenario says, times 1 + a s, |s| <= 1, every sequence):\n";
+  if (!r.notCovered.empty()) {
+    out << "  not modelled: " << r.notCovered << "\n";
+    return;
+  }
+  for (const bounds::NoiseVerdict& v : r.scenarios) {
+    if (v.noise.amplitudeY == 0.0) continue;
+    out << "  " << v.scenario << " (a = " << v.noise.amplitudeY << (v.noise.onF ? ", y and f" : ", y") << "): continuous "
+        << (v.continuous ? "certified" : "not certified") << ", Euler at " << spec.firmware.rateHz << " Hz "
+        << (v.discrete ? "certified" : "not certified") << "\n";
+  }
+  out << "  largest certified a, noise on y: continuous " << range(r.yContinuous) << ", Euler " << range(r.yDiscrete) << "\n";
+  out << "  largest certified a, noise on y and f: continuous " << range(r.yfContinuous) << ", Euler " << range(r.yfDiscrete) << "\n";
+}
+
+std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioBound>& all, const Eigen::VectorXd& peaks,
+                           const bounds::NoiseReport* noise) {
+  json doc = json::object();
+  if (!all.empty()) {
+    json list = json::array();
+    for (const bounds::ScenarioBound& b : all) {
+      const bounds::UltimateBound& u = b.bound;
+      json e = {{"scenario", b.scenario}, {"noise_amplitude", b.noise.amplitudeY}, {"noise_on_f", b.noise.onF},
+                {"proven", u.proven}, {"failure", u.failure}, {"rho", u.rho}, {"kappa", u.kappa},
+                {"rounding_norm", u.noiseNorm}, {"delta", u.delta}, {"c", u.c}, {"c_valid", u.cValid},
+                {"v0", u.v0}, {"start_inside", u.startInside}};
+      json bound = json::object(), ratio = json::object();
+      for (std::size_t i = 0; i < u.bound.size(); ++i) {
+        bound[stateName(spec, static_cast<int>(i))] = u.bound[i];
+        ratio[stateName(spec, static_cast<int>(i))] = u.bound[i] / peakOf(spec, peaks, static_cast<int>(i));
+      }
+      e["bound"] = bound;
+      e["ratio_to_peak"] = ratio;
+      list.push_back(e);
+    }
+    doc["fixed_point_bound"] = {{"rate_hz", spec.firmware.rateHz}, {"scenarios", list}};
+  }
+  if (noise != nullptr) {
+    json n = {{"not_covered", noise->notCovered}};
+    json list = json::array();
+    for (const bounds::NoiseVerdict& v : noise->scenarios)
+      list.push_back({{"scenario", v.scenario}, {"amplitude", v.noise.amplitudeY}, {"on_f", v.noise.onF},
+                      {"continuous", v.continuous}, {"discrete", v.discrete}});
+    n["scenarios"] = list;
+    auto amp = [](const bounds::AmplitudeRange& r) { return json{{"proven", r.proven}, {"refused", r.refused}}; };
+    n["largest_amplitude"] = {{"y", {{"continuous", amp(noise->yContinuous)}, {"discrete", amp(noise->yDiscrete)}}},
+                              {"y_and_f", {{"continuous", amp(noise->yfContinuous)}, {"discrete", amp(noise->yfDiscrete)}}}};
+    doc["noise"] = n;
+  }
+  return doc.dump();
+}
+
+}  // namespace obsctl::cli

@@ -1,0 +1,23 @@
+// The loop's bounds on stdout and in gains.json: the fixed-point ultimate bound per
+// scenario, the noise verdicts (bounds/loop_analysis.hpp).
+#pragma once
+
+#include <Eigen/Dense>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "bounds/loop_analysis.hpp"
+
+namespace obsctl::cli {
+
+// peaks: reference::loopPeaks (n state peaks first), for each bound's ratio to its state's peak.
+void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vector<bounds::ScenarioBound>& b,
+                           const Eigen::VectorXd& peaks);
+void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseReport& r);
+
+// A JSON object with members "fixed_point_bound" and "noise" (either may be absent).
+std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioBound>& b, const Eigen::VectorXd& peaks,
+                           const bounds::NoiseReport* noise);
+
+}  // namespace obsctl::cli
