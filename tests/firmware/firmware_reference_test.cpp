@@ -14,11 +14,16 @@
 //    the spec's rate (issue 7: 2,560 of 3,200 cycles at 5 kHz): as simavr counts it, from
 //    Timer1's compare match to the RETI of the tick interrupt, and as the firmware counts
 //    it (its STATUS, tick to step end); and the highest rate the firmware reports at least
-//    the one it runs at.
+//    the one it runs at;
+//  - the fixed-point step's proven ultimate bound (gains.json, fixed_point_bound, printed
+//    by obsctl synth): once V(z) of a sample is inside the level where no state saturates
+//    it stays there (what the proof says), and over the last second every |x_i| and
+//    |x_i - xhat_i| is inside the bound.
 // The firmware and its spec are the build's (compile-time paths); OBSCTL_FIRMWARE_ELF and
 // OBSCTL_FIRMWARE_SPEC in the environment run the same tests on another build (CTest
 // firmware_reference_test_at_5khz).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -26,6 +31,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -376,6 +382,62 @@ TEST_P(FirmwareReferenceTest, RcVoltageMatchesThePredictionWithin1PercentAfter5T
                 kScenarioNames[GetParam()], pwm.pin.c_str(), pwm.signal.c_str(), worst, 100 * worst / kVcc, worstStep);
     EXPECT_LE(worst, 0.01 * kVcc) << pwm.pin << " (" << pwm.signal << ") at step " << worstStep;
   }
+}
+
+
+TEST_P(FirmwareReferenceTest, LastSecondIsInsideTheFixedPointUltimateBound) {
+  if (!fixedStep()) GTEST_SKIP() << "the float step has no rounding bound";
+  const FwRun& run = firmwareRun(GetParam());
+  std::ifstream in(gainsPath());
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  ASSERT_TRUE(doc.contains("fixed_point_bound")) << gainsPath() << " has no fixed_point_bound";
+  const nlohmann::json& b = doc["fixed_point_bound"]["scenarios"][static_cast<std::size_t>(GetParam())];
+  ASSERT_EQ(b["scenario"].get<std::string>(), kScenarioNames[GetParam()]);
+  ASSERT_TRUE(b["proven"].get<bool>()) << b["failure"].get<std::string>();
+  const int n = spec_->n();
+  Eigen::MatrixXd P(2 * n, 2 * n);
+  for (int r = 0; r < 2 * n; ++r)
+    for (int c = 0; c < 2 * n; ++c) P(r, c) = b["P"][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].get<double>();
+  const double cValid = b["c_valid"].get<double>();
+  std::vector<double> bound;
+  for (int i = 1; i <= n; ++i) bound.push_back(b["bound"]["x" + std::to_string(i)].get<double>());
+  for (int i = 1; i <= n; ++i) bound.push_back(b["bound"]["e" + std::to_string(i)].get<double>());
+
+  // A sample carries float(raw 2^-frac): one rounding, 2^-24 relative, bounded below.
+  const double ulp = std::ldexp(1.0, -24);
+  const std::uint32_t tailFrom = steps() - static_cast<std::uint32_t>(std::llround(spec_->firmware.rateHz));
+  std::vector<double> worst(static_cast<std::size_t>(2 * n), 0.0);
+  long entered = -1;
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const std::vector<float>& v = run.samples[k].values;
+    Eigen::VectorXd z(2 * n);
+    for (int i = 0; i < n; ++i) {
+      z(i) = v[static_cast<std::size_t>(i)];
+      z(n + i) = double(v[static_cast<std::size_t>(i)]) - double(v[static_cast<std::size_t>(n + i)]);
+    }
+    const double V = z.dot(P * z);
+    if (entered < 0 && V <= cValid) entered = static_cast<long>(k);
+    if (entered >= 0) ASSERT_LE(V, cValid * (1.0 + 1e-6)) << "V left the level it had entered, at step " << run.samples[k].step;
+    if (run.samples[k].step < tailFrom) continue;
+    for (int i = 0; i < n; ++i) {
+      const double x = std::fabs(v[static_cast<std::size_t>(i)]), xh = std::fabs(v[static_cast<std::size_t>(n + i)]);
+      worst[static_cast<std::size_t>(i)] = std::max(worst[static_cast<std::size_t>(i)], x * (1.0 - ulp));
+      worst[static_cast<std::size_t>(n + i)] =
+          std::max(worst[static_cast<std::size_t>(n + i)], std::fabs(z(n + i)) - ulp * (x + xh));
+    }
+  }
+  ASSERT_GE(entered, 0) << "no sample reached V <= " << cValid << ", where the bound's proof starts";
+  ASSERT_LT(run.samples[static_cast<std::size_t>(entered)].step, tailFrom) << "entered the proven level only in the last second";
+  std::string line;
+  for (int i = 0; i < 2 * n; ++i) {
+    const std::string name = (i < n ? "x" : "e") + std::to_string(i % n + 1);
+    EXPECT_LE(worst[static_cast<std::size_t>(i)], bound[static_cast<std::size_t>(i)]) << name;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %s %.2e/%.2e", name.c_str(), worst[static_cast<std::size_t>(i)], bound[static_cast<std::size_t>(i)]);
+    line += buf;
+  }
+  std::printf("[ bound ] %s: V <= c_valid from t = %.3f s; last second max |.| / bound:%s\n", kScenarioNames[GetParam()],
+              run.samples[static_cast<std::size_t>(entered)].step / spec_->firmware.rateHz, line.c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareReferenceTest, testing::Values(0, 1, 2, 3),

@@ -113,23 +113,54 @@ mpq_class largestLevelInside(const Q& Pinv, const std::vector<mpq_class>& limit,
   return best;
 }
 
+namespace {
+
+struct Norms {
+  Q Pinv;
+  std::vector<mpq_class> beta;  // >= sqrt((P^-1)_ii)
+  mpq_class kappa, m, lambda;   // upper bounds
+};
+
+Norms norms(const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
+  Norms r;
+  const int n2 = P.rows();
+  r.Pinv = inverse(P);
+  r.beta.resize(static_cast<std::size_t>(n2));
+  for (int i = 0; i < n2; ++i) r.beta[static_cast<std::size_t>(i)] = sqrtAbove(r.Pinv(i, i));
+  // The part of w that grows with z: |w_i| <= sum_j rel_ij |z_j| <= sqrt(V) (rel beta)_i.
+  std::vector<mpq_class> g(static_cast<std::size_t>(n2)), minusG(static_cast<std::size_t>(n2));
+  for (int i = 0; i < n2; ++i) {
+    for (int j = 0; j < n2; ++j)
+      g[static_cast<std::size_t>(i)] += w.rel[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * r.beta[static_cast<std::size_t>(j)];
+    minusG[static_cast<std::size_t>(i)] = -g[static_cast<std::size_t>(i)];
+  }
+  r.kappa = sqrtAbove(maxOverBox(P, minusG, g));
+  r.m = sqrtAbove(maxOverBox(P, w.lo, w.hi));
+  r.lambda = sqrtAbove(rho) + r.kappa;
+  return r;
+}
+
+}  // namespace
+
+bool provesInvariantLevel(const Q& P, const mpq_class& rho, const io::FixedPointRounding& w, const mpq_class& c) {
+  const Norms r = norms(P, rho, w);
+  if (r.lambda >= 1) return false;
+  const mpq_class room = 1 - r.lambda;
+  return room * room * c >= r.m * r.m;
+}
+
 UltimateBound ultimateBound(const Spec& spec, const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
   UltimateBound out;
   const int n2 = P.rows(), n = n2 / 2;
   out.rho = rho.get_d();
-  const Q Pinv = inverse(P);
-  std::vector<mpq_class> beta(static_cast<std::size_t>(n2));
-  for (int i = 0; i < n2; ++i) beta[static_cast<std::size_t>(i)] = sqrtAbove(Pinv(i, i));
-  // The part of w that grows with z: |w_i| <= sum_j rel_ij |z_j| <= sqrt(V) (rel beta)_i.
-  std::vector<mpq_class> g(static_cast<std::size_t>(n2)), minusG(static_cast<std::size_t>(n2));
-  for (int i = 0; i < n2; ++i) {
-    for (int j = 0; j < n2; ++j) g[static_cast<std::size_t>(i)] += w.rel[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * beta[static_cast<std::size_t>(j)];
-    minusG[static_cast<std::size_t>(i)] = -g[static_cast<std::size_t>(i)];
+  const Norms nr = norms(P, rho, w);
+  const Q& Pinv = nr.Pinv;
+  const std::vector<mpq_class>& beta = nr.beta;
+  for (int i = 0; i < n2; ++i)
     out.delta.push_back(mpq_class(std::max(mpq_class(abs(w.lo[static_cast<std::size_t>(i)])), mpq_class(abs(w.hi[static_cast<std::size_t>(i)])))).get_d());
-  }
-  const mpq_class kappa = sqrtAbove(maxOverBox(P, minusG, g));
-  const mpq_class m = sqrtAbove(maxOverBox(P, w.lo, w.hi));
-  const mpq_class lambda = sqrtAbove(rho) + kappa;
+  const mpq_class& kappa = nr.kappa;
+  const mpq_class& m = nr.m;
+  const mpq_class& lambda = nr.lambda;
   out.kappa = kappa.get_d();
   out.noiseNorm = m.get_d();
   out.lambda = lambda.get_d();
@@ -158,6 +189,7 @@ UltimateBound ultimateBound(const Spec& spec, const Q& P, const mpq_class& rho, 
   const mpq_class sqrtC = m / (1 - lambda);
   const mpq_class c = sqrtC * sqrtC;
   out.c = c.get_d();
+  out.cExact = c;
   for (int i = 0; i < n2; ++i) out.bound.push_back(mpq_class(sqrtC * beta[static_cast<std::size_t>(i)]).get_d());
   if (c > cValid) {
     out.failure = "the invariant level reaches a state's saturation";

@@ -22,6 +22,7 @@ namespace obsctl::bounds {
 
 struct UltimateBound {
   bool proven = false;
+  mpq_class cExact;            // c itself
   std::string failure;         // why not, one line
   double rho = 1.0;            // V(F z) <= rho V(z)
   double lambda = 1.0;         // sqrt(rho) + kappa (upper)
@@ -46,6 +47,12 @@ mpq_class sqrtAbove(const mpq_class& v);
 // faces of h^2 / (a^T P^-1 a). Exact.
 mpq_class largestLevelInside(const verify::RationalMatrix& Pinv, const std::vector<mpq_class>& limit,
                              const std::optional<StateBox>& box);
+
+// The exact check of a claimed invariant level c: sqrt(rho) + kappa < 1 and
+// (1 - sqrt(rho) - kappa) sqrt(c) >= m for the rounding given. ultimateBound's own c passes
+// it; a c computed from a rounding box smaller than the step's is refused.
+bool provesInvariantLevel(const verify::RationalMatrix& P, const mpq_class& rho, const io::FixedPointRounding& rounding,
+                          const mpq_class& c);
 
 UltimateBound ultimateBound(const Spec& spec, const verify::RationalMatrix& P, const mpq_class& rho,
                             const io::FixedPointRounding& rounding);

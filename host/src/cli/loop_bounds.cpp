@@ -77,9 +77,41 @@ void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseRe
   out << "  largest certified a, noise on y and f: continuous " << range(r.yfContinuous) << ", Euler " << range(r.yfDiscrete) << "\n";
 }
 
+void printRegion(std::ostream& out, const bounds::ProvenRegion& r) {
+  const std::pair<const char*, const bounds::RegionLevel*> levels[] = {{"continuous", &r.continuous},
+                                                                       {"Euler at rate_hz", &r.discrete}};
+  for (const auto& [what, level] : levels) {
+    out << "proven region (" << what << "): ";
+    if (!level->proven) {
+      out << "none: " << level->failure << "\n";
+      continue;
+    }
+    out << "every start with V(x0, x0 - xhat0) <= " << num(level->c, 6)
+        << " converges, x and xhat staying in the box (exact); the spec's x0, xhat0: V = " << num(level->v0, 6)
+        << (level->startInside ? ", inside" : ", NOT inside") << "\n";
+  }
+}
+
 std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioBound>& all, const Eigen::VectorXd& peaks,
-                           const bounds::NoiseReport* noise) {
+                           const bounds::NoiseReport* noise, const bounds::ProvenRegion* region) {
   json doc = json::object();
+  if (region != nullptr) {
+    auto level = [](const bounds::RegionLevel& l) {
+      json j = {{"proven", l.proven}, {"failure", l.failure}, {"c", l.c}, {"v0", l.v0}, {"start_inside", l.startInside}};
+      if (l.proven) {
+        const Eigen::MatrixXd P = l.P.toLongDouble().cast<double>();
+        json rowsP = json::array();
+        for (Eigen::Index r = 0; r < P.rows(); ++r) {
+          json row = json::array();
+          for (Eigen::Index c = 0; c < P.cols(); ++c) row.push_back(P(r, c));
+          rowsP.push_back(row);
+        }
+        j["P"] = rowsP;
+      }
+      return j;
+    };
+    doc["proven_region"] = {{"continuous", level(region->continuous)}, {"discrete", level(region->discrete)}};
+  }
   if (!all.empty()) {
     json list = json::array();
     for (const bounds::ScenarioBound& b : all) {
@@ -94,6 +126,16 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
         ratio[stateName(spec, static_cast<int>(i))] = u.bound[i] / peakOf(spec, peaks, static_cast<int>(i));
       }
       e["bound"] = bound;
+      if (b.decay.proven) {  // the proven P (doubles taken exactly), so a test can evaluate V
+        const Eigen::MatrixXd P = b.decay.P.toLongDouble().cast<double>();
+        json rowsP = json::array();
+        for (Eigen::Index r = 0; r < P.rows(); ++r) {
+          json row = json::array();
+          for (Eigen::Index c = 0; c < P.cols(); ++c) row.push_back(P(r, c));
+          rowsP.push_back(row);
+        }
+        e["P"] = rowsP;
+      }
       e["ratio_to_peak"] = ratio;
       list.push_back(e);
     }

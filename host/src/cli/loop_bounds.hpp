@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bounds/loop_analysis.hpp"
+#include "bounds/region.hpp"
 
 namespace obsctl::cli {
 
@@ -16,8 +17,11 @@ void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vecto
                            const Eigen::VectorXd& peaks);
 void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseReport& r);
 
-// A JSON object with members "fixed_point_bound" and "noise" (either may be absent).
+void printRegion(std::ostream& out, const bounds::ProvenRegion& r);
+
+// A JSON object with members "fixed_point_bound", "noise" and "proven_region" (each may be
+// absent).
 std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioBound>& b, const Eigen::VectorXd& peaks,
-                           const bounds::NoiseReport* noise);
+                           const bounds::NoiseReport* noise, const bounds::ProvenRegion* region = nullptr);
 
 }  // namespace obsctl::cli

@@ -83,7 +83,13 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
   const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, *solver, options);
   printNoiseReport(std::cout, spec, noise);
-  const std::string json = io::gainsJson(spec, run, loopBoundsJson(spec, fixedBounds, peaks, &noise));
+  std::optional<bounds::ProvenRegion> region;
+  if (spec.box) {
+    region = bounds::provenRegion(spec, poly, design.K, design.L, design.Pc, design.P0, augmented.certified, *solver, options);
+    printRegion(std::cout, *region);
+  }
+  const std::string json =
+      io::gainsJson(spec, run, loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
   writeFileAtomically(outDir + "/obsctl_gains.h", header);
   writeFileAtomically(outDir + "/gains.json", json);
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";

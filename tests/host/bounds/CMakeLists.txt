@@ -1,0 +1,1 @@
+obsctl_test(bounds_test SOURCES bounds_test.cpp DEPS obsctl_bounds obsctl_pipeline obsctl_reference obsctl_spec)

@@ -1,0 +1,273 @@
+// The loop's bounds (host/src/bounds): the fixed-point rounding the generator derives
+// against the fixed step's real error, the decay and invariant-level checks refusing what
+// does not hold, and a box spec's proven region simulated from its boundary.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "bounds/decay_lyapunov.hpp"
+#include "bounds/loop_vertices.hpp"
+#include "bounds/region.hpp"
+#include "bounds/ultimate_bound.hpp"
+#include "io/fixed_point_writer.hpp"
+#include "pipeline/design_run.hpp"
+#include "reference/discrete_reference.hpp"
+#include "solver/sdp.hpp"
+#include "spec/spec.hpp"
+#include "../test_specs.hpp"
+
+namespace obsctl {
+namespace {
+
+struct Designed {
+  Spec spec;
+  Polytope poly;
+  pipeline::DesignRun run;
+};
+
+Designed design(const std::string& text, const std::string& name) {
+  Designed d{parseSpec(text, name), {}, {}};
+  d.poly = buildPolytope(d.spec);
+  const auto solver = solver::makeCsdpSolver();
+  d.run = pipeline::designAndCertify(d.spec, d.poly, *solver, {});
+  return d;
+}
+
+const Designed& robot() {
+  static const Designed d = design(test::robotSpecText() + "[firmware]\nrate_hz = 1000\narithmetic = \"fixed\"\n", "robot.toml");
+  return d;
+}
+
+// The rounding box io::fixedPointRounding derives holds every step of the fixed step the
+// host compiles (bit for bit the chip's): w = the fixed step minus the exact Euler step
+// from the same held state, computed in long double, clean scenario.
+TEST(FixedPointRounding, BoundsTheFixedStepsErrorAtEveryStep) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  const Eigen::MatrixXd &K = d.run.design.K, &L = d.run.design.L;
+  const Eigen::VectorXd peaks = reference::loopPeaks(spec, K, L, reference::defaultPeakSteps(spec));
+  const io::FixedPointRounding w = io::fixedPointRounding(spec, K, L, peaks, 0);
+  const reference::DiscreteReference fixed(spec, K, L, peaks);
+  const trajectory::Trajectory t = fixed.run(0, 3000, 1);
+  const int n = spec.n();
+  const long double h = 1.0L / spec.firmware.rateHz;
+  std::vector<double> worst(static_cast<std::size_t>(2 * n), 0.0);  // |w_i| / its bound
+  long halfViolations = 0;  // steps where half the derived box would not hold
+  for (std::size_t k = 0; k + 1 < t.samples.size(); ++k) {
+    const auto& s = t.samples[k];
+    const auto& next = t.samples[k + 1];
+    Eigen::Matrix<long double, Eigen::Dynamic, 1> x(n), xh(n);
+    for (int i = 0; i < n; ++i) {
+      x(i) = s.x[static_cast<std::size_t>(i)];
+      xh(i) = s.xhat[static_cast<std::size_t>(i)];
+    }
+    const Eigen::Matrix<long double, Eigen::Dynamic, 1> u = -K.cast<long double>() * xh;
+    // The robot: f4 = 3.33 sin(x3), g = (x1, sin(2 x2)).
+    auto f = [](const Eigen::Matrix<long double, Eigen::Dynamic, 1>& v) {
+      Eigen::Matrix<long double, Eigen::Dynamic, 1> r = Eigen::Matrix<long double, Eigen::Dynamic, 1>::Zero(v.size());
+      r(3) = 3.33L * std::sin(v(2));
+      return r;
+    };
+    auto g = [](const Eigen::Matrix<long double, Eigen::Dynamic, 1>& v) {
+      Eigen::Matrix<long double, Eigen::Dynamic, 1> r(2);
+      r << v(0), std::sin(2.0L * v(1));
+      return r;
+    };
+    const auto A = spec.A.cast<long double>();
+    const auto B = spec.B.cast<long double>();
+    const Eigen::Matrix<long double, Eigen::Dynamic, 1> xp = x + h * (A * x + B * u + f(x));
+    const Eigen::Matrix<long double, Eigen::Dynamic, 1> xhp = xh + h * (A * xh + B * u + f(xh) + L.cast<long double>() * (g(x) - g(xh)));
+    std::vector<long double> z(static_cast<std::size_t>(2 * n)), wz(static_cast<std::size_t>(2 * n));
+    for (int i = 0; i < n; ++i) {
+      z[static_cast<std::size_t>(i)] = x(i);
+      z[static_cast<std::size_t>(n + i)] = x(i) - xh(i);
+      wz[static_cast<std::size_t>(i)] = next.x[static_cast<std::size_t>(i)] - xp(i);
+      wz[static_cast<std::size_t>(n + i)] = (next.x[static_cast<std::size_t>(i)] - next.xhat[static_cast<std::size_t>(i)]) - (xp(i) - xhp(i));
+    }
+    for (int i = 0; i < 2 * n; ++i) {
+      long double r = 0;
+      for (int j = 0; j < 2 * n; ++j) r += w.rel[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)].get_d() * std::fabs(z[static_cast<std::size_t>(j)]);
+      const long double lo = w.lo[static_cast<std::size_t>(i)].get_d() - r, hi = w.hi[static_cast<std::size_t>(i)].get_d() + r;
+      if (wz[static_cast<std::size_t>(i)] < lo / 2 || wz[static_cast<std::size_t>(i)] > hi / 2) ++halfViolations;
+      ASSERT_GE(wz[static_cast<std::size_t>(i)], lo) << "component " << i << " at step " << k;
+      ASSERT_LE(wz[static_cast<std::size_t>(i)], hi) << "component " << i << " at step " << k;
+      worst[static_cast<std::size_t>(i)] =
+          std::max(worst[static_cast<std::size_t>(i)], static_cast<double>(std::fabs(wz[static_cast<std::size_t>(i)]) / std::max(-lo, hi)));
+    }
+  }
+  std::string line;
+  for (double v : worst) line += " " + std::to_string(v);
+  std::printf("[ rounding ] largest |w_i| / its bound over 3000 steps:%s\n", line.c_str());
+  // The box is not loose: half of it is refused by the real step.
+  EXPECT_GT(halfViolations, 0);
+}
+
+// The decay check refuses a P that does not satisfy it, and the invariant-level check a
+// level computed from a rounding box smaller than the step's.
+TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  const auto solver = solver::makeCsdpSolver();
+  const std::vector<bounds::LoopVertex> v = bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, {});
+  const bounds::DecayCertificate decay = bounds::fastestDecay(v, spec.firmware.rateHz, *solver, {});
+  ASSERT_TRUE(decay.proven) << decay.failure;
+  EXPECT_LT(decay.rho, 1);
+  EXPECT_TRUE(bounds::checkDecay(v, spec.firmware.rateHz, decay.P, decay.lambda).empty());
+  // P with its observer block shrunk: the coupling term then dominates.
+  verify::RationalMatrix shrunk = decay.P;
+  for (int r = 4; r < 8; ++r)
+    for (int c = 4; c < 8; ++c) shrunk(r, c) *= mpq_class(1, 100);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 4; c < 8; ++c) shrunk(r, c) = shrunk(c, r) = 0;
+  EXPECT_FALSE(bounds::checkDecay(v, spec.firmware.rateHz, shrunk, decay.lambda).empty());
+  // A faster decay than proven is refused with the same P.
+  EXPECT_FALSE(bounds::checkDecay(v, spec.firmware.rateHz, decay.P, decay.lambda * 2 + 1).empty());
+
+  const Eigen::VectorXd peaks = reference::loopPeaks(spec, d.run.design.K, d.run.design.L, reference::defaultPeakSteps(spec));
+  const io::FixedPointRounding w = io::fixedPointRounding(spec, d.run.design.K, d.run.design.L, peaks, 0);
+  const bounds::UltimateBound b = bounds::ultimateBound(spec, decay.P, decay.rho, w);
+  ASSERT_TRUE(b.proven) << b.failure;
+  EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, w, b.cExact));
+  io::FixedPointRounding small = w;
+  for (auto& q : small.lo) q /= 4;
+  for (auto& q : small.hi) q /= 4;
+  const bounds::UltimateBound tooSmall = bounds::ultimateBound(spec, decay.P, decay.rho, small);
+  ASSERT_TRUE(tooSmall.proven);
+  EXPECT_LT(tooSmall.c, b.c);
+  EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, w, tooSmall.cExact));
+  // Every bound is a fraction of its state's peak, not a vacuous one.
+  for (int i = 0; i < spec.n(); ++i) EXPECT_LT(b.bound[static_cast<std::size_t>(i)], 0.2 * peaks(i)) << "x" << i + 1;
+}
+
+// A box spec: f2 = x1^2 has no global bound, so every claim is regional. Its proven
+// level set, sampled on its boundary and simulated (continuous: RK4; the Euler loop at
+// rate_hz as the firmware runs it), stays in the box, V never grows, and the state converges.
+constexpr const char* kBoxSpec = R"spec(name = "box2"
+[plant]
+A = [[0.0, 1.0], [-1.0, -1.0]]
+B = [[0.0], [1.0]]
+f = ["0", "x1^2"]
+g = ["x1"]
+box = {lo = [-1.0, -0.8], hi = [0.6, 1.0]}
+[design]
+Q = 1.0
+R = [[1.0]]
+S = [[0.0], [0.0]]
+x0 = [0.2, 0.0]
+xhat0 = [0.0, 0.0]
+K_max = 20.0
+L_max = 20.0
+[firmware]
+rate_hz = 100
+)spec";
+
+using Vec = Eigen::Vector4d;  // z-free simulation state (x1, x2, xhat1, xhat2)
+
+Vec derivative(const Vec& s, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L) {
+  const double u = -(K(0, 0) * s(2) + K(0, 1) * s(3));
+  const double innov = s(0) - s(2);
+  Vec d;
+  d << s(1), -s(0) - s(1) + u + s(0) * s(0), s(3) + L(0, 0) * innov, -s(2) - s(3) + u + s(2) * s(2) + L(1, 0) * innov;
+  return d;
+}
+
+bool inBox(const Vec& s, const StateBox& box) {
+  for (int i = 0; i < 2; ++i)
+    for (const double v : {s(i), s(2 + i)})
+      if (v < box.lo(i) || v > box.hi(i)) return false;
+  return true;
+}
+
+double lyapunov(const Vec& s, const Eigen::Matrix4d& P) {
+  Vec z;
+  z << s(0), s(1), s(0) - s(2), s(1) - s(3);
+  return z.dot(P * z);
+}
+
+void simulateBoundary(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, const bounds::RegionLevel& level,
+                      bool euler) {
+  const Eigen::Matrix4d P = level.P.toLongDouble().cast<double>();
+  const Eigen::Matrix4d Linv = Eigen::LLT<Eigen::Matrix4d>(P).matrixL().toDenseMatrix().inverse();
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  const double h = euler ? 1.0 / spec.firmware.rateHz : 1e-3;
+  double touched = 0.0;  // how close a boundary point comes to a face: the level is the largest
+  for (int sample = 0; sample < 64; ++sample) {
+    Eigen::Vector4d dir;
+    for (int i = 0; i < 4; ++i) dir(i) = normal(rng);
+    // z = sqrt(c) L^-T u with |u| = 1: V(z) = c, just inside by the 1e-9 below.
+    const Eigen::Vector4d z = std::sqrt(level.c * (1 - 1e-9)) * Linv.transpose() * dir.normalized();
+    Vec s;
+    s << z(0), z(1), z(0) - z(2), z(1) - z(3);
+    for (int i = 0; i < 2; ++i) {
+      touched = std::max({touched, s(i) / spec.box->hi(i), s(i) / spec.box->lo(i), s(2 + i) / spec.box->hi(i), s(2 + i) / spec.box->lo(i)});
+    }
+    double v = lyapunov(s, P);
+    const double v0 = v;
+    for (int k = 0; k < static_cast<int>(20.0 / h); ++k) {
+      if (euler) {
+        s += h * derivative(s, K, L);
+      } else {
+        const Vec k1 = derivative(s, K, L), k2 = derivative(s + 0.5 * h * k1, K, L), k3 = derivative(s + 0.5 * h * k2, K, L),
+                  k4 = derivative(s + h * k3, K, L);
+        s += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+      ASSERT_TRUE(inBox(s, *spec.box)) << (euler ? "Euler" : "continuous") << " sample " << sample << " left the box at step " << k;
+      const double next = lyapunov(s, P);
+      ASSERT_LE(next, v * (1 + 1e-9) + 1e-15) << "V grew at step " << k;
+      v = next;
+    }
+    EXPECT_LT(v, 1e-6 * v0) << "sample " << sample << " did not converge";
+  }
+  // Some boundary samples reach most of the way to a face (the tangent point is one).
+  EXPECT_GT(touched, 0.5);
+}
+
+TEST(ProvenRegion, BoxSpecLevelSetStaysInTheBoxAndConverges) {
+  const Designed d = design(kBoxSpec, "box2.toml");
+  ASSERT_TRUE(d.run.certified());
+  ASSERT_TRUE(d.poly.regional);
+  const auto solver = solver::makeCsdpSolver();
+  const bounds::ProvenRegion r = bounds::provenRegion(d.spec, d.poly, d.run.design.K, d.run.design.L, d.run.design.Pc,
+                                                      d.run.design.P0, d.run.augmented.certified, *solver, {});
+  ASSERT_TRUE(r.continuous.proven) << r.continuous.failure;
+  ASSERT_TRUE(r.discrete.proven) << r.discrete.failure;
+  EXPECT_GT(r.continuous.c, 0.0);
+  EXPECT_GT(r.discrete.c, 0.0);
+  std::printf("[ region ] continuous c = %g (start V = %g, %s), Euler at %g Hz c = %g (start V = %g, %s)\n", r.continuous.c,
+              r.continuous.v0, r.continuous.startInside ? "inside" : "outside", d.spec.firmware.rateHz, r.discrete.c,
+              r.discrete.v0, r.discrete.startInside ? "inside" : "outside");
+  simulateBoundary(d.spec, d.run.design.K, d.run.design.L, r.continuous, false);
+  simulateBoundary(d.spec, d.run.design.K, d.run.design.L, r.discrete, true);
+}
+
+// The level is the largest inside the box: its tangent point on the nearest face is on
+// that face, so scaling the level up by 1 % puts a point of it outside.
+TEST(ProvenRegion, LevelTouchesTheBox) {
+  Spec spec = parseSpec(kBoxSpec, "box2.toml");
+  Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
+  P(0, 1) = P(1, 0) = 0.3;
+  const bounds::RegionLevel level = bounds::levelInBox(spec, verify::RationalMatrix::fromDouble(P));
+  ASSERT_TRUE(level.proven);
+  // Max of a^T z over {z^T P z <= c} is sqrt(c a^T P^-1 a): the smallest face distance ratio.
+  const Eigen::Matrix4d Pinv = P.inverse();
+  double worst = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Vector4d ax = Eigen::Vector4d::Zero(), axh = Eigen::Vector4d::Zero();
+    ax(i) = 1;
+    axh(i) = 1;
+    axh(2 + i) = -1;
+    for (const Eigen::Vector4d& a : {ax, axh}) {
+      const double reach = std::sqrt(level.c * a.dot(Pinv * a));
+      worst = std::max({worst, reach / spec.box->hi(i), reach / -spec.box->lo(i)});
+    }
+  }
+  EXPECT_LE(worst, 1.0);
+  EXPECT_GT(worst, 1.0 - 1e-9);
+}
+
+}  // namespace
+}  // namespace obsctl
