@@ -12,6 +12,7 @@
 #include "report/corrections.hpp"
 #include "report/design_claims.hpp"
 #include "report/markdown.hpp"
+#include "report/noise_claims.hpp"
 #include "report/paper_claims.hpp"
 #include "report/scenario_claims.hpp"
 #include "report/table_claims.hpp"
@@ -106,6 +107,8 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   log << "report: the example " << o.designSpec << ": cost weight, audit of " << paper.gainsPath << ", synthesis\n";
   const DesignFacts design = measureDesign(o.designSpec, paper, *solver, sdp, o.seconds);
   for (Section& s : designSections(design, paper)) add(std::move(s));
+  log << "report: the noise scenarios as polytope coordinates for the shipped design\n";
+  add(noiseSection(design, *solver, sdp));
   log << "report: Table I, " << o.tableSpec << " over gamma = " << valuesText(o.values) << "\n";
   const sweep::SweepResult table = measureTable(o.tableSpec, o.values, *solver, sdp, log);
   add(tableSection(table, paper));
