@@ -17,6 +17,7 @@ std::optional<NoiseDesign> designObserverForNoise(const Spec& spec, const Polyto
   lmi::LmiBuilder b(vars);
   const double eps = spec.design.strictness;
   const double lmax = spec.design.maxGainL;
+  const double mu = spec.design.decayRate;
   MatrixXd T = MatrixXd::Zero(n + m, 2 * n);  // [x; u] = T [x; e]
   T.topLeftCorner(n, n).setIdentity();
   T.block(n, 0, m, n) = -K;
@@ -60,7 +61,10 @@ std::optional<NoiseDesign> designObserverForNoise(const Spec& spec, const Polyto
                     pphi.topRightCorner(n, n) = Pc * BK;
                     pphi.bottomLeftCorner(n, n) = sf * P0 * Jf - sigma * Z * G2;
                     pphi.bottomRightCorner(n, n) = P0 * Ao - Z * G;
-                    return MatrixXd(pphi + pphi.transpose() + Qt);
+                    MatrixXd decay = MatrixXd::Zero(2 * n, 2 * n);  // 2 mu P, as the certificate asks
+                    decay.topLeftCorner(n, n) = 2 * mu * Pc;
+                    decay.bottomRightCorner(n, n) = 2 * mu * P0;
+                    return MatrixXd(pphi + pphi.transpose() + Qt + decay);
                   },
                   eps);
             }

@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "bounds/noise_design.hpp"
 #include "cli/loop_bounds.hpp"
 #include "cli/report.hpp"
 #include "io/gains_file.hpp"
@@ -44,7 +45,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   std::cout << "spec " << spec.path << " (" << spec.name << ", n=" << spec.n() << " m=" << spec.m() << " p=" << spec.p()
             << ", sha256 " << spec.sha256.substr(0, 16) << "...)\n";
   printPolytope(std::cout, poly);
-  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, options);
+  pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, options);
   const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
   if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
@@ -56,6 +57,26 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": " << (design.step1.ok() ? "step 2 (observer)" : "step 1 (controller)")
               << " found no gains: " << failed.solve.message << "\n";
     return exit_code::notCertified;
+  }
+  if (spec.design.noiseAmplitude > 0) {
+    // The observer again, with the noise in its polytope; kept only when proven.
+    std::string message;
+    const auto noisy = bounds::designObserverForNoise(spec, poly, design.K, design.cost.Mplus, spec.design.noiseAmplitude,
+                                                      *solver, options, message);
+    if (!noisy) {
+      std::cerr << "obsctl synth: " << spec.path << ": design.noise_amplitude = " << spec.design.noiseAmplitude
+                << ": step 2 with the noise found no gains: " << message << "\n";
+      return exit_code::notCertified;
+    }
+    run.design.L = noisy->L;
+    run.design.Pc = noisy->Pc;
+    run.design.P0 = noisy->P0;
+    run.design.costBound = noisy->costBound;
+    const verify::CostTerms cost{design.cost.M, design.cost.Mplus, spec.design.decayRate};
+    run.augmented = verify::certifyAugmented(poly, cost, design.K, run.design.L, run.design.Pc, run.design.P0,
+                                             spec.design.verifyMargin);
+    std::cout << "step 2 again with noise amplitude " << spec.design.noiseAmplitude
+              << " in the polytope (y alone, and y and f): L replaced\n";
   }
   const verify::Certificate& augmented = run.augmented;
   std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";

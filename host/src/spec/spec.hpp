@@ -42,6 +42,9 @@ struct DesignSettings {
   double decayRate = 0.0;   // mu: V decreases at least like exp(-2 mu t)
   double strictness = 0.0;  // eps of "<= -eps I" imposed on the solver
   double verifyMargin = 0.0;  // relative margin the exact check must prove to certify
+  // > 0: the observer is designed with the noise scenarios' perturbation (y, and f, times
+  // 1 + a s, |s| <= 1) in its polytope at this amplitude (docs/sampled-data.md).
+  double noiseAmplitude = 0.0;
   std::string scaling = "auto";  // auto | on | off
 };
 

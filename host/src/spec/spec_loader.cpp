@@ -276,7 +276,7 @@ void readPlant(const Reader& reader, const toml::table& plant, Spec& spec) {
 
 void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   reader.onlyKeys(design, "design", {"Q", "R", "S", "x0", "xhat0", "K_max", "L_max", "decay_rate",
-                                     "strictness", "verify_margin", "scaling"});
+                                     "strictness", "verify_margin", "scaling", "noise_amplitude"});
   const int n = spec.n();
   const int m = spec.m();
   DesignSettings& d = spec.design;
@@ -300,6 +300,9 @@ void readDesign(const Reader& reader, const toml::table& design, Spec& spec) {
   if (d.decayRate < 0) reader.fail("design.decay_rate", "must not be negative", design.get("decay_rate"));
   d.strictness = reader.number(design, "strictness", "design.strictness", 1e-6);
   if (!(d.strictness > 0)) reader.fail("design.strictness", "must be positive", design.get("strictness"));
+  d.noiseAmplitude = reader.number(design, "noise_amplitude", "design.noise_amplitude", 0.0);
+  if (!(d.noiseAmplitude >= 0 && d.noiseAmplitude < 1))
+    reader.fail("design.noise_amplitude", "must be in [0, 1)", design.get("noise_amplitude"));
   d.verifyMargin = reader.number(design, "verify_margin", "design.verify_margin", 1e-9);
   if (!(d.verifyMargin > 0)) reader.fail("design.verify_margin", "must be positive", design.get("verify_margin"));
   d.scaling = reader.string(design, "scaling", "design.scaling", "auto", {"auto", "on", "off"});

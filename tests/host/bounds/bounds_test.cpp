@@ -8,6 +8,7 @@
 
 #include "bounds/decay_lyapunov.hpp"
 #include "bounds/loop_vertices.hpp"
+#include "bounds/noise_design.hpp"
 #include "bounds/region.hpp"
 #include "bounds/ultimate_bound.hpp"
 #include "io/fixed_point_writer.hpp"
@@ -140,6 +141,26 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, w, tooSmall.cExact));
   // Every bound is a fraction of its state's peak, not a vacuous one.
   for (int i = 0; i < spec.n(); ++i) EXPECT_LT(b.bound[static_cast<std::size_t>(i)], 0.2 * peaks(i)) << "x" << i + 1;
+}
+
+// design.noise_amplitude: step 2 with the noise vertices gives an L whose noisy loop is
+// proven (continuous, at that amplitude, both shapes), and whose clean certificate holds.
+TEST(NoiseDesign, ObserverDesignedWithTheNoiseIsCertifiedAtItsAmplitude) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const auto solver = solver::makeCsdpSolver();
+  std::string message;
+  const auto noisy = bounds::designObserverForNoise(d.spec, d.poly, d.run.design.K, d.run.design.cost.Mplus, 0.45, *solver,
+                                                    {}, message);
+  ASSERT_TRUE(noisy.has_value()) << message;
+  EXPECT_LE(noisy->L.operatorNorm(), d.spec.design.maxGainL * (1 + 1e-6));
+  for (const bool onF : {false, true}) {
+    const auto v = bounds::loopVertices(d.spec, d.poly, d.run.design.K, noisy->L, bounds::Noise{0.45, onF});
+    EXPECT_EQ(v.size(), 32u);
+    EXPECT_TRUE(bounds::fastestDecay(v, 0.0, *solver, {}, false).proven) << "onF " << onF;
+  }
+  const verify::CostTerms cost{d.run.design.cost.M, d.run.design.cost.Mplus, 0.0};
+  EXPECT_TRUE(verify::certifyAugmented(d.poly, cost, d.run.design.K, noisy->L, noisy->Pc, noisy->P0, 1e-9).certified);
 }
 
 // A box spec: f2 = x1^2 has no global bound, so every claim is regional. Its proven
