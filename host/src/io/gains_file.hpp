@@ -6,6 +6,7 @@
 #include <string>
 
 #include "pipeline/design_run.hpp"
+#include "sampled/verdict.hpp"
 
 namespace obsctl::io {
 
@@ -18,8 +19,11 @@ struct Gains {
 // Throws InputError naming the file and field.
 Gains readGains(const std::string& path, int n, int m, int p);
 
-// extraSections: a JSON object (text) whose members are added to the document (the
-// loop's bounds, cli/loop_bounds.hpp); empty for none.
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const std::string& extraSections = {});
+// With sampled, the sampled-data verdict as "sampled" (the firmware build reads
+// "sampled"."firmware_rate_certified" and the certified range from it). extraSections: a
+// JSON object (text) whose members are added to the document (the loop's bounds,
+// cli/loop_bounds.hpp); empty for none.
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled = nullptr,
+                      const std::string& extraSections = {});
 
 }  // namespace obsctl::io

@@ -46,6 +46,9 @@ struct DesignSettings {
   // 1 + a s, |s| <= 1) in its polytope at this amplitude (docs/sampled-data.md).
   double noiseAmplitude = 0.0;
   std::string scaling = "auto";  // auto | on | off
+  // Which loop steps 1 and 2 design for: "continuous" (the ODE), or "sampled" (the
+  // firmware's Euler loop at firmware.rate_hz, sampled/discrete_design.hpp).
+  std::string loop = "continuous";
 };
 
 struct FirmwareSettings {
