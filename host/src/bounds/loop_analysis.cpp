@@ -54,9 +54,18 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
   std::vector<ScenarioBound> out;
   if (spec.firmware.arithmetic != "fixed") return out;
   const bool noiseModelled = noiseNotCovered(spec).empty();
-  for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
+  if (spec.truePlant) {
+    // The chip's plant step integrates [plant.true], the certificate the design model.
     ScenarioBound b;
-    b.scenario = noiseScenarios()[s].name;
+    b.scenario = "all";
+    b.decay.failure = b.bound.failure = "the emulated plant is [plant.true], not the design model the certificate is for";
+    out.push_back(b);
+    return out;
+  }
+  const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    ScenarioBound b;
+    b.scenario = scenarios[s].name;
     const io::FixedPointRounding rounding = io::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s));
     b.noise = Noise{rounding.amplitudeY.get_d(), rounding.amplitudeF > 0};
     if (b.noise.amplitudeY > 0 && !noiseModelled) {
@@ -80,7 +89,7 @@ NoiseReport noiseReport(const Spec& spec, const Polytope& poly, const Eigen::Mat
   r.notCovered = noiseNotCovered(spec);
   if (!r.notCovered.empty()) return r;
   const double rate = spec.firmware.rateHz;
-  for (const NoiseScenario& s : noiseScenarios()) {
+  for (const NoiseScenario& s : noiseScenarios(spec)) {
     NoiseVerdict v;
     v.scenario = s.name;
     v.noise = Noise{s.amplitude, s.onF};

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct SweepOptions {
   std::vector<double> values;
   std::string csvPath;       // empty: no CSV
   std::string markdownPath;  // empty: no markdown
+  std::optional<long> index, count;  // a shard of the values (docs/campaigns.md)
 };
 // Every method at every value of one spec parameter; exit 0 whenever the sweep ran.
 int runSweep(const std::string& specPath, const SweepOptions& sweep, const CommonOptions& common);
@@ -126,6 +128,18 @@ struct HilOptions {
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);
+struct CampaignOptions {
+  std::string outDir;              // results folder: DIR/runs/, and the summary
+  std::optional<long> index, count;  // the shard (index also from the environment)
+  bool merge = false;
+  std::optional<long> run;         // replay this run alone
+  std::string csvPath;             // with run: its trajectory, every step
+  std::string compiler;            // empty: $OBSCTL_CC, else cc
+  std::string gainsPath;           // empty: the campaign file's gains
+};
+// Monte Carlo runs of the design (docs/campaigns.md): a shard's runs, one run replayed, or
+// the merge of every run's record into the summary.
+int runCampaign(const std::string& campaignPath, const CampaignOptions& options, const CommonOptions& common);
 // The paper's claims beside obsctl's measurements: DIR/paper-reproduction.md and figures.
 int runReport(const report::ReportOptions& options, const CommonOptions& common);
 

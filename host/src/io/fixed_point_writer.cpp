@@ -509,7 +509,8 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
   if (spec.firmware.integrator != "euler") refuse(spec, "only the Euler integrator has a fixed-point step");
   const double dt = 1.0 / spec.firmware.rateHz;
   double amax = 0.0;
-  for (const NoiseScenario& s : noiseScenarios()) amax = std::max(amax, s.amplitude);
+  const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
+  for (const NoiseScenario& s : scenarios) amax = std::max(amax, s.amplitude);
   if (amax >= 0.5) refuse(spec, "a noise amplitude of 0.5 or more does not fit the Q16 noise factor");
 
   // States: from the reference's peaks with headroom, saturating.
@@ -627,14 +628,16 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
   // the finest format that holds their sum, and that rounds to the state's format.
   std::ostringstream plant, observer;
   std::vector<Err> plantErr, observerErr;
+  // The plant integrates its own model ([plant.true]), the observer the design's.
+  const Spec truth = plantModel(spec);
   for (int i = 0; i < n; ++i) {
     const int sf = xFrac[static_cast<std::size_t>(i)];
     std::vector<Term> model, modelHat, innovation;
     for (int c = 0; c < n; ++c) {
-      if (spec.A(i, c) == 0.0) continue;
-      const Rational exact = dtExact * Rational(spec.A(i, c));
-      model.push_back({dt * spec.A(i, c), x[static_cast<std::size_t>(c)], exact});
-      modelHat.push_back({dt * spec.A(i, c), xhat[static_cast<std::size_t>(c)], exact});
+      if (truth.A(i, c) != 0.0)
+        model.push_back({dt * truth.A(i, c), x[static_cast<std::size_t>(c)], dtExact * Rational(truth.A(i, c))});
+      if (spec.A(i, c) != 0.0)
+        modelHat.push_back({dt * spec.A(i, c), xhat[static_cast<std::size_t>(c)], dtExact * Rational(spec.A(i, c))});
     }
     for (int c = 0; c < m; ++c) {
       if (spec.B(i, c) == 0.0) continue;
@@ -651,7 +654,7 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
         addSym(droppedL, e[static_cast<std::size_t>(c)].mag, abs(exact));
     }
     const std::string what = "plant.f[" + std::to_string(i + 1) + "]";
-    const std::vector<Term> fx = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, x, u, dt, dtExact);
+    const std::vector<Term> fx = expressionTerms(spec, truth.f[static_cast<std::size_t>(i)], what, x, u, dt, dtExact);
     const std::vector<Term> fxh = expressionTerms(spec, spec.f[static_cast<std::size_t>(i)], what, xhat, u, dt, dtExact);
     modelHat.insert(modelHat.end(), fxh.begin(), fxh.end());
 
@@ -681,8 +684,8 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
   h << "#define OBSCTL_FX_X0_INIT " << rawInit(spec.design.x0, xFrac) << "\n";
   h << "#define OBSCTL_FX_XHAT0_INIT " << rawInit(spec.design.xhat0, xFrac) << "\n";
   h << "/* Noise amplitude per scenario in Q15. */\n#define OBSCTL_FX_NOISE_A_Q15 {";
-  for (std::size_t s = 0; s < noiseScenarios().size(); ++s)
-    h << (s ? ", " : "") << std::lround(std::ldexp(noiseScenarios()[s].amplitude, 15));
+  for (std::size_t s = 0; s < scenarios.size(); ++s)
+    h << (s ? ", " : "") << std::lround(std::ldexp(scenarios[s].amplitude, 15));
   h << "}\n\n";
 
   h << "static inline void obsctl_fx_hot_control(const obsctl_fx_t xhat[OBSCTL_N], obsctl_fx_t u[OBSCTL_M]) {\n  (void)xhat;\n";
@@ -738,7 +741,7 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
 
 FixedPointRounding fixedPointRounding(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                       const Eigen::VectorXd& peaks, int scenario) {
-  const NoiseScenario& sc = noiseScenarios().at(static_cast<std::size_t>(scenario));
+  const NoiseScenario sc = noiseScenarios(spec).at(static_cast<std::size_t>(scenario));
   // The step's as = (sine's top 16 bits, Q15) times (a in Q15), shifted to Q16: at most
   // twice the Q15 amplitude (obsctl_loop_fixed.c); fnoise is as when f is noisy.
   const Rational aq15(std::lround(std::ldexp(sc.amplitude, 15)));
