@@ -391,6 +391,10 @@ TEST_P(FirmwareReferenceTest, LastSecondIsInsideTheFixedPointUltimateBound) {
   std::ifstream in(gainsPath());
   const nlohmann::json doc = nlohmann::json::parse(in);
   ASSERT_TRUE(doc.contains("fixed_point_bound")) << gainsPath() << " has no fixed_point_bound";
+  if (spec_->truePlant) {  // the chip's plant is not the model the certificate is for
+    EXPECT_FALSE(doc["fixed_point_bound"]["scenarios"][0]["proven"].get<bool>());
+    GTEST_SKIP() << "[plant.true]: obsctl claims no bound, and says so";
+  }
   const nlohmann::json& b = doc["fixed_point_bound"]["scenarios"][static_cast<std::size_t>(GetParam())];
   ASSERT_EQ(b["scenario"].get<std::string>(), kScenarioNames[GetParam()]);
   ASSERT_TRUE(b["proven"].get<bool>()) << b["failure"].get<std::string>();
