@@ -11,7 +11,7 @@ if(OBSCTL_AVR_GCC)
   set(fixture_flags -mmcu=atmega328p -DF_CPU=16000000UL -Os -std=c11 -Wall -Wextra -Werror
       -I${PROJECT_SOURCE_DIR}/common ${SIMAVR_AVR_CFLAGS})
   # name;extra define;keeps the .mmcu section
-  foreach(variant "harness_fixture;;1" "fixture_done;-DFIXTURE_DONE;1" "fixture_crash;-DFIXTURE_CRASH;1"
+  foreach(variant "harness_fixture;;1" "fixture_done;-DFIXTURE_DONE;1" "fixture_crash;-DFIXTURE_CRASH;1" "fixture_wild_index;-DFIXTURE_WILD_INDEX;1"
                   "fixture_no_mmcu;-DFIXTURE_NO_MMCU;0")
     list(GET variant 0 name)
     list(GET variant 1 define)

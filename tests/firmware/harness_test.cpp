@@ -2,6 +2,7 @@
 // exactly: a boot frame, four fast-PWM outputs, a UART echo that sleeps when idle.
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -333,6 +334,57 @@ TEST(Harness, ManySimulatorsAtOnce) {
   sims.clear();
   Simulator again(fixture("harness_fixture"));
   boot(again);
+}
+
+// simavr indexes its flash and data arrays with the guest's registers, unchecked: the
+// Simulator gives it every address those can form, so such a program runs on (here, to
+// its second frame and then simavr's crash at the store beyond RAM) instead of taking
+// obsctl down with it. Without the flash guard the ELPM alone reads 16 MiB past the block.
+TEST(Harness, InstructionsThatIndexPastTheFlashStayInsideTheCore) {
+  REQUIRE_FIXTURE("fixture_wild_index");
+  Simulator sim(fixture("fixture_wild_index"));
+  const RunResult r = sim.runSeconds(0.1);
+  EXPECT_EQ(r.reason, StopReason::Crashed);
+  EXPECT_EQ(sim.frames().size(), 2u);
+  bool invalidOpcode = false, invalidWrite = false;
+  for (const std::string& line : sim.log()) {
+    invalidOpcode = invalidOpcode || line.find("Invalid Opcode") != std::string::npos;
+    invalidWrite = invalidWrite || line.find("Invalid write address") != std::string::npos;
+  }
+  EXPECT_TRUE(invalidOpcode) << "simavr flags the ELPM";
+  EXPECT_TRUE(invalidWrite) << "simavr flags the store beyond RAM";
+  // Only the chip's own flash is the program's: the page erased at 0xFF80 is outside it.
+  ASSERT_EQ(sim.flashSize(), 32768u);
+}
+
+// A fault inside libsimavr while it runs the program ends the process with exit 2 and a
+// line naming the firmware and the PC, not a signal death. A core whose flash is gone
+// makes simavr fault on its next instruction fetch, as a wild index of its own would.
+TEST(HarnessDeathTest, AFaultInTheEmulatorIsAnExitTwoNamingThePc) {
+  REQUIRE_FIXTURE("harness_fixture");
+  EXPECT_EXIT(
+      {
+        Simulator sim(fixture("harness_fixture"));
+        boot(sim);
+        sim.raw()->flash = nullptr;
+        sim.runCycles(1000);
+      },
+      testing::ExitedWithCode(2),
+      "^obsctl: firmware ELF .*harness_fixture\\.elf crashed the emulator \\(SIGSEGV in libsimavr\\) at PC 0x[0-9a-f]{4}");
+}
+
+// A fault in our own code that simavr calls back (a frame callback here) is a bug of ours:
+// it goes on to the handler that was there before, the default one for SIGILL (which
+// AddressSanitizer leaves alone, so the sanitizer build sees the same death).
+TEST(HarnessDeathTest, AFaultInACallbackIsNotTakenForTheEmulators) {
+  REQUIRE_FIXTURE("harness_fixture");
+  EXPECT_EXIT(
+      {
+        Simulator sim(fixture("harness_fixture"));
+        sim.onFrame([](const Frame&) { std::raise(SIGILL); });
+        sim.runSeconds(0.01);
+      },
+      testing::KilledBySignal(SIGILL), "");
 }
 
 }  // namespace

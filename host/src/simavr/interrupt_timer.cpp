@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "simavr/emulator_fault.hpp"
 #include "simavr/simavr_c.hpp"
 
 namespace obsctl::sim {
@@ -31,6 +32,7 @@ void InterruptTimer::reset() {
 }
 
 void InterruptTimer::pendingHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<InterruptTimer*>(param);
   if (value == 0) return;  // serviced
   self->pendingAt_ = self->sim_.cycle();
@@ -39,6 +41,7 @@ void InterruptTimer::pendingHook(avr_irq_t*, std::uint32_t value, void* param) {
 }
 
 void InterruptTimer::runningHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<InterruptTimer*>(param);
   if (value != 0 || !self->armed_) return;  // entered, or a handler from before reset()
   const auto cycles = static_cast<std::uint32_t>(self->sim_.cycle() - self->pendingAt_);
@@ -54,6 +57,7 @@ void InterruptTimer::runningHook(avr_irq_t*, std::uint32_t value, void* param) {
 }
 
 void InterruptTimer::nestedHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<InterruptTimer*>(param);
   if (value != 0 && self->armed_) self->nested_ = true;
 }

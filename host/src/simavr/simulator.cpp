@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "simavr/elf_check.hpp"
+#include "simavr/emulator_fault.hpp"
 #include "simavr/simavr_c.hpp"
 
 namespace obsctl::sim {
@@ -29,6 +30,7 @@ avr_logger_p gPreviousLogger = nullptr;
 int gLogUsers = 0;
 
 void routeLog(avr_t* avr, const int level, const char* format, va_list ap) {
+  const HostCodeScope host;
   va_list copy;
   va_copy(copy, ap);
   const int n = std::vsnprintf(nullptr, 0, format, copy);
@@ -92,6 +94,23 @@ void guardDataSpace(avr_t* avr) {
   avr->data = data;
 }
 
+// The same for the flash. simavr's LPM reads flash[Z] for any 16-bit Z, and its ELPM
+// flash[RAMPZ:Z], 24 bits, where a chip without RAMPZ (the ATmega328P) gets r0 as the top
+// byte: an ELPM in a damaged program read up to 16 MiB past a 32 KiB block and crashed
+// obsctl. SPM erases or writes a page from the same address. So the core gets every
+// address those can form, 16 MiB and one page; only the chip's own flash is ever loaded,
+// run or shown (flashend), the rest reads as zero. calloc leaves the untouched pages
+// unmapped, so the size costs address space, not memory.
+void guardFlashSpace(avr_t* avr) {
+  constexpr std::size_t kFlashSpace = (std::size_t{1} << 24) + 256;  // RAMPZ:Z, and the largest SPM page
+  auto* flash = static_cast<std::uint8_t*>(std::calloc(kFlashSpace, 1));
+  if (!flash) throw SimError("out of memory");
+  // avr_init's block: the erased flash and the overflow opcode simavr puts after it.
+  std::memcpy(flash, avr->flash, static_cast<std::size_t>(avr->flashend) + 4);
+  std::free(avr->flash);
+  avr->flash = flash;
+}
+
 // A SLEEP asks the host to wait out the cycles until the next timer event in wall-clock
 // time; the harness wants the opposite, so the cycles are simply skipped (run_raw adds
 // them to avr->cycle after this returns).
@@ -134,12 +153,14 @@ void Simulator::AvrDeleter::operator()(avr_t* avr) const {
   std::free(avr);  // avr_core_allocate mallocs the core
 }
 
-Simulator::Simulator(const std::string& elfPath, const SimOptions& options) : options_(options) {
+Simulator::Simulator(const std::string& elfPath, const SimOptions& options)
+    : options_(options), firmware_("firmware ELF " + elfPath) {
   checkAvrElf(elfPath);
   construct([&] { load(elfPath); });
 }
 
-Simulator::Simulator(const FlashImage& image, const SimOptions& options) : options_(options) {
+Simulator::Simulator(const FlashImage& image, const SimOptions& options)
+    : options_(options), firmware_("flash image for the " + image.mcu) {
   construct([&] { loadImage(image); });
 }
 
@@ -184,6 +205,7 @@ void Simulator::makeCore() {
   }
   avr_init(raw);
   guardDataSpace(raw);
+  guardFlashSpace(raw);
   raw->log = static_cast<unsigned>(options_.logLevel) & 0x0Fu;  // for simavr's own checks
 }
 
@@ -335,6 +357,7 @@ void Simulator::endBatch() {
 }
 
 void Simulator::uartOutHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<Simulator*>(param);
   self->endBatch();
   const UartByte b{self->avr_->cycle, static_cast<std::uint8_t>(value)};
@@ -357,12 +380,14 @@ void Simulator::uartOutHook(avr_irq_t*, std::uint32_t value, void* param) {
 // FIFO empty, and XOFF once it is full; bytes raised in between are queued, bytes raised
 // while full are dropped. So: push while XON, stop at XOFF.
 void Simulator::uartXonHook(avr_irq_t*, std::uint32_t, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<Simulator*>(param);
   self->xon_ = true;
   self->pumpInput();
 }
 
 void Simulator::uartXoffHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<Simulator*>(param);
   if (value) self->xon_ = false;
 }
@@ -404,6 +429,7 @@ void Simulator::sendAtLineRate(const std::uint8_t* data, std::size_t len) {
 std::uint64_t Simulator::uartCyclesPerByte() const { return uart_->cycles_per_byte; }
 
 std::uint64_t Simulator::lineTick(avr_t* avr, std::uint64_t when, void* param) {
+  const HostCodeScope host;
   auto* self = static_cast<Simulator*>(param);
   avr_uart_t* u = self->uart_;
   if (self->line_.empty()) {
@@ -466,6 +492,7 @@ PinTrace& Simulator::tracePin(const std::string& name, char port, int bit) {
 }
 
 void Simulator::pinHook(avr_irq_t*, std::uint32_t value, void* param) {
+  const HostCodeScope host;
   auto* hook = static_cast<PinHook*>(param);
   hook->sim->endBatch();
   // Stamped when simavr delivers the edge: timer-driven edges are processed after the
@@ -529,7 +556,11 @@ RunResult Simulator::run(std::uint64_t maxCycles, const std::function<bool()>* u
       avr->run_cycle_limit = left;
       if (avr->run_cycle_count > left) avr->run_cycle_count = left;
       inRun_ = true;
-      const int state = avr_run(avr);
+      int state = 0;
+      {
+        const EmulatorFaultScope emulator(avr, firmware_.c_str());
+        state = avr_run(avr);
+      }
       inRun_ = false;
       if (state == cpu_Done) { r.reason = StopReason::Done; break; }
       if (state == cpu_Crashed) { r.reason = StopReason::Crashed; break; }

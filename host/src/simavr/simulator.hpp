@@ -234,6 +234,7 @@ class Simulator {
   std::string mcu_;
   std::uint32_t frequency_ = 0;
   SimOptions options_;
+  std::string firmware_;  // what a crash of the emulator names (emulator_fault.hpp)
 
   avr_irq_t* uartIn_ = nullptr;
   bool xon_ = false;
