@@ -439,9 +439,93 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   }
   std::printf("damaged ELF tables: %d ran, %d refused\n", ran, refused);
   EXPECT_GT(refused, 0);
+}
 
-  // Bits flipped in the code itself are not covered here: a damaged program can still
-  // crash libsimavr while it runs (docs/input-promise.md, "Not yet kept").
+// The file range [offset, offset + size) of the section called `name` (ELF32,
+// little-endian, as the firmware's is), or {0, 0}.
+std::pair<std::size_t, std::size_t> sectionRange(const std::string& image, const std::string& name) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, image.data() + at, 4);
+    return v;
+  };
+  const auto u16 = [&](std::size_t at) {
+    std::uint16_t v = 0;
+    std::memcpy(&v, image.data() + at, 2);
+    return v;
+  };
+  const std::uint32_t shoff = u32(32);
+  const std::uint16_t shnum = u16(48), shstrndx = u16(50);
+  const std::size_t names = u32(shoff + shstrndx * 40u + 16);
+  for (std::uint16_t i = 0; i < shnum; ++i) {
+    const std::size_t sh = shoff + i * 40u;
+    if (image.c_str() + names + u32(sh) == name) return {u32(sh + 16), u32(sh + 20)};
+  }
+  return {0, 0};
+}
+
+// The program itself damaged: 4 bits flipped at random in .text and .data, copy after
+// copy in a fixed sequence. The tables stay sound, so each copy loads and runs, and what
+// it does is anyone's guess: it may still work (exit 0), stop answering (refused: exit 2,
+// one line, nothing left behind), or crash, garble its frames or overrun, which is the
+// run's verdict (exit 1, each line saying which). It must never take obsctl down with
+// it: before the simulator guarded simavr's flash, about 1 copy in 400 did (an ELPM
+// reading 16 MiB past it, SIGSEGV); tests/firmware's Harness tests hold that class
+// exactly, this one whatever else a damaged program finds.
+TEST(HostileInput, DamagedCodeNeverCrashesObsctl) {
+  const fs::path work = scratch("code_flips");
+  const std::string image = readText(kElf);
+  const std::pair<std::size_t, std::size_t> sections[] = {sectionRange(image, ".text"), sectionRange(image, ".data")};
+  std::size_t total = 0;
+  for (const auto& [offset, size] : sections) {
+    ASSERT_GT(size, 0u);
+    ASSERT_LE(offset + size, image.size());
+    total += size;
+  }
+  std::mt19937 rng(1);
+  int ran = 0, verdicts = 0, refused = 0;
+  for (int k = 0; k < 160; ++k) {
+    std::string copy = image;
+    for (int f = 0; f < 4; ++f) {
+      std::size_t at = rng() % total;
+      for (const auto& [offset, size] : sections) {
+        if (at < size) {
+          copy[offset + at] ^= static_cast<char>(1u << (rng() % 8));
+          break;
+        }
+        at -= size;
+      }
+    }
+    const fs::path elf = work / "damaged.elf";
+    writeBytes(elf, copy);
+    const std::vector<std::string> args = simavrArgs(elf, work);
+    const std::set<std::string> before = entries(work);
+    const Outcome r = obsctl(args, work);
+    SCOPED_TRACE("copy " + std::to_string(k));
+    ASSERT_FALSE(r.timedOut) << show(args, r);
+    ASSERT_EQ(r.signal, 0) << show(args, r);
+    ASSERT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << show(args, r);
+    if (r.code == 2) {
+      ++refused;
+      EXPECT_EQ(lines(r.err), 1u) << show(args, r);
+      EXPECT_EQ(r.err.rfind("obsctl", 0), 0u) << show(args, r);
+      EXPECT_EQ(entries(work), before) << show(args, r);
+    } else if (r.code == 1) {
+      ++verdicts;
+      std::istringstream err(r.err);
+      for (std::string line; std::getline(err, line);)
+        EXPECT_TRUE(line.find("the firmware stopped") != std::string::npos ||
+                    line.find("corrupt frame") != std::string::npos || line.find("overrun") != std::string::npos)
+            << line << "\n" << show(args, r);
+    } else {
+      ++ran;
+    }
+    fs::remove(work / "t.csv");
+    fs::remove(elf);
+  }
+  std::printf("damaged code: %d ran, %d ended in a run verdict, %d refused\n", ran, verdicts, refused);
+  EXPECT_GT(ran, 0);
+  EXPECT_GT(refused, 0);
 }
 
 // The generated header beside an ELF (or --header) is read back for the rate and the PWM
