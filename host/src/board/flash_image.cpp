@@ -42,7 +42,15 @@ sim::FlashImage boardFlash(const BoardProfile& board, const std::string& bootloa
   image.resetAddress = board.bootStart;
   image.bytes.assign(board.flashBytes, 0xFF);
   if (!flashFile.empty() && std::filesystem::exists(flashFile)) {
-    const std::string kept = readFile(flashFile);
+    std::string kept;
+    try {
+      // One byte past the flash is enough to tell a wrong size (and keeps /dev/zero finite).
+      kept = readFile(flashFile, board.flashBytes + 1);
+    } catch (const FileTooLarge&) {
+      throw InputError(flashFile, "", "is larger than a " + board.name + "'s " + std::to_string(board.flashBytes) + "-byte flash");
+    } catch (const std::runtime_error&) {
+      throw InputError(flashFile, "", "cannot read the flash file");
+    }
     if (kept.size() != board.flashBytes)
       throw InputError(flashFile, "", "is " + std::to_string(kept.size()) + " bytes, not a " + board.name + "'s " +
                                           std::to_string(board.flashBytes) + "-byte flash");

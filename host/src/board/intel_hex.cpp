@@ -1,9 +1,11 @@
 #include "board/intel_hex.hpp"
 
-#include <fstream>
+#include <sstream>
 #include <vector>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
+#include "util/atomic_file.hpp"
 
 namespace obsctl::board {
 
@@ -19,8 +21,15 @@ int hexDigit(char c) {
 }  // namespace
 
 HexImage readIntelHex(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open");
+  std::string text;
+  try {
+    text = readFile(path, limits::kMaxHexBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
+  } catch (const std::runtime_error&) {
+    throw InputError(path, "", "cannot open");
+  }
+  std::istringstream in(text);
   HexImage image;
   std::uint32_t base = 0;
   bool ended = false;

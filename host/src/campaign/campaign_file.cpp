@@ -3,14 +3,17 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 #include "util/atomic_file.hpp"
@@ -20,6 +23,32 @@ namespace obsctl::campaign {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The campaign file, its spec and its gains are read whole (they are hashed into every
+// record): each within the limit of a spec, so /dev/zero is refused, not read forever.
+std::string readInput(const std::string& path, const std::string& what) {
+  try {
+    return readFile(path, limits::kMaxSpecBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(path, "", e.what());
+  } catch (const std::runtime_error&) {
+    throw InputError(path, "", "cannot read the " + what);
+  }
+}
+
+// A number as a message shows it: 1e-300, 1000, 0.5.
+std::string shown(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// A 1-based index of A as the regex matched it (digits only); 0 when it does not fit an int.
+int entryIndex(const std::string& digits) {
+  int v = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  return error == std::errc() && end == digits.data() + digits.size() ? v : 0;
+}
 
 class Reader {
  public:
@@ -49,6 +78,10 @@ class Reader {
       fail(field, "must be a number", &node);
     }
     if (!std::isfinite(v)) fail(field, "must be finite", &node);
+    // As a spec's numbers: starts, relative errors and factors of this size overflow the
+    // runs' float and fixed arithmetic into records of NaN.
+    if (std::fabs(v) > limits::kMaxMagnitude)
+      fail(field, "magnitude " + shown(v) + " is above the limit " + shown(limits::kMaxMagnitude), &node);
     return v;
   }
 
@@ -185,10 +218,13 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
         std::smatch match;
         std::string text = s ? s->get() : std::string();
         if (s == nullptr || !std::regex_match(text, match, entry)) r.fail(f, "must be \"A[row,col]\" (1-based)", &e[i]);
-        const int row = std::stoi(match[1].str()), col = std::stoi(match[2].str());
+        const int row = entryIndex(match[1].str()), col = entryIndex(match[2].str());
         if (row < 1 || row > spec.n() || col < 1 || col > spec.n())
           r.fail(f, "A is " + std::to_string(spec.n()) + "x" + std::to_string(spec.n()), &e[i]);
         if (spec.A(row - 1, col - 1) == 0.0) r.fail(f, "is zero in the spec: a relative mismatch would leave it zero", &e[i]);
+        // Scaled once per listing: twice would be (1 + d)^2, not the mismatch drawn.
+        if (std::find(m.entries.begin(), m.entries.end(), std::make_pair(row - 1, col - 1)) != m.entries.end())
+          r.fail(f, "A[" + std::to_string(row) + "," + std::to_string(col) + "] is listed twice", &e[i]);
         m.entries.emplace_back(row - 1, col - 1);
       }
     }
@@ -208,12 +244,7 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
 }  // namespace
 
 Campaign loadCampaign(const std::string& path, const std::string& gains) {
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the campaign file");
-  }
+  const std::string text = readInput(path, "campaign file");
   toml::table root;
   try {
     root = toml::parse(text, path);
@@ -244,13 +275,12 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
 
   const Spec spec = loadSpec(c.specPath);
   // A record is of these three files: the same campaign with other gains is another one.
-  std::string gainsText;
-  try {
-    gainsText = readFile(c.gainsPath);
-  } catch (const std::runtime_error&) {
-    throw InputError(c.gainsPath, "", "cannot read the gains file");
-  }
-  c.sha256 = sha256Hex(text + "\n# spec\n" + readFile(c.specPath) + "\n# gains\n" + gainsText);
+  const std::string gainsText = readInput(c.gainsPath, "gains file");
+  c.sha256 = sha256Hex(text + "\n# spec\n" + readInput(c.specPath, "spec file") + "\n# gains\n" + gainsText);
+  // A run is llround(seconds * rate) steps: none is no run at all.
+  if (std::llround(c.seconds * spec.firmware.rateHz) < 1)
+    r.fail("seconds", shown(c.seconds) + " s holds no loop step at the spec's rate " + shown(spec.firmware.rateHz) + " Hz",
+           root.get("seconds"));
   if (spec.firmware.integrator != "euler")
     r.fail("spec", c.specPath + " integrates with " + spec.firmware.integrator + "; a campaign's plant step is Euler, as the firmware's");
   c.x0 = readStart(r, root, "x0", spec.n());

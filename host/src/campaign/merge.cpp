@@ -77,19 +77,34 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// One curve pair of a plot: the data file, its name, and whether any of its runs reached
+// the band (gnuplot refuses a plot whose y2 values are all undefined).
+struct Series {
+  std::string data, name;
+  bool timed = false;
+};
+
+bool anyTimes(const std::vector<Bin>& bins) {
+  return std::any_of(bins.begin(), bins.end(), [](const Bin& b) { return !b.times.empty(); });
+}
+
 std::string plotScript(const std::string& terminal, const std::string& png, const std::string& title, const std::string& xlabel,
-                       const std::vector<std::pair<std::string, std::string>>& series) {
+                       const std::vector<Series>& series) {
   std::string s = "# Written by obsctl campaign --merge; run in this folder: gnuplot -e \"set output '" + png + "'\" " +
                   png.substr(0, png.size() - 4) + ".gp\n";
   s += "set terminal " + terminal + " size 900,520 noenhanced\nset datafile separator ','\nset grid\n"
-       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%] (solid)'\n"
-       "set y2range [0:*]\nset y2tics\nset ytics nomirror\nset y2label 'median time to the band [s] (dashed)'\n";
+       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%] (solid)'\n";
+  if (std::any_of(series.begin(), series.end(), [](const Series& c) { return c.timed; }))
+    s += "set y2range [0:*]\nset y2tics\nset ytics nomirror\nset y2label 'median time to the band [s] (dashed)'\n";
   s += "set title " + quoted(title) + "\nset xlabel " + quoted(xlabel) + "\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string colour = "lc " + std::to_string(i + 1);
-    s += std::string(i ? ", \\\n     " : "") + quoted(series[i].first) + " using 1:2 with linespoints lw 2 pt 7 " + colour +
-         " title " + quoted(series[i].second + ": converged") + ", \\\n     " + quoted(series[i].first) +
-         " using 1:4 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 " + colour + " title " + quoted(series[i].second + ": time to band");
+    const Series& c = series[i];
+    s += std::string(i ? ", \\\n     " : "") + quoted(c.data) + " using 1:2 with linespoints lw 2 pt 7 " + colour + " title " +
+         quoted(c.name + (c.timed ? ": converged" : ": converged (no run reached the band)"));
+    if (c.timed)
+      s += ", \\\n     " + quoted(c.data) + " using 1:4 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 " + colour + " title " +
+           quoted(c.name + ": time to band");
   }
   return s + "\n";
 }
@@ -158,7 +173,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   }
   md << "\n";
 
-  std::vector<std::pair<std::string, std::string>> mismatchSeries;
+  std::vector<Series> mismatchSeries;
   for (std::size_t k = 0; k < c.mismatch.size(); ++k) {
     const Mismatch& m = c.mismatch[k];
     const double lo = m.relative.lo(), hi = m.relative.hi();
@@ -169,7 +184,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
        << binTable(m.name + " mismatch", bins, 100.0, " %") << "\n";
     const std::string data = "convergence_" + m.name + ".csv";
     out.plotFiles.emplace_back(data, binData(bins, 100.0));
-    mismatchSeries.emplace_back(data, m.name);
+    mismatchSeries.push_back({data, m.name, anyTimes(bins)});
   }
   if (!mismatchSeries.empty()) {
     out.plotFiles.emplace_back("convergence_mismatch.gp",
@@ -186,7 +201,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
     out.plotFiles.emplace_back("convergence_start.csv", binData(bins, 1.0));
     out.plotFiles.emplace_back("convergence_start.gp",
                                plotScript(terminal, "convergence_start.png", "Convergence against the start (" + std::to_string(out.runs) + " runs)",
-                                          "largest abs(x0_i)", {{"convergence_start.csv", "all scenarios"}}));
+                                          "largest abs(x0_i)", {{"convergence_start.csv", "all scenarios", anyTimes(bins)}}));
     out.plots.push_back("convergence_start");
   }
 

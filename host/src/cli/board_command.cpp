@@ -1,6 +1,7 @@
 // obsctl board --pty: a virtual Arduino on a pseudo-terminal, its real bootloader first, so
 // that avrdude flashes it and obsctl log / hil talk to it as to /dev/ttyUSB0
 // (docs/serial.md, "The virtual board").
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -27,6 +28,11 @@ constexpr double kBaudTolerance = 0.045;
 
 int runBoard(const BoardOptions& o, const CommonOptions& /*common*/) {
   if (!o.pty) throw InputError("command line", "--pty", "is required: the board's UART0 is a pseudo-terminal");
+  // The flash is written there when the board stops: a folder that is not there would lose
+  // the whole session's flashing at the very end.
+  const std::filesystem::path flashDir = std::filesystem::path(o.flashFile).parent_path();
+  if (!o.flashFile.empty() && !flashDir.empty() && !std::filesystem::is_directory(flashDir))
+    throw InputError("command line", "--flash-file", "folder " + flashDir.string() + " does not exist (the flash is written there at exit)");
   const board::BoardProfile& profile = board::boardProfile(o.board);
   const std::string bootloader = o.bootloader.empty() ? profile.bootloader : o.bootloader;
   sim::FlashImage image = board::boardFlash(profile, bootloader, o.flashFile);

@@ -28,8 +28,10 @@ std::string replayCommand(const std::string& campaignPath, long index) {
 
 int runShard(const campaign::Campaign& c, const std::string& campaignPath, const CampaignOptions& o) {
   const campaign::Shard shard = campaign::resolveShard(o.index, o.count, c.runs);
-  fs::create_directories(fs::path(o.outDir) / "runs");
+  // The gains are read (and the loop compiled) before the results folder is made: bad
+  // gains leave nothing behind.
   const campaign::Engine engine(c, o.compiler);
+  fs::create_directories(fs::path(o.outDir) / "runs");
   const int n = engine.spec().n();
   long ran = 0, skipped = 0, failed = 0;
   std::cout << "campaign: " << c.path << ", shard " << shard.index << " of " << shard.count << " (index from " << shard.source

@@ -10,6 +10,7 @@
 #include "cli/exit_codes.hpp"
 #include "sampled_check/sampled_check.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::cli {
@@ -18,14 +19,17 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   using nlohmann::json;
   std::string text;
   try {
-    text = readFile(gainsPath);
+    text = readFile(gainsPath, limits::kMaxSpecBytes);
+  } catch (const FileTooLarge& e) {
+    throw InputError(gainsPath, "", e.what());
   } catch (const std::runtime_error&) {
     throw InputError(gainsPath, "", "cannot read the gains file");
   }
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error for bad syntax, out_of_range for a number past the double range (1e400).
     throw InputError(gainsPath, "", std::string("malformed JSON: ") + e.what());
   }
   if (!doc.is_object() || !doc.contains("sampled") || !doc["sampled"].is_object())
@@ -35,6 +39,10 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
     if (!j.contains(key) || !j[key].is_number()) throw InputError(gainsPath, std::string("sampled.") + key, "must be a number");
     return j[key].get<double>();
   };
+  // A reason to print: json's value() would throw on a key of another type.
+  const auto reason = [&](const json& j, const char* key, const std::string& fallback) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
+  };
   const auto flag = [&](const json& j, const char* key) {
     if (!j.contains(key) || !j[key].is_boolean()) throw InputError(gainsPath, std::string("sampled.") + key, "must be true or false");
     return j[key].get<bool>();
@@ -42,7 +50,7 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   const double rate = number(s, "rate_hz");
   const std::string where = "firmware.rate_hz = " + sampled::hz(rate);
   if (!flag(s, "covered")) {
-    std::cerr << "error: " << where << " is not certified: " << s.value("not_covered", std::string("not covered")) << "\n";
+    std::cerr << "error: " << where << " is not certified: " << reason(s, "not_covered", "not covered") << "\n";
     return exit_code::notCertified;
   }
   if (!s.contains("certified_rates") || !s["certified_rates"].is_object())
@@ -62,7 +70,7 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   }
   std::cerr << "error: " << where << " is outside the range these gains are certified for: " << range;
   if (found && rate >= number(r, "lowest_hz")) std::cerr << ", but the certificate with the header's constants at this rate failed";
-  std::cerr << " (sampled-data certificate, " << gainsPath << "; refused: " << r.value("refusal", std::string("")) << ")\n";
+  std::cerr << " (sampled-data certificate, " << gainsPath << "; refused: " << reason(r, "refusal", "") << ")\n";
   return exit_code::notCertified;
 }
 

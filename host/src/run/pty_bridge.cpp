@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <thread>
 #include <utility>
 
 #include "serial/pseudo_terminal.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/input_error.hpp"
+#include "spec/limits.hpp"
 
 namespace obsctl::run {
 
@@ -34,9 +36,14 @@ PtyBridge::PtyBridge(std::unique_ptr<sim::Simulator> chip, const PtyBridgeOption
   attach();
 }
 
+// The pty runs in real time: --seconds as long as any simulated run may be, and slices
+// short enough that the client is looked at every simulated second at least.
 void PtyBridge::validate() const {
-  if (options_.seconds && !(*options_.seconds > 0)) throw InputError("--seconds", "", "must be positive");
-  if (!(options_.sliceSeconds > 0)) throw InputError("slice", "", "must be positive");
+  if (options_.seconds && !(*options_.seconds > 0 && *options_.seconds <= limits::kMaxSimulatedSeconds))
+    throw InputError("command line", "--seconds",
+                     "must be a number of seconds in (0, " + std::to_string(static_cast<int>(limits::kMaxSimulatedSeconds)) + "]");
+  if (!(options_.sliceSeconds >= 1e-6 && options_.sliceSeconds <= 1.0))
+    throw InputError("command line", "--pty-slice", "must be in 1e-06 .. 1 simulated seconds");
 }
 
 void PtyBridge::attach() {

@@ -519,7 +519,10 @@ bool Simulator::pinLevel(char port, int bit) const {
 std::uint64_t Simulator::cycle() const { return avr_->cycle; }
 double Simulator::seconds() const { return static_cast<double>(avr_->cycle) / frequency_; }
 std::uint64_t Simulator::cyclesFor(double s) const {
-  return s <= 0 ? 0 : static_cast<std::uint64_t>(s * frequency_ + 0.5);
+  if (!(s > 0)) return 0;
+  const double cycles = s * frequency_ + 0.5;
+  // Past 2^64 (or infinite) the conversion is undefined: as many cycles as there are.
+  return cycles < 18446744073709551616.0 ? static_cast<std::uint64_t>(cycles) : UINT64_MAX;
 }
 
 bool Simulator::crashed() const { return avr_->state == cpu_Crashed; }

@@ -16,6 +16,9 @@ constexpr int kMaxExpressionDepth = 64;
 constexpr std::size_t kMaxExpressionLength = 10000;
 // Input files read whole: the spec, a gains file, a generated header.
 constexpr std::size_t kMaxSpecBytes = 1u << 20;
+// An Intel HEX file (obsctl board's bootloader): some 2.8 characters a byte, so the
+// largest AVR flash (256 KiB) fits four times over.
+constexpr std::size_t kMaxHexBytes = std::size_t{4} << 20;
 // A trajectory CSV (obsctl compare, the timing CSV of a HIL replay).
 constexpr std::size_t kMaxCsvBytes = std::size_t{1} << 30;
 // A firmware ELF (an ATmega328P image is some 30 kB; with symbols and debug info a few MB).

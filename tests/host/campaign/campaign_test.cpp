@@ -152,6 +152,10 @@ TEST_F(Campaign, BadCampaignFilesAreOneLineAndExitTwo) {
        "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
       {"runs = 5\nseed = 1\n[convergence]\nband = 2\n", "convergence.band: must be in (0, 1)"},
       {"runs = [5\n", "malformed TOML"},
+      {"runs = 5\nseed = 1\nseconds = 1e-9\n", "seconds: 1e-09 s holds no loop step at the spec's rate 1000 Hz"},
+      {"runs = 5\nseed = 1\n[x0]\nbox = [[-1e12, 1], [0, 0], [0, 0], [0, 0]]\n", "x0.box[1][1]: magnitude -1e+12 is above the limit"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"A[99999999999,1]\"]\nuniform = [0, 1]\n", "A is 4x4"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"A[2,1]\", \"A[2,1]\"]\nuniform = [0, 1]\n", "A[2,1] is listed twice"},
   };
   int k = 0;
   for (const auto& [body, message] : cases) {
@@ -210,6 +214,20 @@ TEST_F(Campaign, SplitRunsMergeToTheUnsplitSummaryAndResumeSkipsRecords) {
   r = obsctl("campaign " + c.string() + " --merge -o " + one);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("another version of the campaign file"), std::string::npos) << r.output;
+}
+
+// Runs too short to reach the band: the merge still draws its plots (gnuplot refuses a
+// curve whose values are all undefined, so the time-to-band curves are left out).
+TEST_F(Campaign, MergeOfRunsThatNeverReachTheBandStillPlots) {
+  const fs::path c = campaign("never", "runs = 3\nseed = 1\nseconds = 0.002\n[x0]\nbox = [[-1, 1], [-1, 1], [-1, 1], [-1, 1]]\n"
+                                       "[[mismatch]]\nparameter = \"gamma\"\nuniform = [-0.1, 0.1]\n");
+  const std::string out = (c.parent_path() / "out").string();
+  ASSERT_EQ(obsctl("campaign " + c.string() + " -o " + out).code, 0);
+  const Outcome r = obsctl("campaign " + c.string() + " --merge -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("0 converged"), std::string::npos) << r.output;
+  for (const char* f : {"convergence_mismatch.png", "convergence_start.png"}) EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  EXPECT_EQ(slurp(fs::path(out) / "convergence_mismatch.gp").find("axes x1y2"), std::string::npos);
 }
 
 TEST_F(Campaign, MergeRefusesMissingRecords) {

@@ -261,6 +261,124 @@ TEST(HostileInput, GainsCorpusIsRefused) {
   expectPromise({"verify", kSpec, "--gains", "/dev/zero"}, work, 2, "larger than the limit");
 }
 
+// obsctl rate-check reads the sampled-data verdict of a gains file, as the firmware build
+// runs it: every gains file of the corpus is refused (none carries a verdict, or it is
+// malformed), and so is each file of corpus/rate_check/, whose .expect gives the exit code
+// (2, or 3 for a verdict whose reason is of the wrong type) and the text.
+TEST(HostileInput, RateCheckRefusesWhatItCannotRead) {
+  const fs::path work = scratch("rate_check");
+  for (const fs::path& file : corpus("gains", ".json")) {
+    SCOPED_TRACE(file.filename().string());
+    expectPromise({"rate-check", file.string()}, work, 2, file.filename().string());
+  }
+  const auto files = corpus("rate_check", ".json");
+  ASSERT_GE(files.size(), 6u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    std::istringstream expect(readText(fs::path(file).replace_extension(".expect")));
+    int code = 0;
+    std::string text;
+    expect >> code >> std::ws;
+    std::getline(expect, text);
+    ASSERT_FALSE(text.empty()) << file << " has no .expect";
+    const std::vector<std::string> args = {"rate-check", file.string()};
+    if (code == 2) {
+      expectPromise(args, work, 2, text);
+      continue;
+    }
+    const Outcome r = obsctl(args, work);
+    EXPECT_EQ(r.signal, 0) << show(args, r);
+    EXPECT_EQ(r.code, code) << show(args, r);
+    EXPECT_EQ(lines(r.err), 1u) << show(args, r);
+    EXPECT_NE(r.err.find(text), std::string::npos) << show(args, r);
+  }
+  expectPromise({"rate-check", "/dev/zero"}, work, 2, "larger than the limit");
+  expectPromise({"rate-check", work.string()}, work, 2, "cannot read");
+}
+
+// ---- campaign files ---------------------------------------------------------------------
+
+// Each file of corpus/campaign/ is a valid campaign (the robot's spec and the paper's
+// gains, named relative to the file) with one hostile change and a first line naming what
+// the message must say. Before the file limits, a spec or gains of /dev/zero was read for
+// ever; before the magnitude limit, starts and mismatches of 1e300 ran into records of NaN.
+TEST(HostileInput, CampaignCorpusIsRefused) {
+  const auto files = corpus("campaign", ".toml");
+  ASSERT_GE(files.size(), 15u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const fs::path work = scratch("campaign_" + file.stem().string());
+    const std::string expect = firstLineExpect(file);
+    ASSERT_FALSE(expect.empty()) << file << " has no '# expect:' line";
+    expectPromise({"campaign", file.string(), "-o", (work / "out").string()}, work, 2, expect);
+  }
+  const fs::path work = scratch("campaign_generated");
+  const fs::path any = files.front();
+  expectPromise({"campaign", "/dev/zero", "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  expectPromise({"campaign", any.string(), "--gains", "/dev/zero", "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  const struct {
+    std::vector<std::string> flags;
+    std::string expect;
+  } options[] = {
+      {{"--index", "5", "--count", "2"}, "--index"},
+      {{"--count", "0"}, "--count"},
+      {{"--count", "99999999999999999999"}, "--count"},
+      {{"--run", "-1"}, "--run"},
+      {{"--run", "99999999999999999999"}, "--run"},
+  };
+  // A valid campaign for the option checks.
+  const fs::path valid = work / "valid.toml";
+  writeBytes(valid, "spec = \"" + kSpec + "\"\ngains = \"" + kPaperGains + "\"\nruns = 4\nseed = 1\nseconds = 0.1\n");
+  for (const auto& o : options) {
+    std::vector<std::string> args = {"campaign", valid.string(), "-o", (work / "out").string()};
+    args.insert(args.end(), o.flags.begin(), o.flags.end());
+    SCOPED_TRACE(o.flags.front() + " " + o.flags.back());
+    expectPromise(args, work, 2, o.expect);
+  }
+}
+
+// ---- the virtual board ------------------------------------------------------------------
+
+// obsctl board reads a bootloader HEX and a kept flash file, and runs a pty for --seconds
+// slices of --pty-slice: each bad value is refused before the pty opens. /dev/zero as
+// either file was read for ever, and --seconds inf or 1e300 ended the session at once
+// with exit 0 (an out-of-range double-to-integer conversion).
+TEST(HostileInput, BoardRefusesBadFilesAndOptions) {
+  const fs::path work = scratch("board");
+  const fs::path lowHex = work / "low.hex", garbage = work / "garbage.hex", badSum = work / "sum.hex", small = work / "small.bin";
+  writeBytes(lowHex, ":0400000001020304F2\n:00000001FF\n");  // at 0x0000, outside the boot section
+  writeBytes(garbage, std::string("\x7f" "ELF\x01\x01\x00\xff\n", 9));
+  writeBytes(badSum, ":0400000001020304F3\n:00000001FF\n");
+  writeBytes(small, std::string(100, '\xff'));
+  const struct {
+    std::vector<std::string> args;
+    std::string expect;
+  } cases[] = {
+      {{"--bootloader", "/dev/zero"}, "larger than the limit"},
+      {{"--bootloader", work.string()}, "cannot open"},
+      {{"--bootloader", (work / "none.hex").string()}, "none.hex"},
+      {{"--bootloader", lowHex.string()}, "does not fit"},
+      {{"--bootloader", garbage.string()}, "not an Intel HEX record"},
+      {{"--bootloader", badSum.string()}, "checksum mismatch"},
+      {{"--flash-file", "/dev/zero"}, "is larger than a duemilanove's 32768-byte flash"},
+      {{"--flash-file", small.string()}, "is 100 bytes"},
+      {{"--flash-file", (work / "no" / "such" / "folder.bin").string()}, "does not exist"},
+      {{"--seconds", "inf"}, "--seconds"},
+      {{"--seconds", "1e300"}, "--seconds"},
+      {{"--seconds", "nan"}, "--seconds"},
+      {{"--seconds", "-1"}, "--seconds"},
+      {{"--pty-slice", "inf"}, "--pty-slice"},
+      {{"--pty-slice", "1e-300"}, "--pty-slice"},
+      {{"--board", "mega"}, "unknown board"},
+  };
+  for (const auto& c : cases) {
+    // As --name=value: a value such as -1 must not read as an option.
+    const std::vector<std::string> args = {"board", "--pty", c.args[0] + "=" + c.args[1]};
+    SCOPED_TRACE(c.args[0] + " " + c.args[1]);
+    expectPromise(args, work, 2, c.expect);
+  }
+}
+
 // ---- trajectory CSVs ------------------------------------------------------------------
 
 std::string csvHeader() { return "seq,step,t,x1,x2,x3,x4,xhat1,xhat2,xhat3,xhat4,u1,y1,y2,cycles,overruns,dropped\n"; }
