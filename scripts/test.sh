@@ -1,38 +1,46 @@
 #!/usr/bin/env bash
-# Builds everything and runs every test: see README.md. CI runs the plain suite (.ci/run).
-#   scripts/test.sh              the Release build in build/
+# Builds everything and runs every test: see README.md. CI runs this with no argument
+# (.ci/run), so the sanitized suite is part of "every test", not a step one may skip.
+#   scripts/test.sh              both, in this order: the plain suite, then the sanitized one
+#   scripts/test.sh --plain      the Release build in build/ and its suite
 #   scripts/test.sh --sanitize   ASan + UBSan with clang in build-asan/, the libFuzzer
 #                                targets included and run (docs/fuzzing.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-sanitize=0
+plain=1
+sanitize=1
 case "${1:-}" in
   "") ;;
-  --sanitize) sanitize=1 ;;
-  *) echo "usage: scripts/test.sh [--sanitize]" >&2; exit 2 ;;
+  --plain) sanitize=0 ;;
+  --sanitize) plain=0 ;;
+  *) echo "usage: scripts/test.sh [--plain | --sanitize]" >&2; exit 2 ;;
 esac
 scripts/install-deps.sh
-if [ "$sanitize" -eq 0 ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# ccache, when there is one, serves unchanged files in either build.
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+if [ "$plain" -eq 1 ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
   cmake --build build -j"$(nproc)"
-  cd build
-  ctest --output-on-failure -j"$(nproc)"
-else
+  ctest --test-dir build --output-on-failure -j"$(nproc)"
+fi
+if [ "$sanitize" -eq 1 ]; then
   # Debug keeps Eigen's index assertions, -O1 keeps the exact checks fast enough.
   CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DOBSCTL_SANITIZE=ON -DOBSCTL_FUZZ=ON \
     -DOBSCTL_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Debug \
-    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DCMAKE_C_FLAGS_DEBUG="-g -O1"
+    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DCMAKE_C_FLAGS_DEBUG="-g -O1" "${launcher[@]}"
   cmake --build build-asan -j"$(nproc)"
-  cd build-asan
   # Reports go to files, so that one from a program a test runs and only checks the exit
   # code of (obsctl, a fuzz target) still fails the run.
-  logs="$PWD/sanitizer-reports"
+  logs="$PWD/build-asan/sanitizer-reports"
   rm -rf "$logs"
   mkdir -p "$logs"
   status=0
   ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan" \
-    ctest --output-on-failure -j"$(nproc)" || status=$?
+    ctest --test-dir build-asan --output-on-failure -j"$(nproc)" || status=$?
   if [ -n "$(ls -A "$logs")" ]; then
     echo "sanitizer reports in $logs:" >&2
     cat "$logs"/* >&2
