@@ -5,7 +5,8 @@
   which the tick interrupt held for it; a reply: its type and arguments): two samples
   and one reply can wait (a command waits while the last reply has not gone to the
   UART). Then obsctl_link_stuff(), one slice per call, packs the oldest into a claimed
-  TX slot (a sample one signal a call, releasing the record after the last), CRCs and
+  TX slot (a sample's signals in one copy of the record's raw words, the protocol's w32,
+  after a slice per output computed when read; the record is released then), CRCs and
   COBS-stuffs it there in place as many bytes per call as the caller asks (feeding the
   UART between chunks), and commits the slot when complete. Slices keep the UART fed
   between them, and kept the HIL firmware's jobs short. Frames reach the UART in the

@@ -27,6 +27,12 @@ function(obsctl_test_on_firmware name)
   endif()
 endfunction()
 
+# The whole-message encoders the tests build frames with (the firmware's own messages and
+# the commands with a payload), from common/protocol's writers; C, for the AVR checks too.
+add_library(obsctl_test_encoders STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/protocol/obsctl_test_encoders.c)
+target_include_directories(obsctl_test_encoders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/protocol)
+target_link_libraries(obsctl_test_encoders PUBLIC obsctl_common_protocol PRIVATE obsctl_warnings)
+
 file(GLOB OBSCTL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/host/* ${CMAKE_CURRENT_SOURCE_DIR}/common
   ${CMAKE_CURRENT_SOURCE_DIR}/firmware)
 foreach(dir ${OBSCTL_TEST_DIRS})

@@ -279,66 +279,47 @@ uint8_t obsctl_proto_encode(uint8_t type, uint16_t seq,
   return obsctl_proto_writer_end(&w, wire_len);
 }
 
-uint8_t obsctl_proto_encode_set_scenario(uint16_t seq, uint8_t scenario,
-                                         uint8_t *wire, size_t cap, size_t *wire_len)
-{
-  obsctl_proto_writer_t w;
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_SET_SCENARIO, seq);
-  obsctl_proto_writer_u8(&w, scenario);
-  return obsctl_proto_writer_end(&w, wire_len);
-}
 
-uint8_t obsctl_proto_encode_set_decimation(uint16_t seq, uint16_t decimation,
-                                           uint8_t *wire, size_t cap, size_t *wire_len)
-{
-  obsctl_proto_writer_t w;
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_SET_DECIMATION, seq);
-  obsctl_proto_writer_u16(&w, decimation);
-  return obsctl_proto_writer_end(&w, wire_len);
-}
 
-uint8_t obsctl_proto_encode_ack(uint16_t seq, const obsctl_proto_ack_t *ack,
-                                uint8_t *wire, size_t cap, size_t *wire_len)
+/* A NULL payload struct is the caller's bug: recorded, nothing written. */
+static uint8_t writer_arg_ok(obsctl_proto_writer_t *w, const void *arg)
 {
-  obsctl_proto_writer_t w;
-  if (ack == NULL) {
-    return OBSCTL_PROTO_ERR_ARG;
+  if (arg == NULL) {
+    if (w->status == OBSCTL_PROTO_OK) {
+      w->status = OBSCTL_PROTO_ERR_ARG;
+    }
+    return 0;
   }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_ACK, seq);
-  obsctl_proto_writer_u8(&w, ack->cmd_type);
-  obsctl_proto_writer_u16(&w, ack->cmd_seq);
-  return obsctl_proto_writer_end(&w, wire_len);
+  return 1;
 }
 
-uint8_t obsctl_proto_encode_nak(uint16_t seq, const obsctl_proto_nak_t *nak,
-                                uint8_t *wire, size_t cap, size_t *wire_len)
+void obsctl_proto_writer_ack(obsctl_proto_writer_t *w, const obsctl_proto_ack_t *a)
 {
-  obsctl_proto_writer_t w;
-  if (nak == NULL) {
-    return OBSCTL_PROTO_ERR_ARG;
+  if (writer_arg_ok(w, a)) {
+    obsctl_proto_writer_u8(w, a->cmd_type);
+    obsctl_proto_writer_u16(w, a->cmd_seq);
   }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_NAK, seq);
-  obsctl_proto_writer_u8(&w, nak->cmd_type);
-  obsctl_proto_writer_u16(&w, nak->cmd_seq);
-  obsctl_proto_writer_u8(&w, nak->reason);
-  return obsctl_proto_writer_end(&w, wire_len);
 }
 
-uint8_t obsctl_proto_encode_ping_reply(uint16_t seq, const obsctl_proto_ping_reply_t *r,
-                                       uint8_t *wire, size_t cap, size_t *wire_len)
+void obsctl_proto_writer_nak(obsctl_proto_writer_t *w, const obsctl_proto_nak_t *n)
 {
-  obsctl_proto_writer_t w;
-  if (r == NULL) {
-    return OBSCTL_PROTO_ERR_ARG;
+  if (writer_arg_ok(w, n)) {
+    obsctl_proto_writer_u8(w, n->cmd_type);
+    obsctl_proto_writer_u16(w, n->cmd_seq);
+    obsctl_proto_writer_u8(w, n->reason);
   }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_PING_REPLY, seq);
-  obsctl_proto_writer_u16(&w, r->cmd_seq);
-  obsctl_proto_writer_u8(&w, r->version);
-  obsctl_proto_writer_u8(&w, r->n);
-  obsctl_proto_writer_u8(&w, r->m);
-  obsctl_proto_writer_u8(&w, r->p);
-  obsctl_proto_writer_bytes(&w, r->spec_hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
-  return obsctl_proto_writer_end(&w, wire_len);
+}
+
+void obsctl_proto_writer_ping_reply(obsctl_proto_writer_t *w, const obsctl_proto_ping_reply_t *r)
+{
+  if (writer_arg_ok(w, r)) {
+    obsctl_proto_writer_u16(w, r->cmd_seq);
+    obsctl_proto_writer_u8(w, r->version);
+    obsctl_proto_writer_u8(w, r->n);
+    obsctl_proto_writer_u8(w, r->m);
+    obsctl_proto_writer_u8(w, r->p);
+    obsctl_proto_writer_bytes(w, r->spec_hash, OBSCTL_PROTO_SPEC_HASH_BYTES);
+  }
 }
 
 /* Packs with a local pointer after one size check: the firmware builds a reply
@@ -374,17 +355,6 @@ void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_pro
   put_u32(p + 50, r->rx_overruns);
 }
 
-uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status_reply_t *r,
-                                         uint8_t *wire, size_t cap, size_t *wire_len)
-{
-  obsctl_proto_writer_t w;
-  if (r == NULL) {
-    return OBSCTL_PROTO_ERR_ARG;
-  }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_STATUS_REPLY, seq);
-  obsctl_proto_writer_status_reply(&w, r);
-  return obsctl_proto_writer_end(&w, wire_len);
-}
 
 static uint8_t sample_args_ok(const obsctl_proto_dims_t *dims, const obsctl_proto_sample_t *s)
 {
@@ -406,11 +376,57 @@ static uint8_t *put_f32_array(uint8_t *p, const float *v, uint8_t count)
   return p;
 }
 
-/* Packs with a local pointer after one size check rather than field by field:
-   this runs every sample period on the AVR. */
+static void writer_u32_array(obsctl_proto_writer_t *w, const uint32_t *v, uint8_t count)
+{
+  uint8_t i;
+  for (i = 0; i < count; i++) {
+    obsctl_proto_writer_u32(w, v[i]);
+  }
+}
+
 void obsctl_proto_writer_sample_head(obsctl_proto_writer_t *w, uint32_t step)
 {
   obsctl_proto_writer_u32(w, step);
+}
+
+/* One copy: this runs every sample period on the AVR. Little-endian senders only (the
+   AVR, x86, ARM as Linux runs it), whose words are their wire bytes. */
+void obsctl_proto_writer_sample_words(obsctl_proto_writer_t *w, const void *words, uint8_t count)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "obsctl_proto_writer_sample_words copies words as they are in memory: little-endian only"
+#endif
+  if (words == NULL && count != 0) {
+    if (w->status == OBSCTL_PROTO_OK) {
+      w->status = OBSCTL_PROTO_ERR_ARG;
+    }
+    return;
+  }
+  obsctl_proto_writer_bytes(w, (const uint8_t *)words, 4u * (size_t)count);
+}
+
+float obsctl_proto_sample_value(uint32_t word, uint8_t format)
+{
+  float v;
+  if (format == OBSCTL_PROTO_FORMAT_FLOAT32) {
+    memcpy(&v, &word, sizeof v);
+    return v;
+  }
+  if (format > OBSCTL_PROTO_MAX_FRAC) {
+    const uint32_t nan_bits = 0x7FC00000UL;
+    memcpy(&v, &nan_bits, sizeof v);
+    return v;
+  }
+  {
+    /* 2^-frac as a float (exact: frac <= 31 is far from the subnormals), and a product
+       by a power of two is exact, so the only rounding is the int32's to float. */
+    const uint32_t scale_bits = (uint32_t)(127u - format) << 23;
+    float scale;
+    int32_t raw;
+    memcpy(&scale, &scale_bits, sizeof scale);
+    memcpy(&raw, &word, sizeof raw);
+    return (float)raw * scale;
+  }
 }
 
 void obsctl_proto_writer_sample_tail(obsctl_proto_writer_t *w, uint32_t cycles, uint16_t overruns, uint16_t drops)
@@ -433,28 +449,13 @@ void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dim
     return;
   }
   obsctl_proto_writer_sample_head(w, s->step);
-  obsctl_proto_writer_f32_array(w, s->x, dims->n);
-  obsctl_proto_writer_f32_array(w, s->xhat, dims->n);
-  obsctl_proto_writer_f32_array(w, s->u, dims->m);
-  obsctl_proto_writer_f32_array(w, s->y, dims->p);
+  writer_u32_array(w, s->x, dims->n);
+  writer_u32_array(w, s->xhat, dims->n);
+  writer_u32_array(w, s->u, dims->m);
+  writer_u32_array(w, s->y, dims->p);
   obsctl_proto_writer_sample_tail(w, s->cycles, s->overruns, s->drops);
 }
 
-uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,
-                                   const obsctl_proto_sample_t *s,
-                                   uint8_t *wire, size_t cap, size_t *wire_len)
-{
-  obsctl_proto_writer_t w;
-  if (wire == NULL || !sample_args_ok(dims, s)) {
-    return OBSCTL_PROTO_ERR_ARG;
-  }
-  if (cap < OBSCTL_SAMPLE_WIRE_BYTES(dims->n, dims->m, dims->p)) {
-    return OBSCTL_PROTO_ERR_OVERFLOW;
-  }
-  obsctl_proto_writer_begin(&w, wire, cap, OBSCTL_PROTO_MSG_SAMPLE, seq);
-  obsctl_proto_writer_sample(&w, dims, s);
-  return obsctl_proto_writer_end(&w, wire_len);
-}
 
 /* Packed like SAMPLE, with a local pointer after one size check: HIL_U is built
    every tick on the AVR, between u and the observer step. */
@@ -757,6 +758,15 @@ static const uint8_t *get_f32_array(const uint8_t *p, float *v, uint8_t count)
   return p;
 }
 
+static const uint8_t *get_u32_array(const uint8_t *p, uint32_t *v, uint8_t count)
+{
+  uint8_t i;
+  for (i = 0; i < count; i++, p += 4) {
+    v[i] = get_u32(p);
+  }
+  return p;
+}
+
 uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
                                    obsctl_proto_sample_t *s)
 {
@@ -770,10 +780,10 @@ uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_p
   }
   p = f->payload;
   s->step = get_u32(p);
-  p = get_f32_array(p + 4, s->x, dims->n);
-  p = get_f32_array(p, s->xhat, dims->n);
-  p = get_f32_array(p, s->u, dims->m);
-  p = get_f32_array(p, s->y, dims->p);
+  p = get_u32_array(p + 4, s->x, dims->n);
+  p = get_u32_array(p, s->xhat, dims->n);
+  p = get_u32_array(p, s->u, dims->m);
+  p = get_u32_array(p, s->y, dims->p);
   s->cycles = get_u32(p);
   s->overruns = get_u16(p + 4);
   s->drops = get_u16(p + 6);

@@ -47,13 +47,21 @@
 
     offset               size  field
     0                    4     step      u32, loop step index
-    4                    4n    x[n]      f32 emulated plant state
-    4+4n                 4n    xhat[n]   f32 observer estimate
-    4+8n                 4m    u[m]      f32 control
-    4+8n+4m              4p    y[p]      f32 measured output
+    4                    4n    x[n]      w32 emulated plant state
+    4+4n                 4n    xhat[n]   w32 observer estimate
+    4+8n                 4m    u[m]      w32 control
+    4+8n+4m              4p    y[p]      w32 measured output
     4+4(2n+m+p)          4     cycles    u32, CPU cycles of this step
     8+4(2n+m+p)          2     overruns  u16, low half of the u32 STATUS counter
     10+4(2n+m+p)         2     drops     u16, low half of the u32 STATUS counter
+
+  w32 is a signal as the loop step keeps it, sent as it is: in a firmware built
+  with the fixed-point step an i32 whose value is raw * 2^-frac, frac being the
+  signal's format (the build's OBSCTL_FX_X_FRAC for x and xhat, _U_FRAC, _Y_FRAC);
+  in a float build the f32 itself. The firmware converts nothing; the host takes
+  the formats from the build the PING's spec hash names and converts each word
+  with obsctl_proto_sample_value(), which rounds raw * 2^-frac to float once, as
+  the loop's own obsctl_loop_value() does.
 
   The per-sample counters are 16-bit to save 4 bytes a frame (the stream runs
   near the line rate); the host extends them by the modular difference between
@@ -81,7 +89,8 @@
 
   Hardware-in-the-loop timing is in firmware/hil/hil_main.c and docs/hil.md.
 
-  f32 is IEEE-754 binary32, its bit pattern sent as a little-endian u32.
+  f32 is IEEE-754 binary32, its bit pattern sent as a little-endian u32; w32 and
+  i32 are sent as little-endian u32 too.
 
   n, m, p come from the generated header in the real build; this module takes
   them as arguments (obsctl_proto_dims_t) so it does not depend on it.
@@ -100,8 +109,9 @@ extern "C" {
 #endif
 
 /* Bump on any change to the layout in this file. */
-#define OBSCTL_PROTO_VERSION 4u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx;
-                                   4: rx_bytes, rx_dropped, rx_overruns */
+#define OBSCTL_PROTO_VERSION 5u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx;
+                                   4: rx_bytes, rx_dropped, rx_overruns;
+                                   5: SAMPLE signals are the step's raw words (w32) */
 
 /* Message types. */
 #define OBSCTL_PROTO_MSG_PING            0x01u
@@ -202,16 +212,27 @@ typedef struct {
   size_t payload_len;
 } obsctl_proto_frame_t;
 
+/* A SAMPLE's signals are raw words (w32 above); these turn one into its value. */
 typedef struct {
   uint32_t step;
-  float *x;      /* [n] */
-  float *xhat;   /* [n] */
-  float *u;      /* [m] */
-  float *y;      /* [p] */
+  uint32_t *x;      /* [n] */
+  uint32_t *xhat;   /* [n] */
+  uint32_t *u;      /* [m] */
+  uint32_t *y;      /* [p] */
   uint32_t cycles;
   uint16_t overruns;
   uint16_t drops;
 } obsctl_proto_sample_t;
+
+/* A signal's format: its fractional bits (0..31) for a fixed-point word, or this for
+   a word that is a float32's bits. */
+#define OBSCTL_PROTO_FORMAT_FLOAT32 0xFFu
+#define OBSCTL_PROTO_MAX_FRAC 31u
+/* The value of a SAMPLE word of that format: the float32 itself, or (int32) word
+   2^-frac rounded once to float (nearest, ties to even), bit for bit what the
+   fixed-point loop's obsctl_loop_value() gives for the same raw value. A format
+   above OBSCTL_PROTO_MAX_FRAC other than FLOAT32 gives NaN. */
+float obsctl_proto_sample_value(uint32_t word, uint8_t format);
 
 typedef struct {
   uint32_t step;
@@ -317,12 +338,19 @@ void obsctl_proto_writer_bytes(obsctl_proto_writer_t *w, const uint8_t *src, siz
 void obsctl_proto_writer_sample(obsctl_proto_writer_t *w, const obsctl_proto_dims_t *dims,
                                 const obsctl_proto_sample_t *s);
 /* The same payload in parts, for a sender that packs it over several calls (the
-   firmware, in a 5 kHz tick's slack): head, then the 2n + m + p signals in wire order
-   (x, xhat, u, y) with obsctl_proto_writer_f32 (or _u32 of their bits), then tail.
-   obsctl_proto_writer_sample() is these. */
+   firmware, between loop steps): head, then the 2n + m + p signals in wire order
+   (x, xhat, u, y), then tail. obsctl_proto_writer_sample() is these. The signals go
+   either word by word (_u32) or, from a little-endian sender that keeps them as
+   consecutive 32-bit words (the loop's record), as their bytes
+   (obsctl_proto_writer_sample_words). */
 void obsctl_proto_writer_sample_head(obsctl_proto_writer_t *w, uint32_t step);
+void obsctl_proto_writer_sample_words(obsctl_proto_writer_t *w, const void *words, uint8_t count);
 void obsctl_proto_writer_sample_tail(obsctl_proto_writer_t *w, uint32_t cycles, uint16_t overruns, uint16_t drops);
-/* A STATUS_REPLY's payload (after begin with OBSCTL_PROTO_MSG_STATUS_REPLY). */
+/* The replies' payloads (after begin with their type): one layout each, the firmware's
+   and the tests' alike. */
+void obsctl_proto_writer_ack(obsctl_proto_writer_t *w, const obsctl_proto_ack_t *a);
+void obsctl_proto_writer_nak(obsctl_proto_writer_t *w, const obsctl_proto_nak_t *n);
+void obsctl_proto_writer_ping_reply(obsctl_proto_writer_t *w, const obsctl_proto_ping_reply_t *r);
 void obsctl_proto_writer_status_reply(obsctl_proto_writer_t *w, const obsctl_proto_status_reply_t *r);
 /* Appends the CRC, stuffs, appends the delimiter; *wire_len is the number of
    bytes to transmit from wire[0]. OBSCTL_PROTO_ERR_OVERFLOW if cap was too
@@ -358,22 +386,8 @@ uint8_t obsctl_proto_encode(uint8_t type, uint16_t seq,
                             const uint8_t *payload, size_t payload_len,
                             uint8_t *wire, size_t cap, size_t *wire_len);
 
-uint8_t obsctl_proto_encode_set_scenario(uint16_t seq, uint8_t scenario,
-                                         uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_set_decimation(uint16_t seq, uint16_t decimation,
-                                           uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_ack(uint16_t seq, const obsctl_proto_ack_t *ack,
-                                uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_nak(uint16_t seq, const obsctl_proto_nak_t *nak,
-                                uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_ping_reply(uint16_t seq, const obsctl_proto_ping_reply_t *r,
-                                       uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_status_reply(uint16_t seq, const obsctl_proto_status_reply_t *r,
-                                         uint8_t *wire, size_t cap, size_t *wire_len);
-uint8_t obsctl_proto_encode_sample(uint16_t seq, const obsctl_proto_dims_t *dims,
-                                   const obsctl_proto_sample_t *s,
-                                   uint8_t *wire, size_t cap, size_t *wire_len);
-
+/* The messages the firmware and the host send whole (the firmware packs its replies and
+   SAMPLEs with the writer above; the tests' encoders of those are in tests/common). */
 uint8_t obsctl_proto_encode_hil_y(uint16_t seq, const obsctl_proto_dims_t *dims,
                                   const obsctl_proto_hil_y_t *h,
                                   uint8_t *wire, size_t cap, size_t *wire_len);
@@ -407,7 +421,7 @@ uint8_t obsctl_proto_decode_ack(const obsctl_proto_frame_t *f, obsctl_proto_ack_
 uint8_t obsctl_proto_decode_nak(const obsctl_proto_frame_t *f, obsctl_proto_nak_t *nak);
 uint8_t obsctl_proto_decode_ping_reply(const obsctl_proto_frame_t *f, obsctl_proto_ping_reply_t *r);
 uint8_t obsctl_proto_decode_status_reply(const obsctl_proto_frame_t *f, obsctl_proto_status_reply_t *r);
-/* s->x, xhat, u, y must point to arrays of n, n, m, p floats. */
+/* s->x, xhat, u, y must point to arrays of n, n, m, p words. */
 uint8_t obsctl_proto_decode_sample(const obsctl_proto_frame_t *f, const obsctl_proto_dims_t *dims,
                                    obsctl_proto_sample_t *s);
 /* h->y must point to p floats; h->u, h->xhat to m and n. */

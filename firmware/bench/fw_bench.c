@@ -10,7 +10,7 @@
   Host-only; the numbers go in docs/benchmarks.md.
 
   usage: fw_bench ELF [SECONDS] [DECIMATION]   (`make -f Makefile.avr bench`)
-  FW_BENCH_DUMP=FILE writes every sample's values as hex floats.
+  FW_BENCH_DUMP=FILE writes every sample's raw words (the protocol's w32) in hex.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
 */
@@ -44,8 +44,8 @@ static obsctl_proto_status_reply_t status;
 static int got_status;
 static uint32_t last_step;
 static uint16_t last_overruns, last_drops;
-/* FW_BENCH_DUMP=file: every sample's values in C99 hex floats, to diff against the
-   host float build of the same loop (bit-identical with the table sin). */
+/* FW_BENCH_DUMP=file: every sample's raw words in hex (fixed-point raw values or float
+   bits, as the build keeps them), to diff two builds' streams. */
 static FILE *dump;
 static uint8_t scenario_now;
 
@@ -62,7 +62,7 @@ static void on_frame(void)
   last_seq = f.seq;
   switch (f.type) {
     case OBSCTL_PROTO_MSG_SAMPLE: {
-      float x[8], xh[8], u[8], y[8];
+      uint32_t x[8], xh[8], u[8], y[8];
       obsctl_proto_sample_t s = {0, x, xh, u, y, 0, 0, 0};
       if (!have_dims || obsctl_proto_decode_sample(&f, &dims, &s) != OBSCTL_PROTO_OK) {
         bad_frames++;
@@ -74,9 +74,9 @@ static void on_frame(void)
       if (dump != NULL) {
         uint8_t i;
         fprintf(dump, "%u %u", (unsigned)scenario_now, s.step);
-        for (i = 0; i < dims.n; i++) fprintf(dump, " %a %a", x[i], xh[i]);
-        for (i = 0; i < dims.m; i++) fprintf(dump, " %a", u[i]);
-        for (i = 0; i < dims.p; i++) fprintf(dump, " %a", y[i]);
+        for (i = 0; i < dims.n; i++) fprintf(dump, " %08x %08x", (unsigned)x[i], (unsigned)xh[i]);
+        for (i = 0; i < dims.m; i++) fprintf(dump, " %08x", (unsigned)u[i]);
+        for (i = 0; i < dims.p; i++) fprintf(dump, " %08x", (unsigned)y[i]);
         fprintf(dump, "\n");
       }
       last_step = s.step;
