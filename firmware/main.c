@@ -185,6 +185,22 @@ static void pwm_job(void)
   }
 }
 
+/* Nothing to pack and nothing received: the line alone, polled as tightly as the loop can,
+   until the tick interrupt has run (a sample, a PWM update may be due) or a byte comes.
+   The UART takes the next byte only once the last one is on the line, so every cycle
+   between that and the next poll is line time lost: at 1 Mbaud a SAMPLE is 63 of those
+   176-cycle byte times, and at the densest streams the line, not the CPU, is the limit. */
+static void idle_job(void)
+{
+  const uint8_t t = obsctl_app_tick8();
+  if (obsctl_link_pending() || obsctl_app.sample_ready) {
+    return;
+  }
+  while (t == obsctl_app_tick8() && !obsctl_uart_rx_waiting()) {
+    obsctl_uart_tx_service();
+  }
+}
+
 int main(void)
 {
   uint8_t i;
@@ -205,18 +221,22 @@ int main(void)
 
   for (;;) {
     feed_bytes();
-    obsctl_uart_tx_poll();
+    obsctl_uart_tx_service();
     sample_job();
+    obsctl_uart_tx_service();
     command_job();
+    obsctl_uart_tx_service();
     obsctl_app_refresh_rate();
+    obsctl_uart_tx_service();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
        taken between slices: the rest of this pass can wait that long. */
     while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
-      obsctl_uart_tx_poll();
+      obsctl_uart_tx_service();
       feed_bytes();
     }
-    obsctl_uart_tx_poll();
+    obsctl_uart_tx_service();
     pwm_job();
+    idle_job();
   }
 }

@@ -60,8 +60,28 @@ typedef uint16_t obsctl_fw_cycles_t;
 typedef uint32_t obsctl_fw_cycles_t;
 #endif
 
-/* Bytes stuffed between two UART polls (obsctl_link.c). */
-#define OBSCTL_FW_STUFF_CHUNK_BYTES 2u
+/* How the main firmware empties its TX slots (obsctl_uart.h, obsctl_uart_tx_service):
+   1, the data-register-empty interrupt, granted only the bytes whose interrupts all end
+   before the next tick, so none lands in a loop step; 0, polled by the main loop. The
+   interrupt keeps the line busy (a poll finds the UART empty up to a pass of the main loop
+   late, and the UART takes a byte only once the last is on the line: every cycle of that
+   is line time lost) but costs ~70 cycles a byte against ~20 polled: where the main loop
+   has ~10,000 cycles a tick to spare (1 kHz) the line is the limit and this wins; at 5 kHz
+   (~700) the CPU is, and polling stays. */
+#ifndef OBSCTL_FW_TX_INTERRUPT
+#define OBSCTL_FW_TX_INTERRUPT (OBSCTL_TICK_CYCLES >= 8000UL)
+#endif
+/* Cycles a byte takes on the line, counted with the 11 bits a byte simavr charges (one
+   more than 8N1 sends: a board's line is faster, never slower). */
+#define OBSCTL_FW_UART_BYTE_CYCLES \
+  (11UL * (OBSCTL_UART_UBRR + 1UL) * (OBSCTL_UART_U2X ? 8UL : 16UL))
+/* Cycles before a tick that no TX interrupt may reach into: the interrupt's own length,
+   with room for the main loop to be between reading the timer and granting. */
+#define OBSCTL_FW_TX_TICK_MARGIN_CYCLES 300UL
+
+/* Bytes stuffed between two UART polls (obsctl_link.c): few when polled (a byte leaves
+   at a poll), many when the interrupt sends (the calls between chunks are overhead). */
+#define OBSCTL_FW_STUFF_CHUNK_BYTES (OBSCTL_FW_TX_INTERRUPT ? 16u : 2u)
 /* Ticks between two PWM channel updates (one channel at a time, round robin): updates
    at about 1 kHz whatever the loop's rate. The RC filters average over 129 ms; at 5 kHz
    a channel every tick (~260 cycles, the profile build of 11e31a5) took a third of the

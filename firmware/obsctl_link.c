@@ -314,7 +314,7 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
           dequeue();
           break;
         }
-        obsctl_uart_tx_poll();
+        obsctl_uart_tx_service();
       }
       return 1;
   }

@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <util/atomic.h>
 
+#include "obsctl_app.h"
 #include "obsctl_fw_config.h"
 
 _Static_assert(OBSCTL_FW_SLOT_BYTES <= 255, "a TX slot length must fit a byte");
@@ -223,6 +224,49 @@ void obsctl_uart_tx_poll(void)
   tx_p = p;
 }
 
+#if OBSCTL_FW_TX_INTERRUPT
+/* A grant of b bytes ends with the interrupt that finds the budget spent, b byte times
+   after the grant: so b byte times plus the margin must fit before the next tick. Timer1
+   is read with interrupts off (the tick interrupt reads it too), the grant computed with
+   them on, and made only if no tick came or is due meanwhile (OCF1A: its step runs as soon
+   as interrupts are back on). The quotient by a reciprocal rounded down, never above the
+   true one: no division. */
+#define TX_BYTES_PER_CYCLE_Q16 (65536UL / OBSCTL_FW_UART_BYTE_CYCLES)
+void obsctl_uart_tx_service(void)
+{
+  uint16_t count;
+  uint8_t t;
+  uint32_t left;
+  uint8_t n;
+  if ((UCSR0B & (1u << UDRIE0)) || (tx_head == tx_tail && tx_p == tx_end)) {
+    return;
+  }
+  t = obsctl_app_tick8();
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    count = TCNT1;
+  }
+  left = ((uint32_t)OBSCTL_TICK_TOP - count) * OBSCTL_TICK_PRESCALER;
+  if (left <= OBSCTL_FW_TX_TICK_MARGIN_CYCLES + OBSCTL_FW_UART_BYTE_CYCLES) {
+    return;
+  }
+  left = ((left - OBSCTL_FW_TX_TICK_MARGIN_CYCLES) * TX_BYTES_PER_CYCLE_Q16) >> 16;
+  n = (uint8_t)(left > 255u ? 255u : left);
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    if (t == obsctl_app_tick8() && !(TIFR1 & (1u << OCF1A))) {
+      tx_budget = n;
+      UCSR0B |= (uint8_t)(1u << UDRIE0);
+    }
+  }
+}
+#else
+void obsctl_uart_tx_service(void)
+{
+  obsctl_uart_tx_poll();
+}
+#endif
+
 void obsctl_uart_tx_grant(uint8_t bytes)
 {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
@@ -232,6 +276,11 @@ void obsctl_uart_tx_grant(uint8_t bytes)
       UCSR0B |= (uint8_t)(1u << UDRIE0);
     }
   }
+}
+
+uint8_t obsctl_uart_rx_waiting(void)
+{
+  return rx_tail != obsctl_uart_rx_head;
 }
 
 uint8_t obsctl_uart_rx_pop(uint8_t *b)

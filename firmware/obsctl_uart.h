@@ -38,8 +38,16 @@ void obsctl_uart_tx_commit(uint8_t len);
 /* One byte into UDR0 if it is empty and a committed frame has bytes left. */
 void obsctl_uart_tx_poll(void);
 
+/* The main firmware's TX, called from the main loop as often as it can: with
+   OBSCTL_FW_TX_INTERRUPT, grants the interrupt the bytes that fit before the next tick
+   (none when a tick is due), else obsctl_uart_tx_poll(). */
+void obsctl_uart_tx_service(void);
+
 /* Lets the interrupt send up to `bytes` from now on (replacing any unused grant). */
 void obsctl_uart_tx_grant(uint8_t bytes);
+
+/* Whether a received byte is waiting (a single-byte read: no lock). */
+uint8_t obsctl_uart_rx_waiting(void);
 
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
