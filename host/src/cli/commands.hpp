@@ -114,6 +114,7 @@ struct LogOptions {
   double seconds = 0.0;              // of streaming; 0: until SIGINT/SIGTERM
   std::vector<std::string> send;     // empty: START
   double rateHz = 1000.0;            // the firmware's loop rate, for t
+  std::string headerPath;            // the board's build's obsctl_gains.h: its samples' formats
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
 };

@@ -11,6 +11,8 @@
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
 #include "log/logger.hpp"
+#include "run/gains_header.hpp"
+#include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "serial/serial_port.hpp"
@@ -53,6 +55,8 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
       throw InputError("--tolerate", t, "expected corrupt, overrun or gap");
     tolerated.insert(t);
   }
+  // Before the port: a bad header is bad input whatever is on the line.
+  const run::SampleFormats formats = run::sampleFormats(run::readGainsHeader(o.headerPath));
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
@@ -67,6 +71,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
 
   log::LoggerOptions loggerOptions;
   loggerOptions.rateHz = o.rateHz;
+  loggerOptions.formats = formats;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);

@@ -75,11 +75,12 @@ std::string Logger::ping() {
                   " s: not an obsctl firmware, a different baud rate, or the board is still in its bootloader");
   }
   run::requireProtocolVersion(*reply, portPath_);
+  run::requireSameBuild(options_.formats, *reply, portPath_);
   const auto dims = run::dimsFromPingReply(*reply);
   if (!dims) throw NoReply("malformed PING reply");
   dims_ = dims;
   link_.setSampleDims(*dims);
-  rows_.emplace(*dims, options_.rateHz);
+  rows_.emplace(*dims, options_.rateHz, options_.formats);
   for (const sim::Frame& f : early_) {
     if (!link_.recheckLength(f)) continue;
     const trajectory::Sample& row = rows_->add(f);

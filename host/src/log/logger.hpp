@@ -29,6 +29,7 @@ class NoReply : public std::runtime_error {
 
 struct LoggerOptions {
   double rateHz = 1000.0;    // turns the sample's step into t
+  run::SampleFormats formats;  // of the board's build; its PING reply must match them
   double replyTimeout = 2.0; // seconds to wait for each reply
   double pingRetry = 0.25;   // seconds between PINGs until one is answered
 };

@@ -60,15 +60,18 @@ class Session {
   void loadHeader() {
     std::optional<std::string> path = options_.headerPath;
     if (!path) path = headerBesideElf(options_.elf);
-    if (path) result_.header = readGainsHeader(*path);
+    if (!path)
+      throw InputError(options_.elf, "header",
+                       "no generated header beside the ELF (gen/obsctl_gains.h) to read the samples' formats from: "
+                       "pass --header FILE");
+    result_.header = readGainsHeader(*path);
+    formats_ = sampleFormats(*result_.header);
     if (options_.rateHz) {
       rate_ = *options_.rateHz;
     } else if (result_.header && result_.header->integer("OBSCTL_RATE_HZ")) {
       rate_ = static_cast<double>(*result_.header->integer("OBSCTL_RATE_HZ"));
     } else {
-      throw InputError(options_.elf, "rate",
-                       "no generated header beside the ELF (gen/obsctl_gains.h) to read the loop rate from: "
-                       "pass --header FILE or --rate HZ");
+      throw InputError(*path, "OBSCTL_RATE_HZ", "missing: pass --rate HZ");
     }
     if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
       throw InputError(options_.rateHz ? "--rate" : path.value_or(options_.elf), options_.rateHz ? "" : "OBSCTL_RATE_HZ",
@@ -157,6 +160,7 @@ class Session {
 
   void startRows(const sim::Frame& pingReply) {
     requireProtocolVersion(pingReply, options_.elf);
+    requireSameBuild(*formats_, pingReply, options_.elf);
     const auto dims = dimsFromPingReply(pingReply);
     if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
     if (result_.header) {
@@ -168,7 +172,7 @@ class Session {
                            std::to_string(*h.integer(name)) + " but the firmware's PING reply says " +
                                std::to_string(fw) + ": the header is not this ELF's");
     }
-    rows_.emplace(*dims, rate_);
+    rows_.emplace(*dims, rate_, *formats_);
     sim_->decoder().setSampleDims(*dims);
     for (const sim::Frame& f : early_)
       if (sim_->decoder().recheckLength(f)) rows_->add(f);
@@ -195,6 +199,7 @@ class Session {
   std::unique_ptr<sim::Simulator> sim_;
   std::uint64_t end_ = 0;
   double rate_ = 0.0;
+  std::optional<SampleFormats> formats_;
   std::optional<SampleRows> rows_;
   std::vector<sim::Frame> early_;
   std::vector<sim::Frame> replies_;

@@ -15,37 +15,52 @@ std::uint32_t SampleRows::Extended::update(std::uint16_t low) {
   return total;
 }
 
-SampleRows::SampleRows(const obsctl_proto_dims_t& dims, double rateHz) : dims_(dims), rate_(rateHz) {
+SampleRows::SampleRows(const obsctl_proto_dims_t& dims, double rateHz, SampleFormats formats)
+    : dims_(dims), rate_(rateHz), formats_(std::move(formats)) {
+  if (formats_.word.size() != 2u * dims.n + dims.m + dims.p)
+    throw std::invalid_argument("SampleRows: " + std::to_string(formats_.word.size()) + " formats for n=" +
+                                std::to_string(dims.n) + " m=" + std::to_string(dims.m) + " p=" + std::to_string(dims.p));
   trajectory_.n = dims.n;
   trajectory_.m = dims.m;
   trajectory_.p = dims.p;
 }
 
-const trajectory::Sample& SampleRows::add(const sim::Frame& frame) {
-  std::vector<float> x(dims_.n), xhat(dims_.n), u(dims_.m), y(dims_.p);
+trajectory::Sample SampleRows::decode(const sim::Frame& frame) {
+  std::vector<std::uint32_t> words(formats_.word.size());
   obsctl_proto_sample_t s{};
-  s.x = x.data();
-  s.xhat = xhat.data();
-  s.u = u.data();
-  s.y = y.data();
+  s.x = words.data();
+  s.xhat = s.x + dims_.n;
+  s.u = s.xhat + dims_.n;
+  s.y = s.u + dims_.m;
   const obsctl_proto_frame_t view = frame.view();
   const std::uint8_t rc = obsctl_proto_decode_sample(&view, &dims_, &s);
   if (rc != OBSCTL_PROTO_OK)
     throw std::runtime_error("frame seq " + std::to_string(frame.seq) + " is not a SAMPLE of n=" +
                              std::to_string(dims_.n) + " m=" + std::to_string(dims_.m) + " p=" +
                              std::to_string(dims_.p) + " (protocol error " + std::to_string(rc) + ")");
+  // Each word to float as the build defines it, then to the row's double (exact).
+  const auto values = [&](std::size_t from, std::size_t count) {
+    std::vector<double> v(count);
+    for (std::size_t i = 0; i < count; ++i)
+      v[i] = static_cast<double>(obsctl_proto_sample_value(words[from + i], formats_.word[from + i]));
+    return v;
+  };
   trajectory::Sample row;
   row.seq = seq_.update(frame.seq);
   row.step = s.step;
   row.t = static_cast<double>(s.step) / rate_;
-  row.x.assign(x.begin(), x.end());
-  row.xhat.assign(xhat.begin(), xhat.end());
-  row.u.assign(u.begin(), u.end());
-  row.y.assign(y.begin(), y.end());
+  row.x = values(0, dims_.n);
+  row.xhat = values(dims_.n, dims_.n);
+  row.u = values(2u * dims_.n, dims_.m);
+  row.y = values(2u * dims_.n + dims_.m, dims_.p);
   row.cycles = s.cycles;
   row.overruns = overruns_.update(s.overruns);
   row.dropped = drops_.update(s.drops);
-  trajectory_.samples.push_back(std::move(row));
+  return row;
+}
+
+const trajectory::Sample& SampleRows::add(const sim::Frame& frame) {
+  trajectory_.samples.push_back(decode(frame));
   return trajectory_.samples.back();
 }
 

@@ -1,5 +1,6 @@
 // SAMPLE frames -> trajectory rows. The layout comes from the PING reply's n, m, p (the
-// firmware's own word for it), the unpacking from common/protocol. The frame's 16-bit seq,
+// firmware's own word for it), the unpacking from common/protocol, each raw word's value
+// from the build's formats (run/sample_formats.hpp). The frame's 16-bit seq,
 // overruns and drops are extended to 32 bits by the modular difference between
 // consecutive samples, as the protocol intends.
 #pragma once
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "protocol/obsctl_protocol.h"
+#include "run/sample_formats.hpp"
 #include "simavr/frame_decoder.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -16,8 +18,14 @@ namespace obsctl::run {
 
 class SampleRows {
  public:
-  // rateHz turns the step index into t = step / rate.
-  SampleRows(const obsctl_proto_dims_t& dims, double rateHz);
+  // rateHz turns the step index into t = step / rate; formats must describe 2n + m + p
+  // signals (std::invalid_argument otherwise).
+  SampleRows(const obsctl_proto_dims_t& dims, double rateHz, SampleFormats formats);
+
+  // The row of the next SAMPLE frame, its counters extended as add() does, without keeping
+  // it: the decoded-sample type every consumer (CSV, log, a live view) shares. Same errors
+  // as add().
+  trajectory::Sample decode(const sim::Frame& frame);
 
   // Appends the row of one SAMPLE frame; throws std::runtime_error when the frame is not a
   // SAMPLE of these dimensions (a firmware or protocol bug, the CRC having passed).
@@ -35,6 +43,7 @@ class SampleRows {
 
   obsctl_proto_dims_t dims_;
   double rate_;
+  SampleFormats formats_;
   trajectory::Trajectory trajectory_;
   Extended seq_, overruns_, drops_;
 };
