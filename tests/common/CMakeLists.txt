@@ -1,6 +1,6 @@
 obsctl_test(common_protocol_test
-  SOURCES crc16_test.cpp cobs_test.cpp protocol_test.cpp
-  DEPS obsctl_common_protocol)
+  SOURCES crc16_test.cpp cobs_test.cpp protocol_test.cpp sample_value_test.cpp
+  DEPS obsctl_test_encoders obsctl_common_protocol)
 
 # The same sources built by avr-gcc and run under simavr must produce the same
 # bytes as the host build. The AVR toolchain and simavr are required (scripts/install-deps.sh

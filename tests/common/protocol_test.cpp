@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "protocol/obsctl_protocol.h"
+#include "obsctl_test_encoders.h"
 
 namespace {
 
@@ -128,7 +129,31 @@ struct SampleData {
     s.drops = static_cast<uint16_t>(rng());
     point();
   }
-  void point() { s.x = x.data(); s.xhat = xhat.data(); s.u = u.data(); s.y = y.data(); }
+  // The words sent are the floats' bits (a float build's SAMPLE).
+  std::vector<uint32_t> wx, wxhat, wu, wy;
+  void point()
+  {
+    const auto toWords = [](const std::vector<float>& f, std::vector<uint32_t>& w) {
+      w.resize(f.size());
+      for (size_t i = 0; i < f.size(); ++i) w[i] = bits(f[i]);
+    };
+    toWords(x, wx);
+    toWords(xhat, wxhat);
+    toWords(u, wu);
+    toWords(y, wy);
+    s.x = wx.data(); s.xhat = wxhat.data(); s.u = wu.data(); s.y = wy.data();
+  }
+  // After a decode into the words: the floats they are.
+  void fromWords()
+  {
+    const auto toFloats = [](const std::vector<uint32_t>& w, std::vector<float>& f) {
+      for (size_t i = 0; i < w.size(); ++i) f[i] = obsctl_proto_sample_value(w[i], OBSCTL_PROTO_FORMAT_FLOAT32);
+    };
+    toFloats(wx, x);
+    toFloats(wxhat, xhat);
+    toFloats(wu, u);
+    toFloats(wy, y);
+  }
 };
 
 // HIL_Y and HIL_U with dims, owning their arrays.
@@ -505,6 +530,7 @@ TEST(Protocol, SamplesRoundTripBitExactForManyShapes)
     ASSERT_EQ(decode(w, buf, &f), OBSCTL_PROTO_OK);
     SampleData out(sh[0], sh[1], sh[2], 999);
     ASSERT_EQ(obsctl_proto_decode_sample(&f, &out.dims, &out.s), OBSCTL_PROTO_OK);
+    out.fromWords();
     EXPECT_EQ(f.seq, 0x8000);
     EXPECT_EQ(out.s.step, d.s.step);
     EXPECT_EQ(out.s.cycles, d.s.cycles);

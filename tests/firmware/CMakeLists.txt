@@ -63,7 +63,7 @@ if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()
 get_filename_component(obsctl_fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
-obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr obsctl_run)
 target_compile_definitions(firmware_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_DIR="${obsctl_fw_dir}")
@@ -90,7 +90,7 @@ endif()
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
 # the gains its build synthesised (gen/gains.json next to the ELF).
 obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
-  DEPS obsctl_simavr obsctl_reference obsctl_io)
+  DEPS obsctl_simavr obsctl_reference obsctl_io obsctl_run)
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")

@@ -33,6 +33,8 @@
 
 #include "build_override.hpp"
 #include "io/gains_file.hpp"
+#include "run/gains_header.hpp"
+#include "run/sample_formats.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
@@ -107,6 +109,8 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     spec_ = std::make_unique<Spec>(loadSpec(firmwareSpec()));
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
+    formats_ = std::make_unique<run::SampleFormats>(run::sampleFormats(
+        run::readGainsHeader((fs::path(firmwareElf()).parent_path() / "gen" / "obsctl_gains.h").string())));
     refFloat_ = std::make_unique<reference::DiscreteReference>(
         *spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float);
     refDouble_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Double);
@@ -164,14 +168,17 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
         if (f.type != OBSCTL_PROTO_MSG_SAMPLE) continue;
         FwSample s;
         s.cycle = f.cycle;
-        s.values.resize(count);
+        std::vector<std::uint32_t> words(count);
         obsctl_proto_sample_t raw{};
-        raw.x = s.values.data();
-        raw.xhat = s.values.data() + dims.n;
-        raw.u = s.values.data() + 2 * dims.n;
-        raw.y = s.values.data() + 2 * dims.n + dims.m;
+        raw.x = words.data();
+        raw.xhat = words.data() + dims.n;
+        raw.u = words.data() + 2 * dims.n;
+        raw.y = words.data() + 2 * dims.n + dims.m;
         const obsctl_proto_frame_t v = f.view();
         if (obsctl_proto_decode_sample(&v, &dims, &raw) != OBSCTL_PROTO_OK) continue;  // counted below
+        // The host's conversion, with the formats of the build beside the ELF.
+        s.values.resize(count);
+        for (std::size_t j = 0; j < count; ++j) s.values[j] = obsctl_proto_sample_value(words[j], formats_->word.at(j));
         s.step = raw.step;
         s.overruns = raw.overruns;
         s.drops = raw.drops;
@@ -217,12 +224,14 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
 
   static std::unique_ptr<Spec> spec_;
   static std::unique_ptr<io::Gains> gains_;
+  static std::unique_ptr<run::SampleFormats> formats_;
   static std::unique_ptr<reference::DiscreteReference> refFloat_, refDouble_;
   static std::map<int, FwRun> runs_;
 };
 
 std::unique_ptr<Spec> FirmwareReferenceTest::spec_;
 std::unique_ptr<io::Gains> FirmwareReferenceTest::gains_;
+std::unique_ptr<run::SampleFormats> FirmwareReferenceTest::formats_;
 std::unique_ptr<reference::DiscreteReference> FirmwareReferenceTest::refFloat_;
 std::unique_ptr<reference::DiscreteReference> FirmwareReferenceTest::refDouble_;
 std::map<int, FwRun> FirmwareReferenceTest::runs_;

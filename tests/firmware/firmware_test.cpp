@@ -19,6 +19,8 @@
 #include <string>
 
 #include "build_override.hpp"
+#include "run/gains_header.hpp"
+#include "run/sample_formats.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 
@@ -124,6 +126,7 @@ class FirmwareTest : public testing::Test {
     dims_.n = static_cast<std::uint8_t>(header_->integer("OBSCTL_N"));
     dims_.m = static_cast<std::uint8_t>(header_->integer("OBSCTL_M"));
     dims_.p = static_cast<std::uint8_t>(header_->integer("OBSCTL_P"));
+    formats_ = run::sampleFormats(run::readGainsHeader(header_->path));
     sim_ = std::make_unique<Simulator>(elf);
     // Boot: let initialisation settle before talking to it.
     sim_->runSeconds(0.02);
@@ -216,16 +219,24 @@ class FirmwareTest : public testing::Test {
     if (f.type != OBSCTL_PROTO_MSG_SAMPLE) return std::nullopt;
     Sample s{f.cycle, f.seq, 0, std::vector<float>(dims_.n), std::vector<float>(dims_.n), std::vector<float>(dims_.m),
              std::vector<float>(dims_.p), 0, 0, 0};
+    std::vector<std::uint32_t> words(2u * dims_.n + dims_.m + dims_.p);
     obsctl_proto_sample_t raw{};
-    raw.x = s.x.data();
-    raw.xhat = s.xhat.data();
-    raw.u = s.u.data();
-    raw.y = s.y.data();
+    raw.x = words.data();
+    raw.xhat = raw.x + dims_.n;
+    raw.u = raw.xhat + dims_.n;
+    raw.y = raw.u + dims_.m;
     const obsctl_proto_frame_t v = f.view();
     if (obsctl_proto_decode_sample(&v, &dims_, &raw) != OBSCTL_PROTO_OK) {
       ADD_FAILURE() << "SAMPLE does not decode with n, m, p = " << int(dims_.n) << ", " << int(dims_.m) << ", " << int(dims_.p);
       return std::nullopt;
     }
+    // Each word with the build's format (the host's one conversion).
+    std::size_t j = 0;
+    for (std::vector<float>* out : {&s.x, &s.xhat, &s.u, &s.y})
+      for (float& value : *out) {
+        value = obsctl_proto_sample_value(words[j], formats_.word.at(j));
+        ++j;
+      }
     s.step = raw.step;
     s.cycles = raw.cycles;
     s.overruns = raw.overruns;
@@ -244,6 +255,7 @@ class FirmwareTest : public testing::Test {
   long rate_ = 0;
   long decimation_ = 1;
   obsctl_proto_dims_t dims_{};
+  run::SampleFormats formats_;
   std::unique_ptr<Simulator> sim_;
 };
 

@@ -40,7 +40,7 @@ void decodesByType(const obsctl::sim::Frame& frame, bool dimsKnown) {
     }
     case OBSCTL_PROTO_MSG_SAMPLE:
       if (dimsKnown) {
-        float x[4], xhat[4], u[1], y[2];
+        std::uint32_t x[4], xhat[4], u[1], y[2];
         obsctl_proto_sample_t s{};
         s.x = x;
         s.xhat = xhat;

@@ -39,6 +39,7 @@ void obsctl_uart_tx_commit(uint8_t len)
 }
 
 void obsctl_uart_tx_poll(void) {}
+void obsctl_uart_tx_service(void) {}
 void obsctl_uart_tx_grant(uint8_t bytes) { (void)bytes; }
 uint8_t obsctl_uart_rx_pop(uint8_t *b)
 {

@@ -7,17 +7,27 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <map>
 #include <set>
 #include <thread>
 #include <vector>
 
+#include "obsctl_test_encoders.h"
+#include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "serial/pseudo_terminal.hpp"
 #include "simavr/frame_decoder.hpp"
 
 namespace obsctl::test {
+
+// What the fake board is: a float build of n = m = p = 1 whose PING reply carries a zero
+// spec hash.
+inline run::SampleFormats fakeBoardFormats() {
+  return run::SampleFormats{"fake board", std::string(2 * OBSCTL_PROTO_SPEC_HASH_BYTES, '0'),
+                            std::vector<std::uint8_t>(4, OBSCTL_PROTO_FORMAT_FLOAT32)};
+}
 
 struct FakeBoardBehaviour {
   bool answerPing = true;
@@ -82,7 +92,12 @@ class FakeBoard {
   }
   void sample() {
     const obsctl_proto_dims_t dims{1, 1, 1};
-    float x = static_cast<float>(step_) * 0.5f, xhat = x, u = -x, y = x;
+    // A float build's SAMPLE: the words are the floats' bits (kFakeBoardFormats).
+    const float xf = static_cast<float>(step_) * 0.5f, uf = -xf;
+    std::uint32_t x = 0, u = 0;
+    std::memcpy(&x, &xf, sizeof x);
+    std::memcpy(&u, &uf, sizeof u);
+    std::uint32_t xhat = x, y = x;
     obsctl_proto_sample_t s{};
     s.step = step_;
     s.x = &x;

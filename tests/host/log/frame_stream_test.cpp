@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "frame_stream.hpp"
+#include "obsctl_test_encoders.h"
 #include "log/frame_link.hpp"
 #include "serial/pseudo_terminal.hpp"
 #include "serial/serial_port.hpp"

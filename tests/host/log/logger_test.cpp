@@ -16,6 +16,12 @@ using obsctl::serial::SerialPort;
 using obsctl::test::FakeBoard;
 using obsctl::test::FakeBoardBehaviour;
 
+LoggerOptions fakeOptions() {
+  LoggerOptions o;
+  o.formats = obsctl::test::fakeBoardFormats();
+  return o;
+}
+
 std::vector<std::uint32_t> steps(const obsctl::trajectory::Trajectory& t) {
   std::vector<std::uint32_t> s;
   for (const auto& row : t.samples) s.push_back(row.step);
@@ -39,7 +45,7 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   FakeBoard board(b);
   SerialPort port(board.path(), 1000000);
   bool done = false;
-  Logger logger(port, LoggerOptions{}, [&] { return done; });
+  Logger logger(port, fakeOptions(), [&] { return done; });
   EXPECT_EQ(logger.ping().rfind("PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=1 m=1 p=1", 0), 0u);
   ASSERT_EQ(logger.exchange(obsctl::run::parseCommand("start")), std::optional<std::string>("ACK"));
   streamUntil(logger, done, 200);
@@ -59,7 +65,7 @@ TEST(Logger, GarbageAfterSyncIsCountedNotLogged) {
   FakeBoard board(b);
   SerialPort port(board.path(), 1000000);
   bool done = false;
-  Logger logger(port, LoggerOptions{}, [&] { return done; });
+  Logger logger(port, fakeOptions(), [&] { return done; });
   logger.ping();
   ASSERT_TRUE(logger.exchange(obsctl::run::parseCommand("start")));
   streamUntil(logger, done, 297);
@@ -78,7 +84,7 @@ TEST(Logger, SilentBoardIsNoReply) {
   b.answerPing = false;
   FakeBoard board(b);
   SerialPort port(board.path(), 1000000);
-  LoggerOptions o;
+  LoggerOptions o = fakeOptions();
   o.replyTimeout = 0.3;
   Logger logger(port, o);
   try {
@@ -94,7 +100,7 @@ TEST(Logger, UnansweredCommandTimesOut) {
   b.answerCommands = false;
   FakeBoard board(b);
   SerialPort port(board.path(), 1000000);
-  LoggerOptions o;
+  LoggerOptions o = fakeOptions();
   o.replyTimeout = 0.2;
   Logger logger(port, o);
   logger.ping();
@@ -106,7 +112,7 @@ TEST(Logger, StopFlagEndsStreamingAtOnce) {
   FakeBoard board(b);
   SerialPort port(board.path(), 1000000);
   bool stop = false;
-  Logger logger(port, LoggerOptions{}, [&] { return stop; });
+  Logger logger(port, fakeOptions(), [&] { return stop; });
   logger.ping();
   ASSERT_TRUE(logger.exchange(obsctl::run::parseCommand("start")));
   int ticks = 0;

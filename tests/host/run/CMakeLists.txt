@@ -2,7 +2,7 @@
 # the real firmware ELF.
 obsctl_test(run_test
   SOURCES trajectory_csv_test.cpp rc_filter_test.cpp vcd_writer_test.cpp compare_test.cpp commands_test.cpp
-  DEPS obsctl_run)
+  DEPS obsctl_run obsctl_test_encoders)
 
 obsctl_test(run_cli_test SOURCES run_cli_test.cpp DEPS obsctl_trajectory)
 obsctl_test_on_firmware(run_cli_test)

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "protocol/obsctl_protocol.h"
+#include "obsctl_test_encoders.h"
 #include "run/commands.hpp"
 #include "run/pins_csv.hpp"
 #include "run/sample_rows.hpp"
@@ -61,12 +64,16 @@ TEST(Commands, PingReplyOfAnotherProtocolVersionIsRefused) {
   EXPECT_THROW(requireProtocolVersion(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), "fw.elf"), InputError);
 }
 
-TEST(SampleRows, CountersAreExtendedAcrossWraps) {
+TEST(SampleRows, CountersAreExtendedAcrossWrapsAndWordsConvertedWithTheirFormats) {
   const obsctl_proto_dims_t dims{1, 1, 1};
-  SampleRows rows(dims, 1000.0);
+  // A fixed-point x and xhat (30 fractional bits), a fixed u (29), a float32 y.
+  SampleFormats formats{"test", std::string(64, '0'), {30, 30, 29, OBSCTL_PROTO_FORMAT_FLOAT32}};
+  SampleRows rows(dims, 1000.0, formats);
   const std::uint16_t overruns[] = {65534, 65535, 1};
   for (int i = 0; i < 3; ++i) {
-    float x = 0.5f, xh = -0.5f, u = 0.25f, y = 1.0f / 3.0f;
+    const float third = 1.0f / 3.0f;
+    std::uint32_t x = 0x20000000u, xh = 0xE0000000u, u = 0x08000000u, y = 0;
+    std::memcpy(&y, &third, sizeof y);
     obsctl_proto_sample_t s{static_cast<std::uint32_t>(10 * i), &x, &xh, &u, &y, 1234, overruns[i], 0};
     std::uint8_t wire[OBSCTL_PROTO_MAX_WIRE_BYTES];
     std::size_t len = 0;
@@ -87,7 +94,14 @@ TEST(SampleRows, CountersAreExtendedAcrossWraps) {
   EXPECT_EQ(t[2].overruns, 65537u);
   EXPECT_EQ(t[2].seq, 65537u);
   EXPECT_EQ(t[1].t, 0.01);
+  EXPECT_EQ(t[1].x[0], 0.5);      // 2^29 / 2^30
+  EXPECT_EQ(t[1].xhat[0], -0.5);  // -2^29 / 2^30
+  EXPECT_EQ(t[1].u[0], 0.25);     // 2^27 / 2^29
   EXPECT_EQ(t[1].y[0], static_cast<double>(1.0f / 3.0f));
+}
+
+TEST(SampleRows, FormatsOfAnotherShapeAreRefused) {
+  EXPECT_THROW(SampleRows({1, 1, 1}, 1000.0, SampleFormats{"test", "", {30, 30, 29}}), std::invalid_argument);
 }
 
 TEST(PinsCsv, DutyMapsBackToTheSignal) {
