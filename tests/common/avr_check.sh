@@ -18,9 +18,10 @@ for f in "$proto"/*.c; do
 done
 avr-size "$work"/obsctl_*.o
 
-avr-gcc -mmcu=atmega328p -Os -std=c11 -Wall -Wextra -Werror -I"$src/common" \
-  -o "$work/xcheck.elf" "$src/tests/common/avr/xcheck.c" "$proto"/*.c
-"$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -I"$src/common" \
-  -o "$work/xcheck_host" "$src/tests/common/avr/xcheck.c" "$proto"/*.c
+enc=$src/tests/common/protocol
+avr-gcc -mmcu=atmega328p -Os -std=c11 -Wall -Wextra -Werror -I"$src/common" -I"$enc" \
+  -o "$work/xcheck.elf" "$src/tests/common/avr/xcheck.c" "$proto"/*.c "$enc"/*.c
+"$host_cc" -O2 -std=c11 -Wall -Wextra -Werror -I"$src/common" -I"$enc" \
+  -o "$work/xcheck_host" "$src/tests/common/avr/xcheck.c" "$proto"/*.c "$enc"/*.c
 
 sh "$(dirname "$0")/avr_diff.sh" "$work" "$work/xcheck.elf" "$work/xcheck_host" "obsctl xcheck" 1

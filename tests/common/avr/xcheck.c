@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "protocol/obsctl_protocol.h"
+#include "obsctl_test_encoders.h"
 
 #include "xcheck_out.h"
 
@@ -96,11 +97,16 @@ int main(void)
   {
     obsctl_proto_dims_t dims = {4, 1, 2};
     obsctl_proto_sample_t s;
+    static uint32_t wx[4], wxhat[4], wu[1], wy[2];
+    memcpy(wx, x, sizeof wx);
+    memcpy(wxhat, xhat, sizeof wxhat);
+    memcpy(wu, u, sizeof wu);
+    memcpy(wy, y, sizeof wy);
     s.step = 0x01020304ul;
-    s.x = x;
-    s.xhat = xhat;
-    s.u = u;
-    s.y = y;
+    s.x = wx;
+    s.xhat = wxhat;
+    s.u = wu;
+    s.y = wy;
     s.cycles = 0x00003e80ul;
     s.overruns = 0xfffe;
     s.drops = 0x0100;
@@ -120,6 +126,27 @@ int main(void)
       out_hex8(b);
       out_roundtrip(" sample_sliced", len);
     }
+  }
+  {
+    /* The host's conversion of SAMPLE words, run on both targets: every frac, a spread of
+       raw values (rounding ties included), folded into one checksum each. */
+    uint32_t sum = 0;
+    uint32_t w = 0x12345678ul;
+    uint8_t frac;
+    uint16_t k;
+    for (frac = 0; frac <= OBSCTL_PROTO_MAX_FRAC; frac++) {
+      for (k = 0; k < 64; k++) {
+        float v;
+        uint32_t vb;
+        w = w * 1664525ul + 1013904223ul;
+        v = obsctl_proto_sample_value((k & 1u) ? ((w & ~0xFFul) | 0x80ul) >> (k % 24u) : w, frac);
+        memcpy(&vb, &v, sizeof vb);
+        sum = ((sum << 1) | (sum >> 31)) ^ vb;
+      }
+    }
+    out_str("sample_value ");
+    out_hex32(sum);
+    out_char('\n');
   }
   {
     obsctl_proto_status_reply_t r;
