@@ -132,6 +132,11 @@ static void command_job(void)
       cmd_parsed = 0;
       rx_event = OBSCTL_COBS_DEC_NONE;
     }
+  } else if (rx_event != OBSCTL_COBS_DEC_NONE && rx_event != OBSCTL_COBS_DEC_FRAME && !obsctl_link_reply_free()) {
+    /* A frame the decoder dropped (counted there: STATUS rx_errors) while a reply is still
+       on its way: no NAK for it, so that garbage does not queue NAKs ahead of the answer
+       to the next real command (a line-rate flood ends with a ring of it). */
+    rx_event = OBSCTL_COBS_DEC_NONE;
   } else if (rx_event != OBSCTL_COBS_DEC_NONE && obsctl_link_reply_free()) {
     if (rx_event == OBSCTL_COBS_DEC_FRAME) {
       cmd_parsed = obsctl_cmd_parse(rx_buf, obsctl_app.rx.len);

@@ -45,7 +45,10 @@ typedef struct {
   uint16_t decimation;
   uint16_t until_sample;  /* steps until the next sampled one, counting it: 1 = the next;
                              step k is sampled iff k % decimation == 0 (obsctl_cmd.c) */
+  /* The two sequences the firmware sends in (protocol: seq): the stream's (SAMPLE, HIL_U)
+     and the replies'. */
   uint16_t tx_seq;
+  uint16_t reply_seq;
   /* Totals since power-up (RESET keeps them; the host extends the 16-bit copies in
      each SAMPLE by their differences). */
   uint32_t overruns;

@@ -72,6 +72,7 @@ static obsctl_proto_stuffer_t stuffer;
    sees the gap. */
 static uint8_t seq_skipped_seen;
 
+/* A stream frame's seq (a sample's, or one given up): the stream's sequence. */
 static uint16_t next_seq(void)
 {
   const uint8_t skipped = obsctl_app.seq_skipped;
@@ -105,6 +106,23 @@ static void dequeue(void)
   queue[1] = queue[2];
   queue_len--;
   state = LINK_WAITING;
+}
+
+/* Before a frame starts: a reply goes first, ahead of the samples produced before it, so
+   that a command is answered after the frame on the line at most (the replies' buffer
+   goes out ahead of the TX slots, obsctl_uart.h); the samples keep their order. */
+static void reply_first(void)
+{
+  uint8_t i;
+  for (i = 1; i < queue_len; i++) {
+    if (queue[i] == &reply_frame) {
+      for (; i > 0; i--) {
+        queue[i] = queue[i - 1];
+      }
+      queue[0] = &reply_frame;
+      return;
+    }
+  }
 }
 
 void obsctl_link_drop(void)
@@ -141,10 +159,11 @@ uint8_t obsctl_link_reply_free(void)
 static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reason)
 {
   reply_frame.type = type;
-  reply_frame.seq = next_seq();
+  reply_frame.seq = obsctl_app.reply_seq++;
   reply_frame.cmd_seq = cmd_seq;
   reply_frame.cmd_type = cmd_type;
   reply_frame.reason = reason;
+  obsctl_uart_tx_reply_coming = 1;
   enqueue(&reply_frame);
 }
 
@@ -275,10 +294,13 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
   if (queue_len == 0) {
     return 0;
   }
+  if (state == LINK_WAITING) {
+    reply_first();
+  }
   f = queue[0];
   switch (state) {
     case LINK_WAITING:
-      slot = obsctl_uart_tx_claim(f->type == OBSCTL_PROTO_MSG_SAMPLE ? 1u : 0u);
+      slot = f->type == OBSCTL_PROTO_MSG_SAMPLE ? obsctl_uart_tx_claim(0) : obsctl_uart_tx_claim_reply();
       if (slot == NULL) {
         if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
           return 0; /* a reply waits for the line to free a slot */
@@ -310,7 +332,11 @@ uint8_t obsctl_link_stuff(uint8_t bytes)
         const uint8_t chunk = bytes < OBSCTL_FW_STUFF_CHUNK_BYTES ? bytes : OBSCTL_FW_STUFF_CHUNK_BYTES;
         bytes = (uint8_t)(bytes - chunk);
         if (obsctl_proto_stuffer_run(&stuffer, chunk, &len)) {
-          obsctl_uart_tx_commit((uint8_t)len);
+          if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
+            obsctl_uart_tx_commit((uint8_t)len);
+          } else {
+            obsctl_uart_tx_commit_reply((uint8_t)len);
+          }
           dequeue();
           break;
         }

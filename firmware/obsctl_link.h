@@ -9,11 +9,14 @@
   after a slice per output computed when read; the record is released then), CRCs and
   COBS-stuffs it there in place as many bytes per call as the caller asks (feeding the
   UART between chunks), and commits the slot when complete. Slices keep the UART fed
-  between them, and kept the HIL firmware's jobs short. Frames reach the UART in the
-  order they were produced, which is their seq order.
+  between them, and kept the HIL firmware's jobs short. A reply is packed before the
+  samples produced ahead of it and goes out through the UART's reply buffer, ahead of
+  the samples already in TX slots; samples reach the UART in the order they were
+  produced, which is their seq order.
 
-  Every frame takes the next seq when it is produced, also one dropped, so the host
-  sees a loss as a gap as well as in the drops counter.
+  Samples and replies are two sequences (protocol: seq). A sample takes the stream's
+  next seq when it is produced, also one dropped, so the host sees a loss as a gap as
+  well as in the drops counter; a reply takes the replies' next.
 */
 #ifndef OBSCTL_LINK_H
 #define OBSCTL_LINK_H
@@ -42,7 +45,7 @@ uint8_t obsctl_link_pending(void);
 /* The next slice of the oldest frame, up to `bytes` bytes when
    stuffing; returns 0 when it could not
    make progress (a reply waiting for a free TX slot). A sample that finds no free
-   slot (samples leave one for replies) is dropped and counted. */
+   slot is dropped and counted. */
 uint8_t obsctl_link_stuff(uint8_t bytes);
 
 #endif

@@ -21,9 +21,16 @@ static slot_t slots[OBSCTL_FW_TX_SLOTS];
 static volatile uint8_t tx_head; /* written by the main loop only */
 static volatile uint8_t tx_tail; /* written by the interrupt only */
 static volatile uint8_t tx_budget;
-/* Interrupt-only state: the frame being sent. */
+/* The reply buffer: one frame, sent before any slot not yet started. reply_len is set by
+   the main loop (commit) and cleared by the transmitter once the reply's last byte is in
+   the UART; 0 = free. */
+static uint8_t reply_buf[OBSCTL_FW_SLOT_BYTES];
+static volatile uint8_t reply_len;
+volatile uint8_t obsctl_uart_tx_reply_coming;
+/* Transmitter state: the frame being sent, and whether it is the reply. */
 static const uint8_t *tx_p;
 static const uint8_t *tx_end;
+static uint8_t tx_is_reply;
 
 static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
 static volatile uint8_t obsctl_uart_rx_head; /* interrupt */
@@ -55,24 +62,46 @@ void obsctl_uart_init(void)
   UCSR0B = (uint8_t)((1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0));
 }
 
+/* At a frame boundary: the next frame to send, the reply first; 0 when there is none.
+   Transmitter context only (the interrupt, or the main loop that polls). */
+static inline uint8_t next_frame(void)
+{
+  const uint8_t t = tx_tail;
+  if (reply_len != 0) {
+    tx_p = reply_buf;
+    tx_end = reply_buf + reply_len;
+    tx_is_reply = 1;
+    return 1;
+  }
+  if (t == tx_head || obsctl_uart_tx_reply_coming) {
+    return 0;
+  }
+  tx_p = slots[t & SLOT_MASK].buf;
+  tx_end = tx_p + slots[t & SLOT_MASK].len;
+  tx_is_reply = 0;
+  return 1;
+}
+
+/* The frame's last byte is in the UART: its buffer is free. */
+static inline void frame_sent(void)
+{
+  if (tx_is_reply) {
+    reply_len = 0;
+  } else {
+    tx_tail++;
+  }
+}
+
 ISR(USART_UDRE_vect)
 {
-  if (tx_p == tx_end) {
-    const uint8_t t = tx_tail;
-    if (t == tx_head || tx_budget == 0) {
-      UCSR0B &= (uint8_t)~(1u << UDRIE0);
-      return;
-    }
-    tx_p = slots[t & SLOT_MASK].buf;
-    tx_end = tx_p + slots[t & SLOT_MASK].len;
-  } else if (tx_budget == 0) {
+  if (tx_budget == 0 || (tx_p == tx_end && !next_frame())) {
     UCSR0B &= (uint8_t)~(1u << UDRIE0);
     return;
   }
   UDR0 = *tx_p++;
   tx_budget--;
   if (tx_p == tx_end) {
-    tx_tail++; /* the last byte is in the UART: the slot is free */
+    frame_sent();
   }
 }
 
@@ -201,27 +230,31 @@ void obsctl_uart_tx_commit(uint8_t len)
   tx_head = (uint8_t)(h + 1u);
 }
 
+uint8_t *obsctl_uart_tx_claim_reply(void)
+{
+  return reply_len == 0 ? reply_buf : NULL;
+}
+
+void obsctl_uart_tx_commit_reply(uint8_t len)
+{
+  reply_len = len;
+  obsctl_uart_tx_reply_coming = 0;
+}
+
 /* The UDRE interrupt's job without the interrupt: ~20 cycles a byte against the
    interrupt's ~70 (prologue, epilogue, budget), and never inside a loop step. */
 void obsctl_uart_tx_poll(void)
 {
-  const uint8_t *p = tx_p;
   if (!(UCSR0A & (1u << UDRE0))) {
     return;
   }
-  if (p == tx_end) {
-    const uint8_t t = tx_tail;
-    if (t == tx_head) {
-      return;
-    }
-    p = slots[t & SLOT_MASK].buf;
-    tx_end = p + slots[t & SLOT_MASK].len;
+  if (tx_p == tx_end && !next_frame()) {
+    return;
   }
-  UDR0 = *p++;
-  if (p == tx_end) {
-    tx_tail++; /* the last byte is in the UART: the slot is free */
+  UDR0 = *tx_p++;
+  if (tx_p == tx_end) {
+    frame_sent();
   }
-  tx_p = p;
 }
 
 #if OBSCTL_FW_TX_INTERRUPT
@@ -238,7 +271,8 @@ void obsctl_uart_tx_service(void)
   uint8_t t;
   uint32_t left;
   uint8_t n;
-  if ((UCSR0B & (1u << UDRIE0)) || (tx_head == tx_tail && tx_p == tx_end)) {
+  if ((UCSR0B & (1u << UDRIE0)) ||
+      (tx_p == tx_end && reply_len == 0 && (tx_head == tx_tail || obsctl_uart_tx_reply_coming))) {
     return;
   }
   t = obsctl_app_tick8();
@@ -272,7 +306,7 @@ void obsctl_uart_tx_grant(uint8_t bytes)
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     tx_budget = bytes;
-    if (bytes != 0 && (tx_head != tx_tail || tx_p != tx_end)) {
+    if (bytes != 0 && (tx_head != tx_tail || tx_p != tx_end || reply_len != 0)) {
       UCSR0B |= (uint8_t)(1u << UDRIE0);
     }
   }

@@ -35,6 +35,17 @@ void obsctl_uart_init(void);
 uint8_t *obsctl_uart_tx_claim(uint8_t reserve);
 void obsctl_uart_tx_commit(uint8_t len);
 
+/* The reply buffer (OBSCTL_FW_SLOT_BYTES), or NULL while the last reply is still going
+   out. A committed reply is the next frame the transmitter starts, ahead of any slot that
+   has not started: it waits for the frame on the line at most. */
+uint8_t *obsctl_uart_tx_claim_reply(void);
+void obsctl_uart_tx_commit_reply(uint8_t len);
+/* Set by the main loop when a reply is on its way (produced, not yet committed): the
+   transmitter then starts no TX slot, so that the reply does not wait behind a sample
+   that started meanwhile (at 5 kHz one takes ~4 ms of the line); committing the reply
+   clears it. */
+extern volatile uint8_t obsctl_uart_tx_reply_coming;
+
 /* One byte into UDR0 if it is empty and a committed frame has bytes left. */
 void obsctl_uart_tx_poll(void);
 

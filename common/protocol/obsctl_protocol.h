@@ -13,9 +13,12 @@
   On the wire: COBS(frame) followed by one 0x00 delimiter.
 
   seq is 16 bits, not 8, so a receiver can count lost frames across a stall of
-  up to 65535 frames (65 s of samples at 1 kHz) rather than 256. Replies carry
-  the seq of the command they answer in their payload; their own header seq
-  stays in the sender's sequence, so gaps in it still mean lost frames.
+  up to 65535 frames (65 s of samples at 1 kHz) rather than 256. The firmware
+  sends two sequences, each +1 per frame: its stream (SAMPLE, HIL_U) and its
+  replies (PING_REPLY, STATUS_REPLY, ACK, NAK; obsctl_proto_seq_stream()), so that a
+  reply can overtake samples waiting to be sent and still leave no false gap; a gap
+  in either is frames of it lost. Replies carry the seq of the command they answer
+  in their payload.
 
   Type bit 7 gives the direction: clear host -> firmware, set firmware -> host.
   A reply to a command that has one has type (command | 0x80).
@@ -111,7 +114,8 @@ extern "C" {
 /* Bump on any change to the layout in this file. */
 #define OBSCTL_PROTO_VERSION 5u /* 2: STATUS_REPLY gained max_rate_hz; 3: max_cycles_rx;
                                    4: rx_bytes, rx_dropped, rx_overruns;
-                                   5: SAMPLE signals are the step's raw words (w32) */
+                                   5: SAMPLE signals are the step's raw words (w32),
+                                   replies in a seq sequence of their own */
 
 /* Message types. */
 #define OBSCTL_PROTO_MSG_PING            0x01u
@@ -130,6 +134,14 @@ extern "C" {
 #define OBSCTL_PROTO_MSG_NAK             0xA1u
 
 #define OBSCTL_PROTO_DIR_TO_HOST_BIT     0x80u
+
+/* Which of the firmware's two seq sequences a frame of this type counts in: 1 for its
+   replies, 0 for its stream (and for anything else). */
+static inline uint8_t obsctl_proto_seq_stream(uint8_t type)
+{
+  return (uint8_t)(type == OBSCTL_PROTO_MSG_PING_REPLY || type == OBSCTL_PROTO_MSG_STATUS_REPLY ||
+                   type == OBSCTL_PROTO_MSG_ACK || type == OBSCTL_PROTO_MSG_NAK);
+}
 
 /* NAK reasons (wire values). */
 #define OBSCTL_PROTO_NAK_UNKNOWN_TYPE    1u

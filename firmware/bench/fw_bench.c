@@ -39,7 +39,7 @@ static int have_dims;
 static uint32_t cycles[MAX_SAMPLES];
 static size_t n_samples;
 static uint32_t seq_gaps, bad_frames, acks, naks, bytes_out;
-static int last_seq = -1;
+static int last_seq[2] = {-1, -1}; /* the stream's and the replies' */
 static obsctl_proto_status_reply_t status;
 static int got_status;
 static uint32_t last_step;
@@ -56,10 +56,13 @@ static void on_frame(void)
     bad_frames++;
     return;
   }
-  if (last_seq >= 0 && (uint16_t)(last_seq + 1) != f.seq) {
-    seq_gaps += (uint16_t)(f.seq - last_seq - 1);
+  {
+    int *last = &last_seq[obsctl_proto_seq_stream(f.type)];
+    if (*last >= 0 && (uint16_t)(*last + 1) != f.seq) {
+      seq_gaps += (uint16_t)(f.seq - *last - 1);
+    }
+    *last = f.seq;
   }
-  last_seq = f.seq;
   switch (f.type) {
     case OBSCTL_PROTO_MSG_SAMPLE: {
       uint32_t x[8], xh[8], u[8], y[8];

@@ -83,11 +83,12 @@ std::optional<Frame> FrameDecoder::feed(std::uint8_t byte, std::uint64_t cycle) 
     return std::nullopt;
   }
   ++stats_.frames;
-  if (lastSeq_) {
-    const auto gap = static_cast<std::uint16_t>(parsed.seq - *lastSeq_ - 1u);
+  std::optional<std::uint16_t>& last = lastSeq_[obsctl_proto_seq_stream(parsed.type)];
+  if (last) {
+    const auto gap = static_cast<std::uint16_t>(parsed.seq - *last - 1u);
     stats_.seqGaps += gap;
   }
-  lastSeq_ = parsed.seq;
+  last = parsed.seq;
 
   Frame f;
   f.cycle = cycle;

@@ -40,8 +40,9 @@ struct FrameStats {
   // 0, and a 0x00 keeps it there), which a flipped delimiter or a stray 0x01 code byte
   // before it produces; the length check does.
   std::uint64_t badLength = 0;
-  // Frames missing from the sender's sequence, from gaps in seq between consecutive good
-  // frames (mod 2^16). A lost frame that was also corrupted counts once in each column.
+  // Frames missing from the sender's sequences (its stream's and its replies',
+  // obsctl_proto_seq_stream), from gaps in seq between consecutive good frames of each
+  // (mod 2^16). A lost frame that was also corrupted counts once in each column.
   std::uint64_t seqGaps = 0;
 
   std::uint64_t corrupt() const { return crcErrors + shortFrames + malformed + overlong + badLength; }
@@ -71,7 +72,9 @@ class FrameDecoder {
   // Skip to the next delimiter, e.g. after attaching to a stream already running.
   void resync();
   // Forget seq continuity (after a firmware reset, say) without touching counters.
-  void resetSequence() { lastSeq_.reset(); }
+  void resetSequence() {
+    for (auto& last : lastSeq_) last.reset();
+  }
 
   const FrameStats& stats() const { return stats_; }
 
@@ -81,7 +84,7 @@ class FrameDecoder {
   std::uint8_t buf_[OBSCTL_PROTO_MAX_FRAME_BYTES + 1] = {};
   obsctl_cobs_decoder_t dec_{};
   FrameStats stats_;
-  std::optional<std::uint16_t> lastSeq_;
+  std::optional<std::uint16_t> lastSeq_[2];  // by obsctl_proto_seq_stream()
   std::optional<obsctl_proto_dims_t> sampleDims_;
   std::size_t sinceDelimiter_ = 0;  // bytes since the last 0x00
   bool runCounted_ = false;         // this undelimited run is already in overlong

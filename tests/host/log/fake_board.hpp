@@ -74,19 +74,19 @@ class FakeBoard {
       r.cmd_seq = cmd.seq;
       r.version = behaviour_.version;
       r.n = r.m = r.p = 1;
-      obsctl_proto_encode_ping_reply(seq_++, &r, wire, sizeof wire, &len);
+      obsctl_proto_encode_ping_reply(replySeq_++, &r, wire, sizeof wire, &len);
     } else {
       if (!behaviour_.answerCommands) return;
       if (const auto refused = behaviour_.nak.find(cmd.type); refused != behaviour_.nak.end()) {
         const obsctl_proto_nak_t n{cmd.type, cmd.seq, refused->second};
-        obsctl_proto_encode_nak(seq_++, &n, wire, sizeof wire, &len);
+        obsctl_proto_encode_nak(replySeq_++, &n, wire, sizeof wire, &len);
         write(std::vector<std::uint8_t>(wire, wire + len));
         return;
       }
       if (cmd.type == OBSCTL_PROTO_MSG_START) streaming_ = true;
       if (cmd.type == OBSCTL_PROTO_MSG_STOP) streaming_ = false;
       const obsctl_proto_ack_t a{cmd.type, cmd.seq};
-      obsctl_proto_encode_ack(seq_++, &a, wire, sizeof wire, &len);
+      obsctl_proto_encode_ack(replySeq_++, &a, wire, sizeof wire, &len);
     }
     write(std::vector<std::uint8_t>(wire, wire + len));
   }
@@ -142,7 +142,8 @@ class FakeBoard {
   std::atomic<bool> done_{false};
   bool streaming_ = false;
   bool preambleSent_ = false;
-  std::uint16_t seq_ = 0;
+  std::uint16_t seq_ = 0;       // the stream's sequence (samples)
+  std::uint16_t replySeq_ = 0;  // the replies' (protocol: seq)
   std::uint32_t step_ = 0;
   std::uint32_t samples_ = 0;
   mutable std::mutex mutex_;
