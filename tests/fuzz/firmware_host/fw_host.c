@@ -38,6 +38,20 @@ void obsctl_uart_tx_commit(uint8_t len)
   sent_len += len;
 }
 
+/* Replies go to the same capture as the slots: in order, the caller drains after each. */
+uint8_t *obsctl_uart_tx_claim_reply(void)
+{
+  return slot;
+}
+
+void obsctl_uart_tx_commit_reply(uint8_t len)
+{
+  obsctl_uart_tx_commit(len);
+  obsctl_uart_tx_reply_coming = 0;
+}
+
+volatile uint8_t obsctl_uart_tx_reply_coming;
+
 void obsctl_uart_tx_poll(void) {}
 void obsctl_uart_tx_service(void) {}
 void obsctl_uart_tx_grant(uint8_t bytes) { (void)bytes; }
