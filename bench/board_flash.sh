@@ -25,7 +25,7 @@ make --no-print-directory -C "$src" -f Makefile.avr flash OBSCTL="$build/obsctl"
 echo "make flash: $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }') s wall"
 for session in 1 2; do
   start=$EPOCHREALTIME
-  "$build/obsctl" log --port "$port" --seconds 3 --timeout 5 2>/dev/null | grep -E 'ping ->|^log:'
+  "$build/obsctl" log --header "$build/firmware/gen/obsctl_gains.h" --port "$port" --seconds 3 --timeout 5 2>/dev/null | grep -E 'ping ->|^log:'
   echo "obsctl log $session: $(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }') s wall"
 done
 kill -TERM "$board"

@@ -12,7 +12,7 @@ trap 'kill "$bridge" 2>/dev/null || true; wait 2>/dev/null || true; rm -rf "$out
 bridge=$!
 for _ in $(seq 100); do grep -q '^pty: ' "$out/bridge.txt" && break; sleep 0.05; done
 port=$(sed -n 's/^pty: //p' "$out/bridge.txt")
-"$build/obsctl" log --port "$port" --seconds "$seconds" --send "decimation=$decimation" --send start \
+"$build/obsctl" log --header "$build/firmware/gen/obsctl_gains.h" --port "$port" --seconds "$seconds" --send "decimation=$decimation" --send start \
   --csv "$out/log.csv" --tolerate gap || true
 kill -TERM "$bridge"
 wait "$bridge" || true

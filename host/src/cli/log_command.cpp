@@ -55,11 +55,15 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
       throw InputError("--tolerate", t, "expected corrupt, overrun or gap");
     tolerated.insert(t);
   }
-  // Before the port: a bad header is bad input whatever is on the line.
-  const run::SampleFormats formats = run::sampleFormats(run::readGainsHeader(o.headerPath));
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+  // Before the port: a missing or bad header is bad input whatever is on the line.
+  if (o.headerPath.empty())
+    throw InputError("command line", "--header",
+                     "is required: the generated obsctl_gains.h of the board's firmware build, whose formats its "
+                     "samples are converted with");
+  const run::SampleFormats formats = run::sampleFormats(run::readGainsHeader(o.headerPath));
 
   serial::StopSignals stopSignals;
   std::optional<serial::SerialPort> port;

@@ -28,6 +28,8 @@ const fs::path kFirmwareDir = fs::path(OBSCTL_FIRMWARE_ELF).parent_path();
 const fs::path kHilDir = fs::path(OBSCTL_FIRMWARE_HIL_ELF).parent_path();
 const std::string kHex = (kFirmwareDir / "obsctl_fw.hex").string();
 const std::string kHilHex = (kHilDir / "obsctl_fw_hil.hex").string();
+// The header of the firmware flashed: obsctl log converts its samples with its formats.
+const std::string kHeader = (kFirmwareDir / "gen" / "obsctl_gains.h").string();
 
 fs::path tempDir(const std::string& name) { return obsctl::test::scratchDir("obsctl_virtual_board_test", name); }
 
@@ -179,7 +181,7 @@ TEST(VirtualBoard, LogAfterFlashingIsCleanAndAgainAfterASecondReset) {
     // Each open resets the board: the bootloader listens first, then the firmware boots
     // stopped; the PINGs are repeated until it answers (--timeout).
     const Outcome r = runCommand(std::string("timeout 30 " OBSCTL_EXE " log --port ") + board.path() +
-                                 " --seconds 3 --timeout 5 --csv " + csv + " 2>&1");
+                                 " --header " + kHeader + " --seconds 3 --timeout 5 --csv " + csv + " 2>&1");
     ASSERT_EQ(r.code, 0) << "session " << session << ":\n" << r.output;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, kCleanLog)) << r.output;
@@ -250,7 +252,7 @@ TEST(VirtualBoard, UnoWithAnOptibootThatFitsFlashesAndLogs) {
   ASSERT_EQ(f.code, 0) << f.output;
   EXPECT_TRUE(std::regex_search(f.output, std::regex(R"(\d+ bytes of flash verified)"))) << f.output;
   const Outcome r = runCommand(std::string("timeout 30 " OBSCTL_EXE " log --port ") + board.path() +
-                               " --seconds 3 --timeout 5 2>&1");
+                               " --header " + kHeader + " --seconds 3 --timeout 5 2>&1");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(std::regex_search(r.output, kCleanLog)) << r.output;
   int code = -1;

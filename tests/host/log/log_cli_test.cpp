@@ -30,7 +30,15 @@ using obsctl::trajectory::Trajectory;
 
 using Result = obsctl::test::Outcome;
 
-Result obsctlRun(const std::string& args) { return obsctl::test::obsctlExe(args); }
+// The header of the firmware the tests run: `obsctl log` converts samples with its formats.
+const std::string kHeader = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "obsctl_gains.h").string();
+
+// obsctl with these arguments; a `log` gets the firmware's --header unless it names one.
+Result obsctlRun(const std::string& args) {
+  if (args.rfind("log ", 0) == 0 && args.find("--header") == std::string::npos)
+    return obsctl::test::obsctlExe("log --header " + kHeader + args.substr(3));
+  return obsctl::test::obsctlExe(args);
+}
 
 fs::path tempDir(const std::string& name) { return obsctl::test::scratchDir("obsctl_log_cli_test", name); }
 
@@ -129,7 +137,7 @@ TEST(LogCli, SigintEndsTheLogWithACompleteCsv) {
   ASSERT_FALSE(board.path().empty()) << board.process().output();
   const fs::path dir = tempDir("sigint");
   const std::string csv = (dir / "run.csv").string();
-  ChildProcess logger({OBSCTL_EXE, "log", "--port", board.path(), "--csv", csv});
+  ChildProcess logger({OBSCTL_EXE, "log", "--header", kHeader, "--port", board.path(), "--csv", csv});
   std::optional<std::string> line;
   while ((line = logger.readLine(20s)) && line->find("start -> ") == std::string::npos) {
   }
