@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
   logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
-  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's); required")
+  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's); required");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
 
