@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <random>
 #include <algorithm>
 #include <tuple>
@@ -105,12 +106,13 @@ inline GeneratedStream generateStream(std::uint32_t seed, std::size_t count, dou
   std::bernoulli_distribution damaged(damagedShare), garbage(0.02);
   std::uniform_int_distribution<int> kind(1, static_cast<int>(Damage::count) - 1);
   std::uniform_int_distribution<int> byte(0, 255), garbageLen(1, 40);
-  // Start where the 16-bit seq wraps within the run.
-  std::uint16_t seq = static_cast<std::uint16_t>(65536 - count / 2);
+  // Start where the 16-bit seq wraps within the run; the sender's two sequences (its
+  // stream's and its replies', obsctl_proto_seq_stream) each count their own frames.
+  std::uint16_t seq[2] = {static_cast<std::uint16_t>(65536 - count / 2), static_cast<std::uint16_t>(65536 - count / 4)};
   for (std::size_t i = 0; i < count; ++i) {
     OriginalFrame f;
     std::tie(f.type, f.payload) = randomMessage(rng);
-    f.seq = seq++;
+    f.seq = seq[obsctl_proto_seq_stream(f.type)]++;
     f.wire = sim::encodeFrame(f.type, f.seq, f.payload);
     std::vector<std::uint8_t> sent = f.wire;
     if (damaged(rng)) {
@@ -149,8 +151,12 @@ inline GeneratedStream generateStream(std::uint32_t seed, std::size_t count, dou
   }
   // A unit without its final zero counts only the longest-frame lengths it has passed.
   g.rejectedUnits += unit.size() / OBSCTL_PROTO_MAX_WIRE_BYTES;
-  for (std::size_t k = 1; k < g.intactInOrder.size(); ++k)
-    g.seqGaps += static_cast<std::uint16_t>(g.frames[g.intactInOrder[k]].seq - g.frames[g.intactInOrder[k - 1]].seq - 1u);
+  std::optional<std::uint16_t> last[2];
+  for (const std::size_t k : g.intactInOrder) {
+    std::optional<std::uint16_t>& l = last[obsctl_proto_seq_stream(g.frames[k].type)];
+    if (l) g.seqGaps += static_cast<std::uint16_t>(g.frames[k].seq - *l - 1u);
+    l = g.frames[k].seq;
+  }
   return g;
 }
 

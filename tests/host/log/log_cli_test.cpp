@@ -33,6 +33,16 @@ using Result = obsctl::test::Outcome;
 // The header of the firmware the tests run: `obsctl log` converts samples with its formats.
 const std::string kHeader = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "obsctl_gains.h").string();
 
+// A header for the fake board (tests/host/log/fake_board.hpp): a float build of
+// n = m = p = 1 with the zero spec hash its PING reply carries.
+std::string fakeBoardHeader() {
+  const fs::path path = obsctl::test::scratchDir("obsctl_log_cli_test", "fake_header") / "obsctl_gains.h";
+  std::ofstream out(path);
+  out << "#define OBSCTL_SPEC_SHA256 \"" << std::string(64, '0') << "\"\n#define OBSCTL_N 1\n#define OBSCTL_M 1\n"
+      << "#define OBSCTL_P 1\n";
+  return path.string();
+}
+
 // obsctl with these arguments; a `log` gets the firmware's --header unless it names one.
 Result obsctlRun(const std::string& args) {
   if (args.rfind("log ", 0) == 0 && args.find("--header") == std::string::npos)
@@ -327,7 +337,7 @@ TEST(LogCli, UnansweredCommandTimesOut) {
   obsctl::test::FakeBoardBehaviour b;
   b.answerCommands = false;
   obsctl::test::FakeBoard board(b);
-  const Result r = obsctlRun("log --port " + board.path() + " --timeout 0.3 --send status");
+  const Result r = obsctlRun("log --header " + fakeBoardHeader() + " --port " + board.path() + " --timeout 0.3 --send status");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("ping -> PING_REPLY"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": no reply to 'status' within 0.3 s"), std::string::npos)
@@ -342,7 +352,7 @@ TEST(LogCli, RefusedCommandsFailTheRun) {
     obsctl::test::FakeBoardBehaviour b;
     b.nak[OBSCTL_PROTO_MSG_START] = OBSCTL_PROTO_NAK_UNKNOWN_TYPE;
     obsctl::test::FakeBoard board(b);
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + (dir / "start.csv").string());
+    const Result r = obsctlRun("log --header " + fakeBoardHeader() + " --port " + board.path() + " --seconds 0.5 --csv " + (dir / "start.csv").string());
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": the firmware refused 'start': NAK UNKNOWN_TYPE"),
               std::string::npos)
@@ -352,7 +362,7 @@ TEST(LogCli, RefusedCommandsFailTheRun) {
     obsctl::test::FakeBoardBehaviour b;
     b.nak[OBSCTL_PROTO_MSG_SET_SCENARIO] = OBSCTL_PROTO_NAK_BAD_ARGUMENT;
     obsctl::test::FakeBoard board(b);
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --send scenario=99 --send start --csv " +
+    const Result r = obsctlRun("log --header " + fakeBoardHeader() + " --port " + board.path() + " --seconds 0.5 --send scenario=99 --send start --csv " +
                                (dir / "arg.csv").string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("refused 'scenario=99': NAK BAD_ARGUMENT"), std::string::npos) << r.output;
@@ -366,7 +376,7 @@ TEST(LogCli, OtherProtocolVersionIsRefused) {
   b.version = OBSCTL_PROTO_VERSION + 1;
   obsctl::test::FakeBoard board(b);
   const fs::path csv = tempDir("version") / "v.csv";
-  const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + csv.string());
+  const Result r = obsctlRun("log --header " + fakeBoardHeader() + " --port " + board.path() + " --seconds 0.5 --csv " + csv.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("PING_REPLY: the firmware speaks protocol version " + std::to_string(OBSCTL_PROTO_VERSION + 1)),
             std::string::npos)
@@ -382,7 +392,7 @@ TEST(LogCli, CorruptFrameFailsTheRunUnlessTolerated) {
   for (const bool tolerate : {false, true}) {
     obsctl::test::FakeBoard board(b);
     const std::string csv = (dir / (tolerate ? "t.csv" : "f.csv")).string();
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 1 --csv " + csv +
+    const Result r = obsctlRun("log --header " + fakeBoardHeader() + " --port " + board.path() + " --seconds 1 --csv " + csv +
                                (tolerate ? " --tolerate corrupt --tolerate gap" : ""));
     EXPECT_EQ(r.code, tolerate ? 0 : 1) << r.output;
     EXPECT_NE(r.output.find("(49 samples), 1 corrupt, 1 seq gaps"), std::string::npos) << r.output;
