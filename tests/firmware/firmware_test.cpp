@@ -647,6 +647,37 @@ TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
 
+// The densest stream the firmware carries whole: every step at 1 kHz (the line's ~69 %),
+// one step in 25 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
+// and the line carries ~3-4 bytes a tick (docs/benchmarks.md, "The dense stream"). 10 s of
+// every scenario, no drop, no gap, no overrun, every step of the decimation there.
+class FirmwareDenseStreamTest : public FirmwareTest, public testing::WithParamInterface<int> {};
+
+TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
+  const auto scenario = static_cast<std::uint8_t>(GetParam());
+  const std::uint16_t dense = rate_ <= 1000 ? 1 : 25;
+  expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
+  expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(dense)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+  const obsctl_proto_status_reply_t before = status();
+  const std::uint64_t gapsBefore = sim_->frameStats().seqGaps;
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  const std::size_t mark = sim_->frames().size();
+  const RunResult r = sim_->runSeconds(10.0);
+  ASSERT_EQ(r.reason, StopReason::CycleLimit) << toString(r.reason);
+  const auto s = samplesSince(mark);
+  EXPECT_NEAR(static_cast<double>(s.size()), 10.0 * rate_ / dense, 3.0);
+  for (std::size_t i = 1; i < s.size(); ++i) ASSERT_EQ(s[i].step - s[i - 1].step, dense) << i;
+  const obsctl_proto_status_reply_t after = status();
+  EXPECT_EQ(after.drops, before.drops);
+  EXPECT_EQ(after.overruns, before.overruns);
+  EXPECT_EQ(sim_->frameStats().seqGaps, gapsBefore);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] dense stream, scenario %d at %ld Hz, decimation %u: %zu samples in 10 s, drops %u, overruns %u\n",
+              GetParam(), rate_, dense, s.size(), after.drops - before.drops, after.overruns - before.overruns);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareDenseStreamTest, testing::Values(0, 1, 2, 3));
+
 // A serial flood: 10 s of random bytes at line rate on RX while the loop runs a scenario,
 // delivered as a line delivers them (Simulator::sendAtLineRate: what the chip's receiver
 // cannot hold is lost with DOR0). The loop's timing has priority over the link: no tick
@@ -702,11 +733,12 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // within the step that has spent its RX budget on it are lost with the flood's.
   sim_->runSeconds(0.001);
   // Both answers within 10 ms of the flood's last byte at 1 kHz. At 5 kHz that is not met
-  // yet: TX is polled by the main loop, which a 5 kHz tick leaves ~700 cycles (the sample
-  // packing takes most of them), so the line moves ~2.5 bytes a tick and a reply waits
-  // behind the SAMPLEs already in the TX slots: measured up to ~17 ms (PING) and ~31 ms
-  // (STATUS, sent after the PING's reply) in the noisy scenarios (docs/benchmarks.md).
-  // Asserted there as the bound it keeps, 40 ms, not as the 10 ms the link should reach.
+  // yet: replies go ahead of waiting samples, but TX is polled by the main loop, which a
+  // 5 kHz tick leaves ~700 cycles, so the line moves ~3 bytes a tick: the PING's and the
+  // STATUS's replies alone (106 bytes) take ~7 ms of it, and a sample already on the line
+  // (63 bytes) up to ~4 ms more each: measured 6.9-14.6 ms (PING) and 12.9-23.4 ms (STATUS,
+  // sent after the PING's reply) (docs/benchmarks.md, "Serial flood"). Asserted there as
+  // the bound it keeps, 40 ms, not as the 10 ms the link should reach.
   const double deadline = rate_ <= 1000 ? 0.010 : 0.040;
   const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, deadline);
   const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, deadline);
