@@ -2,17 +2,19 @@
   obsctl_uart.h - UART0, interrupt-driven both ways, never blocking
 
   TX is a ring of whole-frame slots (one writer, the main loop; one reader, the
-  data-register-empty interrupt). A frame is encoded straight into a claimed slot
-  (the protocol's writer stuffs in place), so a slot stays busy until its last byte
-  is in the UART. With no free slot the caller drops the frame and counts it.
+  transmitter) and one reply buffer, which the transmitter starts ahead of any slot not
+  yet started. A frame is encoded straight into a claimed slot (the protocol's writer
+  stuffs in place), so a slot stays busy until its last byte is in the UART. With no free
+  slot the caller drops the frame and counts it.
 
-  Two ways to empty the slots; a firmware uses one of them, never both:
-  - obsctl_uart_tx_poll(), called from the main loop, puts one byte in UDR0 when it is
-    free: no interrupt at all, so nothing of TX runs during a loop step
-    (the main firmware, at 5 kHz: a tick is 18 byte times and the data-register-empty
-    interrupt's ~70 cycles a byte would not fit);
-  - obsctl_uart_tx_grant(): the data-register-empty interrupt sends as many bytes as
-    the main loop grants, e.g. what fits in the rest of the tick after its work.
+  Two ways to empty them; a firmware uses one of them, never both:
+  - obsctl_uart_tx_service() from the main loop (the main firmware): the data-register-
+    empty interrupt granted only the bytes whose interrupts end before the next tick
+    (OBSCTL_FW_TX_INTERRUPT), or, where a tick leaves too few cycles for ~70 a byte
+    (5 kHz), obsctl_uart_tx_poll(): one byte into UDR0 when it is free. Either way nothing
+    of TX runs during a loop step;
+  - obsctl_uart_tx_grant(): the interrupt sends as many bytes as the main loop grants,
+    e.g. what fits in the rest of the tick after its work (the HIL firmware).
 
   RX: the receive interrupt only pushes bytes into a ring; the main loop pops them. A
   loop step pays for at most OBSCTL_FW_RX_STEP_BYTES of its receive interrupts
@@ -29,9 +31,8 @@
 void obsctl_uart_init(void);
 
 /* A free TX slot of OBSCTL_FW_SLOT_BYTES, or NULL unless more than `reserve` slots
-   are free (samples keep one back for replies, so a host can always talk to a loop
-   that streams faster than the line). Fill it, then commit; claiming again without
-   committing returns the same slot. */
+   are free. Fill it, then commit; claiming again without committing returns the same
+   slot. (Replies have a buffer of their own, obsctl_uart_tx_claim_reply.) */
 uint8_t *obsctl_uart_tx_claim(uint8_t reserve);
 void obsctl_uart_tx_commit(uint8_t len);
 
