@@ -9,8 +9,12 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/gain_bounds.hpp"
+#include "bounds/loop_vertices.hpp"
+#include "bounds/noise_design.hpp"
+#include "cli/loop_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
+#include "io/fixed_point_writer.hpp"
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
@@ -87,7 +91,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   if (forRate && spec.firmware.integrator != "euler")
     throw InputError(spec.path, "design.loop", "\"sampled\" designs for the Euler loop; firmware.integrator is \"" +
                                                    spec.firmware.integrator + "\"");
-  const pipeline::DesignRun run = forRate ? designForRate(spec, poly, *solver, options) : pipeline::designAndCertify(spec, poly, *solver, options);
+  pipeline::DesignRun run = forRate ? designForRate(spec, poly, *solver, options) : pipeline::designAndCertify(spec, poly, *solver, options);
   const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
   if (forRate) std::cout << "design.loop = \"sampled\": steps 1 and 2 for the Euler loop at " << spec.firmware.rateHz << " Hz\n";
@@ -101,6 +105,31 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": " << (design.step1.ok() ? "step 2 (observer)" : "step 1 (controller)")
               << " found no gains: " << failed.solve.message << "\n";
     return exit_code::notCertified;
+  }
+  if (spec.design.noiseAmplitude > 0 && forRate)
+    throw InputError(spec.path, "design.noise_amplitude", "designs the continuous observer; design.loop is \"sampled\"");
+  if (spec.design.noiseAmplitude > 0)
+    if (const std::string why = bounds::verticesNotCovered(spec, poly); !why.empty())
+      throw InputError(spec.path, "design.noise_amplitude", "needs the vertex enumeration: " + why);
+  if (spec.design.noiseAmplitude > 0) {
+    // The observer again, with the noise in its polytope; kept only when proven.
+    std::string message;
+    const auto noisy = bounds::designObserverForNoise(spec, poly, design.K, design.cost.Mplus, spec.design.noiseAmplitude,
+                                                      *solver, options, message);
+    if (!noisy) {
+      std::cerr << "obsctl synth: " << spec.path << ": design.noise_amplitude = " << spec.design.noiseAmplitude
+                << ": step 2 with the noise found no gains: " << message << "\n";
+      return exit_code::notCertified;
+    }
+    run.design.L = noisy->L;
+    run.design.Pc = noisy->Pc;
+    run.design.P0 = noisy->P0;
+    run.design.costBound = noisy->costBound;
+    const verify::CostTerms cost{design.cost.M, design.cost.Mplus, spec.design.decayRate};
+    run.augmented = verify::certifyAugmented(poly, cost, design.K, run.design.L, run.design.Pc, run.design.P0,
+                                             spec.design.verifyMargin);
+    std::cout << "step 2 again with noise amplitude " << spec.design.noiseAmplitude
+              << " in the polytope (y alone, and y and f): L replaced\n";
   }
   const verify::Certificate& augmented = run.augmented;
   std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
@@ -136,15 +165,37 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     return exit_code::notCertified;
   }
 
-  const std::string json = io::gainsJson(spec, run, &sampledVerdict);
   std::string header;
+  Eigen::VectorXd peaks;
   try {
     // A fixed-point header's formats are sized from the double reference of every scenario.
-    header = reference::firmwareHeader(spec, design.K, design.L, {}, poly.warnings);
+    if (spec.firmware.arithmetic == "fixed") {
+      peaks = reference::loopPeaks(spec, design.K, design.L, reference::defaultPeakSteps(spec));
+      for (Eigen::Index k = 0; k < peaks.size(); ++k)
+        if (!io::fixedPointPeakFits(peaks(k))) {
+          std::cerr << "obsctl synth: " << spec.path << ": firmware.arithmetic = \"fixed\": the loop at " << spec.firmware.rateHz
+                    << " Hz reaches " << peaks(k) << " in the double reference, which no fixed-point format holds ("
+                    << sampledSummary(sampledVerdict) << "); nothing written\n";
+          return exit_code::notCertified;
+        }
+    }
+    header = io::gainsHeader(spec, design.K, design.L, peaks.size() ? &peaks : nullptr, poly.warnings);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
+  const std::vector<bounds::ScenarioBound> fixedBounds =
+      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, *solver, options);
+  printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
+  const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, *solver, options);
+  printNoiseReport(std::cout, spec, noise);
+  std::optional<bounds::ProvenRegion> region;
+  if (spec.box) {
+    region = bounds::provenRegion(spec, poly, design.K, design.L, design.Pc, design.P0, augmented.certified, *solver, options);
+    printRegion(std::cout, *region);
+  }
+  const std::string json =
+      io::gainsJson(spec, run, &sampledVerdict, loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
   makeDirectories(outDir);
   // The header is generated from the same gains as gains.json: both land, or neither.
   writeFilesTogether({{outDir + "/obsctl_gains.h", header}, {outDir + "/gains.json", json}});
