@@ -19,6 +19,16 @@ set_target_properties(csdp::csdp PROPERTIES
   IMPORTED_LOCATION "${CSDP_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${CSDP_INCLUDE_DIR}")
 
+# OpenBLAS (libopenblas0-serial) for CSDP's dense Schur complement: the D-scaled LMIs of
+# large plants spend nearly all their time in its Cholesky factorisation, and the reference
+# BLAS is ten times slower there. libsdp needs libblas.so.3, which the system's alternative
+# may point at the reference BLAS; a program that itself needs libopenblas.so.0 (the solver
+# module calls openblas_set_num_threads) finds OpenBLAS's dgemm_ and dpotrf_ first, whatever
+# the alternative says.
+find_library(OPENBLAS_LIBRARY NAMES libopenblas.so.0 openblas REQUIRED)
+add_library(openblas::openblas UNKNOWN IMPORTED)
+set_target_properties(openblas::openblas PROPERTIES IMPORTED_LOCATION "${OPENBLAS_LIBRARY}")
+
 if(OBSCTL_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

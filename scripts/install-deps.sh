@@ -10,6 +10,9 @@ packages=(
   libsdp-dev           # CSDP, the SDP solver behind the LMIs (docs/solver.md)
   libblas-dev          # BLAS/LAPACK used by CSDP
   liblapack-dev
+  libopenblas0-serial  # OpenBLAS, linked by the solver: CSDP's Schur complement factorisation,
+                       # most of a large D-scaled design's time, is ten times faster than with
+                       # the reference BLAS (docs/benchmarks.md); serial: one thread per child
   libginac-dev         # symbolic derivatives of the plant's f and g
   libgmp-dev           # exact rational arithmetic for certificates
   libtomlplusplus-dev  # the spec format (TOML)

@@ -177,8 +177,14 @@ Polytope buildPolytope(const Spec& spec) {
   poly.regional = spec.box.has_value();
   addFunction(spec, 'f', spec.f, box, poly.A, poly.fCoords, poly.warnings);
   addFunction(spec, 'g', spec.g, box, poly.C, poly.gCoords, poly.warnings);
-  if (poly.fCoords.size() > 10 || poly.gCoords.size() > 10)
-    throw InputError(spec.path, "plant", "more than 10 varying Jacobian entries in f or g: the vertex count would exceed 2^30");
+  // Vertex enumeration pays 4^q 2^r blocks; the D-scaled relaxation pays a size linear in
+  // q, so only a vertex count past the range of the masks (int) limits it.
+  const std::size_t varying = poly.fCoords.size() + poly.gCoords.size();
+  if (spec.design.relaxation == "vertices" && (poly.fCoords.size() > 10 || poly.gCoords.size() > 10))
+    throw InputError(spec.path, "plant",
+                     "more than 10 varying Jacobian entries in f or g: the vertex count would exceed 2^30 (design.relaxation = \"d-scaling\" does not enumerate them)");
+  if (varying > 30)
+    throw InputError(spec.path, "plant", "more than 30 varying Jacobian entries in f and g together");
   return poly;
 }
 
