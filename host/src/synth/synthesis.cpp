@@ -342,8 +342,16 @@ MatrixXd metricMatrix(const DesignData& data, int copies) {
 // bounds below are LMIs: maximise c subject to -size I <= block <= -c I in the original
 // coordinates (metric = the map from solver coordinates, see DesignData::margin). A
 // cost-optimal solve sits on the boundary (margin ~ eps, absolute, in solver coordinates);
-// this moves the certificate to the centre for the same K and L, which is what the exact
-// check's relative margin (c / ||block||_F >= c / (sqrt(dim) size)) measures.
+// this moves the certificate to the centre, which is what the exact check's relative
+// margin (c / ||block||_F >= c / (sqrt(dim) size)) measures.
+//
+// The ratio c / size is what counts, and it is quasi-convex, not linear. The one term of a
+// block that is not linear in the Lyapunov matrices is the fixed cost term (M+); written
+// as tau times it, with tau a variable, every constraint is homogeneous in (P, tau, c), and
+// so is the cost cap as V(0)(P) <= cap tau and the strictness as P >= eps tau. With size
+// fixed, maximising c is then maximising c / size over every scale of P at once, and P /
+// tau is the certificate (tau > 0: the cap forces it, V(0) of a P > 0 being positive).
+// One solve replaces a search over a few size bounds.
 // The cost the solve reached may grow by at most this factor in a re-centring: maximising
 // the margin alone drove the chain of 3's bound from 9e-3 to 8.8e3.
 constexpr double kCentringCostFactor = 2.0;
@@ -351,66 +359,115 @@ constexpr double kCentringCostFactor = 2.0;
 LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& K, double size, double costCap,
                                         const solver::SdpSolver& solver, const solver::SdpOptions& options) {
   const Eigen::Index n = data.poly.A.rows();
+  MatrixXd ik(n + K.rows(), n);
+  ik << eye(n), -K;
+  const MatrixXd cross = ik.transpose() * data.Mplus * ik;
   Variables v;
   const auto Pc = v.symmetric(static_cast<int>(n));
   const auto c = v.scalar();
+  const auto tau = v.scalar();
   lmi::LmiBuilder lmi(v);
   const MatrixXd metric = metricMatrix(data, 1);
-  const DesignData* d = &data;
   for (int mask = 0; mask < data.poly.fVertexCount(); ++mask) {
-    const auto block = [d, K, Pc, mask](const VectorXd& y) {
-      return controllerBlocks(*d, K, Variables::value(y, Pc))[static_cast<std::size_t>(mask)];
+    const MatrixXd Acl = data.poly.vertexA(static_cast<unsigned>(mask)) - data.poly.B * K;
+    const auto block = [&, Acl](const VectorXd& y) {
+      const MatrixXd pc = Variables::value(y, Pc);
+      return MatrixXd(he(pc * Acl) + 2 * data.mu * pc + Variables::value(y, tau) * cross);
     };
     lmi.requireNegativeDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + Variables::value(y, c) * metric); },
                                 0.0);
     lmi.requirePositiveDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + size * metric); }, 0.0);
   }
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
   lmi.requirePositiveDefinite(
-      [&](const VectorXd& y) { return MatrixXd::Constant(1, 1, costCap - data.x0.dot(Variables::value(y, Pc) * data.x0)); }, 0.0);
+      [&](const VectorXd& y) { return MatrixXd(Variables::value(y, Pc) - data.eps * Variables::value(y, tau) * eye(n)); }, 0.0);
+  lmi.requirePositiveDefinite(
+      [&](const VectorXd& y) {
+        return MatrixXd::Constant(1, 1, costCap * Variables::value(y, tau) - data.x0.dot(Variables::value(y, Pc) * data.x0));
+      },
+      0.0);
   lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
   LyapunovSearch out;
   out.outcome = run(lmi, solver, options);
-  if (out.outcome.ok()) out.P = Variables::value(out.outcome.solve.y, Pc);
+  if (out.outcome.ok()) {
+    const double t = Variables::value(out.outcome.solve.y, tau);
+    if (!(t > 0.0)) {
+      out.outcome.solve.status = solver::SdpStatus::NumericalFailure;
+      out.outcome.solve.message = "re-centring ended at tau = " + std::to_string(t) + ", no certificate to scale back";
+    } else {
+      out.P = Variables::value(out.outcome.solve.y, Pc) / t;
+    }
+  }
   return out;
 }
 
+// With freeL, L is a variable too (Z = P0 L, the gain bound as in step 2, homogeneous
+// already): the second solve of step 2 for the same K. The blocks stay affine in
+// (Pc, P0, Z, tau).
 ObserverSolution centreAugmentedLyapunov(const DesignData& data, const MatrixXd& K, const MatrixXd& L, double size,
-                                         double costCap, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+                                         double costCap, bool freeL, const solver::SdpSolver& solver,
+                                         const solver::SdpOptions& options) {
   const Eigen::Index n = data.poly.A.rows();
+  const Eigen::Index p = data.poly.C.rows();
+  const FixedController fixed = fixedController(data, K);
   Variables v;
   const auto Pc = v.symmetric(static_cast<int>(n));
   const auto P0 = v.symmetric(static_cast<int>(n));
   const auto c = v.scalar();
+  const auto tau = v.scalar();
+  // Z and the gain bound's s exist only with freeL: a variable in no constraint would make
+  // the solver's Schur complement singular.
+  const auto Z = v.matrix(freeL ? static_cast<int>(n) : 0, freeL ? static_cast<int>(p) : 0);
+  const lmi::ScalarVar s = freeL ? v.scalar() : lmi::ScalarVar{};
   lmi::LmiBuilder lmi(v);
   const MatrixXd metric = metricMatrix(data, 2);
-  const DesignData* d = &data;
-  const std::size_t count = augmentedBlocks(data, K, L, eye(n), eye(n)).size();
-  for (std::size_t k = 0; k < count; ++k) {
-    const auto block = [d, K, L, Pc, P0, k](const VectorXd& y) {
-      return augmentedBlocks(*d, K, L, Variables::value(y, Pc), Variables::value(y, P0))[k];
+  const MatrixXd noCost = MatrixXd::Zero(2 * n, 2 * n);
+  forEachAugmentedVertex(data.poly, [&](const MatrixXd& Ac, const MatrixXd& Ao, const MatrixXd& G) {
+    const MatrixXd Acl = Ac - fixed.BK;
+    const auto block = [&, Acl, Ao, G](const VectorXd& y) {
+      const MatrixXd pc = Variables::value(y, Pc);
+      const MatrixXd p0 = Variables::value(y, P0);
+      const MatrixXd observer = freeL ? MatrixXd(p0 * Ao - Variables::value(y, Z) * G) : MatrixXd(p0 * (Ao - L * G));
+      return MatrixXd(augmentedBlock(pc, p0, pc * Acl, pc * fixed.BK, observer, noCost, data.mu) +
+                      Variables::value(y, tau) * fixed.Qt);
     };
     lmi.requireNegativeDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + Variables::value(y, c) * metric); },
                                 0.0);
     lmi.requirePositiveDefinite([&, block](const VectorXd& y) { return MatrixXd(block(y) + size * metric); }, 0.0);
+  });
+  const auto strict = [&](lmi::SymmetricVar P) {
+    return [&, P](const VectorXd& y) { return MatrixXd(Variables::value(y, P) - data.eps * Variables::value(y, tau) * eye(n)); };
+  };
+  lmi.requirePositiveDefinite(strict(Pc), 0.0);
+  lmi.requirePositiveDefinite(strict(P0), 0.0);
+  if (freeL) {
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, P0) - Variables::value(y, s) * eye(n)); }, 0.0);
+    lmi.requirePositiveDefinite(
+        [&](const VectorXd& y) { return normBound(Variables::value(y, Z), data.maxGainL * Variables::value(y, s)); }, 0.0);
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, s)); }, 0.0);
   }
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, P0); }, data.eps);
   const lmi::AffineScalar cost = initialCost(data, Pc, P0);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, costCap - cost(y)); }, 0.0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, costCap * Variables::value(y, tau) - cost(y)); },
+                              0.0);
   lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
   ObserverSolution out;
   out.outcome = run(lmi, solver, options);
   if (out.outcome.ok()) {
-    out.Pc = Variables::value(out.outcome.solve.y, Pc);
-    out.P0 = Variables::value(out.outcome.solve.y, P0);
-    out.L = L;
+    const VectorXd& y = out.outcome.solve.y;
+    const double t = Variables::value(y, tau);
+    if (!(t > 0.0)) {
+      out.outcome.solve.status = solver::SdpStatus::NumericalFailure;
+      out.outcome.solve.message = "re-centring ended at tau = " + std::to_string(t) + ", no certificate to scale back";
+    } else {
+      out.Pc = Variables::value(y, Pc) / t;
+      out.P0 = Variables::value(y, P0) / t;
+      out.L = freeL ? MatrixXd(Variables::value(y, P0).inverse() * Variables::value(y, Z)) : L;
+    }
   }
   return out;
 }
 
 bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool augmented, double sizeFactor,
-                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note) {
+                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note, bool newL) {
   const DesignData original = makeDesignData(spec, design.poly, design.cost);
   const DesignData data = design.scaled ? design.scaling.apply(original) : original;
   const MatrixXd Ks = design.scaled ? design.scaling.gainKForward(design.K) : design.K;
@@ -430,11 +487,13 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
   }
   if (augmented) {
     const double size = sizeFactor * largestBlock(augmentedBlocks(original, design.K, design.L, design.Pc, design.P0));
-    const ObserverSolution o = centreAugmentedLyapunov(data, Ks, Ls, size, kCentringCostFactor * design.costBound, solver, options);
+    const ObserverSolution o =
+        centreAugmentedLyapunov(data, Ks, Ls, size, kCentringCostFactor * design.costBound, newL, solver, options);
     out << (controller ? "; " : "") << "augmented: " << solver::toString(o.outcome.solve.status);
     if (o.outcome.ok()) {
       design.Pc = back(o.Pc);
       design.P0 = back(o.P0);
+      if (newL) design.L = design.scaled ? design.scaling.gainLBack(o.L) : o.L;
       design.costBound = original.x0.dot(design.Pc * original.x0) + original.e0.dot(design.P0 * original.e0);
       changed = true;
     }

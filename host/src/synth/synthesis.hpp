@@ -89,8 +89,11 @@ Synthesis synthesize(const Spec& spec, const Polytope& poly, const solver::SdpSo
 // Lyapunov part outgrow the fixed cost term). Replaces PcStateFeedback (controller) and
 // Pc, P0 and costBound (augmented) when the search succeeds; returns whether anything
 // changed. The caller decides, by the exact check, whether the result is better. The
-// re-centred V(0) stays within twice costBound (x0^T PcStateFeedback x0 likewise).
+// re-centred V(0) stays within twice costBound (x0^T PcStateFeedback x0 likewise). With
+// newL, step 2's L is solved for again in the same solve (K unchanged), the margin
+// maximised under the same cost cap and the spec's bound on ||L||; design.L is replaced.
 bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool augmented, double sizeFactor,
-                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note);
+                    const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note,
+                    bool newL = false);
 
 }  // namespace obsctl::synth
