@@ -6,6 +6,9 @@
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
+#include "relax/relaxed_certificate.hpp"
+#include "relax/relaxed_design.hpp"
+#include "relax/relaxed_lmis.hpp"
 #include "verify/certificate.hpp"
 
 namespace obsctl::cli {
@@ -78,7 +81,29 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   }
 
   bool augmentedOk = false;
-  if (gains.Pc && gains.P0) {
+  // A design on the D-scaled relaxation (the file says so, or the spec would choose it) is
+  // proven the way it was made: its own LMI and the lemma, polynomial in q, never its
+  // 4^q 2^r vertex blocks. The file's multiplier is used when it has one, else one is
+  // searched for (a small LMI); either way only the exact proof decides.
+  const bool relaxed = gains.relaxation == "d-scaling" || (gains.relaxation.empty() && relax::chooseRelaxation(spec, poly).relaxation == "d-scaling");
+  if (gains.Pc && gains.P0 && relaxed) {
+    Eigen::VectorXd multiplier;
+    if (gains.multiplier) {
+      std::cout << "augmented closed loop, with the file's Pc, P0 and D-scaled relaxation multiplier:\n";
+      multiplier = *gains.multiplier;
+    } else {
+      std::cout << "augmented closed loop, with the file's Pc and P0 and a D-scaled relaxation multiplier searched:\n";
+      multiplier = relax::findAugmentedMultiplier(data, gains.K, gains.L, *gains.Pc, *gains.P0, *solver, options);
+    }
+    if (multiplier.size() == 0) {
+      std::cout << "NOT CERTIFIED: no multiplier found for the relaxation\n";
+    } else {
+      const verify::Certificate cert =
+          relax::certifyAugmentedRelaxed(poly, cost, gains.K, gains.L, *gains.Pc, *gains.P0, multiplier, required);
+      printCertificate(std::cout, cert, common.verbose);
+      augmentedOk = cert.certified;
+    }
+  } else if (gains.Pc && gains.P0) {
     std::cout << "augmented closed loop, with the file's Pc and P0:\n";
     const verify::Certificate cert = verify::certifyAugmented(poly, cost, gains.K, gains.L, *gains.Pc, *gains.P0, required);
     printCertificate(std::cout, cert, common.verbose);

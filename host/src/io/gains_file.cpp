@@ -52,6 +52,23 @@ Eigen::MatrixXd readMatrix(const json& doc, const std::string& path, const std::
   return out;
 }
 
+// A list of finite numbers of any length (the multiplier: its size is the proof's to check).
+Eigen::VectorXd readVector(const json& doc, const std::string& path, const std::string& key) {
+  const json& v = doc.at(key);
+  if (!v.is_array() || v.size() > static_cast<std::size_t>(limits::kMaxSpecBytes))
+    throw InputError(path, key, "must be an array of numbers");
+  Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string field = key + "[" + std::to_string(k + 1) + "]";
+    if (!v[k].is_number()) throw InputError(path, field, "must be a number");
+    out(static_cast<Eigen::Index>(k)) = v[k].get<double>();
+    if (!std::isfinite(out(static_cast<Eigen::Index>(k)))) throw InputError(path, field, "must be finite");
+    if (std::fabs(out(static_cast<Eigen::Index>(k))) > limits::kMaxMagnitude)
+      throw InputError(path, field, "magnitude above the limit " + std::to_string(static_cast<long long>(limits::kMaxMagnitude)));
+  }
+  return out;
+}
+
 json vertices(const verify::Certificate& cert) {
   json out = json::array();
   for (const auto& v : cert.vertices) {
@@ -161,6 +178,16 @@ Gains parseGains(const std::string& text, const std::string& path, int n, int m,
     if (*g.P0 != g.P0->transpose()) throw InputError(path, "P0", "must be symmetric");
   }
   if (doc.contains("source") && doc["source"].is_string()) g.source = doc["source"].get<std::string>();
+  if (doc.contains("relaxation")) {
+    if (!doc["relaxation"].is_string()) throw InputError(path, "relaxation", "must be a string");
+    g.relaxation = doc["relaxation"].get<std::string>();
+    if (g.relaxation != "vertices" && g.relaxation != "d-scaling")
+      throw InputError(path, "relaxation", "must be \"vertices\" or \"d-scaling\", not \"" + g.relaxation + "\"");
+  }
+  if (doc.contains("multiplier")) {
+    if (!g.Pc) throw InputError(path, "multiplier", "given without Pc and P0, whose certificate it belongs to");
+    g.multiplier = readVector(doc, path, "multiplier");
+  }
   return g;
 }
 
@@ -182,7 +209,12 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sa
   if (augmented.certified) {
     doc["Pc"] = rows(d.Pc);
     doc["P0"] = rows(d.P0);
+    // The D-scaled relaxation's certificate is (Pc, P0, multiplier): verify proves it at
+    // the relaxation's cost instead of at every vertex.
+    if (run.relaxation == "d-scaling")
+      doc["multiplier"] = std::vector<double>(run.multiplierAugmented.data(), run.multiplierAugmented.data() + run.multiplierAugmented.size());
   }
+  doc["relaxation"] = run.relaxation;
   doc["design_loop"] = spec.design.loop;
   doc["norm_K"] = d.K.operatorNorm();
   doc["norm_L"] = d.L.operatorNorm();

@@ -14,6 +14,9 @@ struct Gains {
   Eigen::MatrixXd K, L;
   std::optional<Eigen::MatrixXd> Pc, P0;  // present when the file carries a certificate
   std::string source;
+  std::string relaxation;  // "vertices", "d-scaling", or empty when the file does not say
+  // The D-scaled relaxation's multiplier for Pc and P0 (a_c, a_o, then b entries), if any.
+  std::optional<Eigen::VectorXd> multiplier;
 };
 
 // Throws InputError naming the file and field.

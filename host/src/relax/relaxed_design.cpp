@@ -26,7 +26,20 @@ struct Pass {
   synth::Scaling scaling;
   bool scaled = false;
   MatrixXd Ks;  // step 1's K in solver coordinates
+  MatrixXd PcS;  // step 1's Pc = W^-1 in solver coordinates
 };
+
+// Step 2's decision variables (Pc, P0, Z) above which Pc is restricted to alpha times step
+// 1's Pc (solveObserverRelaxed's pcShape). CSDP's Cholesky of its dense Schur complement
+// grows as their cube: on this machine the full step 2 of the chain of 16 (6,200
+// variables) took 110 s of CPU, the restricted one (4,100) BENCH_FIGURE; the chain of 8
+// (1,600) is below and keeps its full Pc.
+constexpr double kFullPcVariables = 3000;
+
+bool restrictPc(const synth::DesignData& data) {
+  const double n = static_cast<double>(data.poly.A.rows()), p = static_cast<double>(data.poly.C.rows());
+  return n * (n + 1) + n * p > kFullPcVariables;
+}
 
 void step1(pipeline::DesignRun& run, const synth::DesignData& data, Pass& pass, const solver::SdpSolver& solver,
            const solver::SdpOptions& options) {
@@ -38,6 +51,7 @@ void step1(pipeline::DesignRun& run, const synth::DesignData& data, Pass& pass, 
   d.step2 = synth::StepOutcome{};
   if (!c.outcome.ok()) return;
   pass.Ks = c.K;
+  pass.PcS = 0.5 * (c.W.inverse() + c.W.inverse().transpose());
   d.K = pass.scaled ? pass.scaling.gainKBack(c.K) : c.K;
   const MatrixXd wInv = c.W.inverse();
   const MatrixXd sym = 0.5 * (wInv + wInv.transpose());
@@ -48,7 +62,7 @@ void step1(pipeline::DesignRun& run, const synth::DesignData& data, Pass& pass, 
 void step2(pipeline::DesignRun& run, const synth::DesignData& data, const synth::DesignData& original, const Pass& pass,
            const solver::SdpSolver& solver, const solver::SdpOptions& options) {
   synth::Synthesis& d = run.design;
-  const RelaxedObserver o = solveObserverRelaxed(data, pass.Ks, solver, options);
+  const RelaxedObserver o = solveObserverRelaxed(data, pass.Ks, solver, options, restrictPc(data) ? &pass.PcS : nullptr);
   ++run.solves;
   d.step2 = o.outcome;
   d.step2.scaled = pass.scaled;

@@ -1,6 +1,7 @@
 #include "relax/relaxed_lmis.hpp"
 
 #include <Eigen/Sparse>
+#include <algorithm>
 #include <vector>
 
 #include "lmi/lmi_builder.hpp"
@@ -131,7 +132,7 @@ RelaxedController solveControllerRelaxed(const synth::DesignData& data, const so
 }
 
 RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const MatrixXd& K, const solver::SdpSolver& solver,
-                                     const solver::SdpOptions& options) {
+                                     const solver::SdpOptions& options, const MatrixXd* pcShape) {
   const Polytope& poly = data.poly;
   const Eigen::Index n = poly.A.rows();
   const Eigen::Index m = poly.B.cols();
@@ -153,7 +154,12 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
   const VectorXd margin = data.margin > 0.0 ? marginDiagonal(data, 2) : VectorXd::Zero(2 * n);
 
   Variables v;
-  const auto Pc = v.symmetric(static_cast<int>(n));
+  // With a shape, Pc = alpha * shape: one variable instead of n (n + 1) / 2.
+  const auto Pc = v.symmetric(pcShape != nullptr ? 0 : static_cast<int>(n));
+  const lmi::ScalarVar alpha = pcShape != nullptr ? v.scalar() : lmi::ScalarVar{};
+  const auto pcValue = [&](const VectorXd& y) {
+    return pcShape != nullptr ? MatrixXd(Variables::value(y, alpha) * *pcShape) : Variables::value(y, Pc);
+  };
   const auto P0 = v.symmetric(static_cast<int>(n));
   const auto Z = v.matrix(static_cast<int>(n), static_cast<int>(p));
   const auto s = v.scalar();
@@ -162,7 +168,7 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
   lmi::LmiBuilder lmi(v);
   lmi.requireNegativeDefinite(
       [&](const VectorXd& y) {
-        const MatrixXd pc = Variables::value(y, Pc);
+        const MatrixXd pc = pcValue(y);
         const MatrixXd p0 = Variables::value(y, P0);
         const MatrixXd z = Variables::value(y, Z);
         const std::vector<double> d = diagonalValues(y, dv);
@@ -195,7 +201,10 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
         return blk;
       },
       data.eps);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
+  if (pcShape != nullptr)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, alpha)); }, data.eps);
+  else
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return Variables::value(y, Pc); }, data.eps);
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, P0) - Variables::value(y, s) * eye(n)); }, 0.0);
   lmi.requirePositiveDefinite(
       [&](const VectorXd& y) { return normBound(Variables::value(y, Z), data.maxGainL * Variables::value(y, s)); }, 0.0);
@@ -206,7 +215,7 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
   // prove. A trace term of 1e-3 of V(0)'s own weight per state keeps them bounded.
   const double rho = 1e-3 * (data.x0.squaredNorm() + data.e0.squaredNorm()) / static_cast<double>(2 * n);
   lmi.minimise([&](const VectorXd& y) {
-    const MatrixXd pc = Variables::value(y, Pc), p0 = Variables::value(y, P0);
+    const MatrixXd pc = pcValue(y), p0 = Variables::value(y, P0);
     return data.x0.dot(pc * data.x0) + data.e0.dot(p0 * data.e0) + rho * (pc.trace() + p0.trace());
   });
 
@@ -214,12 +223,83 @@ RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Matrix
   out.outcome.solve = solver.solve(lmi.problem(), options);
   if (out.outcome.ok()) {
     const VectorXd& y = out.outcome.solve.y;
-    out.Pc = Variables::value(y, Pc);
+    out.Pc = pcValue(y);
     out.P0 = Variables::value(y, P0);
     out.L = out.P0.inverse() * Variables::value(y, Z);
     out.multiplier.resize(nd);
     for (Eigen::Index k = 0; k < nd; ++k) out.multiplier(k) = Variables::value(y, dv[static_cast<std::size_t>(k)]);
   }
+  return out;
+}
+
+Eigen::VectorXd findAugmentedMultiplier(const synth::DesignData& data, const MatrixXd& K, const MatrixXd& L, const MatrixXd& Pc,
+                                        const MatrixXd& P0, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  const Polytope& poly = data.poly;
+  const Eigen::Index n = poly.A.rows();
+  const Eigen::Index m = poly.B.cols();
+  const std::vector<Uncertain> fe = uncertainEntries(poly.fCoords);
+  const std::vector<Uncertain> ge = uncertainEntries(poly.gCoords);
+  const Eigen::Index q = static_cast<Eigen::Index>(fe.size());
+  const Eigen::Index nd = 2 * q + static_cast<Eigen::Index>(ge.size());
+  const MatrixXd Am = centre(poly.A, poly.fCoords), Cm = centre(poly.C, poly.gCoords);
+  const MatrixXd BK = poly.B * K, Z = P0 * L;
+  MatrixXd T = MatrixXd::Zero(n + m, 2 * n);
+  T.topLeftCorner(n, n) = eye(n);
+  T.bottomLeftCorner(m, n) = -K;
+  T.bottomRightCorner(m, n) = K;
+  // R(D) = [[N + V^T D V, U], [U^T, -D]] as N's part and U, both fixed.
+  MatrixXd N(2 * n, 2 * n);
+  N << he(Pc * (Am - BK)) + 2 * data.mu * Pc, Pc * BK, (Pc * BK).transpose(), he(P0 * Am - Z * Cm) + 2 * data.mu * P0;
+  N += T.transpose() * data.Mplus * T;
+  MatrixXd U = MatrixXd::Zero(2 * n, nd);
+  std::vector<Eigen::Index> vCol(static_cast<std::size_t>(nd));
+  std::vector<double> vRadius(static_cast<std::size_t>(nd));
+  for (Eigen::Index k = 0; k < q; ++k) {
+    const Uncertain& u = fe[static_cast<std::size_t>(k)];
+    U.block(0, k, n, 1) = Pc.col(u.row);
+    U.block(n, q + k, n, 1) = P0.col(u.row);
+    vCol[static_cast<std::size_t>(k)] = u.col;
+    vCol[static_cast<std::size_t>(q + k)] = n + u.col;
+    vRadius[static_cast<std::size_t>(k)] = vRadius[static_cast<std::size_t>(q + k)] = u.radius;
+  }
+  for (std::size_t k = 0; k < ge.size(); ++k) {
+    const Eigen::Index at = 2 * q + static_cast<Eigen::Index>(k);
+    U.block(n, at, n, 1) = -Z.col(ge[k].row);
+    vCol[static_cast<std::size_t>(at)] = n + ge[k].col;
+    vRadius[static_cast<std::size_t>(at)] = ge[k].radius;
+  }
+  // Bounded: c is at most -N's largest eigenvalue, and D at most what that allows.
+  const double scale = std::max(1.0, N.cwiseAbs().maxCoeff());
+  Variables v;
+  std::vector<lmi::ScalarVar> dv;
+  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
+  const auto c = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  lmi.requireNegativeDefinite(
+      [&](const VectorXd& y) {
+        const std::vector<double> d = diagonalValues(y, dv);
+        MatrixXd blk = MatrixXd::Zero(2 * n + nd, 2 * n + nd);
+        blk.topLeftCorner(2 * n, 2 * n) = N;
+        for (Eigen::Index k = 0; k < nd; ++k) {
+          const std::size_t kk = static_cast<std::size_t>(k);
+          blk(vCol[kk], vCol[kk]) += d[kk] * vRadius[kk] * vRadius[kk];
+          blk(2 * n + k, 2 * n + k) = -d[kk];
+        }
+        blk.topRightCorner(2 * n, nd) = U;
+        blk.bottomLeftCorner(nd, 2 * n) = U.transpose();
+        blk.topLeftCorner(2 * n, 2 * n).diagonal().array() += Variables::value(y, c);
+        return blk;
+      },
+      0.0);
+  for (Eigen::Index k = 0; k < nd; ++k)
+    lmi.requirePositiveDefinite(
+        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, scale - Variables::value(y, c)); }, 0.0);
+  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
+  const solver::SdpResult r = solver.solve(lmi.problem(), options);
+  if (r.status != solver::SdpStatus::Optimal && r.status != solver::SdpStatus::NearOptimal) return {};
+  VectorXd out(nd);
+  for (Eigen::Index k = 0; k < nd; ++k) out(k) = Variables::value(r.y, dv[static_cast<std::size_t>(k)]);
   return out;
 }
 

@@ -27,14 +27,27 @@ struct RelaxedController {
 RelaxedController solveControllerRelaxed(const synth::DesignData& data, const solver::SdpSolver& solver,
                                          const solver::SdpOptions& options);
 
-// Step 2 for a fixed K. The multiplier has 2q + r entries: a_c, a_o, then b.
+// Step 2 for a fixed K. The multiplier has 2q + r entries: a_c, a_o, then b. With
+// pcShape, Pc is restricted to alpha * pcShape (alpha > 0 a variable; step 1's Pc is the
+// natural shape): a restriction, so still sound, and the solve loses n (n + 1) / 2 - 1 of
+// its about n^2 + n p variables, whose square (CSDP's dense Schur complement) and cube
+// (its Cholesky factorisation) set the time at large n.
 struct RelaxedObserver {
   synth::StepOutcome outcome;
   Eigen::MatrixXd L, Pc, P0;
   Eigen::VectorXd multiplier;
 };
 RelaxedObserver solveObserverRelaxed(const synth::DesignData& data, const Eigen::MatrixXd& K,
-                                     const solver::SdpSolver& solver, const solver::SdpOptions& options);
+                                     const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                     const Eigen::MatrixXd* pcShape = nullptr);
+
+// For gains and Lyapunov matrices from elsewhere (a gains file without its multiplier):
+// the multiplier D that maximises step 2's relaxation margin, in the original coordinates.
+// A small LMI (2q + r + 1 variables, one block of size 2n + 2q + r); empty when the solve
+// fails. Only a candidate: certifyAugmentedRelaxed proves or refuses it.
+Eigen::VectorXd findAugmentedMultiplier(const synth::DesignData& data, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                        const Eigen::MatrixXd& Pc, const Eigen::MatrixXd& P0, const solver::SdpSolver& solver,
+                                        const solver::SdpOptions& options);
 
 // Multipliers mapped from solver coordinates (synth::Scaling) to the original ones, so
 // that the original relaxation block is the scaled one mapped back by the same congruence.
