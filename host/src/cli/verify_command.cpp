@@ -43,40 +43,51 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   printPolytope(std::cout, poly);
   printCostWeight(std::cout, weight);
 
-  const auto cModes = verify::controllerModes(poly, gains.K);
-  const auto oModes = verify::observerModes(poly, gains.L);
-  std::cout << "controller (state feedback u = -K x):\n";
-  printModes(std::cout, "A(a_c) - B K", cModes);
+  // A design on the D-scaled relaxation with its Pc and P0 is proven the way it was made
+  // (below); the separate controller and observer checks would search and prove at every
+  // vertex, 2^q and 2^q 2^r of them, which is what the relaxation exists to avoid.
+  const bool relaxed = gains.relaxation == "d-scaling" || (gains.relaxation.empty() && relax::chooseRelaxation(spec, poly).relaxation == "d-scaling");
+  const bool partsSkipped = relaxed && gains.Pc && gains.P0;
+  const std::vector<verify::VertexModes> cModes = partsSkipped ? std::vector<verify::VertexModes>{} : verify::controllerModes(poly, gains.K);
+  const std::vector<verify::VertexModes> oModes = partsSkipped ? std::vector<verify::VertexModes>{} : verify::observerModes(poly, gains.L);
+  if (partsSkipped)
+    std::cout << "controller and observer: not checked separately (D-scaled relaxation: " << std::ldexp(1.0, static_cast<int>(poly.fCoords.size()))
+              << " and " << std::ldexp(1.0, static_cast<int>(poly.fCoords.size() + poly.gCoords.size()))
+              << " vertices); the closed-loop certificate below is the claim\n";
   bool controllerOk = false;
-  if (anyUnstable(cModes)) {
-    std::cout << "NOT CERTIFIED: an unstable vertex admits no quadratic certificate\n";
-  } else {
-    const synth::LyapunovSearch found = synth::findControllerLyapunov(data, gains.K, *solver, options);
-    if (!found.outcome.ok()) {
-      std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
-    } else {
-      const verify::Certificate cert = verify::certifyController(poly, cost, gains.K, found.P, required);
-      printCertificate(std::cout, cert, true);
-      controllerOk = cert.certified;
-    }
-  }
-
-  std::cout << "observer (error dynamics e' = (A(a_o) - L G(b)) e):\n";
-  printModes(std::cout, "A(a_o) - L G(b)", oModes);
   bool observerOk = false;
-  if (anyUnstable(oModes)) {
-    for (const auto& m : oModes)
-      if (m.spectralAbscissa >= 0.0)
-        std::cout << "NOT CERTIFIED: at vertex " << m.label << " A - L G has an eigenvalue with real part "
-                  << m.spectralAbscissa << ", so no common quadratic certificate exists\n";
-  } else {
-    const synth::LyapunovSearch found = synth::findObserverLyapunov(data, gains.L, *solver, options);
-    if (!found.outcome.ok()) {
-      std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
+  if (!partsSkipped) {
+    std::cout << "controller (state feedback u = -K x):\n";
+    printModes(std::cout, "A(a_c) - B K", cModes);
+    if (anyUnstable(cModes)) {
+      std::cout << "NOT CERTIFIED: an unstable vertex admits no quadratic certificate\n";
     } else {
-      const verify::Certificate cert = verify::certifyObserver(poly, spec.design.decayRate, gains.L, found.P, required);
-      printCertificate(std::cout, cert, true);
-      observerOk = cert.certified;
+      const synth::LyapunovSearch found = synth::findControllerLyapunov(data, gains.K, *solver, options);
+      if (!found.outcome.ok()) {
+        std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
+      } else {
+        const verify::Certificate cert = verify::certifyController(poly, cost, gains.K, found.P, required);
+        printCertificate(std::cout, cert, true);
+        controllerOk = cert.certified;
+      }
+    }
+
+    std::cout << "observer (error dynamics e' = (A(a_o) - L G(b)) e):\n";
+    printModes(std::cout, "A(a_o) - L G(b)", oModes);
+    if (anyUnstable(oModes)) {
+      for (const auto& m : oModes)
+        if (m.spectralAbscissa >= 0.0)
+          std::cout << "NOT CERTIFIED: at vertex " << m.label << " A - L G has an eigenvalue with real part "
+                    << m.spectralAbscissa << ", so no common quadratic certificate exists\n";
+    } else {
+      const synth::LyapunovSearch found = synth::findObserverLyapunov(data, gains.L, *solver, options);
+      if (!found.outcome.ok()) {
+        std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
+      } else {
+        const verify::Certificate cert = verify::certifyObserver(poly, spec.design.decayRate, gains.L, found.P, required);
+        printCertificate(std::cout, cert, true);
+        observerOk = cert.certified;
+      }
     }
   }
 
@@ -85,7 +96,6 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   // proven the way it was made: its own LMI and the lemma, polynomial in q, never its
   // 4^q 2^r vertex blocks. The file's multiplier is used when it has one, else one is
   // searched for (a small LMI); either way only the exact proof decides.
-  const bool relaxed = gains.relaxation == "d-scaling" || (gains.relaxation.empty() && relax::chooseRelaxation(spec, poly).relaxation == "d-scaling");
   if (gains.Pc && gains.P0 && relaxed) {
     Eigen::VectorXd multiplier;
     if (gains.multiplier) {
@@ -129,8 +139,11 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   const std::vector<std::string> overBound = gainBoundViolations(spec, gains.K, gains.L);
   for (const std::string& line : overBound) std::cout << "NOT WITHIN THE SPEC'S BOUNDS: " << line << "\n";
   for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
-  std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "
-            << (observerOk ? "certified" : "NOT certified") << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
+  std::cout << "verdict: "
+            << (partsSkipped ? std::string("controller and observer not checked separately")
+                             : std::string("controller ") + (controllerOk ? "certified" : "NOT certified") + ", observer " +
+                                   (observerOk ? "certified" : "NOT certified"))
+            << ", closed loop " << (augmentedOk ? "certified" : "NOT certified")
             << (overBound.empty() ? "" : ", gains over the spec's bounds")
             << (poly.warnings.empty() ? ""
                                       : ", assuming " + std::to_string(poly.warnings.size()) +
