@@ -7,12 +7,16 @@
 
 #include "../../../bench/chain_spec.hpp"
 #include "../test_specs.hpp"
+#include "io/gains_file.hpp"
+#include "spec/input_error.hpp"
 #include "pipeline/design_run.hpp"
 #include "polytope/polytope.hpp"
 #include "relax/dyadic.hpp"
 #include "relax/pd_proof.hpp"
 #include "relax/relaxed_certificate.hpp"
 #include "relax/relaxed_design.hpp"
+#include "relax/relaxed_lmis.hpp"
+#include "synth/cost_weight.hpp"
 #include "solver/sdp.hpp"
 #include "verify/certificate.hpp"
 
@@ -167,6 +171,65 @@ TEST(Relaxation, BrokenMultiplierOrGainIsRefused) {
   dc(0) = -dc(0);
   EXPECT_FALSE(relax::certifyControllerRelaxed(d.poly, costOf(d), s.K, s.PcStateFeedback, dc, vm).certified);
   EXPECT_TRUE(relax::certifyControllerRelaxed(d.poly, costOf(d), s.K, s.PcStateFeedback, d.run.multiplierController, vm).certified);
+}
+
+// Step 2 with Pc restricted to alpha times step 1's Pc (what large plants solve): a
+// restriction, so the relaxation's proof and the vertex check both still hold.
+TEST(Relaxation, RestrictedPcStepTwoIsProvenAtTheVertices) {
+  const Spec spec = parseSpec(bench::chainSpec(2), "chain2.toml");
+  const Polytope poly = buildPolytope(spec);
+  const synth::CostWeight weight = synth::makeCostWeight(spec.design);
+  const synth::DesignData data = synth::makeDesignData(spec, poly, weight);
+  const auto solver = solver::makeCsdpSolver();
+  const relax::RelaxedController c = relax::solveControllerRelaxed(data, *solver, {});
+  ASSERT_TRUE(c.outcome.ok());
+  const MatrixXd shape = 0.5 * (c.W.inverse() + c.W.inverse().transpose());
+  const relax::RelaxedObserver o = relax::solveObserverRelaxed(data, c.K, *solver, {}, &shape);
+  ASSERT_TRUE(o.outcome.ok());
+  const double alpha = o.Pc(0, 0) / shape(0, 0);
+  EXPECT_GT(alpha, 0.0);
+  EXPECT_LE((o.Pc - alpha * shape).norm(), 1e-12 * o.Pc.norm());
+  const verify::CostTerms cost{weight.M, weight.Mplus, spec.design.decayRate};
+  const double vm = spec.design.verifyMargin;
+  const verify::Certificate relaxed = relax::certifyAugmentedRelaxed(poly, cost, c.K, o.L, o.Pc, o.P0, o.multiplier, vm);
+  EXPECT_TRUE(relaxed.certified) << (relaxed.failures.empty() ? "" : relaxed.failures.front());
+  const verify::Certificate vertices = verify::certifyAugmented(poly, cost, c.K, o.L, o.Pc, o.P0, vm);
+  EXPECT_TRUE(vertices.certified) << (vertices.failures.empty() ? "" : vertices.failures.front());
+}
+
+// Gains from a file without their multiplier (verify): one is searched for with K, L, Pc
+// and P0 fixed, and the exact proof accepts the design's and refuses broken gains.
+TEST(Relaxation, MultiplierSearchedForFixedGainsIsProvenOrRefused) {
+  const Designed d = design(bench::chainSpec(2), "d-scaling");
+  ASSERT_TRUE(d.run.augmented.certified);
+  const synth::Synthesis& s = d.run.design;
+  const synth::DesignData data = synth::makeDesignData(d.spec, d.poly, s.cost);
+  const auto solver = solver::makeCsdpSolver();
+  const Eigen::VectorXd D = relax::findAugmentedMultiplier(data, s.K, s.L, s.Pc, s.P0, *solver, {});
+  ASSERT_EQ(D.size(), d.run.multiplierAugmented.size());
+  const double vm = d.spec.design.verifyMargin;
+  const verify::Certificate found = relax::certifyAugmentedRelaxed(d.poly, costOf(d), s.K, s.L, s.Pc, s.P0, D, vm);
+  EXPECT_TRUE(found.certified) << (found.failures.empty() ? "" : found.failures.front());
+  const Eigen::VectorXd broken = relax::findAugmentedMultiplier(data, s.K, -s.L, s.Pc, s.P0, *solver, {});
+  if (broken.size() > 0) {
+    EXPECT_FALSE(relax::certifyAugmentedRelaxed(d.poly, costOf(d), s.K, -s.L, s.Pc, s.P0, broken, vm).certified);
+  }
+}
+
+// gains.json carries what verify needs to prove a relaxed design without its vertices.
+TEST(Relaxation, GainsFileCarriesTheRelaxationAndItsMultiplier) {
+  const Designed d = design(bench::chainSpec(2), "d-scaling");
+  ASSERT_TRUE(d.run.augmented.certified);
+  const int n = d.spec.n(), m = d.spec.m(), p = d.spec.p();
+  const io::Gains g = io::parseGains(io::gainsJson(d.spec, d.run), "gains.json", n, m, p);
+  EXPECT_EQ(g.relaxation, "d-scaling");
+  ASSERT_TRUE(g.multiplier.has_value());
+  EXPECT_EQ(*g.multiplier, d.run.multiplierAugmented);
+  const Designed v = design(bench::chainSpec(1), "vertices");
+  const io::Gains gv = io::parseGains(io::gainsJson(v.spec, v.run), "gains.json", v.spec.n(), v.spec.m(), v.spec.p());
+  EXPECT_EQ(gv.relaxation, "vertices");
+  EXPECT_FALSE(gv.multiplier.has_value());
+  EXPECT_THROW(io::parseGains(R"({"K": [[1]], "L": [[1]], "multiplier": [1]})", "g.json", 1, 1, 1), InputError);
 }
 
 TEST(Relaxation, AutoKeepsVerticesWhereCheap) {
