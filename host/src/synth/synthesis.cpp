@@ -352,9 +352,14 @@ MatrixXd metricMatrix(const DesignData& data, int copies) {
 // fixed, maximising c is then maximising c / size over every scale of P at once, and P /
 // tau is the certificate (tau > 0: the cap forces it, V(0) of a P > 0 being positive).
 // One solve replaces a search over a few size bounds.
-// The cost the solve reached may grow by at most this factor in a re-centring: maximising
-// the margin alone drove the chain of 3's bound from 9e-3 to 8.8e3.
-constexpr double kCentringCostFactor = 2.0;
+// The reported cost bound (step 2's V(0)) may grow by at most twice in a re-centring
+// (maximising the margin alone drove the chain of 3's bound from 9e-3 to 8.8e3); the LMI's
+// cap sits 0.5% below, so the interior point's tolerance cannot carry it past. Step 1's
+// x0^T Pc x0 bounds nothing that is reported (its Pc only proves K) and keeps the cap of
+// 2: at gamma = 33300 (Table I) a cap of 1.99 left its margin at 8.7e-10 relative, 10 left
+// it unproven, and 2 proves 1.1e-9 (the solve works at its accuracy floor there).
+constexpr double kCentringCostFactor = 1.99;
+constexpr double kControllerCentringCostFactor = 2.0;
 
 LyapunovSearch centreControllerLyapunov(const DesignData& data, const MatrixXd& K, double size, double costCap,
                                         const solver::SdpSolver& solver, const solver::SdpOptions& options) {
@@ -477,7 +482,7 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
   bool changed = false;
   if (controller) {
     const double size = sizeFactor * largestBlock(controllerBlocks(original, design.K, design.PcStateFeedback));
-    const double cap = kCentringCostFactor * original.x0.dot(design.PcStateFeedback * original.x0);
+    const double cap = kControllerCentringCostFactor * original.x0.dot(design.PcStateFeedback * original.x0);
     const LyapunovSearch c = centreControllerLyapunov(data, Ks, size, cap, solver, options);
     out << "state feedback: " << solver::toString(c.outcome.solve.status);
     if (c.outcome.ok()) {

@@ -102,6 +102,27 @@ TEST(Pipeline, TableOneAtLargeGammaIsCertifiedInOriginalCoordinates) {
   EXPECT_GE(cert.minRelativeMargin, spec.design.verifyMargin);
 }
 
+// A certificate short of verify_margin costs one more solve of that step, not a loop: the
+// second solve maximises the margin with V(0) capped at twice the first solve's. At
+// gamma = 333 both steps fall short of it after the cost-optimal solve.
+TEST(Pipeline, ShortMarginCostsOneMoreSolvePerStepWithinTwiceTheCost) {
+  const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/table1.toml", {{"gamma", 333.0}});
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  const synth::Synthesis first = synth::synthesize(spec, poly, *solver, solver::SdpOptions{});
+  ASSERT_TRUE(first.solved());
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, solver::SdpOptions{});
+  EXPECT_EQ(run.solves, 4);
+  EXPECT_TRUE(run.certified()) << (run.augmented.failures.empty() ? "" : run.augmented.failures[0]);
+  EXPECT_TRUE(run.controller.certified);
+  EXPECT_EQ(run.design.K, first.K);
+  EXPECT_LE(run.design.costBound, 2.0 * first.costBound * (1.0 + 1e-9));
+  EXPECT_LE(run.design.L.operatorNorm(), spec.design.maxGainL);
+  // The ratio margin / size maximised in one solve, not the margin at a fixed size:
+  // 1.1e-6 when it was the latter.
+  EXPECT_GT(run.augmented.minRelativeMargin, 5e-6);
+}
+
 // Re-centring changes only the Lyapunov matrices, and for the same gains it moves the
 // certificate away from the boundary the cost-optimal solve sits on.
 TEST(Synthesis, CentringKeepsTheGainsAndWidensTheMargin) {
