@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
   const auto solver = solver::makeCsdpSolver();
   for (const Case& c : cases) {
     for (const std::string relaxation : {"vertices", "d-scaling"}) {
+      // A chain has 4^q step-2 blocks; past the limit the vertex method's polytope is not
+      // even built (it refuses more than 10 varying entries).
+      if (relaxation == std::string("vertices") && std::pow(4.0, c.nonlinear) > vertexLimit) continue;
       Spec spec = parseSpec(bench::chainSpec(c.robots, 0.5, c.nonlinear), "chain.toml");
       spec.design.relaxation = relaxation;
       const Polytope poly = buildPolytope(spec);
