@@ -116,9 +116,25 @@ struct LogOptions {
   double rateHz = 1000.0;            // the firmware's loop rate, for t
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
+  std::string headerPath;            // the firmware's obsctl_gains.h: the scope's PWM map
+  // The live scope (docs/scope.md): a page on scopeListen while logging.
+  bool scope = false;
+  std::string scopeListen = "127.0.0.1:8150";
+  bool scopeAllowRemote = false;
+  std::string scopeToken;
+  std::size_t scopeHistory = 65536;  // rows a page that opens or reloads gets first
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
 int runLog(const LogOptions& options, const CommonOptions& common);
+
+struct PlotOptions {
+  std::string csvPath;
+  std::string outPath;
+  std::string headerPath;  // the firmware's obsctl_gains.h: the PWM map
+  double rateHz = 0.0;     // 0: from the rows' step and t
+};
+// One self-contained HTML page of a trajectory CSV with the live scope's views.
+int runPlot(const PlotOptions& options, const CommonOptions& common);
 
 struct CompareOptions {
   std::string pathA, pathB;

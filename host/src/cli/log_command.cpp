@@ -13,6 +13,9 @@
 #include "log/logger.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
+#include "run/gains_header.hpp"
+#include "scope/scope_feed.hpp"
+#include "scope/scope_server.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
@@ -56,6 +59,33 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+  scope::PwmModel pwm;
+  if (!o.headerPath.empty()) pwm.channels = run::readGainsHeader(o.headerPath).pwm;
+
+  // The scope before the port: a bad --scope-* is refused before the board is touched.
+  std::optional<scope::ScopeFeed> feed;
+  std::optional<scope::ScopeServer> server;
+  if (o.scope) {
+    if (o.scopeHistory < 1 || o.scopeHistory > (1u << 22))
+      throw InputError("command line", "--scope-history", "must be 1 .. 4194304 rows");
+    scope::ServerOptions so;
+    so.bind = scope::parseListenAddress(o.scopeListen);
+    so.bind.allowRemote = o.scopeAllowRemote;
+    so.bind.token = o.scopeToken;
+    so.pwm = pwm;
+    so.commandTimeout = o.timeout + 1.0;
+    feed.emplace(o.scopeHistory);
+    try {
+      server.emplace(*feed, so);
+    } catch (const std::runtime_error& e) {
+      if (dynamic_cast<const InputError*>(&e)) throw;
+      std::cerr << "obsctl log: " << e.what() << "\n";
+      return exit_code::internal;
+    }
+    std::cout << "scope: " << server->url() << std::endl;
+  } else if (o.scopeAllowRemote || !o.scopeToken.empty()) {
+    throw InputError("command line", o.scopeAllowRemote ? "--scope-allow-remote" : "--scope-token", "needs --scope");
+  }
 
   serial::StopSignals stopSignals;
   std::optional<serial::SerialPort> port;
@@ -69,6 +99,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   loggerOptions.rateHz = o.rateHz;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
+  if (feed) logger.setSink(&*feed);
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);
   const auto printReply = [&](const std::string& command, const std::string& reply) {
     std::cout << "t=" << logger.elapsed() << " s  " << command << " -> " << reply << std::endl;
@@ -95,9 +126,22 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
         break;
       }
     }
+    // The page's commands go out here, between reads, exactly as --send's do.
+    const auto fromPage = [&](const std::string& text) {
+      scope::CommandReply r{text, "", false, false};
+      const std::optional<std::string> reply = logger.exchange(run::parseCommand(text, "command"));
+      r.sent = reply.has_value();
+      r.refused = reply && logger.lastRefused();
+      r.reply = reply.value_or("no reply within " + std::to_string(o.timeout) + " s");
+      status.finish();
+      printReply(text + " (from the scope)", r.reply);
+      return r;
+    };
     if (code == exit_code::ok)
-      logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt,
-                    [&](double t) { status.update(t, logger.counters()); });
+      logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt, [&](double t) {
+        status.update(t, logger.counters());
+        if (feed) feed->serveCommands(fromPage);
+      });
   } catch (const log::NoReply& e) {
     std::cerr << "obsctl log: " << o.port << ": " << e.what() << "\n";
     code = exit_code::internal;
@@ -106,6 +150,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
     code = reportPortError("log", e);
   }
   status.finish();
+  if (feed) feed->close();  // the pages are told the session ended; the server stops at return
   if (serial::StopSignals::requested())
     std::cerr << "obsctl log: " << signalName(serial::StopSignals::received()) << ": stopping\n";
 

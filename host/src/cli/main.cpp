@@ -123,6 +123,19 @@ int main(int argc, char** argv) {
   logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
+  logCmd->add_option("--header", logOptions.headerPath, "The firmware's obsctl_gains.h: the scope models its PWM pins' RC outputs");
+  logCmd->add_flag("--scope", logOptions.scope, "Serve the live scope while logging (prints 'scope: URL'; docs/scope.md)");
+  logCmd->add_option("--scope-listen", logOptions.scopeListen, "The scope's ADDRESS:PORT (default 127.0.0.1:8150; port 0: any free)");
+  logCmd->add_flag("--scope-allow-remote", logOptions.scopeAllowRemote, "Let --scope-listen be a non-loopback address (needs --scope-token)");
+  logCmd->add_option("--scope-token", logOptions.scopeToken, "Token every scope request must carry (?token=), at least 16 characters");
+  logCmd->add_option("--scope-history", logOptions.scopeHistory, "Rows kept for a page that opens or reloads (default 65536)");
+
+  cli::PlotOptions plotOptions;
+  CLI::App* plotCmd = app.add_subcommand("plot", "One self-contained HTML page of a trajectory CSV, with the live scope's views");
+  plotCmd->add_option("csv", plotOptions.csvPath, "Trajectory CSV (obsctl log, simavr, simulate, hil)")->required();
+  plotCmd->add_option("-o,--out", plotOptions.outPath, "HTML file to write")->required();
+  plotCmd->add_option("--header", plotOptions.headerPath, "The firmware's obsctl_gains.h: model its PWM pins' RC outputs");
+  plotCmd->add_option("--rate", plotOptions.rateHz, "The loop rate in Hz (default: from the rows' step and t)");
 
   cli::CompareOptions compareOptions;
   CLI::App* compare = app.add_subcommand("compare", "Compare two trajectory CSVs signal by signal; exit 1 when over tolerance");
@@ -181,6 +194,7 @@ int main(int argc, char** argv) {
       return cli::runBoard(boardOptions, common);
     }
     if (*compare) return cli::runCompare(compareOptions, common);
+    if (*plotCmd) return cli::runPlot(plotOptions, common);
     if (*hil) return cli::runHil(spec, hilOptions, common);
     if (*reportCmd) return cli::runReport(reportOptions, common);
     if (*campaignCmd) {

@@ -30,11 +30,16 @@ void Logger::onFrame(const sim::Frame& f) {
       early_.push_back(f);
       return;
     }
-    const trajectory::Sample& row = rows_->add(f);
-    tracker_.onSampleCounters(row.overruns, row.dropped);
+    addRow(f);
   } else if (run::isReply(f.type)) {
     replies_.push_back(f);
   }
+}
+
+void Logger::addRow(const sim::Frame& f) {
+  const trajectory::Sample& row = rows_->add(f);
+  tracker_.onSampleCounters(row.overruns, row.dropped);
+  if (sink_) sink_->onSample(row);
 }
 
 bool Logger::receiveUntil(const std::function<bool()>& done, Clock::time_point deadline) {
@@ -80,11 +85,9 @@ std::string Logger::ping() {
   dims_ = dims;
   link_.setSampleDims(*dims);
   rows_.emplace(*dims, options_.rateHz);
-  for (const sim::Frame& f : early_) {
-    if (!link_.recheckLength(f)) continue;
-    const trajectory::Sample& row = rows_->add(f);
-    tracker_.onSampleCounters(row.overruns, row.dropped);
-  }
+  if (sink_) sink_->onLayout(dims->n, dims->m, dims->p, options_.rateHz);
+  for (const sim::Frame& f : early_)
+    if (link_.recheckLength(f)) addRow(f);
   early_.clear();
   return run::describeReply(*reply);
 }
@@ -121,6 +124,7 @@ bool Logger::stream(std::optional<double> seconds, const std::function<void(doub
     const auto wait = std::min<Clock::duration>(deadline - now, kPollSlice);
     link_.receive(std::chrono::duration_cast<std::chrono::microseconds>(wait), handler);
     replies_.clear();  // unsolicited replies (to nobody's command) are not data
+    if (sink_) sink_->onCounters(counters(), elapsed());
     if (onTick) onTick(elapsed());
   }
   return true;

@@ -14,6 +14,7 @@
 
 #include "log/frame_link.hpp"
 #include "log/link_counters.hpp"
+#include "log/sample_sink.hpp"
 #include "run/commands.hpp"
 #include "run/sample_rows.hpp"
 #include "trajectory/trajectory.hpp"
@@ -56,9 +57,13 @@ class Logger {
   // The rows so far (empty before the PING reply).
   const trajectory::Trajectory& trajectory() const;
   std::optional<obsctl_proto_dims_t> dims() const { return dims_; }
+  // Also hands every row and, in stream(), the counters to `sink` (not owned; nullptr: none).
+  // Set before ping().
+  void setSink(SampleSink* sink) { sink_ = sink; }
 
  private:
   void onFrame(const sim::Frame& f);
+  void addRow(const sim::Frame& f);
   bool stopRequested() const { return stop_ && stop_(); }
   // Receives until `done` or the deadline; false on timeout or stop.
   bool receiveUntil(const std::function<bool()>& done, Clock::time_point deadline);
@@ -76,6 +81,7 @@ class Logger {
   bool lastRefused_ = false;
   std::uint8_t lastNakReason_ = 0;
   std::string portPath_;  // for messages
+  SampleSink* sink_ = nullptr;
 };
 
 }  // namespace obsctl::log

@@ -1,0 +1,31 @@
+// What the page is told about a run, as JSON: the row layout, the PWM channels (to model
+// the RC filter outputs from the rows), the link counters, and batches of rows. The live
+// stream (Server-Sent Events) and the offline HTML carry the same documents, so the page
+// has one reader for both. Numbers are written with 17 significant digits: a value read
+// back in the page is the double the trajectory CSV holds.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "log/link_counters.hpp"
+#include "run/gains_header.hpp"
+#include "run/rc_filter.hpp"
+#include "scope/scope_feed.hpp"
+
+namespace obsctl::scope {
+
+struct PwmModel {
+  std::vector<run::PwmChannel> channels;  // empty: no header given, no PWM view
+  run::RcParams rc;
+};
+
+std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std::size_t historyRows);
+// {"rows":[[...],...],"skipped":K}
+std::string rowsJson(const double* values, std::size_t rows, std::size_t width, std::uint64_t skipped);
+std::string countersJson(const log::LinkCounters& c, double seconds, std::uint64_t displaySkipped);
+// One Server-Sent Event; `data` must not contain a newline (JSON here does not).
+std::string sseEvent(const std::string& event, const std::string& data, const std::string& id = "");
+
+}  // namespace obsctl::scope
