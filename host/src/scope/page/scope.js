@@ -18,6 +18,10 @@
     col: {},          // column name -> index
     width: 0,
     rows: [],         // each: the CSV's values, then the modelled RC voltages
+    // Where each run starts in rows: a RESET sends step 0 again, and each run has its own
+    // time axis. The page shows one run, the latest unless the user picks another.
+    segments: [0],
+    segment: null,    // index into segments; null: follow the latest
     received: 0,      // rows this page got since it loaded
     skipped: 0,       // rows the server dropped for this page (display only)
     paused: false,
@@ -49,6 +53,8 @@
     S.col = {};
     layout.columns.forEach((c, i) => { S.col[c] = i; });
     S.rows = [];
+    S.segments = [0];
+    S.segment = null;
     S.rc = layout.pwm.filter((p) => p.signal in S.col).map((p) => ({
       pin: p.pin, signal: p.signal, index: S.col[p.signal], lo: p.atDuty0, hi: p.atDuty255, v: layout.rc.v0, lastT: null,
     }));
@@ -67,6 +73,11 @@
   // PWM wave; its ripple, a few mV through the paper's filter, is not modelled).
   function addRow(row) {
     const t = row[2];
+    const n = S.rows.length;
+    if (n > 0 && row[1] <= S.rows[n - 1][1]) {  // step 0 again: the loop was reset
+      S.segments.push(n);
+      for (const ch of S.rc) { ch.v = S.layout.rc.v0; ch.lastT = null; }
+    }
     const rc = S.layout.rc;
     for (const ch of S.rc) {
       const value = row[ch.index];
@@ -84,7 +95,14 @@
   function addRows(rows) {
     for (const r of rows) addRow(r);
     S.received += rows.length;
-    if (S.rows.length > MAX_ROWS) S.rows.splice(0, S.rows.length - MAX_ROWS + Math.floor(MAX_ROWS / 10));
+    if (S.rows.length > MAX_ROWS) {
+      const cut = S.rows.length - MAX_ROWS + Math.floor(MAX_ROWS / 10);
+      S.rows.splice(0, cut);
+      S.segments = S.segments.map((i) => i - cut);
+      while (S.segments.length > 1 && S.segments[1] <= 0) { S.segments.shift(); if (S.segment !== null) S.segment = Math.max(0, S.segment - 1); }
+      S.segments[0] = 0;
+    }
+    updateSegments();
     S.dirty = true;
   }
 
@@ -99,6 +117,13 @@
     div.querySelector('h2 span').textContent = title;
     $('charts').appendChild(div);
     return div;
+  }
+
+  // Three significant digits, and 0 for a tick that is zero but for rounding.
+  function tickLabel(value, index, ticks) {
+    const step = ticks.length > 1 ? Math.abs(ticks[1].value - ticks[0].value) : Math.abs(value);
+    if (Math.abs(value) < step * 1e-6) return '0';
+    return Math.abs(value) < 1e-3 || Math.abs(value) >= 1e5 ? value.toExponential(2) : String(parseFloat(value.toPrecision(3)));
   }
 
   // series: [{label, value(row) -> number|null}]
@@ -118,7 +143,7 @@
         plugins: { legend: { labels: { boxWidth: 12 } }, tooltip: { enabled: false } },
         scales: {
           x: { type: 'linear', title: { display: true, text: 't (s)' }, ticks: { maxTicksLimit: 8 } },
-          y: { title: { display: !!unit, text: unit } },
+          y: { title: { display: !!unit, text: unit }, ticks: { callback: tickLabel } },
         },
       },
     });
@@ -219,9 +244,29 @@
     }
   }
 
-  // The first row index with t >= t0 (rows are in time order).
+  function updateSegments() {
+    const select = $('segment');
+    if (S.segments.length === select.options.length) return;
+    $('segment-choice').hidden = S.segments.length < 2;
+    select.innerHTML = '';
+    S.segments.forEach((start, k) => {
+      const o = document.createElement('option');
+      o.value = String(k);
+      o.textContent = (k + 1) + (k === 0 ? '' : ' (after a reset)') + (k === S.segments.length - 1 ? ', latest' : '');
+      select.appendChild(o);
+    });
+    select.value = String(S.segment === null ? S.segments.length - 1 : S.segment);
+  }
+
+  // The rows of the run shown: [first, end).
+  function segmentBounds() {
+    const k = S.segment === null ? S.segments.length - 1 : S.segment;
+    return [S.segments[k], k + 1 < S.segments.length ? S.segments[k + 1] : S.rows.length];
+  }
+
+  // The first row index of the run shown with t >= t0 (a run's rows are in time order).
   function lowerBound(t0) {
-    let lo = 0, hi = S.rows.length;
+    let [lo, hi] = segmentBounds();
     while (lo < hi) {
       const mid = (lo + hi) >> 1;
       if (S.rows[mid][2] < t0) lo = mid + 1; else hi = mid;
@@ -230,14 +275,14 @@
   }
 
   function visibleRange() {
-    const n = S.rows.length;
-    if (n === 0) return [0, -1, 0, 1];
+    const [first, end] = segmentBounds();
+    if (end <= first) return [0, -1, 0, 1];
     let t0, t1;
     if (S.zoom) {
       [t0, t1] = S.zoom;
     } else {
-      t1 = S.rows[n - 1][2];
-      t0 = S.windowSeconds === 'all' ? S.rows[0][2] : t1 - S.windowSeconds;
+      t1 = S.rows[end - 1][2];
+      t0 = S.windowSeconds === 'all' ? S.rows[first][2] : t1 - S.windowSeconds;
     }
     const i0 = lowerBound(t0);
     const i1 = lowerBound(t1 + 1e-12) - 1;
@@ -373,6 +418,11 @@
       draw(true);
     });
     $('zoom-reset').addEventListener('click', () => setZoom(null));
+    $('segment').addEventListener('change', () => {
+      const k = parseInt($('segment').value, 10);
+      S.segment = k === S.segments.length - 1 ? null : k;
+      setZoom(null);
+    });
     $('download').addEventListener('click', () => {
       const url = URL.createObjectURL(new Blob([shownCsv()], { type: 'text/csv' }));
       const a = document.createElement('a');
@@ -438,6 +488,7 @@
     state: () => ({
       received: S.received, kept: S.rows.length, shown: S.shown, paused: S.paused, draws: S.draws,
       connected: S.connected, ended: S.ended, live: S.live, counters: S.counters, replies: S.replies,
+      segments: S.segments.length,
       columns: S.layout ? S.layout.columns : [], charts: S.charts.map((c) => c.title),
     }),
     rows: () => S.rows.map((r) => r.slice(0, S.width)),
