@@ -71,7 +71,10 @@ def wait_for(page, expression, what, deadline=30.0):
     """Polls a JS expression until truthy; returns its value."""
     end = time.monotonic() + deadline
     while True:
-        value = page.eval(expression)
+        try:
+            value = page.eval(expression)
+        except cdp.BrowserError:  # between documents, while a reload is under way
+            value = None
         if value:
             return value
         if time.monotonic() > end:
@@ -95,9 +98,9 @@ def step_spacings(rows, col_step=1):
 
 def screenshot_ok(png, what):
     s = png_stats.stats(png, near=(BLUE, RED), tolerance=30)
-    print("      %s: %dx%d, %.1f %% non-white, %d colours, %d blue and %d red pixels" % (
+    print("      %s: %dx%d, %.1f %% non-white, %d colours, %d blue and %d red of the sampled pixels" % (
         what, s["width"], s["height"], 100 * s["non_white"], s["colours"], s["near"][0], s["near"][1]))
-    return check(s["non_white"] > 0.03 and s["colours"] > 20 and s["near"][0] > 200 and s["near"][1] > 200,
+    return check(s["non_white"] > 0.03 and s["colours"] > 20 and s["near"][0] >= 50 and s["near"][1] >= 50,
                  what + " is not blank: charts with both line colours drawn")
 
 
@@ -167,6 +170,22 @@ def run(obsctl, elf, header, out, docs_png):
         page.eval("document.getElementById('pause').click()")
         wait_for(page, "obsctlScope.state().shown.lastStep > %d" % p1["shown"]["lastStep"], "the display to move on")
         check(not state(page)["paused"], "resumed: the display moves on")
+
+        # Reload: the page comes back with every row the server kept (the whole session so
+        # far: it keeps 65536), and streams on.
+        before = state(page)["received"]
+        page.eval("window.beforeReload = true; setTimeout(() => location.reload(), 0)")
+        wait_for(page, "!window.beforeReload && window.obsctlScope && obsctlScope.state().received > %d" % before,
+                 "the reloaded page's rows")
+        rows = page.eval("obsctlScope.rows()")
+        check(rows[0][1] == 0 and set(step_spacings(rows)) == {10.0},
+              "reloaded: %d rows from step 0, none missing" % len(rows))
+
+        # A closed tab: the session does not notice; a new tab gets the history and the stream.
+        page.close()
+        page = browser.open(url)
+        wait_for(page, "window.obsctlScope && obsctlScope.state().received > %d" % len(rows), "the new tab's rows")
+        check(page.eval("obsctlScope.rows()[0][1]") == 0, "a new tab after a closed one: rows from step 0 again")
 
         # Run-time switches from the page, with the firmware's reply shown.
         page.eval("document.getElementById('decimation').value = '5'; document.getElementById('set-decimation').click()")

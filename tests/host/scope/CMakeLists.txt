@@ -1,0 +1,21 @@
+# The live scope and obsctl plot: the feed, the bind rule, the server over loopback and the
+# offline page as units; then the page itself in Debian's headless chromium against
+# obsctl simavr --pty (skipped, saying so, only where chromium is not installed).
+obsctl_test(scope_test SOURCES scope_feed_test.cpp bind_policy_test.cpp scope_server_test.cpp offline_page_test.cpp
+  DEPS obsctl_scope)
+pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(scope_test PRIVATE PkgConfig::HTTPLIB_TEST nlohmann_json::nlohmann_json)
+
+find_package(Python3 COMPONENTS Interpreter)
+set(fw_elf ${OBSCTL_FIRMWARE_ELF})
+if(NOT fw_elf)
+  set(fw_elf ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
+endif()
+get_filename_component(fw_dir ${fw_elf} DIRECTORY)
+if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware)
+  add_test(NAME scope_browser
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_browser_test.py $<TARGET_FILE:obsctl>
+            ${fw_elf} ${fw_dir}/gen/obsctl_gains.h ${CMAKE_CURRENT_BINARY_DIR}/scope_browser)
+  # The script bounds itself (150 s) and ends every process it started; 77: no chromium.
+  set_tests_properties(scope_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
+endif()
