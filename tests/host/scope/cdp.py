@@ -118,6 +118,12 @@ class Page:
             raise BrowserError("%s: %s" % (expression, r["exceptionDetails"]))
         return r["result"].get("value")
 
+    def mouse(self, kind, x, y):
+        """A real mouse event (mousePressed, mouseMoved, mouseReleased) at page pixels x, y."""
+        self.browser.send("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left",
+                                                       "buttons": 0 if kind == "mouseReleased" else 1,
+                                                       "clickCount": 1}, self.session)
+
     def screenshot(self):
         r = self.browser.send("Page.captureScreenshot", {"format": "png"}, self.session)
         return base64.b64decode(r["data"])

@@ -171,6 +171,28 @@ def run(obsctl, elf, header, out, docs_png):
         wait_for(page, "obsctlScope.state().shown.lastStep > %d" % p1["shown"]["lastStep"], "the display to move on")
         check(not state(page)["paused"], "resumed: the display moves on")
 
+        # Time window, zoom (a real mouse drag across the first chart), fixed y scale.
+        page.eval("document.getElementById('window').value = '1'; document.getElementById('window').dispatchEvent(new Event('change'))")
+        w = state(page)["shown"]
+        check(100 <= w["count"] <= 101 and w["lastStep"] - w["firstStep"] <= 1000,
+              "a 1 s window shows 1 s of rows (%d rows, steps %s..%s)" % (w["count"], w["firstStep"], w["lastStep"]))
+        box = page.eval("(r => [r.left, r.top, r.width, r.height])(document.querySelector('.plot').getBoundingClientRect())")
+        y = box[1] + box[3] / 2
+        x0, x1 = box[0] + box[2] * 0.45, box[0] + box[2] * 0.65
+        for kind, x in (("mousePressed", x0), ("mouseMoved", (x0 + x1) / 2), ("mouseReleased", x1)):
+            page.mouse(kind, x, y)
+        z = page.eval("obsctlScope.state()")
+        check(z["zoom"] is not None and 0 < z["shown"]["count"] < w["count"] and not page.eval("document.getElementById('zoom-reset').disabled"),
+              "a drag zooms every chart to the dragged span (%s rows, t %s)" % (z["shown"]["count"], z["zoom"]))
+        page.eval("document.getElementById('zoom-reset').click()")
+        page.eval("document.getElementById('window').value = '10'; document.getElementById('window').dispatchEvent(new Event('change'))")
+        check(page.eval("obsctlScope.state().zoom") is None, "reset zoom: back to the time window")
+        page.eval("""(p => { const s = p.querySelector('select'); s.value = 'fixed'; s.dispatchEvent(new Event('change'));
+                     const [lo, hi] = p.querySelectorAll('input'); lo.value = '-2'; hi.value = '3';
+                     hi.dispatchEvent(new Event('change')); })(document.querySelector('.panel'))""")
+        y_range = page.eval("(c => [c.scales.y.min, c.scales.y.max])(Chart.getChart(document.querySelector('canvas')))")
+        check(y_range == [-2, 3], "a fixed y scale holds the given range: %s" % y_range)
+
         # Reload: the page comes back with every row the server kept (the whole session so
         # far: it keeps 65536), and streams on.
         before = state(page)["received"]

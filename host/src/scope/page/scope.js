@@ -488,7 +488,7 @@
     state: () => ({
       received: S.received, kept: S.rows.length, shown: S.shown, paused: S.paused, draws: S.draws,
       connected: S.connected, ended: S.ended, live: S.live, counters: S.counters, replies: S.replies,
-      segments: S.segments.length,
+      segments: S.segments.length, zoom: S.zoom,
       columns: S.layout ? S.layout.columns : [], charts: S.charts.map((c) => c.title),
     }),
     rows: () => S.rows.map((r) => r.slice(0, S.width)),
