@@ -14,3 +14,7 @@ target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_reference obsctl_i
 # Synthesis time against q and n for each relaxation (docs/benchmarks.md, "Relaxations").
 add_executable(relax_bench relax_bench.cpp)
 target_link_libraries(relax_bench PRIVATE obsctl_pipeline obsctl_relax obsctl_util obsctl_warnings obsctl_program)
+
+# The live scope under an hour of rows, compressed (docs/scope.md, "Measured"; bench/scope_soak.py).
+add_executable(scope_soak scope_soak.cpp)
+target_link_libraries(scope_soak PRIVATE obsctl_scope obsctl_warnings obsctl_program)

@@ -33,6 +33,10 @@ packages=(
   clang-14             # the sanitizer build (scripts/test.sh --sanitize): libFuzzer needs clang
   libclang-rt-14-dev   # clang's ASan, UBSan and libFuzzer (-fsanitize=fuzzer) runtimes; only
                        # recommended by clang-14, so not installed with it here
+  libcpp-httplib-dev   # the live scope's HTTP server (obsctl log --scope, docs/scope.md)
+  libjs-chart.js       # the scope's charts: Chart.js, served and inlined from /usr/share/javascript
+  chromium             # CTest scope_browser: the scope's page in a real headless browser
+  python3              # that test's driver (DevTools protocol over a pipe, PNG check)
 )
 
 missing=()

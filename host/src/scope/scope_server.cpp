@@ -209,7 +209,11 @@ ScopeServer::ScopeServer(ScopeFeed& feed, const ServerOptions& options) {
 
 ScopeServer::~ScopeServer() {
   if (!impl_) return;
-  impl_->feed.close();  // streams end before the workers are joined
+  impl_->feed.close();
+  // Give each page's stream a moment to send its `end` (a page told the session ended stops
+  // reconnecting); a page that does not read is not waited for beyond that.
+  const auto deadline = std::chrono::steady_clock::now() + 1s;
+  while (impl_->streams.load() > 0 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
   impl_->http.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
 }
