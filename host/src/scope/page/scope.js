@@ -282,7 +282,8 @@
       [t0, t1] = S.zoom;
     } else {
       t1 = S.rows[end - 1][2];
-      t0 = S.windowSeconds === 'all' ? S.rows[first][2] : t1 - S.windowSeconds;
+      // A run younger than the window starts at its first row, not before it.
+      t0 = S.windowSeconds === 'all' ? S.rows[first][2] : Math.max(S.rows[first][2], t1 - S.windowSeconds);
     }
     const i0 = lowerBound(t0);
     const i1 = lowerBound(t1 + 1e-12) - 1;
