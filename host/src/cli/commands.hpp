@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/scope_session.hpp"
 #include "report/report.hpp"
 #include "sampled/verdict.hpp"
 
@@ -117,12 +118,7 @@ struct LogOptions {
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
   std::string headerPath;            // the firmware's obsctl_gains.h: the scope's PWM map
-  // The live scope (docs/scope.md): a page on scopeListen while logging.
-  bool scope = false;
-  std::string scopeListen = "127.0.0.1:8150";
-  bool scopeAllowRemote = false;
-  std::string scopeToken;
-  std::size_t scopeHistory = 65536;  // rows a page that opens or reloads gets first
+  ScopeOptions scope;                // the live scope while logging (docs/scope.md)
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
 int runLog(const LogOptions& options, const CommonOptions& common);
@@ -155,6 +151,7 @@ struct HilOptions {
   double cpuHz = 16e6;       // the chip's clock, for its cycle counts (simavr: from the ELF)
   bool allowMissed = false;  // exit 0 despite missed deadlines (they are still reported)
   std::string compiler;
+  ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);

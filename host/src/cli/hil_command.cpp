@@ -6,10 +6,12 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/run_length.hpp"
+#include "cli/scope_session.hpp"
 #include "hil/hil_loop.hpp"
 #include "hil/link_chip.hpp"
 #include "cli/port_errors.hpp"
@@ -80,6 +82,17 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
   }
   reference::PlantHalf plant(*plantLibrary, scenario);
 
+  // The HIL firmware takes no commands mid-run: the page shows the loop, not the buttons.
+  std::optional<ScopeSession> scopeSession;
+  try {
+    scopeSession = startScope(options.scope, scope::PwmModel{}, 1.0, false);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "obsctl: hil: " << e.what() << "\n";
+    return exit_code::internal;
+  }
+
   hil::HilRun run;
   std::uint64_t corrupt = 0;
   std::uint32_t rejected = 0;
@@ -91,7 +104,8 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
     std::unique_ptr<hil::Link> link = openLink(options, &lo.cpuHz);
     hil::LinkChip chip(*link, dims, lo);
     chip.handshake(spec.sha256);
-    run = hil::runHil(plant, chip, spec.n(), spec.m(), spec.p(), steps, spec.firmware.rateHz, &chip);
+    run = hil::runHil(plant, chip, spec.n(), spec.m(), spec.p(), steps, spec.firmware.rateHz, &chip,
+                      scopeSession ? &scopeSession->feed() : nullptr);
     stopped = chip.stop();
     corrupt = link->corruptFrames();
     rejected = chip.rejected();
@@ -102,6 +116,7 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
     return reportPortError("hil", e);
   }
 
+  if (scopeSession) scopeSession->feed().close();  // the page is told the run ended
   if (!options.csvPath.empty()) trajectory::writeCsv(options.csvPath, run.trajectory);
   if (!options.timingCsvPath.empty()) hil::writeTimingCsv(options.timingCsvPath, run.timing);
 

@@ -14,8 +14,7 @@
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "run/gains_header.hpp"
-#include "scope/scope_feed.hpp"
-#include "scope/scope_server.hpp"
+#include "cli/scope_session.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
@@ -62,30 +61,17 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   scope::PwmModel pwm;
   if (!o.headerPath.empty()) pwm.channels = run::readGainsHeader(o.headerPath).pwm;
 
-  // The scope before the port: a bad --scope-* is refused before the board is touched.
-  std::optional<scope::ScopeFeed> feed;
-  std::optional<scope::ScopeServer> server;
-  if (o.scope) {
-    if (o.scopeHistory < 1 || o.scopeHistory > (1u << 22))
-      throw InputError("command line", "--scope-history", "must be 1 .. 4194304 rows");
-    scope::ServerOptions so;
-    so.bind = scope::parseListenAddress(o.scopeListen);
-    so.bind.allowRemote = o.scopeAllowRemote;
-    so.bind.token = o.scopeToken;
-    so.pwm = pwm;
-    so.commandTimeout = o.timeout + 1.0;
-    feed.emplace(o.scopeHistory);
-    try {
-      server.emplace(*feed, so);
-    } catch (const std::runtime_error& e) {
-      if (dynamic_cast<const InputError*>(&e)) throw;
-      std::cerr << "obsctl log: " << e.what() << "\n";
-      return exit_code::internal;
-    }
-    std::cout << "scope: " << server->url() << std::endl;
-  } else if (o.scopeAllowRemote || !o.scopeToken.empty()) {
-    throw InputError("command line", o.scopeAllowRemote ? "--scope-allow-remote" : "--scope-token", "needs --scope");
+  // Before the port: a bad --scope-* is refused before the board is touched.
+  std::optional<ScopeSession> scopeSession;
+  try {
+    scopeSession = startScope(o.scope, pwm, o.timeout + 1.0, true);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "obsctl log: " << e.what() << "\n";
+    return exit_code::internal;
   }
+  scope::ScopeFeed* feed = scopeSession ? &scopeSession->feed() : nullptr;
 
   serial::StopSignals stopSignals;
   std::optional<serial::SerialPort> port;
@@ -99,7 +85,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   loggerOptions.rateHz = o.rateHz;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
-  if (feed) logger.setSink(&*feed);
+  if (feed) logger.setSink(feed);
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);
   const auto printReply = [&](const std::string& command, const std::string& reply) {
     std::cout << "t=" << logger.elapsed() << " s  " << command << " -> " << reply << std::endl;

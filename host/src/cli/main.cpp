@@ -6,6 +6,18 @@
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
 
+namespace {
+
+void addScopeOptions(CLI::App* command, obsctl::cli::ScopeOptions& o) {
+  command->add_flag("--scope", o.enabled, "Serve the live scope meanwhile (prints 'scope: URL'; docs/scope.md)");
+  command->add_option("--scope-listen", o.listen, "The scope's ADDRESS:PORT (default 127.0.0.1:8150; port 0: any free)");
+  command->add_flag("--scope-allow-remote", o.allowRemote, "Let --scope-listen be a non-loopback address (needs --scope-token)");
+  command->add_option("--scope-token", o.token, "Token every scope request must carry (?token=), at least 16 characters");
+  command->add_option("--scope-history", o.history, "Rows kept for a page that opens or reloads (default 65536)");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace obsctl;
   CLI::App app{"obsctl: observer-based guaranteed-cost control for Lipschitz systems, from spec to firmware"};
@@ -84,6 +96,7 @@ int main(int argc, char** argv) {
   hil->add_option("--cpu-hz", hilOptions.cpuHz, "The chip's clock for its cycle counts (default 16e6; simavr: the ELF's)");
   hil->add_flag("--allow-missed", hilOptions.allowMissed, "Exit 0 despite missed deadlines (still counted and reported)");
   hil->add_option("--cc", hilOptions.compiler, "C compiler for the plant (default: $OBSCTL_CC, else cc)");
+  addScopeOptions(hil, hilOptions.scope);
 
   cli::SimavrOptions simavrOptions;
   CLI::App* simavr = app.add_subcommand("simavr", "Run a firmware ELF under simavr, unpaced: trajectory CSV, PWM pins through the RC filter, VCD");
@@ -124,11 +137,7 @@ int main(int argc, char** argv) {
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
   logCmd->add_option("--header", logOptions.headerPath, "The firmware's obsctl_gains.h: the scope models its PWM pins' RC outputs");
-  logCmd->add_flag("--scope", logOptions.scope, "Serve the live scope while logging (prints 'scope: URL'; docs/scope.md)");
-  logCmd->add_option("--scope-listen", logOptions.scopeListen, "The scope's ADDRESS:PORT (default 127.0.0.1:8150; port 0: any free)");
-  logCmd->add_flag("--scope-allow-remote", logOptions.scopeAllowRemote, "Let --scope-listen be a non-loopback address (needs --scope-token)");
-  logCmd->add_option("--scope-token", logOptions.scopeToken, "Token every scope request must carry (?token=), at least 16 characters");
-  logCmd->add_option("--scope-history", logOptions.scopeHistory, "Rows kept for a page that opens or reloads (default 65536)");
+  addScopeOptions(logCmd, logOptions.scope);
 
   cli::PlotOptions plotOptions;
   CLI::App* plotCmd = app.add_subcommand("plot", "One self-contained HTML page of a trajectory CSV, with the live scope's views");

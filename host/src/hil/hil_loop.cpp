@@ -20,16 +20,42 @@ trajectory::Sample row(std::uint32_t k, double rateHz, const std::vector<double>
   return s;
 }
 
+// Hands the sink the rows that are final: all but the last, whose cycles the next reply brings.
+class SinkFeed {
+ public:
+  SinkFeed(log::SampleSink* sink, const HilRun& run, double rateHz, HostClock* clock)
+      : sink_(sink), run_(run), clock_(clock) {
+    if (sink_) sink_->onLayout(run.trajectory.n, run.trajectory.m, run.trajectory.p, rateHz);
+  }
+  void upTo(std::size_t end) {
+    if (!sink_) return;
+    for (; sent_ < end; ++sent_) sink_->onSample(run_.trajectory.samples[sent_]);
+    log::LinkCounters c;
+    c.frames = c.samples = sent_;
+    c.overruns = run_.counts.chipMissed;
+    c.drops = run_.counts.lostU;
+    sink_->onCounters(c, clock_ != nullptr ? clock_->seconds() : 0.0);
+  }
+  void beforeLast() { upTo(run_.trajectory.samples.empty() ? 0 : run_.trajectory.samples.size() - 1); }
+
+ private:
+  log::SampleSink* sink_;
+  const HilRun& run_;
+  HostClock* clock_;
+  std::size_t sent_ = 0;
+};
+
 }  // namespace
 
 HilRun runHil(reference::PlantHalf& plant, Chip& chip, int n, int m, int p, std::uint32_t steps, double rateHz,
-              HostClock* clock) {
+              HostClock* clock, log::SampleSink* sink) {
   HilRun run;
   run.trajectory.n = n;
   run.trajectory.m = m;
   run.trajectory.p = p;
   run.trajectory.samples.reserve(steps);
   run.timing.reserve(steps);
+  SinkFeed feed(sink, run, rateHz, clock);
   const auto now = [&] { return clock != nullptr ? clock->seconds() : 0.0; };
 
   std::vector<double> uHeld(static_cast<std::size_t>(m), 0.0);
@@ -65,6 +91,7 @@ HilRun runHil(reference::PlantHalf& plant, Chip& chip, int n, int m, int p, std:
     s.overruns = run.counts.chipMissed;
     s.dropped = run.counts.lostU;
     run.trajectory.samples.push_back(std::move(s));
+    feed.beforeLast();
     StepTiming t;
     t.step = k;
     t.fresh = r.fresh;
@@ -86,6 +113,7 @@ HilRun runHil(reference::PlantHalf& plant, Chip& chip, int n, int m, int p, std:
     if (k < steps) chip.sendY(k, y);
   }
   run.counts.steps = static_cast<std::uint32_t>(run.trajectory.samples.size());
+  feed.upTo(run.trajectory.samples.size());
   return run;
 }
 

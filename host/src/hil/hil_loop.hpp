@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hil/chip.hpp"
+#include "log/sample_sink.hpp"
 #include "reference/hil_halves.hpp"
 #include "trajectory/trajectory.hpp"
 
@@ -47,8 +48,10 @@ class HostClock {
   virtual double seconds() = 0;
 };
 
-// Steps 0 .. steps-1. The chip's first y is y_0 = g(x0, 0).
+// Steps 0 .. steps-1. The chip's first y is y_0 = g(x0, 0). `sink` (not owned), if any,
+// gets each row once it is final (a row's chip cycles come with the next step's HIL_U) and
+// the counts as link counters: overruns = the chip's missed ticks, drops = lost HIL_U.
 HilRun runHil(reference::PlantHalf& plant, Chip& chip, int n, int m, int p, std::uint32_t steps, double rateHz,
-              HostClock* clock = nullptr);
+              HostClock* clock = nullptr, log::SampleSink* sink = nullptr);
 
 }  // namespace obsctl::hil

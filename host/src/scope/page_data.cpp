@@ -21,7 +21,7 @@ void appendNumber(std::string& out, double v) {
 
 }  // namespace
 
-std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std::size_t historyRows) {
+std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std::size_t historyRows, bool commands) {
   nlohmann::json j;
   j["columns"] = layout.columns;
   j["n"] = layout.n;
@@ -29,6 +29,7 @@ std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std
   j["p"] = layout.p;
   j["rateHz"] = layout.rateHz;
   j["live"] = live;
+  j["commands"] = commands;
   j["historyRows"] = historyRows;
   nlohmann::json channels = nlohmann::json::array();
   for (const run::PwmChannel& c : pwm.channels)

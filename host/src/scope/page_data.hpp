@@ -21,7 +21,9 @@ struct PwmModel {
   run::RcParams rc;
 };
 
-std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std::size_t historyRows);
+// live: streamed (else offline); commands: the page's command buttons reach the firmware.
+std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std::size_t historyRows,
+                       bool commands = false);
 // {"rows":[[...],...],"skipped":K}
 std::string rowsJson(const double* values, std::size_t rows, std::size_t width, std::uint64_t skipped);
 std::string countersJson(const log::LinkCounters& c, double seconds, std::uint64_t displaySkipped);

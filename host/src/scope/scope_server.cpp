@@ -131,7 +131,7 @@ struct ScopeServer::Impl {
         return !sink.is_writable || sink.is_writable() ? write(": waiting for the board\n\n") : false;
       }
       s.layoutSent = true;
-      if (!write(sseEvent("layout", layoutJson(*layout, options.pwm, true, feed.capacity())))) return false;
+      if (!write(sseEvent("layout", layoutJson(*layout, options.pwm, true, feed.capacity(), options.commands)))) return false;
     }
     const bool ended = feed.closed();
     const RowBatch b = feed.read(s.cursor, kRowsPerEvent, 100ms);
@@ -165,6 +165,14 @@ struct ScopeServer::Impl {
     }
     const std::string text = req.body;
     out["command"] = text;
+    if (!options.commands) {
+      res.status = 409;
+      out["reply"] = "not sent: this session's firmware takes no commands while it runs";
+      out["sent"] = false;
+      out["refused"] = false;
+      res.set_content(out.dump(), "application/json");
+      return;
+    }
     try {
       if (text.size() > kMaxCommandLength) throw InputError("page", "command", "longer than 64 characters");
       run::parseCommand(text, "command");  // the CLI's own check: bad input never reaches the board

@@ -26,6 +26,7 @@ struct ServerOptions {
   std::string chartJsPath = "/usr/share/javascript/chart.js/chart.min.js";
   std::size_t maxStreams = 4;     // pages streaming at once; more get 503
   double commandTimeout = 5.0;    // seconds a POST waits for the logger to send and hear back
+  bool commands = true;           // false: the firmware takes none now (obsctl hil); POSTs get 409
 };
 
 class ScopeServer {

@@ -19,3 +19,12 @@ if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware)
   # The script bounds itself (150 s) and ends every process it started; 77: no chromium.
   set_tests_properties(scope_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
+
+# obsctl hil --scope: the stream read as a page reads it, against the HIL firmware on the pty.
+if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware_hil)
+  add_test(NAME scope_hil
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_hil_test.py $<TARGET_FILE:obsctl>
+            ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_SPEC} ${OBSCTL_FIRMWARE_HIL_DIR}/gen/gains.json
+            ${CMAKE_CURRENT_BINARY_DIR}/scope_hil)
+  set_tests_properties(scope_hil PROPERTIES TIMEOUT 180)
+endif()

@@ -59,7 +59,7 @@
       pin: p.pin, signal: p.signal, index: S.col[p.signal], lo: p.atDuty0, hi: p.atDuty255, v: layout.rc.v0, lastT: null,
     }));
     buildCharts();
-    $('commands').hidden = !S.live;
+    $('commands').hidden = !(S.live && layout.commands);
   }
 
   // The firmware's map from a signal to its duty register, and the pin's high fraction:
