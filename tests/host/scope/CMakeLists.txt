@@ -22,9 +22,10 @@ endif()
 
 # obsctl hil --scope: the stream read as a page reads it, against the HIL firmware on the pty.
 if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware_hil)
+  get_filename_component(hil_dir ${OBSCTL_FIRMWARE_HIL_ELF} DIRECTORY)
   add_test(NAME scope_hil
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_hil_test.py $<TARGET_FILE:obsctl>
-            ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_SPEC} ${OBSCTL_FIRMWARE_HIL_DIR}/gen/gains.json
+            ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_SPEC} ${hil_dir}/gen/gains.json
             ${CMAKE_CURRENT_BINARY_DIR}/scope_hil)
   set_tests_properties(scope_hil PROPERTIES TIMEOUT 180)
 endif()

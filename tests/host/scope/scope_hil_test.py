@@ -40,6 +40,16 @@ def events(url):
                 data.append(line[6:])
 
 
+def read_prefixed(proc, prefix):
+    """The rest of the first output line starting with prefix; the output so far if none."""
+    lines = []
+    for line in proc.stdout:
+        lines.append(line)
+        if line.startswith(prefix):
+            return line[len(prefix):].strip()
+    raise RuntimeError("no '%s' line; output:\n%s" % (prefix, "".join(lines)))
+
+
 def run(obsctl, elf, spec, gains, out):
     os.makedirs(out, exist_ok=True)
     csv_path = os.path.join(out, "hil.csv")
@@ -47,11 +57,11 @@ def run(obsctl, elf, spec, gains, out):
     try:
         sim = subprocess.Popen([obsctl, "simavr", elf, "--pty"], stdout=subprocess.PIPE, text=True,
                                start_new_session=True)
-        pty = sim.stdout.readline().split("pty: ", 1)[1].strip()
+        pty = read_prefixed(sim, "pty: ")
         hil = subprocess.Popen([obsctl, "hil", spec, "--gains", gains, "--port", pty, "--seconds", "3", "--csv", csv_path,
                                 "--allow-missed", "--scope", "--scope-listen", "127.0.0.1:0"],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
-        url = hil.stdout.readline().split("scope: ", 1)[1].strip()
+        url = read_prefixed(hil, "scope: ")
         layout, rows, counters, ended = None, [], [], False
         refused = None
         for kind, data in events(url + "events"):
