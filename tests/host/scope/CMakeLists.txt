@@ -29,3 +29,7 @@ if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware_hil)
             ${CMAKE_CURRENT_BINARY_DIR}/scope_hil)
   set_tests_properties(scope_hil PROPERTIES TIMEOUT 180)
 endif()
+
+# The commands' error paths, through the obsctl executable.
+obsctl_test(scope_cli_test SOURCES scope_cli_test.cpp DEPS obsctl_util)
+add_dependencies(scope_cli_test obsctl)
