@@ -164,7 +164,8 @@ Gains parseGains(const std::string& text, const std::string& path, int n, int m,
   return g;
 }
 
-std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled) {
+std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled,
+                      const std::string& extraSections) {
   const synth::Synthesis& d = run.design;
   const verify::Certificate& augmented = run.augmented;
   const verify::Certificate& controller = run.controller;
@@ -204,6 +205,10 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sa
   doc["vertices"] = vertices(augmented);
   doc["controller_certificate"] = {{"certified", controller.certified}, {"min_margin", controller.minRelativeMargin}, {"vertices", vertices(controller)}};
   if (sampled != nullptr) doc["sampled"] = sampledJson(*sampled);
+  if (!extraSections.empty()) {
+    const json extra = json::parse(extraSections);
+    for (const auto& [key, value] : extra.items()) doc[key] = value;
+  }
   return doc.dump(2) + "\n";
 }
 

@@ -72,7 +72,8 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
   if (spec.firmware.arithmetic == "fixed")
     v.arithmeticNote =
         "firmware.arithmetic = \"fixed\": the chip multiplies by 16-bit fixed-point coefficients, not by these float "
-        "constants; their quantisation and every rounding of the step are not in this certificate";
+        "constants; their quantisation and every rounding of the step are not in this certificate, but in the "
+        "fixed-point ultimate bound, which is proven for the chip's own coefficients and roundings";
   else
     v.arithmeticNote = "the float step's rounding of each product and sum is not in this certificate, only its constants";
   return v;
