@@ -28,11 +28,10 @@ def session(build, seconds, decimation, scope, browser):
                            stdout=subprocess.PIPE, text=True, start_new_session=True)
     try:
         pty = sim.stdout.readline().split("pty: ", 1)[1].strip()
-        args = [obsctl, "log", "--port", pty, "--seconds", str(seconds), "--send", "decimation=%d" % decimation,
-                "--send", "start"]
+        args = [obsctl, "log", "--port", pty, "--header", os.path.join(build, "firmware", "gen", "obsctl_gains.h"),
+                "--seconds", str(seconds), "--send", "decimation=%d" % decimation, "--send", "start"]
         if scope:
-            args += ["--scope", "--scope-listen", "127.0.0.1:0", "--header",
-                     os.path.join(build, "firmware", "gen", "obsctl_gains.h")]
+            args += ["--scope", "--scope-listen", "127.0.0.1:0"]
         log = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         page = None
         if scope:

@@ -11,7 +11,7 @@ if(OBSCTL_AVR_GCC)
   set(fixture_flags -mmcu=atmega328p -DF_CPU=16000000UL -Os -std=c11 -Wall -Wextra -Werror
       -I${PROJECT_SOURCE_DIR}/common ${SIMAVR_AVR_CFLAGS})
   # name;extra define;keeps the .mmcu section
-  foreach(variant "harness_fixture;;1" "fixture_done;-DFIXTURE_DONE;1" "fixture_crash;-DFIXTURE_CRASH;1"
+  foreach(variant "harness_fixture;;1" "fixture_done;-DFIXTURE_DONE;1" "fixture_crash;-DFIXTURE_CRASH;1" "fixture_wild_index;-DFIXTURE_WILD_INDEX;1"
                   "fixture_no_mmcu;-DFIXTURE_NO_MMCU;0")
     list(GET variant 0 name)
     list(GET variant 1 define)
@@ -63,7 +63,7 @@ if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()
 get_filename_component(obsctl_fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
-obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr obsctl_run)
 target_compile_definitions(firmware_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_DIR="${obsctl_fw_dir}")
@@ -90,7 +90,7 @@ endif()
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
 # the gains its build synthesised (gen/gains.json next to the ELF).
 obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
-  DEPS obsctl_simavr obsctl_reference obsctl_io)
+  DEPS obsctl_simavr obsctl_reference obsctl_io obsctl_run)
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")

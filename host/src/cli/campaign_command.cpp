@@ -1,10 +1,15 @@
 // obsctl campaign: a shard of a campaign's runs (skipping those with a record), one run
 // replayed alone, or the merge of every record into the summary (docs/campaigns.md).
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <iostream>
+#include <memory>
+#include <optional>
 
 #include "campaign/campaign_file.hpp"
 #include "campaign/engine.hpp"
+#include "campaign/firmware_engine.hpp"
 #include "campaign/merge.hpp"
 #include "campaign/record.hpp"
 #include "campaign/shard.hpp"
@@ -14,6 +19,7 @@
 #include "demo/gnuplot.hpp"
 #include "reference/c_compiler.hpp"
 #include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "trajectory/trajectory.hpp"
 #include "util/atomic_file.hpp"
 
@@ -22,15 +28,34 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A folder of this process's, removed with everything in it when it goes.
+struct TempFolder {
+  std::string path;
+  TempFolder() {
+    std::string pattern = (fs::temp_directory_path() / "obsctl-campaign-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("cannot make a temporary folder in " + fs::temp_directory_path().string());
+    path = pattern;
+  }
+  ~TempFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+};
+
 std::string replayCommand(const std::string& campaignPath, long index) {
   return "obsctl campaign " + campaignPath + " --run " + std::to_string(index) + " --csv run-" + std::to_string(index) + ".csv";
 }
 
 int runShard(const campaign::Campaign& c, const std::string& campaignPath, const CampaignOptions& o) {
   const campaign::Shard shard = campaign::resolveShard(o.index, o.count, c.runs);
+  // The gains are read (and the loop compiled) before the results folder is made: bad
+  // gains leave nothing behind.
+  const std::string builds = o.buildsDir.empty() ? (fs::path(o.outDir) / "firmware").string() : o.buildsDir;
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, builds);
   fs::create_directories(fs::path(o.outDir) / "runs");
-  const campaign::Engine engine(c, o.compiler);
-  const int n = engine.spec().n();
+  const int n = engine->spec().n();
   long ran = 0, skipped = 0, failed = 0;
   std::cout << "campaign: " << c.path << ", shard " << shard.index << " of " << shard.count << " (index from " << shard.source
             << "): runs " << shard.begin << " .. " << shard.end - 1 << " of " << c.runs << ", backend " << c.backend << "\n";
@@ -40,7 +65,7 @@ int runShard(const campaign::Campaign& c, const std::string& campaignPath, const
       ++skipped;
       continue;
     }
-    const campaign::Record r = engine.run(engine.draw(i));
+    const campaign::Record r = engine->run(engine->draw(i));
     writeFileAtomically(path, campaign::formatRecord(c, r));
     ++ran;
     if (!r.converged) {
@@ -52,15 +77,24 @@ int runShard(const campaign::Campaign& c, const std::string& campaignPath, const
   std::cout << "campaign: shard " << shard.index << " of " << shard.count << ": " << ran << " run, " << skipped
             << " skipped (record present), " << failed << " of those run not converged -> " << (fs::path(o.outDir) / "runs").string()
             << "\n";
+  if (const auto* fw = dynamic_cast<const campaign::FirmwareEngine*>(engine.get()))
+    std::cout << "campaign: firmware: " << fw->builds() << " built, " << fw->reused() << " found built in "
+              << builds << "\n";
   return exit_code::ok;
 }
 
 int replay(const campaign::Campaign& c, const CampaignOptions& o) {
   if (*o.run < 0 || *o.run >= c.runs)
     throw InputError("command line", "--run", std::to_string(*o.run) + " is not a run of " + c.path + " (0.." + std::to_string(c.runs - 1) + ")");
-  const campaign::Engine engine(c, o.compiler);
+  // The simavr backend's firmware builds: --builds, else the results folder's when one is
+  // given, else a temporary folder's.
+  std::optional<TempFolder> scratch;
+  if (o.buildsDir.empty() && o.outDir.empty() && c.backend == "simavr") scratch.emplace();
+  const std::string builds =
+      !o.buildsDir.empty() ? o.buildsDir : scratch ? scratch->path : (fs::path(o.outDir) / "firmware").string();
+  const std::unique_ptr<campaign::Backend> engine = campaign::makeBackend(c, o.compiler, builds);
   trajectory::Trajectory t;
-  const campaign::Record r = engine.run(engine.draw(*o.run), o.csvPath.empty() ? nullptr : &t);
+  const campaign::Record r = engine->run(engine->draw(*o.run), o.csvPath.empty() ? nullptr : &t);
   std::cout << campaign::formatRecord(c, r);
   if (!o.csvPath.empty()) {
     trajectory::writeCsv(o.csvPath, t);
@@ -89,7 +123,10 @@ int merge(const campaign::Campaign& c, const std::string& campaignPath, const Ca
                          std::to_string(first) + "): run the campaign's shards again to finish them");
   const std::optional<demo::Gnuplot> gnuplot = demo::findGnuplot();
   if (!gnuplot) throw demo::PlotError("gnuplot not found on PATH (Debian: apt-get install gnuplot-nox; see scripts/install-deps.sh)");
-  const campaign::MergeOutput m = campaign::mergeRecords(c, records, campaignPath, gnuplot->terminal);
+  std::map<std::string, bool> onF;
+  for (const NoiseScenario& s : noiseScenarios()) onF[s.name] = s.onF;
+  const campaign::MergeOutput m =
+      campaign::mergeRecords(c, records, campaignPath, gnuplot->terminal, campaign::readCertificate(c.gainsPath, spec), onF);
   for (const auto& [name, text] : m.plotFiles) writeFileAtomically((fs::path(o.outDir) / name).string(), text);
   for (const std::string& p : m.plots) demo::runGnuplot(*gnuplot, o.outDir, p + ".gp", p + ".png");
   writeFileAtomically((fs::path(o.outDir) / "results.csv").string(), m.csv);

@@ -115,9 +115,9 @@ struct LogOptions {
   double seconds = 0.0;              // of streaming; 0: until SIGINT/SIGTERM
   std::vector<std::string> send;     // empty: START
   double rateHz = 1000.0;            // the firmware's loop rate, for t
+  std::string headerPath;            // the board's build's obsctl_gains.h: its samples' formats, the scope's PWM map
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
-  std::string headerPath;            // the firmware's obsctl_gains.h: the scope's PWM map
   ScopeOptions scope;                // the live scope while logging (docs/scope.md)
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
@@ -163,6 +163,7 @@ struct CampaignOptions {
   std::string csvPath;             // with run: its trajectory, every step
   std::string compiler;            // empty: $OBSCTL_CC, else cc
   std::string gainsPath;           // empty: the campaign file's gains
+  std::string buildsDir;           // the simavr backend's firmware builds; empty: DIR/firmware
 };
 // Monte Carlo runs of the design (docs/campaigns.md): a shard's runs, one run replayed, or
 // the merge of every run's record into the summary.

@@ -11,9 +11,10 @@
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
 #include "log/logger.hpp"
+#include "run/gains_header.hpp"
+#include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
-#include "run/gains_header.hpp"
 #include "cli/scope_session.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
@@ -58,8 +59,15 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+  // Before the port: a missing or bad header is bad input whatever is on the line.
+  if (o.headerPath.empty())
+    throw InputError("command line", "--header",
+                     "is required: the generated obsctl_gains.h of the board's firmware build, whose formats its "
+                     "samples are converted with");
+  const run::GainsHeader header = run::readGainsHeader(o.headerPath);
+  const run::SampleFormats formats = run::sampleFormats(header);
   scope::PwmModel pwm;
-  if (!o.headerPath.empty()) pwm.channels = run::readGainsHeader(o.headerPath).pwm;
+  pwm.channels = header.pwm;
 
   // Before the port: a bad --scope-* is refused before the board is touched.
   std::optional<ScopeSession> scopeSession;
@@ -83,6 +91,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
 
   log::LoggerOptions loggerOptions;
   loggerOptions.rateHz = o.rateHz;
+  loggerOptions.formats = formats;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
   if (feed) logger.setSink(feed);

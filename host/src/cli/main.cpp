@@ -134,9 +134,9 @@ int main(int argc, char** argv) {
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
   logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
+  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's) and the scope's PWM map; required");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
-  logCmd->add_option("--header", logOptions.headerPath, "The firmware's obsctl_gains.h: the scope models its PWM pins' RC outputs");
   addScopeOptions(logCmd, logOptions.scope);
 
   cli::PlotOptions plotOptions;
@@ -175,6 +175,8 @@ int main(int argc, char** argv) {
   CLI::Option* campaignRunOption = campaignCmd->add_option("--run", campaignRun, "Replay this run alone; prints its record");
   campaignCmd->add_option("--csv", campaignOptions.csvPath, "With --run: the run's trajectory CSV, every step");
   campaignCmd->add_option("--gains", campaignOptions.gainsPath, "Gains file instead of the campaign file's gains");
+  campaignCmd->add_option("--builds", campaignOptions.buildsDir,
+                          "backend simavr: folder of the firmware builds, one per plant (default: DIR/firmware; campaigns may share one)");
   campaignCmd->add_option("--cc", campaignOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
 
   try {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -10,6 +11,7 @@
 
 #include "../run_command.hpp"
 #include "campaign/campaign_file.hpp"
+#include "campaign/certificate.hpp"
 #include "campaign/draw.hpp"
 #include "campaign/shard.hpp"
 #include "spec/input_error.hpp"
@@ -101,6 +103,70 @@ TEST_F(Campaign, DrawsDependOnSeedAndIndexAloneAndStayInTheirBoxes) {
   EXPECT_NE(obsctl::campaign::runSeed(5, 3), obsctl::campaign::runSeed(6, 3));
 }
 
+// levels: every drawn mismatch is one of the K values over the range, each of them drawn.
+TEST_F(Campaign, LevelsMoveDrawsToTheirGrid) {
+  std::string body = kMixed;
+  body.insert(body.find("uniform = [-0.3, 0.3]\n") + std::string("uniform = [-0.3, 0.3]\n").size(), "levels = 3\n");
+  body.insert(body.find("normal = [0.0, 0.1]\n") + std::string("normal = [0.0, 0.1]\n").size(), "levels = 2\n");
+  const obsctl::campaign::Campaign c = obsctl::campaign::loadCampaign(campaign("levels", body).string());
+  const obsctl::campaign::Campaign plain = obsctl::campaign::loadCampaign(campaign("nolevels", kMixed).string());
+  const obsctl::Spec spec = obsctl::loadSpec(kRobot);
+  std::set<double> stiffness, gamma;
+  for (long i = 0; i < 100; ++i) {
+    const auto a = obsctl::campaign::drawRun(c, spec, i);
+    const auto b = obsctl::campaign::drawRun(plain, spec, i);
+    stiffness.insert(a.mismatch[0]);
+    gamma.insert(a.mismatch[1]);
+    EXPECT_EQ(a.x0, b.x0);  // the same draws, moved: the stream is unchanged
+    EXPECT_LE(std::fabs(a.mismatch[0] - b.mismatch[0]), 0.15 + 1e-12);
+  }
+  const auto near = [](const std::set<double>& got, const std::vector<double>& want) {
+    if (got.size() != want.size()) return false;
+    std::size_t k = 0;
+    for (double v : got)
+      if (std::fabs(v - want[k++]) > 1e-12) return false;
+    return true;
+  };
+  EXPECT_TRUE(near(stiffness, {-0.3, 0.0, 0.3}));
+  EXPECT_TRUE(near(gamma, {-0.3, 0.3}));  // mean +- 3 sd
+}
+
+// The certificate's sections of gains.json: a box spec's proven region and the largest
+// certified amplitudes; a spec without a box is certified from every start.
+TEST_F(Campaign, CertificateSectionsSetRunsBesideTheProof) {
+  obsctl::Spec spec = obsctl::loadSpec(kRobot);
+  const fs::path g = dir_ / "certificate.json";
+  std::string P = "[";
+  for (int r = 0; r < 8; ++r) {
+    P += r ? ", [" : "[";
+    for (int c = 0; c < 8; ++c) P += std::string(c ? ", " : "") + (r == c ? "2.0" : "0.0");
+    P += "]";
+  }
+  P += "]";
+  put(g, R"({"sampled": {"firmware_rate_certified": true},
+             "proven_region": {"discrete": {"proven": true, "c": 1.0, "P": )" + P + R"(}},
+             "noise": {"largest_amplitude": {"y": {"discrete": {"proven": 0.5, "refused": 0.51}},
+                                             "y_and_f": {"discrete": {"proven": 0.25, "refused": 0.26}}}}})");
+  Eigen::VectorXd x0 = Eigen::VectorXd::Constant(4, 0.3), xhat0 = x0;  // V = 2 * 4 * 0.09 = 0.72
+  const auto global = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_TRUE(global.global);  // the robot has no box
+  EXPECT_EQ(global.startInside(10.0 * x0, -x0), std::optional<bool>(true));
+  spec.box = obsctl::StateBox{Eigen::VectorXd::Constant(4, -1.0), Eigen::VectorXd::Constant(4, 1.0)};
+  const auto boxed = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_FALSE(boxed.global);
+  EXPECT_EQ(boxed.startInside(x0, xhat0), std::optional<bool>(true));
+  EXPECT_EQ(boxed.startInside(x0, -x0), std::optional<bool>(false));  // V = 0.72 + 2 * 4 * 0.36
+  EXPECT_EQ(boxed.amplitudeCertified(0.45, false), std::optional<bool>(true));
+  EXPECT_EQ(boxed.amplitudeCertified(0.45, true), std::optional<bool>(false));
+  EXPECT_EQ(boxed.amplitudeCertified(0.0, true), std::optional<bool>(true));
+  put(g, R"({"sampled": {"firmware_rate_certified": false}})");
+  const auto none = obsctl::campaign::readCertificate(g.string(), spec);
+  EXPECT_EQ(none.startInside(x0, xhat0), std::nullopt);
+  EXPECT_EQ(none.amplitudeCertified(0.1, false), std::nullopt);
+  put(g, R"({"sampled": {"firmware_rate_certified": true}, "proven_region": {"discrete": {"proven": true, "c": 1, "P": [[1]]}}})");
+  EXPECT_THROW(obsctl::campaign::readCertificate(g.string(), spec), obsctl::InputError);
+}
+
 TEST(CampaignShard, BlocksCoverEveryRunOnce) {
   for (long total : {1L, 7L, 200L, 1001L})
     for (long count = 1; count <= std::min(total, 9L); ++count) {
@@ -151,7 +217,16 @@ TEST_F(Campaign, BadCampaignFilesAreOneLineAndExitTwo) {
       {"runs = 5\nseed = 1\nbackend = \"fixed\"\n[noise]\nscenarios = [\"sweep\"]\namplitude = { uniform = [1, 2] }\n",
        "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
       {"runs = 5\nseed = 1\n[convergence]\nband = 2\n", "convergence.band: must be in (0, 1)"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nparameter = \"gamma\"\nuniform = [0, 1]\nlevels = 1\n", "mismatch[1].levels: must be 0 (none) or at least 2"},
+      {"runs = 5\nseed = 1\ndecimation = 4\n", "decimation: only the simavr backend streams samples"},
+      {"runs = 5\nseed = 1\nbackend = \"simavr\"\ndecimation = 0\n", "decimation: must be an integer in 1..1000"},
+      {"runs = 5\nseed = 1\nbackend = \"simavr\"\n[noise]\nscenarios = [\"sweep\"]\namplitude = { uniform = [1, 2] }\n",
+       "noise.amplitude: the fixed backend's formats hold amplitudes up to"},
       {"runs = [5\n", "malformed TOML"},
+      {"runs = 5\nseed = 1\nseconds = 1e-9\n", "seconds: 1e-09 s holds no loop step at the spec's rate 1000 Hz"},
+      {"runs = 5\nseed = 1\n[x0]\nbox = [[-1e12, 1], [0, 0], [0, 0], [0, 0]]\n", "x0.box[1][1]: magnitude -1e+12 is above the limit"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"A[99999999999,1]\"]\nuniform = [0, 1]\n", "A is 4x4"},
+      {"runs = 5\nseed = 1\n[[mismatch]]\nname = \"k\"\nentries = [\"A[2,1]\", \"A[2,1]\"]\nuniform = [0, 1]\n", "A[2,1] is listed twice"},
   };
   int k = 0;
   for (const auto& [body, message] : cases) {
@@ -210,6 +285,20 @@ TEST_F(Campaign, SplitRunsMergeToTheUnsplitSummaryAndResumeSkipsRecords) {
   r = obsctl("campaign " + c.string() + " --merge -o " + one);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("another version of the campaign file"), std::string::npos) << r.output;
+}
+
+// Runs too short to reach the band: the merge still draws its plots (gnuplot refuses a
+// curve whose values are all undefined, so the time-to-band curves are left out).
+TEST_F(Campaign, MergeOfRunsThatNeverReachTheBandStillPlots) {
+  const fs::path c = campaign("never", "runs = 3\nseed = 1\nseconds = 0.002\n[x0]\nbox = [[-1, 1], [-1, 1], [-1, 1], [-1, 1]]\n"
+                                       "[[mismatch]]\nparameter = \"gamma\"\nuniform = [-0.1, 0.1]\n");
+  const std::string out = (c.parent_path() / "out").string();
+  ASSERT_EQ(obsctl("campaign " + c.string() + " -o " + out).code, 0);
+  const Outcome r = obsctl("campaign " + c.string() + " --merge -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("0 converged"), std::string::npos) << r.output;
+  for (const char* f : {"convergence_mismatch.png", "convergence_start.png"}) EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  EXPECT_EQ(slurp(fs::path(out) / "convergence_mismatch.gp").find("axes x1y2"), std::string::npos);
 }
 
 TEST_F(Campaign, MergeRefusesMissingRecords) {

@@ -7,17 +7,27 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 #include <mutex>
 #include <map>
 #include <set>
 #include <thread>
 #include <vector>
 
+#include "obsctl_test_encoders.h"
+#include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "serial/pseudo_terminal.hpp"
 #include "simavr/frame_decoder.hpp"
 
 namespace obsctl::test {
+
+// What the fake board is: a float build of n = m = p = 1 whose PING reply carries a zero
+// spec hash.
+inline run::SampleFormats fakeBoardFormats() {
+  return run::SampleFormats{"fake board", std::string(2 * OBSCTL_PROTO_SPEC_HASH_BYTES, '0'),
+                            std::vector<std::uint8_t>(4, OBSCTL_PROTO_FORMAT_FLOAT32)};
+}
 
 struct FakeBoardBehaviour {
   bool answerPing = true;
@@ -64,25 +74,30 @@ class FakeBoard {
       r.cmd_seq = cmd.seq;
       r.version = behaviour_.version;
       r.n = r.m = r.p = 1;
-      obsctl_proto_encode_ping_reply(seq_++, &r, wire, sizeof wire, &len);
+      obsctl_proto_encode_ping_reply(replySeq_++, &r, wire, sizeof wire, &len);
     } else {
       if (!behaviour_.answerCommands) return;
       if (const auto refused = behaviour_.nak.find(cmd.type); refused != behaviour_.nak.end()) {
         const obsctl_proto_nak_t n{cmd.type, cmd.seq, refused->second};
-        obsctl_proto_encode_nak(seq_++, &n, wire, sizeof wire, &len);
+        obsctl_proto_encode_nak(replySeq_++, &n, wire, sizeof wire, &len);
         write(std::vector<std::uint8_t>(wire, wire + len));
         return;
       }
       if (cmd.type == OBSCTL_PROTO_MSG_START) streaming_ = true;
       if (cmd.type == OBSCTL_PROTO_MSG_STOP) streaming_ = false;
       const obsctl_proto_ack_t a{cmd.type, cmd.seq};
-      obsctl_proto_encode_ack(seq_++, &a, wire, sizeof wire, &len);
+      obsctl_proto_encode_ack(replySeq_++, &a, wire, sizeof wire, &len);
     }
     write(std::vector<std::uint8_t>(wire, wire + len));
   }
   void sample() {
     const obsctl_proto_dims_t dims{1, 1, 1};
-    float x = static_cast<float>(step_) * 0.5f, xhat = x, u = -x, y = x;
+    // A float build's SAMPLE: the words are the floats' bits (kFakeBoardFormats).
+    const float xf = static_cast<float>(step_) * 0.5f, uf = -xf;
+    std::uint32_t x = 0, u = 0;
+    std::memcpy(&x, &xf, sizeof x);
+    std::memcpy(&u, &uf, sizeof u);
+    std::uint32_t xhat = x, y = x;
     obsctl_proto_sample_t s{};
     s.step = step_;
     s.x = &x;
@@ -127,7 +142,8 @@ class FakeBoard {
   std::atomic<bool> done_{false};
   bool streaming_ = false;
   bool preambleSent_ = false;
-  std::uint16_t seq_ = 0;
+  std::uint16_t seq_ = 0;       // the stream's sequence (samples)
+  std::uint16_t replySeq_ = 0;  // the replies' (protocol: seq)
   std::uint32_t step_ = 0;
   std::uint32_t samples_ = 0;
   mutable std::mutex mutex_;
