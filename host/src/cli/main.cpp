@@ -6,6 +6,18 @@
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
 
+namespace {
+
+void addScopeOptions(CLI::App* command, obsctl::cli::ScopeOptions& o) {
+  command->add_flag("--scope", o.enabled, "Serve the live scope meanwhile (prints 'scope: URL'; docs/scope.md)");
+  command->add_option("--scope-listen", o.listen, "The scope's ADDRESS:PORT (default 127.0.0.1:8150; port 0: any free)");
+  command->add_flag("--scope-allow-remote", o.allowRemote, "Let --scope-listen be a non-loopback address (needs --scope-token)");
+  command->add_option("--scope-token", o.token, "Token every scope request must carry (?token=), at least 16 characters");
+  command->add_option("--scope-history", o.history, "Rows kept for a page that opens or reloads (default 65536)");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace obsctl;
   CLI::App app{"obsctl: observer-based guaranteed-cost control for Lipschitz systems, from spec to firmware"};
@@ -84,6 +96,7 @@ int main(int argc, char** argv) {
   hil->add_option("--cpu-hz", hilOptions.cpuHz, "The chip's clock for its cycle counts (default 16e6; simavr: the ELF's)");
   hil->add_flag("--allow-missed", hilOptions.allowMissed, "Exit 0 despite missed deadlines (still counted and reported)");
   hil->add_option("--cc", hilOptions.compiler, "C compiler for the plant (default: $OBSCTL_CC, else cc)");
+  addScopeOptions(hil, hilOptions.scope);
 
   cli::SimavrOptions simavrOptions;
   CLI::App* simavr = app.add_subcommand("simavr", "Run a firmware ELF under simavr, unpaced: trajectory CSV, PWM pins through the RC filter, VCD");
@@ -121,9 +134,17 @@ int main(int argc, char** argv) {
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
   logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
-  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's); required");
+  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's) and the scope's PWM map; required");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
+  addScopeOptions(logCmd, logOptions.scope);
+
+  cli::PlotOptions plotOptions;
+  CLI::App* plotCmd = app.add_subcommand("plot", "One self-contained HTML page of a trajectory CSV, with the live scope's views");
+  plotCmd->add_option("csv", plotOptions.csvPath, "Trajectory CSV (obsctl log, simavr, simulate, hil)")->required();
+  plotCmd->add_option("-o,--out", plotOptions.outPath, "HTML file to write")->required();
+  plotCmd->add_option("--header", plotOptions.headerPath, "The firmware's obsctl_gains.h: model its PWM pins' RC outputs");
+  plotCmd->add_option("--rate", plotOptions.rateHz, "The loop rate in Hz (default: from the rows' step and t)");
 
   cli::CompareOptions compareOptions;
   CLI::App* compare = app.add_subcommand("compare", "Compare two trajectory CSVs signal by signal; exit 1 when over tolerance");
@@ -184,6 +205,7 @@ int main(int argc, char** argv) {
       return cli::runBoard(boardOptions, common);
     }
     if (*compare) return cli::runCompare(compareOptions, common);
+    if (*plotCmd) return cli::runPlot(plotOptions, common);
     if (*hil) return cli::runHil(spec, hilOptions, common);
     if (*reportCmd) return cli::runReport(reportOptions, common);
     if (*campaignCmd) {
