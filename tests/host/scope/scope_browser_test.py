@@ -228,11 +228,15 @@ def run(obsctl, elf, header, out, docs_png):
         check("scenario 1 decimation 5" in reply, "STATUS shows the page's switches: %r" % reply)
 
         # RESET from the page: the loop starts again from x0 (a new run on the page's time axis).
+        mark = state(page)["received"]
         page.eval("document.querySelector('[data-command=reset]').click()")
         reply = wait_for(page, "(t => t.startsWith('reset ->') && !t.endsWith('...') && t)(document.getElementById('reply').textContent)",
                          "the reset reply")
         check(reply == "reset -> ACK", "the page's reset answered: %r" % reply)
-        wait_for(page, "obsctlScope.state().segments === 2 && obsctlScope.state().shown.lastT > 6", "6 s after the reset")
+        # The ACK can come before the new run's first rows: wait for a second segment and
+        # half a second of rows after the click, so that the display has the new run to show.
+        wait_for(page, "obsctlScope.state().segments === 2 && obsctlScope.state().received > %d + 100" % mark,
+                 "rows of the new run")
         check(state(page)["shown"]["firstStep"] == 0, "after the reset the page shows the new run from step 0")
 
         # Screenshot of the live page: the response from x0, xhat0 in the sine140 scenario.
