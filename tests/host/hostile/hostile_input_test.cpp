@@ -502,21 +502,21 @@ TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
 // tables and .mmcu. Random bytes of those flipped, in a fixed sequence: each copy either
 // still runs (exit 0) or is refused (exit 2); none crashes obsctl or hangs it (without
 // the check, some of them crash libsimavr's reader with SIGSEGV).
+// A field of the firmware's ELF32 image (little-endian, as the AVR and this host are).
+template <typename T>
+T littleEndian(const std::string& image, std::size_t at) {
+  T v = 0;
+  std::memcpy(&v, image.data() + at, sizeof v);
+  return v;
+}
+
 TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   const fs::path work = scratch("elf_flips");
   const std::string image = readText(kElf);
   ASSERT_GT(image.size(), 4096u);
   // Regions from the image's own tables (ELF32, little-endian: checked above by the run).
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, image.data() + at, 4);
-    return v;
-  };
-  const auto u16 = [&](std::size_t at) {
-    std::uint16_t v = 0;
-    std::memcpy(&v, image.data() + at, 2);
-    return v;
-  };
+  const auto u32 = [&](std::size_t at) { return littleEndian<std::uint32_t>(image, at); };
+  const auto u16 = [&](std::size_t at) { return littleEndian<std::uint16_t>(image, at); };
   const std::uint32_t shoff = u32(32);
   const std::uint16_t shnum = u16(48), shstrndx = u16(50);
   std::vector<std::pair<std::size_t, std::size_t>> regions{{0, 52}, {shoff, std::size_t{shnum} * 40}};
@@ -562,16 +562,8 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
 // The file range [offset, offset + size) of the section called `name` (ELF32,
 // little-endian, as the firmware's is), or {0, 0}.
 std::pair<std::size_t, std::size_t> sectionRange(const std::string& image, const std::string& name) {
-  const auto u32 = [&](std::size_t at) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, image.data() + at, 4);
-    return v;
-  };
-  const auto u16 = [&](std::size_t at) {
-    std::uint16_t v = 0;
-    std::memcpy(&v, image.data() + at, 2);
-    return v;
-  };
+  const auto u32 = [&](std::size_t at) { return littleEndian<std::uint32_t>(image, at); };
+  const auto u16 = [&](std::size_t at) { return littleEndian<std::uint16_t>(image, at); };
   const std::uint32_t shoff = u32(32);
   const std::uint16_t shnum = u16(48), shstrndx = u16(50);
   const std::size_t names = u32(shoff + shstrndx * 40u + 16);
