@@ -76,6 +76,28 @@ void certifyStep1Alone(MethodOutcome& out, const Spec& spec, const Polytope& pol
   classifyCertificate(out, verify::certifyController(poly, cost, K, pc, spec.design.verifyMargin));
 }
 
+// A thin certificate says what it would need: the best relative margin the gains admit
+// (synth::marginCeiling, cost cap lifted). Below verify_margin, the thinness is the gains'
+// (the closed loop's couplings against its slowest rates, in the original coordinates), so
+// neither a larger cost cap nor more precise arithmetic would prove more: other gains would.
+void explainThin(MethodOutcome& out, const synth::Synthesis& design, const Spec& spec, bool controller,
+                 const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  if (out.verdict != Verdict::CertifiedThin) return;
+  const double ceiling = synth::marginCeiling(design, spec, controller, solver, options);
+  std::ostringstream why;
+  if (ceiling < 0.0) {
+    why << "; the margin-maximising solve with no cost cap found nothing to compare";
+  } else {
+    why << "; for these gains (" << (controller ? "K" : "K, with L free") << ") the margin-maximising solve with no cost cap bounds the relative margin by "
+        << ceiling << " (its duality bound)";
+    if (ceiling < spec.design.verifyMargin)
+      why << ", below verify_margin: the gains limit it, not the cost cap or the arithmetic; C needs other gains";
+    else
+      why << ", so the cost cap (twice the solve's V(0)) limits it";
+  }
+  out.reason += why.str();
+}
+
 }  // namespace
 
 DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
@@ -111,6 +133,10 @@ DmvtOutcome runDmvt(const Spec& spec, const Polytope& poly, const solver::SdpSol
   out.step2.normL = d.L.operatorNorm();
   classifyCertificate(out.step1, run.controller, relaxed);
   classifyCertificate(out.step2, run.augmented, relaxed);
+  if (!relaxed) {
+    explainThin(out.step1, d, spec, true, solver, options);
+    explainThin(out.step2, d, spec, false, solver, options);
+  }
   return out;
 }
 

@@ -507,6 +507,28 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
   return changed;
 }
 
+// Large enough that the ratio no longer moves with it: at Table I's gamma = 33300 and
+// 333300 it saturates by a cap of 100 x V(0).
+constexpr double kCeilingCostFactor = 1e6;
+
+double marginCeiling(const Synthesis& design, const Spec& spec, bool controller, const solver::SdpSolver& solver,
+                     const solver::SdpOptions& options) {
+  const DesignData original = makeDesignData(spec, design.poly, design.cost);
+  const DesignData data = design.scaled ? design.scaling.apply(original) : original;
+  const MatrixXd Ks = design.scaled ? design.scaling.gainKForward(design.K) : design.K;
+  if (controller) {
+    const double size = largestBlock(controllerBlocks(original, design.K, design.PcStateFeedback));
+    const double cap = kCeilingCostFactor * original.x0.dot(design.PcStateFeedback * original.x0);
+    const LyapunovSearch c = centreControllerLyapunov(data, Ks, size, cap, solver, options);
+    return c.outcome.ok() ? std::max(-c.outcome.solve.primalObjective, -c.outcome.solve.dualObjective) / size : -1.0;
+  }
+  const MatrixXd Ls = design.scaled ? design.scaling.gainLForward(design.L) : design.L;
+  const double size = largestBlock(augmentedBlocks(original, design.K, design.L, design.Pc, design.P0));
+  const ObserverSolution o = centreAugmentedLyapunov(data, Ks, Ls, size, kCeilingCostFactor * design.costBound, true,
+                                                     solver, options);
+  return o.outcome.ok() ? std::max(-o.outcome.solve.primalObjective, -o.outcome.solve.dualObjective) / size : -1.0;
+}
+
 DesignData makeDesignData(const Spec& spec, const Polytope& poly, const CostWeight& cost) {
   DesignData d;
   d.poly = poly;

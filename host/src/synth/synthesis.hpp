@@ -96,4 +96,15 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
                     const solver::SdpSolver& solver, const solver::SdpOptions& options, std::string& note,
                     bool newL = false);
 
+// An upper bound on the relative margin any certificate for the design's gains can have
+// (K for the controller; K with L free for the augmented certificate), among those whose
+// V(0) is at most a million times the design's: the margin-maximising solve of
+// centreLyapunov with that cost cap, its duality bound (CSDP's primal objective, valid to
+// its feasibility tolerance) over size. The solve bounds ||block||_2 <= size, and the exact
+// check's relative margin is against ||block||_F >= ||block||_2, so none exceeds it,
+// whatever arithmetic finds it. Negative when the solve fails. A diagnostic: it tells a
+// gain-limited thin certificate from a cost- or arithmetic-limited one.
+double marginCeiling(const Synthesis& design, const Spec& spec, bool controller, const solver::SdpSolver& solver,
+                     const solver::SdpOptions& options);
+
 }  // namespace obsctl::synth
