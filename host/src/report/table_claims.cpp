@@ -171,8 +171,31 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
       "\nThe D-scaled relaxation (`relaxation = \"d-scaling\"`, rows `dmvt d-scaling`) beside the vertex enumeration "
       "(rows `dmvt`), both from `obsctl sweep " + r.specPath + " --param gamma --values ... --relaxation-rows`. "
       "Cells where the relaxation does worse:\n\n" + (losses.empty() ? std::string("- none\n") : losses);
+  // Thin cells of the vertex method and the baselines: a certificate proven but below
+  // verify_margin (C*), or no conclusion (D?), each with what it would need (its reason).
+  std::string thin;
+  int thinCount = 0;
+  for (const sweep::SweepPoint& p : r.points)
+    for (const sweep::MethodOutcome& o : p.outcomes) {
+      if (o.method == "dmvt d-scaling") continue;  // listed with the relaxation below
+      if (o.verdict != sweep::Verdict::CertifiedThin && o.verdict != sweep::Verdict::NumericalFailure &&
+          o.verdict != sweep::Verdict::NotProven)
+        continue;
+      ++thinCount;
+      thin += "- gamma = " + formatNumber(p.value, 6) + ", " + o.method + " " + o.step + ": " + letter(&o) +
+              (o.margin >= 0 ? " (proven relative margin " + formatNumber(o.margin, 3) + ")" : std::string()) + ": " +
+              (o.reason.empty() ? std::string("-") : o.reason) + "\n";
+    }
+  s.claims.add(measuredOnly("table1.thin", "cells (value, method, step) proven only below verify_margin (C*) or without a conclusion (D?)",
+                            Value::number(thinCount)));
+  const std::string thinList =
+      "\nThin cells: each C* and D? of the table above (the relaxation's rows aside), with what it would need. For a C*, "
+      "the bound is the largest relative margin any certificate for those gains can have (the margin-maximising solve with "
+      "the cost cap lifted, its duality bound); below verify_margin, neither more precise arithmetic nor a larger cost "
+      "bound proves it, other gains would.\n\n" +
+      (thin.empty() ? std::string("- none\n") : thin);
   s.body = quotedTable + "Table I as obsctl reproduces it (`obsctl sweep " + r.specPath + " --param gamma --values ...`):\n\n" +
-           sweep::toMarkdown(r) + relaxation;
+           sweep::toMarkdown(r) + thinList + relaxation;
   return s;
 }
 

@@ -147,6 +147,31 @@ TEST(Synthesis, CentringKeepsTheGainsAndWidensTheMargin) {
               1e-9 * d.costBound);
 }
 
+// The margin ceiling bounds every certificate for the design's gains, the proven one
+// included, so it can never sit below what the exact check proved; at gamma = 333300 (Table
+// I's thin cells) it sits below verify_margin for both steps: those gains cannot be
+// certified at that margin by any Lyapunov matrix, whatever the arithmetic. At 333 it
+// leaves room above the proven margin.
+TEST(Synthesis, MarginCeilingBoundsTheProvenMarginAndExplainsTheThinCells) {
+  const auto solver = solver::makeCsdpSolver();
+  for (const double gamma : {333.0, 333300.0}) {
+    const Spec spec = loadSpec(OBSCTL_SOURCE_DIR "/specs/table1.toml", {{"gamma", gamma}});
+    const Polytope poly = buildPolytope(spec);
+    const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, solver::SdpOptions{});
+    ASSERT_TRUE(run.design.solved()) << gamma;
+    const double controller = synth::marginCeiling(run.design, spec, true, *solver, solver::SdpOptions{});
+    const double augmented = synth::marginCeiling(run.design, spec, false, *solver, solver::SdpOptions{});
+    EXPECT_GE(controller, run.controller.minRelativeMargin) << gamma;
+    EXPECT_GE(augmented, run.augmented.minRelativeMargin) << gamma;
+    if (gamma > 1e5) {
+      EXPECT_LT(controller, spec.design.verifyMargin);
+      EXPECT_LT(augmented, spec.design.verifyMargin);
+    } else {
+      EXPECT_GT(augmented, 2.0 * run.augmented.minRelativeMargin);  // the cost cap limits it there
+    }
+  }
+}
+
 TEST(Scaling, RoundTripPreservesTheClosedLoop) {
   const Spec spec = parseSpec(test::robotWith("gamma = 3.33", "gamma = 3330"), "t.toml");
   const Polytope poly = buildPolytope(spec);
