@@ -3,6 +3,7 @@
 // enumerated, and refusals of broken multipliers and gains.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "../../../bench/chain_spec.hpp"
@@ -237,6 +238,76 @@ TEST(Relaxation, AutoKeepsVerticesWhereCheap) {
   EXPECT_EQ(relax::chooseRelaxation(robot, buildPolytope(robot)).relaxation, "vertices");
   const Spec chain = parseSpec(bench::chainSpec(3), "chain3.toml");
   EXPECT_EQ(relax::chooseRelaxation(chain, buildPolytope(chain)).relaxation, "d-scaling");
+}
+
+// Largest eigenvalue over the vertex blocks of the augmented certificate, in double and
+// from the formula (docs/method.md), sharing no code with verify/: an independent witness.
+double largestVertexEigenvalue(const Designed& d, const MatrixXd& L) {
+  const synth::Synthesis& s = d.run.design;
+  const Polytope& poly = d.poly;
+  const Eigen::Index n = poly.A.rows(), m = poly.B.cols();
+  MatrixXd t = MatrixXd::Zero(n + m, 2 * n);
+  t.topLeftCorner(n, n).setIdentity();
+  t.bottomLeftCorner(m, n) = -s.K;
+  t.bottomRightCorner(m, n) = s.K;
+  const MatrixXd qt = t.transpose() * s.cost.Mplus * t;
+  const double mu = d.spec.design.decayRate;
+  double out = -std::numeric_limits<double>::infinity();
+  for (int ac = 0; ac < poly.fVertexCount(); ++ac)
+    for (int ao = 0; ao < poly.fVertexCount(); ++ao)
+      for (int b = 0; b < poly.gVertexCount(); ++b) {
+        const MatrixXd acl = poly.vertexA(static_cast<unsigned>(ac)) - poly.B * s.K;
+        const MatrixXd aol = poly.vertexA(static_cast<unsigned>(ao)) - L * poly.vertexG(static_cast<unsigned>(b));
+        MatrixXd blk(2 * n, 2 * n);
+        const MatrixXd pcbk = s.Pc * poly.B * s.K;
+        blk << s.Pc * acl + acl.transpose() * s.Pc + 2 * mu * s.Pc, pcbk, pcbk.transpose(),
+            s.P0 * aol + aol.transpose() * s.P0 + 2 * mu * s.P0;
+        blk += qt;
+        out = std::max(out, Eigen::SelfAdjointEigenSolver<MatrixXd>(blk, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      }
+  return out;
+}
+
+// A certificate holds for a neighbourhood of its gains, so a perturbed L may rightly still
+// be certified (one entry times 1.5 is); what must never happen is the relaxation's proof
+// accepting an L whose vertex blocks are not all negative definite. Each perturbation is
+// judged three ways: the relaxation's exact proof, the exact vertex check, and double
+// eigenvalues of the vertex blocks (an independent witness, used only where its sign is
+// far from the rounding level).
+TEST(Relaxation, PerturbedGainIsCertifiedOnlyWhereEveryVertexHolds) {
+  const Designed d = design(bench::chainSpec(2), "d-scaling");
+  ASSERT_TRUE(d.run.augmented.certified);
+  const synth::Synthesis& s = d.run.design;
+  const double vm = d.spec.design.verifyMargin;
+  const Eigen::VectorXd D = d.run.multiplierAugmented;
+  ASSERT_EQ(s.L.size(), 32);
+  struct Case {
+    Eigen::Index entry;
+    double factor;
+    bool relaxed, vertices;  // expected: certified by the relaxation, by the vertices
+  };
+  // Measured on this design: room for 1.5 x entry 0 (about 100); 3 x entry 10 breaks some
+  // vertex; 100 x entry 0 holds at the vertices but is beyond the relaxation (it is
+  // sufficient, not necessary); flipping entry 9 breaks it.
+  for (const Case c : {Case{0, 1.5, true, true}, Case{10, 3.0, false, false}, Case{0, 100.0, false, true},
+                       Case{9, -1.0, false, false}}) {
+    MatrixXd L = s.L;
+    L(c.entry) *= c.factor;
+    const verify::Certificate relaxed = relax::certifyAugmentedRelaxed(d.poly, costOf(d), s.K, L, s.Pc, s.P0, D, vm);
+    const verify::Certificate vertices = verify::certifyAugmented(d.poly, costOf(d), s.K, L, s.Pc, s.P0, vm);
+    const double witness = largestVertexEigenvalue(d, L);
+    SCOPED_TRACE("L entry " + std::to_string(c.entry) + " x " + std::to_string(c.factor) + ", largest eigenvalue " +
+                 std::to_string(witness));
+    EXPECT_EQ(relaxed.certified, c.relaxed);
+    EXPECT_EQ(vertices.certified, c.vertices);
+    if (relaxed.certified) {
+      EXPECT_TRUE(vertices.certified);  // the lemma: relaxation => vertices
+    }
+    EXPECT_EQ(witness < 0.0, c.vertices);
+    if (!c.vertices) {
+      EXPECT_EQ(vertices.worst, verify::CheckResult::NotDefinite);
+    }
+  }
 }
 
 }  // namespace
