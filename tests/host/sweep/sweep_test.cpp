@@ -47,7 +47,8 @@ double limitOver(const Eigen::MatrixXd& a, const Eigen::MatrixXd& m) {
 // controller need gamma below sigma_min(A N_C) and sigma_min(A^T N_B), so they are C below
 // their limit (the test's gamma = 3.33 is below the observer's) and D at or above it.
 // Where obsctl does not reproduce docs/method.md (measured: DMVT steps 1 and 2 at 333300 solve but
-// their exact relative margins, 7.6e-11 and 4.2e-13, stay below verify_margin = 1e-9; the
+// their exact relative margins, 4.5e-14 and 2.9e-13, stay below verify_margin = 1e-9, and no
+// certificate for those gains reaches it (synth::marginCeiling: 7.6e-11 and 5.2e-13); the
 // S-procedure observer at 333300 gets only CSDP's claim of infeasibility, whose certificate
 // fails the exact check) the cell must say D? (no conclusion): never a D it cannot prove.
 TEST(Sweep, TableOnePattern) {
