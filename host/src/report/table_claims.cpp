@@ -182,9 +182,15 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
           o.verdict != sweep::Verdict::NotProven)
         continue;
       ++thinCount;
+      // The sweep's reason for a C* ends with the bound for its gains (sweep/dmvt.cpp).
+      const std::size_t bound = o.reason.find("; for these gains");
+      const std::string needs =
+          o.verdict == sweep::Verdict::CertifiedThin
+              ? (bound == std::string::npos ? o.reason : "f" + o.reason.substr(bound + 3))
+              : "a solution the exact check proves, or a certificate of infeasibility that survives it; today: " + o.reason;
       thin += "- gamma = " + formatNumber(p.value, 6) + ", " + o.method + " " + o.step + ": " + letter(&o) +
               (o.margin >= 0 ? " (proven relative margin " + formatNumber(o.margin, 3) + ")" : std::string()) + ": " +
-              (o.reason.empty() ? std::string("-") : o.reason) + "\n";
+              needs + "\n";
     }
   s.claims.add(measuredOnly("table1.thin", "cells (value, method, step) proven only below verify_margin (C*) or without a conclusion (D?)",
                             Value::number(thinCount)));
