@@ -88,7 +88,7 @@ void explainThin(MethodOutcome& out, const synth::Synthesis& design, const Spec&
   if (ceiling < 0.0) {
     why << "; the margin-maximising solve with no cost cap found nothing to compare";
   } else {
-    why << "; for these gains (" << (controller ? "K" : "K, with L free") << ") the margin-maximising solve with no cost cap bounds the relative margin by "
+    why << "; for these gains (" << (controller ? "K" : "K, with L free within its bound") << ") the margin-maximising solve with no cost cap bounds the relative margin by "
         << ceiling << " (its duality bound)";
     if (ceiling < spec.design.verifyMargin)
       why << ", below verify_margin: the gains limit it, not the cost cap or the arithmetic; C needs other gains";

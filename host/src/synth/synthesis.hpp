@@ -98,7 +98,8 @@ bool centreLyapunov(Synthesis& design, const Spec& spec, bool controller, bool a
 
 // An upper bound on the relative margin any certificate for the design's gains can have
 // (K for the controller; K with L free for the augmented certificate), among those whose
-// V(0) is at most a million times the design's: the margin-maximising solve of
+// V(0) is at most a million times the design's and that meet the solve's strictness (P >= eps
+// in solver coordinates) and, for L, its gain bound: the margin-maximising solve of
 // centreLyapunov with that cost cap, its duality bound (CSDP's primal objective, valid to
 // its feasibility tolerance) over size. The solve bounds ||block||_2 <= size, and the exact
 // check's relative margin is against ||block||_F >= ||block||_2, so none exceeds it,
