@@ -89,7 +89,7 @@ void explainThin(MethodOutcome& out, const synth::Synthesis& design, const Spec&
     why << "; the margin-maximising solve with no cost cap found nothing to compare";
   } else {
     why << "; for these gains (" << (controller ? "K" : "K, with L free within its bound") << ") the margin-maximising solve with no cost cap bounds the relative margin by "
-        << ceiling << " (its duality bound)";
+        << ceiling << " (CSDP's duality bound, to its tolerance; not proven exactly)";
     if (ceiling < spec.design.verifyMargin)
       why << ", below verify_margin: the gains limit it, not the cost cap or the arithmetic; C needs other gains";
     else
