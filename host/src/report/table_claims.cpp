@@ -197,7 +197,7 @@ Section tableSection(const sweep::SweepResult& r, const PaperClaims& paper) {
   const std::string thinList =
       "\nThin cells: each C* and D? of the table above (the relaxation's rows aside), with what it would need. For a C*, "
       "the bound is the largest relative margin any certificate for those gains can have (the margin-maximising solve with "
-      "the cost cap lifted, its duality bound); below verify_margin, neither more precise arithmetic nor a larger cost "
+      "the cost cap lifted, CSDP's duality bound, to its tolerance); below verify_margin, neither more precise arithmetic nor a larger cost "
       "bound proves it, other gains would.\n\n" +
       (thin.empty() ? std::string("- none\n") : thin);
   s.body = quotedTable + "Table I as obsctl reproduces it (`obsctl sweep " + r.specPath + " --param gamma --values ...`):\n\n" +
