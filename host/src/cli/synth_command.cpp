@@ -12,7 +12,7 @@
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "pipeline/design_run.hpp"
 #include "sampled/discrete_design.hpp"

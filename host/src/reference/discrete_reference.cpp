@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/loop_sources.hpp"
 #include "reference/shared_library.hpp"
@@ -72,7 +72,7 @@ void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const 
   // which step is compiled is chosen here, whatever the spec's firmware.arithmetic.
   Spec asBuilt = spec;
   asBuilt.firmware.arithmetic = precision == Precision::Fixed ? "fixed" : "float";
-  dir.write("obsctl_gains.h", io::gainsHeader(asBuilt, K, L, peaks));
+  dir.write("obsctl_gains.h", codegen::gainsHeader(asBuilt, K, L, peaks));
   std::vector<std::string> args = {"-O2", "-std=c11", "-shared", "-fPIC", "-fvisibility=hidden",
                                    // as the firmware and the in-tree loop libraries: no fused
                                    // multiply-add, so float results are the chip's bit for bit
@@ -113,9 +113,9 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
 
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                            const std::string& compiler, const std::vector<std::string>& caveats) {
-  if (spec.firmware.arithmetic != "fixed") return io::gainsHeader(spec, K, L, nullptr, caveats);
+  if (spec.firmware.arithmetic != "fixed") return codegen::gainsHeader(spec, K, L, nullptr, caveats);
   const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
-  return io::gainsHeader(spec, K, L, &peaks, caveats);
+  return codegen::gainsHeader(spec, K, L, &peaks, caveats);
 }
 
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,

@@ -1,7 +1,7 @@
 // The discrete reference: the firmware's loop (common/loop) compiled for the spec and
 // gains given, in float (bit for bit the chip's arithmetic, table sin included) or double,
 // and run on the host. Built as a code generator would: obsctl_gains.h from
-// io::gainsHeader, the embedded loop sources and driver, the host C compiler into a
+// codegen::gainsHeader, the embedded loop sources and driver, the host C compiler into a
 // private temporary folder, then dlopen. The folder is gone when the constructor returns.
 #pragma once
 
@@ -36,7 +36,7 @@ struct LoopExtras {
 // xhat0: n entries, the largest |x_i| or |xhat_i|, then m, the largest |u_j|, then p, the
 // largest |e_j| (the innovation y_j - g_j(xhat, u), noise included). What the
 // fixed-point state formats are sized from and what decides which products may read a
-// signal's top 16 bits (io/fixed_point_writer.hpp). Empirical, not a proof: the fixed
+// signal's top 16 bits (codegen/fixed_point_writer.hpp). Empirical, not a proof: the fixed
 // step saturates.
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                           const std::string& compiler = {});
@@ -44,9 +44,9 @@ Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eige
 // Steps loopPeaks simulates by default: 10 s at the spec's rate.
 std::uint32_t defaultPeakSteps(const Spec& spec);
 
-// The generated header the firmware gets for these gains (io::gainsHeader), with the
+// The generated header the firmware gets for these gains (codegen::gainsHeader), with the
 // fixed-point formats sized by loopPeaks over defaultPeakSteps when the spec's arithmetic
-// is fixed; caveats go into its banner (io::gainsHeader). Throws CompileError as loopPeaks does.
+// is fixed; caveats go into its banner (codegen::gainsHeader). Throws CompileError as loopPeaks does.
 std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                            const std::string& compiler = {}, const std::vector<std::string>& caveats = {});
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "reference/discrete_reference.hpp"
 #include "reference/temp_dir.hpp"
 #include "solver/linear_algebra_libraries.hpp"

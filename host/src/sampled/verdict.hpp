@@ -17,7 +17,7 @@ struct SampledVerdict {
   bool covered = false;
   std::string notCovered;
   RateVerdict solve;  // the solve's doubles at rateHz
-  // The float header's constants (io/header_model.hpp) at rateHz.
+  // The float header's constants (codegen/header_model.hpp) at rateHz.
   bool headerChecked = false;
   RateVerdict header;
   std::vector<std::string> headerDifferences, headerApproximations;

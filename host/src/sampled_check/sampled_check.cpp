@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "io/header_model.hpp"
+#include "codegen/header_model.hpp"
 #include "relax/relaxed_design.hpp"
 #include "synth/scaling.hpp"
 
@@ -64,7 +64,7 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
   v.solve = certifyAtRate(idealAt(v.rateHz), opts, solver, quick);
   v.range = certifiedRateRange(idealAt, opts, solver, options);
 
-  const io::HeaderModel header = io::floatHeaderModel(spec, poly, K, L);
+  const codegen::HeaderModel header = codegen::floatHeaderModel(spec, poly, K, L);
   v.headerChecked = true;
   v.headerDifferences = header.differences;
   v.headerApproximations = header.approximations;

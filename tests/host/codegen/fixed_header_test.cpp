@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "../test_specs.hpp"
-#include "io/fixed_point_writer.hpp"
-#include "io/header_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
 
@@ -40,19 +40,19 @@ std::vector<int> fracs(const std::string& header, const std::string& name) {
 TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
   const Spec spec = fixedRobot();
   const Eigen::VectorXd peaks = (Eigen::VectorXd(4) << 0.5, 0.9, 0.3, 3.0).finished();
-  const std::string h = io::gainsHeader(spec, someK(), someL(), &peaks);
+  const std::string h = codegen::gainsHeader(spec, someK(), someL(), &peaks);
   EXPECT_NE(h.find("#define OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED"), std::string::npos);
   EXPECT_NE(h.find("#define OBSCTL_FIXED_AVAILABLE 1"), std::string::npos);
-  EXPECT_EQ(h, io::gainsHeader(fixedRobot(), someK(), someL(), &peaks)) << "deterministic";
+  EXPECT_EQ(h, codegen::gainsHeader(fixedRobot(), someK(), someL(), &peaks)) << "deterministic";
   const std::vector<int> x = fracs(h, "OBSCTL_FX_X_FRAC");
   ASSERT_EQ(x.size(), 4u) << h;
   for (int i = 0; i < 4; ++i) {
     const double limit = std::ldexp(1.0, 31 - x[static_cast<std::size_t>(i)]);
     // Holds the peak times the headroom, and is the finest format that does (up to the
     // cap of 30 fractional bits).
-    EXPECT_GE(limit, io::kFixedHeadroom * peaks(i)) << i;
-    if (x[static_cast<std::size_t>(i)] < io::kFixedMaxFrac) {
-      EXPECT_LT(limit / 2, io::kFixedHeadroom * peaks(i)) << i;
+    EXPECT_GE(limit, codegen::kFixedHeadroom * peaks(i)) << i;
+    if (x[static_cast<std::size_t>(i)] < codegen::kFixedMaxFrac) {
+      EXPECT_LT(limit / 2, codegen::kFixedHeadroom * peaks(i)) << i;
     }
   }
   EXPECT_EQ(x[3], 28) << "peak 3 with headroom 2 is 6, and needs a format of +-2^3";
@@ -92,7 +92,7 @@ TEST(FixedHeader, ReadsAStatesTop16BitsOnlyWhereItsResolutionAllows) {
   // against a peak of 0.01 (half a step is 3e-3 of it, the bound is 2^-13), so its products
   // keep 24 bits; x1's peak of 0.5 in the same format allows 16.
   const Eigen::VectorXd peaks = (Eigen::VectorXd(4) << 0.5, 0.9, 0.01, 3.0).finished();
-  const std::string h = io::fixedPointSection(fixedRobot(), someK(), someL(), peaks);
+  const std::string h = codegen::fixedPointSection(fixedRobot(), someK(), someL(), peaks);
   for (const char* state : {"x[0]", "xhat[0]"}) {
     const std::vector<std::string> uses = productsOf(h, inMemory(state));
     ASSERT_FALSE(uses.empty()) << state;
@@ -120,27 +120,27 @@ TEST(FixedHeader, ReadsAStatesTop16BitsOnlyWhereItsResolutionAllows) {
 TEST(FixedHeader, AFloatSpecHasNoFixedStepUnlessAskedFor) {
   const Spec spec = parseSpec(test::robotSpecText(), "robot.toml");
   EXPECT_EQ(spec.firmware.arithmetic, "float");
-  const std::string h = io::gainsHeader(spec, someK(), someL());
+  const std::string h = codegen::gainsHeader(spec, someK(), someL());
   EXPECT_NE(h.find("#define OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FLOAT"), std::string::npos);
   EXPECT_NE(h.find("#define OBSCTL_FIXED_AVAILABLE 0"), std::string::npos);
   EXPECT_EQ(h.find("obsctl_fx_hot"), std::string::npos);
-  EXPECT_THROW(io::gainsHeader(fixedRobot(), someK(), someL()), std::logic_error) << "a fixed spec needs its peaks";
+  EXPECT_THROW(codegen::gainsHeader(fixedRobot(), someK(), someL()), std::logic_error) << "a fixed spec needs its peaks";
 }
 
 TEST(FixedHeader, RefusesWhatTheFixedStepCannotCompute) {
   const Eigen::VectorXd peaks = Eigen::VectorXd::Constant(4, 0.5);
   try {
-    io::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"x1*x3\""), someK(), someL(), peaks);
+    codegen::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"x1*x3\""), someK(), someL(), peaks);
     ADD_FAILURE() << "a product of states was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "firmware.arithmetic");
     EXPECT_NE(e.reason().find("plant.f[4]"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(io::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"tanh(x3)\""), someK(), someL(), peaks),
+  EXPECT_THROW(codegen::fixedPointSection(fixedRobot("\"gamma*sin(x3)\"", "\"tanh(x3)\""), someK(), someL(), peaks),
                InputError);
   // A step so long that an increment can pass its state's whole format.
   const std::string slow = test::robotSpecText() + "[firmware]\nrate_hz = 2\narithmetic = \"fixed\"\n";
-  EXPECT_THROW(io::fixedPointSection(parseSpec(slow, "slow.toml"), someK(), someL(), peaks), InputError);
+  EXPECT_THROW(codegen::fixedPointSection(parseSpec(slow, "slow.toml"), someK(), someL(), peaks), InputError);
 }
 
 TEST(FixedSpec, TheSettingIsCheckedWhereItIsRead) {

@@ -13,7 +13,7 @@
 #include "sampled/discrete_loop.hpp"
 #include "spec/spec.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 struct HeaderModel {
   sampled::DiscreteModel model;
@@ -28,4 +28,4 @@ struct HeaderModel {
 // The float step's constants (header_writer.cpp's hot path) at the spec's rate.
 HeaderModel floatHeaderModel(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L);
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

@@ -1,4 +1,4 @@
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -6,11 +6,11 @@
 #include <sstream>
 #include <vector>
 
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "spec/input_error.hpp"
 #include "spec/noise_scenarios.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 namespace {
 
 // obsctl_fx_mul(v, c) = floor(floor(v / 2^8) c / 2^8): c carries kMulShift fractional
@@ -453,4 +453,4 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   return h.str();
 }
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "../test_specs.hpp"
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "spec/spec.hpp"
 
 namespace obsctl {
@@ -17,12 +17,12 @@ Eigen::MatrixXd someL() {
 }
 
 TEST(FloatLiteral, RoundTripsInFloatAndIsValidC) {
-  EXPECT_EQ(io::floatLiteral(2.0), "2.0f");
-  EXPECT_EQ(io::floatLiteral(-0.5), "-0.5f");
-  EXPECT_EQ(io::floatLiteral(3.33), "3.32999992f");
-  EXPECT_EQ(io::floatLiteral(1e-5), "9.99999975e-06f");
+  EXPECT_EQ(codegen::floatLiteral(2.0), "2.0f");
+  EXPECT_EQ(codegen::floatLiteral(-0.5), "-0.5f");
+  EXPECT_EQ(codegen::floatLiteral(3.33), "3.32999992f");
+  EXPECT_EQ(codegen::floatLiteral(1e-5), "9.99999975e-06f");
   for (const double v : {3.33, -48.6, 1e-7, 12345.678, 0.1, 1.0 / 3.0}) {
-    const std::string lit = io::floatLiteral(v);
+    const std::string lit = codegen::floatLiteral(v);
     EXPECT_EQ(std::strtof(lit.c_str(), nullptr), static_cast<float>(v)) << lit;
   }
 }
@@ -37,15 +37,15 @@ Spec floatRobotSpec() {
 
 TEST(Header, IsDeterministicAndCarriesTheBanner) {
   const Spec spec = floatRobotSpec();
-  const std::string a = io::gainsHeader(spec, someK(), someL());
-  const std::string b = io::gainsHeader(floatRobotSpec(), someK(), someL());
+  const std::string a = codegen::gainsHeader(spec, someK(), someL());
+  const std::string b = codegen::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(a, b);
   EXPECT_NE(a.find("do not edit"), std::string::npos);
   EXPECT_NE(a.find(spec.sha256), std::string::npos);
   EXPECT_NE(a.find("#define OBSCTL_N 4"), std::string::npos);
   EXPECT_NE(a.find("OBSCTL_SIN(x[2])"), std::string::npos) << a;
   EXPECT_NE(a.find("-40.0472984f"), std::string::npos) << a;
-  EXPECT_NE(io::gainsHeader(spec, 2 * someK(), someL()), a) << "different gains, different header";
+  EXPECT_NE(codegen::gainsHeader(spec, 2 * someK(), someL()), a) << "different gains, different header";
 }
 
 // Compiles the header with a C compiler into an object, as the firmware and the host reference will.
@@ -70,14 +70,14 @@ int compileWith(const std::string& compiler, const std::string& flags, const std
 }
 
 TEST(Header, CompilesWithHostGccInFloatAndDouble) {
-  const std::string h = io::gainsHeader(floatRobotSpec(), someK(), someL());
+  const std::string h = codegen::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(compileWith("gcc", "", h), 0);
   EXPECT_EQ(compileWith("gcc", "-DOBSCTL_REAL_DOUBLE", h), 0);
 }
 
 TEST(Header, CompilesWithAvrGcc) {
   ASSERT_EQ(std::system("avr-gcc --version > /dev/null 2>&1"), 0) << "avr-gcc missing: run scripts/install-deps.sh";
-  const std::string h = io::gainsHeader(floatRobotSpec(), someK(), someL());
+  const std::string h = codegen::gainsHeader(floatRobotSpec(), someK(), someL());
   EXPECT_EQ(compileWith("avr-gcc", "-mmcu=atmega328p -Os", h), 0);
 }
 
@@ -87,7 +87,7 @@ TEST(Header, SpellsOutTheHotPathWithDtFolded) {
   const Spec spec = floatRobotSpec();
   Eigen::MatrixXd L = someL();
   L(0, 1) = 1e-13;  // like the solver's structural zeros: far below float resolution of L
-  const std::string h = io::gainsHeader(spec, someK(), L);
+  const std::string h = codegen::gainsHeader(spec, someK(), L);
   // x1' = x1 + dt (-10 x1 + x2): diagonal folded, dt * 1 = 0.001.
   EXPECT_NE(h.find("out[0] = (0.99000001f * x[0]) + (0.00100000005f * x[1]);"), std::string::npos) << h;
   // gamma * sin(x3) with dt folded into one literal; the plant's noise factor on f.
@@ -107,7 +107,7 @@ TEST(Header, SpellsOutTheHotPathWithDtFolded) {
 
 TEST(Header, CarriesTheNoiseScenariosAndPwmPins) {
   const Spec spec = floatRobotSpec();
-  const std::string h = io::gainsHeader(spec, someK(), someL());
+  const std::string h = codegen::gainsHeader(spec, someK(), someL());
   EXPECT_NE(h.find("#define OBSCTL_SCENARIO_COUNT 4"), std::string::npos);
   // 140 Hz at 1 kHz: 0.14 turn a step; the sweep from 0.55 turn, +3250 Hz over 10000 steps.
   EXPECT_NE(h.find("{0.100000001f, 0, 601295421UL, 0UL, 0UL, 0UL}"), std::string::npos) << h;

@@ -1,4 +1,4 @@
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "util/sha256.hpp"
 
@@ -15,7 +15,7 @@
 #define OBSCTL_VERSION "unknown"
 #endif
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 // An entry below the float resolution of its matrix (2^-24 of the largest magnitude) is
 // left out of the hot path: rounding the matrix to float already moves every entry by up
@@ -413,4 +413,4 @@ std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen:
   return banner.str() + content;
 }
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

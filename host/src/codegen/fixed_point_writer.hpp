@@ -8,7 +8,7 @@
 
 #include "spec/spec.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 // How far the state formats reach beyond the largest |x_i|, |xhat_i| seen: the format of
 // state i holds peaks(i) * kFixedHeadroom at least.
@@ -28,4 +28,4 @@ constexpr int kFixedMaxFrac = 30;
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks);
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

@@ -1,13 +1,13 @@
-#include "io/header_model.hpp"
+#include "codegen/header_model.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 namespace {
 
 using sampled::RationalMatrix;
@@ -181,4 +181,4 @@ HeaderModel floatHeaderModel(const Spec& spec, const Polytope& poly, const Eigen
   return out;
 }
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

@@ -8,13 +8,13 @@
 
 #include "spec/spec.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 // Every float as a C literal that round-trips in 32-bit: 9 significant digits, 'f' suffix.
 std::string floatLiteral(double value);
 
 // With peaks (the double reference's, see reference::loopPeaks), the header also carries
-// the fixed-point step (io/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
+// the fixed-point step (codegen/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
 // firmware runs: the spec's firmware.arithmetic, which needs peaks when it is "fixed".
 // Caveats (what the certificate relies on without proof: a user Jacobian bound sampling
 // did not refute) are written into the banner, one per line.
@@ -29,4 +29,4 @@ symbolic::Expression dtTimesExpression(const Spec& spec, const std::string& text
 // float resolution of M (2^-24 of its largest magnitude), as header_writer.cpp explains.
 bool keptInHotPath(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c);
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

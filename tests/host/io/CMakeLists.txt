@@ -1,1 +1,0 @@
-obsctl_test(io_test SOURCES header_test.cpp fixed_header_test.cpp DEPS obsctl_io)
