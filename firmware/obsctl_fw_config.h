@@ -14,6 +14,7 @@
 #endif
 #include OBSCTL_BOARD_HEADER
 
+#include "obsctl_vocabulary.h"
 #include "obsctl_gains.h"
 #include "obsctl_board_check.h"
 #include "protocol/obsctl_protocol.h"

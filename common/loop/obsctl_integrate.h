@@ -10,6 +10,7 @@
 #ifndef OBSCTL_INTEGRATE_H
 #define OBSCTL_INTEGRATE_H
 
+#include "obsctl_vocabulary.h"
 #include "obsctl_gains.h"
 
 #if OBSCTL_INTEGRATOR == OBSCTL_INTEGRATOR_EULER

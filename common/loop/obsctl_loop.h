@@ -21,6 +21,7 @@
 
 #include <stdint.h>
 
+#include "obsctl_vocabulary.h"
 #include "obsctl_gains.h"
 #include "obsctl_loop_names.h"
 #include "obsctl_noise.h"

@@ -12,6 +12,7 @@
 #ifndef OBSCTL_LOOP_HALVES_H
 #define OBSCTL_LOOP_HALVES_H
 
+#include "obsctl_vocabulary.h"
 #include "obsctl_gains.h"
 #include "obsctl_integrate.h"
 #include "obsctl_noise.h"

@@ -12,6 +12,7 @@
 
 #include <stdint.h>
 
+#include "obsctl_vocabulary.h"
 #include "obsctl_gains.h"
 #include "obsctl_loop_names.h"
 

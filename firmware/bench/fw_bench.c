@@ -24,6 +24,7 @@
 #include <sim_elf.h>
 #include <sim_interrupts.h>
 
+#include "obsctl_vocabulary.h"
 #include "protocol/obsctl_protocol.h"
 
 #define MAX_SAMPLES 200000
@@ -190,7 +191,7 @@ static int cmp_u32(const void *a, const void *b)
 
 int main(int argc, char **argv)
 {
-  static const char *names[] = {"clean", "sine140", "sine240", "sweep"};
+  static const char *names[] = OBSCTL_SCENARIO_NAMES;
   elf_firmware_t fw;
   uint32_t flags = 0;
   double seconds;

@@ -41,7 +41,8 @@ if(OBSCTL_AVR_GCC)
             ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_cobs.c
             ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_crc16.c
             ${PROJECT_SOURCE_DIR}/common/protocol/obsctl_protocol.c ${SIMAVR_AVR_LDFLAGS}
-    DEPENDS ${proto_src} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture_gains.h ${fixture_proto}
+    DEPENDS ${proto_src} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture_gains.h ${PROJECT_SOURCE_DIR}/common/obsctl_vocabulary.h
+            ${fixture_proto}
     COMMENT "avr-gcc: simavr fixture protocol_fixture.elf"
     VERBATIM)
   list(APPEND OBSCTL_SIM_FIXTURES ${proto_elf})
@@ -62,11 +63,8 @@ endif()
 if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()
-get_filename_component(obsctl_fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
-obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr)
-target_compile_definitions(firmware_test PRIVATE
-  OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
-  OBSCTL_FIRMWARE_DIR="${obsctl_fw_dir}")
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr obsctl_firmware_file)
+target_compile_definitions(firmware_test PRIVATE OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}")
 
 # The same tests on the stand-in firmware, so that they are known to pass on a correct
 # implementation of the protocol whether or not the real firmware is built.
@@ -74,16 +72,15 @@ if(TARGET obsctl_sim_fixtures)
   add_dependencies(firmware_test obsctl_sim_fixtures)
   add_test(NAME firmware_test_on_protocol_fixture COMMAND firmware_test)
   set_tests_properties(firmware_test_on_protocol_fixture PROPERTIES
-    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_SIM_FIXTURE_DIR}/protocol_fixture.elf;OBSCTL_GAINS_HEADER=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture_gains.h"
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_SIM_FIXTURE_DIR}/protocol_fixture.elf;OBSCTL_FIRMWARE_JSON=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/protocol_fixture.json"
     TIMEOUT 300)
 endif()
 
 # The same suite on the 5 kHz firmware (obsctl_firmware_fast).
 if(DEFINED OBSCTL_FIRMWARE_FAST_ELF)
   add_test(NAME firmware_test_at_5khz COMMAND firmware_test)
-  get_filename_component(fast_dir ${OBSCTL_FIRMWARE_FAST_ELF} DIRECTORY)
   set_tests_properties(firmware_test_at_5khz PROPERTIES
-    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF};OBSCTL_GAINS_HEADER=${fast_dir}/gen/obsctl_gains.h"
+    ENVIRONMENT "OBSCTL_FIRMWARE_ELF=${OBSCTL_FIRMWARE_FAST_ELF}"
     TIMEOUT 300)
 endif()
 

@@ -32,6 +32,7 @@
 #include <string>
 
 #include "build_override.hpp"
+#include "obsctl_vocabulary.h"
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/interrupt_timer.hpp"
@@ -72,7 +73,7 @@ struct FwRun {
   bool haveStatus = false;
 };
 
-const char* kScenarioNames[] = {"clean", "sine140", "sine240", "sweep"};
+const char* kScenarioNames[] = OBSCTL_SCENARIO_NAMES;
 
 // The voltage across the capacitor of an RC low-pass driven by the pin (0 or Vcc), from
 // v = 0 at cycle 0, at each of the (increasing) cycles asked for: between edges the input

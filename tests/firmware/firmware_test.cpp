@@ -8,17 +8,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <optional>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 
 #include "build_override.hpp"
+#include "io/firmware_file.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 
@@ -31,65 +30,15 @@ namespace fs = std::filesystem;
 // on the stand-in tests/firmware/fixtures/protocol_fixture.c.
 std::string firmwareElf() { return obsctl::test::pathFromEnvironment("OBSCTL_FIRMWARE_ELF", OBSCTL_FIRMWARE_ELF); }
 
-// ---- the generated header the firmware was built from ----
+// ---- the firmware.json the firmware was built with ----
 
-struct GainsHeader {
-  std::string path;
-  std::map<std::string, std::string> defines;
-
-  std::string str(const std::string& name) const {
-    const auto it = defines.find(name);
-    if (it == defines.end()) throw std::runtime_error(path + " has no " + name);
-    return it->second;
-  }
-  long integer(const std::string& name) const { return std::stol(str(name)); }  // "1000UL" -> 1000
-  std::string quoted(const std::string& name) const {
-    const std::string v = str(name);
-    return v.size() >= 2 && v.front() == '"' ? v.substr(1, v.size() - 2) : v;
-  }
-  std::vector<float> floats(const std::string& name) const {
-    std::vector<float> out;
-    std::string v = str(name);
-    for (char& c : v)
-      if (c == '{' || c == '}' || c == ',') c = ' ';
-    std::istringstream in(v);
-    std::string tok;
-    while (in >> tok) {
-      if (!tok.empty() && (tok.back() == 'f' || tok.back() == 'F')) tok.pop_back();
-      out.push_back(std::stof(tok));
-    }
-    return out;
-  }
-};
-
-// The header Makefile.avr generated next to the ELF (gen/obsctl_gains.h, else searched
-// for under the ELF's folder); OBSCTL_GAINS_HEADER (environment) overrides.
-std::optional<GainsHeader> findHeader() {
-  fs::path path;
-  if (const char* env = std::getenv("OBSCTL_GAINS_HEADER")) {
-    path = env;
-  } else if (fs::exists(fs::path(OBSCTL_FIRMWARE_DIR) / "gen" / "obsctl_gains.h")) {
-    path = fs::path(OBSCTL_FIRMWARE_DIR) / "gen" / "obsctl_gains.h";  // Makefile.avr's place
-  } else {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(OBSCTL_FIRMWARE_DIR, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
-      if (it->path().filename() == "obsctl_gains.h") {
-        path = it->path();
-        break;
-      }
-  }
-  std::ifstream in(path);
-  if (path.empty() || !in) return std::nullopt;
-  GainsHeader h;
-  h.path = path.string();
-  const std::regex def(R"(^\s*#define\s+(\w+)\s+(.*?)\s*$)");
-  std::string line;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_match(line, m, def)) h.defines[m[1]] = m[2];
-  }
-  return h;
+// gen/firmware.json beside the ELF (Makefile.avr's layout); OBSCTL_FIRMWARE_JSON
+// (environment) overrides.
+std::optional<io::FirmwareFile> findFirmwareFile() {
+  if (const char* env = std::getenv("OBSCTL_FIRMWARE_JSON")) return io::readFirmwareFile(env);
+  const auto path = io::firmwareFileBesideElf(firmwareElf());
+  if (!path) return std::nullopt;
+  return io::readFirmwareFile(*path);
 }
 
 // ---- replies ----
@@ -117,13 +66,13 @@ class FirmwareTest : public testing::Test {
   void SetUp() override {
     const std::string elf = firmwareElf();
     ASSERT_TRUE(fs::exists(elf)) << elf << " is not built: cmake --build builds it (target obsctl_firmware)";
-    header_ = findHeader();
-    ASSERT_TRUE(header_) << "no obsctl_gains.h under " << OBSCTL_FIRMWARE_DIR << " (set OBSCTL_GAINS_HEADER)";
-    rate_ = header_->integer("OBSCTL_RATE_HZ");
-    decimation_ = header_->integer("OBSCTL_DECIMATION");
-    dims_.n = static_cast<std::uint8_t>(header_->integer("OBSCTL_N"));
-    dims_.m = static_cast<std::uint8_t>(header_->integer("OBSCTL_M"));
-    dims_.p = static_cast<std::uint8_t>(header_->integer("OBSCTL_P"));
+    firmware_ = findFirmwareFile();
+    ASSERT_TRUE(firmware_) << "no gen/firmware.json beside " << elf << " (set OBSCTL_FIRMWARE_JSON)";
+    rate_ = static_cast<long>(firmware_->rateHz);
+    decimation_ = firmware_->decimation;
+    dims_.n = static_cast<std::uint8_t>(firmware_->n);
+    dims_.m = static_cast<std::uint8_t>(firmware_->m);
+    dims_.p = static_cast<std::uint8_t>(firmware_->p);
     sim_ = std::make_unique<Simulator>(elf);
     // Boot: let initialisation settle before talking to it.
     sim_->runSeconds(0.02);
@@ -240,7 +189,7 @@ class FirmwareTest : public testing::Test {
     return out;
   }
 
-  std::optional<GainsHeader> header_;
+  std::optional<io::FirmwareFile> firmware_;
   long rate_ = 0;
   long decimation_ = 1;
   obsctl_proto_dims_t dims_{};
@@ -265,7 +214,7 @@ TEST_F(FirmwareTest, PingReplyCarriesTheSpecHashAndDimensions) {
     std::snprintf(two, sizeof two, "%02x", b);
     hex += two;
   }
-  EXPECT_EQ(hex, header_->quoted("OBSCTL_SPEC_SHA256"));
+  EXPECT_EQ(hex, firmware_->specSha256);
 }
 
 TEST_F(FirmwareTest, StartAndStopGateTheSampleStream) {
@@ -429,8 +378,8 @@ TEST_F(FirmwareTest, SetScenarioAcceptsTheFourScenariosOnly) {
 }
 
 TEST_F(FirmwareTest, ResetReturnsToTheInitialState) {
-  const std::vector<float> x0 = header_->floats("OBSCTL_X0_INIT");
-  const std::vector<float> xhat0 = header_->floats("OBSCTL_XHAT0_INIT");
+  const std::vector<float> x0(firmware_->x0.begin(), firmware_->x0.end());
+  const std::vector<float> xhat0(firmware_->xhat0.begin(), firmware_->xhat0.end());
   ASSERT_EQ(x0.size(), dims_.n);
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   sim_->runSeconds(0.3);
@@ -538,8 +487,8 @@ TEST_F(FirmwareTest, RandomBytesOnRxLeaveTheLoopRunning) {
   EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
 }
 
-// Each PWM channel of the header ({pin, signal kind, index, value at duty 0, at duty 255})
-// shows its signal's value as duty, from the pin's own edges.
+// Each PWM channel of firmware.json (pin, signal, value at duty 0, at duty 255) shows its
+// signal's value as duty, from the pin's own edges.
 TEST_F(FirmwareTest, PwmOutputsFollowTheirSignals) {
   struct Channel {
     std::string pin;
@@ -548,13 +497,13 @@ TEST_F(FirmwareTest, PwmOutputsFollowTheirSignals) {
     double lo, hi;
   };
   std::vector<Channel> channels;
-  if (header_->defines.count("OBSCTL_PWM_CHANNELS")) {
-    const std::string text = header_->str("OBSCTL_PWM_CHANNELS");
-    const std::regex one(R"(\{\s*OBSCTL_PIN_(\w+)\s*,\s*OBSCTL_SIGNAL_(\w+)\s*,\s*(\d+)\s*,\s*([-+.\deE]+)f?\s*,\s*([-+.\deE]+)f?\s*\})");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), one); it != std::sregex_iterator(); ++it)
-      channels.push_back({(*it)[1], (*it)[2], std::stoul((*it)[3]), std::stod((*it)[4]), std::stod((*it)[5])});
+  for (const PwmChannel& c : firmware_->pwm) {
+    // "xhat3" -> XHAT, index 2 (the signal names count from 1)
+    const std::size_t digits = c.signal.find_first_of("0123456789");
+    std::string kind = c.signal.substr(0, digits);
+    for (char& ch : kind) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    channels.push_back({c.pin, kind, std::stoul(c.signal.substr(digits)) - 1, c.min, c.max});
   }
-  ASSERT_EQ(channels.size(), static_cast<std::size_t>(header_->integer("OBSCTL_PWM_COUNT")));
   if (channels.empty()) GTEST_SKIP() << "the spec drives no PWM pin";
 
   // At the spec's decimation: PWM updates may share the tick with samples and commands.

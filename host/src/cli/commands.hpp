@@ -81,7 +81,7 @@ struct SimavrOptions {
   std::string elf;
   double seconds = 10.0;
   std::string csvPath, pinsCsvPath, vcdPath;  // empty: not written
-  std::string headerPath;                     // empty: gen/obsctl_gains.h beside the ELF
+  std::string firmwarePath;                   // empty: gen/firmware.json beside the ELF
   std::vector<std::string> send;              // empty: START
   std::string scenario;                       // empty: the firmware's own
   double rateHz = 0.0;                        // 0: the header's OBSCTL_RATE_HZ

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
 
 int main(int argc, char** argv) {
   using namespace obsctl;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");
   simulate->add_option("spec", spec, "Plant spec (TOML)")->required();
   simulate->add_option("--gains", simulateOptions.gainsPath, "Gains file (JSON with K and L)")->required();
-  simulate->add_option("--scenario", simulateOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  simulate->add_option("--scenario", simulateOptions.scenario, noiseScenarioNameList(" | ") + " (default: the spec's)");
   simulate->add_option("--seconds", simulateOptions.seconds, "Simulated seconds (default 10)");
   simulate->add_option("--csv", simulateOptions.csvPath, "Trajectory CSV to write")->required();
   CLI::Option* precisionOption =
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
   CLI::Option* hilPort = hil->add_option("--port", hilOptions.port, "Serial port (a board, or the pty of obsctl simavr --pty)");
   hil->add_option("--baud", hilOptions.baud, "Line rate of --port (default 1000000)");
   hil->add_option("--simavr", hilOptions.simavrElf, "Instead of a port: run this HIL ELF in simavr here, unpaced")->excludes(hilPort);
-  hil->add_option("--scenario", hilOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  hil->add_option("--scenario", hilOptions.scenario, noiseScenarioNameList(" | ") + " (default: the spec's)");
   hil->add_option("--seconds", hilOptions.seconds, "Loop seconds (default 5)");
   hil->add_option("--csv", hilOptions.csvPath, "Trajectory CSV (the columns of obsctl simavr)");
   hil->add_option("--timing-csv", hilOptions.timingCsvPath, "Per-step timing CSV: round trip, turnaround, missed deadlines");
@@ -96,9 +97,9 @@ int main(int argc, char** argv) {
   simavr->add_option("--pins-csv", simavrOptions.pinsCsvPath, "PWM duty and RC filter output per pin");
   simavr->add_option("--vcd", simavrOptions.vcdPath, "PWM pin edges as VCD (GTKWave)");
   simavr->add_option("--send", simavrOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
-  simavr->add_option("--scenario", simavrOptions.scenario, "clean | sine140 | sine240 | sweep, sent before START");
-  simavr->add_option("--header", simavrOptions.headerPath, "The ELF's obsctl_gains.h (default: gen/obsctl_gains.h beside the ELF)");
-  simavr->add_option("--rate", simavrOptions.rateHz, "Loop rate in Hz (default: the header's)");
+  simavr->add_option("--scenario", simavrOptions.scenario, noiseScenarioNameList(" | ") + ", sent before START");
+  simavr->add_option("--firmware", simavrOptions.firmwarePath, "The ELF's firmware.json (default: gen/firmware.json beside the ELF)");
+  simavr->add_option("--rate", simavrOptions.rateHz, "Loop rate in Hz (default: firmware.json's)");
   simavr->add_option("--rc-r", simavrOptions.resistanceOhm, "RC filter resistance in ohm (default 3900)");
   simavr->add_option("--rc-c", simavrOptions.capacitanceF, "RC filter capacitance in farad (default 33e-6)");
   simavr->add_option("--pins-interval", simavrOptions.pinsInterval, "Seconds between pins CSV rows (default 0.001)");

@@ -39,7 +39,7 @@ run::FirmwareRunOptions toRunOptions(const SimavrOptions& o) {
   run::FirmwareRunOptions r;
   r.elf = o.elf;
   r.seconds = o.seconds;
-  if (!o.headerPath.empty()) r.headerPath = o.headerPath;
+  if (!o.firmwarePath.empty()) r.firmwarePath = o.firmwarePath;
   if (o.rateHz > 0) r.rateHz = o.rateHz;
   // The firmware boots stopped: without --send the run starts it (after --scenario).
   if (!o.scenario.empty()) {

@@ -11,8 +11,8 @@
 #include "cli/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
+#include "codegen/firmware_build.hpp"
 #include "io/gains_file.hpp"
-#include "codegen/header_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "pipeline/design_run.hpp"
 #include "sampled/discrete_design.hpp"
@@ -137,18 +137,21 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   }
 
   const std::string json = io::gainsJson(spec, run, &sampledVerdict);
-  std::string header;
+  std::optional<codegen::FirmwareBuild> build;
   try {
-    // A fixed-point header's formats are sized from the double reference of every scenario.
-    header = reference::firmwareHeader(spec, design.K, design.L, {}, poly.warnings);
+    // A fixed-point build's formats are sized from the double reference of every scenario.
+    build = codegen::firmwareBuild(spec, design.K, design.L, poly.warnings);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
   makeDirectories(outDir);
-  // The header is generated from the same gains as gains.json: both land, or neither.
-  writeFilesTogether({{outDir + "/obsctl_gains.h", header}, {outDir + "/gains.json", json}});
-  std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
+  // The header and firmware.json render the same build of the same gains as gains.json:
+  // all three land, or none.
+  writeFilesTogether({{outDir + "/obsctl_gains.h", build->header},
+                      {outDir + "/gains.json", json},
+                      {outDir + "/firmware.json", io::firmwareJson(build->firmware)}});
+  std::cout << "wrote " << outDir << "/gains.json, " << outDir << "/obsctl_gains.h and " << outDir << "/firmware.json\n";
   if (summary != nullptr)
     *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,
                             static_cast<int>(augmented.vertices.size())};

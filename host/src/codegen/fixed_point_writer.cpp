@@ -280,7 +280,7 @@ std::string increment(const Spec& spec, const std::vector<Group>& groups, int st
 
 }  // namespace
 
-std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+FixedPointStep fixedPointStep(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks) {
   const int n = spec.n(), m = spec.m(), p = spec.p();
   if (spec.firmware.integrator != "euler") refuse(spec, "only the Euler integrator has a fixed-point step");
@@ -450,7 +450,12 @@ std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const 
   h << "/* Observer: out = xhat + dt (A xhat + B u + f(xhat) + L e). */\n";
   h << "static inline void obsctl_fx_hot_euler_observer(const obsctl_fx_t xhat[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], const obsctl_fx_t e[OBSCTL_P], obsctl_fx_t out[OBSCTL_N]) {\n  (void)u;\n  (void)e;\n";
   h << observer.str() << "}\n\n";
-  return h.str();
+  return {xFrac, uFrac, yFrac, h.str()};
+}
+
+std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& peaks) {
+  return fixedPointStep(spec, K, L, peaks).section;
 }
 
 }  // namespace obsctl::codegen

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 #include "spec/spec.hpp"
 
@@ -26,6 +27,15 @@ constexpr int kFixedMaxFrac = 30;
 // not a sum of c*v, c*sin(a*v), c*cos(a*v), or a step so large that an increment can
 // exceed its state's range.
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& peaks);
+
+// The same section with the formats it chose: value = raw 2^-frac for x_i and xhat_i
+// (xFrac), u_j (uFrac) and y_j (yFrac), the numbers the firmware's SAMPLE values are in.
+struct FixedPointStep {
+  std::vector<int> xFrac, uFrac, yFrac;
+  std::string section;
+};
+FixedPointStep fixedPointStep(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks);
 
 }  // namespace obsctl::codegen

@@ -1,5 +1,6 @@
 #include "codegen/header_writer.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "codegen/fixed_point_writer.hpp"
+#include "obsctl_vocabulary.h"
 #include "spec/noise_scenarios.hpp"
 #include "util/sha256.hpp"
 
@@ -97,12 +99,17 @@ std::string signalKind(const std::string& signal, std::string& index) {
   return "OBSCTL_SIGNAL_Y";
 }
 
+// OBSCTL_SCENARIO_<NAME> of common/obsctl_vocabulary.h for a scenario of its name table.
 std::string scenarioMacro(const std::string& s) {
-  if (s == "sine140") return "OBSCTL_SCENARIO_SINE140";
-  if (s == "sine240") return "OBSCTL_SCENARIO_SINE240";
-  if (s == "sweep") return "OBSCTL_SCENARIO_SWEEP";
-  return "OBSCTL_SCENARIO_CLEAN";
+  noiseScenarioIndex(s);  // a name outside the table is a bug here: the spec was checked
+  std::string macro = "OBSCTL_SCENARIO_";
+  for (const char c : s) macro += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return macro;
 }
+
+// "#define NAME value" of a vocabulary macro: its name as written, its value from
+// common/obsctl_vocabulary.h.
+#define OBSCTL_VOCABULARY_LINE(name) "#define " #name " " << (name) << "\n"
 
 
 // ---- the loop's hot path --------------------------------------------------------
@@ -242,33 +249,40 @@ std::uint32_t turnsU32(double turns) {
 // The frequency a sine of f Hz shows when sampled at rate: folded into [0, rate/2].
 double aliased(double f, double rate) { return std::fabs(f - rate * std::round(f / rate)); }
 
+// The header's comment lines for one scenario, without their " *   ": none for a scenario
+// without noise.
+std::vector<std::string> noiseCommentLines(const NoiseScenario& s, double rate) {
+  char buf[160];
+  if (s.amplitude == 0.0) return {};
+  if (s.f0 == s.f1) {
+    std::snprintf(buf, sizeof buf, "%-8s %3.0f%% at %g Hz on %s: applied at %g Hz", s.name.c_str(), 100 * s.amplitude, s.f0,
+                  s.onF ? "y and f" : "y", aliased(s.f0, rate));
+    return {buf};
+  }
+  std::vector<std::string> lines;
+  std::snprintf(buf, sizeof buf, "%-8s %3.0f%% on %s, %g -> %g Hz linear over %g s, repeating: applied %g -> %g Hz,",
+                s.name.c_str(), 100 * s.amplitude, s.onF ? "y and f" : "y", s.f0, s.f1, s.sweepSeconds, aliased(s.f0, rate),
+                aliased(s.f1, rate));
+  lines.push_back(buf);
+  std::snprintf(buf, sizeof buf, "         passing 0 Hz at every multiple of %g Hz and %g Hz at every odd multiple of %g Hz",
+                rate, rate / 2, rate / 2);
+  lines.push_back(buf);
+  return lines;
+}
+
 void writeNoiseScenarios(std::ostringstream& h, const Spec& spec) {
   const double rate = spec.firmware.rateHz;
   const std::vector<NoiseScenario> sc = obsctl::noiseScenarios(spec);
   const auto sweepSteps = [rate](const NoiseScenario& s) {
     return static_cast<std::uint32_t>(std::llround(s.sweepSeconds * rate));
   };
-  char buf[160];
   h << "/* Noise scenarios, relative to the signal: y (and f where marked) times\n"
        " * (1 + a sin(2 pi phase)), the phase a u32 fraction of a turn advanced once per step\n"
        " * by an increment that itself grows by a fixed step during a sweep. Increments wrap\n"
        " * modulo one turn exactly as sampling at OBSCTL_RATE_HZ aliases the frequency; what\n"
        " * the loop applies is the aliased frequency:\n";
-  for (const NoiseScenario& s : sc) {
-    if (s.amplitude == 0.0) continue;
-    if (s.f0 == s.f1) {
-      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% at %g Hz on %s: applied at %g Hz\n", s.name.c_str(), 100 * s.amplitude, s.f0,
-                    s.onF ? "y and f" : "y", aliased(s.f0, rate));
-    } else {
-      std::snprintf(buf, sizeof buf, " *   %-8s %3.0f%% on %s, %g -> %g Hz linear over %g s, repeating: applied %g -> %g Hz,\n",
-                    s.name.c_str(), 100 * s.amplitude, s.onF ? "y and f" : "y", s.f0, s.f1, s.sweepSeconds, aliased(s.f0, rate),
-                    aliased(s.f1, rate));
-      h << buf;
-      std::snprintf(buf, sizeof buf, " *            passing 0 Hz at every multiple of %g Hz and %g Hz at every odd multiple of %g Hz\n",
-                    rate, rate / 2, rate / 2);
-    }
-    h << buf;
-  }
+  for (const NoiseScenario& s : sc)
+    for (const std::string& line : noiseCommentLines(s, rate)) h << " *   " << line << "\n";
   h << " * Fields: {a, applied to f too, phase increment at step 0, increment added per step\n"
        " * (whole units, then 2^-32 of a unit), steps before the sweep starts again (0: never)},\n"
        " * indexed by OBSCTL_SCENARIO_*. */\n";
@@ -309,17 +323,18 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   h << "/* Loop: the firmware integrates the plant and the observer with step OBSCTL_DT. */\n";
   h << "#define OBSCTL_RATE_HZ " << static_cast<long>(fw.rateHz) << "UL\n";
   h << "#define OBSCTL_DT " << floatLiteral(1.0 / fw.rateHz) << "\n";
-  h << "#define OBSCTL_INTEGRATOR_EULER 0\n#define OBSCTL_INTEGRATOR_RK4 1\n";
+  h << OBSCTL_VOCABULARY_LINE(OBSCTL_INTEGRATOR_EULER) << OBSCTL_VOCABULARY_LINE(OBSCTL_INTEGRATOR_RK4);
   h << "#define OBSCTL_INTEGRATOR " << (fw.integrator == "rk4" ? "OBSCTL_INTEGRATOR_RK4" : "OBSCTL_INTEGRATOR_EULER") << "\n";
   h << "/* Which step the loop runs: the float one, or the fixed-point one below (when present).\n"
        " * A build may choose by defining OBSCTL_ARITHMETIC itself (the host references do). */\n";
-  h << "#define OBSCTL_ARITHMETIC_FLOAT 0\n#define OBSCTL_ARITHMETIC_FIXED 1\n";
+  h << OBSCTL_VOCABULARY_LINE(OBSCTL_ARITHMETIC_FLOAT) << OBSCTL_VOCABULARY_LINE(OBSCTL_ARITHMETIC_FIXED);
   h << "#define OBSCTL_FIXED_AVAILABLE " << (peaks ? 1 : 0) << "\n";
   h << "#ifndef OBSCTL_ARITHMETIC\n#define OBSCTL_ARITHMETIC "
     << (fw.arithmetic == "fixed" ? "OBSCTL_ARITHMETIC_FIXED" : "OBSCTL_ARITHMETIC_FLOAT") << "\n#endif\n";
   h << "#define OBSCTL_BAUD " << fw.baud << "UL\n";
   h << "#define OBSCTL_DECIMATION " << fw.decimation << "u\n";
-  h << "#define OBSCTL_SCENARIO_CLEAN 0\n#define OBSCTL_SCENARIO_SINE140 1\n#define OBSCTL_SCENARIO_SINE240 2\n#define OBSCTL_SCENARIO_SWEEP 3\n";
+  h << OBSCTL_VOCABULARY_LINE(OBSCTL_SCENARIO_CLEAN) << OBSCTL_VOCABULARY_LINE(OBSCTL_SCENARIO_SINE140)
+    << OBSCTL_VOCABULARY_LINE(OBSCTL_SCENARIO_SINE240) << OBSCTL_VOCABULARY_LINE(OBSCTL_SCENARIO_SWEEP);
   h << "#define OBSCTL_SCENARIO " << scenarioMacro(fw.scenario) << "\n\n";
   writeNoiseScenarios(h, spec);
 
@@ -341,7 +356,8 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   }
 
   h << "/* PWM outputs: {pin, signal kind, signal index, value at duty 0, value at duty 255}. */\n";
-  h << "#define OBSCTL_SIGNAL_X 0\n#define OBSCTL_SIGNAL_XHAT 1\n#define OBSCTL_SIGNAL_U 2\n#define OBSCTL_SIGNAL_Y 3\n";
+  h << OBSCTL_VOCABULARY_LINE(OBSCTL_SIGNAL_X) << OBSCTL_VOCABULARY_LINE(OBSCTL_SIGNAL_XHAT)
+    << OBSCTL_VOCABULARY_LINE(OBSCTL_SIGNAL_U) << OBSCTL_VOCABULARY_LINE(OBSCTL_SIGNAL_Y);
   h << "#define OBSCTL_PWM_COUNT " << fw.pwm.size() << "\n";
   h << "#define OBSCTL_PWM_CHANNELS {";
   for (std::size_t i = 0; i < fw.pwm.size(); ++i) {
@@ -388,6 +404,16 @@ symbolic::Expression dtTimesExpression(const Spec& spec, const std::string& text
     std::snprintf(dt, sizeof dt, "(%.17g)", 1.0 / rate);
   }
   return symbolic::Expression::parse(std::string(dt) + "*(" + text + ")", table);
+}
+
+std::string appliedNoise(const NoiseScenario& s, double rate) {
+  std::string joined;
+  for (const std::string& line : noiseCommentLines(s, rate)) joined += (joined.empty() ? "" : " ") + line;
+  std::string squeezed;  // the comment aligns its columns; one space is enough here
+  for (const char ch : joined)
+    if (!(ch == ' ' && !squeezed.empty() && squeezed.back() == ' ')) squeezed += ch;
+  while (!squeezed.empty() && squeezed.back() == ' ') squeezed.pop_back();
+  return squeezed;
 }
 
 std::string floatLiteral(double value) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 
 namespace obsctl::codegen {
@@ -20,6 +21,10 @@ std::string floatLiteral(double value);
 // did not refute) are written into the banner, one per line.
 std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                         const Eigen::VectorXd* peaks = nullptr, const std::vector<std::string>& caveats = {});
+
+// What the header's comment says the loop applies for scenario s at rate, on one line
+// ("sine140 10% at 140 Hz on y: applied at 140 Hz"); empty for a scenario without noise.
+std::string appliedNoise(const NoiseScenario& s, double rate);
 
 // dt * (text), text an expression of the spec over x1..xn, u1..um: parsed again with dt as
 // an exact factor (1/rate), so that the constants fold into one before they are printed.

@@ -32,7 +32,7 @@ FirmwareStage runFirmwareStage(const FirmwareStageOptions& o, std::ostream& out)
   if (!fs::exists(o.elf)) throw InputError(o.elf, "", "no such firmware ELF (build the target obsctl_firmware)");
   const fs::path gen = fs::path(o.elf).parent_path() / "gen";
   const std::string gainsPath = (gen / "gains.json").string(), headerPath = (gen / "obsctl_gains.h").string();
-  for (const std::string& f : {gainsPath, headerPath})
+  for (const std::string& f : {gainsPath, headerPath, (gen / "firmware.json").string()})
     if (!fs::exists(f)) throw InputError(f, "", "missing: the firmware build writes it beside the ELF");
 
   FirmwareStage stage;
@@ -52,7 +52,7 @@ FirmwareStage runFirmwareStage(const FirmwareStageOptions& o, std::ostream& out)
 
   ScenarioOptions so;
   so.elf = o.elf;
-  so.headerPath = headerPath;
+  so.firmwarePath = (gen / "firmware.json").string();
   so.seconds = o.seconds;
   for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
     const std::string name = noiseScenarios()[s].name;

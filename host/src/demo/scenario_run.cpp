@@ -36,7 +36,7 @@ ScenarioResult runScenario(const Spec& spec, int scenario, const ScenarioOptions
   run::FirmwareRunOptions fo;
   fo.elf = options.elf;
   fo.seconds = options.seconds;
-  fo.headerPath = options.headerPath;
+  fo.firmwarePath = options.firmwarePath;
   fo.commands = {command("scenario=" + r.name), command("reset"), command("start")};
   fo.tracePins = true;
   const run::FirmwareRun fw = run::runFirmware(fo);

@@ -16,7 +16,7 @@ namespace obsctl::demo {
 
 struct ScenarioOptions {
   std::string elf;
-  std::string headerPath;  // the firmware's gen/obsctl_gains.h
+  std::string firmwarePath;  // the firmware's gen/firmware.json
   double seconds = 10.0;   // simulated, for the firmware and the reference
 };
 

@@ -4,8 +4,9 @@
 set(loop_dir ${PROJECT_SOURCE_DIR}/common)
 set(entries
   "${loop_dir}/obsctl_real.h|obsctl_real.h"
+  "${loop_dir}/obsctl_vocabulary.h|obsctl_vocabulary.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/driver/obsctl_ref_driver.c|obsctl_ref_driver.c")
-set(embedded ${CMAKE_CURRENT_SOURCE_DIR}/embed_sources.cmake ${loop_dir}/obsctl_real.h
+set(embedded ${CMAKE_CURRENT_SOURCE_DIR}/embed_sources.cmake ${loop_dir}/obsctl_real.h ${loop_dir}/obsctl_vocabulary.h
   ${CMAKE_CURRENT_SOURCE_DIR}/driver/obsctl_ref_driver.c)
 file(GLOB loop_files CONFIGURE_DEPENDS ${loop_dir}/loop/*.c ${loop_dir}/loop/*.h)
 foreach(f ${loop_files})

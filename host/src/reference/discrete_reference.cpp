@@ -111,13 +111,6 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
   return static_cast<std::uint32_t>(std::llround(10.0 * spec.firmware.rateHz));
 }
 
-std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                           const std::string& compiler, const std::vector<std::string>& caveats) {
-  if (spec.firmware.arithmetic != "fixed") return codegen::gainsHeader(spec, K, L, nullptr, caveats);
-  const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
-  return codegen::gainsHeader(spec, K, L, &peaks, caveats);
-}
-
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                           const std::string& compiler) {
   const DiscreteReference ref(spec, K, L, Precision::Double, compiler);

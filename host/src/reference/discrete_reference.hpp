@@ -44,12 +44,6 @@ Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eige
 // Steps loopPeaks simulates by default: 10 s at the spec's rate.
 std::uint32_t defaultPeakSteps(const Spec& spec);
 
-// The generated header the firmware gets for these gains (codegen::gainsHeader), with the
-// fixed-point formats sized by loopPeaks over defaultPeakSteps when the spec's arithmetic
-// is fixed; caveats go into its banner (codegen::gainsHeader). Throws CompileError as loopPeaks does.
-std::string firmwareHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                           const std::string& compiler = {}, const std::vector<std::string>& caveats = {});
-
 class DiscreteReference {
  public:
   // compiler: see compilerCommand() (empty: $OBSCTL_CC, else cc). Throws CompileError

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "codegen/header_writer.hpp"
+#include "codegen/firmware_build.hpp"
 #include "reference/discrete_reference.hpp"
 #include "reference/temp_dir.hpp"
 #include "solver/linear_algebra_libraries.hpp"
@@ -115,7 +115,7 @@ ReportFiles generateReport(const ReportOptions& given, std::ostream& log) {
   const reference::TempDir work("obsctl-report");
   std::string designHeader;
   if (design.run.certified()) {
-    work.write("design/obsctl_gains.h", reference::firmwareHeader(design.spec, design.run.design.K, design.run.design.L));
+    work.write("design/obsctl_gains.h", codegen::firmwareBuild(design.spec, design.run.design.K, design.run.design.L).header);
     designHeader = (work.path() / "design" / "obsctl_gains.h").string();
   }
   const ScenarioFacts scenarios =

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "io/firmware_file.hpp"
 #include "spec/input_error.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "trajectory/trajectory.hpp"
@@ -35,26 +36,11 @@ EstimateFacts estimate(const trajectory::Trajectory& t, int state) {
 
 // The generated header's comment line for this scenario ("sweep 45% on y and f, ... applied
 // 450 -> 200 Hz, ..."), joined with its continuation line.
-std::string appliedLine(const std::string& header, const std::string& scenario) {
-  std::istringstream in(header);
-  std::string line, found;
-  bool continuing = false;
-  while (std::getline(in, line)) {
-    const std::string start = " *   " + scenario + " ";
-    if (line.rfind(start, 0) == 0) {
-      found = line.substr(5);
-      continuing = line.back() == ',';
-    } else if (continuing) {
-      found += " " + line.substr(line.find_first_not_of(" *"));
-      continuing = line.back() == ',';
-    }
-  }
-  // The header aligns its columns; one space is enough here.
-  std::string squeezed;
-  for (char ch : found)
-    if (!(ch == ' ' && !squeezed.empty() && squeezed.back() == ' ')) squeezed += ch;
-  while (!squeezed.empty() && squeezed.back() == ' ') squeezed.pop_back();
-  return squeezed;
+// What firmware.json says the loop applies for the scenario.
+std::string appliedLine(const io::FirmwareFile& firmware, const std::string& scenario) {
+  for (const io::FirmwareScenario& s : firmware.scenarios)
+    if (s.name == scenario) return s.applied;
+  return "";
 }
 
 std::string noiseText(const NoiseScenario& s) {
@@ -92,7 +78,7 @@ ScenarioFacts measureScenarios(const std::string& specPath, const std::string& e
   facts.stage = demo::runFirmwareStage(o, log);
   facts.headerPath = (fs::path(elf).parent_path() / "gen" / "obsctl_gains.h").string();
   facts.gainsSource = (fs::path(elf).parent_path() / "gen" / "gains.json").string();
-  const std::string header = readFile(facts.headerPath);
+  const io::FirmwareFile firmware = io::readFirmwareFile((fs::path(elf).parent_path() / "gen" / "firmware.json").string());
   for (const PaperFigure& p : paper.figures) {
     FigureFacts f;
     f.paper = &p;
@@ -100,7 +86,7 @@ ScenarioFacts measureScenarios(const std::string& specPath, const std::string& e
       if (r.name == p.scenario) f.run = &r;
     if (f.run == nullptr) throw std::runtime_error("report: the firmware stage did not run scenario " + p.scenario);
     f.estimate = estimate(trajectory::readCsv(f.run->dir + "/firmware.csv"), p.state);
-    f.applied = appliedLine(header, p.scenario);
+    f.applied = appliedLine(firmware, p.scenario);
     f.png = f.run->dir + "/x" + std::to_string(p.state) + ".png";
     if (!fs::exists(f.png)) throw std::runtime_error("report: no plot " + f.png);
     facts.figures.push_back(f);

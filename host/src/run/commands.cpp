@@ -8,15 +8,11 @@
 
 #include "protocol/obsctl_protocol.h"
 #include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
 
 namespace obsctl::run {
 
 namespace {
-
-const std::vector<std::string>& scenarioNames() {
-  static const std::vector<std::string> names{"clean", "sine140", "sine240", "sweep"};
-  return names;
-}
 
 unsigned long parseUnsigned(const std::string& text, const std::string& option, const std::string& what,
                             unsigned long min, unsigned long max) {
@@ -49,12 +45,12 @@ const char* nakReason(std::uint8_t reason) {
 
 std::uint8_t parseScenario(const std::string& text, const std::string& option) {
   const std::string name = lower(text);
-  const auto& names = scenarioNames();
+  const auto& names = noiseScenarioNames();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (name == names[i]) return static_cast<std::uint8_t>(i);
   if (!name.empty() && std::isdigit(static_cast<unsigned char>(name[0])))
     return static_cast<std::uint8_t>(parseUnsigned(name, option, "scenario", 0, 255));
-  throw InputError(option, "scenario", "'" + text + "' is not clean, sine140, sine240, sweep or a number");
+  throw InputError(option, "scenario", "'" + text + "' is not " + noiseScenarioNameList(", ") + " or a number");
 }
 
 Command parseCommand(const std::string& text, const std::string& option) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <tuple>
 
 #include "protocol/obsctl_protocol.h"
 #include "run/sample_rows.hpp"
@@ -22,7 +23,7 @@ class Session {
       : options_(options), onReply_(onReply) {}
 
   FirmwareRun run() {
-    loadHeader();
+    loadFirmwareFile();
     sim::SimOptions simOptions;
     simOptions.keepFrames = false;  // a long run keeps only what it decodes
     simOptions.keepTxBytes = false;
@@ -57,22 +58,21 @@ class Session {
     return result_.stopped;
   }
 
-  void loadHeader() {
-    std::optional<std::string> path = options_.headerPath;
-    if (!path) path = headerBesideElf(options_.elf);
-    if (path) result_.header = readGainsHeader(*path);
+  void loadFirmwareFile() {
+    std::optional<std::string> path = options_.firmwarePath;
+    if (!path) path = io::firmwareFileBesideElf(options_.elf);
+    if (path) result_.firmware = io::readFirmwareFile(*path);  // checks rate_hz's range
     if (options_.rateHz) {
       rate_ = *options_.rateHz;
-    } else if (result_.header && result_.header->integer("OBSCTL_RATE_HZ")) {
-      rate_ = static_cast<double>(*result_.header->integer("OBSCTL_RATE_HZ"));
+      if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
+        throw InputError("--rate", "", "must be in 1.." + std::to_string(static_cast<long>(limits::kMaxRateHz)) + " Hz");
+    } else if (result_.firmware) {
+      rate_ = result_.firmware->rateHz;
     } else {
       throw InputError(options_.elf, "rate",
-                       "no generated header beside the ELF (gen/obsctl_gains.h) to read the loop rate from: "
-                       "pass --header FILE or --rate HZ");
+                       "no firmware.json beside the ELF (gen/firmware.json) to read the loop rate from: "
+                       "pass --firmware FILE or --rate HZ");
     }
-    if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
-      throw InputError(options_.rateHz ? "--rate" : path.value_or(options_.elf), options_.rateHz ? "" : "OBSCTL_RATE_HZ",
-                       "must be in 1.." + std::to_string(static_cast<long>(limits::kMaxRateHz)) + " Hz");
   }
 
   void setUpPins() {
@@ -82,8 +82,8 @@ class Session {
       PinSeries series;
       series.pin = pin;
       series.label = pin;
-      if (result_.header)
-        for (const PwmChannel& c : result_.header->pwm)
+      if (result_.firmware)
+        for (const PwmChannel& c : result_.firmware->pwm)
           if (c.pin == pin) {
             series.channel = c;
             series.label = c.signal;
@@ -159,14 +159,15 @@ class Session {
     requireProtocolVersion(pingReply, options_.elf);
     const auto dims = dimsFromPingReply(pingReply);
     if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
-    if (result_.header) {
-      const GainsHeader& h = *result_.header;
-      const std::pair<const char*, int> checks[] = {{"OBSCTL_N", dims->n}, {"OBSCTL_M", dims->m}, {"OBSCTL_P", dims->p}};
-      for (const auto& [name, fw] : checks)
-        if (h.integer(name) && *h.integer(name) != fw)
-          throw InputError(h.path, name,
-                           std::to_string(*h.integer(name)) + " but the firmware's PING reply says " +
-                               std::to_string(fw) + ": the header is not this ELF's");
+    if (result_.firmware) {
+      const io::FirmwareFile& f = *result_.firmware;
+      const std::tuple<const char*, int, int> checks[] = {
+          {"dimensions.n", f.n, dims->n}, {"dimensions.m", f.m, dims->m}, {"dimensions.p", f.p, dims->p}};
+      for (const auto& [name, described, fw] : checks)
+        if (described != fw)
+          throw InputError(f.path, name,
+                           std::to_string(described) + " but the firmware's PING reply says " + std::to_string(fw) +
+                               ": this firmware.json is not this ELF's");
     }
     rows_.emplace(*dims, rate_);
     sim_->decoder().setSampleDims(*dims);

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "run/commands.hpp"
-#include "run/gains_header.hpp"
+#include "io/firmware_file.hpp"
 #include "run/rc_filter.hpp"
 #include "run/summary.hpp"
 #include "trajectory/trajectory.hpp"
@@ -22,8 +22,8 @@ struct FirmwareRunOptions {
   std::string elf;
   double seconds = 10.0;          // simulated, from power-up
   std::vector<Command> commands;  // after the PING, in order
-  std::optional<double> rateHz;   // else OBSCTL_RATE_HZ of the header
-  std::optional<std::string> headerPath;  // else gen/obsctl_gains.h beside the ELF, if any
+  std::optional<double> rateHz;   // else firmware.json's rate_hz
+  std::optional<std::string> firmwarePath;  // else gen/firmware.json beside the ELF, if any
   std::vector<std::string> pins{"D6", "D5", "D11", "D3"};  // the firmware's PWM outputs
   bool tracePins = false;
   bool vcd = false;
@@ -45,7 +45,7 @@ struct CommandReply {
 
 struct PinSeries {
   std::string pin;    // "D6"
-  std::string label;  // the signal it carries ("x1"), or the pin when no header says
+  std::string label;  // the signal it carries ("x1"), or the pin when no firmware.json says
   std::optional<PwmChannel> channel;
   std::vector<RcPoint> points;
 };
@@ -56,7 +56,7 @@ struct FirmwareRun {
   std::string vcd;  // the document, when asked for
   std::vector<CommandReply> replies;
   RunSummary summary;
-  std::optional<GainsHeader> header;
+  std::optional<io::FirmwareFile> firmware;
   bool stopped = false;  // stopRequested ended the run before --seconds
 };
 
@@ -65,7 +65,7 @@ class RunFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws InputError for a bad ELF, header or option, RunFailure when the firmware does not
+// Throws InputError for a bad ELF, firmware.json or option, RunFailure when the firmware does not
 // answer the PING. onReply sees each reply as it arrives (for printing).
 FirmwareRun runFirmware(const FirmwareRunOptions& options,
                         const std::function<void(const CommandReply&)>& onReply = {});

@@ -21,7 +21,7 @@ void appendDouble(std::string& out, double v) {
 
 double signalFromDuty(const PwmChannel& channel, double duty) {
   const double reg = duty <= 0.0 ? 0.0 : std::clamp(std::round(duty * 256.0) - 1.0, 0.0, 255.0);
-  return channel.atDuty0 + (channel.atDuty255 - channel.atDuty0) * reg / 255.0;
+  return channel.min + (channel.max - channel.min) * reg / 255.0;
 }
 
 void writePinsCsv(const std::string& path, const std::vector<PinSeries>& pins) {

@@ -1,5 +1,5 @@
 // The pins CSV: t, then for each PWM pin <label>_duty (last complete period), <label>_value
-// (that duty mapped back to the signal through the header's range, when known) and <label>_v
+// (that duty mapped back to the signal through firmware.json's range, when known) and <label>_v
 // (the RC filter's output in volts).
 #pragma once
 

@@ -1,7 +1,7 @@
 // The paper's noise scenarios (docs/method.md, The sampled loop and noise), the one table of them: the generated
-// header turns it into the firmware's phase increments (io/header_writer.cpp), the
-// continuous reference into signals (reference/noise_signal.hpp). The index is the
-// header's OBSCTL_SCENARIO_*.
+// header turns it into the firmware's phase increments (codegen/header_writer.cpp), the
+// continuous reference into signals (reference/noise_signal.hpp). The index is
+// OBSCTL_SCENARIO_* and the names are OBSCTL_SCENARIO_NAMES, both of common/obsctl_vocabulary.h.
 #pragma once
 
 #include <string>
@@ -19,6 +19,10 @@ struct NoiseScenario {
 
 // clean, sine140, sine240, sweep: the index is OBSCTL_SCENARIO_*.
 const std::vector<NoiseScenario>& noiseScenarios();
+
+// The names alone, in index order (OBSCTL_SCENARIO_NAMES), and joined by sep.
+const std::vector<std::string>& noiseScenarioNames();
+std::string noiseScenarioNameList(const std::string& sep);
 
 struct Spec;
 // The table with the spec's noiseAmplitudes in place of the table's amplitudes.

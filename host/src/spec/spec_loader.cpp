@@ -11,6 +11,7 @@
 
 #include "spec/input_error.hpp"
 #include "spec/limits.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
@@ -422,7 +423,8 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
   if (decimation != std::floor(decimation) || decimation < 1 || decimation > 65535)
     reader.fail("firmware.decimation", "must be an integer in 1..65535", fw.get("decimation"));
   s.decimation = static_cast<int>(decimation);
-  s.scenario = reader.string(fw, "scenario", "firmware.scenario", "clean", {"clean", "sine140", "sine240", "sweep"});
+  s.scenario = reader.string(fw, "scenario", "firmware.scenario", "clean",
+                             {noiseScenarioNames().begin(), noiseScenarioNames().end()});
   if (const toml::node* pwm = fw.get("pwm")) {
     const toml::array& items = reader.array(*pwm, "firmware.pwm");
     std::set<std::string> pins;

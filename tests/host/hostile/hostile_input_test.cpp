@@ -34,7 +34,7 @@ const std::string kSpec = OBSCTL_SOURCE_DIR "/specs/flexible_joint.toml";
 const std::string kPaperGains = OBSCTL_SOURCE_DIR "/specs/paper_gains.json";
 const std::string kElf = OBSCTL_FIRMWARE_ELF;
 // The header beside the ELF gives the loop rate; damaged copies live elsewhere.
-const std::string kHeader = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen/obsctl_gains.h").string();
+const std::string kFirmwareFile = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen/firmware.json").string();
 constexpr int kTimeoutSeconds = 300;  // a hang, not a slow machine
 
 struct Outcome {
@@ -355,7 +355,7 @@ TEST(HostileInput, OptionValuesAreRangeChecked) {
 // ---- firmware ELFs --------------------------------------------------------------------
 
 std::vector<std::string> simavrArgs(const fs::path& elf, const fs::path& work) {
-  return {"simavr", elf.string(), "--seconds", "0.02", "--header", kHeader, "--csv", (work / "t.csv").string()};
+  return {"simavr", elf.string(), "--seconds", "0.02", "--firmware", kFirmwareFile, "--csv", (work / "t.csv").string()};
 }
 
 TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
@@ -444,37 +444,39 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   // crash libsimavr while it runs (docs/input-promise.md, "Not yet kept").
 }
 
-// The generated header beside an ELF (or --header) is read back for the rate and the PWM
-// channels: a damaged or foreign one is bad input too.
-TEST(HostileInput, DamagedHeadersAreRefused) {
-  const fs::path work = scratch("headers");
-  const std::string header = readText(kHeader);
-  ASSERT_NE(header.find("#define OBSCTL_RATE_HZ 1000UL"), std::string::npos);
+// firmware.json beside an ELF (or --firmware) is read for the rate and the PWM channels:
+// a damaged or foreign one is bad input too.
+TEST(HostileInput, DamagedFirmwareFilesAreRefused) {
+  const fs::path work = scratch("firmware-files");
+  const std::string text = readText(kFirmwareFile);
+  ASSERT_NE(text.find("\"rate_hz\": 1000.0"), std::string::npos);
   const auto with = [&](const std::string& from, const std::string& to) {
-    std::string h = header;
+    std::string h = text;
     const auto at = h.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? h : h.replace(at, from.size(), to);
   };
   const std::vector<std::pair<std::string, std::pair<std::string, std::string>>> cases = {
-      {"rate_overflow", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 99999999999999999999999UL"), "OBSCTL_RATE_HZ: out of range"}},
-      {"rate_zero", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 0UL"), "OBSCTL_RATE_HZ"}},
-      {"rate_huge", {with("OBSCTL_RATE_HZ 1000UL", "OBSCTL_RATE_HZ 4000000000UL"), "OBSCTL_RATE_HZ"}},
-      {"pwm_index", {with("OBSCTL_SIGNAL_X, 0, -1.0f", "OBSCTL_SIGNAL_X, 99999999999, -1.0f"), "signal index out of range"}},
-      {"pwm_infinite", {with("OBSCTL_SIGNAL_X, 0, -1.0f", "OBSCTL_SIGNAL_X, 0, -1e999f"), "not finite"}},
-      // std::regex recurses per character: a define this long overflowed the stack.
-      {"long_line", {with("#define OBSCTL_N 4", "#define OBSCTL_N " + std::string(500000, '4')), "OBSCTL_N: missing"}},
-      {"too_large", {header + std::string(2u << 20, ' '), "larger than the limit"}},
-      {"not_a_header", {"int main(void) { return 0; }\n", "OBSCTL_N: missing"}},
+      {"rate_overflow", {with("\"rate_hz\": 1000.0", "\"rate_hz\": 99999999999999999999999"), "rate_hz: must be finite"}},
+      {"rate_zero", {with("\"rate_hz\": 1000.0", "\"rate_hz\": 0"), "rate_hz: must be in 1..20000 Hz"}},
+      {"rate_huge", {with("\"rate_hz\": 1000.0", "\"rate_hz\": 4000000000"), "rate_hz"}},
+      {"rate_text", {with("\"rate_hz\": 1000.0", "\"rate_hz\": \"fast\""), "rate_hz: must be a number"}},
+      {"pwm_infinite", {with("\"at_duty_0\": -1.0", "\"at_duty_0\": -1e999"), "pwm[1].at_duty_0: must be finite"}},
+      {"dims_huge", {with("\"n\": 4", "\"n\": 99999999999"), "dimensions.n: must be in 1..255"}},
+      {"signals_short", {with("\"signals\": [", "\"signals\": [], \"was\": ["), "signals: must have 11 entries"}},
+      {"deep", {std::string(100000, '[') + std::string(100000, ']'), "format: missing"}},
+      {"too_large", {text + std::string(2u << 20, ' '), "larger than the limit"}},
+      {"not_json", {"int main(void) { return 0; }\n", "not JSON"}},
+      {"foreign", {"{\"K\": [[1.0]]}\n", "format: missing"}},
   };
   for (const auto& [name, c] : cases) {
     SCOPED_TRACE(name);
-    const fs::path h = work / (name + ".h");
+    const fs::path h = work / (name + ".json");
     writeBytes(h, c.first);
-    expectPromise({"simavr", kElf, "--seconds", "0.02", "--header", h.string(), "--csv", (work / "t.csv").string()}, work, 2,
+    expectPromise({"simavr", kElf, "--seconds", "0.02", "--firmware", h.string(), "--csv", (work / "t.csv").string()}, work, 2,
                   c.second);
   }
-  expectPromise({"simavr", kElf, "--seconds", "0.02", "--header", "/dev/zero"}, work, 2, "larger than the limit");
+  expectPromise({"simavr", kElf, "--seconds", "0.02", "--firmware", "/dev/zero"}, work, 2, "larger than the limit");
 }
 
 // ---- the firmware's answers ------------------------------------------------------------
