@@ -18,10 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "budget/step_budget.hpp"
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/simulator.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
+#include "util/atomic_file.hpp"
 
 namespace {
 
@@ -106,7 +109,7 @@ std::pair<unsigned, unsigned> sizes(const std::string& elf) {
 
 int main(int argc, char** argv) {
   if (argc != 6) {
-    std::fprintf(stderr, "usage: %s SPEC GAINS_JSON DENSE_ELF SHIPPED_ELF ALLOWANCE_CYCLES\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SPEC GAINS_JSON DENSE_ELF SHIPPED_ELF STEP_CYCLES_RUN\n", argv[0]);
     return 2;
   }
   try {
@@ -115,8 +118,9 @@ int main(int argc, char** argv) {
     const obsctl::reference::DiscreteReference ref(spec, g.K, g.L, obsctl::reference::Precision::Double);
     const double rate = spec.firmware.rateHz;
     const auto steps = static_cast<std::uint32_t>(std::lround(10.0 * rate));
-    const unsigned allowance = static_cast<unsigned>(std::atoi(argv[5]));
-    const char* names[] = {"clean", "sine140", "sine240", "sweep"};
+    // The tick's latency, as step_cycles.elf printed it under simavr (Makefile.avr's budget run).
+    const auto allowance = static_cast<unsigned>(obsctl::budget::readStepCycles(obsctl::readFile(argv[5]), argv[5]).latency);
+    const std::vector<std::string>& names = obsctl::noiseScenarioNames();
     std::vector<std::string> label;  // wire order: x, xhat, u, y
     for (int i = 1; i <= spec.n(); ++i) label.push_back("x" + std::to_string(i));
     for (int i = 1; i <= spec.n(); ++i) label.push_back("xhat" + std::to_string(i));

@@ -27,59 +27,41 @@ endfunction()
 obsctl_firmware_build(obsctl_firmware ${OBSCTL_FIRMWARE_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
   "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}")
 
-# The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1) for the
-# tests: the firmware spec at OBSCTL_FIRMWARE_HIL_RATE, in its own folder (its own
-# generated header, gains and ELF), because the HIL loop cannot hold the robot's 1 kHz
-# at 1 Mbaud: docs/benchmarks.md measures what it can (bench/hil_rate.sh).
+# The firmware spec with keys changed, for the tests: obsctl synth --set (Makefile.avr's
+# SET) writes the edited spec beside the outputs (gen/spec.toml), which the tests load.
+
+# The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1): the firmware
+# spec at OBSCTL_FIRMWARE_HIL_RATE, because the HIL loop cannot hold the robot's 1 kHz at
+# 1 Mbaud (docs/benchmarks.md measures what it can, bench/hil_rate.sh), and in float: the
+# HIL halves (common/loop/obsctl_loop_halves.h, obsctl simulate --hil) are the float loop's.
 set(OBSCTL_FIRMWARE_HIL_RATE 250 CACHE STRING "Loop rate (Hz) of the HIL firmware the tests build")
 set(OBSCTL_FIRMWARE_HIL_DIR ${PROJECT_BINARY_DIR}/firmware-hil)
-set(OBSCTL_FIRMWARE_HIL_SPEC ${OBSCTL_FIRMWARE_HIL_DIR}/spec.toml CACHE INTERNAL "Spec of the HIL firmware")
+set(OBSCTL_FIRMWARE_HIL_SPEC ${OBSCTL_FIRMWARE_HIL_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the HIL firmware")
 set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF")
-file(READ ${OBSCTL_FIRMWARE_SPEC} hil_spec)
-string(REGEX REPLACE "\nrate_hz = [0-9.]+" "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}" hil_spec_rated "${hil_spec}")
-# The HIL halves (common/loop/obsctl_loop_halves.h, obsctl simulate --hil) are the float
-# loop's: the HIL chip runs the observer in float whatever the firmware spec's arithmetic.
-string(REGEX REPLACE "\narithmetic = \"[a-z]+\"" "\narithmetic = \"float\"" hil_spec_rated "${hil_spec_rated}")
-if(hil_spec_rated STREQUAL hil_spec AND NOT hil_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_HIL_RATE}\n")
-  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' line for the HIL firmware's rate")
-endif()
-file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_HIL_SPEC} CONTENT "${hil_spec_rated}" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OBSCTL_FIRMWARE_SPEC})
-obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FIRMWARE_HIL_SPEC} obsctl_fw_hil
+obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw_hil
   "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
-  MAKE_ARGS HIL=1)
+  MAKE_ARGS HIL=1 "SET=firmware.rate_hz=${OBSCTL_FIRMWARE_HIL_RATE} firmware.arithmetic=\"float\"")
 
-# The firmware at 5 kHz, for the tests: the firmware spec at
-# OBSCTL_FIRMWARE_FAST_RATE and OBSCTL_FIRMWARE_FAST_DECIMATION, in its own folder; its
-# build passes Makefile.avr's step-budget rule like any other.
+# The firmware at 5 kHz and its SAMPLE decimation, for the tests; its build passes
+# Makefile.avr's step-budget rule like any other.
 set(OBSCTL_FIRMWARE_FAST_RATE 5000 CACHE STRING "Loop rate (Hz) of the fast firmware the tests build")
 set(OBSCTL_FIRMWARE_FAST_DECIMATION 25 CACHE STRING "SAMPLE decimation of the fast firmware")
 set(OBSCTL_FIRMWARE_FAST_DIR ${PROJECT_BINARY_DIR}/firmware-fast)
-set(OBSCTL_FIRMWARE_FAST_SPEC ${OBSCTL_FIRMWARE_FAST_DIR}/spec.toml CACHE INTERNAL "Spec of the fast firmware")
+set(OBSCTL_FIRMWARE_FAST_SPEC ${OBSCTL_FIRMWARE_FAST_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the fast firmware")
 set(OBSCTL_FIRMWARE_FAST_ELF ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.elf CACHE INTERNAL "The fast firmware ELF")
-string(REGEX REPLACE "\nrate_hz = [0-9.]+" "\nrate_hz = ${OBSCTL_FIRMWARE_FAST_RATE}" fast_spec "${hil_spec}")
-string(REGEX REPLACE "\ndecimation = [0-9]+" "\ndecimation = ${OBSCTL_FIRMWARE_FAST_DECIMATION}" fast_spec "${fast_spec}")
-if(NOT fast_spec MATCHES "\nrate_hz = ${OBSCTL_FIRMWARE_FAST_RATE}\n" OR NOT fast_spec MATCHES "\ndecimation = ${OBSCTL_FIRMWARE_FAST_DECIMATION}\n")
-  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no 'rate_hz = ' or 'decimation = ' line for the fast firmware")
-endif()
-file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_FAST_SPEC} CONTENT "${fast_spec}" @ONLY)
-obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_FAST_SPEC} obsctl_fw
-  "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}")
+obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
+  "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
+  MAKE_ARGS "SET=firmware.rate_hz=${OBSCTL_FIRMWARE_FAST_RATE} firmware.decimation=${OBSCTL_FIRMWARE_FAST_DECIMATION}")
 
-# The firmware with a plant that is not the design model, for the tests: the firmware spec
-# with a [plant.true] block (stiffness -30 %, gamma +30 %) in its own folder. The observer
-# and the controller are the design's; the emulated plant is the block's.
+# The firmware with a plant that is not the design model, for the tests: a [plant.true]
+# block (stiffness -30 %, gamma +30 %). The observer and the controller are the design's;
+# the emulated plant is the block's.
 set(OBSCTL_FIRMWARE_TRUE_DIR ${PROJECT_BINARY_DIR}/firmware-true-plant)
-set(OBSCTL_FIRMWARE_TRUE_SPEC ${OBSCTL_FIRMWARE_TRUE_DIR}/spec.toml CACHE INTERNAL "Spec of the true-plant firmware")
+set(OBSCTL_FIRMWARE_TRUE_SPEC ${OBSCTL_FIRMWARE_TRUE_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the true-plant firmware")
 set(OBSCTL_FIRMWARE_TRUE_ELF ${OBSCTL_FIRMWARE_TRUE_DIR}/obsctl_fw.elf CACHE INTERNAL "The true-plant firmware ELF")
-set(true_block "[plant.true]\nparameters = { gamma = \"1.3 * gamma\" }\nA = [[-10.0, 1.0, 0.0, 0.0], [-34.02, -1.26, 34.02, 0.0], [0.0, 0.0, -22.0, 1.0], [1.95, 0.0, -13.65, -6.0]]\n\n[design]")
-string(REPLACE "\n[design]" "\n${true_block}" true_spec "${hil_spec}")
-if(true_spec STREQUAL hil_spec)
-  message(FATAL_ERROR "${OBSCTL_FIRMWARE_SPEC}: no [design] line to put the [plant.true] block before")
-endif()
-file(CONFIGURE OUTPUT ${OBSCTL_FIRMWARE_TRUE_SPEC} CONTENT "${true_spec}" @ONLY)
-obsctl_firmware_build(obsctl_firmware_true_plant ${OBSCTL_FIRMWARE_TRUE_DIR} ${OBSCTL_FIRMWARE_TRUE_SPEC} obsctl_fw
-  "Makefile.avr: firmware with a [plant.true] plant for ${OBSCTL_FIRMWARE_BOARD}")
+obsctl_firmware_build(obsctl_firmware_true_plant ${OBSCTL_FIRMWARE_TRUE_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
+  "Makefile.avr: firmware with a [plant.true] plant for ${OBSCTL_FIRMWARE_BOARD}"
+  MAKE_ARGS "SET=plant.true.parameters={gamma=\"1.3*gamma\"} plant.true.A=[[-10.0,1.0,0.0,0.0],[-34.02,-1.26,34.02,0.0],[0.0,0.0,-22.0,1.0],[1.95,0.0,-13.65,-6.0]]")
 
 # The Uno's optiboot built from Debian's source so that it fits its boot section
 # (Makefile.avr says why), for obsctl board --board uno in the tests.

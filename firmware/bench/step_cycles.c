@@ -7,10 +7,15 @@
 */
 #include "bench_io.h"
 #include "loop/obsctl_loop.h"
+#include "obsctl_fw_config.h"
 static obsctl_loop_t loop;
 volatile float sink;
 int main(void) {
   bench_start();
+  /* The numbers this build's budget is judged by (obsctl step-budget reads them here). */
+  printf("budget rate_hz %lu f_cpu %lu share_percent %lu latency_cycles %lu rx_burst_cycles %lu\n",
+         (unsigned long)OBSCTL_RATE_HZ, (unsigned long)F_CPU, (unsigned long)OBSCTL_FW_STEP_SHARE_PERCENT,
+         (unsigned long)OBSCTL_FW_STEP_LATENCY_CYCLES, (unsigned long)OBSCTL_FW_STEP_RX_BURST_CYCLES);
   obsctl_loop_init(&loop);
   for (uint8_t s = 0; s < 4; s++) {
     obsctl_loop_set_scenario(&loop, s);

@@ -11,10 +11,9 @@ work=$2
 obsctl=$3
 host_cc=${4:-cc}
 mkdir -p "$work/gen"
-sed -e '/^arithmetic *=/d' -e 's/^rate_hz *=.*/rate_hz = 5000\narithmetic = "fixed"/' "$src/specs/flexible_joint.toml" > "$work/fixed.toml"
-grep -q '^arithmetic = "fixed"' "$work/fixed.toml"
-"$obsctl" synth "$work/fixed.toml" -o "$work/gen" > "$work/synth.log"
-grep -q "OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED" "$work/gen/obsctl_gains.h"
+"$obsctl" synth "$src/specs/flexible_joint.toml" -o "$work/gen" --set firmware.rate_hz=5000 --set 'firmware.arithmetic="fixed"' \
+  > "$work/synth.log"
+grep -q '"arithmetic": "fixed"' "$work/gen/firmware.json"
 
 srcs="$src/tests/common/avr/fixed_step_xcheck.c $src/common/loop/*.c"
 incs="-I$work/gen -I$src/common -I$src/common/loop -I$src/tests/common/avr"

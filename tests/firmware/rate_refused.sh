@@ -10,12 +10,8 @@ obsctl=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-sed -e 's/^rate_hz = .*/rate_hz = 5000/' -e '/^arithmetic = /d' -e 's/^\[firmware\]$/[firmware]\narithmetic = "float"/' \
-  "$src/specs/flexible_joint.toml" > "$work/spec.toml"
-grep -q '^rate_hz = 5000' "$work/spec.toml" && grep -q '^arithmetic = "float"' "$work/spec.toml" \
-  || { echo "could not set rate_hz and arithmetic in the spec copy"; exit 1; }
 if make --no-print-directory -f "$src/Makefile.avr" OBSCTL="$obsctl" BUILD_DIR="$work/build" \
-     SPEC="$work/spec.toml" > "$work/make.log" 2>&1; then
+     SPEC="$src/specs/flexible_joint.toml" SET='firmware.rate_hz=5000 firmware.arithmetic="float"' > "$work/make.log" 2>&1; then
   echo "the float step's build at 5 kHz succeeded; it must be refused"
   exit 1
 fi

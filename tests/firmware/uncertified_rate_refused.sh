@@ -13,11 +13,8 @@ obsctl=$2
 work=$3
 rm -rf "$work"
 mkdir -p "$work"
-sed -e 's/^gamma = .*/gamma = 333300/' -e 's/^verify_margin = .*/verify_margin = 1e-13/' "$src/specs/table1.toml" > "$work/spec.toml"
-grep -q '^gamma = 333300' "$work/spec.toml" && grep -q '^verify_margin = 1e-13' "$work/spec.toml" \
-  || { echo "could not set gamma and verify_margin in the spec copy"; exit 1; }
 if make --no-print-directory -f "$src/Makefile.avr" OBSCTL="$obsctl" BUILD_DIR="$work/build" \
-     SPEC="$work/spec.toml" > "$work/make.log" 2>&1; then
+     SPEC="$src/specs/table1.toml" SET='parameters.gamma=333300 design.verify_margin=1e-13' > "$work/make.log" 2>&1; then
   echo "the gamma = 333300 build at 1 kHz succeeded; it must be refused"
   exit 1
 fi

@@ -11,6 +11,8 @@
 #include <tuple>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
+#include "spec/toml_text.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 #include "util/atomic_file.hpp"
@@ -208,20 +210,8 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
 }  // namespace
 
 Campaign loadCampaign(const std::string& path, const std::string& gains) {
-  std::string text;
-  try {
-    text = readFile(path);
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the campaign file");
-  }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column), "",
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  const std::string text = readInputFile(path, "campaign file", limits::kMaxSpecBytes);
+  const toml::table root = parseTomlText(text, path);
   const Reader r(path);
   r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "x0", "xhat0", "mismatch", "noise", "convergence"});
   Campaign c;
@@ -244,12 +234,7 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
 
   const Spec spec = loadSpec(c.specPath);
   // A record is of these three files: the same campaign with other gains is another one.
-  std::string gainsText;
-  try {
-    gainsText = readFile(c.gainsPath);
-  } catch (const std::runtime_error&) {
-    throw InputError(c.gainsPath, "", "cannot read the gains file");
-  }
+  const std::string gainsText = readInputFile(c.gainsPath, "gains file");
   c.sha256 = sha256Hex(text + "\n# spec\n" + readFile(c.specPath) + "\n# gains\n" + gainsText);
   if (spec.firmware.integrator != "euler")
     r.fail("spec", c.specPath + " integrates with " + spec.firmware.integrator + "; a campaign's plant step is Euler, as the firmware's");

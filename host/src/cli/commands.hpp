@@ -33,13 +33,18 @@ struct VerifySummary {
   sampled::SampledVerdict sampled;  // the gains' sampled-data verdict at the spec's rate
 };
 
+// sets: --set KEY=VALUE edits of the spec (spec/spec_edits.hpp); with any, the edited
+// spec is written beside the outputs as spec.toml, and its bytes are what the hash covers.
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
-             SynthSummary* summary = nullptr);
+             SynthSummary* summary = nullptr, const std::vector<std::string>& sets = {});
 int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
               VerifySummary* summary = nullptr);
 // The firmware build's rate policy: exit 0 when gains.json's sampled-data certificate holds
 // at its rate, 3 (naming the certified range) when not.
 int runRateCheck(const std::string& gainsPath, const CommonOptions& common);
+// The firmware build's step-cost rule on step_cycles' simavr output: exit 0 and the budget
+// on stdout, or 3 and the refusal with the measured figures on stderr.
+int runStepBudget(const std::string& runPath, const CommonOptions& common);
 struct DemoOptions {
   std::string elf;       // empty: no firmware stage
   double seconds = 10.0; // simulated, per scenario
@@ -84,7 +89,7 @@ struct SimavrOptions {
   std::string firmwarePath;                   // empty: gen/firmware.json beside the ELF
   std::vector<std::string> send;              // empty: START
   std::string scenario;                       // empty: the firmware's own
-  double rateHz = 0.0;                        // 0: the header's OBSCTL_RATE_HZ
+  double rateHz = 0.0;                        // 0: firmware.json's rate_hz
   double resistanceOhm = 3.9e3, capacitanceF = 33e-6;
   double pinsInterval = 1e-3;                 // seconds between pins CSV rows
   std::vector<std::string> tolerate;          // crash, corrupt, overrun
@@ -113,7 +118,9 @@ struct LogOptions {
   std::string csvPath;               // empty: not written
   double seconds = 0.0;              // of streaming; 0: until SIGINT/SIGTERM
   std::vector<std::string> send;     // empty: START
-  double rateHz = 1000.0;            // the firmware's loop rate, for t
+  double rateHz = 1000.0;            // the firmware's loop rate, for t, when --rate is given
+  bool rateGiven = false;            // else firmware.json's rate_hz, else 1000
+  std::string firmwarePath;          // the board's firmware.json, if given
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
 };

@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
+#include "io/firmware_file.hpp"
 #include "log/logger.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
@@ -46,6 +47,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   if (!(std::isfinite(o.seconds) && o.seconds >= 0))
     throw InputError("command line", "--seconds", "must be a positive number of seconds (0: until Ctrl-C)");
   if (!(std::isfinite(o.rateHz) && o.rateHz > 0)) throw InputError("command line", "--rate", "must be positive");
+  const double rateHz = o.rateGiven || o.firmwarePath.empty() ? o.rateHz : io::readFirmwareFile(o.firmwarePath).rateHz;
   if (!(std::isfinite(o.timeout) && o.timeout > 0)) throw InputError("command line", "--timeout", "must be positive");
   std::set<std::string> tolerated;
   for (const std::string& t : o.tolerate) {
@@ -66,7 +68,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   }
 
   log::LoggerOptions loggerOptions;
-  loggerOptions.rateHz = o.rateHz;
+  loggerOptions.rateHz = rateHz;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);

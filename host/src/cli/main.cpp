@@ -19,9 +19,13 @@ int main(int argc, char** argv) {
   std::string gains;
   std::string audit;
 
-  CLI::App* synth = app.add_subcommand("synth", "Synthesise K and L, verify them exactly, write gains.json and obsctl_gains.h");
+  CLI::App* synth = app.add_subcommand("synth", "Synthesise K and L, verify them exactly, write gains.json, obsctl_gains.h and firmware.json");
   synth->add_option("spec", spec, "Plant spec (TOML)")->required();
   synth->add_option("-o,--out", out, "Output directory")->required();
+  std::vector<std::string> sets;
+  synth->add_option("--set", sets, "KEY=VALUE: a spec key set to a TOML value (firmware.rate_hz=5000; repeatable); "
+                                   "the edited spec is written as spec.toml beside the outputs")
+      ->take_all();
 
   CLI::App* verify = app.add_subcommand("verify", "Audit gains against a spec, without trusting their source");
   verify->add_option("spec", spec, "Plant spec (TOML)")->required();
@@ -29,6 +33,10 @@ int main(int argc, char** argv) {
 
   CLI::App* rateCheck = app.add_subcommand("rate-check", "The firmware build's rate rule: refuse a rate_hz the gains' sampled-data certificate does not cover");
   rateCheck->add_option("gains", gains, "gains.json written by obsctl synth")->required();
+  std::string stepRun;
+  CLI::App* stepBudget = app.add_subcommand(
+      "step-budget", "The firmware build's step-cost rule: refuse a rate_hz the measured step cannot sustain");
+  stepBudget->add_option("run", stepRun, "What step_cycles.elf printed under simavr")->required();
 
   cli::DemoOptions demoOptions;
   CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains, "
@@ -121,7 +129,8 @@ int main(int argc, char** argv) {
   logCmd->add_option("--csv", logOptions.csvPath, "Trajectory CSV of the SAMPLE frames (written at the end, also on Ctrl-C)");
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
-  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
+  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default: --firmware's, else 1000)");
+  logCmd->add_option("--firmware", logOptions.firmwarePath, "The firmware.json its build wrote (gen/ beside the ELF): the rate");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
 
@@ -163,9 +172,10 @@ int main(int argc, char** argv) {
     return code == 0 ? exit_code::ok : exit_code::badInput;
   }
   try {
-    if (*synth) return cli::runSynth(spec, out, common);
+    if (*synth) return cli::runSynth(spec, out, common, nullptr, sets);
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*rateCheck) return cli::runRateCheck(gains, common);
+    if (*stepBudget) return cli::runStepBudget(stepRun, common);
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) {
       if (sweepIndexOption->count() > 0) sweepOptions.index = sweepIndex;
@@ -176,7 +186,10 @@ int main(int argc, char** argv) {
       simavrOptions.secondsGiven = simavrSeconds->count() > 0;
       return cli::runSimavr(simavrOptions, common);
     }
-    if (*logCmd) return cli::runLog(logOptions, common);
+    if (*logCmd) {
+      logOptions.rateGiven = logCmd->count("--rate") > 0;
+      return cli::runLog(logOptions, common);
+    }
     if (*boardCmd) {
       boardOptions.secondsGiven = boardSeconds->count() > 0;
       return cli::runBoard(boardOptions, common);

@@ -10,18 +10,14 @@
 #include "cli/exit_codes.hpp"
 #include "sampled_check/sampled_check.hpp"
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::cli {
 
 int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   using nlohmann::json;
-  std::string text;
-  try {
-    text = readFile(gainsPath);
-  } catch (const std::runtime_error&) {
-    throw InputError(gainsPath, "", "cannot read the gains file");
-  }
+  const std::string text = readInputFile(gainsPath, "gains file");
   json doc;
   try {
     doc = json::parse(text);

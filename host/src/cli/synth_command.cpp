@@ -17,6 +17,7 @@
 #include "pipeline/design_run.hpp"
 #include "sampled/discrete_design.hpp"
 #include "spec/input_error.hpp"
+#include "spec/spec_edits.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/discrete_reference.hpp"
 
@@ -73,8 +74,12 @@ pipeline::DesignRun designForRate(const Spec& spec, const Polytope& poly, const 
 }  // namespace
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
-             SynthSummary* summary) {
-  const Spec spec = loadSpec(specPath);
+             SynthSummary* summary, const std::vector<std::string>& sets) {
+  std::vector<SpecEdit> edits;
+  for (const std::string& s : sets) edits.push_back(parseSpecEdit(s));
+  const std::string editedText = edits.empty() ? "" : editedSpecText(readSpecText(specPath), specPath, edits);
+  // An error in the edited spec is placed in the edited text (spec.toml), not the file.
+  const Spec spec = edits.empty() ? loadSpec(specPath) : parseSpec(editedText, specPath + " with --set");
   const Polytope poly = buildPolytope(spec);
   const auto solver = solver::makeCsdpSolver();
   solver::SdpOptions options;
@@ -148,10 +153,13 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   makeDirectories(outDir);
   // The header and firmware.json render the same build of the same gains as gains.json:
   // all three land, or none.
-  writeFilesTogether({{outDir + "/obsctl_gains.h", build->header},
-                      {outDir + "/gains.json", json},
-                      {outDir + "/firmware.json", io::firmwareJson(build->firmware)}});
-  std::cout << "wrote " << outDir << "/gains.json, " << outDir << "/obsctl_gains.h and " << outDir << "/firmware.json\n";
+  std::vector<std::pair<std::string, std::string>> files{{outDir + "/obsctl_gains.h", build->header},
+                                                         {outDir + "/gains.json", json},
+                                                         {outDir + "/firmware.json", io::firmwareJson(build->firmware)}};
+  if (!edits.empty()) files.emplace_back(outDir + "/spec.toml", editedText);
+  writeFilesTogether(files);
+  std::cout << "wrote " << outDir << "/gains.json, " << outDir << "/obsctl_gains.h and " << outDir << "/firmware.json"
+            << (edits.empty() ? "" : " (and the edited spec, " + outDir + "/spec.toml)") << "\n";
   if (summary != nullptr)
     *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,
                             static_cast<int>(augmented.vertices.size())};

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
-#include "util/atomic_file.hpp"
 
 namespace obsctl::io {
 namespace {
@@ -137,14 +137,7 @@ std::string firmwareJson(const FirmwareFile& f) {
 }
 
 FirmwareFile readFirmwareFile(const std::string& path) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the firmware description");
-  }
+  const std::string text = readInputFile(path, "firmware description");
   json doc;
   try {
     doc = json::parse(text);

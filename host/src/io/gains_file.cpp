@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
@@ -131,15 +132,7 @@ json sampledJson(const sampled::SampledVerdict& v) {
 }  // namespace
 
 Gains readGains(const std::string& path, int n, int m, int p) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the gains file");
-  }
-  return parseGains(text, path, n, m, p);
+  return parseGains(readInputFile(path, "gains file"), path, n, m, p);
 }
 
 Gains parseGains(const std::string& text, const std::string& path, int n, int m, int p) {

@@ -1,5 +1,7 @@
 #include "reference/c_compiler.hpp"
 
+#include "util/text.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -16,13 +18,6 @@ extern char** environ;
 namespace obsctl::reference {
 namespace {
 
-std::vector<std::string> splitWords(const std::string& s) {
-  std::istringstream in(s);
-  std::vector<std::string> words;
-  std::string w;
-  while (in >> w) words.push_back(w);
-  return words;
-}
 
 // The line of the log that says what went wrong: the first with "error", else the first.
 std::string firstErrorLine(const std::filesystem::path& log) {

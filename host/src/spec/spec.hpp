@@ -100,6 +100,8 @@ Spec plantModel(const Spec& spec);
 // Reads and checks a spec. Parameter overrides replace values of [parameters] (used by
 // sweeps) and enter the hash. Throws InputError.
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides = {});
+// The file's bytes, within the spec size limit; throws InputError.
+std::string readSpecText(const std::string& path);
 Spec parseSpec(const std::string& text, const std::string& path,
                const std::map<std::string, double>& overrides = {});
 

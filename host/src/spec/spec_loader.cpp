@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
+#include "spec/toml_text.hpp"
 #include "spec/limits.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
@@ -451,14 +453,7 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
 }  // namespace
 
 Spec parseSpec(const std::string& text, const std::string& path, const std::map<std::string, double>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column), "",
-                     "malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parseTomlText(text, path);
   Spec spec;
   spec.path = path;
   std::string hashed = text;
@@ -499,16 +494,10 @@ Spec plantModel(const Spec& spec) {
   return plant;
 }
 
+std::string readSpecText(const std::string& path) { return readInputFile(path, "spec file"); }
+
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error& e) {
-    throw InputError(path, "", "cannot read the spec file");
-  }
-  return parseSpec(text, path, overrides);
+  return parseSpec(readSpecText(path), path, overrides);
 }
 
 }  // namespace obsctl

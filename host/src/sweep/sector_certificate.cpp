@@ -1,7 +1,5 @@
 #include "sweep/sector_certificate.hpp"
 
-#include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "verify/exact.hpp"
@@ -35,15 +33,16 @@ SectorProof judge(const Q& block, const Q& lyapunov, const std::string& lyapunov
     p.failure = lyapunovName + " is not positive definite (exact check)";
     return p;
   }
-  const double estimate = -static_cast<double>(verify::largestEigenvalue(block));
-  p.margin = verify::provenNegativeMargin(block, std::isfinite(estimate) ? estimate : 0.0);
-  const double scale = std::max(verify::frobeniusNorm(block), std::numeric_limits<double>::min());
-  p.relativeMargin = p.margin >= 0.0 ? p.margin / scale : -1.0;
-  p.proven = p.relativeMargin >= required;
+  const verify::NegativeDefiniteProof proof = verify::proveNegativeDefinite(block);
+  p.margin = proof.margin;
+  p.relativeMargin = proof.relativeMargin;
+  p.proven = proof.meets(required);
   if (!p.proven) {
     std::ostringstream s;
-    if (p.margin < 0.0)
-      s << "the LMI block is not proven negative definite (largest eigenvalue about " << -estimate << ")";
+    if (!proof.symmetric)
+      s << "the LMI block is not symmetric";
+    else if (p.margin < 0.0)
+      s << "the LMI block is not proven negative definite (largest eigenvalue about " << proof.largestEigenvalue << ")";
     else
       s << "proven relative margin " << p.relativeMargin << " below the required " << required;
     p.failure = s.str();

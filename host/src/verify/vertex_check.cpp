@@ -32,24 +32,37 @@ double frobeniusNorm(const Q& s) {
 }
 
 
-// Proves block < 0 with a margin relative to the block's size, and records the outcome.
-void judgeNegativeDefinite(VertexReport r, const Q& block, double required, Certificate& cert) {
-  // A block built from a Pc or P0 that is not exactly symmetric (requirePositiveDefinite has
-  // said so) has no sign to prove: the vertex fails instead of the check stopping.
+NegativeDefiniteProof proveNegativeDefinite(const Q& block) {
+  NegativeDefiniteProof p;
   for (int i = 0; i < block.rows(); ++i)
     for (int j = 0; j < i; ++j)
       if (block(i, j) != block(j, i)) {
-        r.result = CheckResult::NotDefinite;
-        record(cert, r.result);
-        cert.failures.push_back("vertex " + r.label + ": the block is not symmetric");
-        cert.vertices.push_back(r);
-        return;
+        p.symmetric = false;
+        return p;
       }
-  r.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
-  const double scale = std::max(frobeniusNorm(block), std::numeric_limits<double>::min());
-  r.size = scale;
-  r.margin = provenNegativeMargin(block, -r.largestEigenvalue);
-  r.relativeMargin = r.margin >= 0.0 ? r.margin / scale : -1.0;
+  p.largestEigenvalue = static_cast<double>(largestEigenvalue(block));
+  p.scale = std::max(frobeniusNorm(block), std::numeric_limits<double>::min());
+  p.margin = provenNegativeMargin(block, std::isfinite(p.largestEigenvalue) ? -p.largestEigenvalue : 0.0);
+  p.relativeMargin = p.margin >= 0.0 ? p.margin / p.scale : -1.0;
+  return p;
+}
+
+// Proves block < 0 with a margin relative to the block's size, and records the outcome.
+void judgeNegativeDefinite(VertexReport r, const Q& block, double required, Certificate& cert) {
+  const NegativeDefiniteProof p = proveNegativeDefinite(block);
+  // A block built from a Pc or P0 that is not exactly symmetric (requirePositiveDefinite has
+  // said so) has no sign to prove: the vertex fails instead of the check stopping.
+  if (!p.symmetric) {
+    r.result = CheckResult::NotDefinite;
+    record(cert, r.result);
+    cert.failures.push_back("vertex " + r.label + ": the block is not symmetric");
+    cert.vertices.push_back(r);
+    return;
+  }
+  r.largestEigenvalue = p.largestEigenvalue;
+  r.size = p.scale;
+  r.margin = p.margin;
+  r.relativeMargin = p.relativeMargin;
   r.result = r.margin < 0.0                   ? CheckResult::NotDefinite
              : r.relativeMargin >= required ? CheckResult::Proven
                                             : CheckResult::ThinMargin;

@@ -1,0 +1,15 @@
+#include "util/text.hpp"
+
+#include <sstream>
+
+namespace obsctl {
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> words;
+  std::string w;
+  while (in >> w) words.push_back(w);
+  return words;
+}
+
+}  // namespace obsctl

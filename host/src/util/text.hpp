@@ -1,0 +1,12 @@
+// Small text helpers shared across modules.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace obsctl {
+
+// The whitespace-separated words of s.
+std::vector<std::string> splitWords(const std::string& s);
+
+}  // namespace obsctl

@@ -1,0 +1,1 @@
+obsctl_test(io_test SOURCES firmware_file_test.cpp DEPS obsctl_codegen obsctl_firmware_file)
