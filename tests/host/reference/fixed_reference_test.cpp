@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "io/gains_file.hpp"
 #include "reference/discrete_reference.hpp"
 #include "spec/noise_scenarios.hpp"
+#include "spec/spec_edits.hpp"
 
 namespace obsctl::reference {
 namespace {
@@ -25,13 +25,11 @@ std::string generatedSpecText() {
   return s.str();
 }
 
-// The build's spec at rate_hz with the fixed-point step selected.
+// The build's spec at rate_hz with the fixed-point step selected (obsctl synth --set's edit).
 Spec fixedSpecAt(double rateHz) {
-  // Any arithmetic line of the spec goes, so the one added here is the only one.
-  const std::string without = std::regex_replace(generatedSpecText(), std::regex("\\narithmetic *= *\"[a-z]*\""), "");
-  std::string text = std::regex_replace(without, std::regex("\\nrate_hz *= *[0-9.]+"),
-                                        "\nrate_hz = " + std::to_string(static_cast<long>(rateHz)) + "\narithmetic = \"fixed\"");
-  return parseSpec(text, "fixed.toml");
+  const std::vector<SpecEdit> edits{{"firmware.rate_hz", std::to_string(static_cast<long>(rateHz))},
+                                    {"firmware.arithmetic", "\"fixed\""}};
+  return parseSpec(editedSpecText(generatedSpecText(), "fixed.toml", edits), "fixed.toml");
 }
 
 io::Gains generatedGains(const Spec& spec) {
