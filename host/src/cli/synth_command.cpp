@@ -8,7 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/gain_bounds.hpp"
+#include "pipeline/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
 #include "codegen/firmware_build.hpp"
@@ -118,7 +118,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
     return exit_code::notCertified;
   }
-  const std::vector<std::string> overBound = gainBoundViolations(spec, design.K, design.L);
+  const std::vector<std::string> overBound = pipeline::gainBoundViolations(spec, design.K, design.L);
   if (!overBound.empty()) {
     std::cerr << "obsctl synth: " << spec.path << ": " << overBound.front()
               << " (the solver meets the bound only to its tolerance); nothing written\n";

@@ -2,7 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/gain_bounds.hpp"
+#include "pipeline/gain_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
 #include "io/gains_file.hpp"
@@ -101,7 +101,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
   printSampled(std::cout, sampledVerdict, common.verbose);
   // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
-  const std::vector<std::string> overBound = gainBoundViolations(spec, gains.K, gains.L);
+  const std::vector<std::string> overBound = pipeline::gainBoundViolations(spec, gains.K, gains.L);
   for (const std::string& line : overBound) std::cout << "NOT WITHIN THE SPEC'S BOUNDS: " << line << "\n";
   for (const std::string& caveat : poly.warnings) std::cout << "CAVEAT: " << caveat << "\n";
   std::cout << "verdict: controller " << (controllerOk ? "certified" : "NOT certified") << ", observer "

@@ -1,8 +1,8 @@
-#include "cli/gain_bounds.hpp"
+#include "pipeline/gain_bounds.hpp"
 
 #include <sstream>
 
-namespace obsctl::cli {
+namespace obsctl::pipeline {
 
 std::vector<std::string> gainBoundViolations(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L) {
   std::vector<std::string> out;
@@ -19,4 +19,4 @@ std::vector<std::string> gainBoundViolations(const Spec& spec, const Eigen::Matr
   return out;
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::pipeline

@@ -9,10 +9,10 @@
 
 #include "spec/spec.hpp"
 
-namespace obsctl::cli {
+namespace obsctl::pipeline {
 
 // One line per bound exceeded ("||K||_2 = 966 exceeds design.K_max = 100"); empty when
 // both hold.
 std::vector<std::string> gainBoundViolations(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L);
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::pipeline
