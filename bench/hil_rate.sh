@@ -32,10 +32,8 @@ for rate in "$@"; do
   dir=$work/$rate
   mkdir -p "$dir"
   # The HIL chip runs the float loop's observer half whatever the spec's arithmetic.
-  sed -e "s/^rate_hz = .*/rate_hz = $rate/" -e 's/^arithmetic = .*/arithmetic = "float"/' "$spec" > "$dir/spec.toml"
-  grep -q "^rate_hz = $rate\$" "$dir/spec.toml" || { echo "hil_rate.sh: $spec has no 'rate_hz = ' line" >&2; exit 2; }
-  if ! make --no-print-directory -s -f "$root/Makefile.avr" HIL=1 OBSCTL="$obsctl" SPEC="$dir/spec.toml" \
-       BUILD_DIR="$dir/fw" > "$dir/make.log" 2>&1; then
+  if ! make --no-print-directory -s -f "$root/Makefile.avr" HIL=1 OBSCTL="$obsctl" SPEC="$spec" \
+       SET="firmware.rate_hz=$rate firmware.arithmetic=\"float\"" BUILD_DIR="$dir/fw" > "$dir/make.log" 2>&1; then
     echo "$rate Hz: firmware refused: $(grep -m1 -i error "$dir/make.log")"
     continue
   fi
@@ -49,7 +47,7 @@ for rate in "$@"; do
     *) echo "hil_rate.sh: --link simavr or pty" >&2; exit 2 ;;
   esac
   # shellcheck disable=SC2086
-  if "$obsctl" hil "$dir/spec.toml" --gains "$dir/fw/gen/gains.json" $target --seconds "$seconds" --allow-missed \
+  if "$obsctl" hil "$dir/fw/gen/spec.toml" --gains "$dir/fw/gen/gains.json" $target --seconds "$seconds" --allow-missed \
        > "$dir/hil.log" 2>&1; then :; fi
   [ "$link" = pty ] && { kill "$sim" 2>/dev/null || true; wait "$sim" 2>/dev/null || true; }
   echo "$rate Hz: $(grep 'round trip' "$dir/hil.log" | sed 's/.*: //'); $(grep 'missed deadlines' "$dir/hil.log" | sed 's/^ *//')"

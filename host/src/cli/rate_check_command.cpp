@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "sampled_check/sampled_check.hpp"
+#include "io/json_text.hpp"
 #include "spec/input_error.hpp"
 #include "spec/input_file.hpp"
 #include "util/atomic_file.hpp"
@@ -18,12 +19,7 @@ namespace obsctl::cli {
 int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   using nlohmann::json;
   const std::string text = readInputFile(gainsPath, "gains file");
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(gainsPath, "", std::string("malformed JSON: ") + e.what());
-  }
+  const json doc = io::parseJsonText(text, gainsPath);
   if (!doc.is_object() || !doc.contains("sampled") || !doc["sampled"].is_object())
     throw InputError(gainsPath, "sampled", "missing: these gains carry no sampled-data verdict (written by obsctl synth)");
   const json& s = doc["sampled"];

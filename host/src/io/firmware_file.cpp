@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "io/json_text.hpp"
 #include "spec/input_error.hpp"
 #include "spec/input_file.hpp"
 #include "spec/limits.hpp"
@@ -138,12 +139,7 @@ std::string firmwareJson(const FirmwareFile& f) {
 
 FirmwareFile readFirmwareFile(const std::string& path) {
   const std::string text = readInputFile(path, "firmware description");
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(path, "", std::string("not JSON: ") + e.what());
-  }
+  const json doc = parseJsonText(text, path);
   const Reader r(path);
   if (!doc.is_object() || !doc.contains("format") || doc["format"] != "obsctl-firmware")
     r.fail("format", "missing or not \"obsctl-firmware\": not a firmware.json");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "io/json_text.hpp"
 #include "spec/input_error.hpp"
 #include "spec/input_file.hpp"
 #include "spec/limits.hpp"
@@ -136,13 +137,7 @@ Gains readGains(const std::string& path, int n, int m, int p) {
 }
 
 Gains parseGains(const std::string& text, const std::string& path, int n, int m, int p) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    // parse_error for bad syntax, out_of_range for a number past the double range (1e400).
-    throw InputError(path, "", std::string("malformed JSON: ") + e.what());
-  }
+  const json doc = parseJsonText(text, path);
   if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
   Gains g;
   g.K = readMatrix(doc, path, "K", m, n);

@@ -1,7 +1,7 @@
 # obsctl campaign: the module and command (campaign_test), and the campaign split by real
 # engines: a one-node Slurm cluster started by the test itself (campaign_slurm) and GNU
 # parallel (campaign_parallel); both skipped (exit 77) without their Debian packages.
-obsctl_test(campaign_test SOURCES campaign_test.cpp DEPS obsctl_campaign)
+obsctl_test(campaign_test SOURCES campaign_test.cpp DEPS obsctl_campaign obsctl_firmware_file)
 add_dependencies(campaign_test obsctl)
 foreach(engine slurm parallel)
   add_test(NAME campaign_${engine}

@@ -12,6 +12,7 @@
 #include "campaign/campaign_file.hpp"
 #include "campaign/draw.hpp"
 #include "campaign/shard.hpp"
+#include "io/firmware_file.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
 
@@ -270,6 +271,10 @@ TEST_F(Campaign, TruePlantInTheSpecIsTheCampaignsMismatch) {
   const std::string header = slurp(d / "synth" / "obsctl_gains.h");
   EXPECT_NE(header.find("#define OBSCTL_PLANT_TRUE 1"), std::string::npos);
   EXPECT_NE(header.find("/* plant parameter gamma = 4.329f (design 3.32999992f) */"), std::string::npos) << header;
+  // firmware.json says the same for the tools.
+  const io::FirmwareFile firmware = io::readFirmwareFile((d / "synth" / "firmware.json").string());
+  ASSERT_TRUE(firmware.truePlant);
+  EXPECT_EQ(firmware.truePlant->parameters.at("gamma"), 4.329);
   const std::string nominal = slurp(fs::path(gains_).parent_path() / "obsctl_gains.h");
   const auto section = [](const std::string& h, const std::string& from, const std::string& to) {
     const std::size_t a = h.find(from);

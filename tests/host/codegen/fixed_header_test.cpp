@@ -26,15 +26,11 @@ Spec fixedRobot(const std::string& from = "", const std::string& to = "") {
   return parseSpec(text, "robot.toml");
 }
 
-std::vector<int> fracs(const std::string& header, const std::string& name) {
-  std::smatch m;
-  std::vector<int> out;
-  if (!std::regex_search(header, m, std::regex("#define " + name + " \\{([0-9, ]*)\\}"))) return out;
-  const std::string list = m[1];
-  const std::regex number("[0-9]+");
-  for (std::sregex_iterator it(list.begin(), list.end(), number), end; it != end; ++it)
-    out.push_back(std::stoi(it->str()));
-  return out;
+// The C list the header spells a format list in: {30, 29}.
+std::string cList(const std::vector<int>& v) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
+  return out + "}";
 }
 
 TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
@@ -44,8 +40,15 @@ TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
   EXPECT_NE(h.find("#define OBSCTL_ARITHMETIC OBSCTL_ARITHMETIC_FIXED"), std::string::npos);
   EXPECT_NE(h.find("#define OBSCTL_FIXED_AVAILABLE 1"), std::string::npos);
   EXPECT_EQ(h, codegen::gainsHeader(fixedRobot(), someK(), someL(), &peaks)) << "deterministic";
-  const std::vector<int> x = fracs(h, "OBSCTL_FX_X_FRAC");
+  // The formats as the generator chose them (what firmware.json carries), and the header
+  // spells the same ones.
+  const codegen::FixedPointStep step = codegen::fixedPointStep(spec, someK(), someL(), peaks);
+  const std::vector<int>& x = step.xFrac;
   ASSERT_EQ(x.size(), 4u) << h;
+  EXPECT_NE(h.find("#define OBSCTL_FX_X_FRAC " + cList(step.xFrac) + "\n"), std::string::npos);
+  EXPECT_NE(h.find("#define OBSCTL_FX_U_FRAC " + cList(step.uFrac) + "\n"), std::string::npos);
+  EXPECT_NE(h.find("#define OBSCTL_FX_Y_FRAC " + cList(step.yFrac) + "\n"), std::string::npos);
+  EXPECT_NE(h.find(step.section), std::string::npos);
   for (int i = 0; i < 4; ++i) {
     const double limit = std::ldexp(1.0, 31 - x[static_cast<std::size_t>(i)]);
     // Holds the peak times the headroom, and is the finest format that does (up to the
@@ -56,7 +59,7 @@ TEST(FixedHeader, SelectsTheFixedStepAndSizesEachStateForItsPeakWithHeadroom) {
     }
   }
   EXPECT_EQ(x[3], 28) << "peak 3 with headroom 2 is 6, and needs a format of +-2^3";
-  EXPECT_EQ(fracs(h, "OBSCTL_FX_Y_FRAC").size(), 2u);
+  EXPECT_EQ(step.yFrac.size(), 2u);
   EXPECT_NE(h.find("obsctl_fx_hot_euler_observer"), std::string::npos);
   // L's zero second column keeps sin(2 xhat2) out of the observer rows.
   const std::string observer = h.substr(h.find("obsctl_fx_hot_euler_observer"));

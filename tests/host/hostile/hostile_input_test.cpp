@@ -461,13 +461,13 @@ TEST(HostileInput, DamagedFirmwareFilesAreRefused) {
       {"rate_zero", {with("\"rate_hz\": 1000.0", "\"rate_hz\": 0"), "rate_hz: must be in 1..20000 Hz"}},
       {"rate_huge", {with("\"rate_hz\": 1000.0", "\"rate_hz\": 4000000000"), "rate_hz"}},
       {"rate_text", {with("\"rate_hz\": 1000.0", "\"rate_hz\": \"fast\""), "rate_hz: must be a number"}},
-      {"pwm_overflow", {with("\"at_duty_0\": -1.0", "\"at_duty_0\": -1e999"), "not JSON: [json.exception.out_of_range.406] number overflow"}},
+      {"pwm_overflow", {with("\"at_duty_0\": -1.0", "\"at_duty_0\": -1e999"), "malformed JSON: [json.exception.out_of_range.406] number overflow"}},
       {"pwm_huge", {with("\"at_duty_0\": -1.0", "\"at_duty_0\": -1e300"), "pwm[1].at_duty_0: must be finite and at most 1e9"}},
       {"dims_huge", {with("\"n\": 4", "\"n\": 99999999999"), "dimensions.n: must be in 1..255"}},
       {"signals_short", {with("\"signals\": [", "\"signals\": [], \"was\": ["), "signals: must have 11 entries"}},
       {"deep", {std::string(100000, '[') + std::string(100000, ']'), "format: missing"}},
       {"too_large", {text + std::string(2u << 20, ' '), "larger than the limit"}},
-      {"not_json", {"int main(void) { return 0; }\n", "not JSON"}},
+      {"not_json", {"int main(void) { return 0; }\n", "malformed JSON"}},
       {"foreign", {"{\"K\": [[1.0]]}\n", "format: missing"}},
   };
   for (const auto& [name, c] : cases) {
