@@ -25,6 +25,12 @@ struct FirmwareBuild {
 FirmwareBuild renderFirmwareBuild(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                   const Eigen::VectorXd* peaks, const std::vector<std::string>& caveats = {});
 
+// The double reference's peaks over every scenario (reference::loopPeaks over
+// reference::defaultPeakSteps), what the fixed-point formats are sized from. Throws
+// reference::CompileError when the reference does not build.
+Eigen::VectorXd fixedPointPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                const std::string& compiler = {});
+
 // The build the firmware gets for these gains: with the spec's arithmetic "fixed", the
 // formats are sized from the double reference over every scenario (reference::loopPeaks
 // over reference::defaultPeakSteps). compiler: as reference::compilerCommand takes it.
