@@ -3,18 +3,22 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "spec/input_error.hpp"
 #include "spec/input_file.hpp"
+#include "spec/limits.hpp"
 #include "spec/toml_text.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
+#include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
@@ -23,23 +27,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Reader {
+// The campaign file, its spec and its gains are read whole (they are hashed into every
+// record): each within the limit of a spec (readInputFile), so /dev/zero is refused.
+
+// A number as a message shows it: 1e-300, 1000, 0.5.
+std::string shown(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// A 1-based index of A as the regex matched it (digits only); 0 when it does not fit an int.
+int entryIndex(const std::string& digits) {
+  int v = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  return error == std::errc() && end == digits.data() + digits.size() ? v : 0;
+}
+
+class Reader : public TomlReader {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason, const toml::node* at = nullptr) const {
-    std::string where = path_;
-    if (at != nullptr && at->source().begin.line > 0)
-      where += ":" + std::to_string(at->source().begin.line) + ":" + std::to_string(at->source().begin.column);
-    throw InputError(where, field, reason);
-  }
-
-  void onlyKeys(const toml::table& t, const std::string& field, const std::set<std::string>& known) const {
-    for (const auto& [key, node] : t) {
-      const std::string name(key.str());
-      if (known.count(name) == 0) fail(field.empty() ? name : field + "." + name, "unknown key", &node);
-    }
-  }
+  using TomlReader::TomlReader;
 
   double number(const toml::node& node, const std::string& field) const {
     double v = 0.0;
@@ -51,6 +58,10 @@ class Reader {
       fail(field, "must be a number", &node);
     }
     if (!std::isfinite(v)) fail(field, "must be finite", &node);
+    // As a spec's numbers: starts, relative errors and factors of this size overflow the
+    // runs' float and fixed arithmetic into records of NaN.
+    if (std::fabs(v) > limits::kMaxMagnitude)
+      fail(field, "magnitude " + shown(v) + " is above the limit " + shown(limits::kMaxMagnitude), &node);
     return v;
   }
 
@@ -86,11 +97,6 @@ class Reader {
     return node->as_table();
   }
 
-  const toml::array& array(const toml::node& node, const std::string& field) const {
-    if (!node.is_array()) fail(field, "must be an array", &node);
-    return *node.as_array();
-  }
-
   // [a, b] of two numbers.
   std::pair<double, double> pair(const toml::node& node, const std::string& field) const {
     const toml::array& a = array(node, field);
@@ -115,8 +121,6 @@ class Reader {
     return d;
   }
 
- private:
-  std::string path_;
 };
 
 // [x0] or [xhat0]: box = [[lo, hi], ...] or mean = [...] with sd = [...].
@@ -169,7 +173,7 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
     const std::string field = "mismatch[" + std::to_string(k + 1) + "]";
     if (!items[k].is_table()) r.fail(field, "must be a table ([[mismatch]])", &items[k]);
     const toml::table& t = *items[k].as_table();
-    r.onlyKeys(t, field, {"name", "parameter", "entries", "uniform", "normal", "bins"});
+    r.onlyKeys(t, field, {"name", "parameter", "entries", "uniform", "normal", "bins", "levels"});
     Mismatch m;
     const bool byParameter = t.get("parameter") != nullptr;
     const bool byEntries = t.get("entries") != nullptr;
@@ -187,10 +191,13 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
         std::smatch match;
         std::string text = s ? s->get() : std::string();
         if (s == nullptr || !std::regex_match(text, match, entry)) r.fail(f, "must be \"A[row,col]\" (1-based)", &e[i]);
-        const int row = std::stoi(match[1].str()), col = std::stoi(match[2].str());
+        const int row = entryIndex(match[1].str()), col = entryIndex(match[2].str());
         if (row < 1 || row > spec.n() || col < 1 || col > spec.n())
           r.fail(f, "A is " + std::to_string(spec.n()) + "x" + std::to_string(spec.n()), &e[i]);
         if (spec.A(row - 1, col - 1) == 0.0) r.fail(f, "is zero in the spec: a relative mismatch would leave it zero", &e[i]);
+        // Scaled once per listing: twice would be (1 + d)^2, not the mismatch drawn.
+        if (std::find(m.entries.begin(), m.entries.end(), std::make_pair(row - 1, col - 1)) != m.entries.end())
+          r.fail(f, "A[" + std::to_string(row) + "," + std::to_string(col) + "] is listed twice", &e[i]);
         m.entries.emplace_back(row - 1, col - 1);
       }
     }
@@ -202,6 +209,8 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
     m.relative = r.distribution(t, field, &items[k]);
     if (m.relative.lo() <= -1.0) r.fail(field, "a relative mismatch must stay above -1 (the value would change sign)", &items[k]);
     m.bins = static_cast<int>(r.integer(t, "bins", field + ".bins", 1, 100, 6));
+    m.levels = static_cast<int>(r.integer(t, "levels", field + ".levels", 0, 1000, 0));
+    if (m.levels == 1) r.fail(field + ".levels", "must be 0 (none) or at least 2: the ends of the range and the values between", t.get("levels"));
     out.push_back(m);
   }
   return out;
@@ -213,7 +222,7 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
   const std::string text = readInputFile(path, "campaign file", limits::kMaxSpecBytes);
   const toml::table root = parseTomlText(text, path);
   const Reader r(path);
-  r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "x0", "xhat0", "mismatch", "noise", "convergence"});
+  r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "decimation", "x0", "xhat0", "mismatch", "noise", "convergence"});
   Campaign c;
   c.path = path;
   c.sha256 = sha256Hex(text);
@@ -229,13 +238,20 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
     if (!(c.seconds > 0.0 && c.seconds <= 3600.0)) r.fail("seconds", "must be in (0, 3600] simulated seconds", s);
   }
   c.backend = r.string(root, "backend", "backend", std::string("double"));
-  if (c.backend != "double" && c.backend != "float" && c.backend != "fixed")
-    r.fail("backend", "'" + c.backend + "' is not one of: double, float, fixed", root.get("backend"));
+  if (c.backend != "double" && c.backend != "float" && c.backend != "fixed" && c.backend != "simavr")
+    r.fail("backend", "'" + c.backend + "' is not one of: double, float, fixed, simavr", root.get("backend"));
+  if (root.get("decimation") != nullptr && c.backend != "simavr")
+    r.fail("decimation", "only the simavr backend streams samples (the host backends see every step)", root.get("decimation"));
+  c.decimation = static_cast<int>(r.integer(root, "decimation", "decimation", 1, 1000, 2));
 
   const Spec spec = loadSpec(c.specPath);
   // A record is of these three files: the same campaign with other gains is another one.
   const std::string gainsText = readInputFile(c.gainsPath, "gains file");
-  c.sha256 = sha256Hex(text + "\n# spec\n" + readFile(c.specPath) + "\n# gains\n" + gainsText);
+  c.sha256 = sha256Hex(text + "\n# spec\n" + readInputFile(c.specPath, "spec file") + "\n# gains\n" + gainsText);
+  // A run is llround(seconds * rate) steps: none is no run at all.
+  if (std::llround(c.seconds * spec.firmware.rateHz) < 1)
+    r.fail("seconds", shown(c.seconds) + " s holds no loop step at the spec's rate " + shown(spec.firmware.rateHz) + " Hz",
+           root.get("seconds"));
   if (spec.firmware.integrator != "euler")
     r.fail("spec", c.specPath + " integrates with " + spec.firmware.integrator + "; a campaign's plant step is Euler, as the firmware's");
   c.x0 = readStart(r, root, "x0", spec.n());
@@ -270,7 +286,8 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
     }
   }
   // The fixed step's output formats leave room for the table's largest amplitude only.
-  if (c.backend == "fixed" && c.amplitude) {
+  const bool fixedStep = c.backend == "fixed" || (c.backend == "simavr" && spec.firmware.arithmetic == "fixed");
+  if (fixedStep && c.amplitude) {
     double largest = 0.0, chosen = 0.0;
     for (const NoiseScenario& s : noiseScenarios()) {
       largest = std::max(largest, s.amplitude);

@@ -77,19 +77,34 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// One curve pair of a plot: the data file, its name, and whether any of its runs reached
+// the band (gnuplot refuses a plot whose y2 values are all undefined).
+struct Series {
+  std::string data, name;
+  bool timed = false;
+};
+
+bool anyTimes(const std::vector<Bin>& bins) {
+  return std::any_of(bins.begin(), bins.end(), [](const Bin& b) { return !b.times.empty(); });
+}
+
 std::string plotScript(const std::string& terminal, const std::string& png, const std::string& title, const std::string& xlabel,
-                       const std::vector<std::pair<std::string, std::string>>& series) {
+                       const std::vector<Series>& series) {
   std::string s = "# Written by obsctl campaign --merge; run in this folder: gnuplot -e \"set output '" + png + "'\" " +
                   png.substr(0, png.size() - 4) + ".gp\n";
   s += "set terminal " + terminal + " size 900,520 noenhanced\nset datafile separator ','\nset grid\n"
-       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%] (solid)'\n"
-       "set y2range [0:*]\nset y2tics\nset ytics nomirror\nset y2label 'median time to the band [s] (dashed)'\n";
+       "set key bottom left box opaque\nset yrange [0:105]\nset ylabel 'converged [%] (solid)'\n";
+  if (std::any_of(series.begin(), series.end(), [](const Series& c) { return c.timed; }))
+    s += "set y2range [0:*]\nset y2tics\nset ytics nomirror\nset y2label 'median time to the band [s] (dashed)'\n";
   s += "set title " + quoted(title) + "\nset xlabel " + quoted(xlabel) + "\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string colour = "lc " + std::to_string(i + 1);
-    s += std::string(i ? ", \\\n     " : "") + quoted(series[i].first) + " using 1:2 with linespoints lw 2 pt 7 " + colour +
-         " title " + quoted(series[i].second + ": converged") + ", \\\n     " + quoted(series[i].first) +
-         " using 1:4 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 " + colour + " title " + quoted(series[i].second + ": time to band");
+    const Series& c = series[i];
+    s += std::string(i ? ", \\\n     " : "") + quoted(c.data) + " using 1:2 with linespoints lw 2 pt 7 " + colour + " title " +
+         quoted(c.name + (c.timed ? ": converged" : ": converged (no run reached the band)"));
+    if (c.timed)
+      s += ", \\\n     " + quoted(c.data) + " using 1:4 axes x1y2 with linespoints lw 1.5 dt 2 pt 6 " + colour + " title " +
+           quoted(c.name + ": time to band");
   }
   return s + "\n";
 }
@@ -113,7 +128,13 @@ bool worse(const Record& a, const Record& b) {
 }  // namespace
 
 MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, const std::string& replayCampaign,
-                         const std::string& terminal) {
+                         const std::string& terminal, const Certificate& cert, const std::map<std::string, bool>& onF) {
+  const auto yesNo = [](std::optional<bool> v) { return v ? (*v ? "yes" : "no") : "-"; };
+  const auto inside = [&](const Record& r) { return cert.startInside(r.in.x0, r.in.xhat0); };
+  const auto certifiedNoise = [&](const Record& r) {
+    const auto it = onF.find(r.in.scenario);
+    return cert.amplitudeCertified(r.in.amplitude, it != onF.end() && it->second);
+  };
   MergeOutput out;
   out.runs = static_cast<long>(records.size());
   for (const Record& r : records) out.converged += r.converged ? 1 : 0;
@@ -125,7 +146,10 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
         "however the runs were split. Campaign sha256 `" << c.sha256 << "`.\n\n";
   md << "| | |\n| --- | --- |\n";
   md << "| spec | `" << std::filesystem::path(c.specPath).filename().string() << "` |\n";
-  md << "| backend | " << c.backend << " (the firmware's observer and controller step; the plant an Euler step in double) |\n";
+  if (c.backend == "simavr")
+    md << "| backend | simavr (the firmware under simavr, its plant the run's, compiled in as [plant.true]) |\n";
+  else
+    md << "| backend | " << c.backend << " (the firmware's observer and controller step; the plant an Euler step in double) |\n";
   md << "| runs | " << c.runs << " of " << fmt("%g", c.seconds) << " s, seed " << c.seed << " |\n";
   md << "| converged | " << out.converged << " of " << out.runs << " (" << percent(out.converged, out.runs)
      << "): |x| within " << fmt("%g", 100.0 * c.band) << " % of |x(0)| from some time to the end |\n";
@@ -135,9 +159,42 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
     if (r.saturations > 0) ++saturated;
     most = std::max(most, r.saturations);
   }
+  if (c.backend == "simavr") {
+    long late = 0;
+    std::uint32_t worstLate = 0;
+    for (const Record& r : records) {
+      if (r.overruns > 0) ++late;
+      worstLate = std::max(worstLate, r.overruns);
+    }
+    md << "| overruns | " << late << " runs had a tick overrun (STATUS), at most " << worstLate << " in a run |\n";
+  }
   if (c.backend == "fixed")
     md << "| fixed-step saturations | " << saturated << " runs saturated a state update (the formats are the design firmware's), at most "
        << most << " updates in a run |\n";
+  md << "\n";
+
+  md << "## Beside the certificate\n\n"
+        "What the design's certificate proves for its Euler loop at rate_hz (gains.json): the starts of the\n"
+        "proven region V(x0, x0 - xhat0) <= c ("
+     << (cert.global ? "every start: the spec has no box, its bounds hold everywhere"
+                     : cert.P ? "c = " + fmt("%.6g", cert.c) : std::string("not known"))
+     << ") and the noise amplitudes certified (on y: " << (cert.amplitudeY ? fmt("%.4g", *cert.amplitudeY) : std::string("not known"))
+     << ", on y and f: " << (cert.amplitudeYF ? fmt("%.4g", *cert.amplitudeYF) : std::string("not known"))
+     << ").\nThey are claims about the design model: a run whose plant is mismatched is beyond them whatever its\n"
+        "start and amplitude."
+     << (cert.note.empty() ? std::string() : " " + cert.note + ".") << "\n\n";
+  md << "| start in the proven region | amplitude certified | runs | converged | rate |\n| --- | --- | ---: | ---: | ---: |\n";
+  for (const char* in : {"yes", "no", "-"})
+    for (const char* amp : {"yes", "no", "-"}) {
+      long runs = 0, conv = 0;
+      for (const Record& r : records) {
+        if (std::string(yesNo(inside(r))) != in || std::string(yesNo(certifiedNoise(r))) != amp) continue;
+        ++runs;
+        if (r.converged) ++conv;
+      }
+      if (runs > 0)
+        md << "| " << in << " | " << amp << " | " << runs << " | " << conv << " | " << percent(conv, runs) << " |\n";
+    }
   md << "\n";
 
   md << "## By scenario\n\n| scenario | runs | converged | rate | median time to band | largest peak abs(u) |\n| --- | ---: | ---: | ---: | ---: | ---: |\n";
@@ -158,7 +215,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   }
   md << "\n";
 
-  std::vector<std::pair<std::string, std::string>> mismatchSeries;
+  std::vector<Series> mismatchSeries;
   for (std::size_t k = 0; k < c.mismatch.size(); ++k) {
     const Mismatch& m = c.mismatch[k];
     const double lo = m.relative.lo(), hi = m.relative.hi();
@@ -169,7 +226,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
        << binTable(m.name + " mismatch", bins, 100.0, " %") << "\n";
     const std::string data = "convergence_" + m.name + ".csv";
     out.plotFiles.emplace_back(data, binData(bins, 100.0));
-    mismatchSeries.emplace_back(data, m.name);
+    mismatchSeries.push_back({data, m.name, anyTimes(bins)});
   }
   if (!mismatchSeries.empty()) {
     out.plotFiles.emplace_back("convergence_mismatch.gp",
@@ -186,7 +243,7 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
     out.plotFiles.emplace_back("convergence_start.csv", binData(bins, 1.0));
     out.plotFiles.emplace_back("convergence_start.gp",
                                plotScript(terminal, "convergence_start.png", "Convergence against the start (" + std::to_string(out.runs) + " runs)",
-                                          "largest abs(x0_i)", {{"convergence_start.csv", "all scenarios"}}));
+                                          "largest abs(x0_i)", {{"convergence_start.csv", "all scenarios", anyTimes(bins)}}));
     out.plots.push_back("convergence_start");
   }
 
@@ -196,17 +253,19 @@ MergeOutput mergeRecords(const Campaign& c, const std::vector<Record>& records, 
   md << "## The " << worst << " worst runs\n\nNot converged first, then the slowest into the band. Each replays alone.\n\n";
   md << "| run | scenario | amplitude |";
   for (const Mismatch& m : c.mismatch) md << " " << m.name << " |";
-  md << " abs(x0) | converged | time to band | final abs(x) | final abs(e) | peak abs(u) | cost | saturations | replay |\n| ---: | --- | ---: |";
+  md << " abs(x0) | in region | amplitude certified | converged | time to band | final abs(x) | final abs(e) | peak abs(u) | cost | "
+        "saturations | overruns | replay |\n| ---: | --- | ---: |";
   for (std::size_t k = 0; k < c.mismatch.size(); ++k) md << " ---: |";
-  md << " ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  md << " ---: | --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (std::size_t i = 0; i < worst; ++i) {
     const Record& r = sorted[i];
     md << "| " << r.in.index << " | " << r.in.scenario << " | " << fmt("%.3g", r.in.amplitude) << " |";
     for (double d : r.in.mismatch) md << " " << fmt("%+.1f %%", 100.0 * d) << " |";
-    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << (r.converged ? "yes" : "no") << " | "
+    md << " " << fmt("%.3g", r.in.x0.norm()) << " | " << yesNo(inside(r)) << " | " << yesNo(certifiedNoise(r)) << " | "
+       << (r.converged ? "yes" : "no") << " | "
        << (r.timeToBand ? fmt("%.3f s", *r.timeToBand) : std::string("-")) << " | " << fmt("%.3g", r.finalX) << " | "
        << fmt("%.3g", r.finalE) << " | " << fmt("%.3g", r.peakU) << " | " << fmt("%.4g", r.cost) << " | " << r.saturations
-       << " | `obsctl campaign " << replayCampaign << " --run " << r.in.index << " --csv run-" << r.in.index << ".csv` |\n";
+       << " | " << r.overruns << " | `obsctl campaign " << replayCampaign << " --run " << r.in.index << " --csv run-" << r.in.index << ".csv` |\n";
   }
   md << "\n";
   for (const std::string& p : out.plots) md << "![" << p << "](" << p << ".png)\n";

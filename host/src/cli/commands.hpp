@@ -119,8 +119,8 @@ struct LogOptions {
   double seconds = 0.0;              // of streaming; 0: until SIGINT/SIGTERM
   std::vector<std::string> send;     // empty: START
   double rateHz = 1000.0;            // the firmware's loop rate, for t, when --rate is given
-  bool rateGiven = false;            // else firmware.json's rate_hz, else 1000
-  std::string firmwarePath;          // the board's firmware.json, if given
+  bool rateGiven = false;            // else firmware.json's rate_hz
+  std::string firmwarePath;          // the board's build's firmware.json: its samples' formats and rate
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
 };
@@ -157,6 +157,7 @@ struct CampaignOptions {
   std::string csvPath;             // with run: its trajectory, every step
   std::string compiler;            // empty: $OBSCTL_CC, else cc
   std::string gainsPath;           // empty: the campaign file's gains
+  std::string buildsDir;           // the simavr backend's firmware builds; empty: DIR/firmware
 };
 // Monte Carlo runs of the design (docs/campaigns.md): a shard's runs, one run replayed, or
 // the merge of every run's record into the summary.

@@ -12,6 +12,7 @@
 #include "cli/port_errors.hpp"
 #include "io/firmware_file.hpp"
 #include "log/logger.hpp"
+#include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "serial/serial_port.hpp"
@@ -47,7 +48,6 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   if (!(std::isfinite(o.seconds) && o.seconds >= 0))
     throw InputError("command line", "--seconds", "must be a positive number of seconds (0: until Ctrl-C)");
   if (!(std::isfinite(o.rateHz) && o.rateHz > 0)) throw InputError("command line", "--rate", "must be positive");
-  const double rateHz = o.rateGiven || o.firmwarePath.empty() ? o.rateHz : io::readFirmwareFile(o.firmwarePath).rateHz;
   if (!(std::isfinite(o.timeout) && o.timeout > 0)) throw InputError("command line", "--timeout", "must be positive");
   std::set<std::string> tolerated;
   for (const std::string& t : o.tolerate) {
@@ -58,6 +58,14 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+  // Before the port: a missing or bad firmware.json is bad input whatever is on the line.
+  if (o.firmwarePath.empty())
+    throw InputError("command line", "--firmware",
+                     "is required: the firmware.json of the board's firmware build, whose formats its samples are "
+                     "converted with");
+  const io::FirmwareFile firmware = io::readFirmwareFile(o.firmwarePath);
+  const run::SampleFormats formats = run::sampleFormats(firmware);
+  const double rateHz = o.rateGiven ? o.rateHz : firmware.rateHz;
 
   serial::StopSignals stopSignals;
   std::optional<serial::SerialPort> port;
@@ -69,6 +77,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
 
   log::LoggerOptions loggerOptions;
   loggerOptions.rateHz = rateHz;
+  loggerOptions.formats = formats;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);

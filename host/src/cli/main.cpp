@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
   logCmd->add_option("--csv", logOptions.csvPath, "Trajectory CSV of the SAMPLE frames (written at the end, also on Ctrl-C)");
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
-  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default: --firmware's, else 1000)");
-  logCmd->add_option("--firmware", logOptions.firmwarePath, "The firmware.json its build wrote (gen/ beside the ELF): the rate");
+  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default: --firmware's)");
+  logCmd->add_option("--firmware", logOptions.firmwarePath, "The firmware.json of the board's firmware build (gen/ beside the ELF): the formats its samples are converted with (its spec hash must be the board's) and the rate; required");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
 
@@ -163,6 +163,8 @@ int main(int argc, char** argv) {
   CLI::Option* campaignRunOption = campaignCmd->add_option("--run", campaignRun, "Replay this run alone; prints its record");
   campaignCmd->add_option("--csv", campaignOptions.csvPath, "With --run: the run's trajectory CSV, every step");
   campaignCmd->add_option("--gains", campaignOptions.gainsPath, "Gains file instead of the campaign file's gains");
+  campaignCmd->add_option("--builds", campaignOptions.buildsDir,
+                          "backend simavr: folder of the firmware builds, one per plant (default: DIR/firmware; campaigns may share one)");
   campaignCmd->add_option("--cc", campaignOptions.compiler, "C compiler for the loop (default: $OBSCTL_CC, else cc)");
 
   try {

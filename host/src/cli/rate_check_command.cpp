@@ -27,6 +27,10 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
     if (!j.contains(key) || !j[key].is_number()) throw InputError(gainsPath, std::string("sampled.") + key, "must be a number");
     return j[key].get<double>();
   };
+  // A reason to print: json's value() would throw on a key of another type.
+  const auto reason = [&](const json& j, const char* key, const std::string& fallback) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
+  };
   const auto flag = [&](const json& j, const char* key) {
     if (!j.contains(key) || !j[key].is_boolean()) throw InputError(gainsPath, std::string("sampled.") + key, "must be true or false");
     return j[key].get<bool>();
@@ -34,7 +38,7 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   const double rate = number(s, "rate_hz");
   const std::string where = "firmware.rate_hz = " + sampled::hz(rate);
   if (!flag(s, "covered")) {
-    std::cerr << "error: " << where << " is not certified: " << s.value("not_covered", std::string("not covered")) << "\n";
+    std::cerr << "error: " << where << " is not certified: " << reason(s, "not_covered", "not covered") << "\n";
     return exit_code::notCertified;
   }
   if (!s.contains("certified_rates") || !s["certified_rates"].is_object())
@@ -54,7 +58,7 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   }
   std::cerr << "error: " << where << " is outside the range these gains are certified for: " << range;
   if (found && rate >= number(r, "lowest_hz")) std::cerr << ", but the certificate with the header's constants at this rate failed";
-  std::cerr << " (sampled-data certificate, " << gainsPath << "; refused: " << r.value("refusal", std::string("")) << ")\n";
+  std::cerr << " (sampled-data certificate, " << gainsPath << "; refused: " << reason(r, "refusal", "") << ")\n";
   return exit_code::notCertified;
 }
 

@@ -40,6 +40,7 @@ class Session {
     if (!ping)
       throw RunFailure(options_.elf + ": no PING reply within " + std::to_string(pingTimeout) +
                        " s of simulated time: not an obsctl firmware, or it crashed");
+    if (options_.afterPing) options_.afterPing(*sim_);
     for (const Command& c : options_.commands) {
       if (!alive() || sim_->cycle() >= end_ || stopped()) break;
       exchange(c, options_.replyTimeout);
@@ -61,17 +62,18 @@ class Session {
   void loadFirmwareFile() {
     std::optional<std::string> path = options_.firmwarePath;
     if (!path) path = io::firmwareFileBesideElf(options_.elf);
-    if (path) result_.firmware = io::readFirmwareFile(*path);  // checks rate_hz's range
+    if (!path)
+      throw InputError(options_.elf, "firmware",
+                       "no firmware.json beside the ELF (gen/firmware.json) to read the samples' formats from: "
+                       "pass --firmware FILE");
+    result_.firmware = io::readFirmwareFile(*path);  // checks rate_hz's range
+    formats_ = sampleFormats(*result_.firmware);
     if (options_.rateHz) {
       rate_ = *options_.rateHz;
       if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
         throw InputError("--rate", "", "must be in 1.." + std::to_string(static_cast<long>(limits::kMaxRateHz)) + " Hz");
-    } else if (result_.firmware) {
-      rate_ = result_.firmware->rateHz;
     } else {
-      throw InputError(options_.elf, "rate",
-                       "no firmware.json beside the ELF (gen/firmware.json) to read the loop rate from: "
-                       "pass --firmware FILE or --rate HZ");
+      rate_ = result_.firmware->rateHz;
     }
   }
 
@@ -157,6 +159,7 @@ class Session {
 
   void startRows(const sim::Frame& pingReply) {
     requireProtocolVersion(pingReply, options_.elf);
+    requireSameBuild(*formats_, pingReply, options_.elf);
     const auto dims = dimsFromPingReply(pingReply);
     if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
     if (result_.firmware) {
@@ -169,7 +172,7 @@ class Session {
                            std::to_string(described) + " but the firmware's PING reply says " + std::to_string(fw) +
                                ": this firmware.json is not this ELF's");
     }
-    rows_.emplace(*dims, rate_);
+    rows_.emplace(*dims, rate_, *formats_);
     sim_->decoder().setSampleDims(*dims);
     for (const sim::Frame& f : early_)
       if (sim_->decoder().recheckLength(f)) rows_->add(f);
@@ -196,6 +199,7 @@ class Session {
   std::unique_ptr<sim::Simulator> sim_;
   std::uint64_t end_ = 0;
   double rate_ = 0.0;
+  std::optional<SampleFormats> formats_;
   std::optional<SampleRows> rows_;
   std::vector<sim::Frame> early_;
   std::vector<sim::Frame> replies_;

@@ -15,6 +15,7 @@
 #include "spec/limits.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
+#include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
 
@@ -40,25 +41,10 @@ std::vector<std::pair<std::string, const toml::node*>> inFileOrder(const toml::t
   return entries;
 }
 
-class Reader {
+class Reader : public TomlReader {
  public:
   Reader(std::string path, const std::map<std::string, double>& parameters)
-      : path_(std::move(path)), parameters_(parameters) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& reason, const toml::node* at = nullptr) const {
-    std::string where = path_;
-    if (at != nullptr && at->source().begin.line > 0)
-      where += ":" + std::to_string(at->source().begin.line) + ":" + std::to_string(at->source().begin.column);
-    throw InputError(where, field, reason);
-  }
-
-  // Rejects keys the schema does not know, so a typo is not silently ignored.
-  void onlyKeys(const toml::table& table, const std::string& field, const std::set<std::string>& known) const {
-    for (const auto& [key, node] : table) {
-      const std::string name(key.str());
-      if (known.count(name) == 0) fail(field.empty() ? name : field + "." + name, "unknown key", &node);
-    }
-  }
+      : TomlReader(std::move(path)), parameters_(parameters) {}
 
   const toml::table& table(const toml::table& parent, const std::string& key, const std::string& field) const {
     const toml::node* node = parent.get(key);
@@ -100,11 +86,6 @@ class Reader {
       fail(field, "missing");
     }
     return number(*node, field);
-  }
-
-  const toml::array& array(const toml::node& node, const std::string& field) const {
-    if (!node.is_array()) fail(field, "must be an array", &node);
-    return *node.as_array();
   }
 
   Eigen::VectorXd vector(const toml::node& node, const std::string& field, int expected) const {
@@ -183,7 +164,6 @@ class Reader {
   void setParameters(std::map<std::string, double> p) { parameters_ = std::move(p); }
 
  private:
-  std::string path_;
   std::map<std::string, double> parameters_;
 };
 

@@ -261,6 +261,124 @@ TEST(HostileInput, GainsCorpusIsRefused) {
   expectPromise({"verify", kSpec, "--gains", "/dev/zero"}, work, 2, "larger than the limit");
 }
 
+// obsctl rate-check reads the sampled-data verdict of a gains file, as the firmware build
+// runs it: every gains file of the corpus is refused (none carries a verdict, or it is
+// malformed), and so is each file of corpus/rate_check/, whose .expect gives the exit code
+// (2, or 3 for a verdict whose reason is of the wrong type) and the text.
+TEST(HostileInput, RateCheckRefusesWhatItCannotRead) {
+  const fs::path work = scratch("rate_check");
+  for (const fs::path& file : corpus("gains", ".json")) {
+    SCOPED_TRACE(file.filename().string());
+    expectPromise({"rate-check", file.string()}, work, 2, file.filename().string());
+  }
+  const auto files = corpus("rate_check", ".json");
+  ASSERT_GE(files.size(), 6u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    std::istringstream expect(readText(fs::path(file).replace_extension(".expect")));
+    int code = 0;
+    std::string text;
+    expect >> code >> std::ws;
+    std::getline(expect, text);
+    ASSERT_FALSE(text.empty()) << file << " has no .expect";
+    const std::vector<std::string> args = {"rate-check", file.string()};
+    if (code == 2) {
+      expectPromise(args, work, 2, text);
+      continue;
+    }
+    const Outcome r = obsctl(args, work);
+    EXPECT_EQ(r.signal, 0) << show(args, r);
+    EXPECT_EQ(r.code, code) << show(args, r);
+    EXPECT_EQ(lines(r.err), 1u) << show(args, r);
+    EXPECT_NE(r.err.find(text), std::string::npos) << show(args, r);
+  }
+  expectPromise({"rate-check", "/dev/zero"}, work, 2, "larger than the limit");
+  expectPromise({"rate-check", work.string()}, work, 2, "cannot read");
+}
+
+// ---- campaign files ---------------------------------------------------------------------
+
+// Each file of corpus/campaign/ is a valid campaign (the robot's spec and the paper's
+// gains, named relative to the file) with one hostile change and a first line naming what
+// the message must say. Before the file limits, a spec or gains of /dev/zero was read for
+// ever; before the magnitude limit, starts and mismatches of 1e300 ran into records of NaN.
+TEST(HostileInput, CampaignCorpusIsRefused) {
+  const auto files = corpus("campaign", ".toml");
+  ASSERT_GE(files.size(), 15u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const fs::path work = scratch("campaign_" + file.stem().string());
+    const std::string expect = firstLineExpect(file);
+    ASSERT_FALSE(expect.empty()) << file << " has no '# expect:' line";
+    expectPromise({"campaign", file.string(), "-o", (work / "out").string()}, work, 2, expect);
+  }
+  const fs::path work = scratch("campaign_generated");
+  const fs::path any = files.front();
+  expectPromise({"campaign", "/dev/zero", "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  expectPromise({"campaign", any.string(), "--gains", "/dev/zero", "-o", (work / "out").string()}, work, 2, "larger than the limit");
+  const struct {
+    std::vector<std::string> flags;
+    std::string expect;
+  } options[] = {
+      {{"--index", "5", "--count", "2"}, "--index"},
+      {{"--count", "0"}, "--count"},
+      {{"--count", "99999999999999999999"}, "--count"},
+      {{"--run", "-1"}, "--run"},
+      {{"--run", "99999999999999999999"}, "--run"},
+  };
+  // A valid campaign for the option checks.
+  const fs::path valid = work / "valid.toml";
+  writeBytes(valid, "spec = \"" + kSpec + "\"\ngains = \"" + kPaperGains + "\"\nruns = 4\nseed = 1\nseconds = 0.1\n");
+  for (const auto& o : options) {
+    std::vector<std::string> args = {"campaign", valid.string(), "-o", (work / "out").string()};
+    args.insert(args.end(), o.flags.begin(), o.flags.end());
+    SCOPED_TRACE(o.flags.front() + " " + o.flags.back());
+    expectPromise(args, work, 2, o.expect);
+  }
+}
+
+// ---- the virtual board ------------------------------------------------------------------
+
+// obsctl board reads a bootloader HEX and a kept flash file, and runs a pty for --seconds
+// slices of --pty-slice: each bad value is refused before the pty opens. /dev/zero as
+// either file was read for ever, and --seconds inf or 1e300 ended the session at once
+// with exit 0 (an out-of-range double-to-integer conversion).
+TEST(HostileInput, BoardRefusesBadFilesAndOptions) {
+  const fs::path work = scratch("board");
+  const fs::path lowHex = work / "low.hex", garbage = work / "garbage.hex", badSum = work / "sum.hex", small = work / "small.bin";
+  writeBytes(lowHex, ":0400000001020304F2\n:00000001FF\n");  // at 0x0000, outside the boot section
+  writeBytes(garbage, std::string("\x7f" "ELF\x01\x01\x00\xff\n", 9));
+  writeBytes(badSum, ":0400000001020304F3\n:00000001FF\n");
+  writeBytes(small, std::string(100, '\xff'));
+  const struct {
+    std::vector<std::string> args;
+    std::string expect;
+  } cases[] = {
+      {{"--bootloader", "/dev/zero"}, "larger than the limit"},
+      {{"--bootloader", work.string()}, "cannot open"},
+      {{"--bootloader", (work / "none.hex").string()}, "none.hex"},
+      {{"--bootloader", lowHex.string()}, "does not fit"},
+      {{"--bootloader", garbage.string()}, "not an Intel HEX record"},
+      {{"--bootloader", badSum.string()}, "checksum mismatch"},
+      {{"--flash-file", "/dev/zero"}, "is larger than a duemilanove's 32768-byte flash"},
+      {{"--flash-file", small.string()}, "is 100 bytes"},
+      {{"--flash-file", (work / "no" / "such" / "folder.bin").string()}, "does not exist"},
+      {{"--seconds", "inf"}, "--seconds"},
+      {{"--seconds", "1e300"}, "--seconds"},
+      {{"--seconds", "nan"}, "--seconds"},
+      {{"--seconds", "-1"}, "--seconds"},
+      {{"--pty-slice", "inf"}, "--pty-slice"},
+      {{"--pty-slice", "1e-300"}, "--pty-slice"},
+      {{"--board", "mega"}, "unknown board"},
+  };
+  for (const auto& c : cases) {
+    // As --name=value: a value such as -1 must not read as an option.
+    const std::vector<std::string> args = {"board", "--pty", c.args[0] + "=" + c.args[1]};
+    SCOPED_TRACE(c.args[0] + " " + c.args[1]);
+    expectPromise(args, work, 2, c.expect);
+  }
+}
+
 // ---- trajectory CSVs ------------------------------------------------------------------
 
 std::string csvHeader() { return "seq,step,t,x1,x2,x3,x4,xhat1,xhat2,xhat3,xhat4,u1,y1,y2,cycles,overruns,dropped\n"; }
@@ -439,9 +557,93 @@ TEST(HostileInput, DamagedElfHeadersAndTablesNeverCrash) {
   }
   std::printf("damaged ELF tables: %d ran, %d refused\n", ran, refused);
   EXPECT_GT(refused, 0);
+}
 
-  // Bits flipped in the code itself are not covered here: a damaged program can still
-  // crash libsimavr while it runs (docs/input-promise.md, "Not yet kept").
+// The file range [offset, offset + size) of the section called `name` (ELF32,
+// little-endian, as the firmware's is), or {0, 0}.
+std::pair<std::size_t, std::size_t> sectionRange(const std::string& image, const std::string& name) {
+  const auto u32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    std::memcpy(&v, image.data() + at, 4);
+    return v;
+  };
+  const auto u16 = [&](std::size_t at) {
+    std::uint16_t v = 0;
+    std::memcpy(&v, image.data() + at, 2);
+    return v;
+  };
+  const std::uint32_t shoff = u32(32);
+  const std::uint16_t shnum = u16(48), shstrndx = u16(50);
+  const std::size_t names = u32(shoff + shstrndx * 40u + 16);
+  for (std::uint16_t i = 0; i < shnum; ++i) {
+    const std::size_t sh = shoff + i * 40u;
+    if (image.c_str() + names + u32(sh) == name) return {u32(sh + 16), u32(sh + 20)};
+  }
+  return {0, 0};
+}
+
+// The program itself damaged: 4 bits flipped at random in .text and .data, copy after
+// copy in a fixed sequence. The tables stay sound, so each copy loads and runs, and what
+// it does is anyone's guess: it may still work (exit 0), stop answering (refused: exit 2,
+// one line, nothing left behind), or crash, garble its frames or overrun, which is the
+// run's verdict (exit 1, each line saying which). It must never take obsctl down with
+// it: before the simulator guarded simavr's flash, about 1 copy in 400 did (an ELPM
+// reading 16 MiB past it, SIGSEGV); tests/firmware's Harness tests hold that class
+// exactly, this one whatever else a damaged program finds.
+TEST(HostileInput, DamagedCodeNeverCrashesObsctl) {
+  const fs::path work = scratch("code_flips");
+  const std::string image = readText(kElf);
+  const std::pair<std::size_t, std::size_t> sections[] = {sectionRange(image, ".text"), sectionRange(image, ".data")};
+  std::size_t total = 0;
+  for (const auto& [offset, size] : sections) {
+    ASSERT_GT(size, 0u);
+    ASSERT_LE(offset + size, image.size());
+    total += size;
+  }
+  std::mt19937 rng(1);
+  int ran = 0, verdicts = 0, refused = 0;
+  for (int k = 0; k < 160; ++k) {
+    std::string copy = image;
+    for (int f = 0; f < 4; ++f) {
+      std::size_t at = rng() % total;
+      for (const auto& [offset, size] : sections) {
+        if (at < size) {
+          copy[offset + at] ^= static_cast<char>(1u << (rng() % 8));
+          break;
+        }
+        at -= size;
+      }
+    }
+    const fs::path elf = work / "damaged.elf";
+    writeBytes(elf, copy);
+    const std::vector<std::string> args = simavrArgs(elf, work);
+    const std::set<std::string> before = entries(work);
+    const Outcome r = obsctl(args, work);
+    SCOPED_TRACE("copy " + std::to_string(k));
+    ASSERT_FALSE(r.timedOut) << show(args, r);
+    ASSERT_EQ(r.signal, 0) << show(args, r);
+    ASSERT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << show(args, r);
+    if (r.code == 2) {
+      ++refused;
+      EXPECT_EQ(lines(r.err), 1u) << show(args, r);
+      EXPECT_EQ(r.err.rfind("obsctl", 0), 0u) << show(args, r);
+      EXPECT_EQ(entries(work), before) << show(args, r);
+    } else if (r.code == 1) {
+      ++verdicts;
+      std::istringstream err(r.err);
+      for (std::string line; std::getline(err, line);)
+        EXPECT_TRUE(line.find("the firmware stopped") != std::string::npos ||
+                    line.find("corrupt frame") != std::string::npos || line.find("overrun") != std::string::npos)
+            << line << "\n" << show(args, r);
+    } else {
+      ++ran;
+    }
+    fs::remove(work / "t.csv");
+    fs::remove(elf);
+  }
+  std::printf("damaged code: %d ran, %d ended in a run verdict, %d refused\n", ran, verdicts, refused);
+  EXPECT_GT(ran, 0);
+  EXPECT_GT(refused, 0);
 }
 
 // firmware.json beside an ELF (or --firmware) is read for the rate and the PWM channels:

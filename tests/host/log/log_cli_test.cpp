@@ -15,6 +15,7 @@
 #include "../child_process.hpp"
 #include "../run_command.hpp"
 #include "fake_board.hpp"
+#include "io/firmware_file.hpp"
 #include "log/frame_link.hpp"
 #include "run/commands.hpp"
 #include "serial/pseudo_terminal.hpp"
@@ -30,7 +31,37 @@ using obsctl::trajectory::Trajectory;
 
 using Result = obsctl::test::Outcome;
 
-Result obsctlRun(const std::string& args) { return obsctl::test::obsctlExe(args); }
+// The firmware.json of the firmware the tests run: `obsctl log` converts samples with its formats.
+const std::string kFirmware = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "firmware.json").string();
+
+// A firmware.json for the fake board (tests/host/log/fake_board.hpp): a float build of
+// n = m = p = 1 with the zero spec hash its PING reply carries.
+std::string fakeBoardFirmware() {
+  const fs::path path = obsctl::test::scratchDir("obsctl_log_cli_test", "fake_firmware") / "firmware.json";
+  obsctl::io::FirmwareFile f;
+  f.generator = "log_cli_test";
+  f.specName = "fake_board";
+  f.specSha256 = std::string(64, '0');
+  f.headerSha256 = std::string(64, '0');
+  f.n = f.m = f.p = 1;
+  f.rateHz = 1000.0;
+  f.integrator = "euler";
+  f.arithmetic = "float";
+  f.baud = 1000000;
+  f.decimation = 1;
+  f.scenario = "clean";
+  f.x0 = f.xhat0 = {0.0};
+  for (const char* name : {"x1", "xhat1", "u1", "y1"}) f.signals.push_back({name, {}});
+  std::ofstream(path) << obsctl::io::firmwareJson(f);
+  return path.string();
+}
+
+// obsctl with these arguments; a `log` gets the firmware's --firmware unless it names one.
+Result obsctlRun(const std::string& args) {
+  if (args.rfind("log ", 0) == 0 && args.find("--firmware") == std::string::npos)
+    return obsctl::test::obsctlExe("log --firmware " + kFirmware + args.substr(3));
+  return obsctl::test::obsctlExe(args);
+}
 
 fs::path tempDir(const std::string& name) { return obsctl::test::scratchDir("obsctl_log_cli_test", name); }
 
@@ -129,7 +160,7 @@ TEST(LogCli, SigintEndsTheLogWithACompleteCsv) {
   ASSERT_FALSE(board.path().empty()) << board.process().output();
   const fs::path dir = tempDir("sigint");
   const std::string csv = (dir / "run.csv").string();
-  ChildProcess logger({OBSCTL_EXE, "log", "--port", board.path(), "--csv", csv});
+  ChildProcess logger({OBSCTL_EXE, "log", "--firmware", kFirmware, "--port", board.path(), "--csv", csv});
   std::optional<std::string> line;
   while ((line = logger.readLine(20s)) && line->find("start -> ") == std::string::npos) {
   }
@@ -319,7 +350,7 @@ TEST(LogCli, UnansweredCommandTimesOut) {
   obsctl::test::FakeBoardBehaviour b;
   b.answerCommands = false;
   obsctl::test::FakeBoard board(b);
-  const Result r = obsctlRun("log --port " + board.path() + " --timeout 0.3 --send status");
+  const Result r = obsctlRun("log --firmware " + fakeBoardFirmware() + " --port " + board.path() + " --timeout 0.3 --send status");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("ping -> PING_REPLY"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": no reply to 'status' within 0.3 s"), std::string::npos)
@@ -334,7 +365,7 @@ TEST(LogCli, RefusedCommandsFailTheRun) {
     obsctl::test::FakeBoardBehaviour b;
     b.nak[OBSCTL_PROTO_MSG_START] = OBSCTL_PROTO_NAK_UNKNOWN_TYPE;
     obsctl::test::FakeBoard board(b);
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + (dir / "start.csv").string());
+    const Result r = obsctlRun("log --firmware " + fakeBoardFirmware() + " --port " + board.path() + " --seconds 0.5 --csv " + (dir / "start.csv").string());
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find("obsctl log: " + board.path() + ": the firmware refused 'start': NAK UNKNOWN_TYPE"),
               std::string::npos)
@@ -344,7 +375,7 @@ TEST(LogCli, RefusedCommandsFailTheRun) {
     obsctl::test::FakeBoardBehaviour b;
     b.nak[OBSCTL_PROTO_MSG_SET_SCENARIO] = OBSCTL_PROTO_NAK_BAD_ARGUMENT;
     obsctl::test::FakeBoard board(b);
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --send scenario=99 --send start --csv " +
+    const Result r = obsctlRun("log --firmware " + fakeBoardFirmware() + " --port " + board.path() + " --seconds 0.5 --send scenario=99 --send start --csv " +
                                (dir / "arg.csv").string());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find("refused 'scenario=99': NAK BAD_ARGUMENT"), std::string::npos) << r.output;
@@ -358,7 +389,7 @@ TEST(LogCli, OtherProtocolVersionIsRefused) {
   b.version = OBSCTL_PROTO_VERSION + 1;
   obsctl::test::FakeBoard board(b);
   const fs::path csv = tempDir("version") / "v.csv";
-  const Result r = obsctlRun("log --port " + board.path() + " --seconds 0.5 --csv " + csv.string());
+  const Result r = obsctlRun("log --firmware " + fakeBoardFirmware() + " --port " + board.path() + " --seconds 0.5 --csv " + csv.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("PING_REPLY: the firmware speaks protocol version " + std::to_string(OBSCTL_PROTO_VERSION + 1)),
             std::string::npos)
@@ -374,7 +405,7 @@ TEST(LogCli, CorruptFrameFailsTheRunUnlessTolerated) {
   for (const bool tolerate : {false, true}) {
     obsctl::test::FakeBoard board(b);
     const std::string csv = (dir / (tolerate ? "t.csv" : "f.csv")).string();
-    const Result r = obsctlRun("log --port " + board.path() + " --seconds 1 --csv " + csv +
+    const Result r = obsctlRun("log --firmware " + fakeBoardFirmware() + " --port " + board.path() + " --seconds 1 --csv " + csv +
                                (tolerate ? " --tolerate corrupt --tolerate gap" : ""));
     EXPECT_EQ(r.code, tolerate ? 0 : 1) << r.output;
     EXPECT_NE(r.output.find("(49 samples), 1 corrupt, 1 seq gaps"), std::string::npos) << r.output;
