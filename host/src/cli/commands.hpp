@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/scope_session.hpp"
 #include "report/report.hpp"
 #include "sampled/verdict.hpp"
 
@@ -120,12 +121,22 @@ struct LogOptions {
   std::vector<std::string> send;     // empty: START
   double rateHz = 1000.0;            // the firmware's loop rate, for t, when --rate is given
   bool rateGiven = false;            // else firmware.json's rate_hz
-  std::string firmwarePath;          // the board's build's firmware.json: its samples' formats and rate
+  std::string firmwarePath;          // the board's build's firmware.json: its samples' formats, rate and the scope's PWM map
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
+  ScopeOptions scope;                // the live scope while logging (docs/scope.md)
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
 int runLog(const LogOptions& options, const CommonOptions& common);
+
+struct PlotOptions {
+  std::string csvPath;
+  std::string outPath;
+  std::string firmwarePath;  // the firmware build's firmware.json: the PWM map
+  double rateHz = 0.0;     // 0: from the rows' step and t
+};
+// One self-contained HTML page of a trajectory CSV with the live scope's views.
+int runPlot(const PlotOptions& options, const CommonOptions& common);
 
 struct CompareOptions {
   std::string pathA, pathB;
@@ -146,6 +157,7 @@ struct HilOptions {
   double cpuHz = 16e6;       // the chip's clock, for its cycle counts (simavr: from the ELF)
   bool allowMissed = false;  // exit 0 despite missed deadlines (they are still reported)
   std::string compiler;
+  ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);

@@ -15,6 +15,7 @@
 #include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
+#include "cli/scope_session.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
@@ -66,6 +67,20 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   const io::FirmwareFile firmware = io::readFirmwareFile(o.firmwarePath);
   const run::SampleFormats formats = run::sampleFormats(firmware);
   const double rateHz = o.rateGiven ? o.rateHz : firmware.rateHz;
+  scope::PwmModel pwm;
+  pwm.channels = firmware.pwm;
+
+  // Before the port: a bad --scope-* is refused before the board is touched.
+  std::optional<ScopeSession> scopeSession;
+  try {
+    scopeSession = startScope(o.scope, pwm, o.timeout + 1.0, true);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "obsctl log: " << e.what() << "\n";
+    return exit_code::internal;
+  }
+  scope::ScopeFeed* feed = scopeSession ? &scopeSession->feed() : nullptr;
 
   serial::StopSignals stopSignals;
   std::optional<serial::SerialPort> port;
@@ -80,6 +95,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   loggerOptions.formats = formats;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });
+  if (feed) logger.setSink(feed);
   log::StatusLine status(stderr, ::isatty(STDERR_FILENO) == 1);
   const auto printReply = [&](const std::string& command, const std::string& reply) {
     std::cout << "t=" << logger.elapsed() << " s  " << command << " -> " << reply << std::endl;
@@ -106,9 +122,22 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
         break;
       }
     }
+    // The page's commands go out here, between reads, exactly as --send's do.
+    const auto fromPage = [&](const std::string& text) {
+      scope::CommandReply r{text, "", false, false};
+      const std::optional<std::string> reply = logger.exchange(run::parseCommand(text, "command"));
+      r.sent = reply.has_value();
+      r.refused = reply && logger.lastRefused();
+      r.reply = reply.value_or("no reply within " + std::to_string(o.timeout) + " s");
+      status.finish();
+      printReply(text + " (from the scope)", r.reply);
+      return r;
+    };
     if (code == exit_code::ok)
-      logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt,
-                    [&](double t) { status.update(t, logger.counters()); });
+      logger.stream(o.seconds > 0 ? std::optional<double>(o.seconds) : std::nullopt, [&](double t) {
+        status.update(t, logger.counters());
+        if (feed) feed->serveCommands(fromPage);
+      });
   } catch (const log::NoReply& e) {
     std::cerr << "obsctl log: " << o.port << ": " << e.what() << "\n";
     code = exit_code::internal;
@@ -117,6 +146,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
     code = reportPortError("log", e);
   }
   status.finish();
+  if (feed) feed->close();  // the pages are told the session ended; the server stops at return
   if (serial::StopSignals::requested())
     std::cerr << "obsctl log: " << signalName(serial::StopSignals::received()) << ": stopping\n";
 

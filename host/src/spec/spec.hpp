@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "spec/pwm_channel.hpp"
 #include "symbolic/expression.hpp"
 
 namespace obsctl {
@@ -25,13 +26,6 @@ struct JacobianBound {
 struct StateBox {
   Eigen::VectorXd lo;
   Eigen::VectorXd hi;
-};
-
-struct PwmChannel {
-  std::string pin;     // board pin name, e.g. "D6"
-  std::string signal;  // x1.., xhat1.., u1.., y1..
-  double min = 0.0;    // signal value mapped to duty 0
-  double max = 1.0;    // signal value mapped to duty 255
 };
 
 struct DesignSettings {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "../child_process.hpp"
+#include "../fake_firmware_file.hpp"
 #include "../run_command.hpp"
 #include "fake_board.hpp"
 #include "io/firmware_file.hpp"
@@ -34,27 +35,7 @@ using Result = obsctl::test::Outcome;
 // The firmware.json of the firmware the tests run: `obsctl log` converts samples with its formats.
 const std::string kFirmware = (fs::path(OBSCTL_FIRMWARE_ELF).parent_path() / "gen" / "firmware.json").string();
 
-// A firmware.json for the fake board (tests/host/log/fake_board.hpp): a float build of
-// n = m = p = 1 with the zero spec hash its PING reply carries.
-std::string fakeBoardFirmware() {
-  const fs::path path = obsctl::test::scratchDir("obsctl_log_cli_test", "fake_firmware") / "firmware.json";
-  obsctl::io::FirmwareFile f;
-  f.generator = "log_cli_test";
-  f.specName = "fake_board";
-  f.specSha256 = std::string(64, '0');
-  f.headerSha256 = std::string(64, '0');
-  f.n = f.m = f.p = 1;
-  f.rateHz = 1000.0;
-  f.integrator = "euler";
-  f.arithmetic = "float";
-  f.baud = 1000000;
-  f.decimation = 1;
-  f.scenario = "clean";
-  f.x0 = f.xhat0 = {0.0};
-  for (const char* name : {"x1", "xhat1", "u1", "y1"}) f.signals.push_back({name, {}});
-  std::ofstream(path) << obsctl::io::firmwareJson(f);
-  return path.string();
-}
+std::string fakeBoardFirmware() { return obsctl::test::fakeFirmwareFile("obsctl_log_cli_test"); }
 
 // obsctl with these arguments; a `log` gets the firmware's --firmware unless it names one.
 Result obsctlRun(const std::string& args) {
