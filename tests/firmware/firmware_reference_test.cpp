@@ -38,8 +38,9 @@
 #include <string>
 
 #include "build_override.hpp"
+#include "obsctl_vocabulary.h"
 #include "io/gains_file.hpp"
-#include "run/gains_header.hpp"
+#include "io/firmware_file.hpp"
 #include "run/sample_formats.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/interrupt_timer.hpp"
@@ -80,7 +81,7 @@ struct FwRun {
   bool haveStatus = false;
 };
 
-const char* kScenarioNames[] = {"clean", "sine140", "sine240", "sweep"};
+const char* kScenarioNames[] = OBSCTL_SCENARIO_NAMES;
 
 // The voltage across the capacitor of an RC low-pass driven by the pin (0 or Vcc), from
 // v = 0 at cycle 0, at each of the (increasing) cycles asked for: between edges the input
@@ -116,7 +117,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
     formats_ = std::make_unique<run::SampleFormats>(run::sampleFormats(
-        run::readGainsHeader((fs::path(firmwareElf()).parent_path() / "gen" / "obsctl_gains.h").string())));
+        io::readFirmwareFile((fs::path(firmwareElf()).parent_path() / "gen" / "firmware.json").string())));
     refFloat_ = std::make_unique<reference::DiscreteReference>(
         *spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float);
     refDouble_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Double);

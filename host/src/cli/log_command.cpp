@@ -10,8 +10,8 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/port_errors.hpp"
+#include "io/firmware_file.hpp"
 #include "log/logger.hpp"
-#include "run/gains_header.hpp"
 #include "run/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
@@ -59,15 +59,16 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   std::vector<run::Command> commands;
   for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
   if (o.send.empty()) commands.push_back(run::parseCommand("start"));
-  // Before the port: a missing or bad header is bad input whatever is on the line.
-  if (o.headerPath.empty())
-    throw InputError("command line", "--header",
-                     "is required: the generated obsctl_gains.h of the board's firmware build, whose formats its "
-                     "samples are converted with");
-  const run::GainsHeader header = run::readGainsHeader(o.headerPath);
-  const run::SampleFormats formats = run::sampleFormats(header);
+  // Before the port: a missing or bad firmware.json is bad input whatever is on the line.
+  if (o.firmwarePath.empty())
+    throw InputError("command line", "--firmware",
+                     "is required: the firmware.json of the board's firmware build, whose formats its samples are "
+                     "converted with");
+  const io::FirmwareFile firmware = io::readFirmwareFile(o.firmwarePath);
+  const run::SampleFormats formats = run::sampleFormats(firmware);
+  const double rateHz = o.rateGiven ? o.rateHz : firmware.rateHz;
   scope::PwmModel pwm;
-  pwm.channels = header.pwm;
+  pwm.channels = firmware.pwm;
 
   // Before the port: a bad --scope-* is refused before the board is touched.
   std::optional<ScopeSession> scopeSession;
@@ -90,7 +91,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   }
 
   log::LoggerOptions loggerOptions;
-  loggerOptions.rateHz = o.rateHz;
+  loggerOptions.rateHz = rateHz;
   loggerOptions.formats = formats;
   loggerOptions.replyTimeout = o.timeout;
   log::Logger logger(*port, loggerOptions, [] { return serial::StopSignals::requested(); });

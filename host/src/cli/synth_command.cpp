@@ -8,19 +8,20 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/gain_bounds.hpp"
 #include "bounds/loop_vertices.hpp"
 #include "bounds/noise_design.hpp"
 #include "cli/loop_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
-#include "io/fixed_point_writer.hpp"
+#include "codegen/firmware_build.hpp"
+#include "codegen/fixed_point_writer.hpp"
+#include "pipeline/gain_bounds.hpp"
 #include "io/gains_file.hpp"
-#include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
 #include "pipeline/design_run.hpp"
 #include "sampled/discrete_design.hpp"
 #include "spec/input_error.hpp"
+#include "spec/spec_edits.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/discrete_reference.hpp"
 
@@ -77,8 +78,12 @@ pipeline::DesignRun designForRate(const Spec& spec, const Polytope& poly, const 
 }  // namespace
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
-             SynthSummary* summary) {
-  const Spec spec = loadSpec(specPath);
+             SynthSummary* summary, const std::vector<std::string>& sets) {
+  std::vector<SpecEdit> edits;
+  for (const std::string& s : sets) edits.push_back(parseSpecEdit(s));
+  const std::string editedText = edits.empty() ? "" : editedSpecText(readSpecText(specPath), specPath, edits);
+  // An error in the edited spec is placed in the edited text (spec.toml), not the file.
+  const Spec spec = edits.empty() ? loadSpec(specPath) : parseSpec(editedText, specPath + " with --set");
   const Polytope poly = buildPolytope(spec);
   const auto solver = solver::makeCsdpSolver();
   solver::SdpOptions options;
@@ -142,7 +147,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
     return exit_code::notCertified;
   }
-  const std::vector<std::string> overBound = gainBoundViolations(spec, design.K, design.L);
+  const std::vector<std::string> overBound = pipeline::gainBoundViolations(spec, design.K, design.L);
   if (!overBound.empty()) {
     std::cerr << "obsctl synth: " << spec.path << ": " << overBound.front()
               << " (the solver meets the bound only to its tolerance); nothing written\n";
@@ -165,21 +170,21 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     return exit_code::notCertified;
   }
 
-  std::string header;
   Eigen::VectorXd peaks;
+  std::optional<codegen::FirmwareBuild> build;
   try {
-    // A fixed-point header's formats are sized from the double reference of every scenario.
+    // A fixed-point build's formats are sized from the double reference of every scenario.
     if (spec.firmware.arithmetic == "fixed") {
-      peaks = reference::loopPeaks(spec, design.K, design.L, reference::defaultPeakSteps(spec));
+      peaks = codegen::fixedPointPeaks(spec, design.K, design.L);
       for (Eigen::Index k = 0; k < peaks.size(); ++k)
-        if (!io::fixedPointPeakFits(peaks(k))) {
+        if (!codegen::fixedPointPeakFits(peaks(k))) {
           std::cerr << "obsctl synth: " << spec.path << ": firmware.arithmetic = \"fixed\": the loop at " << spec.firmware.rateHz
                     << " Hz reaches " << peaks(k) << " in the double reference, which no fixed-point format holds ("
                     << sampledSummary(sampledVerdict) << "); nothing written\n";
           return exit_code::notCertified;
         }
     }
-    header = io::gainsHeader(spec, design.K, design.L, peaks.size() ? &peaks : nullptr, poly.warnings);
+    build = codegen::renderFirmwareBuild(spec, design.K, design.L, peaks.size() ? &peaks : nullptr, poly.warnings);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
@@ -197,9 +202,15 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   const std::string json =
       io::gainsJson(spec, run, &sampledVerdict, loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
   makeDirectories(outDir);
-  // The header is generated from the same gains as gains.json: both land, or neither.
-  writeFilesTogether({{outDir + "/obsctl_gains.h", header}, {outDir + "/gains.json", json}});
-  std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
+  // The header and firmware.json render the same build of the same gains as gains.json:
+  // all three land, or none.
+  std::vector<std::pair<std::string, std::string>> files{{outDir + "/obsctl_gains.h", build->header},
+                                                         {outDir + "/gains.json", json},
+                                                         {outDir + "/firmware.json", io::firmwareJson(build->firmware)}};
+  if (!edits.empty()) files.emplace_back(outDir + "/spec.toml", editedText);
+  writeFilesTogether(files);
+  std::cout << "wrote " << outDir << "/gains.json, " << outDir << "/obsctl_gains.h and " << outDir << "/firmware.json"
+            << (edits.empty() ? "" : " (and the edited spec, " + outDir + "/spec.toml)") << "\n";
   if (summary != nullptr)
     *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,
                             static_cast<int>(augmented.vertices.size())};

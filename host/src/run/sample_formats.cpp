@@ -1,36 +1,12 @@
 #include "run/sample_formats.hpp"
 
 #include <cstdio>
-#include <sstream>
 
 #include "spec/input_error.hpp"
 
 namespace obsctl::run {
 
 namespace {
-
-// "{30, 30, 29}" -> its integers.
-std::vector<long> integerList(const GainsHeader& h, const std::string& name) {
-  const auto it = h.defines.find(name);
-  if (it == h.defines.end()) throw InputError(h.path, name, "missing: a fixed-point build's header has it");
-  std::string text = it->second;
-  for (char& c : text)
-    if (c == '{' || c == '}' || c == ',') c = ' ';
-  std::istringstream in(text);
-  std::vector<long> out;
-  std::string token;
-  while (in >> token) {
-    try {
-      std::size_t used = 0;
-      const long v = std::stol(token, &used);
-      if (used != token.size()) throw std::invalid_argument(token);
-      out.push_back(v);
-    } catch (const std::exception&) {
-      throw InputError(h.path, name, "not an integer: '" + token + "'");
-    }
-  }
-  return out;
-}
 
 std::string hex(const std::uint8_t* bytes, std::size_t n) {
   std::string s;
@@ -44,37 +20,29 @@ std::string hex(const std::uint8_t* bytes, std::size_t n) {
 
 }  // namespace
 
-SampleFormats sampleFormats(const GainsHeader& h) {
+SampleFormats sampleFormats(const io::FirmwareFile& fw) {
   SampleFormats f;
-  f.source = h.path;
-  const auto hash = h.defines.find("OBSCTL_SPEC_SHA256");
-  if (hash == h.defines.end() || hash->second.size() != 2 + 2 * OBSCTL_PROTO_SPEC_HASH_BYTES)
-    throw InputError(h.path, "OBSCTL_SPEC_SHA256", "missing or not a quoted SHA-256");
-  f.specSha256 = hash->second.substr(1, 2 * OBSCTL_PROTO_SPEC_HASH_BYTES);
-  const auto n = h.integer("OBSCTL_N"), m = h.integer("OBSCTL_M"), p = h.integer("OBSCTL_P");
-  if (!n || !m || !p) throw InputError(h.path, "OBSCTL_N", "the dimensions OBSCTL_N, _M, _P are required");
-  const auto arithmetic = h.defines.find("OBSCTL_ARITHMETIC");
-  const bool fixed = arithmetic != h.defines.end() && arithmetic->second == "OBSCTL_ARITHMETIC_FIXED";
-  if (!fixed) {
-    f.word.assign(static_cast<std::size_t>(2 * *n + *m + *p), OBSCTL_PROTO_FORMAT_FLOAT32);
-    return f;
-  }
-  const std::vector<long> x = integerList(h, "OBSCTL_FX_X_FRAC");
-  const std::vector<long> u = integerList(h, "OBSCTL_FX_U_FRAC");
-  const std::vector<long> y = integerList(h, "OBSCTL_FX_Y_FRAC");
-  const std::pair<const char*, std::pair<std::size_t, long>> sizes[] = {
-      {"OBSCTL_FX_X_FRAC", {x.size(), *n}}, {"OBSCTL_FX_U_FRAC", {u.size(), *m}}, {"OBSCTL_FX_Y_FRAC", {y.size(), *p}}};
-  for (const auto& [name, s] : sizes)
-    if (static_cast<long>(s.first) != s.second)
-      throw InputError(h.path, name, std::to_string(s.first) + " formats for " + std::to_string(s.second) + " signals");
-  std::vector<long> all;
-  for (int pass = 0; pass < 2; ++pass) all.insert(all.end(), x.begin(), x.end());  // x, then xhat: one format per state
-  all.insert(all.end(), u.begin(), u.end());
-  all.insert(all.end(), y.begin(), y.end());
-  for (long frac : all) {
-    if (frac < 0 || frac > static_cast<long>(OBSCTL_PROTO_MAX_FRAC))
-      throw InputError(h.path, "OBSCTL_FX_*_FRAC", "fractional bits " + std::to_string(frac) + " outside 0..31");
-    f.word.push_back(static_cast<std::uint8_t>(frac));
+  f.source = fw.path;
+  const std::string& hash = fw.specSha256;
+  const bool isHex = hash.size() == 2 * OBSCTL_PROTO_SPEC_HASH_BYTES &&
+                     hash.find_first_not_of("0123456789abcdef") == std::string::npos;
+  if (!isHex) throw InputError(fw.path, "spec.sha256", "not a lowercase hex SHA-256");
+  f.specSha256 = hash;
+  const long signals = 2L * fw.n + fw.m + fw.p;
+  if (static_cast<long>(fw.signals.size()) != signals)
+    throw InputError(fw.path, "signals",
+                     std::to_string(fw.signals.size()) + " formats for " + std::to_string(signals) + " streamed signals");
+  for (std::size_t i = 0; i < fw.signals.size(); ++i) {
+    const io::NumberFormat& format = fw.signals[i].format;
+    if (!format.fixed) {
+      f.word.push_back(OBSCTL_PROTO_FORMAT_FLOAT32);
+      continue;
+    }
+    if (format.frac < 0 || format.frac > static_cast<int>(OBSCTL_PROTO_MAX_FRAC))
+      throw InputError(fw.path, "signals[" + std::to_string(i + 1) + "].format.frac",
+                       "fractional bits " + std::to_string(format.frac) + " outside 0.." +
+                           std::to_string(static_cast<int>(OBSCTL_PROTO_MAX_FRAC)) + ": not a SAMPLE word format");
+    f.word.push_back(static_cast<std::uint8_t>(format.frac));
   }
   return f;
 }

@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
+#include "spec/toml_text.hpp"
 #include "spec/limits.hpp"
+#include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 #include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
@@ -406,7 +409,8 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
   if (decimation != std::floor(decimation) || decimation < 1 || decimation > 65535)
     reader.fail("firmware.decimation", "must be an integer in 1..65535", fw.get("decimation"));
   s.decimation = static_cast<int>(decimation);
-  s.scenario = reader.string(fw, "scenario", "firmware.scenario", "clean", {"clean", "sine140", "sine240", "sweep"});
+  s.scenario = reader.string(fw, "scenario", "firmware.scenario", "clean",
+                             {noiseScenarioNames().begin(), noiseScenarioNames().end()});
   if (const toml::node* pwm = fw.get("pwm")) {
     const toml::array& items = reader.array(*pwm, "firmware.pwm");
     std::set<std::string> pins;
@@ -433,7 +437,7 @@ void readFirmware(const Reader& reader, const toml::table& fw, Spec& spec) {
 }  // namespace
 
 Spec parseSpec(const std::string& text, const std::string& path, const std::map<std::string, double>& overrides) {
-  const toml::table root = parseToml(text, path);
+  const toml::table root = parseTomlText(text, path);
   Spec spec;
   spec.path = path;
   std::string hashed = text;
@@ -474,16 +478,10 @@ Spec plantModel(const Spec& spec) {
   return plant;
 }
 
+std::string readSpecText(const std::string& path) { return readInputFile(path, "spec file"); }
+
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error& e) {
-    throw InputError(path, "", "cannot read the spec file");
-  }
-  return parseSpec(text, path, overrides);
+  return parseSpec(readSpecText(path), path, overrides);
 }
 
 }  // namespace obsctl
