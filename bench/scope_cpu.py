@@ -28,7 +28,7 @@ def session(build, seconds, decimation, scope, browser):
                            stdout=subprocess.PIPE, text=True, start_new_session=True)
     try:
         pty = sim.stdout.readline().split("pty: ", 1)[1].strip()
-        args = [obsctl, "log", "--port", pty, "--header", os.path.join(build, "firmware", "gen", "obsctl_gains.h"),
+        args = [obsctl, "log", "--port", pty, "--firmware", os.path.join(build, "firmware", "gen", "firmware.json"),
                 "--seconds", str(seconds), "--send", "decimation=%d" % decimation, "--send", "start"]
         if scope:
             args += ["--scope", "--scope-listen", "127.0.0.1:0"]

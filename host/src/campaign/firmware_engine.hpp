@@ -35,7 +35,7 @@ class FirmwareEngine : public Backend {
   int reused() const { return reused_; }
 
  private:
-  // The ELF for this plant (built when missing or out of date), and its header's path.
+  // The ELF for this plant (built when missing or out of date), and its firmware.json's path.
   std::pair<std::string, std::string> firmwareFor(const Spec& plant) const;
 
   Campaign campaign_;
@@ -43,7 +43,7 @@ class FirmwareEngine : public Backend {
   Eigen::MatrixXd K_, L_, M_;
   Eigen::VectorXd peaks_;  // of the fixed-point formats; empty for the float step
   std::string buildsDir_, source_;
-  mutable std::map<std::string, std::pair<std::string, std::string>> built_;  // header hash -> ELF, header
+  mutable std::map<std::string, std::pair<std::string, std::string>> built_;  // header hash -> ELF, firmware.json
   mutable int builtCount_ = 0, reused_ = 0;
 };
 

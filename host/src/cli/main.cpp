@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/input_error.hpp"
+#include "spec/noise_scenarios.hpp"
 
 namespace {
 
@@ -30,9 +31,13 @@ int main(int argc, char** argv) {
   std::string gains;
   std::string audit;
 
-  CLI::App* synth = app.add_subcommand("synth", "Synthesise K and L, verify them exactly, write gains.json and obsctl_gains.h");
+  CLI::App* synth = app.add_subcommand("synth", "Synthesise K and L, verify them exactly, write gains.json, obsctl_gains.h and firmware.json");
   synth->add_option("spec", spec, "Plant spec (TOML)")->required();
   synth->add_option("-o,--out", out, "Output directory")->required();
+  std::vector<std::string> sets;
+  synth->add_option("--set", sets, "KEY=VALUE: a spec key set to a TOML value (firmware.rate_hz=5000; repeatable); "
+                                   "the edited spec is written as spec.toml beside the outputs")
+      ->take_all();
 
   CLI::App* verify = app.add_subcommand("verify", "Audit gains against a spec, without trusting their source");
   verify->add_option("spec", spec, "Plant spec (TOML)")->required();
@@ -40,6 +45,10 @@ int main(int argc, char** argv) {
 
   CLI::App* rateCheck = app.add_subcommand("rate-check", "The firmware build's rate rule: refuse a rate_hz the gains' sampled-data certificate does not cover");
   rateCheck->add_option("gains", gains, "gains.json written by obsctl synth")->required();
+  std::string stepRun;
+  CLI::App* stepBudget = app.add_subcommand(
+      "step-budget", "The firmware build's step-cost rule: refuse a rate_hz the measured step cannot sustain");
+  stepBudget->add_option("run", stepRun, "What step_cycles.elf printed under simavr")->required();
 
   cli::DemoOptions demoOptions;
   CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains, "
@@ -71,7 +80,7 @@ int main(int argc, char** argv) {
   CLI::App* simulate = app.add_subcommand("simulate", "Host reference: the firmware's loop compiled for SPEC and gains, or the continuous loop");
   simulate->add_option("spec", spec, "Plant spec (TOML)")->required();
   simulate->add_option("--gains", simulateOptions.gainsPath, "Gains file (JSON with K and L)")->required();
-  simulate->add_option("--scenario", simulateOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  simulate->add_option("--scenario", simulateOptions.scenario, noiseScenarioNameList(" | ") + " (default: the spec's)");
   simulate->add_option("--seconds", simulateOptions.seconds, "Simulated seconds (default 10)");
   simulate->add_option("--csv", simulateOptions.csvPath, "Trajectory CSV to write")->required();
   CLI::Option* precisionOption =
@@ -89,7 +98,7 @@ int main(int argc, char** argv) {
   CLI::Option* hilPort = hil->add_option("--port", hilOptions.port, "Serial port (a board, or the pty of obsctl simavr --pty)");
   hil->add_option("--baud", hilOptions.baud, "Line rate of --port (default 1000000)");
   hil->add_option("--simavr", hilOptions.simavrElf, "Instead of a port: run this HIL ELF in simavr here, unpaced")->excludes(hilPort);
-  hil->add_option("--scenario", hilOptions.scenario, "clean | sine140 | sine240 | sweep (default: the spec's)");
+  hil->add_option("--scenario", hilOptions.scenario, noiseScenarioNameList(" | ") + " (default: the spec's)");
   hil->add_option("--seconds", hilOptions.seconds, "Loop seconds (default 5)");
   hil->add_option("--csv", hilOptions.csvPath, "Trajectory CSV (the columns of obsctl simavr)");
   hil->add_option("--timing-csv", hilOptions.timingCsvPath, "Per-step timing CSV: round trip, turnaround, missed deadlines");
@@ -109,9 +118,9 @@ int main(int argc, char** argv) {
   simavr->add_option("--pins-csv", simavrOptions.pinsCsvPath, "PWM duty and RC filter output per pin");
   simavr->add_option("--vcd", simavrOptions.vcdPath, "PWM pin edges as VCD (GTKWave)");
   simavr->add_option("--send", simavrOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
-  simavr->add_option("--scenario", simavrOptions.scenario, "clean | sine140 | sine240 | sweep, sent before START");
-  simavr->add_option("--header", simavrOptions.headerPath, "The ELF's obsctl_gains.h (default: gen/obsctl_gains.h beside the ELF)");
-  simavr->add_option("--rate", simavrOptions.rateHz, "Loop rate in Hz (default: the header's)");
+  simavr->add_option("--scenario", simavrOptions.scenario, noiseScenarioNameList(" | ") + ", sent before START");
+  simavr->add_option("--firmware", simavrOptions.firmwarePath, "The ELF's firmware.json (default: gen/firmware.json beside the ELF)");
+  simavr->add_option("--rate", simavrOptions.rateHz, "Loop rate in Hz (default: firmware.json's)");
   simavr->add_option("--rc-r", simavrOptions.resistanceOhm, "RC filter resistance in ohm (default 3900)");
   simavr->add_option("--rc-c", simavrOptions.capacitanceF, "RC filter capacitance in farad (default 33e-6)");
   simavr->add_option("--pins-interval", simavrOptions.pinsInterval, "Seconds between pins CSV rows (default 0.001)");
@@ -133,8 +142,8 @@ int main(int argc, char** argv) {
   logCmd->add_option("--csv", logOptions.csvPath, "Trajectory CSV of the SAMPLE frames (written at the end, also on Ctrl-C)");
   logCmd->add_option("--seconds", logOptions.seconds, "Seconds to log after the commands (default: until Ctrl-C)");
   logCmd->add_option("--send", logOptions.send, "Command instead of START (repeatable, in order): start, stop, reset, ping, status, scenario=S, decimation=D");
-  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default 1000)");
-  logCmd->add_option("--header", logOptions.headerPath, "The generated obsctl_gains.h of the board's firmware build: the formats its samples are converted with (its spec hash must be the board's) and the scope's PWM map; required");
+  logCmd->add_option("--rate", logOptions.rateHz, "The firmware's loop rate in Hz, for t (default: --firmware's)");
+  logCmd->add_option("--firmware", logOptions.firmwarePath, "The firmware.json of the board's firmware build (gen/ beside the ELF): the formats its samples are converted with (its spec hash must be the board's), the rate and the scope's PWM map; required");
   logCmd->add_option("--timeout", logOptions.timeout, "Seconds to wait for each reply (default 2)");
   logCmd->add_option("--tolerate", logOptions.tolerate, "Exit 0 despite: corrupt, overrun, gap (repeatable)");
   addScopeOptions(logCmd, logOptions.scope);
@@ -143,7 +152,7 @@ int main(int argc, char** argv) {
   CLI::App* plotCmd = app.add_subcommand("plot", "One self-contained HTML page of a trajectory CSV, with the live scope's views");
   plotCmd->add_option("csv", plotOptions.csvPath, "Trajectory CSV (obsctl log, simavr, simulate, hil)")->required();
   plotCmd->add_option("-o,--out", plotOptions.outPath, "HTML file to write")->required();
-  plotCmd->add_option("--header", plotOptions.headerPath, "The firmware's obsctl_gains.h: model its PWM pins' RC outputs");
+  plotCmd->add_option("--firmware", plotOptions.firmwarePath, "The firmware build's firmware.json: model its PWM pins' RC outputs");
   plotCmd->add_option("--rate", plotOptions.rateHz, "The loop rate in Hz (default: from the rows' step and t)");
 
   cli::CompareOptions compareOptions;
@@ -186,9 +195,10 @@ int main(int argc, char** argv) {
     return code == 0 ? exit_code::ok : exit_code::badInput;
   }
   try {
-    if (*synth) return cli::runSynth(spec, out, common);
+    if (*synth) return cli::runSynth(spec, out, common, nullptr, sets);
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*rateCheck) return cli::runRateCheck(gains, common);
+    if (*stepBudget) return cli::runStepBudget(stepRun, common);
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) {
       if (sweepIndexOption->count() > 0) sweepOptions.index = sweepIndex;
@@ -199,7 +209,10 @@ int main(int argc, char** argv) {
       simavrOptions.secondsGiven = simavrSeconds->count() > 0;
       return cli::runSimavr(simavrOptions, common);
     }
-    if (*logCmd) return cli::runLog(logOptions, common);
+    if (*logCmd) {
+      logOptions.rateGiven = logCmd->count("--rate") > 0;
+      return cli::runLog(logOptions, common);
+    }
     if (*boardCmd) {
       boardOptions.secondsGiven = boardSeconds->count() > 0;
       return cli::runBoard(boardOptions, common);

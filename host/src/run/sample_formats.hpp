@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "protocol/obsctl_protocol.h"
-#include "run/gains_header.hpp"
+#include "io/firmware_file.hpp"
 #include "simavr/frame_decoder.hpp"
 
 namespace obsctl::run {
@@ -20,10 +20,10 @@ struct SampleFormats {
   std::vector<std::uint8_t> word;  // 2n + m + p: frac bits, or OBSCTL_PROTO_FORMAT_FLOAT32
 };
 
-// The one place the host learns a build's formats (today: the generated header the build
-// compiled). Throws InputError naming the file and the define when they are missing or
-// malformed.
-SampleFormats sampleFormats(const GainsHeader& header);
+// The one place the host learns a build's formats: the firmware.json the build wrote
+// (signals[].format). Throws InputError naming the file and the field when they do not fit
+// the wire (one format per streamed signal, 0..31 fractional bits).
+SampleFormats sampleFormats(const io::FirmwareFile& firmware);
 
 // Throws InputError(source, "PING_REPLY", ...) unless the reply's spec hash and dimensions
 // are the formats' build's: another build's formats would convert its words wrongly.

@@ -11,7 +11,7 @@
 #include "bounds/noise_design.hpp"
 #include "bounds/region.hpp"
 #include "bounds/ultimate_bound.hpp"
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 #include "pipeline/design_run.hpp"
 #include "reference/discrete_reference.hpp"
 #include "solver/sdp.hpp"
@@ -42,7 +42,7 @@ const Designed& robot() {
   return d;
 }
 
-// The rounding box io::fixedPointRounding derives holds every step of the fixed step the
+// The rounding box codegen::fixedPointRounding derives holds every step of the fixed step the
 // host compiles (bit for bit the chip's): w = the fixed step minus the exact Euler step
 // from the same held state, computed in long double, clean scenario.
 TEST(FixedPointRounding, BoundsTheFixedStepsErrorAtEveryStep) {
@@ -51,7 +51,7 @@ TEST(FixedPointRounding, BoundsTheFixedStepsErrorAtEveryStep) {
   const Spec& spec = d.spec;
   const Eigen::MatrixXd &K = d.run.design.K, &L = d.run.design.L;
   const Eigen::VectorXd peaks = reference::loopPeaks(spec, K, L, reference::defaultPeakSteps(spec));
-  const io::FixedPointRounding w = io::fixedPointRounding(spec, K, L, peaks, 0);
+  const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, K, L, peaks, 0);
   const reference::DiscreteReference fixed(spec, K, L, peaks);
   const trajectory::Trajectory t = fixed.run(0, 3000, 1);
   const int n = spec.n();
@@ -130,11 +130,11 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   EXPECT_FALSE(bounds::checkDecay(v, spec.firmware.rateHz, decay.P, decay.lambda * 2 + 1).empty());
 
   const Eigen::VectorXd peaks = reference::loopPeaks(spec, d.run.design.K, d.run.design.L, reference::defaultPeakSteps(spec));
-  const io::FixedPointRounding w = io::fixedPointRounding(spec, d.run.design.K, d.run.design.L, peaks, 0);
+  const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, d.run.design.K, d.run.design.L, peaks, 0);
   const bounds::UltimateBound b = bounds::ultimateBound(spec, decay.P, decay.rho, w);
   ASSERT_TRUE(b.proven) << b.failure;
   EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, w, b.cExact));
-  io::FixedPointRounding small = w;
+  codegen::FixedPointRounding small = w;
   for (auto& q : small.lo) q /= 4;
   for (auto& q : small.hi) q /= 4;
   const bounds::UltimateBound tooSmall = bounds::ultimateBound(spec, decay.P, decay.rho, small);

@@ -15,7 +15,7 @@ get_filename_component(fw_dir ${fw_elf} DIRECTORY)
 if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware)
   add_test(NAME scope_browser
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_browser_test.py $<TARGET_FILE:obsctl>
-            ${fw_elf} ${fw_dir}/gen/obsctl_gains.h ${CMAKE_CURRENT_BINARY_DIR}/scope_browser)
+            ${fw_elf} ${fw_dir}/gen/firmware.json ${CMAKE_CURRENT_BINARY_DIR}/scope_browser)
   # The script bounds itself (150 s) and ends every process it started; 77: no chromium.
   set_tests_properties(scope_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 endif()
@@ -31,5 +31,5 @@ if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware_hil)
 endif()
 
 # The commands' error paths, through the obsctl executable.
-obsctl_test(scope_cli_test SOURCES scope_cli_test.cpp DEPS obsctl_util)
+obsctl_test(scope_cli_test SOURCES scope_cli_test.cpp DEPS obsctl_io obsctl_util)
 add_dependencies(scope_cli_test obsctl)

@@ -4,7 +4,7 @@ firmware, `obsctl log --scope` logs it and serves the page, and the page is read
 DevTools protocol. Nothing here waits for a wall-clock figure: every check is "the count
 rose", "nothing moved", or "equal to the CSV", with generous deadlines only as a bound.
 
-  scope_browser_test.py OBSCTL FIRMWARE.elf HEADER.h OUTDIR [--screenshot DOCS.png]
+  scope_browser_test.py OBSCTL FIRMWARE.elf FIRMWARE.json OUTDIR [--screenshot DOCS.png]
 
 Exit 0 pass, 1 fail, 77 skipped (no chromium: CTest's SKIP_RETURN_CODE)."""
 import csv
@@ -113,7 +113,7 @@ def compare_rows(page_rows, csv_rows, what):
     return check(len(page_rows) > 0 and not bad, "%s: %d rows, every value equal to the CSV's" % (what, len(page_rows)))
 
 
-def run(obsctl, elf, header, out, docs_png):
+def run(obsctl, elf, firmware, out, docs_png):
     chromium = shutil.which("chromium")
     if not chromium:
         print("SKIP: Debian's chromium is not installed (scripts/install-deps.sh installs it)")
@@ -130,7 +130,7 @@ def run(obsctl, elf, header, out, docs_png):
         sim = start([obsctl, "simavr", elf, "--pty"])
         pty = read_prefixed(sim, "pty: ", sim_lines)
         log = start([obsctl, "log", "--port", pty, "--csv", csv_path,
-                     "--header", header, "--send", "scenario=sweep", "--send", "start",
+                     "--firmware", firmware, "--send", "scenario=sweep", "--send", "start",
                      "--scope", "--scope-listen", "127.0.0.1:0"])
         url = read_prefixed(log, "scope: ", log_lines)
         page = browser.open(url)
@@ -284,7 +284,7 @@ def run(obsctl, elf, header, out, docs_png):
         html = os.path.join(out, "run.html")
         html2 = os.path.join(out, "run_again.html")
         for target in (html, html2):
-            p = subprocess.run([obsctl, "plot", csv_path, "-o", target, "--header", header],
+            p = subprocess.run([obsctl, "plot", csv_path, "-o", target, "--firmware", firmware],
                                capture_output=True, text=True, timeout=60)
             check(p.returncode == 0, "obsctl plot exits 0: %s%s" % (p.stdout.strip(), p.stderr.strip()))
         with open(html, "rb") as a, open(html2, "rb") as b:

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../fake_firmware_file.hpp"
 #include "../run_command.hpp"
 
 namespace {
@@ -19,34 +20,28 @@ using obsctl::test::obsctl;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// `obsctl log` requires --header (the samples' formats, the scope's PWM map): a float build of
-// n = m = p = 1, read before the scope's options are checked and the port is opened.
-std::string header() {
-  const fs::path path = obsctl::test::scratchDir("obsctl_scope_cli_test", "header") / "obsctl_gains.h";
-  std::ofstream out(path);
-  out << "#define OBSCTL_SPEC_SHA256 \"" << std::string(64, '0') << "\"\n#define OBSCTL_N 1\n#define OBSCTL_M 1\n"
-      << "#define OBSCTL_P 1\n";
-  return path.string();
-}
+// `obsctl log` requires --firmware (the samples' formats, the scope's PWM map), read before
+// the scope's options are checked and the port is opened.
+std::string firmware() { return obsctl::test::fakeFirmwareFile("obsctl_scope_cli_test"); }
 
 TEST(ScopeCli, NonLoopbackNeedsTheFlagAndAToken) {
-  auto r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-listen 0.0.0.0:0");
+  auto r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 0.0.0.0:0");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "0.0.0.0 is not a loopback address")) << r.output;
-  r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-listen 192.168.1.2:8150 --scope-allow-remote");
+  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 192.168.1.2:8150 --scope-allow-remote");
   EXPECT_EQ(r.code, 2) << r.output;
-  r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-listen 0.0.0.0:0 --scope-allow-remote --scope-token short");
+  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 0.0.0.0:0 --scope-allow-remote --scope-token short");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--scope-token: must be at least 16 characters")) << r.output;
 }
 
 TEST(ScopeCli, ScopeOptionsWithoutScopeOrOutOfRangeAreBadInput) {
-  auto r = obsctl("log --header " + header() + " --port /dev/null --scope-token 0123456789abcdef");
+  auto r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope-token 0123456789abcdef");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--scope-token: needs --scope")) << r.output;
-  r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-listen 127.0.0.1:70000");
+  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 127.0.0.1:70000");
   EXPECT_EQ(r.code, 2) << r.output;
-  r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-history 0");
+  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-history 0");
   EXPECT_EQ(r.code, 2) << r.output;
   r = obsctl("hil specs/none.toml --gains none.json --port /dev/null --scope-allow-remote");
   EXPECT_EQ(r.code, 2) << r.output;
@@ -62,7 +57,7 @@ TEST(ScopeCli, AnAddressInUseIsAnEnvironmentFailure) {
   ASSERT_EQ(::listen(fd, 1), 0);
   socklen_t len = sizeof a;
   ASSERT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len), 0);
-  const auto r = obsctl("log --header " + header() + " --port /dev/null --scope --scope-listen 127.0.0.1:" + std::to_string(ntohs(a.sin_port)));
+  const auto r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 127.0.0.1:" + std::to_string(ntohs(a.sin_port)));
   ::close(fd);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_TRUE(contains(r.output, "cannot listen on 127.0.0.1:")) << r.output;
