@@ -79,3 +79,15 @@ obsctl_fuzz_target(cobs RUNS 50000 MAX_LEN 2048
   DEPS obsctl_common_protocol INSTRUMENT obsctl_common_protocol)
 obsctl_fuzz_target(firmware_cmd RUNS 50000 MAX_LEN 512
   DEPS obsctl_fuzz_fw_host obsctl_simavr INSTRUMENT obsctl_fuzz_fw_host)
+
+# The harness itself: a crash found by a fuzz run fails its test (crash_fails_run.sh).
+if(OBSCTL_FUZZ)
+  add_executable(fuzz_canary ${CMAKE_CURRENT_SOURCE_DIR}/canary_fuzz.cpp)
+  target_compile_options(fuzz_canary PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_canary PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_canary PRIVATE obsctl_warnings obsctl_program)
+  add_test(NAME fuzz_crash_fails_the_run
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/crash_fails_run.sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh
+            $<TARGET_FILE:fuzz_canary> ${OBSCTL_FUZZ_WORK_DIR}/canary ${CMAKE_CURRENT_SOURCE_DIR}/canary/seeds)
+  set_tests_properties(fuzz_crash_fails_the_run PROPERTIES TIMEOUT 120 LABELS fuzz)
+endif()
