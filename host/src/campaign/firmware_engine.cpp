@@ -185,11 +185,13 @@ Record FirmwareEngine::run(const RunInputs& in, trajectory::Trajectory* trajecto
   const auto stride = static_cast<std::uint32_t>(campaign_.decimation);
   o.commands = {run::parseCommand("scenario=" + in.scenario), run::parseCommand("reset"),
                 run::parseCommand("decimation=" + std::to_string(stride)), run::parseCommand("start")};
-  o.afterPing = [&](sim::Simulator& sim) {
-    writeSymbol(sim, elf, "obsctl_start_x0", x0);
-    writeSymbol(sim, elf, "obsctl_start_xhat0", xhat0);
-    writeSymbol(sim, elf, "obsctl_start_amplitude", amplitude);
-    writeSymbol(sim, elf, "obsctl_start_set", {1});
+  // C++17 lets no lambda capture a structured binding (GCC allows it, clang does not):
+  // the path is captured by copy through an initializer.
+  o.afterPing = [&, elfPath = elf](sim::Simulator& sim) {
+    writeSymbol(sim, elfPath, "obsctl_start_x0", x0);
+    writeSymbol(sim, elfPath, "obsctl_start_xhat0", xhat0);
+    writeSymbol(sim, elfPath, "obsctl_start_amplitude", amplitude);
+    writeSymbol(sim, elfPath, "obsctl_start_set", {1});
   };
   const run::FirmwareRun fw = run::runFirmware(o);
   const std::string replay = " (run " + std::to_string(in.index) + ", " + elf + ")";
