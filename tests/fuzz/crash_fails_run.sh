@@ -13,11 +13,13 @@ seeds=$4
 reports=$work.reports
 rm -rf "$reports"
 mkdir -p "$reports"
-ASAN_OPTIONS="detect_leaks=1:log_path=$reports/asan" sh "$run" "$fuzzer" "$work" 1000 64 "$seeds" \
-  > "$work.log" 2>&1
+# Both variables: in a program with both runtimes, UBSAN_OPTIONS's log_path is read last and
+# wins, for ASan's reports too.
+ASAN_OPTIONS="detect_leaks=1:log_path=$reports/report" UBSAN_OPTIONS="print_stacktrace=1:log_path=$reports/report" \
+  sh "$run" "$fuzzer" "$work" 1000 64 "$seeds" > "$work.log" 2>&1
 rc=$?
 fail() { echo "$1" >&2; cat "$work.log" >&2; exit 1; }
 [ "$rc" -ne 0 ] || fail "run_fuzzer.sh exited 0 on a target that crashes"
 ls "$work"/artifacts/crash-* > /dev/null 2>&1 || fail "no crash-* input kept in $work/artifacts/"
-grep -qs "heap-buffer-overflow" "$reports"/asan.* || fail "no AddressSanitizer report in $reports/"
+grep -qs "AddressSanitizer: heap-buffer-overflow" "$reports"/report.* || fail "no AddressSanitizer report in $reports/"
 echo "run_fuzzer.sh: exit $rc on the planted crash, input kept, report written"
