@@ -39,8 +39,10 @@ if [ "$sanitize" -eq 1 ]; then
   rm -rf "$logs"
   mkdir -p "$logs"
   status=0
-  ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan" \
+  # One prefix for both: with both runtimes in a program, UBSAN_OPTIONS's log_path is read
+  # last and wins for ASan's reports too.
+  ASAN_OPTIONS="detect_leaks=1:log_path=$logs/report" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/report" \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" || status=$?
   if [ -n "$(ls -A "$logs")" ]; then
     echo "sanitizer reports in $logs:" >&2
