@@ -13,7 +13,9 @@
 #include <tuple>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
+#include "spec/toml_text.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 #include "spec/toml_reader.hpp"
@@ -26,16 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The campaign file, its spec and its gains are read whole (they are hashed into every
-// record): each within the limit of a spec, so /dev/zero is refused, not read forever.
-std::string readInput(const std::string& path, const std::string& what) {
-  try {
-    return readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the " + what);
-  }
-}
+// record): each within the limit of a spec (readInputFile), so /dev/zero is refused.
 
 // A number as a message shows it: 1e-300, 1000, 0.5.
 std::string shown(double v) {
@@ -226,8 +219,8 @@ std::vector<Mismatch> readMismatch(const Reader& r, const toml::table& root, con
 }  // namespace
 
 Campaign loadCampaign(const std::string& path, const std::string& gains) {
-  const std::string text = readInput(path, "campaign file");
-  const toml::table root = parseToml(text, path);
+  const std::string text = readInputFile(path, "campaign file", limits::kMaxSpecBytes);
+  const toml::table root = parseTomlText(text, path);
   const Reader r(path);
   r.onlyKeys(root, "", {"spec", "gains", "runs", "seed", "seconds", "backend", "decimation", "x0", "xhat0", "mismatch", "noise", "convergence"});
   Campaign c;
@@ -253,8 +246,8 @@ Campaign loadCampaign(const std::string& path, const std::string& gains) {
 
   const Spec spec = loadSpec(c.specPath);
   // A record is of these three files: the same campaign with other gains is another one.
-  const std::string gainsText = readInput(c.gainsPath, "gains file");
-  c.sha256 = sha256Hex(text + "\n# spec\n" + readInput(c.specPath, "spec file") + "\n# gains\n" + gainsText);
+  const std::string gainsText = readInputFile(c.gainsPath, "gains file");
+  c.sha256 = sha256Hex(text + "\n# spec\n" + readInputFile(c.specPath, "spec file") + "\n# gains\n" + gainsText);
   // A run is llround(seconds * rate) steps: none is no run at all.
   if (std::llround(c.seconds * spec.firmware.rateHz) < 1)
     r.fail("seconds", shown(c.seconds) + " s holds no loop step at the spec's rate " + shown(spec.firmware.rateHz) + " Hz",

@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "run/gains_header.hpp"
+#include "io/firmware_file.hpp"
 #include "scope/offline_page.hpp"
 #include "scope/page.hpp"
 #include "spec/input_error.hpp"
@@ -25,9 +25,9 @@ int runPlot(const PlotOptions& o, const CommonOptions& /*common*/) {
   if (in.rateHz == 0 && scope::rateFromRows(in.run) == 0)
     throw InputError(o.csvPath, "t", "no row has t > 0, so the rate is unknown (give --rate)");
   std::string inputs = in.name + '\n' + readFile(o.csvPath);
-  if (!o.headerPath.empty()) {
-    in.pwm.channels = run::readGainsHeader(o.headerPath).pwm;
-    inputs += readFile(o.headerPath);
+  if (!o.firmwarePath.empty()) {
+    in.pwm.channels = io::readFirmwareFile(o.firmwarePath).pwm;
+    inputs += readFile(o.firmwarePath);
   }
   in.chartJs = scope::readChartJs();
   in.inputsDigest = sha256Hex(inputs + in.chartJs + scope::pageHtml() + scope::scopeJs());

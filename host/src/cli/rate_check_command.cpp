@@ -9,29 +9,17 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "sampled_check/sampled_check.hpp"
+#include "io/json_text.hpp"
 #include "spec/input_error.hpp"
-#include "spec/limits.hpp"
+#include "spec/input_file.hpp"
 #include "util/atomic_file.hpp"
 
 namespace obsctl::cli {
 
 int runRateCheck(const std::string& gainsPath, const CommonOptions&) {
   using nlohmann::json;
-  std::string text;
-  try {
-    text = readFile(gainsPath, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(gainsPath, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(gainsPath, "", "cannot read the gains file");
-  }
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    // parse_error for bad syntax, out_of_range for a number past the double range (1e400).
-    throw InputError(gainsPath, "", std::string("malformed JSON: ") + e.what());
-  }
+  const std::string text = readInputFile(gainsPath, "gains file");
+  const json doc = io::parseJsonText(text, gainsPath);
   if (!doc.is_object() || !doc.contains("sampled") || !doc["sampled"].is_object())
     throw InputError(gainsPath, "sampled", "missing: these gains carry no sampled-data verdict (written by obsctl synth)");
   const json& s = doc["sampled"];

@@ -1,4 +1,4 @@
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/header_writer.hpp"
+#include "codegen/header_writer.hpp"
 #include "spec/input_error.hpp"
 #include "spec/noise_scenarios.hpp"
 
@@ -14,7 +14,7 @@ extern "C" {
 #include "loop/obsctl_fixed.h"  // OBSCTL_FX_SIN_ERR, the table sine's bound
 }
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 namespace {
 
 // obsctl_fx_mul(v, c) = floor(floor(v / 2^8) c / 2^8): c carries kMulShift fractional
@@ -539,7 +539,7 @@ FixedPointRounding toStateError(const std::vector<Err>& plant, const std::vector
 
 // The generator: the C of the step, and (when rounding is given) the bound on its error
 // against the exact step for the scenario whose noise bounds are noise.
-std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
+FixedPointStep generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
                      const NoiseBounds& noise, FixedPointRounding* rounding) {
   const int n = spec.n(), m = spec.m(), p = spec.p();
   const Rational dtExact = 1 / Rational(spec.firmware.rateHz);
@@ -769,7 +769,7 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
   h << "/* Observer: out = xhat + dt (A xhat + B u + f(xhat) + L e). */\n";
   h << "static inline void obsctl_fx_hot_euler_observer(const obsctl_fx_t xhat[OBSCTL_N], const obsctl_fx_t u[OBSCTL_M], const obsctl_fx_t e[OBSCTL_P], obsctl_fx_t out[OBSCTL_N]) {\n  (void)u;\n  (void)e;\n";
   h << observer.str() << "}\n\n";
-  return h.str();
+  return {xFrac, uFrac, yFrac, h.str()};
 }
 
 }  // namespace
@@ -777,6 +777,11 @@ std::string generate(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Ma
 bool fixedPointPeakFits(double peak) { return std::isfinite(peak) && peak >= 0.0 && peak <= std::ldexp(1.0, 60); }
 
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& peaks) {
+  return generate(spec, K, L, peaks, NoiseBounds{}, nullptr).section;
+}
+
+FixedPointStep fixedPointStep(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks) {
   return generate(spec, K, L, peaks, NoiseBounds{}, nullptr);
 }
@@ -793,4 +798,4 @@ FixedPointRounding fixedPointRounding(const Spec& spec, const Eigen::MatrixXd& K
   return r;
 }
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen

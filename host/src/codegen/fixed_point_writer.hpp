@@ -10,7 +10,7 @@
 
 #include "spec/spec.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 // How far the state formats reach beyond the largest |x_i|, |xhat_i| seen: the format of
 // state i holds peaks(i) * kFixedHeadroom at least.
@@ -32,6 +32,15 @@ bool fixedPointPeakFits(double peak);
 // not a sum of c*v, c*sin(a*v), c*cos(a*v), or a step so large that an increment can
 // exceed its state's range.
 std::string fixedPointSection(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                              const Eigen::VectorXd& peaks);
+
+// The same section with the formats it chose: value = raw 2^-frac for x_i and xhat_i
+// (xFrac), u_j (uFrac) and y_j (yFrac), the numbers the firmware's SAMPLE values are in.
+struct FixedPointStep {
+  std::vector<int> xFrac, uFrac, yFrac;
+  std::string section;
+};
+FixedPointStep fixedPointStep(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                               const Eigen::VectorXd& peaks);
 
 // The error of one fixed-point step against the exact Euler step it implements
@@ -56,4 +65,4 @@ struct FixedPointRounding {
 FixedPointRounding fixedPointRounding(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                       const Eigen::VectorXd& peaks, int scenario);
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen
