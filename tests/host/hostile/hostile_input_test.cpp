@@ -478,10 +478,17 @@ std::vector<std::string> simavrArgs(const fs::path& elf, const fs::path& work) {
 
 TEST(HostileInput, ForeignAndTruncatedElfsAreRefused) {
   const fs::path work = scratch("elf_foreign");
-  // An x86-64 ELF: obsctl itself.
-  expectPromise(simavrArgs(OBSCTL_EXE, work), work, 2, "not a 32-bit ELF");
   const std::string image = readText(kElf);
   ASSERT_GT(image.size(), 4096u);
+  // An x86-64 ELF: the firmware image marked ELFCLASS64, EM_X86_64. Not obsctl itself, whose
+  // size depends on the build: the sanitizer build's is past the ELF size limit, which is
+  // then what refuses it.
+  std::string x86 = image;
+  x86[4] = 2;      // EI_CLASS: ELFCLASS64
+  x86[18] = 62;    // e_machine: EM_X86_64
+  x86[19] = 0;
+  writeBytes(work / "x86_64.elf", x86);
+  expectPromise(simavrArgs(work / "x86_64.elf", work), work, 2, "not a 32-bit ELF");
   for (const std::size_t length : {std::size_t{0}, std::size_t{3}, std::size_t{40}, std::size_t{52}, std::size_t{500},
                                    image.size() / 2, image.size() - 1}) {
     SCOPED_TRACE(length);
