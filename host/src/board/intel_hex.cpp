@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
-#include "util/atomic_file.hpp"
 
 namespace obsctl::board {
 
@@ -21,15 +21,7 @@ int hexDigit(char c) {
 }  // namespace
 
 HexImage readIntelHex(const std::string& path) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxHexBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot open");
-  }
-  std::istringstream in(text);
+  std::istringstream in(readInputFile(path, "HEX file", limits::kMaxHexBytes));
   HexImage image;
   std::uint32_t base = 0;
   bool ended = false;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
@@ -43,15 +44,7 @@ Spread spread(const std::vector<StepTiming>& timing, const std::function<double(
 }  // namespace
 
 std::vector<std::uint32_t> readYSteps(const std::string& path) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxCsvBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the file");
-  }
-  std::istringstream in(text);
+  std::istringstream in(readInputFile(path, "file", limits::kMaxCsvBytes));
   std::string line;
   if (!std::getline(in, line) || line.rfind("step,fresh,lost,y_step,", 0) != 0)
     throw InputError(path, "line 1", "not a HIL timing CSV (obsctl hil --timing-csv)");

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
@@ -143,15 +144,7 @@ void writeCsv(const std::string& path, const Trajectory& trajectory) {
 }
 
 Trajectory readCsv(const std::string& path) {
-  std::string content;
-  try {
-    content = readFile(path, limits::kMaxCsvBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the file");
-  }
-  return parseCsv(content, path);
+  return parseCsv(readInputFile(path, "file", limits::kMaxCsvBytes), path);
 }
 
 Trajectory parseCsv(const std::string& content, const std::string& path) {

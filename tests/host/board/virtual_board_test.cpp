@@ -292,7 +292,7 @@ TEST(VirtualBoard, BadInputIsRefusedWithOneLineAndExit2) {
   const fs::path shortFlash = dir / "short.bin";
   std::ofstream(shortFlash, std::ios::binary) << "0123456789";
   refused("--pty --flash-file " + shortFlash.string(), "is 10 bytes, not a duemilanove's 32768-byte flash");
-  refused("--pty --bootloader " + (dir / "none.hex").string(), "none.hex: cannot open");
+  refused("--pty --bootloader " + (dir / "none.hex").string(), "none.hex: cannot read the HEX file");
 }
 
 }  // namespace

@@ -355,7 +355,7 @@ TEST(HostileInput, BoardRefusesBadFilesAndOptions) {
     std::string expect;
   } cases[] = {
       {{"--bootloader", "/dev/zero"}, "larger than the limit"},
-      {{"--bootloader", work.string()}, "cannot open"},
+      {{"--bootloader", work.string()}, "cannot read the HEX file"},
       {{"--bootloader", (work / "none.hex").string()}, "none.hex"},
       {{"--bootloader", lowHex.string()}, "does not fit"},
       {{"--bootloader", garbage.string()}, "not an Intel HEX record"},
