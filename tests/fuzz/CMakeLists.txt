@@ -45,8 +45,12 @@ set(fw_board ${OBSCTL_FIRMWARE_BOARD})
 if(NOT fw_board)
   set(fw_board duemilanove)
 endif()
-file(STRINGS ${PROJECT_SOURCE_DIR}/boards/${fw_board}.h fw_f_cpu REGEX "^#define OBSCTL_BOARD_F_CPU ")
-string(REGEX REPLACE "^#define OBSCTL_BOARD_F_CPU ([0-9]+UL).*" "\\1" fw_f_cpu "${fw_f_cpu}")
+# The board's clock as the preprocessor sees its header (which includes its chip's).
+execute_process(COMMAND ${CMAKE_C_COMPILER} -E -dM -x c -I${PROJECT_SOURCE_DIR}/boards
+                        ${PROJECT_SOURCE_DIR}/boards/${fw_board}.h
+                OUTPUT_VARIABLE fw_board_macros COMMAND_ERROR_IS_FATAL ANY)
+string(REGEX MATCH "#define OBSCTL_BOARD_F_CPU ([0-9]+UL)" fw_f_cpu "${fw_board_macros}")
+set(fw_f_cpu ${CMAKE_MATCH_1})
 file(GLOB fw_loop_sources ${PROJECT_SOURCE_DIR}/common/loop/*.c)
 add_library(obsctl_fuzz_fw_host STATIC
   firmware_host/fw_host.c
