@@ -17,43 +17,39 @@ using Bytes = std::vector<uint8_t>;
 constexpr uint8_t kGuard = 0xA5;
 constexpr size_t kGuardBytes = 16;
 
-struct Encoded {
+// What a one-shot coder returned, and its output when it succeeded.
+struct Coded {
   uint8_t rc;
   Bytes out;
 };
 
-Encoded encode(const Bytes& in, size_t cap)
+using Coder = uint8_t (*)(const uint8_t*, size_t, uint8_t*, size_t, size_t*);
+
+Coded run(Coder coder, const Bytes& in, size_t cap)
 {
   Bytes buf(cap + kGuardBytes, kGuard);
   size_t len = 12345;
-  uint8_t rc = obsctl_cobs_encode(in.data(), in.size(), buf.data(), cap, &len);
+  uint8_t rc = coder(in.data(), in.size(), buf.data(), cap, &len);
   for (size_t i = cap; i < buf.size(); ++i) EXPECT_EQ(buf[i], kGuard) << "write past cap at " << i;
   if (rc != OBSCTL_COBS_OK) return {rc, {}};
-  EXPECT_LE(len, cap);
   return {rc, Bytes(buf.begin(), buf.begin() + static_cast<long>(len))};
+}
+
+Coded encode(const Bytes& in, size_t cap)
+{
+  Coded e = run(obsctl_cobs_encode, in, cap);
+  EXPECT_LE(e.out.size(), cap);
+  return e;
 }
 
 Bytes encode(const Bytes& in)
 {
-  Encoded e = encode(in, OBSCTL_COBS_MAX_ENCODED_BYTES(in.size()));
+  Coded e = encode(in, OBSCTL_COBS_MAX_ENCODED_BYTES(in.size()));
   EXPECT_EQ(e.rc, OBSCTL_COBS_OK);
   return e.out;
 }
 
-struct Decoded {
-  uint8_t rc;
-  Bytes out;
-};
-
-Decoded decode(const Bytes& in, size_t cap)
-{
-  Bytes buf(cap + kGuardBytes, kGuard);
-  size_t len = 12345;
-  uint8_t rc = obsctl_cobs_decode(in.data(), in.size(), buf.data(), cap, &len);
-  for (size_t i = cap; i < buf.size(); ++i) EXPECT_EQ(buf[i], kGuard) << "write past cap at " << i;
-  if (rc != OBSCTL_COBS_OK) return {rc, {}};
-  return {rc, Bytes(buf.begin(), buf.begin() + static_cast<long>(len))};
-}
+Coded decode(const Bytes& in, size_t cap) { return run(obsctl_cobs_decode, in, cap); }
 
 Bytes range(uint8_t first, size_t n)
 {
@@ -86,7 +82,7 @@ void expect_round_trip(const Bytes& in)
   if (std::count(in.begin(), in.end(), 0) == 0) {
     EXPECT_EQ(enc.size(), OBSCTL_COBS_MAX_ENCODED_BYTES(in.size())) << "bound not tight";
   }
-  Decoded d = decode(enc, in.size());  // exactly enough room
+  Coded d = decode(enc, in.size());  // exactly enough room
   ASSERT_EQ(d.rc, OBSCTL_COBS_OK) << "len " << in.size();
   EXPECT_EQ(d.out, in);
 }
@@ -113,7 +109,7 @@ TEST(Cobs, KnownVectors)
   };
   for (const V& v : vs) {
     EXPECT_EQ(encode(v.in), v.out) << "input length " << v.in.size();
-    Decoded d = decode(v.out, v.in.size() + 1);
+    Coded d = decode(v.out, v.in.size() + 1);
     EXPECT_EQ(d.rc, OBSCTL_COBS_OK);
     EXPECT_EQ(d.out, v.in);
   }
@@ -193,7 +189,7 @@ TEST(Cobs, DecodeRejectsMalformed)
 // Other encoders write a redundant 0x01 after a final 254-byte block.
 TEST(Cobs, DecodeAcceptsNonMinimalFinalBlock)
 {
-  Decoded d = decode(cat({{0xFF}, range(1, 254), {0x01}}), 300);
+  Coded d = decode(cat({{0xFF}, range(1, 254), {0x01}}), 300);
   ASSERT_EQ(d.rc, OBSCTL_COBS_OK);
   EXPECT_EQ(d.out, range(1, 254));
 }
@@ -384,7 +380,7 @@ TEST(CobsDecoder, AgreesWithOneShotDecode)
       in = encode(random_bytes(rng, rng() % 140, 10));
       for (size_t k = rng() % 3; k > 0; --k) in[rng() % in.size()] = static_cast<uint8_t>(1 + rng() % 255);
     }
-    Decoded ref = decode(in, 200);
+    Coded ref = decode(in, 200);
     std::vector<Event> ev = d.feed(cat({in, {0x00}}));
     ASSERT_EQ(ev.size(), 1u);
     if (ref.rc == OBSCTL_COBS_OK) {
