@@ -24,27 +24,30 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 // the scope's options are checked and the port is opened.
 std::string firmware() { return obsctl::test::fakeFirmwareFile("obsctl_scope_cli_test"); }
 
+// `obsctl log` on no port with these options.
+std::string logOn(const std::string& options) { return "log --firmware " + firmware() + " --port /dev/null " + options; }
+
+// Exit 2, and where a message is given, the line names it.
+void expectBadInput(const std::string& args, const std::string& message = "") {
+  const auto r = obsctl(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+  if (!message.empty()) {
+    EXPECT_TRUE(contains(r.output, message)) << args << "\n" << r.output;
+  }
+}
+
 TEST(ScopeCli, NonLoopbackNeedsTheFlagAndAToken) {
-  auto r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 0.0.0.0:0");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "0.0.0.0 is not a loopback address")) << r.output;
-  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 192.168.1.2:8150 --scope-allow-remote");
-  EXPECT_EQ(r.code, 2) << r.output;
-  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 0.0.0.0:0 --scope-allow-remote --scope-token short");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "--scope-token: must be at least 16 characters")) << r.output;
+  expectBadInput(logOn("--scope --scope-listen 0.0.0.0:0"), "0.0.0.0 is not a loopback address");
+  expectBadInput(logOn("--scope --scope-listen 192.168.1.2:8150 --scope-allow-remote"));
+  expectBadInput(logOn("--scope --scope-listen 0.0.0.0:0 --scope-allow-remote --scope-token short"),
+                 "--scope-token: must be at least 16 characters");
 }
 
 TEST(ScopeCli, ScopeOptionsWithoutScopeOrOutOfRangeAreBadInput) {
-  auto r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope-token 0123456789abcdef");
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_TRUE(contains(r.output, "--scope-token: needs --scope")) << r.output;
-  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-listen 127.0.0.1:70000");
-  EXPECT_EQ(r.code, 2) << r.output;
-  r = obsctl("log --firmware " + firmware() + " --port /dev/null --scope --scope-history 0");
-  EXPECT_EQ(r.code, 2) << r.output;
-  r = obsctl("hil specs/none.toml --gains none.json --port /dev/null --scope-allow-remote");
-  EXPECT_EQ(r.code, 2) << r.output;
+  expectBadInput(logOn("--scope-token 0123456789abcdef"), "--scope-token: needs --scope");
+  expectBadInput(logOn("--scope --scope-listen 127.0.0.1:70000"));
+  expectBadInput(logOn("--scope --scope-history 0"));
+  expectBadInput("hil specs/none.toml --gains none.json --port /dev/null --scope-allow-remote");
 }
 
 TEST(ScopeCli, AnAddressInUseIsAnEnvironmentFailure) {
