@@ -19,6 +19,21 @@ Eigen::MatrixXd paperL() {
   return l;
 }
 
+// CSDP's Lyapunov matrix for the paper's K on the robot spec's polytope, and what it was found on.
+struct PaperControllerSearch {
+  Polytope poly;
+  synth::CostWeight w;
+  synth::LyapunovSearch found;
+};
+
+PaperControllerSearch searchPaperController() {
+  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
+  PaperControllerSearch s{buildPolytope(spec), synth::makeCostWeight(spec.design), {}};
+  const auto solver = solver::makeCsdpSolver();
+  s.found = synth::findControllerLyapunov(synth::makeDesignData(spec, s.poly, s.w), paperK(), *solver, {});
+  return s;
+}
+
 TEST(Audit, PaperControllerStabilisesEveryVertex) {
   const Polytope poly = buildPolytope(parseSpec(test::robotSpecText(), "t.toml"));
   const auto modes = verify::controllerModes(poly, paperK());
@@ -43,12 +58,8 @@ TEST(Audit, PaperObserverIsUnstableAtBEqualsMinusTwo) {
 }
 
 TEST(Certificate, AFoundLyapunovMatrixForThePaperControllerIsProvenExactly) {
-  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
-  const Polytope poly = buildPolytope(spec);
-  const synth::CostWeight w = synth::makeCostWeight(spec.design);
-  const auto solver = solver::makeCsdpSolver();
-  const synth::LyapunovSearch found =
-      synth::findControllerLyapunov(synth::makeDesignData(spec, poly, w), paperK(), *solver, {});
+  const PaperControllerSearch s = searchPaperController();
+  const auto& [poly, w, found] = s;
   ASSERT_TRUE(found.outcome.ok()) << found.outcome.solve.message;
   const verify::Certificate cert = verify::certifyController(poly, {w.M, w.Mplus, 0.0}, paperK(), found.P, 1e-9);
   EXPECT_TRUE(cert.certified) << (cert.failures.empty() ? "" : cert.failures[0]);
@@ -59,12 +70,8 @@ TEST(Certificate, AFoundLyapunovMatrixForThePaperControllerIsProvenExactly) {
 }
 
 TEST(Certificate, ATamperedLyapunovMatrixFails) {
-  const Spec spec = parseSpec(test::robotSpecText(), "t.toml");
-  const Polytope poly = buildPolytope(spec);
-  const synth::CostWeight w = synth::makeCostWeight(spec.design);
-  const auto solver = solver::makeCsdpSolver();
-  const synth::LyapunovSearch found =
-      synth::findControllerLyapunov(synth::makeDesignData(spec, poly, w), paperK(), *solver, {});
+  const PaperControllerSearch s = searchPaperController();
+  const auto& [poly, w, found] = s;
   ASSERT_TRUE(found.outcome.ok());
   Eigen::MatrixXd bad = found.P;
   bad(0, 0) = -bad(0, 0);
