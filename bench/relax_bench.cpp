@@ -9,7 +9,6 @@
 // chain of 3, which takes over a minute of CPU). Prints the BLAS library, the load
 // average and the core count first: on a shared machine the wall time is the machine's, and
 // the CPU time (this process and its solver children) is the figure to compare.
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -22,6 +21,7 @@
 #include <vector>
 
 #include "chain_spec.hpp"
+#include "cpu_seconds.hpp"
 #include "pipeline/design_run.hpp"
 #include "polytope/polytope.hpp"
 #include "relax/lft.hpp"
@@ -31,17 +31,7 @@
 namespace {
 
 using namespace obsctl;
-
-double cpuSeconds() {
-  double total = 0.0;
-  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
-    rusage u{};
-    ::getrusage(who, &u);
-    total += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-             1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  return total;
-}
+using obsctl::bench::cpuSeconds;
 
 std::string loadAverage() {
   std::ifstream f("/proc/loadavg");

@@ -2,9 +2,9 @@
 // cost grows with the vertex count. The solve runs in a child process, which the CPU
 // column misses: cpu_ms_with_solver adds the children's CPU time.
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
 
 #include "chain_spec.hpp"
+#include "cpu_seconds.hpp"
 #include "polytope/polytope.hpp"
 #include "sampled/discrete_certificate.hpp"
 #include "sampled/discrete_lyapunov.hpp"
@@ -15,17 +15,7 @@
 namespace {
 
 using namespace obsctl;
-
-// CPU seconds of this process plus its waited-for children (the solver runs in a child).
-double cpuSeconds() {
-  double total = 0.0;
-  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
-    rusage u{};
-    ::getrusage(who, &u);
-    total += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  return total;
-}
+using obsctl::bench::cpuSeconds;
 
 void runSynthesis(benchmark::State& state, const std::string& text) {
   const Spec spec = parseSpec(text, "bench.toml");
