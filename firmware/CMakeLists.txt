@@ -28,17 +28,22 @@ obsctl_firmware_build(obsctl_firmware ${OBSCTL_FIRMWARE_DIR} ${OBSCTL_FIRMWARE_S
   "Makefile.avr: firmware ELF and HEX for ${OBSCTL_FIRMWARE_BOARD}")
 
 # The firmware spec with keys changed, for the tests: obsctl synth --set (Makefile.avr's
-# SET) writes the edited spec beside the outputs (gen/spec.toml), which the tests load.
+# SET, in MAKE_ARGS) writes the edited spec beside the outputs (gen/spec.toml), which the
+# tests load. Built into PROJECT_BINARY_DIR/SUBDIR; the tests find the spec and the ELF
+# through OBSCTL_FIRMWARE_<VAR>_SPEC and OBSCTL_FIRMWARE_<VAR>_ELF.
+function(obsctl_firmware_variant name var subdir elf_name what comment)
+  set(dir ${PROJECT_BINARY_DIR}/${subdir})
+  set(OBSCTL_FIRMWARE_${var}_SPEC ${dir}/gen/spec.toml CACHE INTERNAL "Spec of the ${what} firmware")
+  set(OBSCTL_FIRMWARE_${var}_ELF ${dir}/${elf_name}.elf CACHE INTERNAL "The ${what} firmware ELF")
+  obsctl_firmware_build(${name} ${dir} ${OBSCTL_FIRMWARE_SPEC} ${elf_name} "${comment}" ${ARGN})
+endfunction()
 
 # The hardware-in-the-loop variant (firmware/hil, make -f Makefile.avr HIL=1): the firmware
 # spec at OBSCTL_FIRMWARE_HIL_RATE, because the HIL loop cannot hold the robot's 1 kHz at
 # 1 Mbaud (docs/benchmarks.md measures what it can, bench/hil_rate.sh), and in float: the
 # HIL halves (common/loop/obsctl_loop_halves.h, obsctl simulate --hil) are the float loop's.
 set(OBSCTL_FIRMWARE_HIL_RATE 250 CACHE STRING "Loop rate (Hz) of the HIL firmware the tests build")
-set(OBSCTL_FIRMWARE_HIL_DIR ${PROJECT_BINARY_DIR}/firmware-hil)
-set(OBSCTL_FIRMWARE_HIL_SPEC ${OBSCTL_FIRMWARE_HIL_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the HIL firmware")
-set(OBSCTL_FIRMWARE_HIL_ELF ${OBSCTL_FIRMWARE_HIL_DIR}/obsctl_fw_hil.elf CACHE INTERNAL "The HIL firmware ELF")
-obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw_hil
+obsctl_firmware_variant(obsctl_firmware_hil HIL firmware-hil obsctl_fw_hil HIL
   "Makefile.avr HIL=1: hardware-in-the-loop firmware at ${OBSCTL_FIRMWARE_HIL_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
   MAKE_ARGS HIL=1 "SET=firmware.rate_hz=${OBSCTL_FIRMWARE_HIL_RATE} firmware.arithmetic=\"float\"")
 
@@ -46,20 +51,14 @@ obsctl_firmware_build(obsctl_firmware_hil ${OBSCTL_FIRMWARE_HIL_DIR} ${OBSCTL_FI
 # Makefile.avr's step-budget rule like any other.
 set(OBSCTL_FIRMWARE_FAST_RATE 5000 CACHE STRING "Loop rate (Hz) of the fast firmware the tests build")
 set(OBSCTL_FIRMWARE_FAST_DECIMATION 25 CACHE STRING "SAMPLE decimation of the fast firmware")
-set(OBSCTL_FIRMWARE_FAST_DIR ${PROJECT_BINARY_DIR}/firmware-fast)
-set(OBSCTL_FIRMWARE_FAST_SPEC ${OBSCTL_FIRMWARE_FAST_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the fast firmware")
-set(OBSCTL_FIRMWARE_FAST_ELF ${OBSCTL_FIRMWARE_FAST_DIR}/obsctl_fw.elf CACHE INTERNAL "The fast firmware ELF")
-obsctl_firmware_build(obsctl_firmware_fast ${OBSCTL_FIRMWARE_FAST_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
+obsctl_firmware_variant(obsctl_firmware_fast FAST firmware-fast obsctl_fw fast
   "Makefile.avr: firmware at ${OBSCTL_FIRMWARE_FAST_RATE} Hz for ${OBSCTL_FIRMWARE_BOARD}"
   MAKE_ARGS "SET=firmware.rate_hz=${OBSCTL_FIRMWARE_FAST_RATE} firmware.decimation=${OBSCTL_FIRMWARE_FAST_DECIMATION}")
 
 # The firmware with a plant that is not the design model, for the tests: a [plant.true]
 # block (stiffness -30 %, gamma +30 %). The observer and the controller are the design's;
 # the emulated plant is the block's.
-set(OBSCTL_FIRMWARE_TRUE_DIR ${PROJECT_BINARY_DIR}/firmware-true-plant)
-set(OBSCTL_FIRMWARE_TRUE_SPEC ${OBSCTL_FIRMWARE_TRUE_DIR}/gen/spec.toml CACHE INTERNAL "Spec of the true-plant firmware")
-set(OBSCTL_FIRMWARE_TRUE_ELF ${OBSCTL_FIRMWARE_TRUE_DIR}/obsctl_fw.elf CACHE INTERNAL "The true-plant firmware ELF")
-obsctl_firmware_build(obsctl_firmware_true_plant ${OBSCTL_FIRMWARE_TRUE_DIR} ${OBSCTL_FIRMWARE_SPEC} obsctl_fw
+obsctl_firmware_variant(obsctl_firmware_true_plant TRUE firmware-true-plant obsctl_fw true-plant
   "Makefile.avr: firmware with a [plant.true] plant for ${OBSCTL_FIRMWARE_BOARD}"
   MAKE_ARGS "SET=plant.true.parameters={gamma=\"1.3*gamma\"} plant.true.A=[[-10.0,1.0,0.0,0.0],[-34.02,-1.26,34.02,0.0],[0.0,0.0,-22.0,1.0],[1.95,0.0,-13.65,-6.0]]")
 
