@@ -20,6 +20,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cdp  # noqa: E402
 import png_stats  # noqa: E402
+from hard_timeout import run_with_hard_timeout  # noqa: E402
 
 SKIP = 77
 HARD_TIMEOUT = 150     # the whole test, whatever happens
@@ -321,17 +322,7 @@ def main():
     if len(args) != 4:
         print(__doc__)
         return 2
-
-    def on_alarm(*_):
-        raise RuntimeError("hard timeout of %d s" % HARD_TIMEOUT)
-
-    signal.signal(signal.SIGALRM, on_alarm)
-    signal.alarm(HARD_TIMEOUT)
-    try:
-        return run(*args, docs_png)
-    except Exception as e:  # noqa: BLE001 - any failure is the test's verdict, after cleanup
-        print("FAIL:", e)
-        return 1
+    return run_with_hard_timeout(HARD_TIMEOUT, run, *args, docs_png)
 
 
 if __name__ == "__main__":

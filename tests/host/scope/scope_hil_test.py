@@ -14,6 +14,8 @@ import sys
 import urllib.error
 import urllib.request
 
+from hard_timeout import run_with_hard_timeout
+
 HARD_TIMEOUT = 120
 failures = []
 
@@ -109,17 +111,7 @@ def main():
     if len(sys.argv) != 6:
         print(__doc__)
         return 2
-
-    def on_alarm(*_):
-        raise RuntimeError("hard timeout of %d s" % HARD_TIMEOUT)
-
-    signal.signal(signal.SIGALRM, on_alarm)
-    signal.alarm(HARD_TIMEOUT)
-    try:
-        return run(*sys.argv[1:])
-    except Exception as e:  # noqa: BLE001 - any failure is the verdict, after cleanup
-        print("FAIL:", e)
-        return 1
+    return run_with_hard_timeout(HARD_TIMEOUT, run, *sys.argv[1:])
 
 
 if __name__ == "__main__":
