@@ -4,6 +4,7 @@
 
 #include "solver/infeasibility_certificate.hpp"
 #include "solver/sdp.hpp"
+#include "test_support.hpp"
 
 namespace obsctl::solver {
 namespace {
@@ -11,23 +12,16 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
-
-LmiBlock block(const MatrixXd& constant, const std::vector<std::pair<int, MatrixXd>>& coefficients) {
-  LmiBlock b;
-  b.size = static_cast<int>(constant.rows());
-  b.constant = constant;
-  for (const auto& [var, m] : coefficients) b.coefficients.emplace_back(var, m.sparseView());
-  return b;
-}
+using test::makeBlock;
+using test::scalar;
 
 // y >= 1 and -y >= 0: X = (1, 1) gives tr(F_y X) = 1 - 1 = 0 and tr(F0 X) = -1.
 SdpProblem contradiction() {
   SdpProblem p;
   p.numVariables = 1;
   p.objective = VectorXd::Zero(1);
-  p.blocks.push_back(block(scalar(-1), {{0, scalar(1)}}));
-  p.blocks.push_back(block(scalar(0), {{0, scalar(-1)}}));
+  p.blocks.push_back(makeBlock(scalar(-1), {{0, scalar(1)}}));
+  p.blocks.push_back(makeBlock(scalar(0), {{0, scalar(-1)}}));
   return p;
 }
 
@@ -39,8 +33,8 @@ SdpProblem matrixContradiction() {
   p.objective = VectorXd::Zero(1);
   MatrixXd off(2, 2);
   off << 0, 1, 1, 0;
-  p.blocks.push_back(block(off, {{0, MatrixXd::Identity(2, 2)}}));
-  p.blocks.push_back(block(scalar(0.5), {{0, scalar(-1)}}));
+  p.blocks.push_back(makeBlock(off, {{0, MatrixXd::Identity(2, 2)}}));
+  p.blocks.push_back(makeBlock(scalar(0.5), {{0, scalar(-1)}}));
   return p;
 }
 
@@ -72,8 +66,8 @@ TEST(InfeasibilityCertificate, FeasibleLmiHasNoCertificate) {
   SdpProblem p;
   p.numVariables = 1;
   p.objective = VectorXd::Zero(1);
-  p.blocks.push_back(block(scalar(-1), {{0, scalar(1)}}));
-  p.blocks.push_back(block(scalar(2), {{0, scalar(-1)}}));
+  p.blocks.push_back(makeBlock(scalar(-1), {{0, scalar(1)}}));
+  p.blocks.push_back(makeBlock(scalar(2), {{0, scalar(-1)}}));
   for (const double second : {1.0, 0.5, 1e-3})
     EXPECT_FALSE(checkInfeasibilityCertificate(p, {scalar(1), scalar(second)}).proven) << second;
 }
@@ -104,7 +98,7 @@ TEST(InfeasibilityCertificate, SolvedProblemsReturnXAndZ) {
   SdpProblem p;
   p.numVariables = 1;
   p.objective = VectorXd::Ones(1);
-  p.blocks.push_back(block(scalar(-1), {{0, scalar(1)}}));
+  p.blocks.push_back(makeBlock(scalar(-1), {{0, scalar(1)}}));
   const SdpResult r = makeCsdpSolver()->solve(p, {});
   ASSERT_EQ(r.status, SdpStatus::Optimal) << r.message;
   ASSERT_EQ(r.X.size(), 1u);

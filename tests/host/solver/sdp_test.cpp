@@ -16,15 +16,8 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-LmiBlock makeBlock(const MatrixXd& constant, const std::vector<std::pair<int, MatrixXd>>& coefficients) {
-  LmiBlock block;
-  block.size = static_cast<int>(constant.rows());
-  block.constant = constant;
-  for (const auto& [var, m] : coefficients) block.coefficients.emplace_back(var, m.sparseView());
-  return block;
-}
-
-MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
+using test::makeBlock;
+using test::scalar;
 
 MatrixXd sym2(double a, double b, double c) {
   MatrixXd m(2, 2);

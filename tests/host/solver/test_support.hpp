@@ -1,4 +1,5 @@
-// Helpers shared by the solver tests: capturing a file descriptor, a scratch directory.
+// Helpers shared by the solver tests: LMI blocks from dense matrices, capturing a file
+// descriptor, a scratch directory.
 #pragma once
 
 #include <cstdio>
@@ -12,7 +13,21 @@
 
 #include <unistd.h>
 
+#include "solver/sdp.hpp"
+
 namespace obsctl::solver::test {
+
+// The block constant + sum of y[var] * coefficient, its size the constant's.
+inline LmiBlock makeBlock(const Eigen::MatrixXd& constant,
+                          const std::vector<std::pair<int, Eigen::MatrixXd>>& coefficients) {
+  LmiBlock block;
+  block.size = static_cast<int>(constant.rows());
+  block.constant = constant;
+  for (const auto& [var, m] : coefficients) block.coefficients.emplace_back(var, m.sparseView());
+  return block;
+}
+
+inline Eigen::MatrixXd scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
 
 // Redirects fd (1 or 2) into a temporary file until text() is called; output written at the
 // descriptor level (by a child process too) is caught, not only std::cout.
