@@ -8,27 +8,21 @@
 #include "polytope/polytope.hpp"
 #include "spec/spec.hpp"
 #include "sweep/analytic_limits.hpp"
+#include "independent_limit.hpp"
 
 namespace obsctl::sweep {
 namespace {
 
 const std::string kTable1 = OBSCTL_SOURCE_DIR "/specs/table1.toml";
 
-// min over v in ker(M), v != 0, of ||A v|| / ||v||, with any basis K of ker(M):
-// the smallest generalised eigenvalue of (K^T A^T A K, K^T K), square-rooted.
-double generalisedLimit(const Eigen::MatrixXd& a, const Eigen::MatrixXd& m) {
-  const Eigen::MatrixXd k = Eigen::FullPivLU<Eigen::MatrixXd>(m).kernel();
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(k.transpose() * a.transpose() * a * k,
-                                                                      k.transpose() * k);
-  return std::sqrt(ges.eigenvalues().minCoeff());
-}
+using test::independentLimit;
 
 TEST(AnalyticLimits, RobotObserverAndControllerLimits) {
   const Spec spec = loadSpec(kTable1);
   const Polytope poly = buildPolytope(spec);
   const AnalyticLimits limits = analyticLimits(spec.A, spec.B, poly.C);
-  EXPECT_NEAR(limits.observer, generalisedLimit(spec.A, poly.C), 5e-3);
-  EXPECT_NEAR(limits.controller, generalisedLimit(spec.A.transpose(), spec.B.transpose()), 5e-3);
+  EXPECT_NEAR(limits.observer, independentLimit(spec.A, poly.C), 5e-3);
+  EXPECT_NEAR(limits.controller, independentLimit(spec.A.transpose(), spec.B.transpose()), 5e-3);
   EXPECT_NEAR(limits.observer, 5.85, 5e-3);    // docs/method.md, Facts about the paper's example
   EXPECT_NEAR(limits.controller, 2.45, 5e-3);
 }

@@ -10,6 +10,7 @@
 #include "spec/spec.hpp"
 #include "sweep/format.hpp"
 #include "sweep/sweep.hpp"
+#include "independent_limit.hpp"
 
 namespace obsctl::sweep {
 namespace {
@@ -33,14 +34,7 @@ std::map<std::string, std::string> pattern(const SweepPoint& p) {
   return out;
 }
 
-// sigma_min over ker(M) of A, from any kernel basis and a generalised eigenvalue problem:
-// shares nothing with analytic_limits.cpp (orthonormal SVD basis).
-double limitOver(const Eigen::MatrixXd& a, const Eigen::MatrixXd& m) {
-  const Eigen::MatrixXd k = Eigen::FullPivLU<Eigen::MatrixXd>(m).kernel();
-  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(k.transpose() * a.transpose() * a * k,
-                                                                      k.transpose() * k);
-  return std::sqrt(ges.eigenvalues().minCoeff());
-}
+using test::independentLimit;
 
 // Table I's pattern as docs/method.md states it: the DMVT LMIs and the structured
 // S-procedure are strictly feasible at every gamma (C); the classical Lipschitz observer and
@@ -55,8 +49,8 @@ TEST(Sweep, TableOnePattern) {
   ASSERT_EQ(r.points.size(), 3u);
   const Spec spec = loadSpec(kTable1);
   const Polytope poly = buildPolytope(spec);
-  const double observerLimit = limitOver(spec.A, poly.C);
-  const double controllerLimit = limitOver(spec.A.transpose(), spec.B.transpose());
+  const double observerLimit = independentLimit(spec.A, poly.C);
+  const double controllerLimit = independentLimit(spec.A.transpose(), spec.B.transpose());
   EXPECT_NEAR(r.points[0].limits.observer, observerLimit, 1e-9);
   EXPECT_NEAR(r.points[0].limits.controller, controllerLimit, 1e-9);
   // Where obsctl falls short of docs/method.md: at 333300 the DMVT certificates are proven exactly
