@@ -14,30 +14,21 @@ namespace {
 
 constexpr obsctl_proto_dims_t kDims{4, 1, 2};
 
+// The typed decoder's verdict on a frame, into a value of its type.
+template <typename Out>
+std::uint8_t decodeAs(std::uint8_t (*decode)(const obsctl_proto_frame_t*, Out*), const obsctl_proto_frame_t& view) {
+  Out out{};
+  return decode(&view, &out);
+}
+
 void decodesByType(const obsctl::sim::Frame& frame, bool dimsKnown) {
   const obsctl_proto_frame_t view = frame.view();
   std::uint8_t rc = OBSCTL_PROTO_OK;
   switch (frame.type) {
-    case OBSCTL_PROTO_MSG_ACK: {
-      obsctl_proto_ack_t a{};
-      rc = obsctl_proto_decode_ack(&view, &a);
-      break;
-    }
-    case OBSCTL_PROTO_MSG_NAK: {
-      obsctl_proto_nak_t nk{};
-      rc = obsctl_proto_decode_nak(&view, &nk);
-      break;
-    }
-    case OBSCTL_PROTO_MSG_PING_REPLY: {
-      obsctl_proto_ping_reply_t r{};
-      rc = obsctl_proto_decode_ping_reply(&view, &r);
-      break;
-    }
-    case OBSCTL_PROTO_MSG_STATUS_REPLY: {
-      obsctl_proto_status_reply_t r{};
-      rc = obsctl_proto_decode_status_reply(&view, &r);
-      break;
-    }
+    case OBSCTL_PROTO_MSG_ACK: rc = decodeAs(obsctl_proto_decode_ack, view); break;
+    case OBSCTL_PROTO_MSG_NAK: rc = decodeAs(obsctl_proto_decode_nak, view); break;
+    case OBSCTL_PROTO_MSG_PING_REPLY: rc = decodeAs(obsctl_proto_decode_ping_reply, view); break;
+    case OBSCTL_PROTO_MSG_STATUS_REPLY: rc = decodeAs(obsctl_proto_decode_status_reply, view); break;
     case OBSCTL_PROTO_MSG_SAMPLE:
       if (dimsKnown) {
         std::uint32_t x[4], xhat[4], u[1], y[2];
