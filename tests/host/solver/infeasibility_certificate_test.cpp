@@ -12,8 +12,7 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-using test::makeBlock;
-using test::scalar;
+using namespace test;  // makeBlock, scalar
 
 // y >= 1 and -y >= 0: X = (1, 1) gives tr(F_y X) = 1 - 1 = 0 and tr(F0 X) = -1.
 SdpProblem contradiction() {
