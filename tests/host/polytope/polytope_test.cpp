@@ -45,14 +45,21 @@ TEST(Polytope, VertexCountGrowsAsPowersOfTwo) {
   EXPECT_EQ(p.fVertexCount(), 8);
 }
 
-TEST(Polytope, UnboundedEntryIsAnErrorNamingIt) {
+// The InputError building the polytope of this spec raises (a test failure when none).
+std::string polytopeError(const std::string& specText) {
   try {
-    buildPolytope(parseSpec(robotWith("gamma*sin(x3)", "x3*x3"), "t.toml"));
-    FAIL();
+    buildPolytope(parseSpec(specText, "t.toml"));
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("df4/dx3"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("plant.f[4]"), std::string::npos) << e.what();
+    return e.what();
   }
+  ADD_FAILURE() << "the polytope was built";
+  return "";
+}
+
+TEST(Polytope, UnboundedEntryIsAnErrorNamingIt) {
+  const std::string what = polytopeError(robotWith("gamma*sin(x3)", "x3*x3"));
+  EXPECT_NE(what.find("df4/dx3"), std::string::npos) << what;
+  EXPECT_NE(what.find("plant.f[4]"), std::string::npos) << what;
 }
 
 TEST(Polytope, BoxMakesClaimsRegionalAndBoundsFinite) {
@@ -72,13 +79,9 @@ TEST(Polytope, NonzeroFAtOriginIsRefused) {
 TEST(Polytope, UserBoundTooNarrowIsRefusedWithACounterexample) {
   const std::string text = test::robotSpecText() + "";
   const std::string withBound = robotWith("[design]", "jacobian_bounds = [{ function = \"f\", row = 4, col = 3, lo = -1.0, hi = 1.0 }]\n[design]");
-  try {
-    buildPolytope(parseSpec(withBound, "t.toml"));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("jacobian_bounds[1]"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("outside [-1, 1]"), std::string::npos) << e.what();
-  }
+  const std::string what = polytopeError(withBound);
+  EXPECT_NE(what.find("jacobian_bounds[1]"), std::string::npos) << what;
+  EXPECT_NE(what.find("outside [-1, 1]"), std::string::npos) << what;
 }
 
 TEST(Polytope, WiderUserBoundIsUsed) {
