@@ -11,6 +11,10 @@
 
   usage: fw_bench ELF [SECONDS] [DECIMATION]   (`make -f Makefile.avr bench`)
   FW_BENCH_DUMP=FILE writes every sample's raw words (the protocol's w32) in hex.
+  FW_BENCH_PROFILE=FILE writes, per scenario, the cycles simavr spent at each program
+  address over the streaming run ("scenario address cycles", the address in bytes; an
+  interrupt's entry is charged to the instruction it interrupted):
+  firmware/bench/fw_profile.sh turns them into cycles a tick per function.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
 */
@@ -48,6 +52,9 @@ static uint16_t last_overruns, last_drops;
    bits, as the build keeps them), to diff two builds' streams. */
 static FILE *dump;
 static uint8_t scenario_now;
+/* FW_BENCH_PROFILE=file: cycles per program address (bytes; 32 KiB of flash). */
+static FILE *profile;
+static uint64_t pc_cycles[32768 / 2];
 
 static void on_frame(void)
 {
@@ -162,7 +169,12 @@ static void run_cycles(uint64_t n)
 {
   const avr_cycle_count_t end = avr->cycle + n;
   while (avr->cycle < end) {
+    const uint32_t pc = avr->pc;
+    const avr_cycle_count_t c0 = avr->cycle;
     int st = avr_run(avr);
+    if (profile != NULL && timing_on && pc / 2 < sizeof pc_cycles / sizeof pc_cycles[0]) {
+      pc_cycles[pc / 2] += avr->cycle - c0;
+    }
     if (st == cpu_Done || st == cpu_Crashed) {
       fprintf(stderr, "simavr stopped (state %d)\n", st);
       exit(1);
@@ -233,6 +245,10 @@ int main(int argc, char **argv)
   if (getenv("FW_BENCH_DUMP") != NULL) {
     dump = fopen(getenv("FW_BENCH_DUMP"), "w");
   }
+  if (getenv("FW_BENCH_PROFILE") != NULL && (profile = fopen(getenv("FW_BENCH_PROFILE"), "w")) == NULL) {
+    fprintf(stderr, "cannot write %s\n", getenv("FW_BENCH_PROFILE"));
+    return 1;
+  }
 
   printf("%s: %s at %u Hz, %.1f s per scenario\n", argv[1], fw.mmcu, (unsigned)fw.frequency, seconds);
   run_cycles(fw.frequency / 100);
@@ -260,9 +276,18 @@ int main(int argc, char **argv)
     t0 = avr->cycle;
     send_cmd(OBSCTL_PROTO_MSG_START, NULL, 0);
     tick_all_in_max = tick_all_in_max_rx = ticks_timed = 0;
+    memset(pc_cycles, 0, sizeof pc_cycles);
     timing_on = 1;
     run_cycles((uint64_t)(seconds * fw.frequency));
     timing_on = 0;
+    if (profile != NULL) {
+      size_t a;
+      for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
+        if (pc_cycles[a] != 0) {
+          fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);
+        }
+      }
+    }
     rate = (bytes_out - bytes0) / ((double)(avr->cycle - t0) / fw.frequency);
     line = 100.0 * rate * 11.0 / 1e6; /* simavr: 11 bits a byte at 1 Mbaud */
     send_cmd(OBSCTL_PROTO_MSG_STOP, NULL, 0);

@@ -1,0 +1,63 @@
+#!/bin/sh
+# fw_profile.sh ELF PROFILE RATE_HZ [F_CPU] - where the firmware's cycles go, from the
+# per-address cycle counts fw_bench writes (FW_BENCH_PROFILE=PROFILE; `make -f
+# Makefile.avr profile` runs both). Per scenario, the cycles a tick:
+# - of each context: the ELF symbol an address is in (an interrupt vector, main, or a
+#   function called out of line; with -flto nearly everything is inlined into those);
+# - of each source function: the C function whose lines the address comes from (the
+#   ELF's line table, -g, and the last function definition above that line in its file;
+#   a definition starts in column 0 with a name and "(", as this repository writes them).
+set -eu
+elf=$1
+prof=$2
+rate=$3
+fcpu=${4%UL}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+awk '{print $2}' "$prof" | sort -u > "$tmp/pcs"
+# address symbol file line
+avr-addr2line -a -f -e "$elf" < "$tmp/pcs" | awk '
+  /^0x/ { a = $1; n = 0; next }
+  n == 0 { sym = $1; n = 1; next }
+  { split($1, fl, ":"); sub(/ .*/, "", fl[2]); print a, sym, fl[1], fl[2] }' > "$tmp/map"
+# address symbol function (the source function: file:name)
+awk '{print $3}' "$tmp/map" | sort -u | while read -r f; do
+  if [ -r "$f" ]; then
+    awk -v f="$f" '/^[A-Za-z_][A-Za-z0-9_ *]*\(/ && !/;[[:space:]]*$/ {
+        name = $0; sub(/\(.*/, "", name); sub(/.* \**/, "", name); print f, NR, name }' "$f"
+  fi
+done > "$tmp/defs"
+awk 'FILENAME == ARGV[1] { d[$1, ++nd[$1]] = $2; dn[$1, nd[$1]] = $3; next }
+     { fn = "?"; for (i = 1; i <= nd[$3]; i++) if (d[$3, i] <= $4 + 0) fn = dn[$3, i]
+       base = $3; sub(/.*\//, "", base); print $1, $2, base ":" fn }' "$tmp/defs" "$tmp/map" > "$tmp/fmap"
+awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
+  BEGIN { split(names, nm, " "); tick = fcpu / rate }
+  FNR == NR { a = $1; sub(/^0x0*/, "", a); ctx[a] = $2; fn[a] = $3; next }
+  { a = $2; sub(/^0x0*/, "", a); c = $3; s = $1
+    if (!(a in ctx)) { ctx[a] = "?"; fn[a] = "?" }
+    total[s] += c
+    if (!((s, ctx[a]) in fo)) keys_o[s] = keys_o[s] " " ctx[a]
+    fo[s, ctx[a]] += c
+    if (!((s, fn[a]) in fi)) keys_i[s] = keys_i[s] " " fn[a]
+    fi[s, fn[a]] += c }
+  END {
+    for (s = 0; s < 4; s++) {
+      if (!(s in total)) continue
+      ticks = total[s] / tick
+      printf "%s: %.0f ticks of %.0f cycles\n", nm[s + 1], ticks, tick
+      printf "  context (ELF symbol), cycles a tick:\n"
+      n = split(keys_o[s], k, " ")
+      for (i = 1; i <= n; i++) printf "    %-52s %8.1f %5.1f %%\n", k[i], fo[s, k[i]] / ticks, 100 * fo[s, k[i]] / total[s]
+      printf "  source function, cycles a tick (>= 1):\n"
+      n = split(keys_i[s], k, " ")
+      for (i = 1; i <= n; i++) if (fi[s, k[i]] / ticks >= 1) printf "    %-52s %8.1f %5.1f %%\n", k[i], fi[s, k[i]] / ticks, 100 * fi[s, k[i]] / total[s]
+    }
+  }' "$tmp/fmap" "$prof" | awk '
+  function flush(  i, j, t) {
+    for (i = 1; i <= nb; i++) for (j = i + 1; j <= nb; j++) if (val[j] > val[i]) {
+      t = buf[i]; buf[i] = buf[j]; buf[j] = t; t = val[i]; val[i] = val[j]; val[j] = t }
+    for (i = 1; i <= nb; i++) print buf[i]
+    nb = 0 }
+  /^    / { buf[++nb] = $0; val[nb] = $2 + 0; next }
+  { flush(); print }
+  END { flush() }'
