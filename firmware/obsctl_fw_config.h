@@ -79,9 +79,13 @@ typedef uint32_t obsctl_fw_cycles_t;
    with room for the main loop to be between reading the timer and granting. */
 #define OBSCTL_FW_TX_TICK_MARGIN_CYCLES 300UL
 
-/* Bytes stuffed between two UART polls (obsctl_link.c): few when polled (a byte leaves
-   at a poll), many when the interrupt sends (the calls between chunks are overhead). */
-#define OBSCTL_FW_STUFF_CHUNK_BYTES (OBSCTL_FW_TX_INTERRUPT ? 16u : 2u)
+/* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, a whole frame: the
+   stuffer polls the UART between two bytes itself (obsctl_uart_poll.h), so the line is
+   fed without the call's state saved and restored every few bytes (2-byte chunks cost
+   ~83 cycles a byte sent at 5 kHz, one call ~39: `make -f Makefile.avr profile`). With
+   the interrupt, 16 (the calls between chunks are overhead). 63: the call's count is a
+   byte, and main.c asks for four chunks. */
+#define OBSCTL_FW_STUFF_CHUNK_BYTES (OBSCTL_FW_TX_INTERRUPT ? 16u : 63u)
 /* Ticks between two PWM channel updates (one channel at a time, round robin): updates
    at about 1 kHz whatever the loop's rate. The RC filters average over 129 ms; at 5 kHz
    a channel every tick (~260 cycles, the profile build of 11e31a5) took a third of the

@@ -181,6 +181,17 @@ uint8_t obsctl_proto_stuffer_begin(obsctl_proto_stuffer_t *s, const obsctl_proto
   return OBSCTL_PROTO_OK;
 }
 
+/* What the caller does between two stuffed bytes: the firmware names a header that
+   defines OBSCTL_PROTO_STUFF_POLL() (Makefile.avr: its polled UART), so that a frame is
+   stuffed in one call, without the call's state saved and restored every few bytes, and
+   the line is still fed meanwhile. */
+#ifdef OBSCTL_PROTO_STUFF_POLL_HEADER
+#include OBSCTL_PROTO_STUFF_POLL_HEADER
+#define STUFF_POLL() OBSCTL_PROTO_STUFF_POLL()
+#else
+#define STUFF_POLL() ((void)0)
+#endif
+
 uint8_t obsctl_proto_stuffer_run(obsctl_proto_stuffer_t *s, uint8_t max_bytes, size_t *wire_len)
 {
   const uint8_t *src = s->src;
@@ -197,6 +208,7 @@ uint8_t obsctl_proto_stuffer_run(obsctl_proto_stuffer_t *s, uint8_t max_bytes, s
   }
   while (src != end) {
     const uint8_t b = *src++;
+    STUFF_POLL();
     crc = obsctl_crc16_update(crc, b);
     if (b != 0) {
       *out = b;

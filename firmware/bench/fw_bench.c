@@ -13,7 +13,8 @@
   FW_BENCH_DUMP=FILE writes every sample's raw words (the protocol's w32) in hex.
   FW_BENCH_PROFILE=FILE writes, per scenario, the cycles simavr spent at each program
   address over the streaming run ("scenario address cycles", the address in bytes; an
-  interrupt's entry is charged to the instruction it interrupted):
+  interrupt's entry is charged to the instruction it interrupted; a line
+  "# scenario bytes B samples S" gives what the run sent):
   firmware/bench/fw_profile.sh turns them into cycles a tick per function.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
@@ -282,6 +283,7 @@ int main(int argc, char **argv)
     timing_on = 0;
     if (profile != NULL) {
       size_t a;
+      fprintf(profile, "# %u bytes %u samples %zu\n", (unsigned)s, (unsigned)(bytes_out - bytes0), n_samples);
       for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
         if (pc_cycles[a] != 0) {
           fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);

@@ -14,7 +14,7 @@ rate=$3
 fcpu=${4%UL}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-awk '{print $2}' "$prof" | sort -u > "$tmp/pcs"
+awk '!/^#/ {print $2}' "$prof" | sort -u > "$tmp/pcs"
 # address symbol file line
 avr-addr2line -a -f -e "$elf" < "$tmp/pcs" | awk '
   /^0x/ { a = $1; n = 0; next }
@@ -33,6 +33,7 @@ awk 'FILENAME == ARGV[1] { d[$1, ++nd[$1]] = $2; dn[$1, nd[$1]] = $3; next }
 awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
   BEGIN { split(names, nm, " "); tick = fcpu / rate }
   FNR == NR { a = $1; sub(/^0x0*/, "", a); ctx[a] = $2; fn[a] = $3; next }
+  /^#/ { bytes[$2] = $4; samples[$2] = $6; next }
   { a = $2; sub(/^0x0*/, "", a); c = $3; s = $1
     if (!(a in ctx)) { ctx[a] = "?"; fn[a] = "?" }
     total[s] += c
@@ -44,7 +45,18 @@ awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
     for (s = 0; s < 4; s++) {
       if (!(s in total)) continue
       ticks = total[s] / tick
-      printf "%s: %.0f ticks of %.0f cycles\n", nm[s + 1], ticks, tick
+      printf "%s: %.0f ticks of %.0f cycles, %d bytes sent (%.2f a tick), %d samples\n", nm[s + 1], ticks, tick,
+             bytes[s], bytes[s] / ticks, samples[s]
+      # The budget: the tick interrupt (the step, everything nested in it is its own vector),
+      # the TX interrupt and its encoding per byte sent, the main loop (the rest).
+      tickisr = fo[s, "__vector_11"]; rxisr = fo[s, "__vector_18"]; txisr = fo[s, "__vector_19"]
+      stuff = fi[s, "obsctl_protocol.c:obsctl_proto_stuffer_run"] + fi[s, "crc16.h:"] + fi[s, "obsctl_crc16.h:obsctl_crc16_update"]
+      poll = fi[s, "obsctl_uart.c:obsctl_uart_tx_poll"]
+      printf "  budget a tick: tick interrupt %.1f, RX interrupt %.1f, TX interrupt %.1f, main loop %.1f (of %.0f)\n",
+             tickisr / ticks, rxisr / ticks, txisr / ticks, (total[s] - tickisr - rxisr - txisr) / ticks, tick
+      if (bytes[s] > 0)
+        printf "  per byte sent: TX interrupt %.1f, TX poll %.1f, CRC + COBS (stuffer) %.1f cycles; line %.1f %% at 176 cycles a byte\n",
+               txisr / bytes[s], poll / bytes[s], stuff / bytes[s], 100 * bytes[s] * 176 / total[s]
       printf "  context (ELF symbol), cycles a tick:\n"
       n = split(keys_o[s], k, " ")
       for (i = 1; i <= n; i++) printf "    %-52s %8.1f %5.1f %%\n", k[i], fo[s, k[i]] / ticks, 100 * fo[s, k[i]] / total[s]
