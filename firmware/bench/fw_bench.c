@@ -14,7 +14,8 @@
   FW_BENCH_PROFILE=FILE writes, per scenario, the cycles simavr spent at each program
   address over the streaming run ("scenario address cycles", the address in bytes; an
   interrupt's entry is charged to the instruction it interrupted; a line
-  "# scenario bytes B samples S" gives what the run sent):
+  "# scenario bytes B samples S" gives what the run sent; "Wscenario address cycles" the
+  line's idle time after a byte had left, charged to where the CPU was then):
   firmware/bench/fw_profile.sh turns them into cycles a tick per function.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
@@ -56,6 +57,16 @@ static uint8_t scenario_now;
 /* FW_BENCH_PROFILE=file: cycles per program address (bytes; 32 KiB of flash). */
 static FILE *profile;
 static uint64_t pc_cycles[32768 / 2];
+/* And the line's idle time while a byte could have gone: from the moment the last byte
+   has left (simavr takes the next only then) to the next write of UDR0, charged to the
+   address the CPU was at when the line fell free. At 5 kHz and a decimation the link
+   cannot carry there is always a frame to send, so this is the line time lost. */
+#define LINE_BYTE_CYCLES 176u /* 1 Mbaud, simavr's 11 bits a byte */
+static uint64_t line_wait[32768 / 2];
+static avr_cycle_count_t last_write, line_free_at;
+static uint32_t line_free_pc;
+static int line_free_seen;
+static int timing_on; /* while a scenario streams */
 
 static void on_frame(void)
 {
@@ -119,6 +130,11 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
   (void)irq;
   (void)param;
   bytes_out++;
+  if (profile != NULL && timing_on && line_free_seen && line_free_pc / 2 < sizeof line_wait / sizeof line_wait[0]) {
+    line_wait[line_free_pc / 2] += avr->cycle - line_free_at;
+  }
+  last_write = avr->cycle;
+  line_free_seen = 0;
   if (obsctl_cobs_decoder_feed(&dec, (uint8_t)value) == OBSCTL_COBS_DEC_FRAME) {
     on_frame();
   }
@@ -130,7 +146,6 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
 #define RX_VECTOR 18   /* USART_RX */
 static avr_cycle_count_t tick_matched;
 static int tick_rx;
-static int timing_on;
 static uint32_t tick_all_in_max, tick_all_in_max_rx, ticks_timed;
 
 static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -175,6 +190,11 @@ static void run_cycles(uint64_t n)
     int st = avr_run(avr);
     if (profile != NULL && timing_on && pc / 2 < sizeof pc_cycles / sizeof pc_cycles[0]) {
       pc_cycles[pc / 2] += avr->cycle - c0;
+      if (!line_free_seen && avr->cycle >= last_write + LINE_BYTE_CYCLES) {
+        line_free_seen = 1;
+        line_free_at = last_write + LINE_BYTE_CYCLES;
+        line_free_pc = avr->pc;
+      }
     }
     if (st == cpu_Done || st == cpu_Crashed) {
       fprintf(stderr, "simavr stopped (state %d)\n", st);
@@ -278,6 +298,8 @@ int main(int argc, char **argv)
     send_cmd(OBSCTL_PROTO_MSG_START, NULL, 0);
     tick_all_in_max = tick_all_in_max_rx = ticks_timed = 0;
     memset(pc_cycles, 0, sizeof pc_cycles);
+    memset(line_wait, 0, sizeof line_wait);
+    line_free_seen = 0;
     timing_on = 1;
     run_cycles((uint64_t)(seconds * fw.frequency));
     timing_on = 0;
@@ -287,6 +309,9 @@ int main(int argc, char **argv)
       for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
         if (pc_cycles[a] != 0) {
           fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);
+        }
+        if (line_wait[a] != 0) {
+          fprintf(profile, "W%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)line_wait[a]);
         }
       }
     }

@@ -34,6 +34,12 @@ awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
   BEGIN { split(names, nm, " "); tick = fcpu / rate }
   FNR == NR { a = $1; sub(/^0x0*/, "", a); ctx[a] = $2; fn[a] = $3; next }
   /^#/ { bytes[$2] = $4; samples[$2] = $6; next }
+  /^W/ { a = $2; sub(/^0x0*/, "", a); s = substr($1, 2) + 0
+    if (!(a in ctx)) { ctx[a] = "?"; fn[a] = "?" }
+    waited[s] += $3
+    if (!((s, fn[a]) in fw)) keys_w[s] = keys_w[s] " " fn[a]
+    fw[s, fn[a]] += $3
+    next }
   { a = $2; sub(/^0x0*/, "", a); c = $3; s = $1
     if (!(a in ctx)) { ctx[a] = "?"; fn[a] = "?" }
     total[s] += c
@@ -57,6 +63,9 @@ awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
       if (bytes[s] > 0)
         printf "  per byte sent: TX interrupt %.1f, TX poll %.1f, CRC + COBS (stuffer) %.1f cycles; line %.1f %% at 176 cycles a byte\n",
                txisr / bytes[s], poll / bytes[s], stuff / bytes[s], 100 * bytes[s] * 176 / total[s]
+      printf "  line idle after a byte had left: %.1f cycles a tick, by where the CPU was when it fell free (>= 1):\n", waited[s] / ticks
+      n = split(keys_w[s], k, " ")
+      for (i = 1; i <= n; i++) if (fw[s, k[i]] / ticks >= 1) printf "    %-52s %8.1f %5.1f %%\n", k[i], fw[s, k[i]] / ticks, 100 * fw[s, k[i]] / waited[s]
       printf "  context (ELF symbol), cycles a tick:\n"
       n = split(keys_o[s], k, " ")
       for (i = 1; i <= n; i++) printf "    %-52s %8.1f %5.1f %%\n", k[i], fo[s, k[i]] / ticks, 100 * fo[s, k[i]] / total[s]
