@@ -113,6 +113,9 @@ static uint8_t rx_buf[OBSCTL_PROTO_MAX_CMD_FRAME_BYTES];
 static uint8_t rx_event;
 /* A decoded frame parsed, waiting to be applied (rx_buf untouched meanwhile). */
 static uint8_t cmd_parsed;
+/* The frame being decoded lost bytes on the way in; the one of rx_event did. */
+static uint8_t rx_damaged;
+static uint8_t rx_event_damaged;
 
 /* Every waiting byte up to the next decoder event: after a burst (or a flood) the ring
    is decoded in one go, not a byte per pass behind the frames being packed, so a command
@@ -120,8 +123,14 @@ static uint8_t cmd_parsed;
 static void feed_bytes(void)
 {
   uint8_t b;
-  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop(&b)) {
+  uint8_t lost;
+  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop_checked(&b, &lost)) {
+    rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
+    if (rx_event != OBSCTL_COBS_DEC_NONE) {
+      rx_event_damaged = rx_damaged;
+      rx_damaged = 0;
+    }
   }
 }
 
@@ -132,6 +141,16 @@ static void command_job(void)
       cmd_parsed = 0;
       rx_event = OBSCTL_COBS_DEC_NONE;
     }
+  } else if (rx_event != OBSCTL_COBS_DEC_NONE && rx_event_damaged) {
+    /* A frame that lost bytes on the way in (the UART overran or the ring was full: the
+       firmware knows): counted in STATUS rx_errors and not NAKed, like the decoder's own
+       drops. It is the debris of a flood, not a command the host can correct, and its NAK
+       would go ahead of the answer to the host's next real command (and let a sample
+       onto the line before it). The decoder counted the other events itself. */
+    if (rx_event == OBSCTL_COBS_DEC_FRAME) {
+      obsctl_app.rx.malformed++;
+    }
+    rx_event = OBSCTL_COBS_DEC_NONE;
   } else if (rx_event != OBSCTL_COBS_DEC_NONE && rx_event != OBSCTL_COBS_DEC_FRAME && !obsctl_link_reply_free()) {
     /* A frame the decoder dropped (counted there: STATUS rx_errors) while a reply is still
        on its way: no NAK for it, so that garbage does not queue NAKs ahead of the answer

@@ -45,6 +45,12 @@ volatile uint32_t obsctl_uart_rx_dropped;
 volatile uint32_t obsctl_uart_rx_overruns;
 /* Main loop only. */
 static uint32_t rx_taken;
+/* Where the interrupt last lost bytes: the ring index (head count) of the byte that
+   follows the loss, written on the rare paths only (DOR0, a full ring); the low bytes
+   of the two loss counters tell the main loop that it is a new loss. */
+static volatile uint8_t rx_loss_at;
+static uint8_t rx_loss_seen_dropped;
+static uint8_t rx_loss_seen_overruns;
 
 #define SLOT_MASK (OBSCTL_FW_TX_SLOTS - 1u)
 #define RX_MASK (OBSCTL_FW_RX_RING_BYTES - 1u)
@@ -118,7 +124,9 @@ ISR(USART_UDRE_vect)
      OBSCTL_FW_RX_STEP_BYTES of these, whatever the line carries;
    - the byte goes into the ring; a full ring drops its oldest byte for it (counted in
      obsctl_uart_rx_dropped), so that after a flood the ring holds the newest bytes, a
-     host's command among them, not the stale start of the flood. */
+     host's command among them, not the stale start of the flood;
+   - either loss also notes where it is in the stream (rx_loss_at: 4 and 2 cycles, on
+     those paths only), so that the main loop knows which frame lost bytes. */
 ISR(USART_RX_vect, ISR_NAKED)
 {
   __asm__ volatile(
@@ -167,29 +175,12 @@ ISR(USART_RX_vect, ISR_NAKED)
       "out  __SREG__, r24\n\t"
       "pop  r24\n\t"
       "reti\n"
-      /* DOR0: one more overrun (32 bits, the carry by hand), then on as usual. */
-      "5:\n\t"
-      "lds  r24, %[ovr]\n\t"
-      "inc  r24\n\t"
-      "sts  %[ovr], r24\n\t"
-      "brne 1b\n\t"
-      "lds  r24, %[ovr]+1\n\t"
-      "inc  r24\n\t"
-      "sts  %[ovr]+1, r24\n\t"
-      "brne 1b\n\t"
-      "lds  r24, %[ovr]+2\n\t"
-      "inc  r24\n\t"
-      "sts  %[ovr]+2, r24\n\t"
-      "brne 1b\n\t"
-      "lds  r24, %[ovr]+3\n\t"
-      "inc  r24\n\t"
-      "sts  %[ovr]+3, r24\n\t"
-      "rjmp 1b\n"
       /* Ring full: drop the oldest byte (tail + 1), count it, store as usual. */
       "6:\n\t"
       "lds  r24, %[tail]\n\t"
       "subi r24, 0xFF\n\t"
       "sts  %[tail], r24\n\t"
+      "sts  %[lossat], r24\n\t"
       "lds  r24, %[drop]\n\t"
       "inc  r24\n\t"
       "sts  %[drop], r24\n\t"
@@ -205,12 +196,36 @@ ISR(USART_RX_vect, ISR_NAKED)
       "lds  r24, %[drop]+3\n\t"
       "inc  r24\n\t"
       "sts  %[drop]+3, r24\n\t"
-      "rjmp 3b\n\t"
+      "rjmp 3b\n"
+      /* DOR0: the byte read follows the ones lost; one more overrun (32 bits, the carry
+         by hand), then on as usual (after the full ring's path, which is the flood's:
+         its branches stay short, these go through 9). */
+      "5:\n\t"
+      "lds  r24, %[head]\n\t"
+      "sts  %[lossat], r24\n\t"
+      "lds  r24, %[ovr]\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr], r24\n\t"
+      "brne 9f\n\t"
+      "lds  r24, %[ovr]+1\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+1, r24\n\t"
+      "brne 9f\n\t"
+      "lds  r24, %[ovr]+2\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+2, r24\n\t"
+      "brne 9f\n\t"
+      "lds  r24, %[ovr]+3\n\t"
+      "inc  r24\n\t"
+      "sts  %[ovr]+3, r24\n\t"
+      "9:\n\t"
+      "rjmp 1b\n\t"
       :
       : [ucsra] "n"(_SFR_MEM_ADDR(UCSR0A)), [udr] "n"(_SFR_MEM_ADDR(UDR0)), [dor] "I"(DOR0),
         [ucsrb] "n"(_SFR_MEM_ADDR(UCSR0B)), [timsk] "n"(_SFR_MEM_ADDR(TIMSK1)), [norxcie] "M"((uint8_t)~(1u << RXCIE0)),
         [budget] "i"(&obsctl_uart_rx_step_budget), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail),
         [ovr] "i"(&obsctl_uart_rx_overruns), [drop] "i"(&obsctl_uart_rx_dropped), [ring] "i"(rx_ring),
+        [lossat] "i"(&rx_loss_at),
         [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
 }
 
@@ -317,21 +332,37 @@ uint8_t obsctl_uart_rx_waiting(void)
   return rx_tail != obsctl_uart_rx_head;
 }
 
-uint8_t obsctl_uart_rx_pop(uint8_t *b)
+uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
 {
   uint8_t got = 0;
-  /* Interrupts off for these few cycles: the interrupt moves the tail too (full ring). */
+  uint8_t lost = 0;
+  /* Interrupts off for these few cycles: the interrupt moves the tail too (full ring).
+     The counters' low bytes: a byte each, read as such (little-endian). */
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     const uint8_t t = rx_tail;
     if (t != obsctl_uart_rx_head) {
+      const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
+      const uint8_t o = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
       *b = rx_ring[t & RX_MASK];
       rx_tail = (uint8_t)(t + 1u);
       got = 1;
+      if (t == rx_loss_at && (d != rx_loss_seen_dropped || o != rx_loss_seen_overruns)) {
+        rx_loss_seen_dropped = d;
+        rx_loss_seen_overruns = o;
+        lost = 1;
+      }
     }
   }
   rx_taken += got;
+  *after_loss = lost;
   return got;
+}
+
+uint8_t obsctl_uart_rx_pop(uint8_t *b)
+{
+  uint8_t lost;
+  return obsctl_uart_rx_pop_checked(b, &lost);
 }
 
 void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns)

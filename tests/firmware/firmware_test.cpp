@@ -735,11 +735,11 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   sim_->runSeconds(0.001);
   // Both answers within 10 ms of the flood's last byte at 1 kHz. At 5 kHz that is not met
   // yet: replies go ahead of waiting samples, but TX is polled by the main loop, which a
-  // 5 kHz tick leaves ~700 cycles, so the line moves ~3 bytes a tick: the PING's and the
-  // STATUS's replies alone (106 bytes) take ~7 ms of it, and a sample already on the line
-  // (63 bytes) up to ~4 ms more each: measured 6.9-14.6 ms (PING) and 12.9-23.4 ms (STATUS,
-  // sent after the PING's reply) (docs/benchmarks.md, "Serial flood"). Asserted there as
-  // the bound it keeps, 40 ms, not as the 10 ms the link should reach.
+  // 5 kHz tick leaves ~740-1,070 cycles, so the line moves ~3-5 bytes a tick: the PING's and
+  // the STATUS's replies alone (106 bytes) take ~6 ms of it, and a sample already on the
+  // line (63 bytes) up to ~4 ms more each: measured 6.8-11.6 ms (PING) and 12.0-19.5 ms
+  // (STATUS, sent after the PING's reply) (docs/benchmarks.md, "Serial flood"). Asserted
+  // there as the bound it keeps, 40 ms, not as the 10 ms the link should reach.
   const double deadline = rate_ <= 1000 ? 0.010 : 0.040;
   const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, deadline);
   const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, deadline);
