@@ -110,7 +110,8 @@ _Static_assert(OBSCTL_FW_PWM_TICKS < 256u, "PWM ticks are counted in a byte");
      the tick) may eat into the main loop's 20 %, but the tick still ends before the next
      one, so it is never an overrun, whatever arrives. Measured under 10 s of line-rate
      random bytes (tests/firmware FirmwareFloodTest): the step with RX minus the step
-     without, 580-609 cycles at 5 kHz, up to ~630 at 1 kHz; 640.
+     without, 587-614 cycles at 5 kHz, 622-640 at 1 kHz (the DOR0 path marks where the
+     bytes were lost, 6 cycles once a step); 640.
    Makefile.avr reads these lines with sed: keep each "#define NAME value". */
 #define OBSCTL_FW_STEP_LATENCY_CYCLES 340UL
 #define OBSCTL_FW_STEP_RX_BURST_CYCLES 640UL

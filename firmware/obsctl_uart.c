@@ -45,9 +45,10 @@ volatile uint32_t obsctl_uart_rx_dropped;
 volatile uint32_t obsctl_uart_rx_overruns;
 /* Main loop only. */
 static uint32_t rx_taken;
-/* Where the interrupt last lost bytes: the ring index (head count) of the byte that
-   follows the loss, written on the rare paths only (DOR0, a full ring); the low bytes
-   of the two loss counters tell the main loop that it is a new loss. */
+/* Where the UART last lost bytes (DOR0): the ring index (head count) of the byte read
+   with the flag, written on that rare path only; the low byte of the overrun count tells
+   the main loop that it is a new loss. (A full ring's drops need no mark: the byte
+   dropped is always the next one the main loop would pop.) */
 static volatile uint8_t rx_loss_at;
 static uint8_t rx_loss_seen_dropped;
 static uint8_t rx_loss_seen_overruns;
@@ -125,8 +126,8 @@ ISR(USART_UDRE_vect)
    - the byte goes into the ring; a full ring drops its oldest byte for it (counted in
      obsctl_uart_rx_dropped), so that after a flood the ring holds the newest bytes, a
      host's command among them, not the stale start of the flood;
-   - either loss also notes where it is in the stream (rx_loss_at: 4 and 2 cycles, on
-     those paths only), so that the main loop knows which frame lost bytes. */
+   - DOR0 also notes where it is in the stream (rx_loss_at, 4 cycles on that path), so
+     that the main loop knows which frame lost bytes. */
 ISR(USART_RX_vect, ISR_NAKED)
 {
   __asm__ volatile(
@@ -180,7 +181,6 @@ ISR(USART_RX_vect, ISR_NAKED)
       "lds  r24, %[tail]\n\t"
       "subi r24, 0xFF\n\t"
       "sts  %[tail], r24\n\t"
-      "sts  %[lossat], r24\n\t"
       "lds  r24, %[drop]\n\t"
       "inc  r24\n\t"
       "sts  %[drop], r24\n\t"
@@ -342,15 +342,22 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
   {
     const uint8_t t = rx_tail;
     if (t != obsctl_uart_rx_head) {
-      const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
-      const uint8_t o = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
       *b = rx_ring[t & RX_MASK];
       rx_tail = (uint8_t)(t + 1u);
       got = 1;
-      if (t == rx_loss_at && (d != rx_loss_seen_dropped || o != rx_loss_seen_overruns)) {
+      /* A full ring drops its oldest byte, the one this pop would have taken: any drop
+         since the last pop is just before this byte. */
+      const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
+      if (d != rx_loss_seen_dropped) {
         rx_loss_seen_dropped = d;
-        rx_loss_seen_overruns = o;
         lost = 1;
+      }
+      if (t == rx_loss_at) {
+        const uint8_t o = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
+        if (o != rx_loss_seen_overruns) {
+          rx_loss_seen_overruns = o;
+          lost = 1;
+        }
       }
     }
   }

@@ -734,15 +734,19 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // within the step that has spent its RX budget on it are lost with the flood's.
   sim_->runSeconds(0.001);
   // Both answers within 10 ms of the flood's last byte at 1 kHz. At 5 kHz that is not met
-  // yet: replies go ahead of waiting samples, but TX is polled by the main loop, which a
-  // 5 kHz tick leaves ~740-1,070 cycles, so the line moves ~3-5 bytes a tick: the PING's and
-  // the STATUS's replies alone (106 bytes) take ~6 ms of it, and a sample already on the
-  // line (63 bytes) up to ~4 ms more each: measured 6.8-11.6 ms (PING) and 12.0-19.5 ms
-  // (STATUS, sent after the PING's reply) (docs/benchmarks.md, "Serial flood"). Asserted
-  // there as the bound it keeps, 40 ms, not as the 10 ms the link should reach.
-  const double deadline = rate_ <= 1000 ? 0.010 : 0.040;
-  const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, deadline);
-  const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, deadline);
+  // yet: TX is polled by the main loop, which a 5 kHz tick leaves ~740-1,070 cycles, so the
+  // line moves ~3-5 bytes a tick. The sample on the line when the flood ends (63 bytes, up
+  // to ~4 ms) goes first, then the PING's reply (45 bytes, ~3 ms); the STATUS is sent once
+  // that is in, a sample may start right after it, and the STATUS's reply (61 bytes) takes
+  // ~3-4 ms more. A frame that lost bytes on the way in gets no NAK now, so the ring's
+  // debris queues fewer NAKs (and samples between them) ahead of the PING's reply:
+  // measured 6.0-10.4 ms (PING) and 11.3-18.6 ms (STATUS), from 6.9-14.6 and 12.9-23.4
+  // (docs/benchmarks.md, "Serial flood"). Asserted at 5 kHz as the bounds they keep, 12
+  // and 25 ms (40 before), not as the 10 ms the link should reach.
+  const double pingDeadline = rate_ <= 1000 ? 0.010 : 0.012;
+  const double statusDeadline = rate_ <= 1000 ? 0.010 : 0.025;
+  const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, pingDeadline);
+  const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, statusDeadline);
   ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);
   obsctl_proto_status_reply_t after{};
   const obsctl_proto_frame_t v = st.view();
