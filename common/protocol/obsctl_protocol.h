@@ -34,7 +34,9 @@
     STATUS          0x07  no payload                 [STATUS_REPLY]
     HIL_Y           0x10  see OBSCTL_HIL_Y_PAYLOAD_BYTES [none: the next HIL_U]
                           hardware in the loop only (firmware/hil): y of a step
-  Any command may instead get a NAK (unknown type, bad length, bad CRC).
+  Any command may instead get a NAK (unknown type, bad length, bad CRC). A frame the
+  firmware knows it lost bytes of (its UART overran, its receive ring was full) gets
+  none: it is counted in STATUS rx_errors.
 
   Firmware -> host:
     SAMPLE          0x80  see OBSCTL_SAMPLE_PAYLOAD_BYTES
