@@ -126,7 +126,7 @@ ISR(USART_UDRE_vect)
    - the byte goes into the ring; a full ring drops its oldest byte for it (counted in
      obsctl_uart_rx_dropped), so that after a flood the ring holds the newest bytes, a
      host's command among them, not the stale start of the flood;
-   - DOR0 also notes where it is in the stream (rx_loss_at, 4 cycles on that path), so
+   - DOR0 also notes where it is in the stream (rx_loss_at, 6 cycles on that path), so
      that the main loop knows which frame lost bytes. */
 ISR(USART_RX_vect, ISR_NAKED)
 {

@@ -63,9 +63,10 @@ uint8_t obsctl_uart_rx_waiting(void);
 
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
-/* The same, and *after_loss = 1 when bytes were lost just before this one (the UART's
-   overrun or the full ring; the latest such loss is the one kept, so an earlier one whose
-   place a later one took goes unnoticed here, still counted below). */
+/* The same, and *after_loss = 1 when bytes were lost just before this one: the full ring
+   dropped its predecessor, or the UART overran (DOR0) before it. Of the overruns only the
+   latest one's place is kept, so one whose place a later one took before its byte was
+   popped goes unnoticed here (still counted below). */
 uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
 
 /* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
