@@ -1,6 +1,6 @@
 #include "bounds/loop_analysis.hpp"
 
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 #include "spec/noise_scenarios.hpp"
 
 namespace obsctl::bounds {
@@ -73,7 +73,7 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     ScenarioBound b;
     b.scenario = scenarios[s].name;
-    const io::FixedPointRounding rounding = io::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s));
+    const codegen::FixedPointRounding rounding = codegen::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s));
     b.noise = Noise{rounding.amplitudeY.get_d(), rounding.amplitudeF > 0};
     if (b.noise.amplitudeY > 0 && !noiseModelled) {
       b.decay.failure = "noise not modelled: " + noiseNotCovered(spec);

@@ -1,6 +1,6 @@
 // The fixed-point loop's ultimate bound (docs/sampled-data.md, "Fixed-point rounding"):
 // z_{k+1} = F_v z_k + w_k with V(F_v z) <= rho V(z) at every vertex (proven) and w_k inside
-// the rounding box io::fixedPointRounding derives, part of it growing with |z|. With
+// the rounding box codegen::fixedPointRounding derives, part of it growing with |z|. With
 // ||w||_P <= m + kappa sqrt(V(z)) (triangle inequality; |z_j| <= sqrt(V(z) (P^-1)_jj)),
 //   sqrt(V(z+)) <= lambda sqrt(V(z)) + m,  lambda = sqrt(rho) + kappa,
 // so when lambda < 1 the set {V <= c}, sqrt(c) = m / (1 - lambda), is invariant and every
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 #include "spec/spec.hpp"
 #include "verify/exact.hpp"
 
@@ -51,10 +51,10 @@ mpq_class largestLevelInside(const verify::RationalMatrix& Pinv, const std::vect
 // The exact check of a claimed invariant level c: sqrt(rho) + kappa < 1 and
 // (1 - sqrt(rho) - kappa) sqrt(c) >= m for the rounding given. ultimateBound's own c passes
 // it; a c computed from a rounding box smaller than the step's is refused.
-bool provesInvariantLevel(const verify::RationalMatrix& P, const mpq_class& rho, const io::FixedPointRounding& rounding,
+bool provesInvariantLevel(const verify::RationalMatrix& P, const mpq_class& rho, const codegen::FixedPointRounding& rounding,
                           const mpq_class& c);
 
 UltimateBound ultimateBound(const Spec& spec, const verify::RationalMatrix& P, const mpq_class& rho,
-                            const io::FixedPointRounding& rounding);
+                            const codegen::FixedPointRounding& rounding);
 
 }  // namespace obsctl::bounds

@@ -8,14 +8,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <regex>
 #include <stdexcept>
 
 #include "campaign/tally.hpp"
+#include "codegen/firmware_build.hpp"
+#include "io/firmware_file.hpp"
 #include "io/gains_file.hpp"
-#include "io/header_writer.hpp"
 #include "reference/c_compiler.hpp"
-#include "reference/discrete_reference.hpp"
 #include "run/commands.hpp"
 #include "run/firmware_run.hpp"
 #include "simavr/simulator.hpp"
@@ -78,22 +77,6 @@ TruePlant truePlantOf(const Spec& spec, const Spec& plant) {
   return tp;
 }
 
-// The header's {a, b, ...} of integers under name.
-std::vector<int> headerInts(const std::string& header, const std::string& name) {
-  const std::regex re("#define " + name + " \\{([^}]*)\\}");
-  std::smatch m;
-  if (!std::regex_search(header, m, re)) throw std::runtime_error("campaign: the generated header has no " + name);
-  std::vector<int> out;
-  const std::string list = m[1].str();
-  for (std::size_t at = 0; at < list.size();) {
-    const std::size_t comma = list.find(',', at);
-    out.push_back(std::stoi(list.substr(at, comma == std::string::npos ? std::string::npos : comma - at)));
-    if (comma == std::string::npos) break;
-    at = comma + 1;
-  }
-  return out;
-}
-
 void append(std::vector<std::uint8_t>& out, std::uint32_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
 }
@@ -129,13 +112,14 @@ FirmwareEngine::FirmwareEngine(const Campaign& campaign, const std::string& comp
   M_ = synth::makeCostWeight(spec_.design).Mplus;
   // The design firmware's formats, whatever plant a build emulates.
   if (spec_.firmware.arithmetic == "fixed")
-    peaks_ = reference::loopPeaks(spec_, K_, L_, reference::defaultPeakSteps(spec_), compiler);
+    peaks_ = codegen::fixedPointPeaks(spec_, K_, L_, compiler);
 }
 
 std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plant) const {
   Spec s = spec_;
   s.truePlant = truePlantOf(spec_, plant);
-  const std::string header = io::gainsHeader(s, K_, L_, peaks_.size() > 0 ? &peaks_ : nullptr);
+  const codegen::FirmwareBuild build = codegen::renderFirmwareBuild(s, K_, L_, peaks_.size() > 0 ? &peaks_ : nullptr);
+  const std::string& header = build.header;
   const std::string key = sha256Hex(header).substr(0, 16);
   if (const auto it = built_.find(key); it != built_.end()) return it->second;
   // Absolute: make runs in it, and BUILD_DIR and the target are read from there.
@@ -143,9 +127,13 @@ std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plan
   fs::create_directories(dir / "gen");
   const FolderLock lock(dir);
   const fs::path headerPath = dir / "gen" / "obsctl_gains.h";
+  const fs::path firmwarePath = dir / "gen" / "firmware.json";
   const fs::path elf = dir / "obsctl_fw.elf";
-  // Rewritten only when it differs, so make rebuilds only for what changed.
+  // Rewritten only when they differ, so make rebuilds only for what changed.
   if (!fs::exists(headerPath) || readFile(headerPath.string()) != header) writeFileAtomically(headerPath.string(), header);
+  const std::string firmware = io::firmwareJson(build.firmware);
+  if (!fs::exists(firmwarePath) || readFile(firmwarePath.string()) != firmware)
+    writeFileAtomically(firmwarePath.string(), firmware);
   const bool had = fs::exists(elf);
   try {
     reference::runCompiler({"make"},
@@ -157,18 +145,26 @@ std::pair<std::string, std::string> FirmwareEngine::firmwareFor(const Spec& plan
                                   "): " + e.what());
   }
   ++(had ? reused_ : builtCount_);
-  return built_[key] = {elf.string(), headerPath.string()};
+  return built_[key] = {elf.string(), firmwarePath.string()};
 }
 
 Record FirmwareEngine::run(const RunInputs& in, trajectory::Trajectory* trajectory) const {
-  const auto [elf, headerPath] = firmwareFor(runPlant(spec_, campaign_, in));
+  const auto [elf, firmwarePath] = firmwareFor(runPlant(spec_, campaign_, in));
   const int n = spec_.n(), m = spec_.m();
   const bool fixed = spec_.firmware.arithmetic == "fixed";
 
   // The run's start and amplitude in the loop's own representation.
   std::vector<std::uint8_t> x0, xhat0, amplitude;
   std::vector<int> frac;
-  if (fixed) frac = headerInts(readFile(headerPath), "OBSCTL_FX_X_FRAC");
+  if (fixed) {
+    // x's formats as the build streams them (firmware.json's x1..xn), the start's too.
+    const io::FirmwareFile f = io::readFirmwareFile(firmwarePath);
+    for (int i = 1; i <= n; ++i) {
+      const io::NumberFormat& format = f.signal("x" + std::to_string(i)).format;
+      if (!format.fixed) throw std::runtime_error("campaign: " + firmwarePath + ": x" + std::to_string(i) + " is not fixed-point");
+      frac.push_back(format.frac);
+    }
+  }
   for (int i = 0; i < n; ++i) {
     append(x0, fixed ? rawFixed(in.x0(i), frac[static_cast<std::size_t>(i)]) : floatBits(in.x0(i)), 4);
     append(xhat0, fixed ? rawFixed(in.xhat0(i), frac[static_cast<std::size_t>(i)]) : floatBits(in.xhat0(i)), 4);
@@ -180,7 +176,7 @@ Record FirmwareEngine::run(const RunInputs& in, trajectory::Trajectory* trajecto
 
   run::FirmwareRunOptions o;
   o.elf = elf;
-  o.headerPath = headerPath;
+  o.firmwarePath = firmwarePath;
   o.seconds = kStartupSeconds + campaign_.seconds;
   const auto stride = static_cast<std::uint32_t>(campaign_.decimation);
   o.commands = {run::parseCommand("scenario=" + in.scenario), run::parseCommand("reset"),

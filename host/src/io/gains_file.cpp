@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "io/json_text.hpp"
 #include "spec/input_error.hpp"
+#include "spec/input_file.hpp"
 #include "spec/limits.hpp"
 #include "util/atomic_file.hpp"
 
@@ -148,25 +150,11 @@ json sampledJson(const sampled::SampledVerdict& v) {
 }  // namespace
 
 Gains readGains(const std::string& path, int n, int m, int p) {
-  std::string text;
-  try {
-    text = readFile(path, limits::kMaxSpecBytes);
-  } catch (const FileTooLarge& e) {
-    throw InputError(path, "", e.what());
-  } catch (const std::runtime_error&) {
-    throw InputError(path, "", "cannot read the gains file");
-  }
-  return parseGains(text, path, n, m, p);
+  return parseGains(readInputFile(path, "gains file"), path, n, m, p);
 }
 
 Gains parseGains(const std::string& text, const std::string& path, int n, int m, int p) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    // parse_error for bad syntax, out_of_range for a number past the double range (1e400).
-    throw InputError(path, "", std::string("malformed JSON: ") + e.what());
-  }
+  const json doc = parseJsonText(text, path);
   if (!doc.is_object()) throw InputError(path, "", "must be a JSON object");
   Gains g;
   g.K = readMatrix(doc, path, "K", m, n);

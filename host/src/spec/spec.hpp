@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "spec/pwm_channel.hpp"
 #include "symbolic/expression.hpp"
 
 namespace obsctl {
@@ -25,13 +26,6 @@ struct JacobianBound {
 struct StateBox {
   Eigen::VectorXd lo;
   Eigen::VectorXd hi;
-};
-
-struct PwmChannel {
-  std::string pin;     // board pin name, e.g. "D6"
-  std::string signal;  // x1.., xhat1.., u1.., y1..
-  double min = 0.0;    // signal value mapped to duty 0
-  double max = 1.0;    // signal value mapped to duty 255
 };
 
 struct DesignSettings {
@@ -103,6 +97,8 @@ Spec plantModel(const Spec& spec);
 // Reads and checks a spec. Parameter overrides replace values of [parameters] (used by
 // sweeps) and enter the hash. Throws InputError.
 Spec loadSpec(const std::string& path, const std::map<std::string, double>& overrides = {});
+// The file's bytes, within the spec size limit; throws InputError.
+std::string readSpecText(const std::string& path);
 Spec parseSpec(const std::string& text, const std::string& path,
                const std::map<std::string, double>& overrides = {});
 
