@@ -14,7 +14,7 @@
   FW_BENCH_PROFILE=FILE writes, per scenario, the cycles simavr spent at each program
   address over the streaming run ("scenario address cycles", the address in bytes; an
   interrupt's entry is charged to the instruction it interrupted; a line
-  "# scenario bytes B samples S" gives what the run sent; "Wscenario address cycles" the
+  "# scenario bytes B samples S tick T" gives what the run sent and the tick's cycles; "Wscenario address cycles" the
   line's idle time after a byte had left, charged to where the CPU was then):
   firmware/bench/fw_profile.sh turns them into cycles a tick per function.
 
@@ -146,6 +146,7 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
 #define TICK_VECTOR 11 /* TIMER1_COMPA on the ATmega328P */
 #define RX_VECTOR 18   /* USART_RX */
 static avr_cycle_count_t tick_matched;
+static uint32_t tick_period; /* cycles between the last two compare matches */
 static int tick_rx;
 static uint32_t tick_all_in_max, tick_all_in_max_rx, ticks_timed;
 
@@ -154,6 +155,9 @@ static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
   (void)irq;
   (void)param;
   if (value) {
+    if (tick_matched != 0) {
+      tick_period = (uint32_t)(avr->cycle - tick_matched);
+    }
     tick_matched = avr->cycle;
     tick_rx = 0;
   }
@@ -306,7 +310,8 @@ int main(int argc, char **argv)
     timing_on = 0;
     if (profile != NULL) {
       size_t a;
-      fprintf(profile, "# %u bytes %u samples %zu\n", (unsigned)s, (unsigned)(bytes_out - bytes0), n_samples);
+      fprintf(profile, "# %u bytes %u samples %zu tick %u\n", (unsigned)s, (unsigned)(bytes_out - bytes0), n_samples,
+              (unsigned)tick_period);
       for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
         if (pc_cycles[a] != 0) {
           fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);

@@ -1,5 +1,5 @@
 #!/bin/sh
-# fw_profile.sh ELF PROFILE RATE_HZ [F_CPU] - where the firmware's cycles go, from the
+# fw_profile.sh ELF PROFILE - where the firmware's cycles go, from the
 # per-address cycle counts fw_bench writes (FW_BENCH_PROFILE=PROFILE; `make -f
 # Makefile.avr profile` runs both). Per scenario, the cycles a tick:
 # - of each context: the ELF symbol an address is in (an interrupt vector, main, or a
@@ -10,8 +10,6 @@
 set -eu
 elf=$1
 prof=$2
-rate=$3
-fcpu=${4%UL}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 awk '!/^#/ {print $2}' "$prof" | sort -u > "$tmp/pcs"
@@ -30,10 +28,10 @@ done > "$tmp/defs"
 awk 'FILENAME == ARGV[1] { d[$1, ++nd[$1]] = $2; dn[$1, nd[$1]] = $3; next }
      { fn = "?"; for (i = 1; i <= nd[$3]; i++) if (d[$3, i] <= $4 + 0) fn = dn[$3, i]
        base = $3; sub(/.*\//, "", base); print $1, $2, base ":" fn }' "$tmp/defs" "$tmp/map" > "$tmp/fmap"
-awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
-  BEGIN { split(names, nm, " "); tick = fcpu / rate }
+awk -v names="clean sine140 sine240 sweep" '
+  BEGIN { split(names, nm, " ") }
   FNR == NR { a = $1; sub(/^0x0*/, "", a); ctx[a] = $2; fn[a] = $3; next }
-  /^#/ { bytes[$2] = $4; samples[$2] = $6; next }
+  /^#/ { bytes[$2] = $4; samples[$2] = $6; tickc[$2] = $8; next }
   /^W/ { a = $2; sub(/^0x0*/, "", a); s = substr($1, 2) + 0
     if (!(a in ctx)) { ctx[a] = "?"; fn[a] = "?" }
     waited[s] += $3
@@ -50,6 +48,7 @@ awk -v rate="$rate" -v fcpu="$fcpu" -v names="clean sine140 sine240 sweep" '
   END {
     for (s = 0; s < 4; s++) {
       if (!(s in total)) continue
+      tick = tickc[s]
       ticks = total[s] / tick
       printf "%s: %.0f ticks of %.0f cycles, %d bytes sent (%.2f a tick), %d samples\n", nm[s + 1], ticks, tick,
              bytes[s], bytes[s] / ticks, samples[s]
