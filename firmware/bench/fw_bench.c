@@ -146,7 +146,10 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
 #define TICK_VECTOR 11 /* TIMER1_COMPA on the ATmega328P */
 #define RX_VECTOR 18   /* USART_RX */
 static avr_cycle_count_t tick_matched;
-static uint32_t tick_period; /* cycles between the last two compare matches */
+/* The tick's length: the mean over the matches seen (simavr notes a match after the
+   instruction it falls in, a cycle or three late). */
+static avr_cycle_count_t first_match;
+static uint64_t matches;
 static int tick_rx;
 static uint32_t tick_all_in_max, tick_all_in_max_rx, ticks_timed;
 
@@ -155,8 +158,8 @@ static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
   (void)irq;
   (void)param;
   if (value) {
-    if (tick_matched != 0) {
-      tick_period = (uint32_t)(avr->cycle - tick_matched);
+    if (matches++ == 0) {
+      first_match = avr->cycle;
     }
     tick_matched = avr->cycle;
     tick_rx = 0;
@@ -311,7 +314,7 @@ int main(int argc, char **argv)
     if (profile != NULL) {
       size_t a;
       fprintf(profile, "# %u bytes %u samples %zu tick %u\n", (unsigned)s, (unsigned)(bytes_out - bytes0), n_samples,
-              (unsigned)tick_period);
+              matches > 1 ? (unsigned)((double)(tick_matched - first_match) / (double)(matches - 1) + 0.5) : 0u);
       for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
         if (pc_cycles[a] != 0) {
           fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);
