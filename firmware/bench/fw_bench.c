@@ -11,6 +11,12 @@
 
   usage: fw_bench ELF [SECONDS] [DECIMATION]   (`make -f Makefile.avr bench`)
   FW_BENCH_DUMP=FILE writes every sample's raw words (the protocol's w32) in hex.
+  FW_BENCH_PROFILE=FILE writes, per scenario, the cycles simavr spent at each program
+  address over the streaming run ("scenario address cycles", the address in bytes; an
+  interrupt's entry is charged to the instruction it interrupted; a line
+  "# scenario bytes B samples S tick T" gives what the run sent and the tick's cycles; "Wscenario address cycles" the
+  line's idle time after a byte had left, charged to where the CPU was then):
+  firmware/bench/fw_profile.sh turns them into cycles a tick per function.
 
   Not the project's simavr harness (host/src/simavr), just enough of one to measure.
 */
@@ -49,6 +55,19 @@ static uint16_t last_overruns, last_drops;
    bits, as the build keeps them), to diff two builds' streams. */
 static FILE *dump;
 static uint8_t scenario_now;
+/* FW_BENCH_PROFILE=file: cycles per program address (bytes; 32 KiB of flash). */
+static FILE *profile;
+static uint64_t pc_cycles[32768 / 2];
+/* And the line's idle time while a byte could have gone: from the moment the last byte
+   has left (simavr takes the next only then) to the next write of UDR0, charged to the
+   address the CPU was at when the line fell free. At 5 kHz and a decimation the link
+   cannot carry there is always a frame to send, so this is the line time lost. */
+#define LINE_BYTE_CYCLES 176u /* 1 Mbaud, simavr's 11 bits a byte */
+static uint64_t line_wait[32768 / 2];
+static avr_cycle_count_t last_write, line_free_at;
+static uint32_t line_free_pc;
+static int line_free_seen;
+static int timing_on; /* while a scenario streams */
 
 static void on_frame(void)
 {
@@ -112,6 +131,11 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
   (void)irq;
   (void)param;
   bytes_out++;
+  if (profile != NULL && timing_on && line_free_seen && line_free_pc / 2 < sizeof line_wait / sizeof line_wait[0]) {
+    line_wait[line_free_pc / 2] += avr->cycle - line_free_at;
+  }
+  last_write = avr->cycle;
+  line_free_seen = 0;
   if (obsctl_cobs_decoder_feed(&dec, (uint8_t)value) == OBSCTL_COBS_DEC_FRAME) {
     on_frame();
   }
@@ -122,8 +146,11 @@ static void on_uart_byte(struct avr_irq_t *irq, uint32_t value, void *param)
 #define TICK_VECTOR 11 /* TIMER1_COMPA on the ATmega328P */
 #define RX_VECTOR 18   /* USART_RX */
 static avr_cycle_count_t tick_matched;
+/* The tick's length: the mean over the matches seen (simavr notes a match after the
+   instruction it falls in, a cycle or three late). */
+static avr_cycle_count_t first_match;
+static uint64_t matches;
 static int tick_rx;
-static int timing_on;
 static uint32_t tick_all_in_max, tick_all_in_max_rx, ticks_timed;
 
 static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -131,6 +158,9 @@ static void on_tick_pending(struct avr_irq_t *irq, uint32_t value, void *param)
   (void)irq;
   (void)param;
   if (value) {
+    if (matches++ == 0) {
+      first_match = avr->cycle;
+    }
     tick_matched = avr->cycle;
     tick_rx = 0;
   }
@@ -163,7 +193,17 @@ static void run_cycles(uint64_t n)
 {
   const avr_cycle_count_t end = avr->cycle + n;
   while (avr->cycle < end) {
+    const uint32_t pc = avr->pc;
+    const avr_cycle_count_t c0 = avr->cycle;
     int st = avr_run(avr);
+    if (profile != NULL && timing_on && pc / 2 < sizeof pc_cycles / sizeof pc_cycles[0]) {
+      pc_cycles[pc / 2] += avr->cycle - c0;
+      if (!line_free_seen && avr->cycle >= last_write + LINE_BYTE_CYCLES) {
+        line_free_seen = 1;
+        line_free_at = last_write + LINE_BYTE_CYCLES;
+        line_free_pc = avr->pc;
+      }
+    }
     if (st == cpu_Done || st == cpu_Crashed) {
       fprintf(stderr, "simavr stopped (state %d)\n", st);
       exit(1);
@@ -234,6 +274,10 @@ int main(int argc, char **argv)
   if (getenv("FW_BENCH_DUMP") != NULL) {
     dump = fopen(getenv("FW_BENCH_DUMP"), "w");
   }
+  if (getenv("FW_BENCH_PROFILE") != NULL && (profile = fopen(getenv("FW_BENCH_PROFILE"), "w")) == NULL) {
+    fprintf(stderr, "cannot write %s\n", getenv("FW_BENCH_PROFILE"));
+    return 1;
+  }
 
   printf("%s: %s at %u Hz, %.1f s per scenario\n", argv[1], fw.mmcu, (unsigned)fw.frequency, seconds);
   run_cycles(fw.frequency / 100);
@@ -261,9 +305,25 @@ int main(int argc, char **argv)
     t0 = avr->cycle;
     send_cmd(OBSCTL_PROTO_MSG_START, NULL, 0);
     tick_all_in_max = tick_all_in_max_rx = ticks_timed = 0;
+    memset(pc_cycles, 0, sizeof pc_cycles);
+    memset(line_wait, 0, sizeof line_wait);
+    line_free_seen = 0;
     timing_on = 1;
     run_cycles((uint64_t)(seconds * fw.frequency));
     timing_on = 0;
+    if (profile != NULL) {
+      size_t a;
+      fprintf(profile, "# %u bytes %u samples %zu tick %u\n", (unsigned)s, (unsigned)(bytes_out - bytes0), n_samples,
+              matches > 1 ? (unsigned)((double)(tick_matched - first_match) / (double)(matches - 1) + 0.5) : 0u);
+      for (a = 0; a < sizeof pc_cycles / sizeof pc_cycles[0]; a++) {
+        if (pc_cycles[a] != 0) {
+          fprintf(profile, "%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)pc_cycles[a]);
+        }
+        if (line_wait[a] != 0) {
+          fprintf(profile, "W%u 0x%zx %llu\n", (unsigned)s, 2 * a, (unsigned long long)line_wait[a]);
+        }
+      }
+    }
     rate = (bytes_out - bytes0) / ((double)(avr->cycle - t0) / fw.frequency);
     line = 100.0 * rate * 11.0 / 1e6; /* simavr: 11 bits a byte at 1 Mbaud */
     send_cmd(OBSCTL_PROTO_MSG_STOP, NULL, 0);
