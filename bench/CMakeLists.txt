@@ -9,7 +9,7 @@ target_link_libraries(chain_spec PRIVATE obsctl_warnings obsctl_program)
 
 # The AVR step benchmark's host side (make -f Makefile.avr step-bench runs it).
 add_executable(step_bench step_bench.cpp)
-target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_reference obsctl_io obsctl_budget obsctl_spec obsctl_warnings obsctl_program)
+target_link_libraries(step_bench PRIVATE obsctl_simavr obsctl_firmware_build obsctl_reference obsctl_io obsctl_budget obsctl_spec obsctl_warnings obsctl_program)
 
 # Synthesis time against q and n for each relaxation (docs/benchmarks.md, "Relaxations").
 add_executable(relax_bench relax_bench.cpp)

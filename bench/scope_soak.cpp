@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     feed.onSample(s);
     inFeed += std::chrono::duration<double>(Clock::now() - a).count();
     if (k % 1000 == 0) {
-      obsctl::log::LinkCounters c;
+      obsctl::link::LinkCounters c;
       c.frames = c.samples = k + 1;
       feed.onCounters(c, s.t);
     }

@@ -20,6 +20,7 @@
 
 #include "budget/step_budget.hpp"
 #include "io/gains_file.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/noise_scenarios.hpp"
@@ -115,7 +116,7 @@ int main(int argc, char** argv) {
   try {
     const obsctl::Spec spec = obsctl::loadSpec(argv[1]);
     const obsctl::io::Gains g = obsctl::io::readGains(argv[2], spec.n(), spec.m(), spec.p());
-    const obsctl::reference::DiscreteReference ref(spec, g.K, g.L, obsctl::reference::Precision::Double);
+    const obsctl::reference::DiscreteReference ref = obsctl::codegen::hostReference(spec, g.K, g.L, obsctl::reference::Precision::Double);
     const double rate = spec.firmware.rateHz;
     const auto steps = static_cast<std::uint32_t>(std::lround(10.0 * rate));
     // The tick's latency, as step_cycles.elf printed it under simavr (Makefile.avr's budget run).

@@ -50,7 +50,7 @@ if(OBSCTL_AVR_GCC)
 endif()
 
 obsctl_test(simavr_harness_test
-  SOURCES frame_decoder_test.cpp pin_trace_test.cpp harness_test.cpp
+  SOURCES pin_trace_test.cpp harness_test.cpp
   DEPS obsctl_simavr)
 target_compile_definitions(simavr_harness_test PRIVATE OBSCTL_SIM_FIXTURE_DIR="${OBSCTL_SIM_FIXTURE_DIR}")
 if(TARGET obsctl_sim_fixtures)
@@ -87,7 +87,7 @@ endif()
 # The firmware against the host reference (obsctl simulate's loop) from the same spec and
 # the gains its build synthesised (gen/gains.json next to the ELF).
 obsctl_test(firmware_reference_test SOURCES firmware_reference_test.cpp
-  DEPS obsctl_simavr obsctl_reference obsctl_io obsctl_firmware_file obsctl_run)
+  DEPS obsctl_simavr obsctl_firmware_build obsctl_reference obsctl_io obsctl_firmware_file obsctl_run)
 target_compile_definitions(firmware_reference_test PRIVATE
   OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}"
   OBSCTL_FIRMWARE_SPEC="${OBSCTL_FIRMWARE_SPEC}")

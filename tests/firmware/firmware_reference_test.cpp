@@ -41,7 +41,8 @@
 #include "obsctl_vocabulary.h"
 #include "io/gains_file.hpp"
 #include "io/firmware_file.hpp"
-#include "run/sample_formats.hpp"
+#include "link/sample_formats.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
@@ -71,7 +72,7 @@ struct FwSample {
 
 struct FwRun {
   std::vector<FwSample> samples;
-  sim::FrameStats stats;
+  link::FrameStats stats;
   std::uint64_t startCycle = 0;  // cycle of step 0's tick (estimated from the frames)
   std::uint64_t cyclesPerStep = 0;
   std::uint32_t hz = 0;  // the MCU's clock
@@ -116,11 +117,11 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     spec_ = std::make_unique<Spec>(loadSpec(firmwareSpec()));
     const io::Gains g = io::readGains(gainsPath(), spec_->n(), spec_->m(), spec_->p());
     gains_ = std::make_unique<io::Gains>(g);
-    formats_ = std::make_unique<run::SampleFormats>(run::sampleFormats(
+    formats_ = std::make_unique<link::SampleFormats>(link::sampleFormats(
         io::readFirmwareFile((fs::path(firmwareElf()).parent_path() / "gen" / "firmware.json").string())));
     refFloat_ = std::make_unique<reference::DiscreteReference>(
-        *spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float);
-    refDouble_ = std::make_unique<reference::DiscreteReference>(*spec_, g.K, g.L, reference::Precision::Double);
+        codegen::hostReference(*spec_, g.K, g.L, fixedStep() ? reference::Precision::Fixed : reference::Precision::Float));
+    refDouble_ = std::make_unique<reference::DiscreteReference>(codegen::hostReference(*spec_, g.K, g.L, reference::Precision::Double));
   }
   static void TearDownTestSuite() {
     refFloat_.reset();
@@ -171,7 +172,7 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
     bool done = false;
     sim.runUntil([&] {
       for (; scanned < sim.frames().size(); ++scanned) {
-        const sim::Frame& f = sim.frames()[scanned];
+        const link::Frame& f = sim.frames()[scanned];
         if (f.type != OBSCTL_PROTO_MSG_SAMPLE) continue;
         FwSample s;
         s.cycle = f.cycle;
@@ -206,10 +207,10 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
         }, sim.cyclesFor(0.05));
         for (std::size_t i = from; i < sim.frames().size(); ++i)
           if (sim.frames()[i].type == replyType) return sim.frames()[i];
-        return sim::Frame{};
+        return link::Frame{};
       };
       (void)reply(OBSCTL_PROTO_MSG_STOP, OBSCTL_PROTO_MSG_ACK);
-      const sim::Frame st = reply(OBSCTL_PROTO_MSG_STATUS, OBSCTL_PROTO_MSG_STATUS_REPLY);
+      const link::Frame st = reply(OBSCTL_PROTO_MSG_STATUS, OBSCTL_PROTO_MSG_STATUS_REPLY);
       const obsctl_proto_frame_t v = st.view();
       run.haveStatus = st.type == OBSCTL_PROTO_MSG_STATUS_REPLY &&
                        obsctl_proto_decode_status_reply(&v, &run.status) == OBSCTL_PROTO_OK;
@@ -231,14 +232,14 @@ class FirmwareReferenceTest : public testing::TestWithParam<int> {
 
   static std::unique_ptr<Spec> spec_;
   static std::unique_ptr<io::Gains> gains_;
-  static std::unique_ptr<run::SampleFormats> formats_;
+  static std::unique_ptr<link::SampleFormats> formats_;
   static std::unique_ptr<reference::DiscreteReference> refFloat_, refDouble_;
   static std::map<int, FwRun> runs_;
 };
 
 std::unique_ptr<Spec> FirmwareReferenceTest::spec_;
 std::unique_ptr<io::Gains> FirmwareReferenceTest::gains_;
-std::unique_ptr<run::SampleFormats> FirmwareReferenceTest::formats_;
+std::unique_ptr<link::SampleFormats> FirmwareReferenceTest::formats_;
 std::unique_ptr<reference::DiscreteReference> FirmwareReferenceTest::refFloat_;
 std::unique_ptr<reference::DiscreteReference> FirmwareReferenceTest::refDouble_;
 std::map<int, FwRun> FirmwareReferenceTest::runs_;

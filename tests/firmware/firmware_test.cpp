@@ -18,7 +18,7 @@
 
 #include "build_override.hpp"
 #include "io/firmware_file.hpp"
-#include "run/sample_formats.hpp"
+#include "link/sample_formats.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 
@@ -50,13 +50,13 @@ bool isReply(std::uint8_t type) {
 }
 
 // The command seq a reply answers: ACK/NAK after cmd_type, PING/STATUS replies first.
-std::optional<std::uint16_t> answeredSeq(const Frame& f) {
+std::optional<std::uint16_t> answeredSeq(const link::Frame& f) {
   const std::size_t at = (f.type == OBSCTL_PROTO_MSG_ACK || f.type == OBSCTL_PROTO_MSG_NAK) ? 1 : 0;
   if (!isReply(f.type) || f.payload.size() < at + 2) return std::nullopt;
   return static_cast<std::uint16_t>(f.payload[at] | (f.payload[at + 1] << 8));
 }
 
-std::string describe(const Frame& f) {
+std::string describe(const link::Frame& f) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "type 0x%02X seq %u, %zu payload bytes", f.type, f.seq, f.payload.size());
   return buf;
@@ -74,7 +74,7 @@ class FirmwareTest : public testing::Test {
     dims_.n = static_cast<std::uint8_t>(firmware_->n);
     dims_.m = static_cast<std::uint8_t>(firmware_->m);
     dims_.p = static_cast<std::uint8_t>(firmware_->p);
-    formats_ = run::sampleFormats(*firmware_);
+    formats_ = link::sampleFormats(*firmware_);
     sim_ = std::make_unique<Simulator>(elf);
     // Boot: let initialisation settle before talking to it.
     sim_->runSeconds(0.02);
@@ -85,14 +85,14 @@ class FirmwareTest : public testing::Test {
   std::uint64_t cyclesPerStep() const { return sim_->frequency() / static_cast<std::uint64_t>(rate_); }
 
   // Sends a command and runs until its reply (a frame answering `seq`), at most 50 ms.
-  Frame command(std::uint8_t type, const std::vector<std::uint8_t>& payload = {}) {
+  link::Frame command(std::uint8_t type, const std::vector<std::uint8_t>& payload = {}) {
     const std::uint16_t seq = sim_->sendCommand(type, payload);
     return awaitReply(seq);
   }
 
-  Frame awaitReply(std::uint16_t seq) {
+  link::Frame awaitReply(std::uint16_t seq) {
     std::size_t scanned = sim_->frames().size();
-    std::optional<Frame> reply;
+    std::optional<link::Frame> reply;
     sim_->runUntil(
         [&] {
           const auto& fs = sim_->frames();
@@ -106,7 +106,7 @@ class FirmwareTest : public testing::Test {
         sim_->cyclesFor(0.05));
     if (!reply) {
       ADD_FAILURE() << "no reply to seq " << seq << " within 50 ms";
-      return Frame{};
+      return link::Frame{};
     }
     return *reply;
   }
@@ -130,14 +130,14 @@ class FirmwareTest : public testing::Test {
   }
 
   obsctl_proto_status_reply_t status() {
-    const Frame f = command(OBSCTL_PROTO_MSG_STATUS);
+    const link::Frame f = command(OBSCTL_PROTO_MSG_STATUS);
     obsctl_proto_status_reply_t s{};
     const obsctl_proto_frame_t v = f.view();
     EXPECT_EQ(obsctl_proto_decode_status_reply(&v, &s), OBSCTL_PROTO_OK) << describe(f);
     return s;
   }
 
-  void expectAck(const Frame& f, std::uint8_t cmdType) {
+  void expectAck(const link::Frame& f, std::uint8_t cmdType) {
     ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_ACK) << describe(f);
     obsctl_proto_ack_t a{};
     const obsctl_proto_frame_t v = f.view();
@@ -145,7 +145,7 @@ class FirmwareTest : public testing::Test {
     EXPECT_EQ(a.cmd_type, cmdType);
   }
 
-  void expectNak(const Frame& f, std::uint8_t cmdType, std::uint8_t reason) {
+  void expectNak(const link::Frame& f, std::uint8_t cmdType, std::uint8_t reason) {
     ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_NAK) << describe(f);
     obsctl_proto_nak_t n{};
     const obsctl_proto_frame_t v = f.view();
@@ -163,7 +163,7 @@ class FirmwareTest : public testing::Test {
     std::uint16_t overruns, drops;
   };
 
-  std::optional<Sample> sample(const Frame& f) const {
+  std::optional<Sample> sample(const link::Frame& f) const {
     if (f.type != OBSCTL_PROTO_MSG_SAMPLE) return std::nullopt;
     Sample s{f.cycle, f.seq, 0, std::vector<float>(dims_.n), std::vector<float>(dims_.n), std::vector<float>(dims_.m),
              std::vector<float>(dims_.p), 0, 0, 0};
@@ -203,14 +203,14 @@ class FirmwareTest : public testing::Test {
   long rate_ = 0;
   long decimation_ = 1;
   obsctl_proto_dims_t dims_{};
-  run::SampleFormats formats_;
+  link::SampleFormats formats_;
   std::unique_ptr<Simulator> sim_;
 };
 
 std::vector<std::uint8_t> u16(std::uint16_t v) { return {static_cast<std::uint8_t>(v & 0xFF), static_cast<std::uint8_t>(v >> 8)}; }
 
 TEST_F(FirmwareTest, PingReplyCarriesTheSpecHashAndDimensions) {
-  const Frame f = command(OBSCTL_PROTO_MSG_PING);
+  const link::Frame f = command(OBSCTL_PROTO_MSG_PING);
   ASSERT_EQ(f.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(f);
   obsctl_proto_ping_reply_t r{};
   const obsctl_proto_frame_t v = f.view();
@@ -326,7 +326,7 @@ TEST_F(FirmwareTest, StaysControllableWhileSamplingEveryStep) {
   expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
   expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(1)), OBSCTL_PROTO_MSG_SET_DECIMATION);
   sim_->runSeconds(0.05);
-  const Frame ping = command(OBSCTL_PROTO_MSG_PING);
+  const link::Frame ping = command(OBSCTL_PROTO_MSG_PING);
   EXPECT_EQ(ping.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(ping);
   expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
   EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
@@ -472,7 +472,7 @@ TEST_F(FirmwareTest, RandomBytesOnRxLeaveTheLoopRunning) {
   sim_->send({0x00});
 
   // Still answering, still stepping, never late.
-  const Frame ping = command(OBSCTL_PROTO_MSG_PING);
+  const link::Frame ping = command(OBSCTL_PROTO_MSG_PING);
   EXPECT_EQ(ping.type, OBSCTL_PROTO_MSG_PING_REPLY) << describe(ping);
   const obsctl_proto_status_reply_t after = status();
   EXPECT_TRUE(after.flags & OBSCTL_PROTO_STATUS_RUNNING);
@@ -636,13 +636,13 @@ class FirmwareFloodTest : public FirmwareTest, public testing::WithParamInterfac
   // A command on the line at line rate, after a delimiter that ends whatever frame the
   // bytes before it left open (as a host does before talking to a receiver in an unknown
   // state); its reply, which must come within `deadline` of `from`.
-  Frame lineCommand(std::uint8_t type, std::uint16_t seq, std::uint64_t from, double deadline) {
+  link::Frame lineCommand(std::uint8_t type, std::uint16_t seq, std::uint64_t from, double deadline) {
     std::vector<std::uint8_t> wire{0x00};
     const std::vector<std::uint8_t> frame = stuff(unstuffed(type, seq, {}));
     wire.insert(wire.end(), frame.begin(), frame.end());
     const std::uint64_t sent = sim_->cycle();
     sim_->sendAtLineRate(wire);
-    const Frame reply = awaitReply(seq);
+    const link::Frame reply = awaitReply(seq);
     EXPECT_LE(reply.cycle - from, sim_->cyclesFor(deadline))
         << "reply to type 0x" << std::hex << int(type) << std::dec << " " << (reply.cycle - from) << " cycles after the flood";
     std::printf("[ fw  ] reply to type 0x%02X %.2f ms after it was sent, %.2f ms after the flood\n", type,
@@ -688,8 +688,8 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // sent after the PING's reply) (docs/benchmarks.md, "Serial flood"). Asserted there as
   // the bound it keeps, 40 ms, not as the 10 ms the link should reach.
   const double deadline = rate_ <= 1000 ? 0.010 : 0.040;
-  const Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, deadline);
-  const Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, deadline);
+  const link::Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, deadline);
+  const link::Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, deadline);
   ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);
   obsctl_proto_status_reply_t after{};
   const obsctl_proto_frame_t v = st.view();

@@ -44,7 +44,7 @@ TEST(Harness, DecodesTheBootFrame) {
   Simulator sim(fixture("harness_fixture"));
   boot(sim);
   ASSERT_EQ(sim.frames().size(), 1u);
-  const Frame& f = sim.frames()[0];
+  const link::Frame& f = sim.frames()[0];
   EXPECT_EQ(f.type, OBSCTL_PROTO_MSG_PING_REPLY);
   EXPECT_EQ(f.seq, 7u);
   obsctl_proto_ping_reply_t r{};
@@ -143,7 +143,7 @@ TEST(Harness, BytesSentFromACallbackArePumpedToo) {
   REQUIRE_FIXTURE("harness_fixture");
   Simulator sim(fixture("harness_fixture"));
   int frames = 0;
-  sim.onFrame([&](const Frame& f) {
+  sim.onFrame([&](const link::Frame& f) {
     ++frames;
     // Echo the frame back: the fixture echoes it again, so frames keep coming.
     if (frames < 5) {
@@ -165,7 +165,7 @@ TEST(Harness, BytesSentFromACallbackArePumpedToo) {
 TEST(Harness, RequestStopFromACallback) {
   REQUIRE_FIXTURE("harness_fixture");
   Simulator sim(fixture("harness_fixture"));
-  sim.onFrame([&](const Frame&) { sim.requestStop(); });
+  sim.onFrame([&](const link::Frame&) { sim.requestStop(); });
   const RunResult r = sim.runSeconds(1.0);
   EXPECT_EQ(r.reason, StopReason::Stopped);
   ASSERT_EQ(sim.frames().size(), 1u);
@@ -178,7 +178,7 @@ TEST(Harness, RequestStopFromACallback) {
 TEST(Harness, ACallbackThatThrowsStopsTheRun) {
   REQUIRE_FIXTURE("harness_fixture");
   Simulator sim(fixture("harness_fixture"));
-  sim.onFrame([](const Frame&) { throw std::runtime_error("seen"); });
+  sim.onFrame([](const link::Frame&) { throw std::runtime_error("seen"); });
   EXPECT_THROW(sim.runSeconds(1.0), std::runtime_error);
   EXPECT_LT(sim.cycle(), 100'000u);
   sim.onFrame(nullptr);
@@ -381,7 +381,7 @@ TEST(HarnessDeathTest, AFaultInACallbackIsNotTakenForTheEmulators) {
   EXPECT_EXIT(
       {
         Simulator sim(fixture("harness_fixture"));
-        sim.onFrame([](const Frame&) { std::raise(SIGILL); });
+        sim.onFrame([](const link::Frame&) { std::raise(SIGILL); });
         sim.runSeconds(0.01);
       },
       testing::KilledBySignal(SIGILL), "");

@@ -12,7 +12,7 @@
 #include "firmware_host/fw_host.h"
 #include "fuzz_check.hpp"
 #include "protocol/obsctl_protocol.h"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace {
 
@@ -96,7 +96,7 @@ Expected expectedReply(const std::vector<std::uint8_t>& frame, fw_host_state_t& 
   }
 }
 
-void checkReply(const obsctl::sim::Frame& reply, const Expected& want, const fw_host_state_t& state) {
+void checkReply(const obsctl::link::Frame& reply, const Expected& want, const fw_host_state_t& state) {
   OBSCTL_FUZZ_CHECK(reply.type == want.type, "the reply's type");
   const obsctl_proto_frame_t view = reply.view();
   switch (reply.type) {
@@ -137,7 +137,7 @@ void checkReply(const obsctl::sim::Frame& reply, const Expected& want, const fw_
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fw_host_power_up();
   fw_host_state_t model = fw_host_state();
-  obsctl::sim::FrameDecoder replies;
+  obsctl::link::FrameDecoder replies;
   std::optional<std::uint16_t> lastSeq;
   std::vector<std::uint8_t> wire;
   std::vector<std::uint8_t> sent(4096);
@@ -147,7 +147,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       wire.push_back(data[i]);
     }
     const std::size_t got = fw_host_take_sent(sent.data(), sent.size());
-    std::vector<obsctl::sim::Frame> out;
+    std::vector<obsctl::link::Frame> out;
     for (std::size_t k = 0; k < got; ++k)
       if (auto f = replies.feed(sent[k])) out.push_back(std::move(*f));
     OBSCTL_FUZZ_CHECK(replies.stats().corrupt() == 0, "the firmware sends well-formed frames");
@@ -160,7 +160,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       continue;
     }
     OBSCTL_FUZZ_CHECK(out.size() == 1, "one reply per frame");
-    const obsctl::sim::Frame& reply = out.front();
+    const obsctl::link::Frame& reply = out.front();
     if (lastSeq) OBSCTL_FUZZ_CHECK(reply.seq == static_cast<std::uint16_t>(*lastSeq + 1u), "replies in seq order");
     lastSeq = reply.seq;
 

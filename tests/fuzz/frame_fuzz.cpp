@@ -8,13 +8,13 @@
 #include <vector>
 
 #include "fuzz_check.hpp"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace {
 
 constexpr obsctl_proto_dims_t kDims{4, 1, 2};
 
-void decodesByType(const obsctl::sim::Frame& frame, bool dimsKnown) {
+void decodesByType(const obsctl::link::Frame& frame, bool dimsKnown) {
   const obsctl_proto_frame_t view = frame.view();
   std::uint8_t rc = OBSCTL_PROTO_OK;
   switch (frame.type) {
@@ -61,17 +61,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::uint8_t setup = data[0];
   const bool dimsKnown = (setup & 1u) != 0;
-  obsctl::sim::FrameDecoder decoder;
+  obsctl::link::FrameDecoder decoder;
   if (dimsKnown) decoder.setSampleDims(kDims);
   if (setup & 2u) decoder.resync();
 
-  std::vector<obsctl::sim::Frame> frames;
+  std::vector<obsctl::link::Frame> frames;
   std::uint64_t zeros = 0;
   for (std::size_t i = 1; i < size; ++i) {
     zeros += data[i] == 0 ? 1u : 0u;
     if (auto f = decoder.feed(data[i], i)) frames.push_back(std::move(*f));
   }
-  const obsctl::sim::FrameStats& st = decoder.stats();
+  const obsctl::link::FrameStats& st = decoder.stats();
   OBSCTL_FUZZ_CHECK(st.bytes == size - 1, "every byte counted");
   OBSCTL_FUZZ_CHECK(st.frames == frames.size(), "every good frame handed over");
   // An event ends a frame at its delimiter, or counts a run too long for any frame
@@ -83,10 +83,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& f : frames) {
     decodesByType(f, dimsKnown);
     OBSCTL_FUZZ_CHECK(f.payload.size() <= OBSCTL_PROTO_MAX_PAYLOAD_BYTES, "payload fits a frame");
-    obsctl::sim::FrameDecoder again;
+    obsctl::link::FrameDecoder again;
     if (dimsKnown) again.setSampleDims(kDims);
-    std::optional<obsctl::sim::Frame> back;
-    for (const std::uint8_t b : obsctl::sim::encodeFrame(f.type, f.seq, f.payload))
+    std::optional<obsctl::link::Frame> back;
+    for (const std::uint8_t b : obsctl::link::encodeFrame(f.type, f.seq, f.payload))
       if (auto g = again.feed(b)) back = std::move(g);
     OBSCTL_FUZZ_CHECK(back && back->type == f.type && back->seq == f.seq && back->payload == f.payload,
                       "a frame re-encoded decodes to itself");

@@ -7,7 +7,7 @@
 #include "campaign/firmware_engine.hpp"
 #include "campaign/tally.hpp"
 #include "io/gains_file.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "synth/cost_weight.hpp"
 #include "symbolic/expression.hpp"
@@ -98,10 +98,9 @@ Engine::Engine(const Campaign& campaign, const std::string& compiler) : campaign
   // reference, whatever a run then starts from.
   Eigen::VectorXd peaks;
   if (precision == reference::Precision::Fixed)
-    peaks = reference::loopPeaks(spec_, K_, L_, reference::defaultPeakSteps(spec_), compiler);
-  loop_ = std::make_unique<reference::DiscreteReference>(spec_, K_, L_, precision,
-                                                         precision == reference::Precision::Fixed ? &peaks : nullptr,
-                                                         extras, compiler);
+    peaks = codegen::loopPeaks(spec_, K_, L_, codegen::defaultPeakSteps(spec_), compiler);
+  loop_ = std::make_unique<reference::DiscreteReference>(codegen::hostLoopHeader(spec_, K_, L_, precision, &peaks),
+                                                         precision, extras, compiler);
 }
 
 Engine::~Engine() = default;

@@ -15,7 +15,7 @@
 #include "io/firmware_file.hpp"
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "run/firmware_run.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/input_error.hpp"
@@ -179,8 +179,8 @@ Record FirmwareEngine::run(const RunInputs& in, trajectory::Trajectory* trajecto
   o.firmwarePath = firmwarePath;
   o.seconds = kStartupSeconds + campaign_.seconds;
   const auto stride = static_cast<std::uint32_t>(campaign_.decimation);
-  o.commands = {run::parseCommand("scenario=" + in.scenario), run::parseCommand("reset"),
-                run::parseCommand("decimation=" + std::to_string(stride)), run::parseCommand("start")};
+  o.commands = {link::parseCommand("scenario=" + in.scenario), link::parseCommand("reset"),
+                link::parseCommand("decimation=" + std::to_string(stride)), link::parseCommand("start")};
   o.afterPing = [&](sim::Simulator& sim) {
     writeSymbol(sim, elf, "obsctl_start_x0", x0);
     writeSymbol(sim, elf, "obsctl_start_xhat0", xhat0);

@@ -20,7 +20,7 @@
 #include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/hil_halves.hpp"
 #include "run/firmware_run.hpp"
 #include "spec/input_error.hpp"
@@ -74,8 +74,9 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
 
   std::unique_ptr<reference::DiscreteReference> plantLibrary;
   try {
-    plantLibrary = std::make_unique<reference::DiscreteReference>(spec, gains.K, gains.L, reference::Precision::Double,
-                                                                  options.compiler);
+    plantLibrary = std::make_unique<reference::DiscreteReference>(
+        codegen::hostLoopHeader(spec, gains.K, gains.L, reference::Precision::Double), reference::Precision::Double,
+        reference::LoopExtras{}, options.compiler);
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl: hil: " << e.what() << "\n";
     return exit_code::internal;

@@ -12,7 +12,7 @@
 #include "cli/port_errors.hpp"
 #include "io/firmware_file.hpp"
 #include "log/logger.hpp"
-#include "run/sample_formats.hpp"
+#include "link/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
 #include "cli/scope_session.hpp"
@@ -27,7 +27,7 @@ namespace {
 
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
-std::string formatLogSummary(const log::LinkCounters& c, double seconds) {
+std::string formatLogSummary(const link::LinkCounters& c, double seconds) {
   char buf[384];
   std::snprintf(buf, sizeof buf,
                 "log: %llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops in %.3f s"
@@ -56,16 +56,16 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
       throw InputError("--tolerate", t, "expected corrupt, overrun or gap");
     tolerated.insert(t);
   }
-  std::vector<run::Command> commands;
-  for (const std::string& s : o.send) commands.push_back(run::parseCommand(s));
-  if (o.send.empty()) commands.push_back(run::parseCommand("start"));
+  std::vector<link::Command> commands;
+  for (const std::string& s : o.send) commands.push_back(link::parseCommand(s));
+  if (o.send.empty()) commands.push_back(link::parseCommand("start"));
   // Before the port: a missing or bad firmware.json is bad input whatever is on the line.
   if (o.firmwarePath.empty())
     throw InputError("command line", "--firmware",
                      "is required: the firmware.json of the board's firmware build, whose formats its samples are "
                      "converted with");
   const io::FirmwareFile firmware = io::readFirmwareFile(o.firmwarePath);
-  const run::SampleFormats formats = run::sampleFormats(firmware);
+  const link::SampleFormats formats = link::sampleFormats(firmware);
   const double rateHz = o.rateGiven ? o.rateHz : firmware.rateHz;
   scope::PwmModel pwm;
   pwm.channels = firmware.pwm;
@@ -106,7 +106,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   try {
     printReply("ping", logger.ping());
     pinged = true;
-    for (const run::Command& c : commands) {
+    for (const link::Command& c : commands) {
       const std::optional<std::string> reply = logger.exchange(c);
       if (serial::StopSignals::requested()) break;
       if (!reply) {
@@ -125,7 +125,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
     // The page's commands go out here, between reads, exactly as --send's do.
     const auto fromPage = [&](const std::string& text) {
       scope::CommandReply r{text, "", false, false};
-      const std::optional<std::string> reply = logger.exchange(run::parseCommand(text, "command"));
+      const std::optional<std::string> reply = logger.exchange(link::parseCommand(text, "command"));
       r.sent = reply.has_value();
       r.refused = reply && logger.lastRefused();
       r.reply = reply.value_or("no reply within " + std::to_string(o.timeout) + " s");
@@ -153,7 +153,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   // What arrived is kept even when the run failed: it is what shows why.
   // A command refused for its argument was bad input: nothing is written for it.
   if (!o.csvPath.empty() && pinged && code != exit_code::badInput) trajectory::writeCsv(o.csvPath, logger.trajectory());
-  const log::LinkCounters c = logger.counters();
+  const link::LinkCounters c = logger.counters();
   std::cout << formatLogSummary(c, logger.elapsed()) << std::endl;
   const auto fail = [&](const char* what, const std::string& why) {
     if (tolerated.count(what)) return;

@@ -43,14 +43,14 @@ run::FirmwareRunOptions toRunOptions(const SimavrOptions& o) {
   if (o.rateHz > 0) r.rateHz = o.rateHz;
   // The firmware boots stopped: without --send the run starts it (after --scenario).
   if (!o.scenario.empty()) {
-    run::Command c;
+    link::Command c;
     c.text = "scenario=" + o.scenario;
     c.type = OBSCTL_PROTO_MSG_SET_SCENARIO;
-    c.payload = {run::parseScenario(o.scenario, "--scenario")};
+    c.payload = {link::parseScenario(o.scenario, "--scenario")};
     r.commands.push_back(c);
   }
-  for (const std::string& s : o.send) r.commands.push_back(run::parseCommand(s));
-  if (o.send.empty()) r.commands.push_back(run::parseCommand("start"));
+  for (const std::string& s : o.send) r.commands.push_back(link::parseCommand(s));
+  if (o.send.empty()) r.commands.push_back(link::parseCommand("start"));
   r.tracePins = !o.pinsCsvPath.empty();
   r.vcd = !o.vcdPath.empty();
   r.rc.resistanceOhm = o.resistanceOhm;

@@ -11,7 +11,7 @@
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/continuous_reference.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
@@ -72,7 +72,7 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
                            : options.precision == "fixed" ? reference::Precision::Fixed
                                                           : reference::Precision::Double;
     try {
-      const reference::DiscreteReference ref(spec, gains.K, gains.L, precision, options.compiler);
+      const reference::DiscreteReference ref = codegen::hostReference(spec, gains.K, gains.L, precision, options.compiler);
       t = ref.run(scenario, steps, decimation);
     } catch (const reference::CompileError& e) {
       std::cerr << "obsctl: simulate: " << e.what() << "\n";

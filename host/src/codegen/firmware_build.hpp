@@ -25,8 +25,8 @@ struct FirmwareBuild {
 FirmwareBuild renderFirmwareBuild(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                   const Eigen::VectorXd* peaks, const std::vector<std::string>& caveats = {});
 
-// The double reference's peaks over every scenario (reference::loopPeaks over
-// reference::defaultPeakSteps), what the fixed-point formats are sized from. Throws
+// The double reference's peaks over every scenario (codegen::loopPeaks over
+// defaultPeakSteps, codegen/host_reference.hpp), what the fixed-point formats are sized from. Throws
 // reference::CompileError when the reference does not build.
 Eigen::VectorXd fixedPointPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                 const std::string& compiler = {});

@@ -2,13 +2,13 @@
 // from the double reference's peaks. codegen calls reference here; reference never calls
 // back into this library.
 #include "codegen/firmware_build.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 
 namespace obsctl::codegen {
 
 Eigen::VectorXd fixedPointPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                 const std::string& compiler) {
-  return reference::loopPeaks(spec, K, L, reference::defaultPeakSteps(spec), compiler);
+  return loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
 }
 
 FirmwareBuild firmwareBuild(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,

@@ -7,7 +7,7 @@
 #include "demo/gnuplot.hpp"
 #include "demo/plots.hpp"
 #include "io/gains_file.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
@@ -44,9 +44,10 @@ FirmwareStage runFirmwareStage(const FirmwareStageOptions& o, std::ostream& out)
 
   const Spec spec = loadSpec(o.specPath);
   const io::Gains gains = io::readGains(gainsPath, spec.n(), spec.m(), spec.p());
-  const reference::DiscreteReference refDouble(spec, gains.K, gains.L, reference::Precision::Double);
+  const reference::DiscreteReference refDouble =
+      codegen::hostReference(spec, gains.K, gains.L, reference::Precision::Double);
   // The host build of the firmware's own step, which the chip must match bit for bit.
-  const reference::DiscreteReference refFloat(
+  const reference::DiscreteReference refFloat = codegen::hostReference(
       spec, gains.K, gains.L,
       spec.firmware.arithmetic == "fixed" ? reference::Precision::Fixed : reference::Precision::Float);
 

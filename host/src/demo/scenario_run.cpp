@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "spec/noise_scenarios.hpp"
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "run/compare.hpp"
 #include "run/firmware_run.hpp"
 #include "run/pins_csv.hpp"
@@ -20,7 +20,7 @@ bool ScenarioResult::clean() const {
 
 namespace {
 
-run::Command command(const std::string& text) { return run::parseCommand(text, "demo"); }
+link::Command command(const std::string& text) { return link::parseCommand(text, "demo"); }
 
 }  // namespace
 

@@ -30,7 +30,7 @@ class SinkFeed {
   void upTo(std::size_t end) {
     if (!sink_) return;
     for (; sent_ < end; ++sent_) sink_->onSample(run_.trajectory.samples[sent_]);
-    log::LinkCounters c;
+    link::LinkCounters c;
     c.frames = c.samples = sent_;
     c.overruns = run_.counts.chipMissed;
     c.drops = run_.counts.lostU;

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace obsctl::hil {
 
@@ -15,7 +15,7 @@ class Link {
   virtual ~Link() = default;
   virtual void send(const std::vector<std::uint8_t>& bytes) = 0;
   // The next CRC-checked frame, or nothing once `timeout` seconds of seconds() pass.
-  virtual std::optional<sim::Frame> receive(double timeout) = 0;
+  virtual std::optional<link::Frame> receive(double timeout) = 0;
   virtual double seconds() = 0;
   // The chip's n, m, p once its PING reply confirmed them: frames whose length depends on
   // them (HIL_U) are length-checked, and only then accepted.

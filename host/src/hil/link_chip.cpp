@@ -3,17 +3,17 @@
 #include <iomanip>
 #include <sstream>
 
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "run/firmware_run.hpp"
 
 namespace obsctl::hil {
 
 namespace {
 
-std::string nakText(const sim::Frame& f) {
+std::string nakText(const link::Frame& f) {
   obsctl_proto_nak_t n{};
   const obsctl_proto_frame_t v = f.view();
-  std::string s = "HIL: the chip answered " + run::describeReply(f);
+  std::string s = "HIL: the chip answered " + link::describeReply(f);
   if (obsctl_proto_decode_nak(&v, &n) == OBSCTL_PROTO_OK)
     s += " to a frame of type " + std::to_string(n.cmd_type) + ", seq " + std::to_string(n.cmd_seq);
   return s;
@@ -30,7 +30,7 @@ std::string hex(const std::uint8_t* b, std::size_t n) {
 LinkChip::LinkChip(Link& link, const obsctl_proto_dims_t& dims, const LinkChipOptions& options)
     : link_(link), dims_(dims), options_(options) {}
 
-sim::Frame LinkChip::command(std::uint8_t type) {
+link::Frame LinkChip::command(std::uint8_t type) {
   std::vector<std::uint8_t> wire(OBSCTL_PROTO_MAX_WIRE_BYTES);
   std::size_t len = 0;
   const std::uint16_t seq = seq_++;
@@ -41,7 +41,7 @@ sim::Frame LinkChip::command(std::uint8_t type) {
   for (double left = options_.replyTimeout; left > 0; left = until - link_.seconds()) {
     const auto f = link_.receive(left);
     if (!f) break;
-    if (!run::isReply(f->type) || run::answeredSeq(*f) != seq) continue;
+    if (!link::isReply(f->type) || link::answeredSeq(*f) != seq) continue;
     if (f->type != OBSCTL_PROTO_MSG_NAK) return *f;
     // A NAK for a frame the chip could not decode names no command (type 0): bytes sent
     // before the chip was listening, say. Only a NAK naming this command refuses it.
@@ -58,7 +58,7 @@ void LinkChip::handshake(const std::string& specSha256Hex) {
   // reset) ends there, and an empty frame is ignored.
   link_.send({0x00});
   const double bootUntil = link_.seconds() + options_.bootTimeout;
-  sim::Frame ping;
+  link::Frame ping;
   for (;;) {
     try {
       ping = command(OBSCTL_PROTO_MSG_PING);

@@ -39,7 +39,7 @@ class LinkChip : public Chip, public HostClock {
   std::uint32_t rejected() const { return rejected_; }
 
  private:
-  sim::Frame command(std::uint8_t type);
+  link::Frame command(std::uint8_t type);
   Link& link_;
   obsctl_proto_dims_t dims_;
   LinkChipOptions options_;

@@ -10,16 +10,16 @@ double SerialLink::seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-std::optional<sim::Frame> SerialLink::receive(double timeout) {
+std::optional<link::Frame> SerialLink::receive(double timeout) {
   const double until = seconds() + timeout;
   while (frames_.empty()) {
     const double left = until - seconds();
     if (left <= 0) break;
     link_.receive(std::chrono::microseconds(static_cast<long long>(left * 1e6) + 1),
-                  [this](const sim::Frame& f) { frames_.push_back(f); });
+                  [this](const link::Frame& f) { frames_.push_back(f); });
   }
   if (frames_.empty()) return std::nullopt;
-  sim::Frame f = std::move(frames_.front());
+  link::Frame f = std::move(frames_.front());
   frames_.pop_front();
   return f;
 }

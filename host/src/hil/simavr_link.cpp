@@ -14,17 +14,17 @@ SimavrLink::SimavrLink(const std::string& elf) {
   } catch (const sim::SimError& e) {
     throw InputError(elf, "", e.what());
   }
-  sim_->onFrame([this](const sim::Frame& f) { frames_.push_back(f); });
+  sim_->onFrame([this](const link::Frame& f) { frames_.push_back(f); });
 }
 
 void SimavrLink::send(const std::vector<std::uint8_t>& bytes) { sim_->send(bytes); }
 
-std::optional<sim::Frame> SimavrLink::receive(double timeout) {
+std::optional<link::Frame> SimavrLink::receive(double timeout) {
   if (frames_.empty() && sim_->running())
     sim_->runUntil([this] { return !frames_.empty(); }, sim_->cyclesFor(timeout));
   if (!sim_->running()) throw run::RunFailure("HIL: the firmware crashed in simavr");
   if (frames_.empty()) return std::nullopt;
-  sim::Frame f = std::move(frames_.front());
+  link::Frame f = std::move(frames_.front());
   frames_.pop_front();
   return f;
 }

@@ -17,7 +17,7 @@ class SimavrLink : public Link {
   // Throws InputError for an ELF simavr cannot load.
   explicit SimavrLink(const std::string& elf);
   void send(const std::vector<std::uint8_t>& bytes) override;
-  std::optional<sim::Frame> receive(double timeout) override;
+  std::optional<link::Frame> receive(double timeout) override;
   double seconds() override { return sim_->seconds(); }
   void setDims(const obsctl_proto_dims_t& dims) override { sim_->decoder().setSampleDims(dims); }
   std::uint64_t corruptFrames() const override { return sim_->frameStats().corrupt(); }
@@ -25,7 +25,7 @@ class SimavrLink : public Link {
 
  private:
   std::unique_ptr<sim::Simulator> sim_;
-  std::deque<sim::Frame> frames_;
+  std::deque<link::Frame> frames_;
 };
 
 }  // namespace obsctl::hil

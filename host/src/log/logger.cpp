@@ -22,7 +22,7 @@ double Logger::elapsed() const { return std::chrono::duration<double>(Clock::now
 
 const trajectory::Trajectory& Logger::trajectory() const { return rows_ ? rows_->trajectory() : empty_; }
 
-void Logger::onFrame(const sim::Frame& f) {
+void Logger::onFrame(const link::Frame& f) {
   const bool sample = f.type == OBSCTL_PROTO_MSG_SAMPLE;
   tracker_.onFrame(link_.stats(), sample);
   if (sample) {
@@ -31,19 +31,19 @@ void Logger::onFrame(const sim::Frame& f) {
       return;
     }
     addRow(f);
-  } else if (run::isReply(f.type)) {
+  } else if (link::isReply(f.type)) {
     replies_.push_back(f);
   }
 }
 
-void Logger::addRow(const sim::Frame& f) {
+void Logger::addRow(const link::Frame& f) {
   const trajectory::Sample& row = rows_->add(f);
   tracker_.onSampleCounters(row.overruns, row.dropped);
   if (sink_) sink_->onSample(row);
 }
 
 bool Logger::receiveUntil(const std::function<bool()>& done, Clock::time_point deadline) {
-  const auto handler = [this](const sim::Frame& f) { onFrame(f); };
+  const auto handler = [this](const link::Frame& f) { onFrame(f); };
   while (!done()) {
     if (stopRequested()) return false;
     const auto now = Clock::now();
@@ -55,14 +55,14 @@ bool Logger::receiveUntil(const std::function<bool()>& done, Clock::time_point d
 }
 
 std::string Logger::ping() {
-  const run::Command pingCommand = run::parseCommand("ping");
+  const link::Command pingCommand = link::parseCommand("ping");
   const auto deadline = Clock::now() + toDuration(options_.replyTimeout);
   std::vector<std::uint16_t> sent;
-  std::optional<sim::Frame> reply;
+  std::optional<link::Frame> reply;
   const auto answered = [&] {
-    for (const sim::Frame& f : replies_)
+    for (const link::Frame& f : replies_)
       if (f.type == OBSCTL_PROTO_MSG_PING_REPLY &&
-          std::find(sent.begin(), sent.end(), run::answeredSeq(f)) != sent.end())
+          std::find(sent.begin(), sent.end(), link::answeredSeq(f)) != sent.end())
         reply = f;
     replies_.clear();
     return reply.has_value();
@@ -79,26 +79,26 @@ std::string Logger::ping() {
     throw NoReply(std::string("no PING reply within ") + within +
                   " s: not an obsctl firmware, a different baud rate, or the board is still in its bootloader");
   }
-  run::requireProtocolVersion(*reply, portPath_);
-  run::requireSameBuild(options_.formats, *reply, portPath_);
-  const auto dims = run::dimsFromPingReply(*reply);
+  link::requireProtocolVersion(*reply, portPath_);
+  link::requireSameBuild(options_.formats, *reply, portPath_);
+  const auto dims = link::dimsFromPingReply(*reply);
   if (!dims) throw NoReply("malformed PING reply");
   dims_ = dims;
   link_.setSampleDims(*dims);
   rows_.emplace(*dims, options_.rateHz, options_.formats);
   if (sink_) sink_->onLayout(dims->n, dims->m, dims->p, options_.rateHz);
-  for (const sim::Frame& f : early_)
+  for (const link::Frame& f : early_)
     if (link_.recheckLength(f)) addRow(f);
   early_.clear();
-  return run::describeReply(*reply);
+  return link::describeReply(*reply);
 }
 
-std::optional<std::string> Logger::exchange(const run::Command& command) {
+std::optional<std::string> Logger::exchange(const link::Command& command) {
   const std::uint16_t seq = link_.send(command);
-  std::optional<sim::Frame> reply;
+  std::optional<link::Frame> reply;
   const auto answered = [&] {
-    for (const sim::Frame& f : replies_)
-      if (run::answeredSeq(f) == seq) reply = f;
+    for (const link::Frame& f : replies_)
+      if (link::answeredSeq(f) == seq) reply = f;
     replies_.clear();
     return reply.has_value();
   };
@@ -112,13 +112,13 @@ std::optional<std::string> Logger::exchange(const run::Command& command) {
     obsctl_proto_nak_t nak{};
     if (obsctl_proto_decode_nak(&view, &nak) == OBSCTL_PROTO_OK) lastNakReason_ = nak.reason;
   }
-  return run::describeReply(*reply);
+  return link::describeReply(*reply);
 }
 
 bool Logger::stream(std::optional<double> seconds, const std::function<void(double)>& onTick) {
   const auto begin = Clock::now();
   const auto deadline = seconds ? begin + toDuration(*seconds) : Clock::time_point::max();
-  const auto handler = [this](const sim::Frame& f) { onFrame(f); };
+  const auto handler = [this](const link::Frame& f) { onFrame(f); };
   while (!stopRequested()) {
     const auto now = Clock::now();
     if (now >= deadline) return false;

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "log/frame_link.hpp"
-#include "log/link_counters.hpp"
+#include "link/frame_link.hpp"
+#include "link/link_counters.hpp"
 #include "log/sample_sink.hpp"
-#include "run/commands.hpp"
-#include "run/sample_rows.hpp"
+#include "link/commands.hpp"
+#include "link/sample_rows.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace obsctl::log {
@@ -30,7 +30,7 @@ class NoReply : public std::runtime_error {
 
 struct LoggerOptions {
   double rateHz = 1000.0;    // turns the sample's step into t
-  run::SampleFormats formats;  // of the board's build; its PING reply must match them
+  link::SampleFormats formats;  // of the board's build; its PING reply must match them
   double replyTimeout = 2.0; // seconds to wait for each reply
   double pingRetry = 0.25;   // seconds between PINGs until one is answered
 };
@@ -45,7 +45,7 @@ class Logger {
   // Returns the reply's description. Throws NoReply.
   std::string ping();
   // Sends one command and waits for its reply, streaming meanwhile. nullopt on timeout.
-  std::optional<std::string> exchange(const run::Command& command);
+  std::optional<std::string> exchange(const link::Command& command);
   // Whether the last exchange's reply was a NAK, and its OBSCTL_PROTO_NAK_* reason.
   bool lastRefused() const { return lastRefused_; }
   std::uint8_t lastNakReason() const { return lastNakReason_; }
@@ -54,7 +54,7 @@ class Logger {
   bool stream(std::optional<double> seconds, const std::function<void(double)>& onTick = {});
 
   double elapsed() const;
-  LinkCounters counters() const { return tracker_.current(link_.stats()); }
+  link::LinkCounters counters() const { return tracker_.current(link_.stats()); }
   // The rows so far (empty before the PING reply).
   const trajectory::Trajectory& trajectory() const;
   std::optional<obsctl_proto_dims_t> dims() const { return dims_; }
@@ -63,21 +63,21 @@ class Logger {
   void setSink(SampleSink* sink) { sink_ = sink; }
 
  private:
-  void onFrame(const sim::Frame& f);
-  void addRow(const sim::Frame& f);
+  void onFrame(const link::Frame& f);
+  void addRow(const link::Frame& f);
   bool stopRequested() const { return stop_ && stop_(); }
   // Receives until `done` or the deadline; false on timeout or stop.
   bool receiveUntil(const std::function<bool()>& done, Clock::time_point deadline);
 
-  FrameLink link_;
+  link::FrameLink link_;
   LoggerOptions options_;
   std::function<bool()> stop_;
   Clock::time_point start_;
-  LinkCountersTracker tracker_;
+  link::LinkCountersTracker tracker_;
   std::optional<obsctl_proto_dims_t> dims_;
-  std::optional<run::SampleRows> rows_;
-  std::vector<sim::Frame> early_;    // samples before the PING reply (a board already streaming)
-  std::vector<sim::Frame> replies_;  // not yet matched to a command
+  std::optional<link::SampleRows> rows_;
+  std::vector<link::Frame> early_;    // samples before the PING reply (a board already streaming)
+  std::vector<link::Frame> replies_;  // not yet matched to a command
   trajectory::Trajectory empty_;
   bool lastRefused_ = false;
   std::uint8_t lastNakReason_ = 0;

@@ -3,7 +3,7 @@
 // that cannot keep up drops its own copies, never the logger's.
 #pragma once
 
-#include "log/link_counters.hpp"
+#include "link/link_counters.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace obsctl::log {
@@ -16,7 +16,7 @@ class SampleSink {
   // Every decoded SAMPLE, as it became a trajectory row.
   virtual void onSample(const trajectory::Sample& row) = 0;
   // The link's counters, about every 50 ms, with the seconds since the session began.
-  virtual void onCounters(const LinkCounters& counters, double seconds) = 0;
+  virtual void onCounters(const link::LinkCounters& counters, double seconds) = 0;
 };
 
 }  // namespace obsctl::log

@@ -7,7 +7,7 @@ StatusLine::StatusLine(std::FILE* out, bool isTerminal, double plainInterval)
       // A plain line at t = 0 says nothing: the first comes after one interval.
       lastPrint_(isTerminal ? -1e9 : 0.0) {}
 
-std::string StatusLine::format(double seconds, double framesPerSecond, const LinkCounters& c) {
+std::string StatusLine::format(double seconds, double framesPerSecond, const link::LinkCounters& c) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "log %.1f s: %.1f frames/s, %llu samples, %lu drops, %llu CRC errors, %lu overruns, %llu seq gaps",
@@ -25,7 +25,7 @@ double StatusLine::rate(double seconds, std::uint64_t frames) {
   return seconds > t0 ? static_cast<double>(frames - f0) / (seconds - t0) : 0.0;
 }
 
-void StatusLine::update(double seconds, const LinkCounters& c) {
+void StatusLine::update(double seconds, const link::LinkCounters& c) {
   const double r = rate(seconds, c.frames);
   if (seconds - lastPrint_ < interval_) return;
   lastPrint_ = seconds;

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "log/link_counters.hpp"
+#include "link/link_counters.hpp"
 
 namespace obsctl::log {
 
@@ -18,13 +18,13 @@ class StatusLine {
   StatusLine(std::FILE* out, bool isTerminal, double plainInterval = 5.0);
 
   // `seconds` since logging began; prints when the interval since the last line has passed.
-  void update(double seconds, const LinkCounters& c);
+  void update(double seconds, const link::LinkCounters& c);
   // Leaves the terminal line (newline) so what follows starts on a fresh line.
   void finish();
 
   // The text of one status line, e.g. "log 12.3 s: 100.0 frames/s, 1230 samples, 0 drops,
   // 0 CRC errors, 0 overruns, 0 seq gaps".
-  static std::string format(double seconds, double framesPerSecond, const LinkCounters& c);
+  static std::string format(double seconds, double framesPerSecond, const link::LinkCounters& c);
 
  private:
   double rate(double seconds, std::uint64_t frames);

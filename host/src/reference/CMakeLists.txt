@@ -24,4 +24,4 @@ add_custom_command(OUTPUT ${generated}
 obsctl_module(obsctl_reference
   SOURCES ${generated} temp_dir.cpp c_compiler.cpp shared_library.cpp discrete_reference.cpp
           noise_signal.cpp dopri5.cpp continuous_reference.cpp hil_halves.cpp
-  DEPS obsctl_trajectory obsctl_codegen obsctl_spec ${CMAKE_DL_LIBS})
+  DEPS obsctl_trajectory obsctl_spec ${CMAKE_DL_LIBS})

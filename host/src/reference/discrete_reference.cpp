@@ -1,15 +1,11 @@
 #include "reference/discrete_reference.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
-#include "codegen/header_writer.hpp"
 #include "reference/c_compiler.hpp"
 #include "reference/loop_sources.hpp"
 #include "reference/shared_library.hpp"
 #include "reference/temp_dir.hpp"
-#include "spec/noise_scenarios.hpp"
 
 namespace obsctl::reference {
 namespace {
@@ -38,41 +34,11 @@ extern "C" void collectRow(void* ctx, std::uint32_t step, const double* v) {
 
 }  // namespace
 
-DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                                     Precision precision, const std::string& compiler)
-    : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
-  if (precision == Precision::Fixed) {
-    const Eigen::VectorXd peaks = loopPeaks(spec, K, L, defaultPeakSteps(spec), compiler);
-    build(spec, K, L, precision, &peaks, compiler);
-  } else {
-    build(spec, K, L, precision, nullptr, compiler);
-  }
-}
-
-DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                                     const Eigen::VectorXd& peaks, const std::string& compiler)
-    : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
-  build(spec, K, L, Precision::Fixed, &peaks, compiler);
-}
-
-DiscreteReference::DiscreteReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                                     Precision precision, const Eigen::VectorXd* peaks, const LoopExtras& extras,
+DiscreteReference::DiscreteReference(const LoopHeader& header, Precision precision, const LoopExtras& extras,
                                      const std::string& compiler)
-    : n_(spec.n()), m_(spec.m()), p_(spec.p()), rate_(spec.firmware.rateHz) {
-  if (precision == Precision::Fixed && peaks == nullptr)
-    throw std::logic_error("DiscreteReference: the fixed step needs the peaks its formats are sized from");
-  build(spec, K, L, precision, precision == Precision::Fixed ? peaks : nullptr, compiler, extras);
-}
-
-void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                              Precision precision, const Eigen::VectorXd* peaks, const std::string& compiler,
-                              const LoopExtras& extras) {
+    : n_(header.n), m_(header.m), p_(header.p), rate_(header.rateHz) {
   TempDir dir("obsctl-reference");
-  // The header as the spec's firmware would get it, with the fixed step when asked for;
-  // which step is compiled is chosen here, whatever the spec's firmware.arithmetic.
-  Spec asBuilt = spec;
-  asBuilt.firmware.arithmetic = precision == Precision::Fixed ? "fixed" : "float";
-  dir.write("obsctl_gains.h", codegen::gainsHeader(asBuilt, K, L, peaks));
+  dir.write("obsctl_gains.h", header.text);
   std::vector<std::string> args = {"-O2", "-std=c11", "-shared", "-fPIC", "-fvisibility=hidden",
                                    // as the firmware and the in-tree loop libraries: no fused
                                    // multiply-add, so float results are the chip's bit for bit
@@ -100,44 +66,15 @@ void DiscreteReference::build(const Spec& spec, const Eigen::MatrixXd& K, const 
   reinterpret_cast<InfoFn>(library_->symbol("obsctl_ref_info"))(&n, &m, &p, &bytes, &fixed);
   const int want = precision == Precision::Double ? 8 : 4;
   if (n != n_ || m != m_ || p != p_ || bytes != want || (fixed != 0) != (precision == Precision::Fixed))
-    throw std::runtime_error("the compiled reference does not match the spec's dimensions or number type");
+    throw std::runtime_error("the compiled reference does not match its header's dimensions or number type");
   run_ = reinterpret_cast<RunFn>(library_->symbol("obsctl_ref_run"));
   saturations_ = reinterpret_cast<std::uint32_t (*)()>(library_->symbol("obsctl_ref_saturations"));
 }
 
+DiscreteReference::DiscreteReference(DiscreteReference&&) noexcept = default;
+DiscreteReference& DiscreteReference::operator=(DiscreteReference&&) noexcept = default;
+
 std::uint32_t DiscreteReference::saturations() const { return saturations_(); }
-
-std::uint32_t defaultPeakSteps(const Spec& spec) {
-  return static_cast<std::uint32_t>(std::llround(10.0 * spec.firmware.rateHz));
-}
-
-Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
-                          const std::string& compiler) {
-  const DiscreteReference ref(spec, K, L, Precision::Double, compiler);
-  const int n = spec.n(), m = spec.m(), p = spec.p();
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n + m + p);
-  std::vector<double> xhatU(static_cast<std::size_t>(n + m));
-  for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
-    const trajectory::Trajectory t = ref.run(static_cast<int>(s), steps, 1);
-    for (const trajectory::Sample& row : t.samples) {
-      for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        peak(i) = std::max({peak(i), std::fabs(row.x[k]), std::fabs(row.xhat[k])});
-        xhatU[k] = row.xhat[k];
-      }
-      for (int j = 0; j < m; ++j) {
-        peak(n + j) = std::max(peak(n + j), std::fabs(row.u[static_cast<std::size_t>(j)]));
-        xhatU[static_cast<std::size_t>(n + j)] = row.u[static_cast<std::size_t>(j)];
-      }
-      // The innovation e = y - g(xhat, u), as the step forms it.
-      for (int j = 0; j < p; ++j) {
-        const double e = row.y[static_cast<std::size_t>(j)] - spec.g[static_cast<std::size_t>(j)].evaluate(xhatU);
-        peak(n + m + j) = std::max(peak(n + m + j), std::fabs(e));
-      }
-    }
-  }
-  return peak;
-}
 
 DiscreteReference::~DiscreteReference() = default;
 
@@ -154,5 +91,6 @@ trajectory::Trajectory DiscreteReference::run(int scenario, std::uint32_t steps,
     throw std::invalid_argument("reference run: no scenario " + std::to_string(scenario) + " or decimation 0");
   return t;
 }
+
 
 }  // namespace obsctl::reference

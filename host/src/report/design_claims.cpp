@@ -8,7 +8,7 @@
 #include "io/gains_file.hpp"
 #include "reference/continuous_reference.hpp"
 #include "spec/input_error.hpp"
-#include "reference/discrete_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "synth/cost_weight.hpp"
 #include "synth/synthesis.hpp"
 
@@ -122,7 +122,8 @@ DesignFacts measureDesign(const std::string& specPath, const PaperClaims& paper,
   reference::ContinuousOptions co;
   co.steps = steps;
   f.paperContinuous = slopes(reference::runContinuous(spec, gains.K, gains.L, co), sensor, dt);
-  const reference::DiscreteReference discrete(spec, gains.K, gains.L, reference::Precision::Double);
+  const reference::DiscreteReference discrete =
+      codegen::hostReference(spec, gains.K, gains.L, reference::Precision::Double);
   f.paperDiscrete = slopes(discrete.run(0, steps, 1), sensor, dt);
 
   f.paperSampled = sampled::checkSampled(spec, f.poly, gains.K, gains.L, weight.Mplus, solver, options, false);

@@ -5,7 +5,7 @@
 #include <tuple>
 
 #include "protocol/obsctl_protocol.h"
-#include "run/sample_rows.hpp"
+#include "link/sample_rows.hpp"
 #include "run/vcd_writer.hpp"
 #include "simavr/simulator.hpp"
 #include "spec/input_error.hpp"
@@ -33,15 +33,15 @@ class Session {
       throw InputError(options_.elf, "", e.what());
     }
     end_ = sim_->cyclesFor(options_.seconds);
-    sim_->onFrame([this](const sim::Frame& f) { onFrame(f); });
+    sim_->onFrame([this](const link::Frame& f) { onFrame(f); });
     if (options_.tracePins || options_.vcd) setUpPins();
 
-    const auto ping = exchange(parseCommand("ping"), pingTimeout);
+    const auto ping = exchange(link::parseCommand("ping"), pingTimeout);
     if (!ping)
       throw RunFailure(options_.elf + ": no PING reply within " + std::to_string(pingTimeout) +
                        " s of simulated time: not an obsctl firmware, or it crashed");
     if (options_.afterPing) options_.afterPing(*sim_);
-    for (const Command& c : options_.commands) {
+    for (const link::Command& c : options_.commands) {
       if (!alive() || sim_->cycle() >= end_ || stopped()) break;
       exchange(c, options_.replyTimeout);
     }
@@ -67,7 +67,7 @@ class Session {
                        "no firmware.json beside the ELF (gen/firmware.json) to read the samples' formats from: "
                        "pass --firmware FILE");
     result_.firmware = io::readFirmwareFile(*path);  // checks rate_hz's range
-    formats_ = sampleFormats(*result_.firmware);
+    formats_ = link::sampleFormats(*result_.firmware);
     if (options_.rateHz) {
       rate_ = *options_.rateHz;
       if (!(rate_ >= 1 && rate_ <= limits::kMaxRateHz))
@@ -119,24 +119,24 @@ class Session {
     for (sim::PinTrace* t : traces_) t->clear(now);
   }
 
-  void onFrame(const sim::Frame& f) {
+  void onFrame(const link::Frame& f) {
     if (f.type == OBSCTL_PROTO_MSG_SAMPLE) {
       if (rows_)
         rows_->add(f);
       else
         early_.push_back(f);  // an AUTOSTART firmware streams before the PING reply
-    } else if (isReply(f.type)) {
+    } else if (link::isReply(f.type)) {
       replies_.push_back(f);
     }
   }
 
   // Sends one command and runs until its reply or the timeout; reports it either way.
-  std::optional<sim::Frame> exchange(const Command& c, double timeout) {
+  std::optional<link::Frame> exchange(const link::Command& c, double timeout) {
     const std::uint16_t seq = sim_->sendCommand(c.type, c.payload);
-    std::optional<sim::Frame> reply;
+    std::optional<link::Frame> reply;
     const auto answered = [&] {
-      for (const sim::Frame& f : replies_)
-        if (answeredSeq(f) == seq) reply = f;
+      for (const link::Frame& f : replies_)
+        if (link::answeredSeq(f) == seq) reply = f;
       replies_.clear();
       return reply.has_value();
     };
@@ -145,7 +145,7 @@ class Session {
     answered();
     foldPins();
     if (c.type == OBSCTL_PROTO_MSG_PING && reply && !rows_) startRows(*reply);
-    CommandReply r{c.text, sim_->seconds(), reply ? std::optional<std::string>(describeReply(*reply)) : std::nullopt};
+    CommandReply r{c.text, sim_->seconds(), reply ? std::optional<std::string>(link::describeReply(*reply)) : std::nullopt};
     if (reply && reply->type == OBSCTL_PROTO_MSG_NAK) {
       r.refused = true;
       const obsctl_proto_frame_t view = reply->view();
@@ -157,10 +157,10 @@ class Session {
     return reply;
   }
 
-  void startRows(const sim::Frame& pingReply) {
-    requireProtocolVersion(pingReply, options_.elf);
-    requireSameBuild(*formats_, pingReply, options_.elf);
-    const auto dims = dimsFromPingReply(pingReply);
+  void startRows(const link::Frame& pingReply) {
+    link::requireProtocolVersion(pingReply, options_.elf);
+    link::requireSameBuild(*formats_, pingReply, options_.elf);
+    const auto dims = link::dimsFromPingReply(pingReply);
     if (!dims) throw RunFailure(options_.elf + ": malformed PING reply");
     if (result_.firmware) {
       const io::FirmwareFile& f = *result_.firmware;
@@ -174,7 +174,7 @@ class Session {
     }
     rows_.emplace(*dims, rate_, *formats_);
     sim_->decoder().setSampleDims(*dims);
-    for (const sim::Frame& f : early_)
+    for (const link::Frame& f : early_)
       if (sim_->decoder().recheckLength(f)) rows_->add(f);
     early_.clear();
   }
@@ -199,10 +199,10 @@ class Session {
   std::unique_ptr<sim::Simulator> sim_;
   std::uint64_t end_ = 0;
   double rate_ = 0.0;
-  std::optional<SampleFormats> formats_;
-  std::optional<SampleRows> rows_;
-  std::vector<sim::Frame> early_;
-  std::vector<sim::Frame> replies_;
+  std::optional<link::SampleFormats> formats_;
+  std::optional<link::SampleRows> rows_;
+  std::vector<link::Frame> early_;
+  std::vector<link::Frame> replies_;
   std::vector<sim::PinTrace*> traces_;
   std::vector<RcFilter> filters_;
   std::unique_ptr<VcdWriter> vcd_;

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "io/firmware_file.hpp"
 #include "run/rc_filter.hpp"
 #include "run/summary.hpp"
@@ -25,7 +25,7 @@ namespace obsctl::run {
 struct FirmwareRunOptions {
   std::string elf;
   double seconds = 10.0;          // simulated, from power-up
-  std::vector<Command> commands;  // after the PING, in order
+  std::vector<link::Command> commands;  // after the PING, in order
   std::optional<double> rateHz;   // else firmware.json's rate_hz
   std::optional<std::string> firmwarePath;  // else gen/firmware.json beside the ELF, if any
   std::vector<std::string> pins{"D6", "D5", "D11", "D3"};  // the firmware's PWM outputs

@@ -6,7 +6,7 @@
 
 namespace obsctl::run {
 
-RunSummary summarize(const sim::FrameStats& stats, const trajectory::Trajectory& samples) {
+RunSummary summarize(const link::FrameStats& stats, const trajectory::Trajectory& samples) {
   RunSummary s;
   s.frames = stats.frames;
   s.corrupt = stats.corrupt();

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 #include "trajectory/trajectory.hpp"
 
 namespace obsctl::run {
@@ -24,7 +24,7 @@ struct RunSummary {
   std::string stopReason;  // simavr's, when it stopped early
 };
 
-RunSummary summarize(const sim::FrameStats& stats, const trajectory::Trajectory& samples);
+RunSummary summarize(const link::FrameStats& stats, const trajectory::Trajectory& samples);
 
 // One line: "simavr: 1000 frames (999 samples), 0 corrupt, 0 seq gaps, 0 overruns, 0 drops,
 // cycles/step 10512/10890/11230, 10.00 s simulated in 1.45 s wall (110.3 MHz)".

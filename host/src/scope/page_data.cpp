@@ -55,7 +55,7 @@ std::string rowsJson(const double* values, std::size_t rows, std::size_t width, 
   return out;
 }
 
-std::string countersJson(const log::LinkCounters& c, double seconds, std::uint64_t displaySkipped) {
+std::string countersJson(const link::LinkCounters& c, double seconds, std::uint64_t displaySkipped) {
   nlohmann::json j{{"seconds", seconds},           {"frames", c.frames},   {"samples", c.samples},
                    {"crcErrors", c.corrupt},       {"corruptAtAttach", c.corruptAtAttach},
                    {"seqGaps", c.seqGaps},         {"overruns", c.overruns}, {"drops", c.drops},

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "log/link_counters.hpp"
+#include "link/link_counters.hpp"
 #include "spec/pwm_channel.hpp"
 #include "run/rc_filter.hpp"
 #include "scope/scope_feed.hpp"
@@ -26,7 +26,7 @@ std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std
                        bool commands = false);
 // {"rows":[[...],...],"skipped":K}
 std::string rowsJson(const double* values, std::size_t rows, std::size_t width, std::uint64_t skipped);
-std::string countersJson(const log::LinkCounters& c, double seconds, std::uint64_t displaySkipped);
+std::string countersJson(const link::LinkCounters& c, double seconds, std::uint64_t displaySkipped);
 // One Server-Sent Event; `data` must not contain a newline (JSON here does not).
 std::string sseEvent(const std::string& event, const std::string& data, const std::string& id = "");
 

@@ -35,7 +35,7 @@ void ScopeFeed::onSample(const trajectory::Sample& row) {
   ++written_;
 }
 
-void ScopeFeed::onCounters(const log::LinkCounters& counters, double seconds) {
+void ScopeFeed::onCounters(const link::LinkCounters& counters, double seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   counters_ = counters;
   seconds_ = seconds;
@@ -64,7 +64,7 @@ RowBatch ScopeFeed::read(std::uint64_t from, std::size_t maxRows, std::chrono::m
   return b;
 }
 
-std::pair<log::LinkCounters, double> ScopeFeed::counters() const {
+std::pair<link::LinkCounters, double> ScopeFeed::counters() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return {counters_, seconds_};
 }

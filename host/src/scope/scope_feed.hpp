@@ -50,13 +50,13 @@ class ScopeFeed : public log::SampleSink {
 
   void onLayout(int n, int m, int p, double rateHz) override;
   void onSample(const trajectory::Sample& row) override;
-  void onCounters(const log::LinkCounters& counters, double seconds) override;
+  void onCounters(const link::LinkCounters& counters, double seconds) override;
 
   std::optional<Layout> layout() const;
   // Rows from cursor `from` (0: the oldest kept), at most maxRows; waits up to `wait` for
   // one when there is none yet.
   RowBatch read(std::uint64_t from, std::size_t maxRows, std::chrono::milliseconds wait) const;
-  std::pair<log::LinkCounters, double> counters() const;
+  std::pair<link::LinkCounters, double> counters() const;
   std::size_t capacity() const { return capacity_; }
 
   // The page's commands, sent by the logger's thread between reads.
@@ -92,7 +92,7 @@ class ScopeFeed : public log::SampleSink {
   std::size_t width_ = 0;
   std::vector<double> ring_;   // capacity_ rows of width_ once the layout is known
   std::uint64_t written_ = 0;  // rows ever written; row k lives at slot k % capacity_
-  log::LinkCounters counters_;
+  link::LinkCounters counters_;
   double seconds_ = 0.0;
   std::mutex commandMutex_;
   std::deque<Pending> commands_;

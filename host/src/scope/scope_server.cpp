@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "scope/page.hpp"
 #include "spec/input_error.hpp"
 
@@ -175,7 +175,7 @@ struct ScopeServer::Impl {
     }
     try {
       if (text.size() > kMaxCommandLength) throw InputError("page", "command", "longer than 64 characters");
-      run::parseCommand(text, "command");  // the CLI's own check: bad input never reaches the board
+      link::parseCommand(text, "command");  // the CLI's own check: bad input never reaches the board
       const auto wait = std::chrono::duration<double>(options.commandTimeout);
       std::future<CommandReply> reply = feed.request(text);
       if (reply.wait_for(wait) != std::future_status::ready) {

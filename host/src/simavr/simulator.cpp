@@ -481,7 +481,7 @@ std::uint64_t Simulator::lineTick(avr_t* avr, std::uint64_t when, void* param) {
 std::uint16_t Simulator::sendCommand(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
   std::vector<std::uint8_t> wire;
   try {
-    wire = encodeFrame(type, hostSeq_, payload);
+    wire = link::encodeFrame(type, hostSeq_, payload);
   } catch (const std::length_error& e) {
     throw SimError(std::string("command: ") + e.what());
   }
@@ -494,8 +494,8 @@ void Simulator::requestStop() {
   if (!done()) endBatch();
 }
 
-std::vector<Frame> Simulator::takeFrames() {
-  std::vector<Frame> out;
+std::vector<link::Frame> Simulator::takeFrames() {
+  std::vector<link::Frame> out;
   out.swap(frames_);
   return out;
 }

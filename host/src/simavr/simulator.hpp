@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 #include "simavr/pin_trace.hpp"
 
 // simavr's types stay out of this header (its headers are not warning-clean C++).
@@ -94,7 +94,7 @@ PinRef parsePin(const std::string& name);
 
 class Simulator {
  public:
-  using FrameCallback = std::function<void(const Frame&)>;
+  using FrameCallback = std::function<void(const link::Frame&)>;
   using ByteCallback = std::function<void(const UartByte&)>;
 
   explicit Simulator(const std::string& elfPath, const SimOptions& options = {});
@@ -143,11 +143,11 @@ class Simulator {
   void onByte(ByteCallback cb) { onByte_ = std::move(cb); }
   void onFrame(FrameCallback cb) { onFrame_ = std::move(cb); }
   const std::vector<UartByte>& txBytes() const { return tx_; }
-  const std::vector<Frame>& frames() const { return frames_; }
-  std::vector<Frame> takeFrames();
+  const std::vector<link::Frame>& frames() const { return frames_; }
+  std::vector<link::Frame> takeFrames();
   void clearTxBytes() { tx_.clear(); }
-  const FrameStats& frameStats() const { return decoder_.stats(); }
-  FrameDecoder& decoder() { return decoder_; }
+  const link::FrameStats& frameStats() const { return decoder_.stats(); }
+  link::FrameDecoder& decoder() { return decoder_; }
   std::uint64_t txByteCount() const { return txCount_; }
 
   // ---- UART0, host -> firmware ----
@@ -259,9 +259,9 @@ class Simulator {
   std::uint64_t lineDelivered_ = 0;
   std::uint64_t lineLost_ = 0;
 
-  FrameDecoder decoder_;
+  link::FrameDecoder decoder_;
   std::vector<UartByte> tx_;
-  std::vector<Frame> frames_;
+  std::vector<link::Frame> frames_;
   std::uint64_t txCount_ = 0;
   ByteCallback onByte_;
   FrameCallback onFrame_;

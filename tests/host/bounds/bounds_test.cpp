@@ -13,6 +13,7 @@
 #include "bounds/ultimate_bound.hpp"
 #include "codegen/fixed_point_writer.hpp"
 #include "pipeline/design_run.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "solver/sdp.hpp"
 #include "spec/spec.hpp"
@@ -50,9 +51,9 @@ TEST(FixedPointRounding, BoundsTheFixedStepsErrorAtEveryStep) {
   ASSERT_TRUE(d.run.certified());
   const Spec& spec = d.spec;
   const Eigen::MatrixXd &K = d.run.design.K, &L = d.run.design.L;
-  const Eigen::VectorXd peaks = reference::loopPeaks(spec, K, L, reference::defaultPeakSteps(spec));
+  const Eigen::VectorXd peaks = codegen::loopPeaks(spec, K, L, codegen::defaultPeakSteps(spec));
   const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, K, L, peaks, 0);
-  const reference::DiscreteReference fixed(spec, K, L, peaks);
+  const reference::DiscreteReference fixed = codegen::hostReference(spec, K, L, peaks);
   const trajectory::Trajectory t = fixed.run(0, 3000, 1);
   const int n = spec.n();
   const long double h = 1.0L / spec.firmware.rateHz;
@@ -129,7 +130,7 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   // A faster decay than proven is refused with the same P.
   EXPECT_FALSE(bounds::checkDecay(v, spec.firmware.rateHz, decay.P, decay.lambda * 2 + 1).empty());
 
-  const Eigen::VectorXd peaks = reference::loopPeaks(spec, d.run.design.K, d.run.design.L, reference::defaultPeakSteps(spec));
+  const Eigen::VectorXd peaks = codegen::loopPeaks(spec, d.run.design.K, d.run.design.L, codegen::defaultPeakSteps(spec));
   const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, d.run.design.K, d.run.design.L, peaks, 0);
   const bounds::UltimateBound b = bounds::ultimateBound(spec, decay.P, decay.rho, w);
   ASSERT_TRUE(b.proven) << b.failure;

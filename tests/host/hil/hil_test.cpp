@@ -12,6 +12,7 @@
 #include "hil/simulate_hil.hpp"
 #include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "reference/hil_halves.hpp"
 #include "spec/input_error.hpp"
@@ -33,7 +34,7 @@ class HilHost : public test::GeneratedDesignTest {};
 // bit for bit the whole step (the robot's g does not depend on u, so y_k = g(x_k, u_k-1)
 // is y_k = g(x_k, u_k)). So the cut changed nothing the HIL run relies on.
 TEST_F(HilHost, HalvesComposeToTheWholeStepBitForBit) {
-  const DiscreteReference ref(spec_, gains_.K, gains_.L, Precision::Double);
+  const DiscreteReference ref = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double);
   for (int scenario : {0, 2, 3}) {
     SCOPED_TRACE(scenario);
     const trajectory::Trajectory whole = ref.run(scenario, 1500, 1);
@@ -96,8 +97,8 @@ class LosingChip : public hil::Chip {
 };
 
 TEST_F(HilHost, ALostReplyHoldsUAndIsCounted) {
-  const DiscreteReference plantLib(spec_, gains_.K, gains_.L, Precision::Double);
-  const DiscreteReference chipLib(spec_, gains_.K, gains_.L, Precision::Float);
+  const DiscreteReference plantLib = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double);
+  const DiscreteReference chipLib = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Float);
   PlantHalf plant(plantLib, 0);
   LosingChip chip(chipLib);
   const hil::HilRun run = hil::runHil(plant, chip, spec_.n(), spec_.m(), spec_.p(), 20, spec_.firmware.rateHz);

@@ -15,17 +15,17 @@
 #include <vector>
 
 #include "obsctl_test_encoders.h"
-#include "run/sample_formats.hpp"
+#include "link/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "serial/pseudo_terminal.hpp"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace obsctl::test {
 
 // What the fake board is: a float build of n = m = p = 1 whose PING reply carries a zero
 // spec hash.
-inline run::SampleFormats fakeBoardFormats() {
-  return run::SampleFormats{"fake board", std::string(2 * OBSCTL_PROTO_SPEC_HASH_BYTES, '0'),
+inline link::SampleFormats fakeBoardFormats() {
+  return link::SampleFormats{"fake board", std::string(2 * OBSCTL_PROTO_SPEC_HASH_BYTES, '0'),
                             std::vector<std::uint8_t>(4, OBSCTL_PROTO_FORMAT_FLOAT32)};
 }
 
@@ -61,7 +61,7 @@ class FakeBoard {
       if (sent < bytes.size()) std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   }
-  void reply(const sim::Frame& cmd) {
+  void reply(const link::Frame& cmd) {
     if (!preambleSent_) {
       write(behaviour_.preamble);
       preambleSent_ = true;
@@ -120,7 +120,7 @@ class FakeBoard {
     ++samples_;
   }
   void loop() {
-    sim::FrameDecoder decoder;
+    link::FrameDecoder decoder;
     std::uint8_t buf[256];
     auto next = std::chrono::steady_clock::now();
     while (!done_) {

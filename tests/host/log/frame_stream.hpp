@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "protocol/obsctl_protocol.h"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace obsctl::test {
 
@@ -113,7 +113,7 @@ inline GeneratedStream generateStream(std::uint32_t seed, std::size_t count, dou
     OriginalFrame f;
     std::tie(f.type, f.payload) = randomMessage(rng);
     f.seq = seq[obsctl_proto_seq_stream(f.type)]++;
-    f.wire = sim::encodeFrame(f.type, f.seq, f.payload);
+    f.wire = link::encodeFrame(f.type, f.seq, f.payload);
     std::vector<std::uint8_t> sent = f.wire;
     if (damaged(rng)) {
       f.damage = static_cast<Damage>(kind(rng));

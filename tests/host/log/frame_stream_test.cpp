@@ -9,20 +9,20 @@
 
 #include "frame_stream.hpp"
 #include "obsctl_test_encoders.h"
-#include "log/frame_link.hpp"
+#include "link/frame_link.hpp"
 #include "serial/pseudo_terminal.hpp"
 #include "serial/serial_port.hpp"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 namespace {
 
-using obsctl::sim::Frame;
-using obsctl::sim::FrameDecoder;
+using obsctl::link::Frame;
+using obsctl::link::FrameDecoder;
 using obsctl::test::Damage;
 using obsctl::test::GeneratedStream;
 using obsctl::test::generateStream;
 
-void expectOutcome(const GeneratedStream& g, const std::vector<Frame>& got, const obsctl::sim::FrameStats& stats) {
+void expectOutcome(const GeneratedStream& g, const std::vector<Frame>& got, const obsctl::link::FrameStats& stats) {
   ASSERT_EQ(got.size(), g.intactInOrder.size());
   for (std::size_t k = 0; k < got.size(); ++k) {
     const auto& want = g.frames[g.intactInOrder[k]];
@@ -106,7 +106,7 @@ TEST(FrameStream, SampleLengthsAreCheckedOnceTheDimsAreKnown) {
   FrameDecoder dec;
   std::vector<Frame> early;
   for (const auto* p : {&right, &wrong})
-    for (const std::uint8_t b : obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 0, *p))
+    for (const std::uint8_t b : obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 0, *p))
       if (auto f = dec.feed(b)) early.push_back(*f);
   ASSERT_EQ(early.size(), 2u);  // no dims yet: both pass
   dec.setSampleDims(dims);
@@ -114,15 +114,15 @@ TEST(FrameStream, SampleLengthsAreCheckedOnceTheDimsAreKnown) {
   EXPECT_FALSE(dec.recheckLength(early[1]));
   EXPECT_EQ(dec.stats().frames, 1u);
   EXPECT_EQ(dec.stats().badLength, 1u);
-  for (const std::uint8_t b : obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 1, wrong)) EXPECT_FALSE(dec.feed(b));
+  for (const std::uint8_t b : obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 1, wrong)) EXPECT_FALSE(dec.feed(b));
   EXPECT_EQ(dec.stats().badLength, 2u);
 }
 
 TEST(FrameStream, ResyncAfterGarbageAndPartialFrame) {
   // The attach case spelled out: half a frame, garbage without zeros, then good frames.
-  const auto a = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_ACK, 10, {1, 0, 5});
-  const auto b = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_ACK, 11, {2, 3, 4});
-  const auto c = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_ACK, 12, {0, 0, 0});
+  const auto a = obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_ACK, 10, {1, 0, 5});
+  const auto b = obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_ACK, 11, {2, 3, 4});
+  const auto c = obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_ACK, 12, {0, 0, 0});
   std::vector<std::uint8_t> s(a.begin() + 3, a.end());  // the tail of a frame
   s.insert(s.end(), {0x13, 0x11, 0xFF, 0x7E, 0x00});    // garbage, then a delimiter
   s.insert(s.end(), b.begin(), b.end());
@@ -141,7 +141,7 @@ TEST(FrameStream, ThroughASerialPort) {
   const GeneratedStream g = generateStream(99, 4000, 0.3);
   obsctl::serial::PseudoTerminal pty;
   obsctl::serial::SerialPort port(pty.slavePath(), 1000000);
-  obsctl::log::FrameLink link(port);
+  obsctl::link::FrameLink link(port);
   link.setSampleDims(obsctl::test::kStreamDims);
   std::vector<Frame> got;
   std::size_t sent = 0;

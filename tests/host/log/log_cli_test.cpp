@@ -17,8 +17,8 @@
 #include "../run_command.hpp"
 #include "fake_board.hpp"
 #include "io/firmware_file.hpp"
-#include "log/frame_link.hpp"
-#include "run/commands.hpp"
+#include "link/frame_link.hpp"
+#include "link/commands.hpp"
 #include "serial/pseudo_terminal.hpp"
 #include "serial/serial_port.hpp"
 #include "trajectory/trajectory.hpp"
@@ -172,22 +172,22 @@ TEST(LogCli, PtyBridgeLosesNoByteTowardsTheFirmware) {
   SimulatedBoard board;
   ASSERT_FALSE(board.path().empty()) << board.process().output();
   obsctl::serial::SerialPort port(board.path(), 1000000);
-  obsctl::log::FrameLink link(port);
-  const obsctl::run::Command stop = obsctl::run::parseCommand("stop");
+  obsctl::link::FrameLink link(port);
+  const obsctl::link::Command stop = obsctl::link::parseCommand("stop");
   std::set<std::uint16_t> acked;
   std::uint64_t written = 0;
   std::uint16_t seq = 0;
   const auto burst = [&](int commands) {
     std::vector<std::uint8_t> bytes;
     for (int i = 0; i < commands; ++i) {
-      const auto w = obsctl::sim::encodeFrame(stop.type, seq++, stop.payload);
+      const auto w = obsctl::link::encodeFrame(stop.type, seq++, stop.payload);
       bytes.insert(bytes.end(), w.begin(), w.end());
     }
     port.writeAll(bytes);
     written += bytes.size();
   };
-  const auto collect = [&](const obsctl::sim::Frame& f) {
-    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+  const auto collect = [&](const obsctl::link::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::link::answeredSeq(f));
   };
 
   // 200 commands in bursts of 8 (56 bytes, within the firmware's 64-byte RX ring; bursts of
@@ -202,12 +202,12 @@ TEST(LogCli, PtyBridgeLosesNoByteTowardsTheFirmware) {
   }
   std::optional<obsctl_proto_status_reply_t> status;
   const auto statusSeq = static_cast<std::uint16_t>(1000);
-  const auto statusFrame = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_STATUS, statusSeq, {});
+  const auto statusFrame = obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_STATUS, statusSeq, {});
   port.writeAll(statusFrame);
   written += statusFrame.size();
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (!status && std::chrono::steady_clock::now() < deadline)
-    link.receive(20ms, [&](const obsctl::sim::Frame& f) {
+    link.receive(20ms, [&](const obsctl::link::Frame& f) {
       obsctl_proto_status_reply_t r{};
       const obsctl_proto_frame_t v = f.view();
       if (obsctl_proto_decode_status_reply(&v, &r) == OBSCTL_PROTO_OK && r.cmd_seq == statusSeq) status = r;
@@ -234,15 +234,15 @@ TEST(LogCli, PtyBridgeHoldsBytesForASlowReader) {
   SimulatedBoard board;
   ASSERT_FALSE(board.path().empty()) << board.process().output();
   obsctl::serial::SerialPort port(board.path(), 1000000);
-  obsctl::log::FrameLink link(port);
+  obsctl::link::FrameLink link(port);
   std::uint64_t samples = 0;
   std::set<std::uint16_t> acked;
-  const auto collect = [&](const obsctl::sim::Frame& f) {
-    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::run::answeredSeq(f));
+  const auto collect = [&](const obsctl::link::Frame& f) {
+    if (f.type == OBSCTL_PROTO_MSG_ACK) acked.insert(obsctl::link::answeredSeq(f));
     if (f.type == OBSCTL_PROTO_MSG_SAMPLE) ++samples;
   };
   for (const char* c : {"decimation=5", "start"}) {
-    const std::uint16_t seq = link.send(obsctl::run::parseCommand(c));
+    const std::uint16_t seq = link.send(obsctl::link::parseCommand(c));
     const auto deadline = std::chrono::steady_clock::now() + 10s;
     while (!acked.count(seq) && std::chrono::steady_clock::now() < deadline) link.receive(20ms, collect);
     ASSERT_TRUE(acked.count(seq)) << c;

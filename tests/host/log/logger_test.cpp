@@ -38,7 +38,7 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   // The tail of a frame, a short garbage unit, then garbage without a final zero, which
   // swallows the start of the first PING reply: the logger must PING again, and report
   // the three bad units as the attach tail, not as errors.
-  const auto frame = obsctl::sim::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 3, {9, 9, 9, 9});
+  const auto frame = obsctl::link::encodeFrame(OBSCTL_PROTO_MSG_SAMPLE, 3, {9, 9, 9, 9});
   b.preamble.assign(frame.begin() + 2, frame.end());
   b.preamble.insert(b.preamble.end(), {0x42, 0x00, 0x13, 0x11, 0xFE, 0xFF, 0x01});
   b.stopAfterSamples = 200;
@@ -47,7 +47,7 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   bool done = false;
   Logger logger(port, fakeOptions(), [&] { return done; });
   EXPECT_EQ(logger.ping().rfind("PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=1 m=1 p=1", 0), 0u);
-  ASSERT_EQ(logger.exchange(obsctl::run::parseCommand("start")), std::optional<std::string>("ACK"));
+  ASSERT_EQ(logger.exchange(obsctl::link::parseCommand("start")), std::optional<std::string>("ACK"));
   streamUntil(logger, done, 200);
   const auto c = logger.counters();
   EXPECT_EQ(c.samples, 200u);
@@ -67,7 +67,7 @@ TEST(Logger, GarbageAfterSyncIsCountedNotLogged) {
   bool done = false;
   Logger logger(port, fakeOptions(), [&] { return done; });
   logger.ping();
-  ASSERT_TRUE(logger.exchange(obsctl::run::parseCommand("start")));
+  ASSERT_TRUE(logger.exchange(obsctl::link::parseCommand("start")));
   streamUntil(logger, done, 297);
   const auto c = logger.counters();
   EXPECT_EQ(c.corrupt, 3u);
@@ -104,7 +104,7 @@ TEST(Logger, UnansweredCommandTimesOut) {
   o.replyTimeout = 0.2;
   Logger logger(port, o);
   logger.ping();
-  EXPECT_EQ(logger.exchange(obsctl::run::parseCommand("status")), std::nullopt);
+  EXPECT_EQ(logger.exchange(obsctl::link::parseCommand("status")), std::nullopt);
 }
 
 TEST(Logger, StopFlagEndsStreamingAtOnce) {
@@ -114,7 +114,7 @@ TEST(Logger, StopFlagEndsStreamingAtOnce) {
   bool stop = false;
   Logger logger(port, fakeOptions(), [&] { return stop; });
   logger.ping();
-  ASSERT_TRUE(logger.exchange(obsctl::run::parseCommand("start")));
+  ASSERT_TRUE(logger.exchange(obsctl::link::parseCommand("start")));
   int ticks = 0;
   // Stops itself from the tick after a few rounds; without the flag this would run forever.
   EXPECT_TRUE(logger.stream(std::nullopt, [&](double) { stop = ++ticks >= 3; }));

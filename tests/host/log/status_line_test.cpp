@@ -4,13 +4,13 @@
 #include <cstdio>
 #include <string>
 
-#include "log/link_counters.hpp"
+#include "link/link_counters.hpp"
 #include "log/status_line.hpp"
 
 namespace {
 
-using obsctl::log::LinkCounters;
-using obsctl::log::LinkCountersTracker;
+using obsctl::link::LinkCounters;
+using obsctl::link::LinkCountersTracker;
 using obsctl::log::StatusLine;
 
 std::string captured(std::FILE* f) {
@@ -61,7 +61,7 @@ TEST(StatusLine, PlainOutputPrintsALineEveryInterval) {
 }
 
 TEST(LinkCounters, ErrorsBeforeTheFirstGoodFrameAreTheAttachTail) {
-  obsctl::sim::FrameStats stats;
+  obsctl::link::FrameStats stats;
   LinkCountersTracker t;
   stats.crcErrors = 1;  // a partial frame at open
   EXPECT_EQ(t.current(stats).corrupt, 0u);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/gains_file.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/spec_edits.hpp"
@@ -64,8 +65,8 @@ TEST_P(FixedReference, MatchesTheDoubleReferenceWithin1e3OfPeakInEveryScenario) 
   const double rate = GetParam();
   const Spec spec = fixedSpecAt(rate);
   const io::Gains gains = generatedGains(spec);
-  const DiscreteReference fixed(spec, gains.K, gains.L, Precision::Fixed);
-  const DiscreteReference exact(spec, gains.K, gains.L, Precision::Double);
+  const DiscreteReference fixed = codegen::hostReference(spec, gains.K, gains.L, Precision::Fixed);
+  const DiscreteReference exact = codegen::hostReference(spec, gains.K, gains.L, Precision::Double);
   const auto steps = static_cast<std::uint32_t>(10.0 * rate);
   for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
     const trajectory::Trajectory f = fixed.run(static_cast<int>(s), steps, 1);
@@ -84,7 +85,7 @@ TEST(FixedReferenceSaturation, AStatePastItsFormatClampsInsteadOfWrapping) {
   spec.design.x0.setConstant(1.999);
   const io::Gains gains = generatedGains(spec);
   const Eigen::VectorXd peaks = Eigen::VectorXd::Constant(spec.n(), 0.5);
-  const DiscreteReference fixed(spec, gains.K, gains.L, peaks);
+  const DiscreteReference fixed = codegen::hostReference(spec, gains.K, gains.L, peaks);
   const trajectory::Trajectory t = fixed.run(0, 5000, 1);
   EXPECT_GT(fixed.saturations(), 0u);
   for (std::size_t r = 1; r < t.samples.size(); ++r)

@@ -13,6 +13,7 @@
 #include "obsctl_loop.h"
 #include "reference/c_compiler.hpp"
 #include "reference/continuous_reference.hpp"
+#include "codegen/host_reference.hpp"
 #include "reference/discrete_reference.hpp"
 #include "reference/noise_signal.hpp"
 #include "reference/temp_dir.hpp"
@@ -29,7 +30,7 @@ class ReferenceTest : public test::GeneratedDesignTest {};
 // The in-tree float loop (built against generated/obsctl_gains.h from the same spec and
 // gains) and the one compiled at run time give the same bits in every scenario.
 TEST_F(ReferenceTest, RuntimeFloatLoopIsTheBuildsLoopBitForBit) {
-  const DiscreteReference ref(spec_, gains_.K, gains_.L, Precision::Float);
+  const DiscreteReference ref = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Float);
   for (int s = 0; s < 4; ++s) {
     const trajectory::Trajectory t = ref.run(s, 3000, 7);
     obsctl_loop_t loop;
@@ -54,8 +55,8 @@ TEST_F(ReferenceTest, RuntimeFloatLoopIsTheBuildsLoopBitForBit) {
 }
 
 TEST_F(ReferenceTest, DoubleAndFloatAgreeToFloatRounding) {
-  const trajectory::Trajectory f = DiscreteReference(spec_, gains_.K, gains_.L, Precision::Float).run(0, 2000, 10);
-  const trajectory::Trajectory d = DiscreteReference(spec_, gains_.K, gains_.L, Precision::Double).run(0, 2000, 10);
+  const trajectory::Trajectory f = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Float).run(0, 2000, 10);
+  const trajectory::Trajectory d = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double).run(0, 2000, 10);
   ASSERT_EQ(f.samples.size(), d.samples.size());
   bool differ = false;
   for (std::size_t k = 0; k < f.samples.size(); ++k)
@@ -71,22 +72,22 @@ TEST_F(ReferenceTest, LeavesNoTemporaryFolderBehind) {
   const char* old = std::getenv("TMPDIR");
   const std::string saved = old ? old : "";
   ::setenv("TMPDIR", scratch.path().c_str(), 1);
-  { const DiscreteReference ref(spec_, gains_.K, gains_.L, Precision::Double); }
-  EXPECT_THROW(DiscreteReference(spec_, gains_.K, gains_.L, Precision::Double, "cc -include /nonexistent/x.h"), CompileError);
+  { const DiscreteReference ref = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double); }
+  EXPECT_THROW(codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double, "cc -include /nonexistent/x.h"), CompileError);
   if (old) ::setenv("TMPDIR", saved.c_str(), 1); else ::unsetenv("TMPDIR");
   EXPECT_TRUE(fs::is_empty(scratch.path()));
 }
 
 TEST_F(ReferenceTest, CompilerFailureIsOneLine) {
   try {
-    DiscreteReference(spec_, gains_.K, gains_.L, Precision::Float, "cc -include /nonexistent/x.h");
+    codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Float, "cc -include /nonexistent/x.h");
     FAIL() << "no error";
   } catch (const CompileError& e) {
     const std::string what = e.what();
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     EXPECT_NE(what.find("x.h"), std::string::npos) << what;
   }
-  EXPECT_THROW(DiscreteReference(spec_, gains_.K, gains_.L, Precision::Float, "/nonexistent/cc"), CompileError);
+  EXPECT_THROW(codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Float, "/nonexistent/cc"), CompileError);
 }
 
 TEST(NoiseSignal, SweepPhaseIsTheIntegralOfTheFrequency) {
@@ -103,7 +104,7 @@ TEST(NoiseSignal, SweepPhaseIsTheIntegralOfTheFrequency) {
 // Euler at 1 kHz against DOPRI5 at 1e-10 in the clean scenario: the gap is the
 // discretisation error, first order in dt; it must be small but not zero.
 TEST_F(ReferenceTest, ContinuousAndDiscreteDifferByTheDiscretisationError) {
-  const trajectory::Trajectory d = DiscreteReference(spec_, gains_.K, gains_.L, Precision::Double).run(0, 3000, 10);
+  const trajectory::Trajectory d = codegen::hostReference(spec_, gains_.K, gains_.L, Precision::Double).run(0, 3000, 10);
   ContinuousOptions o;
   o.steps = 3000;
   o.decimation = 10;

@@ -4,34 +4,34 @@
 
 #include "protocol/obsctl_protocol.h"
 #include "obsctl_test_encoders.h"
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "run/pins_csv.hpp"
-#include "run/sample_rows.hpp"
+#include "link/sample_rows.hpp"
 #include "spec/input_error.hpp"
 
 namespace obsctl::run {
 namespace {
 
 TEST(Commands, NamesAndArguments) {
-  EXPECT_EQ(parseCommand("start").type, OBSCTL_PROTO_MSG_START);
-  EXPECT_EQ(parseCommand("STOP").type, OBSCTL_PROTO_MSG_STOP);
-  EXPECT_EQ(parseCommand("reset").type, OBSCTL_PROTO_MSG_RESET);
-  EXPECT_EQ(parseCommand("ping").type, OBSCTL_PROTO_MSG_PING);
-  EXPECT_EQ(parseCommand("status").type, OBSCTL_PROTO_MSG_STATUS);
-  const Command s = parseCommand("scenario=2");
+  EXPECT_EQ(link::parseCommand("start").type, OBSCTL_PROTO_MSG_START);
+  EXPECT_EQ(link::parseCommand("STOP").type, OBSCTL_PROTO_MSG_STOP);
+  EXPECT_EQ(link::parseCommand("reset").type, OBSCTL_PROTO_MSG_RESET);
+  EXPECT_EQ(link::parseCommand("ping").type, OBSCTL_PROTO_MSG_PING);
+  EXPECT_EQ(link::parseCommand("status").type, OBSCTL_PROTO_MSG_STATUS);
+  const link::Command s = link::parseCommand("scenario=2");
   EXPECT_EQ(s.type, OBSCTL_PROTO_MSG_SET_SCENARIO);
   EXPECT_EQ(s.payload, std::vector<std::uint8_t>{2});
-  EXPECT_EQ(parseCommand("scenario=sweep").payload, std::vector<std::uint8_t>{3});
-  const Command d = parseCommand("decimation=300");
+  EXPECT_EQ(link::parseCommand("scenario=sweep").payload, std::vector<std::uint8_t>{3});
+  const link::Command d = link::parseCommand("decimation=300");
   EXPECT_EQ(d.type, OBSCTL_PROTO_MSG_SET_DECIMATION);
   EXPECT_EQ(d.payload, (std::vector<std::uint8_t>{44, 1}));
   for (const char* bad : {"go", "start=1", "scenario=loud", "decimation=-1", "decimation=70000", "decimation=",
                           "decimation=0", "decimation=99999999999999999999999", "scenario=99999999999999999999"})
-    EXPECT_THROW(parseCommand(bad), InputError) << bad;
+    EXPECT_THROW(link::parseCommand(bad), InputError) << bad;
 }
 
-sim::Frame frameOf(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
-  sim::Frame f;
+link::Frame frameOf(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
+  link::Frame f;
   f.type = type;
   f.seq = 9;
   f.payload = payload;
@@ -39,36 +39,36 @@ sim::Frame frameOf(std::uint8_t type, const std::vector<std::uint8_t>& payload) 
 }
 
 TEST(Commands, RepliesAreDescribed) {
-  EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0})), "ACK");
-  EXPECT_EQ(answeredSeq(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 1})), 261);
-  EXPECT_EQ(describeReply(frameOf(OBSCTL_PROTO_MSG_NAK, {5, 1, 0, OBSCTL_PROTO_NAK_BAD_ARGUMENT})), "NAK BAD_ARGUMENT");
+  EXPECT_EQ(link::describeReply(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0})), "ACK");
+  EXPECT_EQ(link::answeredSeq(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 1})), 261);
+  EXPECT_EQ(link::describeReply(frameOf(OBSCTL_PROTO_MSG_NAK, {5, 1, 0, OBSCTL_PROTO_NAK_BAD_ARGUMENT})), "NAK BAD_ARGUMENT");
 }
 
 // cmd_seq, version, n, m, p, then the 32-byte spec hash.
-sim::Frame pingReply(std::uint8_t version) {
+link::Frame pingReply(std::uint8_t version) {
   std::vector<std::uint8_t> payload{9, 0, version, 4, 1, 2};
   payload.resize(payload.size() + 32, 0xAB);
   return frameOf(OBSCTL_PROTO_MSG_PING_REPLY, payload);
 }
 
 TEST(Commands, PingReplyOfAnotherProtocolVersionIsRefused) {
-  EXPECT_NO_THROW(requireProtocolVersion(pingReply(OBSCTL_PROTO_VERSION), "fw.elf"));
+  EXPECT_NO_THROW(link::requireProtocolVersion(pingReply(OBSCTL_PROTO_VERSION), "fw.elf"));
   for (const unsigned other : {0u, OBSCTL_PROTO_VERSION + 1u, 255u}) {
     try {
-      requireProtocolVersion(pingReply(static_cast<std::uint8_t>(other)), "fw.elf");
+      link::requireProtocolVersion(pingReply(static_cast<std::uint8_t>(other)), "fw.elf");
       ADD_FAILURE() << "version " << other << " accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("protocol version " + std::to_string(other)), std::string::npos) << e.what();
     }
   }
-  EXPECT_THROW(requireProtocolVersion(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), "fw.elf"), InputError);
+  EXPECT_THROW(link::requireProtocolVersion(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), "fw.elf"), InputError);
 }
 
 TEST(SampleRows, CountersAreExtendedAcrossWrapsAndWordsConvertedWithTheirFormats) {
   const obsctl_proto_dims_t dims{1, 1, 1};
   // A fixed-point x and xhat (30 fractional bits), a fixed u (29), a float32 y.
-  SampleFormats formats{"test", std::string(64, '0'), {30, 30, 29, OBSCTL_PROTO_FORMAT_FLOAT32}};
-  SampleRows rows(dims, 1000.0, formats);
+  link::SampleFormats formats{"test", std::string(64, '0'), {30, 30, 29, OBSCTL_PROTO_FORMAT_FLOAT32}};
+  link::SampleRows rows(dims, 1000.0, formats);
   const std::uint16_t overruns[] = {65534, 65535, 1};
   for (int i = 0; i < 3; ++i) {
     const float third = 1.0f / 3.0f;
@@ -82,7 +82,7 @@ TEST(SampleRows, CountersAreExtendedAcrossWrapsAndWordsConvertedWithTheirFormats
     std::uint8_t buf[OBSCTL_PROTO_MAX_FRAME_BYTES];
     obsctl_proto_frame_t view{};
     ASSERT_EQ(obsctl_proto_decode_wire(wire, len, buf, sizeof buf, &view), OBSCTL_PROTO_OK);
-    sim::Frame f;
+    link::Frame f;
     f.type = view.type;
     f.seq = view.seq;
     f.payload.assign(view.payload, view.payload + view.payload_len);
@@ -101,7 +101,7 @@ TEST(SampleRows, CountersAreExtendedAcrossWrapsAndWordsConvertedWithTheirFormats
 }
 
 TEST(SampleRows, FormatsOfAnotherShapeAreRefused) {
-  EXPECT_THROW(SampleRows({1, 1, 1}, 1000.0, SampleFormats{"test", "", {30, 30, 29}}), std::invalid_argument);
+  EXPECT_THROW(link::SampleRows({1, 1, 1}, 1000.0, link::SampleFormats{"test", "", {30, 30, 29}}), std::invalid_argument);
 }
 
 TEST(PinsCsv, DutyMapsBackToTheSignal) {

@@ -1,4 +1,4 @@
-#include "run/sample_rows.hpp"
+#include "link/sample_rows.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -6,7 +6,7 @@
 
 #include "spec/input_error.hpp"
 
-namespace obsctl::run {
+namespace obsctl::link {
 
 std::uint32_t SampleRows::Extended::update(std::uint16_t low) {
   // The first value is taken as the total itself: the counters start at 0 at power-up.
@@ -25,7 +25,7 @@ SampleRows::SampleRows(const obsctl_proto_dims_t& dims, double rateHz, SampleFor
   trajectory_.p = dims.p;
 }
 
-trajectory::Sample SampleRows::decode(const sim::Frame& frame) {
+trajectory::Sample SampleRows::decode(const link::Frame& frame) {
   std::vector<std::uint32_t> words(formats_.word.size());
   obsctl_proto_sample_t s{};
   s.x = words.data();
@@ -59,19 +59,19 @@ trajectory::Sample SampleRows::decode(const sim::Frame& frame) {
   return row;
 }
 
-const trajectory::Sample& SampleRows::add(const sim::Frame& frame) {
+const trajectory::Sample& SampleRows::add(const link::Frame& frame) {
   trajectory_.samples.push_back(decode(frame));
   return trajectory_.samples.back();
 }
 
-std::optional<obsctl_proto_dims_t> dimsFromPingReply(const sim::Frame& frame) {
+std::optional<obsctl_proto_dims_t> dimsFromPingReply(const link::Frame& frame) {
   const obsctl_proto_frame_t view = frame.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK) return std::nullopt;
   return obsctl_proto_dims_t{reply.n, reply.m, reply.p};
 }
 
-void requireProtocolVersion(const sim::Frame& pingReply, const std::string& source) {
+void requireProtocolVersion(const link::Frame& pingReply, const std::string& source) {
   const obsctl_proto_frame_t view = pingReply.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK)
@@ -82,4 +82,4 @@ void requireProtocolVersion(const sim::Frame& pingReply, const std::string& sour
                          std::to_string(OBSCTL_PROTO_VERSION) + ": build the firmware and obsctl from the same tree");
 }
 
-}  // namespace obsctl::run
+}  // namespace obsctl::link

@@ -10,9 +10,9 @@
 
 #include "protocol/obsctl_protocol.h"
 #include "io/firmware_file.hpp"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
-namespace obsctl::run {
+namespace obsctl::link {
 
 struct SampleFormats {
   std::string source;      // where they came from, for messages
@@ -27,6 +27,6 @@ SampleFormats sampleFormats(const io::FirmwareFile& firmware);
 
 // Throws InputError(source, "PING_REPLY", ...) unless the reply's spec hash and dimensions
 // are the formats' build's: another build's formats would convert its words wrongly.
-void requireSameBuild(const SampleFormats& formats, const sim::Frame& pingReply, const std::string& source);
+void requireSameBuild(const SampleFormats& formats, const link::Frame& pingReply, const std::string& source);
 
-}  // namespace obsctl::run
+}  // namespace obsctl::link

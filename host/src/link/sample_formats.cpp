@@ -1,10 +1,10 @@
-#include "run/sample_formats.hpp"
+#include "link/sample_formats.hpp"
 
 #include <cstdio>
 
 #include "spec/input_error.hpp"
 
-namespace obsctl::run {
+namespace obsctl::link {
 
 namespace {
 
@@ -47,7 +47,7 @@ SampleFormats sampleFormats(const io::FirmwareFile& fw) {
   return f;
 }
 
-void requireSameBuild(const SampleFormats& formats, const sim::Frame& pingReply, const std::string& source) {
+void requireSameBuild(const SampleFormats& formats, const link::Frame& pingReply, const std::string& source) {
   const obsctl_proto_frame_t view = pingReply.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK) throw InputError(source, "PING_REPLY", "malformed");
@@ -63,4 +63,4 @@ void requireSameBuild(const SampleFormats& formats, const sim::Frame& pingReply,
                          std::to_string(formats.word.size()));
 }
 
-}  // namespace obsctl::run
+}  // namespace obsctl::link

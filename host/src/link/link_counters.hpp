@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
-namespace obsctl::log {
+namespace obsctl::link {
 
 struct LinkCounters {
   std::uint64_t frames = 0;
@@ -24,9 +24,9 @@ struct LinkCounters {
 class LinkCountersTracker {
  public:
   // Call for every good frame, after the decoder counted it.
-  void onFrame(const sim::FrameStats& stats, bool isSample);
+  void onFrame(const link::FrameStats& stats, bool isSample);
   void onSampleCounters(std::uint32_t overruns, std::uint32_t drops);
-  LinkCounters current(const sim::FrameStats& stats) const;
+  LinkCounters current(const link::FrameStats& stats) const;
 
  private:
   std::optional<std::uint64_t> corruptBeforeSync_;
@@ -34,4 +34,4 @@ class LinkCountersTracker {
   std::uint32_t overruns_ = 0, drops_ = 0;
 };
 
-}  // namespace obsctl::log
+}  // namespace obsctl::link

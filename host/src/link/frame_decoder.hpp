@@ -10,7 +10,7 @@
 
 #include "protocol/obsctl_protocol.h"
 
-namespace obsctl::sim {
+namespace obsctl::link {
 
 // One CRC-checked frame. `cycle` is the simulated cycle of its delimiter (0 for byte
 // sources without a clock); header fields are unpacked, the payload is copied out.
@@ -90,4 +90,4 @@ class FrameDecoder {
   bool runCounted_ = false;         // this undelimited run is already in overlong
 };
 
-}  // namespace obsctl::sim
+}  // namespace obsctl::link

@@ -1,10 +1,10 @@
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-namespace obsctl::sim {
+namespace obsctl::link {
 namespace {
 
 std::vector<std::uint8_t> wire(std::uint8_t type, std::uint16_t seq, const std::vector<std::uint8_t>& payload) {
@@ -125,4 +125,4 @@ TEST(FrameDecoder, ResyncSkipsThePartialFrame) {
 }
 
 }  // namespace
-}  // namespace obsctl::sim
+}  // namespace obsctl::link

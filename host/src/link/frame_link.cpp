@@ -1,10 +1,10 @@
-#include "log/frame_link.hpp"
+#include "link/frame_link.hpp"
 
-namespace obsctl::log {
+namespace obsctl::link {
 
-std::uint16_t FrameLink::send(const run::Command& command) {
+std::uint16_t FrameLink::send(const link::Command& command) {
   const std::uint16_t seq = seq_;
-  port_.writeAll(sim::encodeFrame(command.type, seq, command.payload));
+  port_.writeAll(link::encodeFrame(command.type, seq, command.payload));
   ++seq_;
   return seq;
 }
@@ -17,4 +17,4 @@ std::size_t FrameLink::receive(std::chrono::microseconds timeout, const FrameHan
   return n;
 }
 
-}  // namespace obsctl::log
+}  // namespace obsctl::link

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
-namespace obsctl::run {
+namespace obsctl::link {
 
 struct Command {
   std::string text;  // as given, for messages
@@ -23,8 +23,8 @@ std::uint8_t parseScenario(const std::string& text, const std::string& option);
 
 bool isReply(std::uint8_t type);
 // The command seq a reply answers.
-std::uint16_t answeredSeq(const sim::Frame& reply);
+std::uint16_t answeredSeq(const link::Frame& reply);
 // One line: "ACK", "NAK BAD_ARGUMENT", "PING_REPLY version 1 n=4 m=1 p=2 spec ccd177b4...", ...
-std::string describeReply(const sim::Frame& reply);
+std::string describeReply(const link::Frame& reply);
 
-}  // namespace obsctl::run
+}  // namespace obsctl::link

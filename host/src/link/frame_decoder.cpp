@@ -1,9 +1,9 @@
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
 #include <stdexcept>
 #include <string>
 
-namespace obsctl::sim {
+namespace obsctl::link {
 
 obsctl_proto_frame_t Frame::view() const {
   obsctl_proto_frame_t f{};
@@ -98,4 +98,4 @@ std::optional<Frame> FrameDecoder::feed(std::uint8_t byte, std::uint64_t cycle) 
   return f;
 }
 
-}  // namespace obsctl::sim
+}  // namespace obsctl::link

@@ -1,4 +1,4 @@
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -6,11 +6,11 @@
 #include <cstdlib>
 #include <map>
 
+#include "obsctl_vocabulary.h"
 #include "protocol/obsctl_protocol.h"
 #include "spec/input_error.hpp"
-#include "spec/noise_scenarios.hpp"
 
-namespace obsctl::run {
+namespace obsctl::link {
 
 namespace {
 
@@ -44,13 +44,17 @@ const char* nakReason(std::uint8_t reason) {
 }  // namespace
 
 std::uint8_t parseScenario(const std::string& text, const std::string& option) {
+  // The vocabulary's table, not spec/'s: the link knows the wire and its names only.
+  static const char* const names[] = OBSCTL_SCENARIO_NAMES;
   const std::string name = lower(text);
-  const auto& names = noiseScenarioNames();
-  for (std::size_t i = 0; i < names.size(); ++i)
+  std::string list;
+  for (std::size_t i = 0; i < OBSCTL_SCENARIO_NAME_COUNT; ++i) {
     if (name == names[i]) return static_cast<std::uint8_t>(i);
+    list += (list.empty() ? "" : ", ") + std::string(names[i]);
+  }
   if (!name.empty() && std::isdigit(static_cast<unsigned char>(name[0])))
     return static_cast<std::uint8_t>(parseUnsigned(name, option, "scenario", 0, 255));
-  throw InputError(option, "scenario", "'" + text + "' is not " + noiseScenarioNameList(", ") + " or a number");
+  throw InputError(option, "scenario", "'" + text + "' is not " + list + " or a number");
 }
 
 Command parseCommand(const std::string& text, const std::string& option) {
@@ -90,14 +94,14 @@ bool isReply(std::uint8_t type) {
          type == OBSCTL_PROTO_MSG_STATUS_REPLY;
 }
 
-std::uint16_t answeredSeq(const sim::Frame& f) {
+std::uint16_t answeredSeq(const link::Frame& f) {
   // ACK/NAK carry cmd_type first, then cmd_seq; the replies with data start with cmd_seq.
   const std::size_t at = (f.type == OBSCTL_PROTO_MSG_ACK || f.type == OBSCTL_PROTO_MSG_NAK) ? 1 : 0;
   if (f.payload.size() < at + 2) return 0;
   return static_cast<std::uint16_t>(f.payload[at] | (f.payload[at + 1] << 8));
 }
 
-std::string describeReply(const sim::Frame& f) {
+std::string describeReply(const link::Frame& f) {
   const obsctl_proto_frame_t view = f.view();
   char buf[512];
   if (obsctl_proto_ack_t ack{}; obsctl_proto_decode_ack(&view, &ack) == OBSCTL_PROTO_OK) return "ACK";
@@ -131,4 +135,4 @@ std::string describeReply(const sim::Frame& f) {
   return buf;
 }
 
-}  // namespace obsctl::run
+}  // namespace obsctl::link

@@ -1,8 +1,8 @@
-#include "log/link_counters.hpp"
+#include "link/link_counters.hpp"
 
-namespace obsctl::log {
+namespace obsctl::link {
 
-void LinkCountersTracker::onFrame(const sim::FrameStats& stats, bool isSample) {
+void LinkCountersTracker::onFrame(const link::FrameStats& stats, bool isSample) {
   if (!corruptBeforeSync_) corruptBeforeSync_ = stats.corrupt();
   if (isSample) ++samples_;
 }
@@ -12,7 +12,7 @@ void LinkCountersTracker::onSampleCounters(std::uint32_t overruns, std::uint32_t
   drops_ = drops;
 }
 
-LinkCounters LinkCountersTracker::current(const sim::FrameStats& stats) const {
+LinkCounters LinkCountersTracker::current(const link::FrameStats& stats) const {
   LinkCounters c;
   c.frames = stats.frames;
   c.samples = samples_;
@@ -25,4 +25,4 @@ LinkCounters LinkCountersTracker::current(const sim::FrameStats& stats) const {
   return c;
 }
 
-}  // namespace obsctl::log
+}  // namespace obsctl::link

@@ -6,37 +6,37 @@
 #include <cstdint>
 #include <functional>
 
-#include "run/commands.hpp"
+#include "link/commands.hpp"
 #include "serial/serial_port.hpp"
-#include "simavr/frame_decoder.hpp"
+#include "link/frame_decoder.hpp"
 
-namespace obsctl::log {
+namespace obsctl::link {
 
 class FrameLink {
  public:
-  using FrameHandler = std::function<void(const sim::Frame&)>;
+  using FrameHandler = std::function<void(const link::Frame&)>;
 
   explicit FrameLink(serial::SerialPort& port) : port_(port) {}
 
   // Encodes and writes one command frame; returns its seq (what the reply will name).
-  std::uint16_t send(const run::Command& command);
+  std::uint16_t send(const link::Command& command);
 
   // Reads what arrives within `timeout` (returning as soon as something does) and hands
   // each good frame to onFrame. Returns the number of bytes read: 0 on timeout or signal.
   // SerialError (Disconnected, Io) passes through.
   std::size_t receive(std::chrono::microseconds timeout, const FrameHandler& onFrame);
 
-  // See sim::FrameDecoder: SAMPLE lengths are checked once the PING reply gave n, m, p.
+  // See link::FrameDecoder: SAMPLE lengths are checked once the PING reply gave n, m, p.
   void setSampleDims(const obsctl_proto_dims_t& dims) { decoder_.setSampleDims(dims); }
-  bool recheckLength(const sim::Frame& frame) { return decoder_.recheckLength(frame); }
+  bool recheckLength(const link::Frame& frame) { return decoder_.recheckLength(frame); }
 
-  const sim::FrameStats& stats() const { return decoder_.stats(); }
+  const link::FrameStats& stats() const { return decoder_.stats(); }
   serial::SerialPort& port() { return port_; }
 
  private:
   serial::SerialPort& port_;
-  sim::FrameDecoder decoder_;
+  link::FrameDecoder decoder_;
   std::uint16_t seq_ = 0;
 };
 
-}  // namespace obsctl::log
+}  // namespace obsctl::link
