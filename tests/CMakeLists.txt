@@ -14,17 +14,10 @@ endfunction()
 
 # A suite that runs the obsctl executable on the real firmware: it gets the ELF's path
 # (OBSCTL_FIRMWARE_ELF) and obsctl's (OBSCTL_EXE), and is built after both (the top-level
-# CMakeLists.txt adds firmware/ before tests/; without avr-gcc there is no firmware target).
+# CMakeLists.txt adds firmware/, which requires avr-gcc, before tests/).
 function(obsctl_test_on_firmware name)
-  set(elf ${OBSCTL_FIRMWARE_ELF})
-  if(NOT elf)
-    set(elf ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
-  endif()
-  target_compile_definitions(${name} PRIVATE OBSCTL_FIRMWARE_ELF="${elf}" OBSCTL_EXE="$<TARGET_FILE:obsctl>")
-  add_dependencies(${name} obsctl)
-  if(TARGET obsctl_firmware)
-    add_dependencies(${name} obsctl_firmware)
-  endif()
+  target_compile_definitions(${name} PRIVATE OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}" OBSCTL_EXE="$<TARGET_FILE:obsctl>")
+  add_dependencies(${name} obsctl obsctl_firmware)
 endfunction()
 
 # The whole-message encoders the tests build frames with (the firmware's own messages and

@@ -23,7 +23,7 @@ struct ScenarioBound {
   UltimateBound bound;     // of the fixed-point step with that decay
 };
 
-// peaks as for the fixed-point header (reference::loopPeaks). An empty list when the spec's
+// peaks as for the fixed-point header (codegen::loopPeaks). An empty list when the spec's
 // arithmetic is not fixed.
 std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                             const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,

@@ -12,7 +12,7 @@
 
 namespace obsctl::cli {
 
-// peaks: reference::loopPeaks (n state peaks first), for each bound's ratio to its state's peak.
+// peaks: codegen::loopPeaks (n state peaks first), for each bound's ratio to its state's peak.
 void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vector<bounds::ScenarioBound>& b,
                            const Eigen::VectorXd& peaks);
 void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseReport& r);

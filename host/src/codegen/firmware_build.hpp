@@ -32,8 +32,8 @@ Eigen::VectorXd fixedPointPeaks(const Spec& spec, const Eigen::MatrixXd& K, cons
                                 const std::string& compiler = {});
 
 // The build the firmware gets for these gains: with the spec's arithmetic "fixed", the
-// formats are sized from the double reference over every scenario (reference::loopPeaks
-// over reference::defaultPeakSteps). compiler: as reference::compilerCommand takes it.
+// formats are sized from the double reference over every scenario (codegen::loopPeaks
+// over codegen::defaultPeakSteps). compiler: as reference::compilerCommand takes it.
 // Throws reference::CompileError when the reference does not build.
 FirmwareBuild firmwareBuild(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                             const std::vector<std::string>& caveats = {}, const std::string& compiler = {});

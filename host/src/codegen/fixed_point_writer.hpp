@@ -24,7 +24,7 @@ bool fixedPointPeakFits(double peak);
 
 // The header section (C source) of the fixed-point step for spec, K, L, with state i's
 // format sized for peaks(i) (the largest |x_i| or |xhat_i| of the double reference over
-// every scenario, reference::loopPeaks), and, where peaks has n + m + p entries,
+// every scenario, codegen::loopPeaks), and, where peaks has n + m + p entries,
 // peaks(n + j) the largest |u_j| and peaks(n + m + j) the largest |e_j| (which decide
 // whether products may read u_j's or e_j's top 16 bits; with n entries they never do).
 // Throws InputError (field firmware.arithmetic) when the spec is

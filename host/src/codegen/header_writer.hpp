@@ -14,7 +14,7 @@ namespace obsctl::codegen {
 // Every float as a C literal that round-trips in 32-bit: 9 significant digits, 'f' suffix.
 std::string floatLiteral(double value);
 
-// With peaks (the double reference's, see reference::loopPeaks), the header also carries
+// With peaks (the double reference's, see codegen::loopPeaks), the header also carries
 // the fixed-point step (codegen/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
 // firmware runs: the spec's firmware.arithmetic, which needs peaks when it is "fixed".
 // Caveats (what the certificate relies on without proof: a user Jacobian bound sampling

@@ -1,6 +1,6 @@
 // SAMPLE frames -> trajectory rows. The layout comes from the PING reply's n, m, p (the
 // firmware's own word for it), the unpacking from common/protocol, each raw word's value
-// from the build's formats (run/sample_formats.hpp). The frame's 16-bit seq,
+// from the build's formats (link/sample_formats.hpp). The frame's 16-bit seq,
 // overruns and drops are extended to 32 bits by the modular difference between
 // consecutive samples, as the protocol intends.
 #pragma once

@@ -1,5 +1,5 @@
-# The host reference of `obsctl simulate`: the loop of common/ compiled at run time for
-# the spec and gains given (any spec, not only the one the build knows), plus the
+# The host reference of `obsctl simulate`: the loop of common/ compiled at run time with
+# the header codegen renders for any spec and gains (not only the one the build knows), plus the
 # continuous-time integration that shows the discretisation error on its own.
 set(loop_dir ${PROJECT_SOURCE_DIR}/common)
 set(entries
