@@ -94,14 +94,14 @@ bool isReply(std::uint8_t type) {
          type == OBSCTL_PROTO_MSG_STATUS_REPLY;
 }
 
-std::uint16_t answeredSeq(const link::Frame& f) {
+std::uint16_t answeredSeq(const Frame& f) {
   // ACK/NAK carry cmd_type first, then cmd_seq; the replies with data start with cmd_seq.
   const std::size_t at = (f.type == OBSCTL_PROTO_MSG_ACK || f.type == OBSCTL_PROTO_MSG_NAK) ? 1 : 0;
   if (f.payload.size() < at + 2) return 0;
   return static_cast<std::uint16_t>(f.payload[at] | (f.payload[at + 1] << 8));
 }
 
-std::string describeReply(const link::Frame& f) {
+std::string describeReply(const Frame& f) {
   const obsctl_proto_frame_t view = f.view();
   char buf[512];
   if (obsctl_proto_ack_t ack{}; obsctl_proto_decode_ack(&view, &ack) == OBSCTL_PROTO_OK) return "ACK";

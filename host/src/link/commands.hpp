@@ -23,8 +23,8 @@ std::uint8_t parseScenario(const std::string& text, const std::string& option);
 
 bool isReply(std::uint8_t type);
 // The command seq a reply answers.
-std::uint16_t answeredSeq(const link::Frame& reply);
+std::uint16_t answeredSeq(const Frame& reply);
 // One line: "ACK", "NAK BAD_ARGUMENT", "PING_REPLY version 1 n=4 m=1 p=2 spec ccd177b4...", ...
-std::string describeReply(const link::Frame& reply);
+std::string describeReply(const Frame& reply);
 
 }  // namespace obsctl::link

@@ -2,9 +2,9 @@
 
 namespace obsctl::link {
 
-std::uint16_t FrameLink::send(const link::Command& command) {
+std::uint16_t FrameLink::send(const Command& command) {
   const std::uint16_t seq = seq_;
-  port_.writeAll(link::encodeFrame(command.type, seq, command.payload));
+  port_.writeAll(encodeFrame(command.type, seq, command.payload));
   ++seq_;
   return seq;
 }

@@ -2,7 +2,7 @@
 
 namespace obsctl::link {
 
-void LinkCountersTracker::onFrame(const link::FrameStats& stats, bool isSample) {
+void LinkCountersTracker::onFrame(const FrameStats& stats, bool isSample) {
   if (!corruptBeforeSync_) corruptBeforeSync_ = stats.corrupt();
   if (isSample) ++samples_;
 }
@@ -12,7 +12,7 @@ void LinkCountersTracker::onSampleCounters(std::uint32_t overruns, std::uint32_t
   drops_ = drops;
 }
 
-LinkCounters LinkCountersTracker::current(const link::FrameStats& stats) const {
+LinkCounters LinkCountersTracker::current(const FrameStats& stats) const {
   LinkCounters c;
   c.frames = stats.frames;
   c.samples = samples_;

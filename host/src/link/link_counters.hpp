@@ -24,9 +24,9 @@ struct LinkCounters {
 class LinkCountersTracker {
  public:
   // Call for every good frame, after the decoder counted it.
-  void onFrame(const link::FrameStats& stats, bool isSample);
+  void onFrame(const FrameStats& stats, bool isSample);
   void onSampleCounters(std::uint32_t overruns, std::uint32_t drops);
-  LinkCounters current(const link::FrameStats& stats) const;
+  LinkCounters current(const FrameStats& stats) const;
 
  private:
   std::optional<std::uint64_t> corruptBeforeSync_;

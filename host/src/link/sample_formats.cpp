@@ -47,7 +47,7 @@ SampleFormats sampleFormats(const io::FirmwareFile& fw) {
   return f;
 }
 
-void requireSameBuild(const SampleFormats& formats, const link::Frame& pingReply, const std::string& source) {
+void requireSameBuild(const SampleFormats& formats, const Frame& pingReply, const std::string& source) {
   const obsctl_proto_frame_t view = pingReply.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK) throw InputError(source, "PING_REPLY", "malformed");

@@ -27,6 +27,6 @@ SampleFormats sampleFormats(const io::FirmwareFile& firmware);
 
 // Throws InputError(source, "PING_REPLY", ...) unless the reply's spec hash and dimensions
 // are the formats' build's: another build's formats would convert its words wrongly.
-void requireSameBuild(const SampleFormats& formats, const link::Frame& pingReply, const std::string& source);
+void requireSameBuild(const SampleFormats& formats, const Frame& pingReply, const std::string& source);
 
 }  // namespace obsctl::link

@@ -25,7 +25,7 @@ SampleRows::SampleRows(const obsctl_proto_dims_t& dims, double rateHz, SampleFor
   trajectory_.p = dims.p;
 }
 
-trajectory::Sample SampleRows::decode(const link::Frame& frame) {
+trajectory::Sample SampleRows::decode(const Frame& frame) {
   std::vector<std::uint32_t> words(formats_.word.size());
   obsctl_proto_sample_t s{};
   s.x = words.data();
@@ -59,19 +59,19 @@ trajectory::Sample SampleRows::decode(const link::Frame& frame) {
   return row;
 }
 
-const trajectory::Sample& SampleRows::add(const link::Frame& frame) {
+const trajectory::Sample& SampleRows::add(const Frame& frame) {
   trajectory_.samples.push_back(decode(frame));
   return trajectory_.samples.back();
 }
 
-std::optional<obsctl_proto_dims_t> dimsFromPingReply(const link::Frame& frame) {
+std::optional<obsctl_proto_dims_t> dimsFromPingReply(const Frame& frame) {
   const obsctl_proto_frame_t view = frame.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK) return std::nullopt;
   return obsctl_proto_dims_t{reply.n, reply.m, reply.p};
 }
 
-void requireProtocolVersion(const link::Frame& pingReply, const std::string& source) {
+void requireProtocolVersion(const Frame& pingReply, const std::string& source) {
   const obsctl_proto_frame_t view = pingReply.view();
   obsctl_proto_ping_reply_t reply{};
   if (obsctl_proto_decode_ping_reply(&view, &reply) != OBSCTL_PROTO_OK)

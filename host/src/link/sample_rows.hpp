@@ -25,11 +25,11 @@ class SampleRows {
   // The row of the next SAMPLE frame, its counters extended as add() does, without keeping
   // it: the decoded-sample type every consumer (CSV, log, a live view) shares. Same errors
   // as add().
-  trajectory::Sample decode(const link::Frame& frame);
+  trajectory::Sample decode(const Frame& frame);
 
   // Appends the row of one SAMPLE frame; throws std::runtime_error when the frame is not a
   // SAMPLE of these dimensions (a firmware or protocol bug, the CRC having passed).
-  const trajectory::Sample& add(const link::Frame& frame);
+  const trajectory::Sample& add(const Frame& frame);
 
   const trajectory::Trajectory& trajectory() const { return trajectory_; }
 
@@ -49,10 +49,10 @@ class SampleRows {
 };
 
 // The dimensions a PING_REPLY announces; nullopt for any other frame.
-std::optional<obsctl_proto_dims_t> dimsFromPingReply(const link::Frame& frame);
+std::optional<obsctl_proto_dims_t> dimsFromPingReply(const Frame& frame);
 
 // Throws InputError(source, "PING_REPLY", ...) when the reply is malformed or announces a
 // protocol version other than this obsctl's: its frames would be read with the wrong layout.
-void requireProtocolVersion(const link::Frame& pingReply, const std::string& source);
+void requireProtocolVersion(const Frame& pingReply, const std::string& source);
 
 }  // namespace obsctl::link
