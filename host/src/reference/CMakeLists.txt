@@ -1,5 +1,5 @@
-# The host reference of `obsctl simulate`: the loop of common/ compiled at run time for
-# the spec and gains given (any spec, not only the one the build knows), plus the
+# The host reference of `obsctl simulate`: the loop of common/ compiled at run time with
+# the header codegen renders for any spec and gains (not only the one the build knows), plus the
 # continuous-time integration that shows the discretisation error on its own.
 set(loop_dir ${PROJECT_SOURCE_DIR}/common)
 set(entries
@@ -24,4 +24,4 @@ add_custom_command(OUTPUT ${generated}
 obsctl_module(obsctl_reference
   SOURCES ${generated} temp_dir.cpp c_compiler.cpp shared_library.cpp discrete_reference.cpp
           noise_signal.cpp dopri5.cpp continuous_reference.cpp hil_halves.cpp
-  DEPS obsctl_trajectory obsctl_codegen obsctl_spec ${CMAKE_DL_LIBS})
+  DEPS obsctl_trajectory obsctl_spec ${CMAKE_DL_LIBS})
