@@ -18,3 +18,8 @@ target_link_libraries(relax_bench PRIVATE obsctl_pipeline obsctl_relax obsctl_ut
 # The live scope under an hour of rows, compressed (docs/scope.md, "Measured"; bench/scope_soak.py).
 add_executable(scope_soak scope_soak.cpp)
 target_link_libraries(scope_soak PRIVATE obsctl_scope obsctl_warnings obsctl_program)
+
+# obsctl synth phase by phase (docs/benchmarks.md, "Synthesis by phase").
+add_executable(synth_phases synth_phases.cpp)
+target_link_libraries(synth_phases PRIVATE obsctl_cli obsctl_warnings obsctl_program)
+target_compile_definitions(synth_phases PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,6 +11,7 @@
 #include "cli/scope_session.hpp"
 #include "report/report.hpp"
 #include "sampled/verdict.hpp"
+#include "util/phase_clock.hpp"
 
 namespace obsctl::cli {
 
@@ -24,6 +25,7 @@ struct SynthSummary {
   double costBound = 0.0;
   double minRelativeMargin = 0.0;
   int vertices = 0;
+  std::vector<util::PhaseTime> phases;  // where the command's time went (bench/synth_phases.cpp)
 };
 struct VerifySummary {
   bool controller = false;

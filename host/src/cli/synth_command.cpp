@@ -18,6 +18,7 @@
 #include "io/gains_file.hpp"
 #include "io/header_writer.hpp"
 #include "util/atomic_file.hpp"
+#include "util/phase_clock.hpp"
 #include "pipeline/design_run.hpp"
 #include "sampled/discrete_design.hpp"
 #include "spec/input_error.hpp"
@@ -78,9 +79,14 @@ pipeline::DesignRun designForRate(const Spec& spec, const Polytope& poly, const 
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
              SynthSummary* summary) {
+  util::PhaseClock clock;
   const Spec spec = loadSpec(specPath);
   const Polytope poly = buildPolytope(spec);
-  const auto solver = solver::makeCsdpSolver();
+  const auto csdp = solver::makeCsdpSolver();
+  const solver::CountingSolver counted(*csdp);
+  const solver::SdpSolver& sdp = counted;
+  const auto lap = [&](const char* phase) { clock.lap(phase, counted.solves()); };
+  lap("spec and polytope");
   solver::SdpOptions options;
   options.verbose = common.verbose;
 
@@ -91,7 +97,8 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   if (forRate && spec.firmware.integrator != "euler")
     throw InputError(spec.path, "design.loop", "\"sampled\" designs for the Euler loop; firmware.integrator is \"" +
                                                    spec.firmware.integrator + "\"");
-  pipeline::DesignRun run = forRate ? designForRate(spec, poly, *solver, options) : pipeline::designAndCertify(spec, poly, *solver, options);
+  pipeline::DesignRun run = forRate ? designForRate(spec, poly, sdp, options) : pipeline::designAndCertify(spec, poly, sdp, options);
+  lap("design (steps 1 and 2, exact check)");
   const synth::Synthesis& design = run.design;
   printCostWeight(std::cout, design.cost);
   if (forRate) std::cout << "design.loop = \"sampled\": steps 1 and 2 for the Euler loop at " << spec.firmware.rateHz << " Hz\n";
@@ -115,7 +122,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     // The observer again, with the noise in its polytope; kept only when proven.
     std::string message;
     const auto noisy = bounds::designObserverForNoise(spec, poly, design.K, design.cost.Mplus, spec.design.noiseAmplitude,
-                                                      *solver, options, message);
+                                                      sdp, options, message);
     if (!noisy) {
       std::cerr << "obsctl synth: " << spec.path << ": design.noise_amplitude = " << spec.design.noiseAmplitude
                 << ": step 2 with the noise found no gains: " << message << "\n";
@@ -130,6 +137,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
                                              spec.design.verifyMargin);
     std::cout << "step 2 again with noise amplitude " << spec.design.noiseAmplitude
               << " in the polytope (y alone, and y and f): L replaced\n";
+    lap("design.noise_amplitude (step 2 again)");
   }
   const verify::Certificate& augmented = run.augmented;
   std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
@@ -155,7 +163,8 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   // The loop the firmware runs, side by side with the continuous certificate above. Its
   // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
   const sampled::SampledVerdict sampledVerdict =
-      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, *solver, options, false);
+      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false);
+  lap("sampled certificate and rate range");
   printSampled(std::cout, sampledVerdict, common.verbose);
   std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampledSummary(sampledVerdict)
             << "\n";
@@ -179,19 +188,24 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
           return exit_code::notCertified;
         }
     }
+    if (peaks.size()) lap("fixed-point peaks (compiled reference)");
     header = io::gainsHeader(spec, design.K, design.L, peaks.size() ? &peaks : nullptr, poly.warnings);
+    lap("header");
   } catch (const reference::CompileError& e) {
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
   const std::vector<bounds::ScenarioBound> fixedBounds =
-      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, *solver, options);
+      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options);
+  lap("fixed-point ultimate bounds");
   printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
-  const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, *solver, options);
+  const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, sdp, options);
+  lap("noise verdicts and largest amplitudes");
   printNoiseReport(std::cout, spec, noise);
   std::optional<bounds::ProvenRegion> region;
   if (spec.box) {
-    region = bounds::provenRegion(spec, poly, design.K, design.L, design.Pc, design.P0, augmented.certified, *solver, options);
+    region = bounds::provenRegion(spec, poly, design.K, design.L, design.Pc, design.P0, augmented.certified, sdp, options);
+    lap("proven regions");
     printRegion(std::cout, *region);
   }
   const std::string json =
@@ -199,10 +213,11 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   makeDirectories(outDir);
   // The header is generated from the same gains as gains.json: both land, or neither.
   writeFilesTogether({{outDir + "/obsctl_gains.h", header}, {outDir + "/gains.json", json}});
+  lap("gains.json and header written");
   std::cout << "wrote " << outDir << "/gains.json and " << outDir << "/obsctl_gains.h\n";
   if (summary != nullptr)
     *summary = SynthSummary{design.K, design.L, design.costBound, augmented.minRelativeMargin,
-                            static_cast<int>(augmented.vertices.size())};
+                            static_cast<int>(augmented.vertices.size()), clock.phases()};
   return exit_code::ok;
 }
 

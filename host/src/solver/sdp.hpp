@@ -83,4 +83,20 @@ class SdpSolver {
 
 std::unique_ptr<SdpSolver> makeCsdpSolver();
 
+// Another solver, counting its solves (for the benchmarks' per-phase figures).
+class CountingSolver : public SdpSolver {
+ public:
+  explicit CountingSolver(const SdpSolver& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  SdpResult solve(const SdpProblem& problem, const SdpOptions& options) const override {
+    ++solves_;
+    return inner_.solve(problem, options);
+  }
+  int solves() const { return solves_; }
+
+ private:
+  const SdpSolver& inner_;
+  mutable int solves_ = 0;
+};
+
 }  // namespace obsctl::solver
