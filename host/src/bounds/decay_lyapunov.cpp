@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+
+#include <Eigen/Eigenvalues>
 
 #include "lmi/lmi_builder.hpp"
 
@@ -54,6 +57,49 @@ std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, c
     if (!verify::isPositiveDefinite(block)) return "the decay fails at vertex " + v.label + " (exact check)";
   }
   return {};
+}
+
+DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz, const Q& P) {
+  DecayCertificate out;
+  out.failure = "no vertices";
+  if (vertices.empty()) return out;
+  const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
+  const mpq_class hq = rateHz > 0 ? mpq_class(1 / mpq_class(rateHz)) : mpq_class(0);
+  const Eigen::MatrixXd p = toDouble(P);
+  double lambda = std::numeric_limits<double>::infinity();
+  for (const LoopVertex& v : vertices) {
+    const Eigen::MatrixXd phi = toDouble(v.phi);
+    const Eigen::MatrixXd pphi = p * phi;
+    const Eigen::MatrixXd a = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (a + a.transpose()), p, Eigen::EigenvaluesOnly);
+    lambda = eig.info() == Eigen::Success ? std::min(lambda, eig.eigenvalues().minCoeff()) : 0.0;
+  }
+  out.failure = "the exact check refuses this P even without decay";
+  for (const double factor : {1 - 0x1p-20, 1 - 0x1p-10, 0.99, 0.9, 0.5, 0.0}) {
+    const mpq_class lq(std::max(0.0, lambda * factor));
+    if (const std::string failure = checkDecay(vertices, rateHz, P, lq); !failure.empty()) {
+      out.failure = failure;
+      if (lq == 0) break;
+      continue;
+    }
+    out.proven = true;
+    out.P = P;
+    out.lambda = lq;
+    out.rho = 1 - hq * lq;
+    out.failure.clear();
+    break;
+  }
+  return out;
+}
+
+std::optional<Q> solveDecay(const std::vector<LoopVertex>& vertices, double rateHz, double lambda,
+                            const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  if (vertices.empty()) return std::nullopt;
+  std::vector<Eigen::MatrixXd> phis;
+  for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
+  const auto P = solveFor(phis, rateHz > 0 ? 1.0 / rateHz : 0.0, lambda, solver, options);
+  if (!P) return std::nullopt;
+  return Q::fromDouble(0.5 * (*P + P->transpose()));
 }
 
 bool solvedDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,

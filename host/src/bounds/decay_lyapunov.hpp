@@ -5,6 +5,7 @@
 // lambda; the claim is then proven at every vertex by an exact LDL^T.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,17 @@ struct DecayCertificate {
 // fastest = false only lambda = 0 is tried (is there any common V at all?).
 DecayCertificate fastestDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,
                               const solver::SdpOptions& options, bool fastest = true);
+
+// The decay a P in hand proves over vertices, without a solve: the largest lambda it allows,
+// estimated in double (the smallest generalized eigenvalue of -He(P Phi_v) - h Phi_v^T P
+// Phi_v against P over the vertices), lowered a little until the exact check proves it
+// (at worst lambda = 0, still rho < 1 strictly). Not proven when even lambda = 0 fails.
+DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz, const verify::RationalMatrix& P);
+
+// One solve for P at a given lambda over vertices (least trace, P >= I); nothing when the
+// solver finds none. No exact check: decayOf or checkDecay proves what is claimed.
+std::optional<verify::RationalMatrix> solveDecay(const std::vector<LoopVertex>& vertices, double rateHz, double lambda,
+                                                 const solver::SdpSolver& solver, const solver::SdpOptions& options);
 
 // Whether the solver finds P for lambda = 0 (no exact check: for searches).
 bool solvedDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,

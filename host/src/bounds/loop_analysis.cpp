@@ -1,5 +1,10 @@
 #include "bounds/loop_analysis.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
+#include <optional>
+
 #include "io/fixed_point_writer.hpp"
 #include "spec/noise_scenarios.hpp"
 
@@ -46,11 +51,90 @@ AmplitudeRange largest(const Spec& spec, const Polytope& poly, const Eigen::Matr
   return r;
 }
 
+// The vertex sets that every noise of the list lies inside: for each shape (noise on y
+// alone, on y and f) the largest amplitude's vertices (a smaller amplitude's vertices are
+// convex combinations of them, and the decay condition is concave in Phi), and the clean
+// loop's when there is no noise. One P for their union serves every noise of the list.
+std::vector<LoopVertex> coveringVertices(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
+                                         const Eigen::MatrixXd& L, const std::vector<Noise>& noises) {
+  Noise largestY{0.0, false}, largestYF{0.0, true};
+  for (const Noise& n : noises) {
+    Noise& to = n.onF ? largestYF : largestY;
+    to.amplitudeY = std::max(to.amplitudeY, n.amplitudeY);
+  }
+  std::vector<LoopVertex> out;
+  for (const Noise& n : {largestY, largestYF})
+    if (n.amplitudeY > 0)
+      for (LoopVertex& v : loopVertices(spec, poly, K, L, n)) out.push_back(std::move(v));
+  if (out.empty()) out = loopVertices(spec, poly, K, L, Noise{});
+  return out;
+}
+
+// A P for the vertices with a fast decay, in a solve or two instead of fastestDecay's
+// bisection: V cannot decay faster than e^(-2 alpha t) where alpha is the slowest vertex's
+// distance of its eigenvalues from the imaginary axis, so the solve asks for half of
+// that, then a quarter, then none.
+std::optional<verify::RationalMatrix> commonDecayP(const std::vector<LoopVertex>& vertices, double rateHz,
+                                                   const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  double alpha = std::numeric_limits<double>::infinity();
+  for (const LoopVertex& v : vertices) {
+    const Eigen::MatrixXd phi = v.phi.toLongDouble().cast<double>();
+    alpha = std::min(alpha, -Eigen::EigenSolver<Eigen::MatrixXd>(phi, false).eigenvalues().real().maxCoeff());
+  }
+  if (!(alpha > 0)) return std::nullopt;
+  for (const double fraction : {1.0, 0.5, 0.0})
+    if (auto P = solveDecay(vertices, rateHz, fraction * alpha, solver, options)) return P;
+  return std::nullopt;
+}
+
+// The largest amplitude one P proves for a noise shape: a bisection to 1/256 on the
+// double test (a Cholesky factorisation per vertex, no solve), then its largest passing
+// amplitude proven exactly, stepping down the passing ones until one is.
+AmplitudeRange largestWith(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                           bool onF, double rateHz, const verify::RationalMatrix& P) {
+  AmplitudeRange r;
+  r.withOneP = true;
+  const Eigen::MatrixXd p = P.toLongDouble().cast<double>();
+  const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
+  const auto passes = [&](double a) {
+    for (const LoopVertex& v : loopVertices(spec, poly, K, L, Noise{a, onF})) {
+      const Eigen::MatrixXd phi = v.phi.toLongDouble().cast<double>();
+      const Eigen::MatrixXd pphi = p * phi;
+      const Eigen::MatrixXd block = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi;
+      if (Eigen::LLT<Eigen::MatrixXd>(block).info() != Eigen::Success) return false;
+    }
+    return true;
+  };
+  if (!checkDecay(loopVertices(spec, poly, K, L, Noise{0.0, onF}), rateHz, P, 0).empty()) {
+    r.refused = 0.0;
+    return r;
+  }
+  std::vector<double> found;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 8; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (passes(mid)) {
+      lo = mid;
+      found.push_back(mid);
+    } else {
+      hi = mid;
+    }
+  }
+  r.refused = hi;
+  for (auto a = found.rbegin(); a != found.rend(); ++a)
+    if (checkDecay(loopVertices(spec, poly, K, L, Noise{*a, onF}), rateHz, P, 0).empty()) {
+      r.proven = *a;
+      break;
+    }
+  return r;
+}
+
 }  // namespace
 
 std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                             const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
-                                            const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+                                            const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                            verify::RationalMatrix* commonP) {
   std::vector<ScenarioBound> out;
   if (spec.firmware.arithmetic != "fixed") return out;
   const bool noiseModelled = noiseNotCovered(spec).empty();
@@ -70,16 +154,30 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
     return out;
   }
   const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
+  std::vector<io::FixedPointRounding> roundings;
+  std::vector<Noise> modelled;
+  for (std::size_t s = 0; s < scenarios.size(); ++s) {
+    roundings.push_back(io::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s)));
+    const Noise noise{roundings.back().amplitudeY.get_d(), roundings.back().amplitudeF > 0};
+    if (noise.amplitudeY == 0 || noiseModelled) modelled.push_back(noise);
+  }
+  // One solve for a P common to every scenario; each scenario's decay is then that P's,
+  // proven over its own vertices. A scenario it does not prove gets its own search.
+  const double rate = spec.firmware.rateHz;
+  const std::optional<verify::RationalMatrix> common = commonDecayP(coveringVertices(spec, poly, K, L, modelled), rate, solver, options);
+  if (commonP != nullptr && common) *commonP = *common;
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     ScenarioBound b;
     b.scenario = scenarios[s].name;
-    const io::FixedPointRounding rounding = io::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s));
+    const io::FixedPointRounding& rounding = roundings[s];
     b.noise = Noise{rounding.amplitudeY.get_d(), rounding.amplitudeF > 0};
     if (b.noise.amplitudeY > 0 && !noiseModelled) {
       b.decay.failure = "noise not modelled: " + noiseNotCovered(spec);
       b.bound.failure = b.decay.failure;
     } else {
-      b.decay = fastestDecay(loopVertices(spec, poly, K, L, b.noise), spec.firmware.rateHz, solver, options);
+      const std::vector<LoopVertex> vertices = loopVertices(spec, poly, K, L, b.noise);
+      if (common) b.decay = decayOf(vertices, rate, *common);
+      if (!b.decay.proven) b.decay = fastestDecay(vertices, rate, solver, options);
       if (b.decay.proven)
         b.bound = ultimateBound(spec, b.decay.P, b.decay.rho, rounding);
       else
@@ -88,6 +186,44 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
     out.push_back(std::move(b));
   }
   return out;
+}
+
+NoiseReport noiseVerdicts(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                          const verify::RationalMatrix* commonP, const solver::SdpSolver& solver,
+                          const solver::SdpOptions& options) {
+  NoiseReport r;
+  r.notCovered = noiseNotCovered(spec);
+  if (r.notCovered.empty()) r.notCovered = verticesNotCovered(spec, poly);
+  if (!r.notCovered.empty()) return r;
+  const double rate = spec.firmware.rateHz;
+  std::vector<Noise> noises;
+  for (const NoiseScenario& s : noiseScenarios(spec)) noises.push_back(Noise{s.amplitude, s.onF});
+  std::optional<verify::RationalMatrix> P;
+  if (commonP != nullptr) P = *commonP;
+  if (!P) P = commonDecayP(coveringVertices(spec, poly, K, L, noises), rate, solver, options);
+  for (const NoiseScenario& s : noiseScenarios(spec)) {
+    NoiseVerdict v;
+    v.scenario = s.name;
+    v.noise = Noise{s.amplitude, s.onF};
+    const std::vector<LoopVertex> vertices = loopVertices(spec, poly, K, L, v.noise);
+    v.discrete = P && checkDecay(vertices, rate, *P, 0).empty();
+    v.continuous = P && checkDecay(vertices, 0.0, *P, 0).empty();
+    if (!v.continuous) v.continuous = certified(spec, poly, K, L, v.noise, 0.0, solver, options);
+    if (!v.discrete) v.discrete = certified(spec, poly, K, L, v.noise, rate, solver, options);
+    r.scenarios.push_back(v);
+  }
+  if (!P) {  // no common P: the search by solves
+    r.yContinuous = largest(spec, poly, K, L, false, 0.0, solver, options);
+    r.yDiscrete = largest(spec, poly, K, L, false, rate, solver, options);
+    r.yfContinuous = largest(spec, poly, K, L, true, 0.0, solver, options);
+    r.yfDiscrete = largest(spec, poly, K, L, true, rate, solver, options);
+    return r;
+  }
+  r.yContinuous = largestWith(spec, poly, K, L, false, 0.0, *P);
+  r.yDiscrete = largestWith(spec, poly, K, L, false, rate, *P);
+  r.yfContinuous = largestWith(spec, poly, K, L, true, 0.0, *P);
+  r.yfDiscrete = largestWith(spec, poly, K, L, true, rate, *P);
+  return r;
 }
 
 NoiseReport noiseReport(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,

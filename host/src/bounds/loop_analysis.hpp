@@ -23,11 +23,16 @@ struct ScenarioBound {
   UltimateBound bound;     // of the fixed-point step with that decay
 };
 
+// One solve finds a P common to every scenario (over the vertices that cover them all);
+// each scenario's decay is that P's, proven exactly over its own vertices (decayOf), and a
+// scenario it does not prove gets its own search (fastestDecay). commonP, when given,
+// receives that P (unchanged when no solve found one), for noiseVerdicts.
 // peaks as for the fixed-point header (reference::loopPeaks). An empty list when the spec's
 // arithmetic is not fixed.
 std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                             const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
-                                            const solver::SdpSolver& solver, const solver::SdpOptions& options);
+                                            const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                            verify::RationalMatrix* commonP = nullptr);
 
 struct NoiseVerdict {
   std::string scenario;
@@ -42,6 +47,9 @@ struct NoiseVerdict {
 struct AmplitudeRange {
   double proven = 0.0;
   double refused = 1.0;
+  // The search kept one P (noiseVerdicts): refused is where that P fails the double test,
+  // which says nothing about other P's.
+  bool withOneP = false;
 };
 
 struct NoiseReport {
@@ -51,7 +59,17 @@ struct NoiseReport {
   AmplitudeRange yfContinuous, yfDiscrete;  // on y and f by the same factor (sine240, sweep)
 };
 
+// The search by solves (a dozen per shape and time base, each end proven): what obsctl
+// report runs.
 NoiseReport noiseReport(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                         const solver::SdpSolver& solver, const solver::SdpOptions& options);
+
+// What obsctl synth runs: the same verdicts, each proven exactly with one P common to every
+// scenario (commonP, e.g. fixedPointBounds', or one solve when null), a scenario it does
+// not prove solved for on its own; and the largest amplitude that P proves for each shape,
+// by a bisection on the double test and an exact check of its end (no solve).
+NoiseReport noiseVerdicts(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                          const verify::RationalMatrix* commonP, const solver::SdpSolver& solver,
+                          const solver::SdpOptions& options);
 
 }  // namespace obsctl::bounds

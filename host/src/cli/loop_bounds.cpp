@@ -30,6 +30,8 @@ double peakOf(const Spec& spec, const Eigen::VectorXd& peaks, int i) {
 
 std::string range(const bounds::AmplitudeRange& r) {
   if (r.refused == 0.0) return "none (not certified without noise)";
+  if (r.withOneP)
+    return num(r.proven) + (r.refused < 1.0 ? " (with that one P; it fails at " + num(r.refused) + ")" : " (with that one P: the whole search range)");
   return num(r.proven) + (r.refused < 1.0 ? " (" + num(r.refused) + " not certified)" : " (the whole search range)");
 }
 
@@ -73,6 +75,8 @@ void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseRe
         << (v.continuous ? "certified" : "not certified") << ", Euler at " << spec.firmware.rateHz << " Hz "
         << (v.discrete ? "certified" : "not certified") << "\n";
   }
+  if (r.yContinuous.withOneP)
+    out << "  (proven exactly with one P common to every scenario; the largest a with any P is searched by obsctl report)\n";
   out << "  largest certified a, noise on y: continuous " << range(r.yContinuous) << ", Euler " << range(r.yDiscrete) << "\n";
   out << "  largest certified a, noise on y and f: continuous " << range(r.yfContinuous) << ", Euler " << range(r.yfDiscrete) << "\n";
 }

@@ -30,7 +30,7 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
   out << "  at " << hz(v.rateHz) << ", the solve's gains: ";
   line(v.solve);
   if (v.headerChecked) {
-    out << "  at " << hz(v.rateHz) << ", the header's constants: ";
+    out << "  at " << hz(v.rateHz) << ", the header's constants" << (v.headerSameP ? " (the same P)" : "") << ": ";
     line(v.header);
     if (v.headerDifferences.empty())
       out << "    the header's constants are the solve's doubles exactly\n";
@@ -38,7 +38,11 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
     for (const std::string& d : v.headerApproximations) out << "    not from the header: " << d << "\n";
   }
   const sampled::RateRange& r = v.range;
-  if (r.found) {
+  if (r.found && !r.searched) {
+    out << "  certified rates: every rate >= " << hz(r.lowestHz) << " (where the P found at " << hz(v.rateHz)
+        << " stops: proven at " << hz(r.lowestHz)
+        << ", and so at every shorter step; lower rates not searched, obsctl verify searches them)\n";
+  } else if (r.found) {
     out << "  certified rates: every rate >= " << hz(r.lowestHz) << " (proven at " << hz(r.lowestHz)
         << "; a P that holds at a step holds at every shorter one)";
     if (r.refusedHz > 0.0) out << "; refused at " << r.refusalReason;

@@ -163,7 +163,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   // The loop the firmware runs, side by side with the continuous certificate above. Its
   // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
   const sampled::SampledVerdict sampledVerdict =
-      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false);
+      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false);
   lap("sampled certificate and rate range");
   printSampled(std::cout, sampledVerdict, common.verbose);
   std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampledSummary(sampledVerdict)
@@ -195,11 +195,14 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     std::cerr << "obsctl synth: " << spec.path << ": the reference that sizes the fixed-point formats: " << e.what() << "\n";
     return exit_code::internal;
   }
+  std::optional<verify::RationalMatrix> commonP = verify::RationalMatrix();
   const std::vector<bounds::ScenarioBound> fixedBounds =
-      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options);
+      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options, &*commonP);
+  if (commonP->rows() == 0) commonP.reset();
   lap("fixed-point ultimate bounds");
   printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
-  const bounds::NoiseReport noise = bounds::noiseReport(spec, poly, design.K, design.L, sdp, options);
+  const bounds::NoiseReport noise =
+      bounds::noiseVerdicts(spec, poly, design.K, design.L, commonP ? &*commonP : nullptr, sdp, options);
   lap("noise verdicts and largest amplitudes");
   printNoiseReport(std::cout, spec, noise);
   std::optional<bounds::ProvenRegion> region;

@@ -141,7 +141,8 @@ json sampledJson(const sampled::SampledVerdict& v) {
                             {"refused_hz", r.refusedHz},
                             {"refusal_proven", r.refusalProven},
                             {"refusal", r.refusalReason},
-                            {"solves", r.solves}};
+                            {"solves", r.solves},
+                            {"searched", r.searched}};
   return out;
 }
 

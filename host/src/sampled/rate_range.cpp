@@ -1,7 +1,11 @@
 #include "sampled/rate_range.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 namespace obsctl::sampled {
 
@@ -37,6 +41,50 @@ std::string reasonOf(double rate, const RateVerdict& v) {
 }
 
 }  // namespace
+
+namespace {
+
+// The longest step P allows at every vertex of loop, in double: -(He(P Phi) + Qt) >
+// h Phi^T P Phi with Phi = (Ad - I) / h and Qt = W / h, both exact before the rounding.
+// 0 when P fails even as h -> 0.
+double longestStep(const DiscreteLoop& loop, const Eigen::MatrixXd& P) {
+  const RationalMatrix I = RationalMatrix::identity(loop.dimension);
+  const Eigen::MatrixXd Qt = ((1 / loop.h) * loop.costWeight).toLongDouble().cast<double>();
+  double longest = std::numeric_limits<double>::infinity();
+  for (const DiscreteVertex& v : loop.vertices) {
+    const Eigen::MatrixXd phi = ((1 / loop.h) * (v.step - I)).toLongDouble().cast<double>();
+    const Eigen::MatrixXd pphi = P * phi;
+    const Eigen::MatrixXd a = -(pphi + pphi.transpose() + Qt);
+    const Eigen::MatrixXd b = phi.transpose() * pphi;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (b + b.transpose()), 0.5 * (a + a.transpose()),
+                                                                  Eigen::EigenvaluesOnly);
+    if (eig.info() != Eigen::Success) return 0.0;  // a is not positive definite
+    const double largest = eig.eigenvalues().maxCoeff();
+    if (largest > 0) longest = std::min(longest, 1 / largest);
+  }
+  return longest;
+}
+
+}  // namespace
+
+RateRange rangeOfCertificate(const LoopAtRate& loopAt, const Eigen::MatrixXd& P, double provenHz,
+                             const RateRangeOptions& options) {
+  RateRange out;
+  out.searched = false;
+  out.found = true;
+  out.lowestHz = provenHz;
+  const double step = longestStep(loopAt(provenHz), P);
+  double rate = step > 0 ? std::max(options.minHz, std::ceil(1 / step)) : provenHz;
+  for (int tries = 0; rate < provenHz && tries < 8; ++tries) {
+    if (provenDiscrete(loopAt(rate), P, options.requiredRelativeMargin)) {
+      out.lowestHz = rate;
+      break;
+    }
+    rate = std::ceil(rate + 0.25 * (provenHz - rate));  // towards the rate proven already
+  }
+  out.atLowest = certifyDiscrete(loopAt(out.lowestHz), P, options.requiredRelativeMargin);
+  return out;
+}
 
 RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& options, const solver::SdpSolver& solver,
                              const solver::SdpOptions& sdp) {

@@ -40,10 +40,21 @@ struct RateRange {
   std::string refusalReason;  // one line: why refusedHz was refused
   DiscreteCertificate atLowest;
   int solves = 0;
+  // Whether lower rates were searched (certifiedRateRange) or lowestHz is only where one P
+  // given stops holding (rangeOfCertificate): then refusedHz is 0 and lowestHz says
+  // nothing about the rates below it.
+  bool searched = true;
 };
 
 RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& options, const solver::SdpSolver& solver,
                              const solver::SdpOptions& sdp);
+
+// The rates one P already proven at provenHz certifies, without a solve: the longest step
+// it allows, estimated in double at every vertex from the generalized eigenvalues of
+// (Phi^T P Phi, -(He(P Phi) + W / h)), then proven exactly at the whole rate just above it
+// (or, when that fails, at rates stepping up towards provenHz). searched = false.
+RateRange rangeOfCertificate(const LoopAtRate& loopAt, const Eigen::MatrixXd& P, double provenHz,
+                             const RateRangeOptions& options);
 
 // Whether gains are certified at one rate: a P searched for and then proven, or nothing.
 struct RateVerdict {

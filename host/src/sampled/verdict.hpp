@@ -20,6 +20,7 @@ struct SampledVerdict {
   // The float header's constants (io/header_model.hpp) at rateHz.
   bool headerChecked = false;
   RateVerdict header;
+  bool headerSameP = false;  // proven with the P found for the solve's doubles (no solve of its own)
   std::vector<std::string> headerDifferences, headerApproximations;
   std::string arithmeticNote;  // what the check leaves out of the firmware's arithmetic
   RateRange range;             // for the solve's doubles

@@ -26,7 +26,7 @@ std::string hz(double v) {
 
 SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                      const Eigen::MatrixXd& L, const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver,
-                                     const solver::SdpOptions& options, bool proveRefusal) {
+                                     const solver::SdpOptions& options, bool proveRefusal, bool searchRange) {
   SampledVerdict v;
   v.rateHz = spec.firmware.rateHz;
   if (spec.firmware.integrator != "euler") {
@@ -62,13 +62,25 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
     return augmentedLoop(idealModel(poly, K, L, rate), Mplus, z0);
   };
   v.solve = certifyAtRate(idealAt(v.rateHz), opts, solver, quick);
-  v.range = certifiedRateRange(idealAt, opts, solver, options);
+  if (searchRange || !v.solve.certified)
+    v.range = certifiedRateRange(idealAt, opts, solver, options);
+  else
+    v.range = rangeOfCertificate(idealAt, v.solve.search.P, v.rateHz, opts);
 
   const io::HeaderModel header = io::floatHeaderModel(spec, poly, K, L);
   v.headerChecked = true;
   v.headerDifferences = header.differences;
   v.headerApproximations = header.approximations;
-  v.header = certifyAtRate(augmentedLoop(header.model, Mplus, z0), opts, solver, quick);
+  const DiscreteLoop headerLoop = augmentedLoop(header.model, Mplus, z0);
+  if (v.solve.certified) {
+    // The header's constants differ from the solve's by float rounding; the P in hand
+    // usually proves them too, and a solve is needed only when it does not.
+    v.header.search = v.solve.search;
+    v.header.cert = certifyDiscrete(headerLoop, v.solve.search.P, opts.requiredRelativeMargin);
+    v.header.certified = v.header.cert.certified();
+    v.headerSameP = v.header.certified;
+  }
+  if (!v.header.certified) v.header = certifyAtRate(headerLoop, opts, solver, quick);
   if (spec.firmware.arithmetic == "fixed")
     v.arithmeticNote =
         "firmware.arithmetic = \"fixed\": the chip multiplies by 16-bit fixed-point coefficients, not by these float "

@@ -13,11 +13,15 @@
 
 namespace obsctl::sampled {
 
-// proveRefusal: check CSDP's claim of infeasibility at the refused end of the range
-// exactly (seconds), so that "refused" means "no certificate exists" and not "none found".
+// One solve at the spec's rate finds P; the header's constants are checked with that same
+// P first (solved for again only when it fails). searchRange: the certified rates by the
+// bisection over rates (a dozen solves; proveRefusal checks CSDP's claim of infeasibility
+// at the refused end exactly, seconds, so that "refused" means "no certificate exists");
+// without it, the rates that the P found at the spec's rate certifies (no solve), and
+// nothing is said about the rates below them.
 SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                             const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                            bool proveRefusal);
+                            bool proveRefusal, bool searchRange = true);
 
 // One line: "discrete (Euler, 1000 Hz): certified; certified rates >= 51 Hz".
 std::string sampledSummary(const SampledVerdict& v);
