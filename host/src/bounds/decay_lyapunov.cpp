@@ -99,7 +99,12 @@ std::optional<Q> solveDecay(const std::vector<LoopVertex>& vertices, double rate
   for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
   const auto P = solveFor(phis, rateHz > 0 ? 1.0 / rateHz : 0.0, lambda, solver, options);
   if (!P) return std::nullopt;
-  return Q::fromDouble(0.5 * (*P + P->transpose()));
+  // Rounded to 24 bits below its largest entry (P >= I leaves room for that): the exact
+  // checks' rationals then share one short denominator, which makes them several times
+  // cheaper than with the solver's 53-bit entries.
+  const double quantum = std::ldexp(1.0, std::ilogb(P->cwiseAbs().maxCoeff()) - 24);
+  const Eigen::MatrixXd rounded = (0.5 * (*P + P->transpose()) / quantum).array().round() * quantum;
+  return Q::fromDouble(rounded);
 }
 
 bool solvedDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,

@@ -96,13 +96,21 @@ AmplitudeRange largestWith(const Spec& spec, const Polytope& poly, const Eigen::
   r.withOneP = true;
   const Eigen::MatrixXd p = P.toLongDouble().cast<double>();
   const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
+  // The vertices come in pairs sigma = -a, +a and Phi is affine in sigma: Phi = Phi0 +- a D.
+  std::vector<std::pair<Eigen::MatrixXd, Eigen::MatrixXd>> affine;
+  const std::vector<LoopVertex> unit = loopVertices(spec, poly, K, L, Noise{1.0, onF});
+  for (std::size_t k = 0; k + 1 < unit.size(); k += 2) {
+    const Eigen::MatrixXd minus = unit[k].phi.toLongDouble().cast<double>(), plus = unit[k + 1].phi.toLongDouble().cast<double>();
+    affine.emplace_back(0.5 * (plus + minus), 0.5 * (plus - minus));
+  }
   const auto passes = [&](double a) {
-    for (const LoopVertex& v : loopVertices(spec, poly, K, L, Noise{a, onF})) {
-      const Eigen::MatrixXd phi = v.phi.toLongDouble().cast<double>();
-      const Eigen::MatrixXd pphi = p * phi;
-      const Eigen::MatrixXd block = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi;
-      if (Eigen::LLT<Eigen::MatrixXd>(block).info() != Eigen::Success) return false;
-    }
+    for (const auto& [phi0, d] : affine)
+      for (const double sigma : {-a, a}) {
+        const Eigen::MatrixXd phi = phi0 + sigma * d;
+        const Eigen::MatrixXd pphi = p * phi;
+        const Eigen::MatrixXd block = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi;
+        if (Eigen::LLT<Eigen::MatrixXd>(block).info() != Eigen::Success) return false;
+      }
     return true;
   };
   if (!checkDecay(loopVertices(spec, poly, K, L, Noise{0.0, onF}), rateHz, P, 0).empty()) {
@@ -201,13 +209,23 @@ NoiseReport noiseVerdicts(const Spec& spec, const Polytope& poly, const Eigen::M
   std::optional<verify::RationalMatrix> P;
   if (commonP != nullptr) P = *commonP;
   if (!P) P = commonDecayP(coveringVertices(spec, poly, K, L, noises), rate, solver, options);
+  if (P) {
+    r.yContinuous = largestWith(spec, poly, K, L, false, 0.0, *P);
+    r.yDiscrete = largestWith(spec, poly, K, L, false, rate, *P);
+    r.yfContinuous = largestWith(spec, poly, K, L, true, 0.0, *P);
+    r.yfDiscrete = largestWith(spec, poly, K, L, true, rate, *P);
+  }
   for (const NoiseScenario& s : noiseScenarios(spec)) {
     NoiseVerdict v;
     v.scenario = s.name;
     v.noise = Noise{s.amplitude, s.onF};
-    const std::vector<LoopVertex> vertices = loopVertices(spec, poly, K, L, v.noise);
-    v.discrete = P && checkDecay(vertices, rate, *P, 0).empty();
-    v.continuous = P && checkDecay(vertices, 0.0, *P, 0).empty();
+    // A scenario's vertices are convex combinations of those of any larger amplitude of
+    // its shape, and the set of Phi that P certifies is convex: the amplitude P proves
+    // covers every smaller one.
+    const AmplitudeRange& c = s.onF ? r.yfContinuous : r.yContinuous;
+    const AmplitudeRange& d = s.onF ? r.yfDiscrete : r.yDiscrete;
+    v.continuous = P && s.amplitude <= c.proven;
+    v.discrete = P && s.amplitude <= d.proven;
     if (!v.continuous) v.continuous = certified(spec, poly, K, L, v.noise, 0.0, solver, options);
     if (!v.discrete) v.discrete = certified(spec, poly, K, L, v.noise, rate, solver, options);
     r.scenarios.push_back(v);
@@ -217,12 +235,7 @@ NoiseReport noiseVerdicts(const Spec& spec, const Polytope& poly, const Eigen::M
     r.yDiscrete = largest(spec, poly, K, L, false, rate, solver, options);
     r.yfContinuous = largest(spec, poly, K, L, true, 0.0, solver, options);
     r.yfDiscrete = largest(spec, poly, K, L, true, rate, solver, options);
-    return r;
   }
-  r.yContinuous = largestWith(spec, poly, K, L, false, 0.0, *P);
-  r.yDiscrete = largestWith(spec, poly, K, L, false, rate, *P);
-  r.yfContinuous = largestWith(spec, poly, K, L, true, 0.0, *P);
-  r.yfDiscrete = largestWith(spec, poly, K, L, true, rate, *P);
   return r;
 }
 

@@ -82,8 +82,7 @@ RateRange rangeOfCertificate(const LoopAtRate& loopAt, const Eigen::MatrixXd& P,
     }
     rate = std::ceil(rate + 0.25 * (provenHz - rate));  // towards the rate proven already
   }
-  out.atLowest = certifyDiscrete(loopAt(out.lowestHz), P, options.requiredRelativeMargin);
-  return out;
+  return out;  // atLowest stays empty: the check at lowestHz was provenDiscrete's
 }
 
 RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& options, const solver::SdpSolver& solver,

@@ -38,7 +38,7 @@ struct RateRange {
   // exact check: no quadratic certificate of this form exists there (not just none found).
   bool refusalProven = false;
   std::string refusalReason;  // one line: why refusedHz was refused
-  DiscreteCertificate atLowest;
+  DiscreteCertificate atLowest;  // the full check at lowestHz (certifiedRateRange only)
   int solves = 0;
   // Whether lower rates were searched (certifiedRateRange) or lowestHz is only where one P
   // given stops holding (rangeOfCertificate): then refusedHz is 0 and lowestHz says

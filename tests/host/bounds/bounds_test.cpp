@@ -145,6 +145,54 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   for (int i = 0; i < spec.n(); ++i) EXPECT_LT(b.bound[static_cast<std::size_t>(i)], 0.2 * peaks(i)) << "x" << i + 1;
 }
 
+// What synth runs: one common P for every scenario, each scenario's decay proven with it
+// (decayOf), the noise verdicts and the largest amplitude of that P, each proven exactly;
+// a perturbed P or gain is refused.
+TEST(LoopBounds, OneCommonPProvesEveryScenarioAndRefusesAPerturbedOne) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  const auto solver = solver::makeCsdpSolver();
+  const Eigen::VectorXd peaks = reference::loopPeaks(spec, d.run.design.K, d.run.design.L, 2000);
+  verify::RationalMatrix common;
+  const auto all = bounds::fixedPointBounds(spec, d.poly, d.run.design.K, d.run.design.L, peaks, *solver, {}, &common);
+  ASSERT_EQ(all.size(), 4u);
+  ASSERT_EQ(common.rows(), 2 * spec.n());
+  for (const bounds::ScenarioBound& b : all) {
+    ASSERT_TRUE(b.decay.proven) << b.scenario << ": " << b.decay.failure;
+    EXPECT_TRUE(b.bound.proven) << b.scenario << ": " << b.bound.failure;
+    EXPECT_LT(b.decay.rho, 1);
+    const auto vertices = bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, b.noise);
+    EXPECT_EQ(bounds::checkDecay(vertices, spec.firmware.rateHz, b.decay.P, b.decay.lambda), "") << b.scenario;
+    // The decay decayOf claims is near the largest this P allows: twice it fails.
+    EXPECT_NE(bounds::checkDecay(vertices, spec.firmware.rateHz, b.decay.P, 2 * b.decay.lambda), "") << b.scenario;
+  }
+  const bounds::NoiseReport r = bounds::noiseVerdicts(spec, d.poly, d.run.design.K, d.run.design.L, &common, *solver, {});
+  ASSERT_TRUE(r.notCovered.empty()) << r.notCovered;
+  for (const bounds::NoiseVerdict& v : r.scenarios) {
+    EXPECT_TRUE(v.continuous) << v.scenario;
+    EXPECT_TRUE(v.discrete) << v.scenario;
+  }
+  for (const auto* range : {&r.yContinuous, &r.yDiscrete, &r.yfContinuous, &r.yfDiscrete}) {
+    EXPECT_TRUE(range->withOneP);
+    EXPECT_GE(range->proven, 0.45);
+    EXPECT_LT(range->proven, range->refused);
+  }
+  const double rate = spec.firmware.rateHz;
+  EXPECT_EQ(bounds::checkDecay(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{r.yfDiscrete.proven, true}),
+                               rate, common, 0), "");
+  // Past the end the P's own double test failed at, the exact check refuses it too.
+  EXPECT_NE(bounds::checkDecay(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{r.yfDiscrete.refused + 0.01, true}),
+                               rate, common, 0), "");
+  // A perturbed P, and the common P with a perturbed gain, are refused.
+  verify::RationalMatrix bad = common;
+  bad(0, 0) = bad(0, 0) / 4;
+  EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{}), rate, bad).proven);
+  Eigen::MatrixXd L2 = d.run.design.L;
+  L2(0, 0) *= 1.5;
+  EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, L2, bounds::Noise{}), rate, common).proven);
+}
+
 // design.noise_amplitude: step 2 with the noise vertices gives an L whose noisy loop is
 // proven (continuous, at that amplitude, both shapes), and whose clean certificate holds.
 TEST(NoiseDesign, ObserverDesignedWithTheNoiseIsCertifiedAtItsAmplitude) {

@@ -108,17 +108,29 @@ TEST(Cli, SynthProvesTheSampledLoopAndTheBuildRuleRefusesARateJustBelowItsRange)
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("continuous: CERTIFIED; discrete (Euler, 1000 Hz): certified; certified rates >= "), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("the header's constants: CERTIFIED"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the header's constants (the same P): CERTIFIED"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("header differs from the solve: K: 4 of 4 entries rounded to float"), std::string::npos) << r.output;
   const std::string json = readText(dir / "out/gains.json");
   EXPECT_NE(json.find("\"firmware_rate_certified\": true"), std::string::npos);
-  const double lowest = jsonNumber(json, "lowest_hz");
-  ASSERT_GT(lowest, 1.0);
-  ASSERT_LT(lowest, 1000.0);
+  // synth's range is where the P it found at 1 kHz stops (no search below it).
+  const double ofOneP = jsonNumber(json, "lowest_hz");
+  ASSERT_GT(ofOneP, 1.0);
+  ASSERT_LT(ofOneP, 1000.0);
+  EXPECT_NE(json.find("\"searched\": false"), std::string::npos);
   EXPECT_EQ(obsctl("rate-check " + (dir / "out/gains.json").string()).code, 0);
 
-  // One Hz below the proven end: synth still writes the continuous design, the build's
-  // rule refuses it and names the range; at the end itself it passes.
+  // verify searches the lowest rate (bisection).
+  const Outcome v = obsctl("verify " + kSpec + " --gains " + (dir / "out/gains.json").string());
+  const std::string tag = "certified rates: every rate >= ";
+  const auto at = v.output.find(tag);
+  ASSERT_NE(at, std::string::npos) << v.output;
+  const double lowest = std::stod(v.output.substr(at + tag.size()));
+  ASSERT_GT(lowest, 1.0);
+  ASSERT_LE(lowest, ofOneP);
+
+  // One Hz below the searched end: synth still writes the continuous design (its solve at
+  // that rate fails, so it searches the range), the build's rule refuses it and names the
+  // range; at the end itself it passes.
   const auto low = static_cast<long>(lowest);
   for (const long rate : {low - 1, low}) {
     const std::string out = (dir / ("at" + std::to_string(rate))).string();

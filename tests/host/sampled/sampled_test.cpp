@@ -172,6 +172,31 @@ TEST(RateRange, EachEndIsWhatItSays) {
   EXPECT_FALSE(sampled::certifyDiscrete(loopAt(range.refusedHz), range.atLowest.P, options.requiredRelativeMargin).certified());
 }
 
+// synth's range without a search: where the P found at 1 kHz stops. Proven at its end,
+// and the longest-step estimate is tight (5 % lower, the same P fails); a perturbed P is
+// refused at that end.
+TEST(RateRange, TheRangeOfOnePIsProvenAtItsEndAndTight) {
+  const Robot& r = robot();
+  sampled::RateRangeOptions options;
+  options.requiredRelativeMargin = r.spec.design.verifyMargin;
+  const auto loopAt = [&](double rate) { return robotLoop(r.design.K, r.design.L, rate); };
+  const auto found = search(loopAt(1000.0));
+  ASSERT_TRUE(found.solved());
+  const sampled::RateRange range = sampled::rangeOfCertificate(loopAt, found.P, 1000.0, options);
+  ASSERT_TRUE(range.found);
+  EXPECT_FALSE(range.searched);
+  EXPECT_EQ(range.refusedHz, 0.0);
+  EXPECT_LT(range.lowestHz, 1000.0);
+  EXPECT_TRUE(sampled::certifyDiscrete(loopAt(range.lowestHz), found.P, options.requiredRelativeMargin).certified());
+  EXPECT_TRUE(sampled::certifyDiscrete(loopAt(5000.0), found.P, options.requiredRelativeMargin).certified());
+  EXPECT_FALSE(sampled::provenDiscrete(loopAt(std::floor(0.95 * range.lowestHz)), found.P, options.requiredRelativeMargin));
+  Eigen::MatrixXd bad = found.P;
+  bad(0, 0) *= 0.5;
+  EXPECT_FALSE(sampled::certifyDiscrete(loopAt(range.lowestHz), bad, options.requiredRelativeMargin).certified());
+  const sampled::RateRange badRange = sampled::rangeOfCertificate(loopAt, bad, 1000.0, options);
+  EXPECT_EQ(badRange.lowestHz, 1000.0);  // nothing below the rate it was given for
+}
+
 TEST(DiscreteDesign, CertifiedWhereTheContinuousDesignIsNot) {
   // The robot at 40 Hz: the continuous design's gains are refused there (its certified
   // rates start above 40 Hz), the design for the rate is proven.
