@@ -16,6 +16,7 @@
 #include "reference/discrete_reference.hpp"
 #include "solver/sdp.hpp"
 #include "spec/spec.hpp"
+#include "util/atomic_file.hpp"
 #include "../test_specs.hpp"
 #include "../../../bench/chain_spec.hpp"
 #include "bounds/loop_analysis.hpp"
@@ -211,6 +212,41 @@ TEST(NoiseDesign, ObserverDesignedWithTheNoiseIsCertifiedAtItsAmplitude) {
   }
   const verify::CostTerms cost{d.run.design.cost.M, d.run.design.cost.Mplus, 0.0};
   EXPECT_TRUE(verify::certifyAugmented(d.poly, cost, d.run.design.K, noisy->L, noisy->Pc, noisy->P0, 1e-9).certified);
+}
+
+// Where the noise design helps (specs/table1_noise.toml, docs/sampled-data.md): Table I at
+// gamma = 200. The plain observer is certified without noise but no V is found for
+// sine140's noise (y times 1 + 0.1 s); the observer designed with that noise is proven for
+// it, continuous and Euler at 1 kHz. Fails if the noise design stops helping, or if a
+// perturbed gain passes the exact check with the noise design's P.
+TEST(NoiseDesign, HelpsWhereThePlainObserverIsNotCertifiedForTheNoise) {
+  const std::string text = readFile(OBSCTL_SOURCE_DIR "/specs/table1_noise.toml");
+  const Designed d = design(text, "table1_noise.toml");
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  ASSERT_EQ(spec.design.noiseAmplitude, 0.1);
+  const bounds::Noise sine140{0.1, false};
+  const auto solver = solver::makeCsdpSolver();
+  const Eigen::MatrixXd& K = d.run.design.K;
+  // The plain design (designAndCertify does not apply noise_amplitude; synth does).
+  const auto plain = bounds::loopVertices(spec, d.poly, K, d.run.design.L, sine140);
+  EXPECT_FALSE(bounds::fastestDecay(plain, 0.0, *solver, {}, false).proven);
+  EXPECT_FALSE(bounds::fastestDecay(plain, spec.firmware.rateHz, *solver, {}, false).proven);
+  std::string message;
+  const auto noisy = bounds::designObserverForNoise(spec, d.poly, K, d.run.design.cost.Mplus, 0.1, *solver, {}, message);
+  ASSERT_TRUE(noisy.has_value()) << message;
+  const verify::CostTerms cost{d.run.design.cost.M, d.run.design.cost.Mplus, 0.0};
+  EXPECT_TRUE(verify::certifyAugmented(d.poly, cost, K, noisy->L, noisy->Pc, noisy->P0, spec.design.verifyMargin).certified);
+  const auto vertices = bounds::loopVertices(spec, d.poly, K, noisy->L, sine140);
+  for (const double rate : {0.0, spec.firmware.rateHz}) {
+    const bounds::DecayCertificate proven = bounds::fastestDecay(vertices, rate, *solver, {}, false);
+    ASSERT_TRUE(proven.proven) << "rate " << rate << ": " << proven.failure;
+    // The same P with the plain L, or with the noise design's L perturbed, is refused.
+    EXPECT_NE(bounds::checkDecay(plain, rate, proven.P, 0), "") << "rate " << rate;
+    Eigen::MatrixXd L2 = noisy->L;
+    L2.col(0) *= 1.2;
+    EXPECT_NE(bounds::checkDecay(bounds::loopVertices(spec, d.poly, K, L2, sine140), rate, proven.P, 0), "") << "rate " << rate;
+  }
 }
 
 // A box spec: f2 = x1^2 has no global bound, so every claim is regional. Its proven
