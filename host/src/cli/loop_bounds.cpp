@@ -29,7 +29,7 @@ double peakOf(const Spec& spec, const Eigen::VectorXd& peaks, int i) {
 }
 
 std::string range(const bounds::AmplitudeRange& r) {
-  if (r.refused == 0.0) return "none (not certified without noise)";
+  if (r.refused == 0.0) return r.withOneP ? "none with that one P" : "none (not certified without noise)";
   if (r.withOneP)
     return num(r.proven) + (r.refused < 1.0 ? " (with that one P; it fails at " + num(r.refused) + ")" : " (with that one P: the whole search range)");
   return num(r.proven) + (r.refused < 1.0 ? " (" + num(r.refused) + " not certified)" : " (the whole search range)");
@@ -152,7 +152,9 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
       list.push_back({{"scenario", v.scenario}, {"amplitude", v.noise.amplitudeY}, {"on_f", v.noise.onF},
                       {"continuous", v.continuous}, {"discrete", v.discrete}});
     n["scenarios"] = list;
-    auto amp = [](const bounds::AmplitudeRange& r) { return json{{"proven", r.proven}, {"refused", r.refused}}; };
+    auto amp = [](const bounds::AmplitudeRange& r) {
+      return json{{"proven", r.proven}, {"refused", r.refused}, {"with_one_p", r.withOneP}};
+    };
     n["largest_amplitude"] = {{"y", {{"continuous", amp(noise->yContinuous)}, {"discrete", amp(noise->yDiscrete)}}},
                               {"y_and_f", {{"continuous", amp(noise->yfContinuous)}, {"discrete", amp(noise->yfDiscrete)}}}};
     doc["noise"] = n;
