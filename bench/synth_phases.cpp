@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
   std::printf("| total | %.1f | %.1f | %d |\n", median(totalWall), median(totalCpu), allSolves);
   std::remove((std::string(dir) + "/gains.json").c_str());
   std::remove((std::string(dir) + "/obsctl_gains.h").c_str());
+  std::remove((std::string(dir) + "/firmware.json").c_str());
   ::rmdir(dir);
   return 0;
 }

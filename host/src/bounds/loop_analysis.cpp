@@ -5,7 +5,7 @@
 #include <limits>
 #include <optional>
 
-#include "io/fixed_point_writer.hpp"
+#include "codegen/fixed_point_writer.hpp"
 #include "spec/noise_scenarios.hpp"
 
 namespace obsctl::bounds {
@@ -162,10 +162,10 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
     return out;
   }
   const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
-  std::vector<io::FixedPointRounding> roundings;
+  std::vector<codegen::FixedPointRounding> roundings;
   std::vector<Noise> modelled;
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
-    roundings.push_back(io::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s)));
+    roundings.push_back(codegen::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s)));
     const Noise noise{roundings.back().amplitudeY.get_d(), roundings.back().amplitudeF > 0};
     if (noise.amplitudeY == 0 || noiseModelled) modelled.push_back(noise);
   }
@@ -177,7 +177,7 @@ std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& po
   for (std::size_t s = 0; s < scenarios.size(); ++s) {
     ScenarioBound b;
     b.scenario = scenarios[s].name;
-    const io::FixedPointRounding& rounding = roundings[s];
+    const codegen::FixedPointRounding& rounding = roundings[s];
     b.noise = Noise{rounding.amplitudeY.get_d(), rounding.amplitudeF > 0};
     if (b.noise.amplitudeY > 0 && !noiseModelled) {
       b.decay.failure = "noise not modelled: " + noiseNotCovered(spec);

@@ -121,7 +121,7 @@ struct Norms {
   mpq_class kappa, m, lambda;   // upper bounds
 };
 
-Norms norms(const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
+Norms norms(const Q& P, const mpq_class& rho, const codegen::FixedPointRounding& w) {
   Norms r;
   const int n2 = P.rows();
   r.Pinv = inverse(P);
@@ -142,14 +142,14 @@ Norms norms(const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
 
 }  // namespace
 
-bool provesInvariantLevel(const Q& P, const mpq_class& rho, const io::FixedPointRounding& w, const mpq_class& c) {
+bool provesInvariantLevel(const Q& P, const mpq_class& rho, const codegen::FixedPointRounding& w, const mpq_class& c) {
   const Norms r = norms(P, rho, w);
   if (r.lambda >= 1) return false;
   const mpq_class room = 1 - r.lambda;
   return room * room * c >= r.m * r.m;
 }
 
-UltimateBound ultimateBound(const Spec& spec, const Q& P, const mpq_class& rho, const io::FixedPointRounding& w) {
+UltimateBound ultimateBound(const Spec& spec, const Q& P, const mpq_class& rho, const codegen::FixedPointRounding& w) {
   UltimateBound out;
   const int n2 = P.rows(), n = n2 / 2;
   out.rho = rho.get_d();

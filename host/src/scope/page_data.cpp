@@ -32,8 +32,8 @@ std::string layoutJson(const Layout& layout, const PwmModel& pwm, bool live, std
   j["commands"] = commands;
   j["historyRows"] = historyRows;
   nlohmann::json channels = nlohmann::json::array();
-  for (const run::PwmChannel& c : pwm.channels)
-    channels.push_back({{"pin", c.pin}, {"signal", c.signal}, {"atDuty0", c.atDuty0}, {"atDuty255", c.atDuty255}});
+  for (const PwmChannel& c : pwm.channels)
+    channels.push_back({{"pin", c.pin}, {"signal", c.signal}, {"atDuty0", c.min}, {"atDuty255", c.max}});
   j["pwm"] = channels;
   j["rc"] = {{"tau", pwm.rc.tau()}, {"vHigh", pwm.rc.vHigh}, {"v0", pwm.rc.v0}};
   return j.dump();

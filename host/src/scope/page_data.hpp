@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "log/link_counters.hpp"
-#include "run/gains_header.hpp"
+#include "spec/pwm_channel.hpp"
 #include "run/rc_filter.hpp"
 #include "scope/scope_feed.hpp"
 
 namespace obsctl::scope {
 
 struct PwmModel {
-  std::vector<run::PwmChannel> channels;  // empty: no header given, no PWM view
+  std::vector<PwmChannel> channels;  // empty: no firmware.json given, no PWM view
   run::RcParams rc;
 };
 

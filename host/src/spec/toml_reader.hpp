@@ -1,4 +1,4 @@
-// What every reader of an obsctl TOML file (the spec, a campaign file) does alike: a
+// What every reader of an obsctl TOML file (parsed with spec/toml_text.hpp's parseTomlText) (the spec, a campaign file) does alike: a
 // failure is one line naming the file (with line and column where the node has them), the
 // field and the reason; a key the schema does not know is refused, so a typo is not
 // silently ignored.
@@ -13,17 +13,6 @@
 #include "spec/input_error.hpp"
 
 namespace obsctl {
-
-// text parsed as TOML; malformed TOML is an InputError at path:line:column.
-inline toml::table parseToml(const std::string& text, const std::string& path) {
-  try {
-    return toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    const auto& where = e.source().begin;
-    throw InputError(path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column), "",
-                     "malformed TOML: " + std::string(e.description()));
-  }
-}
 
 class TomlReader {
  public:

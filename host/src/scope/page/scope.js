@@ -239,7 +239,7 @@
     } else {
       const div = document.createElement('div');
       div.className = 'panel note';
-      div.textContent = 'RC filter outputs: no PWM map (give --header obsctl_gains.h)';
+      div.textContent = 'RC filter outputs: no PWM map (give --firmware firmware.json)';
       $('charts').appendChild(div);
     }
   }

@@ -6,20 +6,25 @@
 #include <string>
 #include <vector>
 
+#include "spec/noise_scenarios.hpp"
 #include "spec/spec.hpp"
 
-namespace obsctl::io {
+namespace obsctl::codegen {
 
 // Every float as a C literal that round-trips in 32-bit: 9 significant digits, 'f' suffix.
 std::string floatLiteral(double value);
 
 // With peaks (the double reference's, see reference::loopPeaks), the header also carries
-// the fixed-point step (io/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
+// the fixed-point step (codegen/fixed_point_writer.hpp); OBSCTL_ARITHMETIC says which step the
 // firmware runs: the spec's firmware.arithmetic, which needs peaks when it is "fixed".
 // Caveats (what the certificate relies on without proof: a user Jacobian bound sampling
 // did not refute) are written into the banner, one per line.
 std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                         const Eigen::VectorXd* peaks = nullptr, const std::vector<std::string>& caveats = {});
+
+// What the header's comment says the loop applies for scenario s at rate, on one line
+// ("sine140 10% at 140 Hz on y: applied at 140 Hz"); empty for a scenario without noise.
+std::string appliedNoise(const NoiseScenario& s, double rate);
 
 // dt * (text), text an expression of the spec over x1..xn, u1..um: parsed again with dt as
 // an exact factor (1/rate), so that the constants fold into one before they are printed.
@@ -29,4 +34,4 @@ symbolic::Expression dtTimesExpression(const Spec& spec, const std::string& text
 // float resolution of M (2^-24 of its largest magnitude), as header_writer.cpp explains.
 bool keptInHotPath(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c);
 
-}  // namespace obsctl::io
+}  // namespace obsctl::codegen
