@@ -17,6 +17,7 @@
 #include "reference/discrete_reference.hpp"
 #include "solver/sdp.hpp"
 #include "spec/spec.hpp"
+#include "util/atomic_file.hpp"
 #include "../test_specs.hpp"
 #include "../../../bench/chain_spec.hpp"
 #include "bounds/loop_analysis.hpp"
@@ -146,6 +147,54 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   for (int i = 0; i < spec.n(); ++i) EXPECT_LT(b.bound[static_cast<std::size_t>(i)], 0.2 * peaks(i)) << "x" << i + 1;
 }
 
+// What synth runs: one common P for every scenario, each scenario's decay proven with it
+// (decayOf), the noise verdicts and the largest amplitude of that P, each proven exactly;
+// a perturbed P or gain is refused.
+TEST(LoopBounds, OneCommonPProvesEveryScenarioAndRefusesAPerturbedOne) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  const auto solver = solver::makeCsdpSolver();
+  const Eigen::VectorXd peaks = codegen::loopPeaks(spec, d.run.design.K, d.run.design.L, 2000);
+  verify::RationalMatrix common;
+  const auto all = bounds::fixedPointBounds(spec, d.poly, d.run.design.K, d.run.design.L, peaks, *solver, {}, &common);
+  ASSERT_EQ(all.size(), 4u);
+  ASSERT_EQ(common.rows(), 2 * spec.n());
+  for (const bounds::ScenarioBound& b : all) {
+    ASSERT_TRUE(b.decay.proven) << b.scenario << ": " << b.decay.failure;
+    EXPECT_TRUE(b.bound.proven) << b.scenario << ": " << b.bound.failure;
+    EXPECT_LT(b.decay.rho, 1);
+    const auto vertices = bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, b.noise);
+    EXPECT_EQ(bounds::checkDecay(vertices, spec.firmware.rateHz, b.decay.P, b.decay.lambda), "") << b.scenario;
+    // The decay decayOf claims is near the largest this P allows: twice it fails.
+    EXPECT_NE(bounds::checkDecay(vertices, spec.firmware.rateHz, b.decay.P, 2 * b.decay.lambda), "") << b.scenario;
+  }
+  const bounds::NoiseReport r = bounds::noiseVerdicts(spec, d.poly, d.run.design.K, d.run.design.L, &common, *solver, {});
+  ASSERT_TRUE(r.notCovered.empty()) << r.notCovered;
+  for (const bounds::NoiseVerdict& v : r.scenarios) {
+    EXPECT_TRUE(v.continuous) << v.scenario;
+    EXPECT_TRUE(v.discrete) << v.scenario;
+  }
+  for (const auto* range : {&r.yContinuous, &r.yDiscrete, &r.yfContinuous, &r.yfDiscrete}) {
+    EXPECT_TRUE(range->withOneP);
+    EXPECT_GE(range->proven, 0.45);
+    EXPECT_LT(range->proven, range->refused);
+  }
+  const double rate = spec.firmware.rateHz;
+  EXPECT_EQ(bounds::checkDecay(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{r.yfDiscrete.proven, true}),
+                               rate, common, 0), "");
+  // Past the end the P's own double test failed at, the exact check refuses it too.
+  EXPECT_NE(bounds::checkDecay(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{r.yfDiscrete.refused + 0.01, true}),
+                               rate, common, 0), "");
+  // A perturbed P, and the common P with a perturbed gain, are refused.
+  verify::RationalMatrix bad = common;
+  bad(0, 0) = bad(0, 0) / 4;
+  EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, d.run.design.L, bounds::Noise{}), rate, bad).proven);
+  Eigen::MatrixXd L2 = d.run.design.L;
+  L2(0, 0) *= 1.5;
+  EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, L2, bounds::Noise{}), rate, common).proven);
+}
+
 // design.noise_amplitude: step 2 with the noise vertices gives an L whose noisy loop is
 // proven (continuous, at that amplitude, both shapes), and whose clean certificate holds.
 TEST(NoiseDesign, ObserverDesignedWithTheNoiseIsCertifiedAtItsAmplitude) {
@@ -164,6 +213,41 @@ TEST(NoiseDesign, ObserverDesignedWithTheNoiseIsCertifiedAtItsAmplitude) {
   }
   const verify::CostTerms cost{d.run.design.cost.M, d.run.design.cost.Mplus, 0.0};
   EXPECT_TRUE(verify::certifyAugmented(d.poly, cost, d.run.design.K, noisy->L, noisy->Pc, noisy->P0, 1e-9).certified);
+}
+
+// Where the noise design helps (specs/table1_noise.toml, docs/sampled-data.md): Table I at
+// gamma = 200. The plain observer is certified without noise but no V is found for
+// sine140's noise (y times 1 + 0.1 s); the observer designed with that noise is proven for
+// it, continuous and Euler at 1 kHz. Fails if the noise design stops helping, or if a
+// perturbed gain passes the exact check with the noise design's P.
+TEST(NoiseDesign, HelpsWhereThePlainObserverIsNotCertifiedForTheNoise) {
+  const std::string text = readFile(OBSCTL_SOURCE_DIR "/specs/table1_noise.toml");
+  const Designed d = design(text, "table1_noise.toml");
+  ASSERT_TRUE(d.run.certified());
+  const Spec& spec = d.spec;
+  ASSERT_EQ(spec.design.noiseAmplitude, 0.1);
+  const bounds::Noise sine140{0.1, false};
+  const auto solver = solver::makeCsdpSolver();
+  const Eigen::MatrixXd& K = d.run.design.K;
+  // The plain design (designAndCertify does not apply noise_amplitude; synth does).
+  const auto plain = bounds::loopVertices(spec, d.poly, K, d.run.design.L, sine140);
+  EXPECT_FALSE(bounds::fastestDecay(plain, 0.0, *solver, {}, false).proven);
+  EXPECT_FALSE(bounds::fastestDecay(plain, spec.firmware.rateHz, *solver, {}, false).proven);
+  std::string message;
+  const auto noisy = bounds::designObserverForNoise(spec, d.poly, K, d.run.design.cost.Mplus, 0.1, *solver, {}, message);
+  ASSERT_TRUE(noisy.has_value()) << message;
+  const verify::CostTerms cost{d.run.design.cost.M, d.run.design.cost.Mplus, 0.0};
+  EXPECT_TRUE(verify::certifyAugmented(d.poly, cost, K, noisy->L, noisy->Pc, noisy->P0, spec.design.verifyMargin).certified);
+  const auto vertices = bounds::loopVertices(spec, d.poly, K, noisy->L, sine140);
+  for (const double rate : {0.0, spec.firmware.rateHz}) {
+    const bounds::DecayCertificate proven = bounds::fastestDecay(vertices, rate, *solver, {}, false);
+    ASSERT_TRUE(proven.proven) << "rate " << rate << ": " << proven.failure;
+    // The same P with the plain L, or with the noise design's L perturbed, is refused.
+    EXPECT_NE(bounds::checkDecay(plain, rate, proven.P, 0), "") << "rate " << rate;
+    Eigen::MatrixXd L2 = noisy->L;
+    L2.col(0) *= 1.2;
+    EXPECT_NE(bounds::checkDecay(bounds::loopVertices(spec, d.poly, K, L2, sine140), rate, proven.P, 0), "") << "rate " << rate;
+  }
 }
 
 // A box spec: f2 = x1^2 has no global bound, so every claim is regional. Its proven
