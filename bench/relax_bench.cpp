@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "chain_spec.hpp"
-#include "cpu_seconds.hpp"
+#include "util/phase_clock.hpp"
 #include "pipeline/design_run.hpp"
 #include "polytope/polytope.hpp"
 #include "relax/lft.hpp"
@@ -31,7 +31,7 @@
 namespace {
 
 using namespace obsctl;
-using obsctl::bench::cpuSeconds;
+using obsctl::util::cpuSecondsWithChildren;
 
 std::string loadAverage() {
   std::ifstream f("/proc/loadavg");
@@ -94,11 +94,11 @@ int main(int argc, char** argv) {
       const Polytope poly = buildPolytope(spec);
       const double blocks = relax::augmentedVertexCount(poly);
       if (relaxation == std::string("vertices") && blocks > vertexLimit) continue;
-      const double cpu0 = cpuSeconds();
+      const double cpu0 = cpuSecondsWithChildren();
       const auto t0 = std::chrono::steady_clock::now();
       const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, {});
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const double cpu = cpuSeconds() - cpu0;
+      const double cpu = cpuSecondsWithChildren() - cpu0;
       std::ostringstream row;
       row << c.robots << ',' << spec.n() << ',' << poly.fCoords.size() << ',' << run.relaxation << ',' << blocks << ','
           << (run.certified() && run.controller.certified ? "yes" : "no") << ',' << run.solves << ',' << wall << ',' << cpu

@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "chain_spec.hpp"
-#include "cpu_seconds.hpp"
+#include "util/phase_clock.hpp"
 #include "polytope/polytope.hpp"
 #include "sampled/discrete_certificate.hpp"
 #include "sampled/discrete_lyapunov.hpp"
@@ -15,7 +15,7 @@
 namespace {
 
 using namespace obsctl;
-using obsctl::bench::cpuSeconds;
+using obsctl::util::cpuSecondsWithChildren;
 
 void runSynthesis(benchmark::State& state, const std::string& text) {
   const Spec spec = parseSpec(text, "bench.toml");
@@ -23,7 +23,7 @@ void runSynthesis(benchmark::State& state, const std::string& text) {
   const auto solver = solver::makeCsdpSolver();
   double solverSeconds = 0.0;
   int iterations = 0;
-  const double cpuStart = cpuSeconds();
+  const double cpuStart = cpuSecondsWithChildren();
   for (auto _ : state) {
     const synth::Synthesis d = synth::synthesize(spec, poly, *solver, {});
     if (!d.solved()) state.SkipWithError("synthesis failed");
@@ -31,7 +31,7 @@ void runSynthesis(benchmark::State& state, const std::string& text) {
     iterations = d.step1.solve.iterations + d.step2.solve.iterations;
     benchmark::DoNotOptimize(d.K.data());
   }
-  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSecondsWithChildren() - cpuStart), benchmark::Counter::kAvgIterations);
   state.counters["vertices"] = static_cast<double>(poly.fVertexCount() * poly.fVertexCount() * poly.gVertexCount());
   state.counters["states"] = spec.n();
   state.counters["solver_ms"] = benchmark::Counter(1e3 * solverSeconds, benchmark::Counter::kAvgIterations);
@@ -72,12 +72,12 @@ void BM_SampledSearchRobot(benchmark::State& state) {
   const RobotLoop& r = robotLoop();
   const sampled::DiscreteLoop loop = r.loopAt(1000.0);
   const auto solver = solver::makeCsdpSolver();
-  const double cpuStart = cpuSeconds();
+  const double cpuStart = cpuSecondsWithChildren();
   for (auto _ : state) {
     const auto found = sampled::findDiscreteLyapunov(loop, sampled::LyapunovShape::BlockDiagonal, {}, *solver, {});
     if (!found.solved()) state.SkipWithError("no P");
   }
-  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSecondsWithChildren() - cpuStart), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SampledSearchRobot)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -98,13 +98,13 @@ void BM_SampledRateRangeRobot(benchmark::State& state) {
   sampled::RateRangeOptions options;
   options.requiredRelativeMargin = r.spec.design.verifyMargin;
   int solves = 0;
-  const double cpuStart = cpuSeconds();
+  const double cpuStart = cpuSecondsWithChildren();
   for (auto _ : state) {
     const auto range = sampled::certifiedRateRange([&](double rate) { return r.loopAt(rate); }, options, *solver, {});
     if (!range.found) state.SkipWithError("no certified rate");
     solves = range.solves;
   }
-  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSeconds() - cpuStart), benchmark::Counter::kAvgIterations);
+  state.counters["cpu_ms_with_solver"] = benchmark::Counter(1e3 * (cpuSecondsWithChildren() - cpuStart), benchmark::Counter::kAvgIterations);
   state.counters["solves"] = solves;
 }
 BENCHMARK(BM_SampledRateRangeRobot)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -59,6 +59,20 @@ std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, c
   return {};
 }
 
+namespace {
+
+// The certificate of a P whose decay lambda the exact check has passed at step h.
+DecayCertificate provenDecay(const Q& P, const mpq_class& lambda, const mpq_class& h) {
+  DecayCertificate c;
+  c.proven = true;
+  c.P = P;
+  c.lambda = lambda;
+  c.rho = 1 - h * lambda;
+  return c;
+}
+
+}  // namespace
+
 DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz, const Q& P) {
   DecayCertificate out;
   out.failure = "no vertices";
@@ -82,11 +96,7 @@ DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz,
       if (lq == 0) break;
       continue;
     }
-    out.proven = true;
-    out.P = P;
-    out.lambda = lq;
-    out.rho = 1 - hq * lq;
-    out.failure.clear();
+    out = provenDecay(P, lq, hq);
     break;
   }
   return out;
@@ -156,11 +166,7 @@ DecayCertificate fastestDecay(const std::vector<LoopVertex>& vertices, double ra
       best.failure = "the solver's P is refused by the exact check: " + failure;
       continue;
     }
-    best.proven = true;
-    best.P = Pq;
-    best.lambda = lq;
-    best.rho = 1 - hq * lq;
-    best.failure.clear();
+    best = provenDecay(Pq, lq, hq);
     break;
   }
   return best;

@@ -22,20 +22,16 @@ bool solverFinds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& 
   return solvedDecay(loopVertices(spec, poly, K, L, noise), rateHz, solver, options);
 }
 
-AmplitudeRange largest(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
-                       bool onF, double rateHz, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
-  AmplitudeRange r;
-  if (!certified(spec, poly, K, L, Noise{0.0, onF}, rateHz, solver, options)) {
-    r.refused = 0.0;
-    return r;
-  }
-  // The search steps by the solver; then the largest amplitude it found is proven
-  // exactly, stepping down the ones it found until one is.
+// The largest amplitude in [0, 1] that `proves`: a bisection to 1/256 on `finds` (cheaper,
+// not exact), then the largest amplitude it found proven, stepping down the found ones
+// until one is. refused is where the bisection ended.
+template <typename Finds, typename Proves>
+void bisectThenProve(const Finds& finds, const Proves& proves, AmplitudeRange& r) {
   std::vector<double> found;
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 8; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (solverFinds(spec, poly, K, L, Noise{mid, onF}, rateHz, solver, options)) {
+    if (finds(mid)) {
       lo = mid;
       found.push_back(mid);
     } else {
@@ -44,10 +40,22 @@ AmplitudeRange largest(const Spec& spec, const Polytope& poly, const Eigen::Matr
   }
   r.refused = hi;
   for (auto a = found.rbegin(); a != found.rend(); ++a)
-    if (certified(spec, poly, K, L, Noise{*a, onF}, rateHz, solver, options)) {
+    if (proves(*a)) {
       r.proven = *a;
       break;
     }
+}
+
+AmplitudeRange largest(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                       bool onF, double rateHz, const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+  AmplitudeRange r;
+  if (!certified(spec, poly, K, L, Noise{0.0, onF}, rateHz, solver, options)) {
+    r.refused = 0.0;
+    return r;
+  }
+  // The search steps by the solver alone; the exact check proves its end.
+  bisectThenProve([&](double a) { return solverFinds(spec, poly, K, L, Noise{a, onF}, rateHz, solver, options); },
+                  [&](double a) { return certified(spec, poly, K, L, Noise{a, onF}, rateHz, solver, options); }, r);
   return r;
 }
 
@@ -117,23 +125,8 @@ AmplitudeRange largestWith(const Spec& spec, const Polytope& poly, const Eigen::
     r.refused = 0.0;
     return r;
   }
-  std::vector<double> found;
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 8; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (passes(mid)) {
-      lo = mid;
-      found.push_back(mid);
-    } else {
-      hi = mid;
-    }
-  }
-  r.refused = hi;
-  for (auto a = found.rbegin(); a != found.rend(); ++a)
-    if (checkDecay(loopVertices(spec, poly, K, L, Noise{*a, onF}), rateHz, P, 0).empty()) {
-      r.proven = *a;
-      break;
-    }
+  bisectThenProve(passes,
+                  [&](double a) { return checkDecay(loopVertices(spec, poly, K, L, Noise{a, onF}), rateHz, P, 0).empty(); }, r);
   return r;
 }
 
