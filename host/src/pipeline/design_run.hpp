@@ -29,12 +29,11 @@ struct DesignRun {
 // A solver meets "<= -eps I" with a margin of about eps, absolute and in its own (scaled)
 // coordinates; the exact check asks for a margin relative to each block's size in the
 // original coordinates, and a scaled solve's eps maps back to something arbitrarily small.
-// So when a solve succeeds but a certificate falls short, the design is solved again with
-// an explicit margin in the original coordinates (synth::Margins): 10 * verify_margin
-// times the largest vertex block of the previous solution, for each step that fell short
-// (at most three times). The LMI is then genuinely stricter, and nothing in the check is
-// relaxed; the spec's eps is never raised (raising it in solver coordinates made the
-// scaled problem infeasible). A stricter solve that fails keeps the previous design.
+// So when a certificate falls short, that step is solved once more for the margin in the
+// original coordinates, with the cost capped at twice the solve's V(0) (design_run.cpp,
+// certifyOrCentre): every step is solved at most twice, nothing in the check is relaxed,
+// and the spec's eps is never raised. Above the relaxation threshold the D-scaled design
+// (relax/) runs instead.
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options);
 
