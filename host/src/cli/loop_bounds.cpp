@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/json_text.hpp"
+
 namespace obsctl::cli {
 namespace {
 
@@ -103,14 +105,7 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
     auto level = [](const bounds::RegionLevel& l) {
       json j = {{"proven", l.proven}, {"failure", l.failure}, {"c", l.c}, {"v0", l.v0}, {"start_inside", l.startInside}};
       if (l.proven) {
-        const Eigen::MatrixXd P = l.P.toLongDouble().cast<double>();
-        json rowsP = json::array();
-        for (Eigen::Index r = 0; r < P.rows(); ++r) {
-          json row = json::array();
-          for (Eigen::Index c = 0; c < P.cols(); ++c) row.push_back(P(r, c));
-          rowsP.push_back(row);
-        }
-        j["P"] = rowsP;
+        j["P"] = io::matrixRows(l.P.toLongDouble().cast<double>());
       }
       return j;
     };
@@ -131,14 +126,7 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
       }
       e["bound"] = bound;
       if (b.decay.proven) {  // the proven P (doubles taken exactly), so a test can evaluate V
-        const Eigen::MatrixXd P = b.decay.P.toLongDouble().cast<double>();
-        json rowsP = json::array();
-        for (Eigen::Index r = 0; r < P.rows(); ++r) {
-          json row = json::array();
-          for (Eigen::Index c = 0; c < P.cols(); ++c) row.push_back(P(r, c));
-          rowsP.push_back(row);
-        }
-        e["P"] = rowsP;
+        e["P"] = io::matrixRows(b.decay.P.toLongDouble().cast<double>());
       }
       e["ratio_to_peak"] = ratio;
       list.push_back(e);

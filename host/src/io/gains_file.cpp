@@ -19,16 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-json rows(const Eigen::MatrixXd& m) {
-  json out = json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    json row = json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    out.push_back(row);
-  }
-  return out;
-}
-
 Eigen::MatrixXd readMatrix(const json& doc, const std::string& path, const std::string& key, int rows, int cols) {
   if (!doc.contains(key)) throw InputError(path, key, "missing");
   const json& v = doc.at(key);
@@ -111,7 +101,7 @@ json rateVerdictJson(const sampled::RateVerdict& r) {
     out["rho_max"] = r.cert.rhoMax;
     out["rho"] = r.cert.rho;
     out["cost_bound"] = r.cert.costBound;
-    out["P"] = rows(r.cert.P);
+    out["P"] = matrixRows(r.cert.P);
     out["failures"] = r.cert.check.failures;
   }
   return out;
@@ -191,14 +181,14 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sa
   doc["spec_sha256"] = spec.sha256;
   doc["certified"] = augmented.certified;
   doc["regional"] = d.poly.regional;
-  doc["K"] = rows(d.K);
-  doc["L"] = rows(d.L);
+  doc["K"] = matrixRows(d.K);
+  doc["L"] = matrixRows(d.L);
   // Pc and P0 are the continuous certificate's: left out when it does not hold (a design
   // for the sampled loop whose gains the continuous check refuses), so that verify does
   // not read them as one.
   if (augmented.certified) {
-    doc["Pc"] = rows(d.Pc);
-    doc["P0"] = rows(d.P0);
+    doc["Pc"] = matrixRows(d.Pc);
+    doc["P0"] = matrixRows(d.P0);
     // The D-scaled relaxation's certificate is (Pc, P0, multiplier): verify proves it at
     // the relaxation's cost instead of at every vertex.
     if (run.relaxation == "d-scaling")
@@ -217,8 +207,8 @@ std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sa
   // What "certified" relies on without proof: a user Jacobian bound narrower than the
   // proven enclosure, which sampling did not refute.
   doc["caveats"] = d.poly.warnings;
-  doc["cost_weight"] = {{"indefinite", d.cost.indefinite}, {"min_eigenvalue", d.cost.minEigenvalue}, {"M_plus", rows(d.cost.Mplus)}};
-  doc["polytope"] = {{"f", coordinates(d.poly.fCoords)}, {"g", coordinates(d.poly.gCoords)}, {"A_folded", rows(d.poly.A)}, {"C_folded", rows(d.poly.C)}};
+  doc["cost_weight"] = {{"indefinite", d.cost.indefinite}, {"min_eigenvalue", d.cost.minEigenvalue}, {"M_plus", matrixRows(d.cost.Mplus)}};
+  doc["polytope"] = {{"f", coordinates(d.poly.fCoords)}, {"g", coordinates(d.poly.gCoords)}, {"A_folded", matrixRows(d.poly.A)}, {"C_folded", matrixRows(d.poly.C)}};
   doc["scaling"] = {{"applied", d.scaled}, {"reason", d.scalingReason}, {"d", std::vector<double>(d.scaling.d.data(), d.scaling.d.data() + d.scaling.d.size())}, {"tau", d.scaling.tau}};
   doc["solver"] = {solverJson("csdp", d.step1), solverJson("csdp", d.step2)};
   doc["solver"][0]["step"] = "controller";

@@ -13,4 +13,14 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& path) {
   }
 }
 
+nlohmann::json matrixRows(const Eigen::MatrixXd& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
 }  // namespace obsctl::io

@@ -2,6 +2,7 @@
 // the double range (1e400), are bad input naming the file.
 #pragma once
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -9,5 +10,8 @@
 namespace obsctl::io {
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& path);
+
+// A matrix as a JSON array of its rows, the layout of every matrix obsctl writes.
+nlohmann::json matrixRows(const Eigen::MatrixXd& m);
 
 }  // namespace obsctl::io
