@@ -63,7 +63,7 @@ endif()
 if(NOT DEFINED OBSCTL_FIRMWARE_ELF)
   set(OBSCTL_FIRMWARE_ELF ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
 endif()
-obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr obsctl_firmware_file obsctl_run)
+obsctl_test(firmware_test SOURCES firmware_test.cpp DEPS obsctl_simavr obsctl_firmware_file obsctl_link_samples obsctl_run)
 target_compile_definitions(firmware_test PRIVATE OBSCTL_FIRMWARE_ELF="${OBSCTL_FIRMWARE_ELF}")
 
 # The same tests on the stand-in firmware, so that they are known to pass on a correct

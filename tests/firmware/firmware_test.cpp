@@ -19,6 +19,7 @@
 #include "build_override.hpp"
 #include "io/firmware_file.hpp"
 #include "link/sample_formats.hpp"
+#include "link/sample_rows.hpp"
 #include "simavr/interrupt_timer.hpp"
 #include "simavr/simulator.hpp"
 
@@ -167,14 +168,8 @@ class FirmwareTest : public testing::Test {
     if (f.type != OBSCTL_PROTO_MSG_SAMPLE) return std::nullopt;
     Sample s{f.cycle, f.seq, 0, std::vector<float>(dims_.n), std::vector<float>(dims_.n), std::vector<float>(dims_.m),
              std::vector<float>(dims_.p), 0, 0, 0};
-    std::vector<std::uint32_t> words(2u * dims_.n + dims_.m + dims_.p);
-    obsctl_proto_sample_t raw{};
-    raw.x = words.data();
-    raw.xhat = raw.x + dims_.n;
-    raw.u = raw.xhat + dims_.n;
-    raw.y = raw.u + dims_.m;
-    const obsctl_proto_frame_t v = f.view();
-    if (obsctl_proto_decode_sample(&v, &dims_, &raw) != OBSCTL_PROTO_OK) {
+    link::RawSample raw;
+    if (link::decodeRawSample(f, dims_, raw) != OBSCTL_PROTO_OK) {
       ADD_FAILURE() << "SAMPLE does not decode with n, m, p = " << int(dims_.n) << ", " << int(dims_.m) << ", " << int(dims_.p);
       return std::nullopt;
     }
@@ -182,7 +177,7 @@ class FirmwareTest : public testing::Test {
     std::size_t j = 0;
     for (std::vector<float>* out : {&s.x, &s.xhat, &s.u, &s.y})
       for (float& value : *out) {
-        value = obsctl_proto_sample_value(words[j], formats_.word.at(j));
+        value = obsctl_proto_sample_value(raw.words[j], formats_.word.at(j));
         ++j;
       }
     s.step = raw.step;

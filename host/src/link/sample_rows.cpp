@@ -25,15 +25,26 @@ SampleRows::SampleRows(const obsctl_proto_dims_t& dims, double rateHz, SampleFor
   trajectory_.p = dims.p;
 }
 
-trajectory::Sample SampleRows::decode(const Frame& frame) {
-  std::vector<std::uint32_t> words(formats_.word.size());
+std::uint8_t decodeRawSample(const Frame& frame, const obsctl_proto_dims_t& dims, RawSample& out) {
+  out.words.assign(2u * dims.n + dims.m + dims.p, 0);
   obsctl_proto_sample_t s{};
-  s.x = words.data();
-  s.xhat = s.x + dims_.n;
-  s.u = s.xhat + dims_.n;
-  s.y = s.u + dims_.m;
+  s.x = out.words.data();
+  s.xhat = s.x + dims.n;
+  s.u = s.xhat + dims.n;
+  s.y = s.u + dims.m;
   const obsctl_proto_frame_t view = frame.view();
-  const std::uint8_t rc = obsctl_proto_decode_sample(&view, &dims_, &s);
+  const std::uint8_t rc = obsctl_proto_decode_sample(&view, &dims, &s);
+  out.step = s.step;
+  out.cycles = s.cycles;
+  out.overruns = s.overruns;
+  out.drops = s.drops;
+  return rc;
+}
+
+trajectory::Sample SampleRows::decode(const Frame& frame) {
+  RawSample s;
+  const std::uint8_t rc = decodeRawSample(frame, dims_, s);
+  const std::vector<std::uint32_t>& words = s.words;
   if (rc != OBSCTL_PROTO_OK)
     throw std::runtime_error("frame seq " + std::to_string(frame.seq) + " is not a SAMPLE of n=" +
                              std::to_string(dims_.n) + " m=" + std::to_string(dims_.m) + " p=" +

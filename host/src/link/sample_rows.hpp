@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "protocol/obsctl_protocol.h"
 #include "link/sample_formats.hpp"
@@ -15,6 +16,17 @@
 #include "trajectory/trajectory.hpp"
 
 namespace obsctl::link {
+
+// One SAMPLE frame's raw contents: the words in wire order (x, xhat, u, y), unconverted,
+// and its tail.
+struct RawSample {
+  std::vector<std::uint32_t> words;
+  std::uint32_t step = 0, cycles = 0;
+  std::uint16_t overruns = 0, drops = 0;
+};
+// OBSCTL_PROTO_OK and out filled, or the protocol's error when the frame is not a SAMPLE
+// of these dimensions.
+std::uint8_t decodeRawSample(const Frame& frame, const obsctl_proto_dims_t& dims, RawSample& out);
 
 class SampleRows {
  public:
