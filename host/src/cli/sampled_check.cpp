@@ -7,7 +7,8 @@ namespace obsctl::cli {
 using sampled::hz;
 
 void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verbose) {
-  out << "sampled-data certificate (the firmware's Euler loop z+ = (I + h Phi) z at every vertex, exact):\n";
+  out << "sampled-data certificate (the firmware's Euler loop z+ = (I + h Phi) z at every vertex, exact"
+      << (v.relaxation == "vertices" ? "" : "; proven on the " + v.relaxation + " relaxation, never at the vertices") << "):\n";
   if (!v.covered) {
     out << "  NOT COVERED: " << v.notCovered << "\n";
     return;
@@ -18,8 +19,12 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
       return;
     }
     const auto& c = r.cert;
-    out << (c.certified() ? "CERTIFIED" : "NOT CERTIFIED") << ", " << c.check.vertices.size()
-        << " vertices, smallest proven relative margin " << c.check.minRelativeMargin << ", V(z+) <= " << std::setprecision(8)
+    out << (c.certified() ? "CERTIFIED" : "NOT CERTIFIED") << ", ";
+    if (v.relaxation == "vertices")
+      out << c.check.vertices.size() << " vertices";
+    else
+      out << (c.check.vertices.empty() ? std::string("D-scaled relaxation") : c.check.vertices.front().label);
+    out << ", smallest proven relative margin " << c.check.minRelativeMargin << ", V(z+) <= " << std::setprecision(8)
         << c.rhoMax << std::setprecision(6) << " V(z), sampled cost sum_k h [x;u]^T M+ [x;u] <= V(z0) = " << c.costBound << "\n";
     if (verbose)
       for (std::size_t k = 0; k < c.check.vertices.size(); ++k)
@@ -40,8 +45,9 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
   const sampled::RateRange& r = v.range;
   if (r.found && !r.searched) {
     out << "  certified rates: every rate >= " << hz(r.lowestHz) << " (where the P found at " << hz(v.rateHz)
-        << " stops: proven at " << hz(r.lowestHz)
-        << ", and so at every shorter step; lower rates not searched, obsctl verify searches them)\n";
+        << (v.relaxation == "vertices" ? "" : " and its multiplier") << " stops: proven at " << hz(r.lowestHz)
+        << ", and so at every shorter step; lower rates not searched"
+        << (v.relaxation == "vertices" ? ", obsctl verify searches them)\n" : ", by obsctl verify either: no other P is searched on the relaxation)\n");
   } else if (r.found) {
     out << "  certified rates: every rate >= " << hz(r.lowestHz) << " (proven at " << hz(r.lowestHz)
         << "; a P that holds at a step holds at every shorter one)";

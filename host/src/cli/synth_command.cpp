@@ -167,8 +167,11 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
 
   // The loop the firmware runs, side by side with the continuous certificate above. Its
   // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
+  Eigen::MatrixXd continuousP = Eigen::MatrixXd::Zero(2 * spec.n(), 2 * spec.n());
+  continuousP.topLeftCorner(spec.n(), spec.n()) = design.Pc;
+  continuousP.bottomRightCorner(spec.n(), spec.n()) = design.P0;
   const sampled::SampledVerdict sampledVerdict =
-      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false);
+      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false, &continuousP);
   lap("sampled certificate and rate range");
   printSampled(std::cout, sampledVerdict, common.verbose);
   std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampledSummary(sampledVerdict)

@@ -133,7 +133,14 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   }
   // The loop the firmware would run with these gains, at the spec's rate; the refused end
   // of the range is proven (CSDP's infeasibility certificate checked exactly).
-  const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
+  Eigen::MatrixXd continuousP;
+  if (gains.Pc && gains.P0) {
+    continuousP = Eigen::MatrixXd::Zero(2 * spec.n(), 2 * spec.n());
+    continuousP.topLeftCorner(spec.n(), spec.n()) = *gains.Pc;
+    continuousP.bottomRightCorner(spec.n(), spec.n()) = *gains.P0;
+  }
+  const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true,
+                                                              true, continuousP.size() ? &continuousP : nullptr);
   printSampled(std::cout, sampledVerdict, common.verbose);
   // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
   const std::vector<std::string> overBound = pipeline::gainBoundViolations(spec, gains.K, gains.L);

@@ -104,6 +104,7 @@ json rateVerdictJson(const sampled::RateVerdict& r) {
     out["P"] = matrixRows(r.cert.P);
     out["failures"] = r.cert.check.failures;
   }
+  if (r.multiplier.size() > 0) out["multiplier"] = std::vector<double>(r.multiplier.data(), r.multiplier.data() + r.multiplier.size());
   return out;
 }
 
@@ -112,6 +113,8 @@ json sampledJson(const sampled::SampledVerdict& v) {
   out["claim"] = "P > 0 and [[P - h T^T M+ T, Ad^T P], [P Ad, P]] > 0 at every vertex of the Euler loop z+ = Ad z, z = (x, e), exact";
   out["rate_hz"] = v.rateHz;
   out["covered"] = v.covered;
+  // "d-scaling": one LMI and the lemma of docs/relaxation.md prove the claim on the whole box.
+  out["relaxation"] = v.relaxation;
   if (!v.covered) {
     out["not_covered"] = v.notCovered;
     out["firmware_rate_certified"] = false;

@@ -61,6 +61,7 @@ struct RateVerdict {
   bool certified = false;
   DiscreteLyapunovSearch search;
   DiscreteCertificate cert;  // set when the search solved (full: false leaves it empty)
+  Eigen::VectorXd multiplier;  // the D-scaled relaxation's D (sampled/relaxed_discrete.hpp), when that proved it
 };
 // full: certifyDiscrete (margins, decrease rates); otherwise provenDiscrete only.
 RateVerdict certifyAtRate(const DiscreteLoop& loop, const RateRangeOptions& options, const solver::SdpSolver& solver,

@@ -12,6 +12,10 @@ namespace obsctl::sampled {
 
 struct SampledVerdict {
   double rateHz = 0.0;
+  // Which form proved it: "vertices" (one Schur block per vertex, certifyDiscrete) or
+  // "d-scaling" (one LMI and the lemma, certifyDiscreteRelaxed; the multipliers are in
+  // solve.multiplier and header.multiplier).
+  std::string relaxation = "vertices";
   // Whether the firmware's integrator is the Euler step this certificate is about; when
   // not (RK4), nothing below is claimed and notCovered says why.
   bool covered = false;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "codegen/header_model.hpp"
+#include "sampled_check/relaxed_check.hpp"
 #include "relax/relaxed_design.hpp"
 #include "synth/scaling.hpp"
 
@@ -16,6 +17,14 @@ Eigen::VectorXd z0Of(const Spec& spec) {
   return z0;
 }
 
+std::string arithmeticNote(const Spec& spec) {
+  if (spec.firmware.arithmetic == "fixed")
+    return "firmware.arithmetic = \"fixed\": the chip multiplies by 16-bit fixed-point coefficients, not by these float "
+           "constants; their quantisation and every rounding of the step are not in this certificate, but in the "
+           "fixed-point ultimate bound, which is proven for the chip's own coefficients and roundings";
+  return "the float step's rounding of each product and sum is not in this certificate, only its constants";
+}
+
 }  // namespace
 
 std::string hz(double v) {
@@ -26,7 +35,8 @@ std::string hz(double v) {
 
 SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                      const Eigen::MatrixXd& L, const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver,
-                                     const solver::SdpOptions& options, bool proveRefusal, bool searchRange) {
+                                     const solver::SdpOptions& options, bool proveRefusal, bool searchRange,
+                                     const Eigen::MatrixXd* continuousP) {
   SampledVerdict v;
   v.rateHz = spec.firmware.rateHz;
   if (spec.firmware.integrator != "euler") {
@@ -34,13 +44,12 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
                    "\": the sampled-data certificate is for the Euler step only; nothing is claimed for this integrator";
     return v;
   }
-  // The discrete certificate enumerates the step-2 vertices (4^q 2^r Schur blocks, each
-  // solved about a dozen times by the rate bisection): where the design itself left the
-  // vertices for the D-scaled LMI because they cost too much, so would this check.
+  // Where the design left the vertices for the D-scaled LMI because they cost too much, so
+  // does this check: the same claim on the relaxation (sampled/relaxed_discrete.hpp).
   const relax::Choice relaxation = relax::chooseRelaxation(spec, poly);
   if (relaxation.relaxation != "vertices") {
-    v.notCovered = "design.relaxation = \"" + relaxation.relaxation + "\" (" + relaxation.reason +
-                   "): the sampled-data certificate is checked at the vertices only, so it is not checked for this design";
+    v = checkSampledRelaxed(spec, poly, K, L, Mplus, continuousP, solver, options);
+    v.arithmeticNote = arithmeticNote(spec);
     return v;
   }
   v.covered = true;
@@ -81,13 +90,7 @@ SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen:
     v.headerSameP = v.header.certified;
   }
   if (!v.header.certified) v.header = certifyAtRate(headerLoop, opts, solver, quick);
-  if (spec.firmware.arithmetic == "fixed")
-    v.arithmeticNote =
-        "firmware.arithmetic = \"fixed\": the chip multiplies by 16-bit fixed-point coefficients, not by these float "
-        "constants; their quantisation and every rounding of the step are not in this certificate, but in the "
-        "fixed-point ultimate bound, which is proven for the chip's own coefficients and roundings";
-  else
-    v.arithmeticNote = "the float step's rounding of each product and sum is not in this certificate, only its constants";
+  v.arithmeticNote = arithmeticNote(spec);
   return v;
 }
 
@@ -96,6 +99,7 @@ std::string sampledSummary(const SampledVerdict& v) {
   s << "discrete (Euler, " << hz(v.rateHz) << "): ";
   if (!v.covered) return s.str() + "not covered (" + v.notCovered + ")";
   s << (v.certifiedAtRate() ? "certified" : "NOT certified");
+  if (v.relaxation != "vertices") s << " (" << v.relaxation << " relaxation)";
   if (v.range.found)
     s << "; certified rates >= " << hz(v.range.lowestHz);
   else

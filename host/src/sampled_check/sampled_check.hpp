@@ -18,10 +18,13 @@ namespace obsctl::sampled {
 // bisection over rates (a dozen solves; proveRefusal checks CSDP's claim of infeasibility
 // at the refused end exactly, seconds, so that "refused" means "no certificate exists");
 // without it, the rates that the P found at the spec's rate certifies (no solve), and
-// nothing is said about the rates below them.
+// nothing is said about the rates below them. For a design on the D-scaled relaxation
+// (relax::chooseRelaxation) the same claims are proven on the relaxation instead
+// (checkSampledRelaxed); continuousP, the continuous certificate's diag(Pc, P0), is its
+// first candidate P.
 SampledVerdict checkSampled(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                             const Eigen::MatrixXd& Mplus, const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                            bool proveRefusal, bool searchRange = true);
+                            bool proveRefusal, bool searchRange = true, const Eigen::MatrixXd* continuousP = nullptr);
 
 // One line: "discrete (Euler, 1000 Hz): certified; certified rates >= 51 Hz".
 std::string sampledSummary(const SampledVerdict& v);

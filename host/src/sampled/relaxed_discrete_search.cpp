@@ -1,0 +1,154 @@
+#include "sampled/relaxed_discrete_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lmi/lmi_builder.hpp"
+
+namespace obsctl::sampled {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using lmi::Variables;
+
+VectorXd values(const VectorXd& y, const std::vector<lmi::ScalarVar>& vars) {
+  VectorXd out(static_cast<Eigen::Index>(vars.size()));
+  for (std::size_t k = 0; k < vars.size(); ++k) out(static_cast<Eigen::Index>(k)) = Variables::value(y, vars[k]);
+  return out;
+}
+
+MatrixXd symmetric(const MatrixXd& m) { return 0.5 * (m + m.transpose()); }
+
+}  // namespace
+
+RelaxedDiscreteSearch findDiscreteMultiplier(const DiscreteLft& loop, const MatrixXd& P, const solver::SdpSolver& solver,
+                                             const solver::SdpOptions& options) {
+  const DiscreteLftDouble d = toDouble(loop);
+  const Eigen::Index n2 = 2 * loop.n, nd = static_cast<Eigen::Index>(loop.terms());
+  RelaxedDiscreteSearch out;
+  out.P = symmetric(P);
+  // R(D) = R(0) + sum_k D_k (v_k^T v_k at the top left - e e^T at the multiplier's place):
+  // the fixed part once, the rest a few entries (each v_k has one nonzero).
+  const MatrixXd R0 = relaxationBlock(d, out.P, VectorXd::Zero(nd), d.h);
+  std::vector<Eigen::Index> at(static_cast<std::size_t>(nd));
+  std::vector<double> weight(static_cast<std::size_t>(nd));
+  for (Eigen::Index k = 0; k < nd; ++k) {
+    Eigen::Index col = 0;
+    weight[static_cast<std::size_t>(k)] = d.V.row(k).cwiseAbs().maxCoeff(&col);
+    at[static_cast<std::size_t>(k)] = col;
+  }
+  const double scale = std::max(1.0, R0.topLeftCorner(n2, n2).cwiseAbs().maxCoeff());
+  Variables v;
+  std::vector<lmi::ScalarVar> dv;
+  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
+  const auto c = v.scalar();
+  lmi::LmiBuilder lmi(v);
+  lmi.requireNegativeDefinite(
+      [&](const VectorXd& y) {
+        MatrixXd blk = R0;
+        for (Eigen::Index k = 0; k < nd; ++k) {
+          const std::size_t kk = static_cast<std::size_t>(k);
+          const double dk = Variables::value(y, dv[kk]);
+          blk(at[kk], at[kk]) += dk * weight[kk] * weight[kk];
+          blk(2 * n2 + k, 2 * n2 + k) = -dk;
+        }
+        blk.topLeftCorner(n2, n2).diagonal().array() += Variables::value(y, c);
+        return blk;
+      },
+      0.0);
+  for (Eigen::Index k = 0; k < nd; ++k)
+    lmi.requirePositiveDefinite(
+        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, scale - Variables::value(y, c)); }, 0.0);
+  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
+  out.solve = solver.solve(lmi.problem(), options);
+  if (out.solved()) out.D = values(out.solve.y, dv);
+  return out;
+}
+
+RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const solver::SdpSolver& solver,
+                                                  const solver::SdpOptions& options, const MatrixXd* shapeC,
+                                                  const MatrixXd* shapeO) {
+  const DiscreteLftDouble d = toDouble(loop);
+  const int n = loop.n;
+  const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
+  const bool shaped = shapeC != nullptr && shapeO != nullptr;
+  Variables v;
+  const auto Pc = v.symmetric(shaped ? 0 : n);
+  const auto P0 = v.symmetric(shaped ? 0 : n);
+  const lmi::ScalarVar alpha = shaped ? v.scalar() : lmi::ScalarVar{};
+  const lmi::ScalarVar beta = shaped ? v.scalar() : lmi::ScalarVar{};
+  std::vector<lmi::ScalarVar> dv;
+  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
+  const auto pValue = [&](const VectorXd& y) {
+    MatrixXd p = MatrixXd::Zero(n2, n2);
+    p.topLeftCorner(n, n) = shaped ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
+    p.bottomRightCorner(n, n) = shaped ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
+    return p;
+  };
+  lmi::LmiBuilder lmi(v);
+  lmi.requireNegativeDefinite(
+      [&](const VectorXd& y) {
+        MatrixXd blk = relaxationBlock(d, pValue(y), values(y, dv), d.h);
+        blk.topLeftCorner(n2, n2).diagonal().array() += 1.0;
+        return blk;
+      },
+      0.0);
+  if (shaped) {
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, alpha)); }, 1e-9);
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, beta)); }, 1e-9);
+  } else {
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(pValue(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
+  }
+  for (Eigen::Index k = 0; k < nd; ++k)
+    lmi.requirePositiveDefinite(
+        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
+  const VectorXd z0 = loop.z0.size() == n2 ? loop.z0 : VectorXd::Ones(n2);
+  const double rho = 1e-3 * z0.squaredNorm() / static_cast<double>(n2);
+  lmi.minimise([&](const VectorXd& y) {
+    const MatrixXd p = pValue(y);
+    return z0.dot(p * z0) + rho * p.trace();
+  });
+  RelaxedDiscreteSearch out;
+  out.solve = solver.solve(lmi.problem(), options);
+  if (out.solved()) {
+    out.P = symmetric(pValue(out.solve.y));
+    out.D = values(out.solve.y, dv);
+  }
+  return out;
+}
+
+RateRange rangeOfRelaxedCertificate(const LftAtRate& loopAt, const MatrixXd& P, const VectorXd& D, double provenHz,
+                                    double required, double minHz) {
+  RateRange out;
+  out.searched = false;
+  out.found = true;
+  out.lowestHz = provenHz;
+  const DiscreteLftDouble d = toDouble(loopAt(provenHz));
+  const int n2 = static_cast<int>(P.rows());
+  const auto passes = [&](double h) {
+    return marginEstimate(relaxationBlock(d, P, D, h), n2) > required * decreaseSizeBound(d, P, h);
+  };
+  const double h0 = 1.0 / provenHz;
+  if (!passes(h0)) return out;
+  // Bisection on log h between the proven step and the longest one tried (1 / minHz).
+  double ok = h0, bad = 1.0 / minHz;
+  if (passes(bad)) ok = bad;
+  for (int i = 0; i < 40 && bad / ok > 1.0 + 1e-4 && ok < bad; ++i) {
+    const double mid = std::sqrt(ok * bad);
+    (passes(mid) ? ok : bad) = mid;
+  }
+  double rate = std::max(minHz, std::ceil(1.0 / ok));
+  for (int tries = 0; rate < provenHz && tries < 4; ++tries) {
+    if (provenDiscreteRelaxed(loopAt(rate), P, D, required)) {
+      out.lowestHz = rate;
+      break;
+    }
+    rate = std::ceil(rate + 0.25 * (provenHz - rate));
+  }
+  return out;
+}
+
+}  // namespace obsctl::sampled
