@@ -1,1 +1,2 @@
 obsctl_test(sampled_test SOURCES sampled_test.cpp DEPS obsctl_sampled obsctl_synth obsctl_spec)
+obsctl_test(relaxed_discrete_test SOURCES relaxed_discrete_test.cpp DEPS obsctl_sampled_check obsctl_pipeline obsctl_spec)
