@@ -74,18 +74,19 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
   const DiscreteLftDouble d = toDouble(loop);
   const int n = loop.n;
   const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
-  const bool shaped = shapeC != nullptr && shapeO != nullptr;
+  // Each block free, or its shape times a variable.
+  const bool fixC = shapeC != nullptr, fixO = shapeO != nullptr;
   Variables v;
-  const auto Pc = v.symmetric(shaped ? 0 : n);
-  const auto P0 = v.symmetric(shaped ? 0 : n);
-  const lmi::ScalarVar alpha = shaped ? v.scalar() : lmi::ScalarVar{};
-  const lmi::ScalarVar beta = shaped ? v.scalar() : lmi::ScalarVar{};
+  const auto Pc = v.symmetric(fixC ? 0 : n);
+  const auto P0 = v.symmetric(fixO ? 0 : n);
+  const lmi::ScalarVar alpha = fixC ? v.scalar() : lmi::ScalarVar{};
+  const lmi::ScalarVar beta = fixO ? v.scalar() : lmi::ScalarVar{};
   std::vector<lmi::ScalarVar> dv;
   for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
   const auto pValue = [&](const VectorXd& y) {
     MatrixXd p = MatrixXd::Zero(n2, n2);
-    p.topLeftCorner(n, n) = shaped ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
-    p.bottomRightCorner(n, n) = shaped ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
+    p.topLeftCorner(n, n) = fixC ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
+    p.bottomRightCorner(n, n) = fixO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
     return p;
   };
   lmi::LmiBuilder lmi(v);
@@ -96,12 +97,12 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
         return blk;
       },
       0.0);
-  if (shaped) {
-    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, alpha)); }, 1e-9);
-    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, beta)); }, 1e-9);
-  } else {
-    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(pValue(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
-  }
+  if (fixC) lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, alpha)); }, 1e-9);
+  if (fixO) lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, beta)); }, 1e-9);
+  if (!fixC)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, Pc) - MatrixXd::Identity(n, n)); }, 0.0);
+  if (!fixO)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, P0) - MatrixXd::Identity(n, n)); }, 0.0);
   for (Eigen::Index k = 0; k < nd; ++k)
     lmi.requirePositiveDefinite(
         [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);

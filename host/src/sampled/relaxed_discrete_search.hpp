@@ -27,8 +27,9 @@ RelaxedDiscreteSearch findDiscreteMultiplier(const DiscreteLft& loop, const Eige
 
 // P = diag(Pc, P0) and D together: least V(z0) (and a small trace term, as the continuous
 // step 2) subject to R + diag(I, 0) <= 0 and P >= I, as findDiscreteLyapunov asks of
-// every vertex. With shapes, P = diag(alpha Sc, beta So) (two variables instead of
-// n (n + 1)): a restriction, so still sound, for plants where the full P costs too much.
+// every vertex. With a shape for a block, that block is the shape times a variable
+// (one variable instead of n (n + 1) / 2): a restriction, so still sound, for plants where
+// the full P costs too much.
 RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const solver::SdpSolver& solver,
                                                   const solver::SdpOptions& options, const Eigen::MatrixXd* shapeC = nullptr,
                                                   const Eigen::MatrixXd* shapeO = nullptr);

@@ -13,7 +13,7 @@ using Eigen::MatrixXd;
 // The P of the joint solve has n (n + 1) variables; above this many, CSDP's dense Schur
 // complement costs tens of seconds (as step 2's, docs/relaxation.md), so P is restricted
 // to the continuous certificate's blocks, each times a variable.
-constexpr double kFullDiscreteVariables = 3000;
+constexpr double kFullDiscreteVariables = 600;
 
 RateVerdict proven(const DiscreteLft& loop, const RelaxedDiscreteSearch& s, double required) {
   RateVerdict v;
@@ -33,11 +33,16 @@ RateVerdict atRate(const DiscreteLft& loop, const MatrixXd* candidate, double re
     v = proven(loop, findDiscreteMultiplier(loop, *candidate, solver, options), required);
     if (v.certified) return v;
   }
+  // P free while CSDP's dense Schur complement in its variables is cheap; above that, Pc
+  // the candidate's times a variable (the observer's block is what the step stresses:
+  // h Phi^T P Phi grows with L), and above that P0 too.
   const int n = loop.n;
-  const bool restrict = static_cast<double>(n) * (n + 1) > kFullDiscreteVariables && candidate != nullptr;
-  const MatrixXd sc = restrict ? MatrixXd(candidate->topLeftCorner(n, n)) : MatrixXd();
-  const MatrixXd so = restrict ? MatrixXd(candidate->bottomRightCorner(n, n)) : MatrixXd();
-  RateVerdict joint = proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options, restrict ? &sc : nullptr, restrict ? &so : nullptr),
+  const double half = 0.5 * n * (n + 1.0);
+  const bool fixC = candidate != nullptr && 2 * half > kFullDiscreteVariables;
+  const bool fixO = candidate != nullptr && half > kFullDiscreteVariables;
+  const MatrixXd sc = fixC ? MatrixXd(candidate->topLeftCorner(n, n)) : MatrixXd();
+  const MatrixXd so = fixO ? MatrixXd(candidate->bottomRightCorner(n, n)) : MatrixXd();
+  RateVerdict joint = proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options, fixC ? &sc : nullptr, fixO ? &so : nullptr),
                              required);
   if (joint.certified || !v.search.solved()) return joint;
   return v;
