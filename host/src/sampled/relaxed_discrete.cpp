@@ -233,14 +233,20 @@ double decreaseSizeBound(const DiscreteLftDouble& loop, const MatrixXd& P, doubl
   return size * (1.0 + 1e-12);
 }
 
-double marginEstimate(const MatrixXd& R, int n2) {
+MatrixXd reducedBlock(const MatrixXd& R, int n2) {
   const Eigen::Index rest = R.rows() - n2;
   const MatrixXd r22 = R.bottomRightCorner(rest, rest);
   const Eigen::LDLT<MatrixXd> ldlt(-r22);
-  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return -1.0;
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 0.0).all()) return {};
   const MatrixXd r12 = R.topRightCorner(n2, rest);
   const MatrixXd schur = R.topLeftCorner(n2, n2) + r12 * ldlt.solve(MatrixXd(r12.transpose()));
-  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(0.5 * (schur + schur.transpose()), Eigen::EigenvaluesOnly);
+  return 0.5 * (schur + schur.transpose());
+}
+
+double marginEstimate(const MatrixXd& R, int n2) {
+  const MatrixXd schur = reducedBlock(R, n2);
+  if (schur.size() == 0) return -1.0;
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> eig(schur, Eigen::EigenvaluesOnly);
   return eig.info() == Eigen::Success ? -eig.eigenvalues().maxCoeff() : -1.0;
 }
 
@@ -252,12 +258,28 @@ DiscreteCertificate certifyDiscreteRelaxed(const DiscreteLft& loop, const Matrix
   const Judged j = judge(loop, P, D, required, out.check);
   if (j.multiplierOk) out.check.vertices.push_back(j.report);
   if (j.positive && j.report.margin >= 0.0) {
-    // rho = 1 - h m / lambda with lambda I - P > 0 proven: Ad^T P Ad <= P - W - h m I <= rho P.
+    // Two proven decrease rates, the better kept. From the margin: with lambda I - P > 0
+    // proven, Ad^T P Ad <= P - W - h m I <= (1 - h m / lambda) P. From the relaxation itself:
+    // R + l diag(P, 0) < 0 gives Ad^T P Ad <= (1 - h l) P - W, l from the generalized
+    // eigenvalue of the reduced block against P.
     const MatrixXd sym = 0.5 * (P + P.transpose());
     double lambda = Eigen::SelfAdjointEigenSolver<MatrixXd>(sym, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff() * (1.0 + 1e-9);
     for (int tries = 0; tries < 4 && !relax::provePositiveDefinite(exact(lambda * MatrixXd::Identity(P.rows(), P.cols())) - exact(P)); ++tries)
       lambda *= 2.0;
-    const mpq_class rho = 1 - loop.h * mpq_class(j.report.margin) / mpq_class(lambda);
+    mpq_class rho = 1 - loop.h * mpq_class(j.report.margin) / mpq_class(lambda);
+    const int n2 = 2 * loop.n;
+    const MatrixXd reduced = reducedBlock(relaxationBlock(toDouble(loop), P, D, loop.h.get_d()), n2);
+    if (reduced.size() > 0) {
+      const Eigen::GeneralizedSelfAdjointEigenSolver<MatrixXd> gen(-reduced, sym, Eigen::EigenvaluesOnly);
+      const double estimate = gen.info() == Eigen::Success ? gen.eigenvalues().minCoeff() : 0.0;
+      if (estimate > 0.0) {
+        const DyadicMatrix p = exact(P);
+        DyadicMatrix shift(2 * n2 + static_cast<int>(loop.terms()), 2 * n2 + static_cast<int>(loop.terms()));
+        shift.setBlock(0, 0, p);
+        const relax::MarginProof decay = relax::provePositiveMargin((-1.0) * exactRelaxation(loop, p, D), shift, estimate, 0.0);
+        if (decay.margin > 0.0) rho = std::min(rho, mpq_class(1 - loop.h * mpq_class(decay.margin)));
+      }
+    }
     double up = rho.get_d();
     while (mpq_class(up) < rho) up = std::nextafter(up, 2.0);
     out.rho.push_back(up);

@@ -54,8 +54,9 @@ DiscreteLft discreteLft(const DiscreteModel& model, const Eigen::MatrixXd& Mplus
 
 // The certificate for P (2n square, exactly symmetric) and multiplier D (2q + r entries).
 // check has one VertexReport standing for every point of the box (its margin is m, its
-// size the bound above); rho has one entry, rhoMax = 1 - h m / lambda_max(P) with
-// lambda_max(P) bounded above exactly: V(z+) <= rhoMax V(z) on the whole box.
+// size the bound above); rho has one entry, rhoMax: V(z+) <= rhoMax V(z) on the whole box,
+// the better of 1 - h m / lambda (lambda I - P > 0 proven) and 1 - h l with
+// R + l diag(P, 0) < 0 proven (the same multiplier).
 DiscreteCertificate certifyDiscreteRelaxed(const DiscreteLft& loop, const Eigen::MatrixXd& P, const Eigen::VectorXd& D,
                                            double requiredRelativeMargin);
 
