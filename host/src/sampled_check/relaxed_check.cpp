@@ -10,9 +10,10 @@ namespace {
 
 using Eigen::MatrixXd;
 
-// The P of the joint solve has n (n + 1) variables; above this many, CSDP's dense Schur
-// complement costs tens of seconds (as step 2's, docs/relaxation.md), so P is restricted
-// to the continuous certificate's blocks, each times a variable.
+// P's free variables above which its blocks are restricted to the continuous
+// certificate's, each times a variable: CSDP's dense Schur complement grows as their
+// square and its factorisation as their cube (the chain of 8: 8.2 CPU s with P free, 4.3
+// with Pc restricted).
 constexpr double kFullDiscreteVariables = 600;
 
 RateVerdict proven(const DiscreteLft& loop, const RelaxedDiscreteSearch& s, double required) {
@@ -26,26 +27,30 @@ RateVerdict proven(const DiscreteLft& loop, const RelaxedDiscreteSearch& s, doub
   return v;
 }
 
+// The cheapest candidates first: the given P with only D solved for; then its blocks
+// times a variable each (2 + 2q + r variables); then Pc that shape and P0 free, or all of
+// P free while that is cheap (CSDP's dense Schur complement in n (n + 1) variables).
 RateVerdict atRate(const DiscreteLft& loop, const MatrixXd* candidate, double required, const solver::SdpSolver& solver,
                    const solver::SdpOptions& options) {
-  RateVerdict v;
-  if (candidate != nullptr) {
-    v = proven(loop, findDiscreteMultiplier(loop, *candidate, solver, options), required);
-    if (v.certified) return v;
-  }
-  // P free while CSDP's dense Schur complement in its variables is cheap; above that, Pc
-  // the candidate's times a variable (the observer's block is what the step stresses:
-  // h Phi^T P Phi grows with L), and above that P0 too.
   const int n = loop.n;
+  RateVerdict last;
+  const auto keep = [&](RateVerdict v) {
+    if (v.search.solved() || !last.search.solved()) last = std::move(v);
+    return last.certified;
+  };
+  MatrixXd sc, so;
+  if (candidate != nullptr) {
+    sc = candidate->topLeftCorner(n, n);
+    so = candidate->bottomRightCorner(n, n);
+    if (keep(proven(loop, findDiscreteMultiplier(loop, *candidate, solver, options), required))) return last;
+    if (keep(proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options, &sc, &so), required))) return last;
+  }
   const double half = 0.5 * n * (n + 1.0);
-  const bool fixC = candidate != nullptr && 2 * half > kFullDiscreteVariables;
-  const bool fixO = candidate != nullptr && half > kFullDiscreteVariables;
-  const MatrixXd sc = fixC ? MatrixXd(candidate->topLeftCorner(n, n)) : MatrixXd();
-  const MatrixXd so = fixO ? MatrixXd(candidate->bottomRightCorner(n, n)) : MatrixXd();
-  RateVerdict joint = proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options, fixC ? &sc : nullptr, fixO ? &so : nullptr),
-                             required);
-  if (joint.certified || !v.search.solved()) return joint;
-  return v;
+  if (candidate == nullptr || 2 * half <= kFullDiscreteVariables)
+    keep(proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options), required));
+  else if (half <= kFullDiscreteVariables)
+    keep(proven(loop, findDiscreteLyapunovRelaxed(loop, solver, options, &sc, nullptr), required));
+  return last;
 }
 
 }  // namespace

@@ -14,9 +14,9 @@
 namespace obsctl::sampled {
 
 // P is searched for with the continuous certificate's diag(Pc, P0) first (continuousP,
-// when given: only the multiplier is solved for, 2q + r + 1 variables), then with P free
-// (P = diag(Pc, P0); above kFullDiscreteVariables, Pc and P0 the continuous ones times a
-// variable each). The header's constants are proven with the same P and D first.
+// when given: only the multiplier is solved for, 2q + r + 1 variables), then with its
+// blocks times a variable each, then with P0 (or all of P, for small plants) free. The
+// header's constants are proven with the same P and D first.
 SampledVerdict checkSampledRelaxed(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                    const Eigen::MatrixXd& Mplus, const Eigen::MatrixXd* continuousP,
                                    const solver::SdpSolver& solver, const solver::SdpOptions& options);
