@@ -135,15 +135,37 @@ AmplitudeRange largestWith(const Spec& spec, const Polytope& poly, const Eigen::
 std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                             const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
                                             const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                                            verify::RationalMatrix* commonP) {
+                                            verify::RationalMatrix* commonP, const RelaxedDecay* relaxedDecay) {
   std::vector<ScenarioBound> out;
   if (spec.firmware.arithmetic != "fixed") return out;
   const bool noiseModelled = noiseNotCovered(spec).empty();
   if (const std::string why = verticesNotCovered(spec, poly); !why.empty()) {
-    ScenarioBound b;
-    b.scenario = "all";
-    b.decay.failure = b.bound.failure = why;
-    out.push_back(b);
+    if (relaxedDecay == nullptr || spec.truePlant) {
+      ScenarioBound b;
+      b.scenario = "all";
+      b.decay.failure = b.bound.failure = why;
+      out.push_back(b);
+      return out;
+    }
+    const std::vector<NoiseScenario> scenarios = noiseScenarios(spec);
+    const mpq_class h = 1 / mpq_class(spec.firmware.rateHz);
+    for (std::size_t s = 0; s < scenarios.size(); ++s) {
+      ScenarioBound b;
+      b.scenario = scenarios[s].name;
+      const codegen::FixedPointRounding rounding = codegen::fixedPointRounding(spec, K, L, peaks, static_cast<int>(s));
+      b.noise = Noise{rounding.amplitudeY.get_d(), rounding.amplitudeF > 0};
+      if (b.noise.amplitudeY > 0) {
+        b.decay.failure = b.bound.failure =
+            "noise not modelled on the D-scaled relaxation: its factors are not coordinates of the sampled-data certificate";
+      } else {
+        b.decay.proven = true;
+        b.decay.P = relaxedDecay->P;
+        b.decay.rho = relaxedDecay->rho;
+        b.decay.lambda = (1 - relaxedDecay->rho) / h;
+        b.bound = ultimateBound(spec, b.decay.P, b.decay.rho, rounding);
+      }
+      out.push_back(std::move(b));
+    }
     return out;
   }
   if (spec.truePlant) {

@@ -29,10 +29,21 @@ struct ScenarioBound {
 // receives that P (unchanged when no solve found one), for noiseVerdicts.
 // peaks as for the fixed-point header (codegen::loopPeaks). An empty list when the spec's
 // arithmetic is not fixed.
+//
+// A design on the D-scaled relaxation has no vertices to enumerate: given relaxedDecay (the
+// sampled-data certificate proven on the relaxation for the clean Euler loop at rate_hz,
+// sampled/relaxed_discrete.hpp: V(z+) <= rho V(z) on the whole box), the clean scenario's
+// bound is proven with that P and rho; a scenario with noise is not (its factors are not
+// coordinates of that certificate), and says so. Without it, every scenario says why not.
+struct RelaxedDecay {
+  verify::RationalMatrix P;
+  mpq_class rho;
+};
 std::vector<ScenarioBound> fixedPointBounds(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
                                             const Eigen::MatrixXd& L, const Eigen::VectorXd& peaks,
                                             const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                                            verify::RationalMatrix* commonP = nullptr);
+                                            verify::RationalMatrix* commonP = nullptr,
+                                            const RelaxedDecay* relaxedDecay = nullptr);
 
 struct NoiseVerdict {
   std::string scenario;

@@ -204,8 +204,13 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     return exit_code::internal;
   }
   std::optional<verify::RationalMatrix> commonP = verify::RationalMatrix();
-  const std::vector<bounds::ScenarioBound> fixedBounds =
-      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options, &*commonP);
+  // On the relaxation, the clean loop's decay is the sampled certificate's, proven above.
+  std::optional<bounds::RelaxedDecay> relaxedDecay;
+  if (sampledVerdict.relaxation != "vertices" && sampledVerdict.solve.certified)
+    relaxedDecay = bounds::RelaxedDecay{verify::RationalMatrix::fromDouble(sampledVerdict.solve.cert.P),
+                                        mpq_class(sampledVerdict.solve.cert.rhoMax)};
+  const std::vector<bounds::ScenarioBound> fixedBounds = bounds::fixedPointBounds(
+      spec, poly, design.K, design.L, peaks, sdp, options, &*commonP, relaxedDecay ? &*relaxedDecay : nullptr);
   if (commonP->rows() == 0) commonP.reset();
   lap("fixed-point ultimate bounds");
   printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
