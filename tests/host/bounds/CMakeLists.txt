@@ -1,1 +1,1 @@
-obsctl_test(bounds_test SOURCES bounds_test.cpp DEPS obsctl_bounds obsctl_pipeline obsctl_firmware_build obsctl_reference obsctl_spec)
+obsctl_test(bounds_test SOURCES bounds_test.cpp DEPS obsctl_bounds obsctl_sampled_check obsctl_pipeline obsctl_firmware_build obsctl_reference obsctl_spec)

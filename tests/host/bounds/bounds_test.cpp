@@ -21,6 +21,8 @@
 #include "../test_specs.hpp"
 #include "../../../bench/chain_spec.hpp"
 #include "bounds/loop_analysis.hpp"
+#include "sampled/relaxed_discrete.hpp"
+#include "sampled_check/sampled_check.hpp"
 
 namespace obsctl {
 namespace {
@@ -193,6 +195,55 @@ TEST(LoopBounds, OneCommonPProvesEveryScenarioAndRefusesAPerturbedOne) {
   Eigen::MatrixXd L2 = d.run.design.L;
   L2(0, 0) *= 1.5;
   EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, L2, bounds::Noise{}), rate, common).proven);
+}
+
+// A design on the D-scaled relaxation (three robots in a chain): the clean scenario's
+// bound comes from the sampled-data certificate proven on the relaxation (its P and rho),
+// and holds up as the vertex version does (a quarter of the rounding is refused); the
+// noisy scenarios say they are not modelled there.
+TEST(LoopBounds, CleanBoundOfARelaxedDesignComesFromTheRelaxation) {
+  const Spec spec = parseSpec(bench::chainSpec(3) + "[firmware]\nrate_hz = 1000\narithmetic = \"fixed\"\n", "chain3.toml");
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, {});
+  ASSERT_EQ(run.relaxation, "d-scaling");
+  ASSERT_TRUE(run.certified());
+  const synth::Synthesis& s = run.design;
+  const int n = spec.n();
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  P.topLeftCorner(n, n) = s.Pc;
+  P.bottomRightCorner(n, n) = s.P0;
+  const sampled::SampledVerdict v = sampled::checkSampled(spec, poly, s.K, s.L, s.cost.Mplus, *solver, {}, false, false, &P);
+  ASSERT_EQ(v.relaxation, "d-scaling");
+  ASSERT_TRUE(v.solve.certified);
+  // The P and multiplier are proven for the ideal loop at the rate (what the bound's w is against).
+  Eigen::VectorXd z0(2 * n);
+  z0 << spec.design.x0, spec.design.x0 - spec.design.xhat0;
+  const sampled::DiscreteLft loop = sampled::discreteLft(sampled::idealModel(poly, s.K, s.L, 1000.0), s.cost.Mplus, z0);
+  EXPECT_TRUE(sampled::provenDiscreteRelaxed(loop, v.solve.cert.P, v.solve.multiplier, spec.design.verifyMargin));
+  const bounds::RelaxedDecay decay{verify::RationalMatrix::fromDouble(v.solve.cert.P), mpq_class(v.solve.cert.rhoMax)};
+  const Eigen::VectorXd peaks = codegen::loopPeaks(spec, s.K, s.L, 2000);
+  EXPECT_EQ(bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}).front().bound.failure, bounds::verticesNotCovered(spec, poly));
+  const std::vector<bounds::ScenarioBound> all = bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}, nullptr, &decay);
+  ASSERT_EQ(all.size(), 4u);
+  for (const bounds::ScenarioBound& b : all) {
+    if (b.noise.amplitudeY > 0) {
+      EXPECT_FALSE(b.bound.proven) << b.scenario;
+      EXPECT_NE(b.bound.failure.find("not modelled"), std::string::npos) << b.bound.failure;
+      continue;
+    }
+    ASSERT_TRUE(b.decay.proven);
+    EXPECT_EQ(b.decay.rho, decay.rho);
+    ASSERT_TRUE(b.bound.proven) << b.bound.failure;
+    const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, s.K, s.L, peaks, 0);
+    EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, w, b.bound.cExact));
+    codegen::FixedPointRounding small = w;
+    for (auto& q : small.lo) q /= 4;
+    for (auto& q : small.hi) q /= 4;
+    EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact * mpq_class(1, 2)));
+    EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
+    EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, w, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
+  }
 }
 
 // design.noise_amplitude: step 2 with the noise vertices gives an L whose noisy loop is
