@@ -13,6 +13,7 @@
 #include "cli/loop_bounds.hpp"
 #include "cli/report.hpp"
 #include "cli/sampled_check.hpp"
+#include "sampled_check/relaxed_check.hpp"
 #include "codegen/firmware_build.hpp"
 #include "codegen/fixed_point_writer.hpp"
 #include "pipeline/gain_bounds.hpp"
@@ -206,9 +207,11 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   std::optional<verify::RationalMatrix> commonP = verify::RationalMatrix();
   // On the relaxation, the clean loop's decay is the sampled certificate's, proven above.
   std::optional<bounds::RelaxedDecay> relaxedDecay;
-  if (sampledVerdict.relaxation != "vertices" && sampledVerdict.solve.certified)
-    relaxedDecay = bounds::RelaxedDecay{verify::RationalMatrix::fromDouble(sampledVerdict.solve.cert.P),
-                                        mpq_class(sampledVerdict.solve.cert.rhoMax)};
+  if (sampledVerdict.relaxation != "vertices" && spec.firmware.arithmetic == "fixed") {
+    const sampled::RelaxedDecayProof d = sampled::relaxedDecay(spec, poly, design.K, design.L, design.cost.Mplus, &continuousP,
+                                                               sampledVerdict, sdp, options);
+    if (d.proven) relaxedDecay = bounds::RelaxedDecay{verify::RationalMatrix::fromDouble(d.P), mpq_class(d.rho)};
+  }
   const std::vector<bounds::ScenarioBound> fixedBounds = bounds::fixedPointBounds(
       spec, poly, design.K, design.L, peaks, sdp, options, &*commonP, relaxedDecay ? &*relaxedDecay : nullptr);
   if (commonP->rows() == 0) commonP.reset();

@@ -121,6 +121,54 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
   return out;
 }
 
+DiscreteLft withoutCost(DiscreteLft loop) {
+  loop.qt = relax::DyadicMatrix(loop.qt.rows(), loop.qt.cols());
+  return loop;
+}
+
+RelaxedDiscreteSearch findDecayLyapunovRelaxed(const DiscreteLft& loop, double lambda, const solver::SdpSolver& solver,
+                                               const solver::SdpOptions& options, const MatrixXd* shapeC, const MatrixXd* shapeO) {
+  DiscreteLftDouble d = toDouble(loop);
+  d.qt.setZero();
+  const int n = loop.n;
+  const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
+  const bool fixC = shapeC != nullptr, fixO = shapeO != nullptr;
+  Variables v;
+  const auto Pc = v.symmetric(fixC ? 0 : n);
+  const auto P0 = v.symmetric(fixO ? 0 : n);
+  const lmi::ScalarVar alpha = fixC ? v.scalar() : lmi::ScalarVar{};
+  const lmi::ScalarVar beta = fixO ? v.scalar() : lmi::ScalarVar{};
+  std::vector<lmi::ScalarVar> dv;
+  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
+  const auto pValue = [&](const VectorXd& y) {
+    MatrixXd p = MatrixXd::Zero(n2, n2);
+    p.topLeftCorner(n, n) = fixC ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
+    p.bottomRightCorner(n, n) = fixO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
+    return p;
+  };
+  lmi::LmiBuilder lmi(v);
+  lmi.requireNegativeDefinite(
+      [&](const VectorXd& y) {
+        const MatrixXd p = pValue(y);
+        MatrixXd blk = relaxationBlock(d, p, values(y, dv), d.h);
+        blk.topLeftCorner(n2, n2) += lambda * p;
+        return blk;
+      },
+      1e-7);
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(pValue(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
+  for (Eigen::Index k = 0; k < nd; ++k)
+    lmi.requirePositiveDefinite(
+        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
+  lmi.minimise([&](const VectorXd& y) { return pValue(y).trace(); });
+  RelaxedDiscreteSearch out;
+  out.solve = solver.solve(lmi.problem(), options);
+  if (out.solved()) {
+    out.P = symmetric(pValue(out.solve.y));
+    out.D = values(out.solve.y, dv);
+  }
+  return out;
+}
+
 RateRange rangeOfRelaxedCertificate(const LftAtRate& loopAt, const MatrixXd& P, const VectorXd& D, double provenHz,
                                     double required, double minHz) {
   RateRange out;

@@ -34,6 +34,17 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
                                                   const solver::SdpOptions& options, const Eigen::MatrixXd* shapeC = nullptr,
                                                   const Eigen::MatrixXd* shapeO = nullptr);
 
+// P and D for a fast decay alone (no cost term): least trace P >= I with
+// R + lambda diag(P, 0) + 1e-7 diag(I, 0) <= 0 for the loop without its cost weight, so that
+// V(z+) <= (1 - h lambda) V(z) on the box; shapes as for findDiscreteLyapunovRelaxed. For
+// the fixed-point ultimate bound, which needs a fast decay and a round P, not a small V(z0).
+RelaxedDiscreteSearch findDecayLyapunovRelaxed(const DiscreteLft& loop, double lambda, const solver::SdpSolver& solver,
+                                               const solver::SdpOptions& options, const Eigen::MatrixXd* shapeC = nullptr,
+                                               const Eigen::MatrixXd* shapeO = nullptr);
+
+// The loop without its cost weight (Qt = 0): its certificate is a decay alone.
+DiscreteLft withoutCost(DiscreteLft loop);
+
 // The rates one proven (P, D) certifies, without a solve: [lowest, infinity), lowest where
 // the double test (marginEstimate against verify_margin times the size bound) stops
 // holding as the step grows, then proven exactly there (or at rates stepping up towards

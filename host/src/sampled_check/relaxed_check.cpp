@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/Eigenvalues>
+
 #include "codegen/header_model.hpp"
 #include "sampled/relaxed_discrete_search.hpp"
 
@@ -106,6 +108,37 @@ SampledVerdict checkSampledRelaxed(const Spec& spec, const Polytope& poly, const
     v.header.cert.check.failures.push_back(std::string("the header's constants are not dyadic: ") + e.what());
   }
   return v;
+}
+
+RelaxedDecayProof relaxedDecay(const Spec& spec, const Polytope& poly, const MatrixXd& K, const MatrixXd& L, const MatrixXd& Mplus,
+                               const MatrixXd* continuousP, const SampledVerdict& fallback, const solver::SdpSolver& solver,
+                               const solver::SdpOptions& options) {
+  RelaxedDecayProof out;
+  Eigen::VectorXd z0(2 * spec.n());
+  z0 << spec.design.x0, spec.design.x0 - spec.design.xhat0;
+  const DiscreteLft loop = withoutCost(discreteLft(idealModel(poly, K, L, spec.firmware.rateHz), Mplus, z0));
+  const MatrixXd phi0 = loop.phi0.toDouble();
+  const double alpha = -Eigen::EigenSolver<MatrixXd>(phi0, false).eigenvalues().real().maxCoeff();
+  const int n = loop.n;
+  const bool shaped = continuousP != nullptr && static_cast<double>(n) * (n + 1) > kFullDiscreteVariables;
+  const MatrixXd sc = shaped ? MatrixXd(continuousP->topLeftCorner(n, n)) : MatrixXd();
+  const MatrixXd so = shaped ? MatrixXd(continuousP->bottomRightCorner(n, n)) : MatrixXd();
+  solver::SdpOptions quick = options;
+  quick.checkInfeasibility = false;
+  if (alpha > 0)
+    for (const double fraction : {1.0, 0.5, 0.25}) {
+      const RelaxedDiscreteSearch s =
+          findDecayLyapunovRelaxed(loop, fraction * alpha, solver, quick, shaped ? &sc : nullptr, shaped ? &so : nullptr);
+      if (!s.solved()) continue;
+      const DiscreteCertificate c = certifyDiscreteRelaxed(loop, s.P, s.D, 0.0);
+      if (!c.certified() || !(c.rhoMax < 1.0)) continue;
+      out = {true, s.P, s.D, c.rhoMax, "a P solved for decay on the relaxation"};
+      return out;
+    }
+  if (fallback.solve.certified && fallback.solve.cert.rhoMax < 1.0)
+    out = {true, fallback.solve.cert.P, fallback.solve.multiplier, fallback.solve.cert.rhoMax,
+           "the sampled-data certificate's P (no decay P proven)"};
+  return out;
 }
 
 }  // namespace obsctl::sampled

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <string>
 
 #include "polytope/polytope.hpp"
 #include "sampled/verdict.hpp"
@@ -20,5 +21,21 @@ namespace obsctl::sampled {
 SampledVerdict checkSampledRelaxed(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
                                    const Eigen::MatrixXd& Mplus, const Eigen::MatrixXd* continuousP,
                                    const solver::SdpSolver& solver, const solver::SdpOptions& options);
+
+// The clean Euler loop's decay at rate_hz on the relaxation, for the fixed-point ultimate
+// bound: V(z+) <= rho V(z) on the whole box, proven (certifyDiscreteRelaxed on the loop
+// without its cost weight). A P solved for decay (findDecayLyapunovRelaxed, asking for the
+// centre loop's slowest rate, then half and a quarter of it); when none is proven, the
+// sampled certificate's own P and rho (fallback, the verdict's solve), which also decay.
+struct RelaxedDecayProof {
+  bool proven = false;
+  Eigen::MatrixXd P;
+  Eigen::VectorXd D;  // the multiplier of its proof
+  double rho = 1.0;
+  std::string how;  // one line: which P
+};
+RelaxedDecayProof relaxedDecay(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                               const Eigen::MatrixXd& Mplus, const Eigen::MatrixXd* continuousP, const SampledVerdict& fallback,
+                               const solver::SdpSolver& solver, const solver::SdpOptions& options);
 
 }  // namespace obsctl::sampled

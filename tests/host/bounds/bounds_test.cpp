@@ -22,6 +22,8 @@
 #include "../../../bench/chain_spec.hpp"
 #include "bounds/loop_analysis.hpp"
 #include "sampled/relaxed_discrete.hpp"
+#include "sampled/relaxed_discrete_search.hpp"
+#include "sampled_check/relaxed_check.hpp"
 #include "sampled_check/sampled_check.hpp"
 
 namespace obsctl {
@@ -243,6 +245,23 @@ TEST(LoopBounds, CleanBoundOfARelaxedDesignComesFromTheRelaxation) {
     EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact * mpq_class(1, 2)));
     EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
     EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, w, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
+  }
+  // What synth uses: a P solved for decay on the relaxation, proven for the loop without
+  // its cost weight; tighter, and a perturbed one is refused.
+  const sampled::RelaxedDecayProof fast = sampled::relaxedDecay(spec, poly, s.K, s.L, s.cost.Mplus, &P, v, *solver, {});
+  ASSERT_TRUE(fast.proven);
+  EXPECT_LT(fast.rho, v.solve.cert.rhoMax);
+  const sampled::DiscreteLft bare = sampled::withoutCost(loop);
+  EXPECT_TRUE(sampled::provenDiscreteRelaxed(bare, fast.P, fast.D, 0.0));
+  Eigen::MatrixXd shrunk = fast.P;
+  shrunk.bottomRightCorner(n, n) *= 1e-4;
+  EXPECT_FALSE(sampled::provenDiscreteRelaxed(bare, shrunk, fast.D, 0.0));
+  const bounds::RelaxedDecay fastDecay{verify::RationalMatrix::fromDouble(fast.P), mpq_class(fast.rho)};
+  const std::vector<bounds::ScenarioBound> tight = bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}, nullptr, &fastDecay);
+  ASSERT_TRUE(tight.front().bound.proven) << tight.front().bound.failure;
+  for (int i = 0; i < 2 * n; ++i) {
+    const double peak = i < n ? peaks(i) : std::fabs(spec.design.x0(i - n) - spec.design.xhat0(i - n));
+    EXPECT_LT(tight.front().bound.bound[static_cast<std::size_t>(i)], 0.1 * peak) << i;
   }
 }
 
