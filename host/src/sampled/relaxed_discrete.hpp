@@ -19,9 +19,11 @@
 // that grows with h), the test certifyDiscrete applies vertex by vertex, only stricter.
 // One LMI of size 4n + 2q + r replaces the 4^q 2^r blocks of size 4n.
 //
-// The proof at a step h also holds, with the same P and D, at every shorter step: with
-// s = sqrt(h' / h) <= 1, R(h') = C R(h) C - diag(0, (1 - s^2) P / h', 0) for the congruence
-// C = diag(I, s I, I) of the √h form the solver uses, and size(h') <= size(h).
+// For the ideal model (Phi0, Qt, U and V do not depend on h) the proof at a step h also
+// holds, with the same P and D, at every shorter step: in the form the solver uses
+// (relaxationBlock: P / h and Phi^T P scaled by sqrt(h), a congruence of R), with
+// s = sqrt(h' / h) <= 1, R(h') = C R(h) C - diag(0, (1 - s^2) P, 0) for C = diag(I, s I, I),
+// and size(h') <= size(h).
 #pragma once
 
 #include <Eigen/Dense>

@@ -6,6 +6,7 @@
 
 #include "codegen/header_model.hpp"
 #include "sampled/relaxed_discrete_search.hpp"
+#include "sampled_check/sampled_check.hpp"
 
 namespace obsctl::sampled {
 namespace {
@@ -79,7 +80,7 @@ SampledVerdict checkSampledRelaxed(const Spec& spec, const Polytope& poly, const
     v.range.found = false;
     v.range.searched = false;
     v.range.refusedHz = v.rateHz;
-    v.range.refusalReason = std::to_string(v.rateHz) + " Hz: " +
+    v.range.refusalReason = hz(v.rateHz) + ": " +
                             (v.solve.search.solved() ? "the P and multiplier found do not pass the exact check of the relaxation"
                                                      : "no P and multiplier found for the relaxation (" +
                                                            solver::toString(v.solve.search.solve.status) + ")") +
