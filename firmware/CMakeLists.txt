@@ -67,8 +67,9 @@ obsctl_firmware_variant(obsctl_firmware_true_plant TRUE firmware-true-plant obsc
 set(OBSCTL_OPTIBOOT_HEX ${PROJECT_BINARY_DIR}/optiboot/optiboot_atmega328.hex CACHE INTERNAL "optiboot that fits the Uno")
 add_custom_target(obsctl_optiboot ALL
   COMMAND ${OBSCTL_MAKE} --no-print-directory -f ${PROJECT_SOURCE_DIR}/Makefile.avr optiboot
-          BUILD_DIR=${PROJECT_BINARY_DIR}/optiboot BOARD=uno
+          OBSCTL=$<TARGET_FILE:obsctl> BUILD_DIR=${PROJECT_BINARY_DIR}/optiboot BOARD=uno
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   BYPRODUCTS ${OBSCTL_OPTIBOOT_HEX}
+  DEPENDS obsctl
   COMMENT "Makefile.avr optiboot: the Uno's bootloader from Debian's optiboot source"
   VERBATIM)

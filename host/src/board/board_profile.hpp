@@ -18,6 +18,8 @@ struct BoardProfile {
   std::uint32_t bootStart = 0;  // byte address; the boot section runs to the end of the flash
   std::string bootloader;       // default bootloader HEX
   std::string whenItDoesNotFit; // what to do instead, said when the bootloader is refused
+
+  std::uint32_t bootSectionBytes() const { return flashBytes - bootStart; }
 };
 
 // "duemilanove" or "uno"; throws InputError for any other.

@@ -27,7 +27,7 @@ void checkFitsBootSection(const BoardProfile& board, const HexImage& bootloader,
     if (entry.first < board.bootStart || entry.first >= board.flashBytes) ++outside;
   const std::string section = hex(board.bootStart) + "-" + hex(board.flashBytes - 1);
   throw InputError(path, "", "does not fit " + board.name + "'s boot section " + section + " (" +
-                                 std::to_string(board.flashBytes - board.bootStart) + " bytes): it spans " + hex(first) +
+                                 std::to_string(board.bootSectionBytes()) + " bytes): it spans " + hex(first) +
                                  "-" + hex(last) + ", " + std::to_string(outside) + " of its " +
                                  std::to_string(bootloader.size()) + " bytes outside" +
                                  (board.whenItDoesNotFit.empty() ? "" : "; " + board.whenItDoesNotFit));

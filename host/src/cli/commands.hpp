@@ -48,6 +48,16 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions& common);
 // The firmware build's step-cost rule on step_cycles' simavr output: exit 0 and the budget
 // on stdout, or 3 and the refusal with the measured figures on stderr.
 int runStepBudget(const std::string& runPath, const CommonOptions& common);
+struct MemoryBudgetOptions {
+  std::string elf;
+  std::string board;            // named in the line; with bootSection, its board::boardProfile
+  std::uint64_t flashBytes = 0; // the application's limits (the board header's)
+  std::uint64_t ramBytes = 0;
+  bool bootSection = false;     // a bootloader: flash against the board's boot section, RAM not judged
+};
+// The firmware build's flash and static-RAM rule on an ELF: exit 0 and the use against the
+// limits on stdout, or 3 and the first limit it is over on stderr.
+int runMemoryBudget(const MemoryBudgetOptions& options, const CommonOptions& common);
 struct DemoOptions {
   std::string elf;       // empty: no firmware stage
   double seconds = 10.0; // simulated, per scenario

@@ -49,6 +49,19 @@ int main(int argc, char** argv) {
   CLI::App* stepBudget = app.add_subcommand(
       "step-budget", "The firmware build's step-cost rule: refuse a rate_hz the measured step cannot sustain");
   stepBudget->add_option("run", stepRun, "What step_cycles.elf printed under simavr")->required();
+  cli::MemoryBudgetOptions memoryOptions;
+  CLI::App* memoryBudget = app.add_subcommand(
+      "memory-budget", "The firmware build's memory rule: an ELF's flash and static RAM against the board's limits");
+  memoryBudget->add_option("elf", memoryOptions.elf, "AVR ELF")->required();
+  memoryBudget->add_option("--board", memoryOptions.board, "The board it is for")->required();
+  CLI::Option* flashOption = memoryBudget->add_option("--flash-bytes", memoryOptions.flashBytes,
+                                                      "Flash the application may take (the board header's OBSCTL_BOARD_FLASH_BYTES)");
+  CLI::Option* ramOption = memoryBudget->add_option("--ram-bytes", memoryOptions.ramBytes,
+                                                    "Static RAM it may take (OBSCTL_BOARD_STATIC_RAM_BYTES)");
+  memoryBudget->add_flag("--boot-section", memoryOptions.bootSection,
+                         "A bootloader: flash against the board's boot section (obsctl board's), RAM not judged")
+      ->excludes(flashOption)
+      ->excludes(ramOption);
 
   cli::DemoOptions demoOptions;
   CLI::App* demo = app.add_subcommand("demo", "The main job: synthesis, verification, audit of the paper's gains, "
@@ -199,6 +212,11 @@ int main(int argc, char** argv) {
     if (*verify) return cli::runVerify(spec, gains, common);
     if (*rateCheck) return cli::runRateCheck(gains, common);
     if (*stepBudget) return cli::runStepBudget(stepRun, common);
+    if (*memoryBudget) {
+      if (!memoryOptions.bootSection && (flashOption->count() == 0 || ramOption->count() == 0))
+        throw InputError("memory-budget", "--flash-bytes, --ram-bytes", "both needed unless --boot-section");
+      return cli::runMemoryBudget(memoryOptions, common);
+    }
     if (*demo) return cli::runDemo(spec, audit, out, demoOptions, common);
     if (*sweep) {
       if (sweepIndexOption->count() > 0) sweepOptions.index = sweepIndex;
