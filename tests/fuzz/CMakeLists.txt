@@ -42,9 +42,6 @@ endfunction()
 # sources as Makefile.avr's (the loop as the spec builds it, the board header, the
 # generated obsctl_gains.h of the host build's spec), the UART replaced.
 set(fw_board ${OBSCTL_FIRMWARE_BOARD})
-if(NOT fw_board)
-  set(fw_board duemilanove)
-endif()
 # The board's clock as the preprocessor sees its header (which includes its chip's).
 execute_process(COMMAND ${CMAKE_C_COMPILER} -E -dM -x c -I${PROJECT_SOURCE_DIR}/boards
                         ${PROJECT_SOURCE_DIR}/boards/${fw_board}.h

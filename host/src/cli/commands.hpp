@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/scope_session.hpp"
 #include "report/report.hpp"
+#include "scope/scope_session.hpp"
 #include "sampled/verdict.hpp"
 #include "util/phase_clock.hpp"
 
@@ -136,7 +136,7 @@ struct LogOptions {
   std::string firmwarePath;          // the board's build's firmware.json: its samples' formats, rate and the scope's PWM map
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
-  ScopeOptions scope;                // the live scope while logging (docs/scope.md)
+  scope::ScopeOptions scope;                // the live scope while logging (docs/scope.md)
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
 int runLog(const LogOptions& options, const CommonOptions& common);
@@ -169,7 +169,7 @@ struct HilOptions {
   double cpuHz = 16e6;       // the chip's clock, for its cycle counts (simavr: from the ELF)
   bool allowMissed = false;  // exit 0 despite missed deadlines (they are still reported)
   std::string compiler;
-  ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
+  scope::ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);

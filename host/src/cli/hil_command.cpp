@@ -11,7 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/run_length.hpp"
-#include "cli/scope_session.hpp"
+#include "scope/scope_session.hpp"
 #include "hil/hil_loop.hpp"
 #include "hil/link_chip.hpp"
 #include "cli/port_errors.hpp"
@@ -84,9 +84,10 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
   reference::PlantHalf plant(*plantLibrary, scenario);
 
   // The HIL firmware takes no commands mid-run: the page shows the loop, not the buttons.
-  std::optional<ScopeSession> scopeSession;
+  std::optional<scope::ScopeSession> scopeSession;
   try {
-    scopeSession = startScope(options.scope, scope::PwmModel{}, 1.0, false);
+    scopeSession = scope::startScope(options.scope, scope::PwmModel{}, 1.0, false);
+    if (scopeSession) std::cout << "scope: " << scopeSession->url() << std::endl;
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {

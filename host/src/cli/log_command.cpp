@@ -15,7 +15,7 @@
 #include "link/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
-#include "cli/scope_session.hpp"
+#include "scope/scope_session.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
@@ -71,9 +71,10 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   pwm.channels = firmware.pwm;
 
   // Before the port: a bad --scope-* is refused before the board is touched.
-  std::optional<ScopeSession> scopeSession;
+  std::optional<scope::ScopeSession> scopeSession;
   try {
-    scopeSession = startScope(o.scope, pwm, o.timeout + 1.0, true);
+    scopeSession = scope::startScope(o.scope, pwm, o.timeout + 1.0, true);
+    if (scopeSession) std::cout << "scope: " << scopeSession->url() << std::endl;
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {

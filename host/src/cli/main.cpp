@@ -9,7 +9,7 @@
 
 namespace {
 
-void addScopeOptions(CLI::App* command, obsctl::cli::ScopeOptions& o) {
+void addScopeOptions(CLI::App* command, obsctl::scope::ScopeOptions& o) {
   command->add_flag("--scope", o.enabled, "Serve the live scope meanwhile (prints 'scope: URL'; docs/scope.md)");
   command->add_option("--scope-listen", o.listen, "The scope's ADDRESS:PORT (default 127.0.0.1:8150; port 0: any free)");
   command->add_flag("--scope-allow-remote", o.allowRemote, "Let --scope-listen be a non-loopback address (needs --scope-token)");

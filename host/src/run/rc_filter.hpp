@@ -9,16 +9,9 @@
 #include <vector>
 
 #include "simavr/pin_trace.hpp"
+#include "spec/pwm_channel.hpp"
 
 namespace obsctl::run {
-
-struct RcParams {
-  double resistanceOhm = 3.9e3;  // the paper's filter
-  double capacitanceF = 33e-6;
-  double vHigh = 5.0;            // the AVR's supply
-  double v0 = 0.0;               // capacitor voltage at the start
-  double tau() const { return resistanceOhm * capacitanceF; }
-};
 
 struct RcPoint {
   double t = 0.0;      // simulated seconds

@@ -14,6 +14,6 @@ foreach(asset scope.html scope.js)
   list(APPEND page_sources ${out})
 endforeach()
 obsctl_module(obsctl_scope
-  SOURCES scope_feed.cpp bind_policy.cpp page_data.cpp page.cpp scope_server.cpp offline_page.cpp ${page_sources}
-  DEPS obsctl_log obsctl_run obsctl_trajectory obsctl_util)
+  SOURCES scope_feed.cpp bind_policy.cpp page_data.cpp page.cpp scope_server.cpp scope_session.cpp offline_page.cpp ${page_sources}
+  DEPS obsctl_log obsctl_trajectory obsctl_util obsctl_spec)
 target_link_libraries(obsctl_scope PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)

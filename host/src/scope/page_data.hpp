@@ -11,14 +11,13 @@
 
 #include "link/link_counters.hpp"
 #include "spec/pwm_channel.hpp"
-#include "run/rc_filter.hpp"
 #include "scope/scope_feed.hpp"
 
 namespace obsctl::scope {
 
 struct PwmModel {
   std::vector<PwmChannel> channels;  // empty: no firmware.json given, no PWM view
-  run::RcParams rc;
+  RcParams rc;
 };
 
 // live: streamed (else offline); commands: the page's command buttons reach the firmware.

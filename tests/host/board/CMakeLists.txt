@@ -11,9 +11,4 @@ target_compile_definitions(virtual_board_test PRIVATE
   OBSCTL_FIRMWARE_HIL_SPEC="${OBSCTL_FIRMWARE_HIL_SPEC}"
   OBSCTL_FIRMWARE_HIL_RATE=${OBSCTL_FIRMWARE_HIL_RATE}
   OBSCTL_OPTIBOOT_HEX="${OBSCTL_OPTIBOOT_HEX}")
-# firmware/ is added before tests/, so its targets exist here when avr-gcc does.
-foreach(target obsctl_firmware_hil obsctl_optiboot)
-  if(TARGET ${target})
-    add_dependencies(virtual_board_test ${target})
-  endif()
-endforeach()
+add_dependencies(virtual_board_test obsctl_firmware_hil obsctl_optiboot)

@@ -6,29 +6,22 @@ obsctl_test(scope_test SOURCES scope_feed_test.cpp bind_policy_test.cpp scope_se
 pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(scope_test PRIVATE PkgConfig::HTTPLIB_TEST nlohmann_json::nlohmann_json)
 
-find_package(Python3 COMPONENTS Interpreter)
-set(fw_elf ${OBSCTL_FIRMWARE_ELF})
-if(NOT fw_elf)
-  set(fw_elf ${PROJECT_BINARY_DIR}/firmware/obsctl_fw.elf)
-endif()
-get_filename_component(fw_dir ${fw_elf} DIRECTORY)
-if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware)
-  add_test(NAME scope_browser
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_browser_test.py $<TARGET_FILE:obsctl>
-            ${fw_elf} ${fw_dir}/gen/firmware.json ${CMAKE_CURRENT_BINARY_DIR}/scope_browser)
-  # The script bounds itself (150 s) and ends every process it started; 77: no chromium.
-  set_tests_properties(scope_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
-endif()
+# python3 drives both (scripts/install-deps.sh installs it).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+get_filename_component(fw_dir ${OBSCTL_FIRMWARE_ELF} DIRECTORY)
+add_test(NAME scope_browser
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_browser_test.py $<TARGET_FILE:obsctl>
+          ${OBSCTL_FIRMWARE_ELF} ${fw_dir}/gen/firmware.json ${CMAKE_CURRENT_BINARY_DIR}/scope_browser)
+# The script bounds itself (150 s) and ends every process it started; 77: no chromium.
+set_tests_properties(scope_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240)
 
 # obsctl hil --scope: the stream read as a page reads it, against the HIL firmware on the pty.
-if(Python3_Interpreter_FOUND AND TARGET obsctl_firmware_hil)
-  get_filename_component(hil_dir ${OBSCTL_FIRMWARE_HIL_ELF} DIRECTORY)
-  add_test(NAME scope_hil
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_hil_test.py $<TARGET_FILE:obsctl>
-            ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_SPEC} ${hil_dir}/gen/gains.json
-            ${CMAKE_CURRENT_BINARY_DIR}/scope_hil)
-  set_tests_properties(scope_hil PROPERTIES TIMEOUT 180)
-endif()
+get_filename_component(hil_dir ${OBSCTL_FIRMWARE_HIL_ELF} DIRECTORY)
+add_test(NAME scope_hil
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scope_hil_test.py $<TARGET_FILE:obsctl>
+          ${OBSCTL_FIRMWARE_HIL_ELF} ${OBSCTL_FIRMWARE_HIL_SPEC} ${hil_dir}/gen/gains.json
+          ${CMAKE_CURRENT_BINARY_DIR}/scope_hil)
+set_tests_properties(scope_hil PROPERTIES TIMEOUT 180)
 
 # The commands' error paths, through the obsctl executable.
 obsctl_test(scope_cli_test SOURCES scope_cli_test.cpp DEPS obsctl_io obsctl_util)

@@ -12,7 +12,7 @@
 #include "scope/scope_feed.hpp"
 #include "scope/scope_server.hpp"
 
-namespace obsctl::cli {
+namespace obsctl::scope {
 
 struct ScopeOptions {
   bool enabled = false;
@@ -26,18 +26,18 @@ class ScopeSession {
  public:
   // Throws InputError for bad options; std::runtime_error when it cannot listen or read
   // Chart.js. `commands`: whether the page's command buttons reach the firmware.
-  ScopeSession(const ScopeOptions& options, const scope::PwmModel& pwm, double commandTimeout, bool commands);
-  scope::ScopeFeed& feed() { return *feed_; }
+  ScopeSession(const ScopeOptions& options, const PwmModel& pwm, double commandTimeout, bool commands);
+  ScopeFeed& feed() { return *feed_; }
   std::string url() const { return server_->url(); }
 
  private:
-  std::unique_ptr<scope::ScopeFeed> feed_;
-  std::unique_ptr<scope::ScopeServer> server_;  // after feed_: stops before the feed goes
+  std::unique_ptr<ScopeFeed> feed_;
+  std::unique_ptr<ScopeServer> server_;  // after feed_: stops before the feed goes
 };
 
-// nullopt when --scope is not given (and then refuses the other --scope-* options).
-// Prints "scope: URL" on stdout. Throws as ScopeSession does.
-std::optional<ScopeSession> startScope(const ScopeOptions& options, const scope::PwmModel& pwm, double commandTimeout,
+// nullopt when --scope is not given (and then refuses the other --scope-* options); the
+// caller prints the session's url(). Throws as ScopeSession does.
+std::optional<ScopeSession> startScope(const ScopeOptions& options, const PwmModel& pwm, double commandTimeout,
                                        bool commands);
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::scope

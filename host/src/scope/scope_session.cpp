@@ -1,26 +1,24 @@
-#include "cli/scope_session.hpp"
-
-#include <iostream>
+#include "scope/scope_session.hpp"
 
 #include "spec/input_error.hpp"
 
-namespace obsctl::cli {
+namespace obsctl::scope {
 
-ScopeSession::ScopeSession(const ScopeOptions& o, const scope::PwmModel& pwm, double commandTimeout, bool commands) {
+ScopeSession::ScopeSession(const ScopeOptions& o, const PwmModel& pwm, double commandTimeout, bool commands) {
   if (o.history < 1 || o.history > (1u << 22))
     throw InputError("command line", "--scope-history", "must be 1 .. 4194304 rows");
-  scope::ServerOptions so;
-  so.bind = scope::parseListenAddress(o.listen);
+  ServerOptions so;
+  so.bind = parseListenAddress(o.listen);
   so.bind.allowRemote = o.allowRemote;
   so.bind.token = o.token;
   so.pwm = pwm;
   so.commandTimeout = commandTimeout;
   so.commands = commands;
-  feed_ = std::make_unique<scope::ScopeFeed>(o.history);
-  server_ = std::make_unique<scope::ScopeServer>(*feed_, so);
+  feed_ = std::make_unique<ScopeFeed>(o.history);
+  server_ = std::make_unique<ScopeServer>(*feed_, so);
 }
 
-std::optional<ScopeSession> startScope(const ScopeOptions& o, const scope::PwmModel& pwm, double commandTimeout,
+std::optional<ScopeSession> startScope(const ScopeOptions& o, const PwmModel& pwm, double commandTimeout,
                                        bool commands) {
   if (!o.enabled) {
     if (o.allowRemote || !o.token.empty())
@@ -29,8 +27,7 @@ std::optional<ScopeSession> startScope(const ScopeOptions& o, const scope::PwmMo
   }
   std::optional<ScopeSession> s;
   s.emplace(o, pwm, commandTimeout, commands);
-  std::cout << "scope: " << s->url() << std::endl;
   return s;
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::scope
