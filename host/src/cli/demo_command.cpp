@@ -2,8 +2,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/run_length.hpp"
-#include "cli/report.hpp"
+#include "spec/run_length.hpp"
+#include "pipeline/design_text.hpp"
 #include "demo/firmware_stage.hpp"
 #include "demo/gnuplot.hpp"
 #include "demo/summary_table.hpp"
@@ -18,8 +18,8 @@ void printDesign(int synth, const SynthSummary& designed, const VerifySummary& a
   if (synth == exit_code::ok) {
     std::cout << "  synthesis: certified at all " << designed.vertices << " vertices (smallest proven relative margin "
               << designed.minRelativeMargin << "), written to " << outDir << "\n"
-              << "    K = " << formatMatrix(designed.K, 4) << "\n"
-              << "    L = " << formatMatrix(designed.L, 4) << "\n"
+              << "    K = " << pipeline::formatMatrix(designed.K, 4) << "\n"
+              << "    L = " << pipeline::formatMatrix(designed.L, 4) << "\n"
               << "    cost bound J <= " << designed.costBound << "\n";
   } else {
     std::cout << "  synthesis: FAILED (exit " << synth << "), nothing written\n";

@@ -2,7 +2,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/run_length.hpp"
+#include "spec/run_length.hpp"
 #include "demo/gnuplot.hpp"
 #include "reference/c_compiler.hpp"
 #include "report/claim.hpp"

@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/run_length.hpp"
+#include "spec/run_length.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "run/firmware_run.hpp"
 #include "run/pins_csv.hpp"

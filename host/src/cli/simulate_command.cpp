@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/run_length.hpp"
+#include "spec/run_length.hpp"
 #include "hil/simulate_hil.hpp"
 #include "hil/timing_csv.hpp"
 #include "io/gains_file.hpp"

@@ -10,9 +10,9 @@
 #include "cli/exit_codes.hpp"
 #include "bounds/loop_vertices.hpp"
 #include "bounds/noise_design.hpp"
-#include "cli/loop_bounds.hpp"
-#include "cli/report.hpp"
-#include "cli/sampled_check.hpp"
+#include "bounds/bounds_text.hpp"
+#include "pipeline/design_text.hpp"
+#include "sampled_check/sampled_text.hpp"
 #include "codegen/firmware_build.hpp"
 #include "codegen/fixed_point_writer.hpp"
 #include "pipeline/gain_bounds.hpp"
@@ -20,7 +20,6 @@
 #include "util/atomic_file.hpp"
 #include "util/phase_clock.hpp"
 #include "pipeline/design_run.hpp"
-#include "sampled/discrete_design.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec_edits.hpp"
 #include "reference/c_compiler.hpp"
@@ -38,42 +37,6 @@ void makeDirectories(const std::string& dir) {
     }
     if (i < dir.size()) path += dir[i];
   }
-}
-
-// design.loop = "sampled": steps 1 and 2 for the Euler loop at the spec's rate. The
-// result is shaped like the continuous pipeline's so that the rest of synth is shared;
-// its continuous certificate is searched for with the same gains and reported beside the
-// sampled one, which is the claim this design makes.
-pipeline::DesignRun designForRate(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
-                                  const solver::SdpOptions& options) {
-  pipeline::DesignRun run;
-  run.strictnessUsed = spec.design.strictness;
-  synth::Synthesis& d = run.design;
-  d.poly = poly;
-  d.cost = synth::makeCostWeight(spec.design);
-  d.scaling.d = Eigen::VectorXd::Ones(poly.A.rows());
-  const synth::DesignData data = synth::makeDesignData(spec, poly, d.cost);
-  const sampled::DiscreteDesign dd = sampled::designDiscrete(data, spec.firmware.rateHz, solver, options);
-  d.step1.solve = dd.step1;
-  d.step2.solve = dd.step2;
-  if (!dd.solved()) return run;
-  d.K = dd.K;
-  d.L = dd.L;
-  d.Pc = dd.Pc;
-  d.P0 = dd.P0;
-  const verify::CostTerms cost{d.cost.M, d.cost.Mplus, spec.design.decayRate};
-  const synth::ObserverSolution found = synth::findLyapunov(data, d.K, d.L, solver, options);
-  if (found.outcome.ok()) {
-    d.Pc = found.Pc;
-    d.P0 = found.P0;
-    d.costBound = data.x0.dot(d.Pc * data.x0) + data.e0.dot(d.P0 * data.e0);
-    run.augmented = verify::certifyAugmented(poly, cost, d.K, d.L, d.Pc, d.P0, spec.design.verifyMargin);
-  } else {
-    run.augmented = verify::Certificate{};
-    run.augmented.claim = "dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system";
-    run.augmented.failures.push_back("no continuous Lyapunov matrix found for these gains (" + found.outcome.solve.message + ")");
-  }
-  return run;
 }
 
 }  // namespace
@@ -97,21 +60,21 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
 
   std::cout << "spec " << spec.path << " (" << spec.name << ", n=" << spec.n() << " m=" << spec.m() << " p=" << spec.p()
             << ", sha256 " << spec.sha256.substr(0, 16) << "...)\n";
-  printPolytope(std::cout, poly);
+  pipeline::printPolytope(std::cout, poly);
   const bool forRate = spec.design.loop == "sampled";
   if (forRate && spec.firmware.integrator != "euler")
     throw InputError(spec.path, "design.loop", "\"sampled\" designs for the Euler loop; firmware.integrator is \"" +
                                                    spec.firmware.integrator + "\"");
-  pipeline::DesignRun run = forRate ? designForRate(spec, poly, sdp, options) : pipeline::designAndCertify(spec, poly, sdp, options);
+  pipeline::DesignRun run = forRate ? pipeline::designForRate(spec, poly, sdp, options) : pipeline::designAndCertify(spec, poly, sdp, options);
   lap("design (steps 1 and 2, exact check)");
   const synth::Synthesis& design = run.design;
-  printCostWeight(std::cout, design.cost);
+  pipeline::printCostWeight(std::cout, design.cost);
   if (forRate) std::cout << "design.loop = \"sampled\": steps 1 and 2 for the Euler loop at " << spec.firmware.rateHz << " Hz\n";
   if (!design.scalingReason.empty()) std::cout << "scaling: " << (design.scaled ? "applied" : "tried") << " (" << design.scalingReason << ")\n";
   std::cout << "relaxation: " << run.relaxation << " (" << run.relaxationReason << "), " << run.solves << " LMI solves\n";
   for (const auto& note : run.notes) std::cout << "retry: " << note << "\n";
-  printStep(std::cout, "step 1 (controller K)", design.step1);
-  if (design.step1.ok()) printStep(std::cout, "step 2 (observer L)", design.step2);
+  pipeline::printStep(std::cout, "step 1 (controller K)", design.step1);
+  if (design.step1.ok()) pipeline::printStep(std::cout, "step 2 (observer L)", design.step2);
   if (!design.solved()) {
     const synth::StepOutcome& failed = design.step1.ok() ? design.step2 : design.step1;
     std::cerr << "obsctl synth: " << spec.path << ": " << (design.step1.ok() ? "step 2 (observer)" : "step 1 (controller)")
@@ -145,12 +108,12 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     lap("design.noise_amplitude (step 2 again)");
   }
   const verify::Certificate& augmented = run.augmented;
-  std::cout << "K = " << formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
-  std::cout << "L = " << formatMatrix(design.L) << "  (||L|| = " << design.L.operatorNorm() << ", bound " << spec.design.maxGainL << ")\n";
+  std::cout << "K = " << pipeline::formatMatrix(design.K) << "  (||K|| = " << design.K.operatorNorm() << ", bound " << spec.design.maxGainK << ")\n";
+  std::cout << "L = " << pipeline::formatMatrix(design.L) << "  (||L|| = " << design.L.operatorNorm() << ", bound " << spec.design.maxGainL << ")\n";
   if (!forRate)
     std::cout << "cost bound J <= x0^T Pc x0 + e0^T P0 e0 = " << design.costBound << (poly.regional ? " (regional)" : "") << "\n";
   std::cout << "continuous certificate:\n";
-  printCertificate(std::cout, augmented, common.verbose);
+  pipeline::printCertificate(std::cout, augmented, common.verbose);
   if (!forRate && !augmented.certified) {
     std::cerr << "obsctl synth: " << spec.path << ": the gains did not verify; nothing written\n";
     return exit_code::notCertified;
@@ -168,10 +131,10 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   // The loop the firmware runs, side by side with the continuous certificate above. Its
   // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
   const sampled::SampledVerdict sampledVerdict =
-      checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false);
+      sampled::checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false);
   lap("sampled certificate and rate range");
-  printSampled(std::cout, sampledVerdict, common.verbose);
-  std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampledSummary(sampledVerdict)
+  sampled::printSampled(std::cout, sampledVerdict, common.verbose);
+  std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampled::sampledSummary(sampledVerdict)
             << "\n";
   if (forRate && !sampledVerdict.certifiedAtRate()) {
     std::cerr << "obsctl synth: " << spec.path << ": the design for the sampled loop did not verify at " << spec.firmware.rateHz
@@ -189,7 +152,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
         if (!codegen::fixedPointPeakFits(peaks(k))) {
           std::cerr << "obsctl synth: " << spec.path << ": firmware.arithmetic = \"fixed\": the loop at " << spec.firmware.rateHz
                     << " Hz reaches " << peaks(k) << " in the double reference, which no fixed-point format holds ("
-                    << sampledSummary(sampledVerdict) << "); nothing written\n";
+                    << sampled::sampledSummary(sampledVerdict) << "); nothing written\n";
           return exit_code::notCertified;
         }
     }
@@ -205,19 +168,19 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
       bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options, &*commonP);
   if (commonP->rows() == 0) commonP.reset();
   lap("fixed-point ultimate bounds");
-  printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
+  bounds::printFixedPointBounds(std::cout, spec, fixedBounds, peaks);
   const bounds::NoiseReport noise =
       bounds::noiseVerdicts(spec, poly, design.K, design.L, commonP ? &*commonP : nullptr, sdp, options);
   lap("noise verdicts and largest amplitudes");
-  printNoiseReport(std::cout, spec, noise);
+  bounds::printNoiseReport(std::cout, spec, noise);
   std::optional<bounds::ProvenRegion> region;
   if (spec.box) {
     region = bounds::provenRegion(spec, poly, design.K, design.L, design.Pc, design.P0, augmented.certified, sdp, options);
     lap("proven regions");
-    printRegion(std::cout, *region);
+    bounds::printRegion(std::cout, *region);
   }
   const std::string json =
-      io::gainsJson(spec, run, &sampledVerdict, loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
+      io::gainsJson(spec, run, &sampledVerdict, bounds::loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
   makeDirectories(outDir);
   // The header and firmware.json render the same build of the same gains as gains.json:
   // all three land, or none.

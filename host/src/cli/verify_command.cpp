@@ -3,8 +3,8 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "pipeline/gain_bounds.hpp"
-#include "cli/report.hpp"
-#include "cli/sampled_check.hpp"
+#include "pipeline/design_text.hpp"
+#include "sampled_check/sampled_text.hpp"
 #include "io/gains_file.hpp"
 #include "relax/relaxed_certificate.hpp"
 #include "relax/relaxed_design.hpp"
@@ -39,9 +39,9 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   const double required = spec.design.verifyMargin;
 
   std::cout << "verify " << gainsPath << " against " << spec.path << (gains.source.empty() ? "" : "\n  source: " + gains.source) << "\n";
-  std::cout << "K = " << formatMatrix(gains.K) << "\nL = " << formatMatrix(gains.L) << "\n";
-  printPolytope(std::cout, poly);
-  printCostWeight(std::cout, weight);
+  std::cout << "K = " << pipeline::formatMatrix(gains.K) << "\nL = " << pipeline::formatMatrix(gains.L) << "\n";
+  pipeline::printPolytope(std::cout, poly);
+  pipeline::printCostWeight(std::cout, weight);
 
   // A design on the D-scaled relaxation with its Pc and P0 is proven the way it was made
   // (below); the separate controller and observer checks would search and prove at every
@@ -58,7 +58,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   bool observerOk = false;
   if (!partsSkipped) {
     std::cout << "controller (state feedback u = -K x):\n";
-    printModes(std::cout, "A(a_c) - B K", cModes);
+    pipeline::printModes(std::cout, "A(a_c) - B K", cModes);
     if (anyUnstable(cModes)) {
       std::cout << "NOT CERTIFIED: an unstable vertex admits no quadratic certificate\n";
     } else {
@@ -67,13 +67,13 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
         std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
       } else {
         const verify::Certificate cert = verify::certifyController(poly, cost, gains.K, found.P, required);
-        printCertificate(std::cout, cert, true);
+        pipeline::printCertificate(std::cout, cert, true);
         controllerOk = cert.certified;
       }
     }
 
     std::cout << "observer (error dynamics e' = (A(a_o) - L G(b)) e):\n";
-    printModes(std::cout, "A(a_o) - L G(b)", oModes);
+    pipeline::printModes(std::cout, "A(a_o) - L G(b)", oModes);
     if (anyUnstable(oModes)) {
       for (const auto& m : oModes)
         if (m.spectralAbscissa >= 0.0)
@@ -85,7 +85,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
         std::cout << "NOT CERTIFIED: no common Lyapunov matrix found (" << found.outcome.solve.message << ")\n";
       } else {
         const verify::Certificate cert = verify::certifyObserver(poly, spec.design.decayRate, gains.L, found.P, required);
-        printCertificate(std::cout, cert, true);
+        pipeline::printCertificate(std::cout, cert, true);
         observerOk = cert.certified;
       }
     }
@@ -110,13 +110,13 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
     } else {
       const verify::Certificate cert =
           relax::certifyAugmentedRelaxed(poly, cost, gains.K, gains.L, *gains.Pc, *gains.P0, multiplier, required);
-      printCertificate(std::cout, cert, common.verbose);
+      pipeline::printCertificate(std::cout, cert, common.verbose);
       augmentedOk = cert.certified;
     }
   } else if (gains.Pc && gains.P0) {
     std::cout << "augmented closed loop, with the file's Pc and P0:\n";
     const verify::Certificate cert = verify::certifyAugmented(poly, cost, gains.K, gains.L, *gains.Pc, *gains.P0, required);
-    printCertificate(std::cout, cert, common.verbose);
+    pipeline::printCertificate(std::cout, cert, common.verbose);
     augmentedOk = cert.certified;
   } else if (controllerOk && observerOk) {
     std::cout << "augmented closed loop (guaranteed cost), Lyapunov matrices searched:\n";
@@ -125,7 +125,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
       std::cout << "NOT CERTIFIED: no certificate found (" << found.outcome.solve.message << ")\n";
     } else {
       const verify::Certificate cert = verify::certifyAugmented(poly, cost, gains.K, gains.L, found.Pc, found.P0, required);
-      printCertificate(std::cout, cert, common.verbose);
+      pipeline::printCertificate(std::cout, cert, common.verbose);
       augmentedOk = cert.certified;
     }
   } else {
@@ -133,8 +133,8 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
   }
   // The loop the firmware would run with these gains, at the spec's rate; the refused end
   // of the range is proven (CSDP's infeasibility certificate checked exactly).
-  const sampled::SampledVerdict sampledVerdict = checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
-  printSampled(std::cout, sampledVerdict, common.verbose);
+  const sampled::SampledVerdict sampledVerdict = sampled::checkSampled(spec, poly, gains.K, gains.L, weight.Mplus, *solver, options, true);
+  sampled::printSampled(std::cout, sampledVerdict, common.verbose);
   // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
   const std::vector<std::string> overBound = pipeline::gainBoundViolations(spec, gains.K, gains.L);
   for (const std::string& line : overBound) std::cout << "NOT WITHIN THE SPEC'S BOUNDS: " << line << "\n";
@@ -148,7 +148,7 @@ int runVerify(const std::string& specPath, const std::string& gainsPath, const C
             << (poly.warnings.empty() ? ""
                                       : ", assuming " + std::to_string(poly.warnings.size()) +
                                             " user Jacobian bound(s) not proven (CAVEAT above)")
-            << " (continuous); " << sampledSummary(sampledVerdict) << "\n";
+            << " (continuous); " << sampled::sampledSummary(sampledVerdict) << "\n";
   if (summary != nullptr) {
     *summary = VerifySummary{controllerOk, observerOk, augmentedOk, "", 0.0, {}};
     summary->sampled = sampledVerdict;

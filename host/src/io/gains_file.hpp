@@ -27,7 +27,7 @@ Gains parseGains(const std::string& text, const std::string& path, int n, int m,
 // With sampled, the sampled-data verdict as "sampled" (the firmware build reads
 // "sampled"."firmware_rate_certified" and the certified range from it). extraSections: a
 // JSON object (text) whose members are added to the document (the loop's bounds,
-// cli/loop_bounds.hpp); empty for none.
+// bounds/bounds_text.hpp); empty for none.
 std::string gainsJson(const Spec& spec, const pipeline::DesignRun& run, const sampled::SampledVerdict* sampled = nullptr,
                       const std::string& extraSections = {});
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "relax/relaxed_design.hpp"
+#include "sampled/discrete_design.hpp"
 
 namespace obsctl::pipeline {
 namespace {
@@ -76,6 +77,38 @@ DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver:
   run.solves += solvesOf(run.design);
   if (!run.design.solved()) return run;
   certifyOrCentre(run, spec, poly, solver, options);
+  return run;
+}
+
+DesignRun designForRate(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                                  const solver::SdpOptions& options) {
+  DesignRun run;
+  run.strictnessUsed = spec.design.strictness;
+  synth::Synthesis& d = run.design;
+  d.poly = poly;
+  d.cost = synth::makeCostWeight(spec.design);
+  d.scaling.d = Eigen::VectorXd::Ones(poly.A.rows());
+  const synth::DesignData data = synth::makeDesignData(spec, poly, d.cost);
+  const sampled::DiscreteDesign dd = sampled::designDiscrete(data, spec.firmware.rateHz, solver, options);
+  d.step1.solve = dd.step1;
+  d.step2.solve = dd.step2;
+  if (!dd.solved()) return run;
+  d.K = dd.K;
+  d.L = dd.L;
+  d.Pc = dd.Pc;
+  d.P0 = dd.P0;
+  const verify::CostTerms cost{d.cost.M, d.cost.Mplus, spec.design.decayRate};
+  const synth::ObserverSolution found = synth::findLyapunov(data, d.K, d.L, solver, options);
+  if (found.outcome.ok()) {
+    d.Pc = found.Pc;
+    d.P0 = found.P0;
+    d.costBound = data.x0.dot(d.Pc * data.x0) + data.e0.dot(d.P0 * data.e0);
+    run.augmented = verify::certifyAugmented(poly, cost, d.K, d.L, d.Pc, d.P0, spec.design.verifyMargin);
+  } else {
+    run.augmented = verify::Certificate{};
+    run.augmented.claim = "dV/dt + [x;u]^T M+ [x;u] + 2 mu V < 0 at every vertex (a_c, a_o, b) of the augmented system";
+    run.augmented.failures.push_back("no continuous Lyapunov matrix found for these gains (" + found.outcome.solve.message + ")");
+  }
   return run;
 }
 

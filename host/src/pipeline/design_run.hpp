@@ -37,4 +37,11 @@ struct DesignRun {
 DesignRun designAndCertify(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
                            const solver::SdpOptions& options);
 
+// design.loop = "sampled": steps 1 and 2 for the Euler loop at the spec's rate
+// (sampled/discrete_design.hpp), shaped like designAndCertify's run; its continuous
+// certificate is searched for with the same gains and reported beside the sampled one,
+// which is the claim this design makes.
+DesignRun designForRate(const Spec& spec, const Polytope& poly, const solver::SdpSolver& solver,
+                        const solver::SdpOptions& options);
+
 }  // namespace obsctl::pipeline

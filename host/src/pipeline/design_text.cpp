@@ -1,9 +1,9 @@
-#include "cli/report.hpp"
+#include "pipeline/design_text.hpp"
 
 #include <iomanip>
 #include <sstream>
 
-namespace obsctl::cli {
+namespace obsctl::pipeline {
 namespace {
 std::string number(double v) {
   std::ostringstream s;
@@ -71,4 +71,4 @@ void printModes(std::ostream& out, const std::string& what, const std::vector<ve
         << " max Re(eigenvalue) " << std::setw(10) << m.spectralAbscissa << (m.spectralAbscissa >= 0 ? "  UNSTABLE" : "") << "\n";
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::pipeline

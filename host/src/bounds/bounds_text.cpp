@@ -1,4 +1,4 @@
-#include "cli/loop_bounds.hpp"
+#include "bounds/bounds_text.hpp"
 
 #include <cmath>
 #include <iomanip>
@@ -7,7 +7,7 @@
 
 #include "io/json_text.hpp"
 
-namespace obsctl::cli {
+namespace obsctl::bounds {
 namespace {
 
 using nlohmann::json;
@@ -30,7 +30,7 @@ double peakOf(const Spec& spec, const Eigen::VectorXd& peaks, int i) {
   return i < n ? peaks(i) : std::fabs(spec.design.x0(i - n) - spec.design.xhat0(i - n));
 }
 
-std::string range(const bounds::AmplitudeRange& r) {
+std::string range(const AmplitudeRange& r) {
   if (r.refused == 0.0) return r.withOneP ? "none with that one P" : "none (not certified without noise)";
   if (r.withOneP)
     return num(r.proven) + (r.refused < 1.0 ? " (with that one P; it fails at " + num(r.refused) + ")" : " (with that one P: the whole search range)");
@@ -39,12 +39,12 @@ std::string range(const bounds::AmplitudeRange& r) {
 
 }  // namespace
 
-void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vector<bounds::ScenarioBound>& all,
+void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vector<ScenarioBound>& all,
                            const Eigen::VectorXd& peaks) {
   if (all.empty()) return;
   out << "fixed-point ultimate bound at " << spec.firmware.rateHz << " Hz (V = z^T P z, z = (x, x - xhat), exact check):\n";
-  for (const bounds::ScenarioBound& b : all) {
-    const bounds::UltimateBound& u = b.bound;
+  for (const ScenarioBound& b : all) {
+    const UltimateBound& u = b.bound;
     out << "  " << b.scenario << (b.noise.amplitudeY > 0 ? " (noise " + num(b.noise.amplitudeY, 6) + (b.noise.onF ? " on y and f)" : " on y)") : "") << ": ";
     if (!b.decay.proven) {
       out << "not proven: " << u.failure << "\n";
@@ -65,13 +65,13 @@ void printFixedPointBounds(std::ostream& out, const Spec& spec, const std::vecto
   }
 }
 
-void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseReport& r) {
+void printNoiseReport(std::ostream& out, const Spec& spec, const NoiseReport& r) {
   out << "noise as polytope coordinates (y, and f where the scenario says, times 1 + a s, |s| <= 1, every sequence):\n";
   if (!r.notCovered.empty()) {
     out << "  not modelled: " << r.notCovered << "\n";
     return;
   }
-  for (const bounds::NoiseVerdict& v : r.scenarios) {
+  for (const NoiseVerdict& v : r.scenarios) {
     if (v.noise.amplitudeY == 0.0) continue;
     out << "  " << v.scenario << " (a = " << v.noise.amplitudeY << (v.noise.onF ? ", y and f" : ", y") << "): continuous "
         << (v.continuous ? "certified" : "not certified") << ", Euler at " << spec.firmware.rateHz << " Hz "
@@ -83,8 +83,8 @@ void printNoiseReport(std::ostream& out, const Spec& spec, const bounds::NoiseRe
   out << "  largest certified a, noise on y and f: continuous " << range(r.yfContinuous) << ", Euler " << range(r.yfDiscrete) << "\n";
 }
 
-void printRegion(std::ostream& out, const bounds::ProvenRegion& r) {
-  const std::pair<const char*, const bounds::RegionLevel*> levels[] = {{"continuous", &r.continuous},
+void printRegion(std::ostream& out, const ProvenRegion& r) {
+  const std::pair<const char*, const RegionLevel*> levels[] = {{"continuous", &r.continuous},
                                                                        {"Euler at rate_hz", &r.discrete}};
   for (const auto& [what, level] : levels) {
     out << "proven region (" << what << "): ";
@@ -98,11 +98,11 @@ void printRegion(std::ostream& out, const bounds::ProvenRegion& r) {
   }
 }
 
-std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioBound>& all, const Eigen::VectorXd& peaks,
-                           const bounds::NoiseReport* noise, const bounds::ProvenRegion* region) {
+std::string loopBoundsJson(const Spec& spec, const std::vector<ScenarioBound>& all, const Eigen::VectorXd& peaks,
+                           const NoiseReport* noise, const ProvenRegion* region) {
   json doc = json::object();
   if (region != nullptr) {
-    auto level = [](const bounds::RegionLevel& l) {
+    auto level = [](const RegionLevel& l) {
       json j = {{"proven", l.proven}, {"failure", l.failure}, {"c", l.c}, {"v0", l.v0}, {"start_inside", l.startInside}};
       if (l.proven) {
         j["P"] = io::matrixRows(l.P.toLongDouble().cast<double>());
@@ -113,8 +113,8 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
   }
   if (!all.empty()) {
     json list = json::array();
-    for (const bounds::ScenarioBound& b : all) {
-      const bounds::UltimateBound& u = b.bound;
+    for (const ScenarioBound& b : all) {
+      const UltimateBound& u = b.bound;
       json e = {{"scenario", b.scenario}, {"noise_amplitude", b.noise.amplitudeY}, {"noise_on_f", b.noise.onF},
                 {"proven", u.proven}, {"failure", u.failure}, {"rho", u.rho}, {"kappa", u.kappa},
                 {"rounding_norm", u.noiseNorm}, {"delta", u.delta}, {"c", u.c}, {"c_valid", u.cValid},
@@ -136,11 +136,11 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
   if (noise != nullptr) {
     json n = {{"not_covered", noise->notCovered}};
     json list = json::array();
-    for (const bounds::NoiseVerdict& v : noise->scenarios)
+    for (const NoiseVerdict& v : noise->scenarios)
       list.push_back({{"scenario", v.scenario}, {"amplitude", v.noise.amplitudeY}, {"on_f", v.noise.onF},
                       {"continuous", v.continuous}, {"discrete", v.discrete}});
     n["scenarios"] = list;
-    auto amp = [](const bounds::AmplitudeRange& r) {
+    auto amp = [](const AmplitudeRange& r) {
       return json{{"proven", r.proven}, {"refused", r.refused}, {"with_one_p", r.withOneP}};
     };
     n["largest_amplitude"] = {{"y", {{"continuous", amp(noise->yContinuous)}, {"discrete", amp(noise->yDiscrete)}}},
@@ -150,4 +150,4 @@ std::string loopBoundsJson(const Spec& spec, const std::vector<bounds::ScenarioB
   return doc.dump();
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::bounds

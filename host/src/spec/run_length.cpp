@@ -1,4 +1,4 @@
-#include "cli/run_length.hpp"
+#include "spec/run_length.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "spec/input_error.hpp"
 #include "spec/limits.hpp"
 
-namespace obsctl::cli {
+namespace obsctl {
 
 void checkSeconds(double seconds) {
   if (!(seconds > 0 && seconds <= limits::kMaxSimulatedSeconds)) {
@@ -28,4 +28,4 @@ std::uint32_t stepsFor(double seconds, double rateHz) {
   return static_cast<std::uint32_t>(steps);
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl

@@ -1,18 +1,16 @@
-#include "cli/sampled_check.hpp"
+#include "sampled_check/sampled_text.hpp"
 
 #include <iomanip>
 
-namespace obsctl::cli {
+namespace obsctl::sampled {
 
-using sampled::hz;
-
-void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verbose) {
+void printSampled(std::ostream& out, const SampledVerdict& v, bool verbose) {
   out << "sampled-data certificate (the firmware's Euler loop z+ = (I + h Phi) z at every vertex, exact):\n";
   if (!v.covered) {
     out << "  NOT COVERED: " << v.notCovered << "\n";
     return;
   }
-  const auto line = [&](const sampled::RateVerdict& r) {
+  const auto line = [&](const RateVerdict& r) {
     if (!r.search.solved()) {
       out << "NOT CERTIFIED: no P found (" << solver::toString(r.search.solve.status) << ")\n";
       return;
@@ -37,7 +35,7 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
     for (const std::string& d : v.headerDifferences) out << "    header differs from the solve: " << d << "\n";
     for (const std::string& d : v.headerApproximations) out << "    not from the header: " << d << "\n";
   }
-  const sampled::RateRange& r = v.range;
+  const RateRange& r = v.range;
   if (r.found && !r.searched) {
     out << "  certified rates: every rate >= " << hz(r.lowestHz) << " (where the P found at " << hz(v.rateHz)
         << " stops: proven at " << hz(r.lowestHz)
@@ -54,4 +52,4 @@ void printSampled(std::ostream& out, const sampled::SampledVerdict& v, bool verb
   out << "  not covered: " << v.arithmeticNote << "; noise scenarios; the continuous plant between samples\n";
 }
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::sampled

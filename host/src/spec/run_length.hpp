@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace obsctl::cli {
+namespace obsctl {
 
 // Throws InputError on --seconds unless 0 < seconds <= limits::kMaxSimulatedSeconds.
 void checkSeconds(double seconds);
@@ -13,4 +13,4 @@ void checkSeconds(double seconds);
 // not 1 .. limits::kMaxSteps.
 std::uint32_t stepsFor(double seconds, double rateHz);
 
-}  // namespace obsctl::cli
+}  // namespace obsctl

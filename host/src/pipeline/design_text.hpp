@@ -1,4 +1,5 @@
-// Human-readable summaries on stdout: short, and every number is one obsctl computed.
+// A design's parts as synth and verify print them: short, and every number is one obsctl
+// computed.
 #pragma once
 
 #include <Eigen/Dense>
@@ -9,7 +10,7 @@
 #include "synth/synthesis.hpp"
 #include "verify/certificate.hpp"
 
-namespace obsctl::cli {
+namespace obsctl::pipeline {
 
 std::string formatMatrix(const Eigen::MatrixXd& m, int precision = 6);
 void printPolytope(std::ostream& out, const Polytope& poly);
@@ -18,4 +19,4 @@ void printStep(std::ostream& out, const std::string& name, const synth::StepOutc
 void printCertificate(std::ostream& out, const verify::Certificate& cert, bool listVertices);
 void printModes(std::ostream& out, const std::string& what, const std::vector<verify::VertexModes>& modes);
 
-}  // namespace obsctl::cli
+}  // namespace obsctl::pipeline
