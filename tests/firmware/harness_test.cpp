@@ -244,15 +244,21 @@ TEST(Harness, IsDeterministic) {
   EXPECT_EQ(trace(), trace());
 }
 
+// A fixture that ends (exits or crashes) soon after its one frame: a second of simulated
+// time stops there, for that reason.
+void expectEndsAfterOneFrame(Simulator& sim, StopReason why) {
+  const RunResult r = sim.runSeconds(1.0);
+  EXPECT_EQ(r.reason, why);
+  EXPECT_LT(r.cycles, 1'000'000u);
+  EXPECT_EQ(sim.frames().size(), 1u);
+}
+
 TEST(Harness, ReportsDone) {
   REQUIRE_FIXTURE("fixture_done");
   Simulator sim(fixture("fixture_done"));
-  const RunResult r = sim.runSeconds(1.0);
-  EXPECT_EQ(r.reason, StopReason::Done);
+  expectEndsAfterOneFrame(sim, StopReason::Done);
   EXPECT_TRUE(sim.done());
   EXPECT_FALSE(sim.running());
-  EXPECT_LT(r.cycles, 1'000'000u);
-  EXPECT_EQ(sim.frames().size(), 1u);
   // Further calls are harmless on a finished core, and it can still be inspected.
   const std::uint64_t at = sim.cycle();
   EXPECT_EQ(sim.runCycles(1000).reason, StopReason::Done);
@@ -266,11 +272,8 @@ TEST(Harness, ReportsDone) {
 TEST(Harness, ReportsACrash) {
   REQUIRE_FIXTURE("fixture_crash");
   Simulator sim(fixture("fixture_crash"));
-  const RunResult r = sim.runSeconds(1.0);
-  EXPECT_EQ(r.reason, StopReason::Crashed);
+  expectEndsAfterOneFrame(sim, StopReason::Crashed);
   EXPECT_TRUE(sim.crashed());
-  EXPECT_LT(r.cycles, 1'000'000u);
-  EXPECT_EQ(sim.frames().size(), 1u);
   EXPECT_GE(sim.logErrors(), 1u);  // simavr's "invalid write address"
 }
 

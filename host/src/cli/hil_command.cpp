@@ -10,7 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "cli/run_length.hpp"
+#include "spec/run_length.hpp"
 #include "scope/scope_session.hpp"
 #include "hil/hil_loop.hpp"
 #include "hil/link_chip.hpp"
@@ -86,8 +86,7 @@ int runHil(const std::string& specPath, const HilOptions& options, const CommonO
   // The HIL firmware takes no commands mid-run: the page shows the loop, not the buttons.
   std::optional<scope::ScopeSession> scopeSession;
   try {
-    scopeSession = scope::startScope(options.scope, scope::PwmModel{}, 1.0, false);
-    if (scopeSession) std::cout << "scope: " << scopeSession->url() << std::endl;
+    scopeSession = scope::startScope(options.scope, scope::PwmModel{}, 1.0, false, std::cout);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {

@@ -28,15 +28,10 @@ namespace {
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 std::string formatLogSummary(const link::LinkCounters& c, double seconds) {
-  char buf[384];
-  std::snprintf(buf, sizeof buf,
-                "log: %llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops in %.3f s"
-                " (%.1f frames/s)",
-                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.samples),
-                static_cast<unsigned long long>(c.corrupt), static_cast<unsigned long long>(c.seqGaps),
-                static_cast<unsigned long>(c.overruns), static_cast<unsigned long>(c.drops), seconds,
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " in %.3f s (%.1f frames/s)", seconds,
                 seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0);
-  std::string s = buf;
+  std::string s = "log: " + link::countsText(c) + buf;
   if (c.corruptAtAttach > 0)
     s += ", " + std::to_string(c.corruptAtAttach) + " partial frame(s) before the first good one ignored";
   return s;
@@ -73,8 +68,7 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   // Before the port: a bad --scope-* is refused before the board is touched.
   std::optional<scope::ScopeSession> scopeSession;
   try {
-    scopeSession = scope::startScope(o.scope, pwm, o.timeout + 1.0, true);
-    if (scopeSession) std::cout << "scope: " << scopeSession->url() << std::endl;
+    scopeSession = scope::startScope(o.scope, pwm, o.timeout + 1.0, true, std::cout);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {

@@ -101,6 +101,13 @@ std::uint16_t answeredSeq(const Frame& f) {
   return static_cast<std::uint16_t>(f.payload[at] | (f.payload[at + 1] << 8));
 }
 
+bool takeReplyTo(std::vector<Frame>& replies, std::uint16_t seq, std::optional<Frame>& reply) {
+  for (const Frame& f : replies)
+    if (answeredSeq(f) == seq) reply = f;
+  replies.clear();
+  return reply.has_value();
+}
+
 std::string describeReply(const Frame& f) {
   const obsctl_proto_frame_t view = f.view();
   char buf[512];

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ std::uint8_t parseScenario(const std::string& text, const std::string& option);
 bool isReply(std::uint8_t type);
 // The command seq a reply answers.
 std::uint16_t answeredSeq(const Frame& reply);
+// Empties `replies` into `reply`: the last of them that answers `seq` (reply is left as it
+// was when none does). True once reply holds one: a wait's condition.
+bool takeReplyTo(std::vector<Frame>& replies, std::uint16_t seq, std::optional<Frame>& reply);
 // One line: "ACK", "NAK BAD_ARGUMENT", "PING_REPLY version 1 n=4 m=1 p=2 spec ccd177b4...", ...
 std::string describeReply(const Frame& reply);
 

@@ -1,6 +1,17 @@
 #include "link/link_counters.hpp"
 
+#include <cstdio>
+
 namespace obsctl::link {
+
+std::string countsText(const LinkCounters& c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops",
+                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.samples),
+                static_cast<unsigned long long>(c.corrupt), static_cast<unsigned long long>(c.seqGaps),
+                static_cast<unsigned long>(c.overruns), static_cast<unsigned long>(c.drops));
+  return buf;
+}
 
 void LinkCountersTracker::onFrame(const FrameStats& stats, bool isSample) {
   if (!corruptBeforeSync_) corruptBeforeSync_ = stats.corrupt();

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "link/frame_decoder.hpp"
 
@@ -20,6 +21,10 @@ struct LinkCounters {
   std::uint32_t overruns = 0;       // since power-up, from the latest sample
   std::uint32_t drops = 0;
 };
+
+// "F frames (S samples), C corrupt, G seq gaps, O overruns, D drops": the counts as every
+// run's summary line gives them (corruptAtAttach is the caller's to add).
+std::string countsText(const LinkCounters& c);
 
 class LinkCountersTracker {
  public:

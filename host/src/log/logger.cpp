@@ -96,12 +96,7 @@ std::string Logger::ping() {
 std::optional<std::string> Logger::exchange(const link::Command& command) {
   const std::uint16_t seq = link_.send(command);
   std::optional<link::Frame> reply;
-  const auto answered = [&] {
-    for (const link::Frame& f : replies_)
-      if (link::answeredSeq(f) == seq) reply = f;
-    replies_.clear();
-    return reply.has_value();
-  };
+  const auto answered = [&] { return link::takeReplyTo(replies_, seq, reply); };
   receiveUntil(answered, Clock::now() + toDuration(options_.replyTimeout));
   lastRefused_ = false;
   lastNakReason_ = 0;

@@ -6,18 +6,12 @@
 
 #include "spec/input_error.hpp"
 #include "spec/limits.hpp"
+#include "util/text.hpp"
 
 namespace obsctl {
 namespace {
 
 using symbolic::Interval;
-
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 // Points at which to look for a counterexample to a user bound: spread over several
 // scales, because an unbounded state leaves no natural range to sample.
@@ -46,7 +40,7 @@ std::vector<std::vector<double>> probePoints(const Spec& spec, int count) {
 
 std::string pointText(const Spec& spec, const std::vector<double>& x) {
   std::string s;
-  for (int i = 0; i < spec.n(); ++i) s += (i ? ", x" : "x") + std::to_string(i + 1) + " = " + formatNumber(x[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < spec.n(); ++i) s += (i ? ", x" : "x") + std::to_string(i + 1) + " = " + shortNumber(x[static_cast<std::size_t>(i)]);
   return s;
 }
 
@@ -77,8 +71,8 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
       const Interval computed = d.isConstant() ? Interval{atOrigin, atOrigin} : d.bound(box);
       if (computed.isPoint() && user == nullptr) {
         if (!(std::fabs(computed.lo) <= limits::kMaxMagnitude))
-          throw InputError(spec.path, field, entry + " = " + formatNumber(computed.lo) + " is past the magnitude limit " +
-                                                 formatNumber(limits::kMaxMagnitude));
+          throw InputError(spec.path, field, entry + " = " + shortNumber(computed.lo) + " is past the magnitude limit " +
+                                                 shortNumber(limits::kMaxMagnitude));
         constant(static_cast<Eigen::Index>(i), j) += computed.lo;
         continue;
       }
@@ -93,13 +87,13 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
           const double v = d.evaluate(x);
           if (std::isfinite(v) && (v < user->lo || v > user->hi))
             throw InputError(spec.path, userField,
-                             entry + " = " + c.derivative + " reaches " + formatNumber(v) + " at " + pointText(spec, x) +
-                                 ", outside [" + formatNumber(user->lo) + ", " + formatNumber(user->hi) + "]");
+                             entry + " = " + c.derivative + " reaches " + shortNumber(v) + " at " + pointText(spec, x) +
+                                 ", outside [" + shortNumber(user->lo) + ", " + shortNumber(user->hi) + "]");
         }
         if (!(user->lo <= computed.lo && computed.hi <= user->hi))
-          warnings.push_back(userField + ": " + entry + " bound [" + formatNumber(user->lo) + ", " + formatNumber(user->hi) +
-                             "] is narrower than the proven enclosure [" + formatNumber(computed.lo) + ", " +
-                             formatNumber(computed.hi) + "]; no counterexample found, every claim relies on it");
+          warnings.push_back(userField + ": " + entry + " bound [" + shortNumber(user->lo) + ", " + shortNumber(user->hi) +
+                             "] is narrower than the proven enclosure [" + shortNumber(computed.lo) + ", " +
+                             shortNumber(computed.hi) + "]; no counterexample found, every claim relies on it");
         c.lo = user->lo;
         c.hi = user->hi;
         c.userGiven = true;
@@ -107,7 +101,7 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
         if (!computed.isFinite())
           throw InputError(spec.path, field,
                            entry + " = " + c.derivative + " has no finite " + (spec.box ? "bound on the box" : "global bound") +
-                               " (enclosure [" + formatNumber(computed.lo) + ", " + formatNumber(computed.hi) +
+                               " (enclosure [" + shortNumber(computed.lo) + ", " + shortNumber(computed.hi) +
                                "]); restrict the state with [plant.box] or give [[plant.jacobian_bounds]]");
         c.lo = computed.lo;
         c.hi = computed.hi;
@@ -115,8 +109,8 @@ void addFunction(const Spec& spec, char function, const std::vector<symbolic::Ex
       // The same bound as the spec's own numbers: these entries go into the LMIs as they are.
       if (std::fabs(c.lo) > limits::kMaxMagnitude || std::fabs(c.hi) > limits::kMaxMagnitude)
         throw InputError(spec.path, user != nullptr ? "plant.jacobian_bounds[" + std::to_string(userIndex + 1) + "]" : field,
-                         entry + " = " + c.derivative + " ranges over [" + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
-                             "], past the magnitude limit " + formatNumber(limits::kMaxMagnitude) +
+                         entry + " = " + c.derivative + " ranges over [" + shortNumber(c.lo) + ", " + shortNumber(c.hi) +
+                             "], past the magnitude limit " + shortNumber(limits::kMaxMagnitude) +
                              (spec.box ? "; narrow [plant.box]" : "; restrict the state with [plant.box]"));
       if (c.lo == c.hi) {
         constant(static_cast<Eigen::Index>(i), j) += c.lo;
@@ -167,7 +161,7 @@ Polytope buildPolytope(const Spec& spec) {
     const double f0 = spec.f[static_cast<std::size_t>(i)].evaluate(origin);
     if (f0 != 0.0)
       throw InputError(spec.path, "plant.f[" + std::to_string(i + 1) + "]",
-                       "f(0) = " + formatNumber(f0) + ", but the controller's mean-value argument needs f(0) = 0; move the constant into the model's equilibrium");
+                       "f(0) = " + shortNumber(f0) + ", but the controller's mean-value argument needs f(0) = 0; move the constant into the model's equilibrium");
   }
 
   Polytope poly;

@@ -10,6 +10,7 @@
 #include "relax/dyadic.hpp"
 #include "relax/lft.hpp"
 #include "relax/pd_proof.hpp"
+#include "util/text.hpp"
 
 namespace obsctl::relax {
 namespace {
@@ -17,13 +18,6 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using verify::CheckResult;
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 DyadicMatrix exact(const MatrixXd& m) { return DyadicMatrix::fromDouble(m); }
 
@@ -61,7 +55,7 @@ void judge(const Relaxation& rel, double required, const std::string& label, ver
   r.label = label;
   for (int k = 0; k < nd; ++k)
     if (!(rel.D(k) > 0.0) || !std::isfinite(rel.D(k))) {
-      fail(cert, CheckResult::NotDefinite, "multiplier D(" + std::to_string(k + 1) + ") = " + number(rel.D(k)) + " is not positive");
+      fail(cert, CheckResult::NotDefinite, "multiplier D(" + std::to_string(k + 1) + ") = " + shortNumber(rel.D(k)) + " is not positive");
       cert.vertices.push_back(r);
       return;
     }
@@ -101,8 +95,8 @@ void judge(const Relaxation& rel, double required, const std::string& label, ver
   r.result = r.margin < 0.0 ? CheckResult::NotDefinite : r.relativeMargin >= required ? CheckResult::Proven : CheckResult::ThinMargin;
   cert.worst = std::max(cert.worst, r.result);
   if (!r.ok())
-    cert.failures.push_back(label + ": bound's largest eigenvalue " + number(r.largestEigenvalue) +
-                            (r.margin >= 0.0 ? ", proven margin " + number(r.relativeMargin) + " (relative) below the required " + number(required)
+    cert.failures.push_back(label + ": bound's largest eigenvalue " + shortNumber(r.largestEigenvalue) +
+                            (r.margin >= 0.0 ? ", proven margin " + shortNumber(r.relativeMargin) + " (relative) below the required " + shortNumber(required)
                                              : ", relaxation block not proven negative definite"));
   cert.vertices.push_back(r);
 }

@@ -134,12 +134,7 @@ class Session {
   std::optional<link::Frame> exchange(const link::Command& c, double timeout) {
     const std::uint16_t seq = sim_->sendCommand(c.type, c.payload);
     std::optional<link::Frame> reply;
-    const auto answered = [&] {
-      for (const link::Frame& f : replies_)
-        if (link::answeredSeq(f) == seq) reply = f;
-      replies_.clear();
-      return reply.has_value();
-    };
+    const auto answered = [&] { return link::takeReplyTo(replies_, seq, reply); };
     const std::uint64_t budget = std::min(end_ > sim_->cycle() ? end_ - sim_->cycle() : 0, sim_->cyclesFor(timeout));
     if (budget > 0) sim_->runUntil(answered, budget);
     answered();

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "link/link_counters.hpp"
+
 namespace obsctl::run {
 
 RunSummary summarize(const link::FrameStats& stats, const trajectory::Trajectory& samples) {
@@ -27,17 +29,20 @@ RunSummary summarize(const link::FrameStats& stats, const trajectory::Trajectory
 }
 
 std::string formatSummary(const RunSummary& s) {
-  char buf[512];
+  link::LinkCounters counts;
+  counts.frames = s.frames;
+  counts.samples = s.samples;
+  counts.corrupt = s.corrupt;
+  counts.seqGaps = s.seqGaps;
+  counts.overruns = s.overruns;
+  counts.drops = s.dropped;
+  char buf[384];
   std::snprintf(buf, sizeof buf,
-                "simavr: %llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops, "
-                "cycles/step min %lu median %lu max %lu, %.3f s simulated in %.3f s wall (%.1f simulated MHz)%s%s",
-                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.samples),
-                static_cast<unsigned long long>(s.corrupt), static_cast<unsigned long long>(s.seqGaps),
-                static_cast<unsigned long>(s.overruns), static_cast<unsigned long>(s.dropped),
+                ", cycles/step min %lu median %lu max %lu, %.3f s simulated in %.3f s wall (%.1f simulated MHz)%s%s",
                 static_cast<unsigned long>(s.cyclesMin), static_cast<unsigned long>(s.cyclesMedian),
                 static_cast<unsigned long>(s.cyclesMax), s.simulatedSeconds, s.wallSeconds, s.simulatedMHz,
                 s.stopReason.empty() ? "" : ", stopped: ", s.stopReason.c_str());
-  return buf;
+  return "simavr: " + link::countsText(counts) + buf;
 }
 
 }  // namespace obsctl::run

@@ -38,7 +38,7 @@ std::string label(const std::string& prefix, const std::vector<StepCoordinate>& 
   for (std::size_t k = 0; k < v.size(); ++k) {
     s += (s.empty() ? "" : " ") + prefix;
     if (coords.size() > 1) s += "(" + coords[k].label + ")";
-    s += "=" + verify::shortNumber(mpq_class(h == 0 ? v[k] : v[k] / h).get_d());
+    s += "=" + shortNumber(mpq_class(h == 0 ? v[k] : v[k] / h).get_d());
   }
   return s;
 }

@@ -109,33 +109,17 @@ RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& o
   // Whole rates: the firmware's rate is a whole number of Hz.
   double ok = 0.0, bad = 0.0;
   RateVerdict okVerdict, badVerdict, v;
-  double rate = std::max(options.minHz, std::round(options.startHz));
-  if (tryRate(rate, v)) {
-    ok = rate;
-    okVerdict = v;
-    while (bad == 0.0 && ok > options.minHz) {
-      rate = std::max(options.minHz, std::floor(ok / 2));
-      if (tryRate(rate, v)) {
-        ok = rate;
-        okVerdict = v;
-      } else {
-        bad = rate;
-        badVerdict = v;
-      }
-    }
+  // One rate tried: the certified end (ok) or the refused end (bad) moves to it.
+  const auto probe = [&](double rate) {
+    const bool certified = tryRate(rate, v);
+    (certified ? ok : bad) = rate;
+    (certified ? okVerdict : badVerdict) = v;
+    return certified;
+  };
+  if (probe(std::max(options.minHz, std::round(options.startHz)))) {
+    while (bad == 0.0 && ok > options.minHz) probe(std::max(options.minHz, std::floor(ok / 2)));
   } else {
-    bad = rate;
-    badVerdict = v;
-    while (ok == 0.0 && bad < options.maxHz) {
-      rate = std::min(options.maxHz, std::ceil(bad * 2));
-      if (tryRate(rate, v)) {
-        ok = rate;
-        okVerdict = v;
-      } else {
-        bad = rate;
-        badVerdict = v;
-      }
-    }
+    while (ok == 0.0 && bad < options.maxHz) probe(std::min(options.maxHz, std::ceil(bad * 2)));
   }
   if (ok == 0.0) {
     refuse(bad, badVerdict);
@@ -143,16 +127,10 @@ RateRange certifiedRateRange(const LoopAtRate& loopAt, const RateRangeOptions& o
   }
   // Bisect (bad, ok] in whole Hz, geometrically, to the resolution.
   while (bad > 0.0 && ok - bad > std::max(1.0, options.resolution * ok)) {
-    rate = std::round(std::sqrt(bad * ok));
+    double rate = std::round(std::sqrt(bad * ok));
     if (rate <= bad || rate >= ok) rate = std::floor((bad + ok) / 2);
     if (rate <= bad || rate >= ok) break;
-    if (tryRate(rate, v)) {
-      ok = rate;
-      okVerdict = v;
-    } else {
-      bad = rate;
-      badVerdict = v;
-    }
+    probe(rate);
   }
   out.found = true;
   out.lowestHz = ok;

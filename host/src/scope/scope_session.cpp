@@ -19,7 +19,7 @@ ScopeSession::ScopeSession(const ScopeOptions& o, const PwmModel& pwm, double co
 }
 
 std::optional<ScopeSession> startScope(const ScopeOptions& o, const PwmModel& pwm, double commandTimeout,
-                                       bool commands) {
+                                       bool commands, std::ostream& announce) {
   if (!o.enabled) {
     if (o.allowRemote || !o.token.empty())
       throw InputError("command line", o.allowRemote ? "--scope-allow-remote" : "--scope-token", "needs --scope");
@@ -27,6 +27,7 @@ std::optional<ScopeSession> startScope(const ScopeOptions& o, const PwmModel& pw
   }
   std::optional<ScopeSession> s;
   s.emplace(o, pwm, commandTimeout, commands);
+  announce << "scope: " << s->url() << std::endl;
   return s;
 }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <string>
 
 #include "scope/page_data.hpp"
@@ -35,9 +36,9 @@ class ScopeSession {
   std::unique_ptr<ScopeServer> server_;  // after feed_: stops before the feed goes
 };
 
-// nullopt when --scope is not given (and then refuses the other --scope-* options); the
-// caller prints the session's url(). Throws as ScopeSession does.
+// nullopt when --scope is not given (and then refuses the other --scope-* options). Says
+// "scope: URL" on `announce`. Throws as ScopeSession does.
 std::optional<ScopeSession> startScope(const ScopeOptions& options, const PwmModel& pwm, double commandTimeout,
-                                       bool commands);
+                                       bool commands, std::ostream& announce);
 
 }  // namespace obsctl::scope

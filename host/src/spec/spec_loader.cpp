@@ -18,16 +18,10 @@
 #include "spec/toml_reader.hpp"
 #include "util/atomic_file.hpp"
 #include "util/sha256.hpp"
+#include "util/text.hpp"
 
 namespace obsctl {
 namespace {
-
-std::string shortNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // toml++ keeps a table's keys sorted; the spec's meaning follows the file's order.
 std::vector<std::pair<std::string, const toml::node*>> inFileOrder(const toml::table& table) {

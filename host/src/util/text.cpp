@@ -12,4 +12,11 @@ std::vector<std::string> splitWords(const std::string& s) {
   return words;
 }
 
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
 }  // namespace obsctl

@@ -14,13 +14,6 @@ void record(Certificate& cert, CheckResult result) { cert.worst = std::max(cert.
 
 }  // namespace
 
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 double frobeniusNorm(const Q& s) {
   long double sum = 0.0L;
   for (int r = 0; r < s.rows(); ++r)

@@ -7,11 +7,10 @@
 
 #include "verify/certificate.hpp"
 #include "verify/exact.hpp"
+#include "util/text.hpp"
 
 namespace obsctl::verify {
 
-// A figure for a message: six significant digits.
-std::string shortNumber(double v);
 // The Frobenius norm of an exact matrix, in long double: the scale of a relative margin.
 double frobeniusNorm(const RationalMatrix& m);
 

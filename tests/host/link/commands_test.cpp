@@ -61,5 +61,16 @@ TEST(Commands, PingReplyOfAnotherProtocolVersionIsRefused) {
   EXPECT_THROW(requireProtocolVersion(frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), "fw.elf"), InputError);
 }
 
+TEST(Commands, TheReplyToASeqIsTakenFromTheFramesSeen) {
+  std::vector<Frame> seen{frameOf(OBSCTL_PROTO_MSG_ACK, {2, 5, 0}), frameOf(OBSCTL_PROTO_MSG_ACK, {2, 6, 0})};
+  std::optional<Frame> reply;
+  EXPECT_FALSE(takeReplyTo(seen, 7, reply));
+  EXPECT_TRUE(seen.empty());
+  seen = {frameOf(OBSCTL_PROTO_MSG_ACK, {2, 6, 0}), frameOf(OBSCTL_PROTO_MSG_NAK, {2, 5, 0, OBSCTL_PROTO_NAK_BAD_ARGUMENT})};
+  EXPECT_TRUE(takeReplyTo(seen, 5, reply));
+  EXPECT_EQ(reply->type, OBSCTL_PROTO_MSG_NAK);
+  EXPECT_TRUE(takeReplyTo(seen, 5, reply));  // kept once found
+}
+
 }  // namespace
 }  // namespace obsctl::link

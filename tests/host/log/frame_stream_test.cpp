@@ -14,13 +14,10 @@
 #include "serial/serial_port.hpp"
 #include "link/frame_decoder.hpp"
 
+namespace obsctl::link {
 namespace {
 
-using obsctl::link::Frame;
-using obsctl::link::FrameDecoder;
-using obsctl::test::Damage;
-using obsctl::test::GeneratedStream;
-using obsctl::test::generateStream;
+using namespace obsctl::test;
 
 void expectOutcome(const GeneratedStream& g, const std::vector<Frame>& got, const obsctl::link::FrameStats& stats) {
   ASSERT_EQ(got.size(), g.intactInOrder.size());
@@ -158,3 +155,4 @@ TEST(FrameStream, ThroughASerialPort) {
 }
 
 }  // namespace
+}  // namespace obsctl::link

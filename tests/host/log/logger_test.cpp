@@ -8,19 +8,25 @@
 #include "log/logger.hpp"
 #include "serial/serial_port.hpp"
 
+namespace obsctl::log {
 namespace {
 
-using obsctl::log::Logger;
-using obsctl::log::LoggerOptions;
-using obsctl::serial::SerialPort;
-using obsctl::test::FakeBoard;
-using obsctl::test::FakeBoardBehaviour;
+using serial::SerialPort;
+using namespace obsctl::test;
 
-LoggerOptions fakeOptions() {
+LoggerOptions fakeOptions(double replyTimeout = LoggerOptions().replyTimeout) {
   LoggerOptions o;
   o.formats = obsctl::test::fakeBoardFormats();
+  o.replyTimeout = replyTimeout;
   return o;
 }
+
+// A fake board and the logger's end of its pty.
+struct BoardOnPty {
+  explicit BoardOnPty(const FakeBoardBehaviour& b) : board(b), port(board.path(), 1000000) {}
+  FakeBoard board;
+  SerialPort port;
+};
 
 std::vector<std::uint32_t> steps(const obsctl::trajectory::Trajectory& t) {
   std::vector<std::uint32_t> s;
@@ -42,10 +48,9 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   b.preamble.assign(frame.begin() + 2, frame.end());
   b.preamble.insert(b.preamble.end(), {0x42, 0x00, 0x13, 0x11, 0xFE, 0xFF, 0x01});
   b.stopAfterSamples = 200;
-  FakeBoard board(b);
-  SerialPort port(board.path(), 1000000);
+  BoardOnPty pty(b);
   bool done = false;
-  Logger logger(port, fakeOptions(), [&] { return done; });
+  Logger logger(pty.port, fakeOptions(), [&] { return done; });
   EXPECT_EQ(logger.ping().rfind("PING_REPLY version " + std::to_string(OBSCTL_PROTO_VERSION) + " n=1 m=1 p=1", 0), 0u);
   ASSERT_EQ(logger.exchange(obsctl::link::parseCommand("start")), std::optional<std::string>("ACK"));
   streamUntil(logger, done, 200);
@@ -55,17 +60,16 @@ TEST(Logger, ResynchronisesAfterGarbageAndAPartialFrame) {
   EXPECT_EQ(c.corrupt, 0u);
   // The swallowed reply came before the first good frame, where no sequence is known yet.
   EXPECT_EQ(c.seqGaps, 0u);
-  EXPECT_EQ(steps(logger.trajectory()), board.sentIntact());
+  EXPECT_EQ(steps(logger.trajectory()), pty.board.sentIntact());
 }
 
 TEST(Logger, GarbageAfterSyncIsCountedNotLogged) {
   FakeBoardBehaviour b;
   b.corruptSteps = {500, 510, 1200};
   b.stopAfterSamples = 300;
-  FakeBoard board(b);
-  SerialPort port(board.path(), 1000000);
+  BoardOnPty pty(b);
   bool done = false;
-  Logger logger(port, fakeOptions(), [&] { return done; });
+  Logger logger(pty.port, fakeOptions(), [&] { return done; });
   logger.ping();
   ASSERT_TRUE(logger.exchange(obsctl::link::parseCommand("start")));
   streamUntil(logger, done, 297);
@@ -75,18 +79,15 @@ TEST(Logger, GarbageAfterSyncIsCountedNotLogged) {
   EXPECT_EQ(c.seqGaps, 3u);  // each corrupted sample leaves its seq missing
   EXPECT_EQ(c.samples, 297u);
   const auto logged = steps(logger.trajectory());
-  EXPECT_EQ(logged, board.sentIntact());
+  EXPECT_EQ(logged, pty.board.sentIntact());
   for (const std::uint32_t bad : b.corruptSteps) EXPECT_EQ(std::count(logged.begin(), logged.end(), bad), 0);
 }
 
 TEST(Logger, SilentBoardIsNoReply) {
   FakeBoardBehaviour b;
   b.answerPing = false;
-  FakeBoard board(b);
-  SerialPort port(board.path(), 1000000);
-  LoggerOptions o = fakeOptions();
-  o.replyTimeout = 0.3;
-  Logger logger(port, o);
+  BoardOnPty pty(b);
+  Logger logger(pty.port, fakeOptions(0.3));
   try {
     logger.ping();
     FAIL() << "a PING reply from a silent board";
@@ -98,21 +99,17 @@ TEST(Logger, SilentBoardIsNoReply) {
 TEST(Logger, UnansweredCommandTimesOut) {
   FakeBoardBehaviour b;
   b.answerCommands = false;
-  FakeBoard board(b);
-  SerialPort port(board.path(), 1000000);
-  LoggerOptions o = fakeOptions();
-  o.replyTimeout = 0.2;
-  Logger logger(port, o);
+  BoardOnPty pty(b);
+  Logger logger(pty.port, fakeOptions(0.2));
   logger.ping();
   EXPECT_EQ(logger.exchange(obsctl::link::parseCommand("status")), std::nullopt);
 }
 
 TEST(Logger, StopFlagEndsStreamingAtOnce) {
   FakeBoardBehaviour b;
-  FakeBoard board(b);
-  SerialPort port(board.path(), 1000000);
+  BoardOnPty pty(b);
   bool stop = false;
-  Logger logger(port, fakeOptions(), [&] { return stop; });
+  Logger logger(pty.port, fakeOptions(), [&] { return stop; });
   logger.ping();
   ASSERT_TRUE(logger.exchange(obsctl::link::parseCommand("start")));
   int ticks = 0;
@@ -122,3 +119,4 @@ TEST(Logger, StopFlagEndsStreamingAtOnce) {
 }
 
 }  // namespace
+}  // namespace obsctl::log

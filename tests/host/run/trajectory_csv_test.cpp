@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,11 +25,18 @@ void writeText(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
-Trajectory sample() {
+Trajectory shaped(int n, int m, int p) {
   Trajectory t;
-  t.n = 2;
-  t.m = 1;
-  t.p = 1;
+  t.n = n;
+  t.m = m;
+  t.p = p;
+  return t;
+}
+
+std::array<int, 3> dims(const Trajectory& t) { return {t.n, t.m, t.p}; }
+
+Trajectory sample() {
+  Trajectory t = shaped(2, 1, 1);
   for (std::uint32_t k = 0; k < 5; ++k) {
     Sample s;
     s.seq = k + 7;
@@ -47,10 +55,7 @@ Trajectory sample() {
 }
 
 TEST(TrajectoryCsv, ColumnsFollowTheLayout) {
-  Trajectory t;
-  t.n = 2;
-  t.m = 1;
-  t.p = 2;
+  const Trajectory t = shaped(2, 1, 2);
   const std::vector<std::string> expected{"seq", "step", "t",  "x1", "x2",     "xhat1",    "xhat2",
                                           "u1",  "y1",   "y2", "cycles", "overruns", "dropped"};
   EXPECT_EQ(t.columns(), expected);
@@ -61,9 +66,7 @@ TEST(TrajectoryCsv, RoundTripIsExact) {
   const std::string path = tempPath("roundtrip.csv");
   writeCsv(path, t);
   const Trajectory r = readCsv(path);
-  ASSERT_EQ(r.n, 2);
-  ASSERT_EQ(r.m, 1);
-  ASSERT_EQ(r.p, 1);
+  ASSERT_EQ(dims(r), dims(t));
   ASSERT_EQ(r.samples.size(), t.samples.size());
   for (std::size_t i = 0; i < t.samples.size(); ++i) {
     const Sample& a = t.samples[i];
@@ -82,16 +85,11 @@ TEST(TrajectoryCsv, RoundTripIsExact) {
 }
 
 TEST(TrajectoryCsv, EmptyTrajectoryRoundTrips) {
-  Trajectory t;
-  t.n = 4;
-  t.m = 1;
-  t.p = 2;
+  const Trajectory t = shaped(4, 1, 2);
   const std::string path = tempPath("empty.csv");
   writeCsv(path, t);
   const Trajectory r = readCsv(path);
-  EXPECT_EQ(r.n, 4);
-  EXPECT_EQ(r.m, 1);
-  EXPECT_EQ(r.p, 2);
+  EXPECT_EQ(dims(r), (std::array<int, 3>{4, 1, 2}));
   EXPECT_TRUE(r.samples.empty());
 }
 

@@ -21,6 +21,17 @@ void send(int fd, const std::string& text) {
   if (!writeAll(fd, text.data(), text.size())) std::abort();
 }
 
+// The child exited with `code`, having printed `output` (captured, none of it on the
+// parent's stdout: `printed`) and sent `result`.
+void expectExited(const IsolatedRun& run, int code, const std::string& output, const std::string& result,
+                  const std::string& printed) {
+  EXPECT_TRUE(run.exited);
+  EXPECT_EQ(run.exitCode, code);
+  EXPECT_EQ(run.output, output);
+  EXPECT_EQ(run.result, result);
+  EXPECT_EQ(printed, "");
+}
+
 TEST(Isolation, SeparatesStdoutFromResult) {
   test::FdCapture out(STDOUT_FILENO);
   const IsolatedRun run = runIsolated(
@@ -29,12 +40,7 @@ TEST(Isolation, SeparatesStdoutFromResult) {
         send(fd, "answer");
       },
       false);
-  const std::string printed = out.text();
-  EXPECT_TRUE(run.exited);
-  EXPECT_EQ(run.exitCode, 0);
-  EXPECT_EQ(run.output, "chatter\n");
-  EXPECT_EQ(run.result, "answer");
-  EXPECT_EQ(printed, "");
+  expectExited(run, 0, "chatter\n", "answer", out.text());
   EXPECT_GE(run.seconds, 0.0);
 }
 
@@ -84,12 +90,7 @@ TEST(Isolation, ExitInsideTheChildKeepsItsCode) {
         std::exit(206);
       },
       false);
-  const std::string printed = out.text();
-  EXPECT_TRUE(run.exited);
-  EXPECT_EQ(run.exitCode, 206);
-  EXPECT_EQ(run.result, "");
-  EXPECT_EQ(run.output, "Constraint 1 is empty!\n");
-  EXPECT_EQ(printed, "");
+  expectExited(run, 206, "Constraint 1 is empty!\n", "", out.text());
   EXPECT_NE(describeEnd(run).find("exited with code 206"), std::string::npos);
 }
 

@@ -146,13 +146,18 @@ TEST(CsdpSolver, InfeasibleIsCode2WithCertificateMessage) {
   EXPECT_NE(r.message.find("CSDP code 2"), std::string::npos) << r.message;
 }
 
-TEST(CsdpSolver, UnboundedBelow) {
-  // minimise -y  s.t.  diag(1, y) >= 0.
+// minimise -y subject to one block.
+SdpProblem minimiseMinusY(const LmiBlock& block) {
   SdpProblem p;
   p.numVariables = 1;
   p.objective = VectorXd::Constant(1, -1.0);
-  p.blocks.push_back(makeBlock(sym2(1, 0, 0), {{0, sym2(0, 0, 1)}}));
-  const SdpResult r = solve(p);
+  p.blocks.push_back(block);
+  return p;
+}
+
+TEST(CsdpSolver, UnboundedBelow) {
+  // minimise -y  s.t.  diag(1, y) >= 0.
+  const SdpResult r = solve(minimiseMinusY(makeBlock(sym2(1, 0, 0), {{0, sym2(0, 0, 1)}})));
   EXPECT_EQ(r.status, SdpStatus::Unbounded) << r.message;
   EXPECT_EQ(r.solverCode, 1);
   EXPECT_NE(r.message.find("feasibility check"), std::string::npos) << r.message;
@@ -160,11 +165,7 @@ TEST(CsdpSolver, UnboundedBelow) {
 
 TEST(CsdpSolver, UnboundedWithZeroConstant) {
   // minimise -y  s.t.  y >= 0: C = 0 is CSDP's "pure primal feasibility" case.
-  SdpProblem p;
-  p.numVariables = 1;
-  p.objective = VectorXd::Constant(1, -1.0);
-  p.blocks.push_back(makeBlock(scalar(0), {{0, scalar(1)}}));
-  const SdpResult r = solve(p);
+  const SdpResult r = solve(minimiseMinusY(makeBlock(scalar(0), {{0, scalar(1)}})));
   EXPECT_EQ(r.status, SdpStatus::Unbounded) << r.message;
 }
 

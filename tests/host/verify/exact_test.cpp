@@ -9,15 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+namespace obsctl::verify {
 namespace {
-
-using obsctl::verify::Inertia;
-using obsctl::verify::RationalMatrix;
-using obsctl::verify::hermitianPart;
-using obsctl::verify::inertia;
-using obsctl::verify::isPositiveDefinite;
-using obsctl::verify::largestEigenvalue;
-using obsctl::verify::provenNegativeMargin;
 
 RationalMatrix fromRows(const std::vector<std::vector<mpq_class>>& rows) {
   RationalMatrix m(static_cast<int>(rows.size()), rows.empty() ? 0 : static_cast<int>(rows[0].size()));
@@ -301,3 +294,4 @@ TEST(LargestEigenvalue, KnownSpectrum) {
 }
 
 }  // namespace
+}  // namespace obsctl::verify
