@@ -18,23 +18,16 @@ void printPart(std::ostream& out, const PartAudit& part) {
 }
 
 void printClosedLoop(std::ostream& out, const ClosedLoopAudit& c, bool verbose) {
-  switch (c.route) {
-    case ClosedLoopRoute::RelaxedFileMultiplier:
-      out << "augmented closed loop, with the file's Pc, P0 and D-scaled relaxation multiplier:\n";
-      break;
-    case ClosedLoopRoute::RelaxedSearchedMultiplier:
-      out << "augmented closed loop, with the file's Pc and P0 and a D-scaled relaxation multiplier searched:\n";
-      break;
-    case ClosedLoopRoute::FileLyapunov:
-      out << "augmented closed loop, with the file's Pc and P0:\n";
-      break;
-    case ClosedLoopRoute::Searched:
-      out << "augmented closed loop (guaranteed cost), Lyapunov matrices searched:\n";
-      break;
-    case ClosedLoopRoute::NotAttempted:
-      out << "augmented closed loop: not attempted, a part above is not certified\n";
-      return;
+  if (c.route == ClosedLoopRoute::NotAttempted) {
+    out << "augmented closed loop: not attempted, a part above is not certified\n";
+    return;
   }
+  out << "augmented closed loop"
+      << (c.route == ClosedLoopRoute::Searched                ? " (guaranteed cost), Lyapunov matrices searched"
+          : c.route == ClosedLoopRoute::FileLyapunov          ? ", with the file's Pc and P0"
+          : c.route == ClosedLoopRoute::RelaxedFileMultiplier ? ", with the file's Pc, P0 and D-scaled relaxation multiplier"
+                                                              : ", with the file's Pc and P0 and a D-scaled relaxation multiplier searched")
+      << ":\n";
   if (c.cert)
     printCertificate(out, *c.cert, verbose);
   else if (c.route == ClosedLoopRoute::Searched)
