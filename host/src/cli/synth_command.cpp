@@ -1,7 +1,4 @@
-#include <sys/stat.h>
-
-#include <cerrno>
-#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -26,20 +23,6 @@
 #include "reference/discrete_reference.hpp"
 
 namespace obsctl::cli {
-namespace {
-
-void makeDirectories(const std::string& dir) {
-  std::string path;
-  for (std::size_t i = 0; i <= dir.size(); ++i) {
-    if (i == dir.size() || dir[i] == '/') {
-      if (!path.empty() && ::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST)
-        throw std::runtime_error(path + ": cannot create directory: " + std::strerror(errno));
-    }
-    if (i < dir.size()) path += dir[i];
-  }
-}
-
-}  // namespace
 
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
              SynthSummary* summary, const std::vector<std::string>& sets) {
@@ -181,7 +164,9 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   }
   const std::string json =
       io::gainsJson(spec, run, &sampledVerdict, bounds::loopBoundsJson(spec, fixedBounds, peaks, &noise, region ? &*region : nullptr));
-  makeDirectories(outDir);
+  std::error_code made;
+  std::filesystem::create_directories(outDir, made);
+  if (made) throw std::runtime_error(outDir + ": cannot create directory: " + made.message());
   // The header and firmware.json render the same build of the same gains as gains.json:
   // all three land, or none.
   std::vector<std::pair<std::string, std::string>> files{{outDir + "/obsctl_gains.h", build->header},
