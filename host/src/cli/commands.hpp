@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/scope_session.hpp"
 #include "report/report.hpp"
+#include "scope/scope_session.hpp"
 #include "sampled/verdict.hpp"
 #include "util/phase_clock.hpp"
 
@@ -48,6 +48,16 @@ int runRateCheck(const std::string& gainsPath, const CommonOptions& common);
 // The firmware build's step-cost rule on step_cycles' simavr output: exit 0 and the budget
 // on stdout, or 3 and the refusal with the measured figures on stderr.
 int runStepBudget(const std::string& runPath, const CommonOptions& common);
+struct MemoryBudgetOptions {
+  std::string elf;
+  std::string board;            // named in the line; with bootSection, its board::boardProfile
+  std::uint64_t flashBytes = 0; // the application's limits (the board header's)
+  std::uint64_t ramBytes = 0;
+  bool bootSection = false;     // a bootloader: flash against the board's boot section, RAM not judged
+};
+// The firmware build's flash and static-RAM rule on an ELF: exit 0 and the use against the
+// limits on stdout, or 3 and the first limit it is over on stderr.
+int runMemoryBudget(const MemoryBudgetOptions& options, const CommonOptions& common);
 struct DemoOptions {
   std::string elf;       // empty: no firmware stage
   double seconds = 10.0; // simulated, per scenario
@@ -126,7 +136,7 @@ struct LogOptions {
   std::string firmwarePath;          // the board's build's firmware.json: its samples' formats, rate and the scope's PWM map
   double timeout = 2.0;              // seconds to wait for each reply
   std::vector<std::string> tolerate; // corrupt, overrun, gap
-  ScopeOptions scope;                // the live scope while logging (docs/scope.md)
+  scope::ScopeOptions scope;                // the live scope while logging (docs/scope.md)
 };
 // A board's frames over a serial port (or obsctl simavr --pty) into the trajectory CSV.
 int runLog(const LogOptions& options, const CommonOptions& common);
@@ -159,7 +169,7 @@ struct HilOptions {
   double cpuHz = 16e6;       // the chip's clock, for its cycle counts (simavr: from the ELF)
   bool allowMissed = false;  // exit 0 despite missed deadlines (they are still reported)
   std::string compiler;
-  ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
+  scope::ScopeOptions scope;        // the live scope while the loop runs (docs/scope.md)
 };
 // The plant on the host in double against firmware/hil, closed over the link, in HIL timing.
 int runHil(const std::string& specPath, const HilOptions& options, const CommonOptions& common);
