@@ -75,7 +75,16 @@ GainsAudit auditGains(const Spec& spec, const Polytope& poly, const io::Gains& g
   }
   // The refused end of the rate range is proven (CSDP's infeasibility certificate checked
   // exactly).
-  a.sampled = sampled::checkSampled(spec, poly, gains.K, gains.L, a.weight.Mplus, solver, options, true);
+  // The file's Pc and P0, when it has them, are the first P tried for a design on the
+  // D-scaled relaxation.
+  Eigen::MatrixXd continuousP;
+  if (gains.Pc && gains.P0) {
+    continuousP = Eigen::MatrixXd::Zero(2 * spec.n(), 2 * spec.n());
+    continuousP.topLeftCorner(spec.n(), spec.n()) = *gains.Pc;
+    continuousP.bottomRightCorner(spec.n(), spec.n()) = *gains.P0;
+  }
+  a.sampled = sampled::checkSampled(spec, poly, gains.K, gains.L, a.weight.Mplus, solver, options, true, true,
+                                    continuousP.size() ? &continuousP : nullptr);
   // Gains over the spec's bounds do not meet the spec, however stable the loop they make.
   a.overBound = pipeline::gainBoundViolations(spec, gains.K, gains.L);
   return a;

@@ -9,6 +9,7 @@
 #include "bounds/noise_design.hpp"
 #include "bounds/bounds_text.hpp"
 #include "pipeline/design_text.hpp"
+#include "sampled_check/relaxed_check.hpp"
 #include "sampled_check/sampled_text.hpp"
 #include "codegen/firmware_build.hpp"
 #include "codegen/fixed_point_writer.hpp"
@@ -113,8 +114,11 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
 
   // The loop the firmware runs, side by side with the continuous certificate above. Its
   // verdict goes into gains.json, where the firmware build refuses an uncertified rate.
+  Eigen::MatrixXd continuousP = Eigen::MatrixXd::Zero(2 * spec.n(), 2 * spec.n());
+  continuousP.topLeftCorner(spec.n(), spec.n()) = design.Pc;
+  continuousP.bottomRightCorner(spec.n(), spec.n()) = design.P0;
   const sampled::SampledVerdict sampledVerdict =
-      sampled::checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false);
+      sampled::checkSampled(spec, poly, design.K, design.L, design.cost.Mplus, sdp, options, false, false, &continuousP);
   lap("sampled certificate and rate range");
   sampled::printSampled(std::cout, sampledVerdict, common.verbose);
   std::cout << "continuous: " << (augmented.certified ? "CERTIFIED" : "NOT certified") << "; " << sampled::sampledSummary(sampledVerdict)
@@ -147,8 +151,15 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
     return exit_code::internal;
   }
   std::optional<verify::RationalMatrix> commonP = verify::RationalMatrix();
-  const std::vector<bounds::ScenarioBound> fixedBounds =
-      bounds::fixedPointBounds(spec, poly, design.K, design.L, peaks, sdp, options, &*commonP);
+  // On the relaxation, the clean loop's decay is proven on the relaxation too.
+  std::optional<bounds::RelaxedDecay> relaxedDecay;
+  if (sampledVerdict.relaxation != "vertices" && spec.firmware.arithmetic == "fixed") {
+    const sampled::RelaxedDecayProof d = sampled::relaxedDecay(spec, poly, design.K, design.L, design.cost.Mplus, &continuousP,
+                                                               sampledVerdict, sdp, options);
+    if (d.proven) relaxedDecay = bounds::RelaxedDecay{verify::RationalMatrix::fromDouble(d.P), mpq_class(d.rho)};
+  }
+  const std::vector<bounds::ScenarioBound> fixedBounds = bounds::fixedPointBounds(
+      spec, poly, design.K, design.L, peaks, sdp, options, &*commonP, relaxedDecay ? &*relaxedDecay : nullptr);
   if (commonP->rows() == 0) commonP.reset();
   lap("fixed-point ultimate bounds");
   bounds::printFixedPointBounds(std::cout, spec, fixedBounds, peaks);

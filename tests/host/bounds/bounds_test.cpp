@@ -21,6 +21,10 @@
 #include "../test_specs.hpp"
 #include "../../../bench/chain_spec.hpp"
 #include "bounds/loop_analysis.hpp"
+#include "sampled/relaxed_discrete.hpp"
+#include "sampled/relaxed_discrete_search.hpp"
+#include "sampled_check/relaxed_check.hpp"
+#include "sampled_check/sampled_check.hpp"
 
 namespace obsctl {
 namespace {
@@ -193,6 +197,72 @@ TEST(LoopBounds, OneCommonPProvesEveryScenarioAndRefusesAPerturbedOne) {
   Eigen::MatrixXd L2 = d.run.design.L;
   L2(0, 0) *= 1.5;
   EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, L2, bounds::Noise{}), rate, common).proven);
+}
+
+// A design on the D-scaled relaxation (three robots in a chain): the clean scenario's
+// bound comes from the sampled-data certificate proven on the relaxation (its P and rho),
+// and holds up as the vertex version does (a quarter of the rounding is refused); the
+// noisy scenarios say they are not modelled there.
+TEST(LoopBounds, CleanBoundOfARelaxedDesignComesFromTheRelaxation) {
+  const Spec spec = parseSpec(bench::chainSpec(3) + "[firmware]\nrate_hz = 1000\narithmetic = \"fixed\"\n", "chain3.toml");
+  const Polytope poly = buildPolytope(spec);
+  const auto solver = solver::makeCsdpSolver();
+  const pipeline::DesignRun run = pipeline::designAndCertify(spec, poly, *solver, {});
+  ASSERT_EQ(run.relaxation, "d-scaling");
+  ASSERT_TRUE(run.certified());
+  const synth::Synthesis& s = run.design;
+  const int n = spec.n();
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  P.topLeftCorner(n, n) = s.Pc;
+  P.bottomRightCorner(n, n) = s.P0;
+  const sampled::SampledVerdict v = sampled::checkSampled(spec, poly, s.K, s.L, s.cost.Mplus, *solver, {}, false, false, &P);
+  ASSERT_EQ(v.relaxation, "d-scaling");
+  ASSERT_TRUE(v.solve.certified);
+  // The P and multiplier are proven for the ideal loop at the rate (what the bound's w is against).
+  Eigen::VectorXd z0(2 * n);
+  z0 << spec.design.x0, spec.design.x0 - spec.design.xhat0;
+  const sampled::DiscreteLft loop = sampled::discreteLft(sampled::idealModel(poly, s.K, s.L, 1000.0), s.cost.Mplus, z0);
+  EXPECT_TRUE(sampled::provenDiscreteRelaxed(loop, v.solve.cert.P, v.solve.multiplier, spec.design.verifyMargin));
+  const bounds::RelaxedDecay decay{verify::RationalMatrix::fromDouble(v.solve.cert.P), mpq_class(v.solve.cert.rhoMax)};
+  const Eigen::VectorXd peaks = codegen::loopPeaks(spec, s.K, s.L, 2000);
+  EXPECT_EQ(bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}).front().bound.failure, bounds::verticesNotCovered(spec, poly));
+  const std::vector<bounds::ScenarioBound> all = bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}, nullptr, &decay);
+  ASSERT_EQ(all.size(), 4u);
+  for (const bounds::ScenarioBound& b : all) {
+    if (b.noise.amplitudeY > 0) {
+      EXPECT_FALSE(b.bound.proven) << b.scenario;
+      EXPECT_NE(b.bound.failure.find("not modelled"), std::string::npos) << b.bound.failure;
+      continue;
+    }
+    ASSERT_TRUE(b.decay.proven);
+    EXPECT_EQ(b.decay.rho, decay.rho);
+    ASSERT_TRUE(b.bound.proven) << b.bound.failure;
+    const codegen::FixedPointRounding w = codegen::fixedPointRounding(spec, s.K, s.L, peaks, 0);
+    EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, w, b.bound.cExact));
+    codegen::FixedPointRounding small = w;
+    for (auto& q : small.lo) q /= 4;
+    for (auto& q : small.hi) q /= 4;
+    EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact * mpq_class(1, 2)));
+    EXPECT_TRUE(bounds::provesInvariantLevel(decay.P, decay.rho, small, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
+    EXPECT_FALSE(bounds::provesInvariantLevel(decay.P, decay.rho, w, bounds::ultimateBound(spec, decay.P, decay.rho, small).cExact));
+  }
+  // What synth uses: a P solved for decay on the relaxation, proven for the loop without
+  // its cost weight; tighter, and a perturbed one is refused.
+  const sampled::RelaxedDecayProof fast = sampled::relaxedDecay(spec, poly, s.K, s.L, s.cost.Mplus, &P, v, *solver, {});
+  ASSERT_TRUE(fast.proven);
+  EXPECT_LT(fast.rho, v.solve.cert.rhoMax);
+  const sampled::DiscreteLft bare = sampled::withoutCost(loop);
+  EXPECT_TRUE(sampled::provenDiscreteRelaxed(bare, fast.P, fast.D, 0.0));
+  Eigen::MatrixXd shrunk = fast.P;
+  shrunk.bottomRightCorner(n, n) *= 1e-4;
+  EXPECT_FALSE(sampled::provenDiscreteRelaxed(bare, shrunk, fast.D, 0.0));
+  const bounds::RelaxedDecay fastDecay{verify::RationalMatrix::fromDouble(fast.P), mpq_class(fast.rho)};
+  const std::vector<bounds::ScenarioBound> tight = bounds::fixedPointBounds(spec, poly, s.K, s.L, peaks, *solver, {}, nullptr, &fastDecay);
+  ASSERT_TRUE(tight.front().bound.proven) << tight.front().bound.failure;
+  for (int i = 0; i < 2 * n; ++i) {
+    const double peak = i < n ? peaks(i) : std::fabs(spec.design.x0(i - n) - spec.design.xhat0(i - n));
+    EXPECT_LT(tight.front().bound.bound[static_cast<std::size_t>(i)], 0.1 * peak) << i;
+  }
 }
 
 // design.noise_amplitude: step 2 with the noise vertices gives an L whose noisy loop is
