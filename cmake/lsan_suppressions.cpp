@@ -10,19 +10,23 @@
 //   library; our code never calls CLN directly.
 // - libginac.so: GiNaC loses the object under construction when evaluation throws (1/0
 //   raises pole_error from power::eval); the same missing frames.
-// - simavr 1.6's avr_terminate leaves each core's IRQ pool (names, notify hooks) and the
-//   EEPROM and flash peripherals' buffers allocated, and simavr has no call to free them.
-//   Listed by function, so that a core we forget to terminate still shows up.
+// - libsimavr.so: simavr 1.6's avr_terminate leaves each core's IRQ pool (names, notify
+//   hooks) and the EEPROM and flash peripherals' buffers allocated, and simavr has no call
+//   to free them. Its external interrupts leak too: in low-level mode (INT0/INT1's reset
+//   state, EICRA = 0) every low level on PD2 or PD3 mallocs a poll context that only a
+//   later cycle timer frees, so a run that ends with the pin low leaks 16 bytes (obsctl
+//   board's run of the Uno with optiboot does). That function is static and Debian's library
+//   has neither its name nor frame pointers, so a report shows malloc and one address in
+//   libsimavr.so, and only the library's name can match it; by name, too, a run on a
+//   machine without llvm-symbolizer matches. A core we forget to terminate or free still
+//   shows up: its data and flash blocks are ours (Simulator's guardDataSpace and
+//   guardFlashSpace allocate them), with our frames.
 // Leaks of our own allocations show our frames and stay reported.
 extern "C" const char* __lsan_default_suppressions();
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libcln.so\n"
          "leak:libginac.so\n"
-         "leak:avr_init_irq\n"
-         "leak:avr_alloc_irq\n"
-         "leak:avr_irq_register_notify\n"
-         "leak:avr_eeprom_init\n"
-         "leak:avr_flash_init\n";
+         "leak:libsimavr.so\n";
 }
 
 // LeakSanitizer prints a table of the suppressions it used when a program exits, on stderr,

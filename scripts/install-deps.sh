@@ -33,9 +33,13 @@ packages=(
   slurm-wlm            # CTest campaign_slurm: a one-node Slurm cluster runs a campaign as an array job
   munge                # Slurm's authentication daemon, which that test starts too
   parallel             # CTest campaign_parallel: GNU parallel splits a campaign, the docs' line
-  clang-14             # the sanitizer build (scripts/test.sh --sanitize): libFuzzer needs clang
+  clang-14             # the sanitizer build (scripts/test.sh, build-asan/): libFuzzer needs clang
   libclang-rt-14-dev   # clang's ASan, UBSan and libFuzzer (-fsanitize=fuzzer) runtimes; only
-                       # recommended by clang-14, so not installed with it here
+                       # recommended by clang-14, so not installed with it here. libFuzzer's
+                       # runtime is this package's; Debian's libfuzzer-14-dev (a libFuzzer.a
+                       # to link by hand) is not needed
+  llvm-14              # llvm-symbolizer-14, only recommended by clang-14: without it a sanitizer
+                       # report names no function and no line, only addresses
   libcpp-httplib-dev   # the live scope's HTTP server (obsctl log --scope, docs/scope.md)
   libjs-chart.js       # the scope's charts: Chart.js, served and inlined from /usr/share/javascript
   chromium             # CTest scope_browser: the scope's page in a real headless browser

@@ -1,20 +1,21 @@
 #!/usr/bin/env bash
 # Builds everything and runs every test: see README.md. CI runs this with no argument
-# (.ci/run): the plain suite. The sanitized suite has not yet passed on the whole tree, so it
-# is a second command until it does (docs/fuzzing.md).
-#   scripts/test.sh              the Release build in build/ and its suite
-#   scripts/test.sh --sanitize   ASan + UBSan with clang in build-asan/, the libFuzzer
-#                                targets included and run (docs/fuzzing.md)
-#   scripts/test.sh --all        both, in this order
+# (.ci/run): both suites, one after the other; the run fails if either does.
+#   scripts/test.sh              the Release build in build/ and its suite, then the
+#                                sanitized build in build-asan/ and its suite
+#   scripts/test.sh --plain      the Release build and its suite only
+#   scripts/test.sh --sanitize   the sanitized build and its suite only: ASan + UBSan with
+#                                clang-14, the libFuzzer targets included and run
+#                                (docs/fuzzing.md, which has the times)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 plain=1
-sanitize=0
+sanitize=1
 case "${1:-}" in
   "") ;;
-  --all) sanitize=1 ;;
-  --sanitize) plain=0; sanitize=1 ;;
-  *) echo "usage: scripts/test.sh [--sanitize | --all]" >&2; exit 2 ;;
+  --plain) sanitize=0 ;;
+  --sanitize) plain=0 ;;
+  *) echo "usage: scripts/test.sh [--plain | --sanitize]" >&2; exit 2 ;;
 esac
 scripts/install-deps.sh
 # ccache, when there is one, serves unchanged files in either build.
@@ -22,23 +23,28 @@ launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
+status=0
 if [ "$plain" -eq 1 ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}"
   cmake --build build -j"$(nproc)"
-  ctest --test-dir build --output-on-failure -j"$(nproc)"
+  ctest --test-dir build --output-on-failure -j"$(nproc)" || status=$?
 fi
 if [ "$sanitize" -eq 1 ]; then
-  # Debug keeps Eigen's index assertions, -O1 keeps the exact checks fast enough.
+  # Debug keeps Eigen's index assertions, -O1 keeps the exact checks fast enough. Line
+  # tables are all a sanitizer report needs (function, file, line, inlined frames); full
+  # debug info made each object about 6 times larger, its compile about a third slower,
+  # and every leak check slower, because LeakSanitizer symbolizes a leak's stack to match
+  # it against the suppressions (docs/fuzzing.md, Sanitizers).
   CC=clang-14 CXX=clang++-14 cmake -S . -B build-asan -DOBSCTL_SANITIZE=ON -DOBSCTL_FUZZ=ON \
     -DOBSCTL_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Debug \
-    -DCMAKE_CXX_FLAGS_DEBUG="-g -O1" -DCMAKE_C_FLAGS_DEBUG="-g -O1" "${launcher[@]}"
+    -DCMAKE_CXX_FLAGS_DEBUG="-gline-tables-only -O1" -DCMAKE_C_FLAGS_DEBUG="-gline-tables-only -O1" \
+    "${launcher[@]}"
   cmake --build build-asan -j"$(nproc)"
   # Reports go to files, so that one from a program a test runs and only checks the exit
   # code of (obsctl, a fuzz target) still fails the run.
   logs="$PWD/build-asan/sanitizer-reports"
   rm -rf "$logs"
   mkdir -p "$logs"
-  status=0
   # One prefix for both: with both runtimes in a program, UBSAN_OPTIONS's log_path is read
   # last and wins for ASan's reports too.
   ASAN_OPTIONS="detect_leaks=1:log_path=$logs/report" \
@@ -49,5 +55,5 @@ if [ "$sanitize" -eq 1 ]; then
     cat "$logs"/* >&2
     status=1
   fi
-  exit "$status"
 fi
+exit "$status"
