@@ -47,12 +47,20 @@ if [ "$sanitize" -eq 1 ]; then
   mkdir -p "$logs"
   # One prefix for both: with both runtimes in a program, UBSAN_OPTIONS's log_path is read
   # last and wins for ASan's reports too.
-  ASAN_OPTIONS="detect_leaks=1:log_path=$logs/report" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/report" \
+  # symbolize=0: every program of the suite leaks CLN's string at exit (suppressed), and
+  # LeakSanitizer symbolizes a leak's stack before it looks at the suppressions, so every
+  # exit started llvm-symbolizer on its program: 0.13 to 0.22 CPU-s a process, more than
+  # the whole of a short obsctl run (docs/fuzzing.md, Sanitizers). The suppressions match
+  # libraries by name, which needs no symbolizer; the rare report is symbolized below.
+  ASAN_OPTIONS="detect_leaks=1:symbolize=0:log_path=$logs/report" \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:symbolize=0:log_path=$logs/report" \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" || status=$?
   if [ -n "$(ls -A "$logs")" ]; then
     echo "sanitizer reports in $logs:" >&2
-    cat "$logs"/* >&2
+    for report in "$logs"/*; do
+      ASAN_SYMBOLIZER_PATH="$(command -v llvm-symbolizer-14)" asan_symbolize-14 -d < "$report" >&2 ||
+        cat "$report" >&2
+    done
     status=1
   fi
 fi
