@@ -1,5 +1,13 @@
 include(GoogleTest)
 
+# A TIMEOUT is a hang guard sized for the plain build; the sanitized build runs the same
+# work several times slower (ASan, UBSan, -O1), so its guards are OBSCTL_TEST_TIME_FACTOR
+# times longer. Tests never assert wall-clock time.
+set(OBSCTL_TEST_TIME_FACTOR 1)
+if(OBSCTL_SANITIZE)
+  set(OBSCTL_TEST_TIME_FACTOR 3)
+endif()
+
 # One GoogleTest executable per module keeps a failing build of one module from
 # hiding the results of the others.
 function(obsctl_test name)

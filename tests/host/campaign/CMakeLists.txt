@@ -6,9 +6,11 @@ add_dependencies(campaign_test obsctl)
 foreach(engine slurm parallel)
   add_test(NAME campaign_${engine}
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${engine}_test.sh $<TARGET_FILE:obsctl> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(campaign_${engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  math(EXPR timeout "300 * ${OBSCTL_TEST_TIME_FACTOR}")
+  set_tests_properties(campaign_${engine} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${timeout})
 endforeach()
 # The simavr backend: the firmware's campaign build under simavr (simavr_test.sh).
 add_test(NAME campaign_simavr
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/simavr_test.sh $<TARGET_FILE:obsctl> ${PROJECT_SOURCE_DIR})
-set_tests_properties(campaign_simavr PROPERTIES TIMEOUT 600)
+math(EXPR timeout "600 * ${OBSCTL_TEST_TIME_FACTOR}")
+set_tests_properties(campaign_simavr PROPERTIES TIMEOUT ${timeout})
