@@ -7,4 +7,5 @@ obsctl_test_on_firmware(report_test)
 # scenario and the whole Table I: about a minute).
 add_test(NAME paper_reproduction_is_current
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/report_is_current.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} $<TARGET_FILE:obsctl>)
-set_tests_properties(paper_reproduction_is_current PROPERTIES TIMEOUT 900)
+math(EXPR timeout "900 * ${OBSCTL_TEST_TIME_FACTOR}")
+set_tests_properties(paper_reproduction_is_current PROPERTIES TIMEOUT ${timeout})
