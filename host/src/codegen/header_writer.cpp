@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "codegen/fixed_point_writer.hpp"
+#include "codegen/hot_path.hpp"
 #include "obsctl_vocabulary.h"
 #include "spec/noise_scenarios.hpp"
 #include "util/sha256.hpp"
@@ -113,127 +114,36 @@ std::string scenarioMacro(const std::string& s) {
 
 
 // ---- the loop's hot path --------------------------------------------------------
-// The 16 MHz AVR cannot afford dense products at 1 kHz (docs/method.md, Target hardware), so the
-// header also spells each product out: dt folded into the constants (one rounding of
-// dt*a in double, then to float), zero and sub-resolution entries left out, the diagonal
-// folded into 1 + dt a_ii.
+// Its expressions are codegen/hot_path.hpp's, which the host also runs in process
+// (codegen/double_loop.hpp): this writes their text.
 
-// dt*(expr) as C, from dtTimesExpression: the constants fold into one literal instead of
-// costing the AVR a multiply per step.
-std::string dtTimes(const Spec& spec, const std::string& text, const std::vector<std::string>& names) {
-  symbolic::CodegenOptions opts;
-  opts.variableNames = names;
-  return dtTimesExpression(spec, text).toC(opts);
-}
-
-bool isZero(const symbolic::Expression& e) { return e.isConstant() && e.evaluate({}) == 0.0; }
-
-std::string joinSum(const std::vector<std::string>& terms) {
-  std::string s;
-  for (std::size_t i = 0; i < terms.size(); ++i) s += (i ? " + " : "") + terms[i];
-  return s;
-}
-
-// An entry below the float resolution of its matrix (2^-24 of the largest magnitude) is
-// left out of the hot path: rounding the matrix to float already moves every entry by up
-// to that much, so such an entry (an SDP solver's 1e-13 in place of a structural zero,
-// say) is noise the float loop cannot represent, yet it costs the AVR a multiply-add and
-// can keep a whole nonlinear output term alive. The *_INIT macros keep it.
-
-bool kept(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c) { return keptInHotPath(M, r, c); }
-
-// Appends "(c * name[j])" for every kept entry of row r of M, scaled by s.
-void addProducts(std::vector<std::string>& terms, const Eigen::MatrixXd& M, Eigen::Index r, double s,
-                 const std::string& name) {
-  for (Eigen::Index c = 0; c < M.cols(); ++c)
-    if (kept(M, r, c)) terms.push_back("(" + floatLiteral(s * M(r, c)) + " * " + name + "[" + std::to_string(c) + "])");
-}
-
-// One Euler row, v + dt (A v)_i + extra: the diagonal folds into (1 + dt a_ii) v_i, which
-// saves the AVR an addition per row (~130 cycles) for one rounding of 1 + dt a_ii.
-std::string eulerRow(const Eigen::MatrixXd& A, Eigen::Index i, double dt, const std::string& v,
-                     const std::vector<std::string>& extra) {
-  std::vector<std::string> t;
-  const bool diag = kept(A, i, i);
-  for (Eigen::Index c = 0; c < A.cols(); ++c) {
-    if (c == i && diag) {
-      t.push_back("(" + floatLiteral(1.0 + dt * A(i, c)) + " * " + v + "[" + std::to_string(c) + "])");
-    } else if (kept(A, i, c)) {
-      t.push_back("(" + floatLiteral(dt * A(i, c)) + " * " + v + "[" + std::to_string(c) + "])");
-    }
-  }
-  t.insert(t.end(), extra.begin(), extra.end());
-  const std::string self = v + "[" + std::to_string(i) + "]";
-  if (diag) return joinSum(t);
-  return t.empty() ? self : self + " + (" + joinSum(t) + ")";
-}
-
-bool rowKept(const Eigen::MatrixXd& M, Eigen::Index r) {
-  for (Eigen::Index c = 0; c < M.cols(); ++c)
-    if (kept(M, r, c)) return true;
-  return false;
-}
-
-
-std::vector<std::string> names(const std::string& x, int n, const std::string& u, int m) {
-  std::vector<std::string> v;
-  for (int i = 0; i < n; ++i) v.push_back(x + "[" + std::to_string(i) + "]");
-  for (int i = 0; i < m; ++i) v.push_back(u + "[" + std::to_string(i) + "]");
-  return v;
-}
-
-void hotPath(std::ostringstream& h, const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L) {
-  const int n = spec.n();
-  const int m = spec.m();
-  const double dt = 1.0 / spec.firmware.rateHz;
+void hotPath(std::ostringstream& h, const HotPath& hp) {
+  const int n = hp.slots.n;
   h << "/* The loop's hot path: the products above spelled out with dt folded into the\n"
        " * constants, exact zeros skipped, and entries below a matrix's float resolution\n"
        " * (2^-24 of its largest magnitude) skipped too: rounding the matrix to float moves\n"
        " * every entry by that much already. The same code is the host reference, so both\n"
        " * run this discrete algorithm. */\n";
   h << "static inline void obsctl_hot_control(const obsctl_real xhat[OBSCTL_N], obsctl_real u[OBSCTL_M]) {\n  (void)xhat;\n";
-  for (int j = 0; j < m; ++j) {
-    std::vector<std::string> t;
-    addProducts(t, K, j, -1.0, "xhat");
-    h << "  u[" << j << "] = " << (t.empty() ? "0.0f" : joinSum(t)) << ";\n";
-  }
+  for (std::size_t j = 0; j < hp.control.size(); ++j) h << "  u[" << j << "] = " << hp.control[j].text() << ";\n";
   h << "}\n\n";
 
   h << "/* dt B u, shared by the plant and the observer; rows of B that are zero stay unset. */\n";
   h << "static inline void obsctl_hot_dt_bu(const obsctl_real u[OBSCTL_M], obsctl_real bu[OBSCTL_N]) {\n  (void)u;\n  (void)bu;\n";
-  for (int i = 0; i < n; ++i) {
-    std::vector<std::string> t;
-    addProducts(t, spec.B, i, dt, "u");
-    if (!t.empty()) h << "  bu[" << i << "] = " << joinSum(t) << ";\n";
-  }
+  for (int i = 0; i < n; ++i)
+    if (const auto& bu = hp.dtBu[static_cast<std::size_t>(i)]) h << "  bu[" << i << "] = " << bu->text() << ";\n";
   h << "}\n\n";
 
   h << "/* Euler step of the plant: out = x + dt (A x + B u + nf f(x)), bu = dt B u; nf scales f (noise).\n"
        " * Diagonal entries fold into (1 + dt a_ii), saving an addition per row. */\n";
   h << "static inline void obsctl_hot_euler_plant(const obsctl_real x[OBSCTL_N], const obsctl_real bu[OBSCTL_N], obsctl_real nf, obsctl_real out[OBSCTL_N]) {\n  (void)bu;\n  (void)nf;\n";
-  const auto xs = names("x", n, "u", m);
-  // The plant integrates its own model ([plant.true]), the observer below the design's.
-  const Spec plant = plantModel(spec);
-  for (int i = 0; i < n; ++i) {
-    std::vector<std::string> t;
-    if (rowKept(spec.B, i)) t.push_back("bu[" + std::to_string(i) + "]");
-    if (!isZero(plant.f[static_cast<std::size_t>(i)]))
-      t.push_back("(nf * " + dtTimes(plant, spec.fText[static_cast<std::size_t>(i)], xs) + ")");
-    h << "  out[" << i << "] = " << eulerRow(plant.A, i, dt, "x", t) << ";\n";
-  }
+  for (int i = 0; i < n; ++i) h << "  out[" << i << "] = " << hp.plant[static_cast<std::size_t>(i)].text() << ";\n";
   h << "}\n\n";
 
   h << "/* Euler step of the observer: out = xhat + dt (A xhat + B u + f(xhat) + L e), bu = dt B u,\n"
        " * e = y - g(xhat, u). */\n";
   h << "static inline void obsctl_hot_euler_observer(const obsctl_real xhat[OBSCTL_N], const obsctl_real bu[OBSCTL_N], const obsctl_real e[OBSCTL_P], obsctl_real out[OBSCTL_N]) {\n  (void)bu;\n  (void)e;\n";
-  const auto xhs = names("xhat", n, "u", m);
-  for (int i = 0; i < n; ++i) {
-    std::vector<std::string> t;
-    if (rowKept(spec.B, i)) t.push_back("bu[" + std::to_string(i) + "]");
-    if (!isZero(spec.f[static_cast<std::size_t>(i)])) t.push_back(dtTimes(spec, spec.fText[static_cast<std::size_t>(i)], xhs));
-    addProducts(t, L, i, dt, "e");
-    h << "  out[" << i << "] = " << eulerRow(spec.A, i, dt, "xhat", t) << ";\n";
-  }
+  for (int i = 0; i < n; ++i) h << "  out[" << i << "] = " << hp.observer[static_cast<std::size_t>(i)].text() << ";\n";
   h << "}\n\n";
 }
 
@@ -273,9 +183,6 @@ std::vector<std::string> noiseCommentLines(const NoiseScenario& s, double rate) 
 void writeNoiseScenarios(std::ostringstream& h, const Spec& spec) {
   const double rate = spec.firmware.rateHz;
   const std::vector<NoiseScenario> sc = obsctl::noiseScenarios(spec);
-  const auto sweepSteps = [rate](const NoiseScenario& s) {
-    return static_cast<std::uint32_t>(std::llround(s.sweepSeconds * rate));
-  };
   h << "/* Noise scenarios, relative to the signal: y (and f where marked) times\n"
        " * (1 + a sin(2 pi phase)), the phase a u32 fraction of a turn advanced once per step\n"
        " * by an increment that itself grows by a fixed step during a sweep. Increments wrap\n"
@@ -288,22 +195,34 @@ void writeNoiseScenarios(std::ostringstream& h, const Spec& spec) {
        " * indexed by OBSCTL_SCENARIO_*. */\n";
   h << "#define OBSCTL_SCENARIO_COUNT " << sc.size() << "\n";
   h << "#define OBSCTL_NOISE_SCENARIOS {";
-  for (std::size_t i = 0; i < sc.size(); ++i) {
-    const NoiseScenario& s = sc[i];
-    const std::uint32_t steps = sweepSteps(s);
+  const std::vector<NoisePhase> phases = noisePhases(spec);
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    const NoisePhase& s = phases[i];
+    h << (i ? ", " : "") << "{" << s.amplitude << ", " << (s.onF ? 1 : 0) << ", " << s.inc0 << "UL, " << s.dinc
+      << "UL, " << s.dincFrac << "UL, " << s.steps << "UL}";
+  }
+  h << "}\n\n";
+}
+
+}  // namespace
+
+std::vector<NoisePhase> noisePhases(const Spec& spec) {
+  const double rate = spec.firmware.rateHz;
+  std::vector<NoisePhase> out;
+  for (const NoiseScenario& s : obsctl::noiseScenarios(spec)) {
+    const auto steps = static_cast<std::uint32_t>(std::llround(s.sweepSeconds * rate));
     const bool sweep = s.f0 != s.f1;
-    const std::uint32_t inc0 = turnsU32(s.f0 / rate);
     // The increment's own step in 2^-64 turns (whole and fraction), so the chirp's phase
     // stays within 2^-32 turn a step of the exact one instead of drifting quadratically.
     const double dturns = sweep ? (s.f1 - s.f0) / rate / steps : 0.0;
     const double dwhole = std::floor(std::ldexp(dturns, 32));
-    const auto dinc = static_cast<std::uint32_t>(dwhole);
-    const std::uint32_t dfrac = turnsU32(std::ldexp(dturns, 32) - dwhole);
-    h << (i ? ", " : "") << "{" << floatLiteral(s.amplitude) << ", " << (s.onF ? 1 : 0) << ", " << inc0 << "UL, " << dinc
-      << "UL, " << dfrac << "UL, " << (sweep ? steps : 0u) << "UL}";
+    out.push_back({floatLiteral(s.amplitude), s.onF, turnsU32(s.f0 / rate), static_cast<std::uint32_t>(dwhole),
+                   turnsU32(std::ldexp(dturns, 32) - dwhole), sweep ? steps : 0u});
   }
-  h << "}\n\n";
+  return out;
 }
+
+namespace {
 
 std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, const Eigen::VectorXd* peaks) {
   const int n = spec.n();
@@ -379,12 +298,13 @@ std::string body(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::Matrix
   for (int i = 0; i < n; ++i)
     h << "  out[" << i << "] = " << spec.f[static_cast<std::size_t>(i)].toC(xs) << ";  /* " << commentText(spec.fText[static_cast<std::size_t>(i)]) << " */\n";
   h << "}\n\n";
+  const HotPath hp = codegen::hotPath(spec, K, L);
   h << "/* y = g(x, u), from plant.g. */\n";
   h << "static inline void obsctl_model_g(const obsctl_real x[OBSCTL_N], const obsctl_real u[OBSCTL_M], obsctl_real out[OBSCTL_P]) {\n  (void)x;\n  (void)u;\n";
   for (int i = 0; i < spec.p(); ++i)
-    h << "  out[" << i << "] = " << spec.g[static_cast<std::size_t>(i)].toC(xs) << ";  /* " << commentText(spec.gText[static_cast<std::size_t>(i)]) << " */\n";
+    h << "  out[" << i << "] = " << hp.gOfX[static_cast<std::size_t>(i)].text() << ";  /* " << commentText(spec.gText[static_cast<std::size_t>(i)]) << " */\n";
   h << "}\n\n";
-  hotPath(h, spec, K, L);
+  hotPath(h, hp);
   if (peaks) h << fixedPointSection(spec, K, L, *peaks);
   h << "#endif /* OBSCTL_GAINS_H */\n";
   return h.str();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,17 @@ std::string gainsHeader(const Spec& spec, const Eigen::MatrixXd& K, const Eigen:
 // What the header's comment says the loop applies for scenario s at rate, on one line
 // ("sine140 10% at 140 Hz on y: applied at 140 Hz"); empty for a scenario without noise.
 std::string appliedNoise(const NoiseScenario& s, double rate);
+
+// A noise scenario as the header's OBSCTL_NOISE_SCENARIOS gives it to the loop
+// (common/loop/obsctl_noise.h): the amplitude's float literal, whether f is scaled too, the
+// phase increment at step 0, its growth per step (whole units, then 2^-32 of a unit), and
+// the steps before a sweep restarts (0: never). Indexed by OBSCTL_SCENARIO_*.
+struct NoisePhase {
+  std::string amplitude;
+  bool onF = false;
+  std::uint32_t inc0 = 0, dinc = 0, dincFrac = 0, steps = 0;
+};
+std::vector<NoisePhase> noisePhases(const Spec& spec);
 
 // dt * (text), text an expression of the spec over x1..xn, u1..um: parsed again with dt as
 // an exact factor (1/rate), so that the constants fold into one before they are printed.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "codegen/double_loop.hpp"
 #include "codegen/header_writer.hpp"
 #include "spec/noise_scenarios.hpp"
 
@@ -29,33 +30,70 @@ std::uint32_t defaultPeakSteps(const Spec& spec) {
   return static_cast<std::uint32_t>(std::llround(10.0 * spec.firmware.rateHz));
 }
 
+namespace {
+
+// Peaks of the records of every scenario, however they are produced: x and xhat, u, and the
+// innovation y - g(xhat, u) as the step forms it (from spec.g in double).
+class PeakTally {
+ public:
+  explicit PeakTally(const Spec& spec) : n_(spec.n()), m_(spec.m()), p_(spec.p()), peak_(Eigen::VectorXd::Zero(n_ + m_ + p_)),
+                                          xhatU_(static_cast<std::size_t>(n_ + m_)) {
+    for (const symbolic::Expression& g : spec.g) g_.push_back(g.compiled());
+  }
+  // v: x, xhat, u, y (2n + m + p values).
+  void add(const double* v) {
+    for (int i = 0; i < n_; ++i) {
+      peak_(i) = std::max({peak_(i), std::fabs(v[i]), std::fabs(v[n_ + i])});
+      xhatU_[static_cast<std::size_t>(i)] = v[n_ + i];
+    }
+    for (int j = 0; j < m_; ++j) {
+      peak_(n_ + j) = std::max(peak_(n_ + j), std::fabs(v[2 * n_ + j]));
+      xhatU_[static_cast<std::size_t>(n_ + j)] = v[2 * n_ + j];
+    }
+    for (int j = 0; j < p_; ++j) {
+      const double e = v[2 * n_ + m_ + j] - g_[static_cast<std::size_t>(j)](xhatU_.data());
+      peak_(n_ + m_ + j) = std::max(peak_(n_ + m_ + j), std::fabs(e));
+    }
+  }
+  const Eigen::VectorXd& peaks() const { return peak_; }
+
+ private:
+  int n_, m_, p_;
+  Eigen::VectorXd peak_;
+  std::vector<double> xhatU_;
+  std::vector<symbolic::CompiledExpression> g_;
+};
+
+}  // namespace
+
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                           const std::string& compiler) {
+  const DoubleLoop loop(spec, K, L);
+  if (!loop.notCovered().empty()) return compiledLoopPeaks(spec, K, L, steps, compiler);
+  PeakTally tally(spec);
+  for (std::size_t s = 0; s < noiseScenarios().size(); ++s)
+    loop.run(static_cast<int>(s), steps, [&](std::uint32_t, const double* v) { tally.add(v); });
+  return tally.peaks();
+}
+
+Eigen::VectorXd compiledLoopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                  std::uint32_t steps, const std::string& compiler) {
   const reference::DiscreteReference ref(hostLoopHeader(spec, K, L, reference::Precision::Double),
                                          reference::Precision::Double, {}, compiler);
   const int n = spec.n(), m = spec.m(), p = spec.p();
-  Eigen::VectorXd peak = Eigen::VectorXd::Zero(n + m + p);
-  std::vector<double> xhatU(static_cast<std::size_t>(n + m));
+  PeakTally tally(spec);
+  std::vector<double> v(static_cast<std::size_t>(2 * n + m + p));
   for (std::size_t s = 0; s < noiseScenarios().size(); ++s) {
     const trajectory::Trajectory t = ref.run(static_cast<int>(s), steps, 1);
     for (const trajectory::Sample& row : t.samples) {
-      for (int i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        peak(i) = std::max({peak(i), std::fabs(row.x[k]), std::fabs(row.xhat[k])});
-        xhatU[k] = row.xhat[k];
-      }
-      for (int j = 0; j < m; ++j) {
-        peak(n + j) = std::max(peak(n + j), std::fabs(row.u[static_cast<std::size_t>(j)]));
-        xhatU[static_cast<std::size_t>(n + j)] = row.u[static_cast<std::size_t>(j)];
-      }
-      // The innovation e = y - g(xhat, u), as the step forms it.
-      for (int j = 0; j < p; ++j) {
-        const double e = row.y[static_cast<std::size_t>(j)] - spec.g[static_cast<std::size_t>(j)].evaluate(xhatU);
-        peak(n + m + j) = std::max(peak(n + m + j), std::fabs(e));
-      }
+      std::copy(row.x.begin(), row.x.end(), v.begin());
+      std::copy(row.xhat.begin(), row.xhat.end(), v.begin() + n);
+      std::copy(row.u.begin(), row.u.end(), v.begin() + 2 * n);
+      std::copy(row.y.begin(), row.y.end(), v.begin() + 2 * n + m);
+      tally.add(v.data());
     }
   }
-  return peak;
+  return tally.peaks();
 }
 
 reference::DiscreteReference hostReference(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,

@@ -23,9 +23,15 @@ reference::LoopHeader hostLoopHeader(const Spec& spec, const Eigen::MatrixXd& K,
 // largest |e_j| (the innovation y_j - g_j(xhat, u), noise included). What the
 // fixed-point state formats are sized from and what decides which products may read a
 // signal's top 16 bits (codegen/fixed_point_writer.hpp). Empirical, not a proof: the fixed
-// step saturates.
+// step saturates. Runs the double build in process (codegen/double_loop.hpp), no compiler;
+// a spec that loop does not cover goes through compiledLoopPeaks (compiler: as
+// reference::compilerCommand takes it).
 Eigen::VectorXd loopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L, std::uint32_t steps,
                           const std::string& compiler = {});
+// The same peaks from the compiled Double reference (reference/discrete_reference.hpp): for
+// the specs the in-process loop does not cover, and the check that it gives the same.
+Eigen::VectorXd compiledLoopPeaks(const Spec& spec, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                                  std::uint32_t steps, const std::string& compiler = {});
 
 // Steps loopPeaks simulates by default: 10 s at the spec's rate.
 std::uint32_t defaultPeakSteps(const Spec& spec);

@@ -1,3 +1,3 @@
 obsctl_module(obsctl_symbolic
-  SOURCES expression.cpp parse.cpp bound.cpp print.cpp sine_terms.cpp
+  SOURCES c_expr.cpp expression.cpp parse.cpp bound.cpp print.cpp sine_terms.cpp
   DEPS PkgConfig::GINAC)

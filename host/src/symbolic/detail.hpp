@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/c_expr.hpp"
 #include "symbolic/expression.hpp"
 
 namespace obsctl::symbolic::detail {
@@ -38,6 +39,8 @@ Interval bound(const GiNaC::ex& e, const Symbols& symbols, const std::vector<Int
 // C source when cNames is given, otherwise the human-readable form that parse() reads back.
 std::string print(const GiNaC::ex& e, const Symbols& symbols,
                   const std::vector<std::string>* cNames);
+// The C source with its double-build value, variables given one per symbol.
+CExpr printC(const GiNaC::ex& e, const Symbols& symbols, const std::vector<CExpr>& variables);
 
 }  // namespace obsctl::symbolic::detail
 

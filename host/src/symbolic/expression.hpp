@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "symbolic/c_expr.hpp"
+
 namespace obsctl::symbolic {
 
 // Thrown for text that is not a valid expression over the known symbols. The message is
@@ -49,6 +51,26 @@ struct SineTerm {
   std::size_t variable = 0;
 };
 
+class Expression;
+
+// Expression::evaluate flattened once for running many times: the same operations in the
+// same order, so the same doubles, without walking the symbolic tree at every call.
+class CompiledExpression {
+ public:
+  // Values by variable index, as many as the expression's table has.
+  double operator()(const double* values) const;
+
+ private:
+  friend class Expression;
+  enum class Op : unsigned char { Constant, Variable, Add, Mul, Sqrt, Pow, Sin, Cos, Tan, Tanh, Exp, Abs };
+  struct Step {
+    Op op;
+    int index;     // Variable: the variable; Add, Mul: how many operands
+    double value;  // Constant; Pow: the exponent
+  };
+  std::vector<Step> steps_;
+};
+
 class Expression {
  public:
   // Functions: sin cos tan tanh exp sqrt abs; operators + - * / ^; numeric constants.
@@ -64,6 +86,7 @@ class Expression {
 
   // Values by variable index; none are needed for a constant expression.
   double evaluate(const std::vector<double>& values) const;
+  CompiledExpression compiled() const;
   // A sound enclosure of the expression's range over the box (one interval per variable):
   // every value the expression takes on the box lies inside the result. Points where it is
   // undefined (sqrt of a negative) are left out; throws ExpressionError if that is all of
@@ -75,6 +98,9 @@ class Expression {
   // OBSCTL_SIN, OBSCTL_COS, OBSCTL_TAN, OBSCTL_TANH, OBSCTL_EXP, OBSCTL_SQRT, OBSCTL_FABS,
   // OBSCTL_POW; small integer powers are written as products.
   std::string toC(const CodegenOptions& options) const;
+  // The same C source as a CExpr, variable k of the table spelled and read as variables[k]:
+  // toC's text with the value the host's double build computes from it.
+  CExpr toCExpr(const std::vector<CExpr>& variables) const;
   std::string toString() const;
 
   // The expression as a sum of SineTerms (after expansion; 0 is the empty sum), or nothing

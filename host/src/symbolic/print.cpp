@@ -86,64 +86,106 @@ std::string cNumber(double v) {
   return s + "f";
 }
 
+// The C printer builds CExprs, so the text it writes and the value the host's double build
+// computes from that text are one construction (symbolic/c_expr.hpp).
+CExpr literal(double v) { return CExpr::floatLiteral(cNumber(v)); }
+
+struct CTerm {
+  bool constant;
+  CExpr magnitude;
+  bool negative;
+};
+
+CExpr product(std::vector<CExpr> parts) {
+  std::sort(parts.begin(), parts.end(), [](const CExpr& a, const CExpr& b) { return a.text() < b.text(); });
+  CExpr body = parts.front();
+  for (std::size_t i = 1; i < parts.size(); ++i) body = body * parts[i];
+  return body;
+}
+
 class CPrinter {
  public:
-  CPrinter(const Symbols& symbols, const std::vector<std::string>& names) : symbols_(symbols), names_(names) {}
+  CPrinter(const Symbols& symbols, const std::vector<CExpr>& variables) : symbols_(symbols), variables_(variables) {}
 
-  std::string operator()(const GiNaC::ex& e) const {
+  CExpr operator()(const GiNaC::ex& e) const {
     if (GiNaC::is_a<GiNaC::numeric>(e)) {
       const double v = GiNaC::ex_to<GiNaC::numeric>(e).to_double();
-      return v < 0 ? "(" + cNumber(v) + ")" : cNumber(v);
+      return v < 0 ? literal(v).parenthesised() : literal(v);
     }
-    if (GiNaC::is_a<GiNaC::symbol>(e)) return names_[indexOf(e, symbols_)];
-    if (GiNaC::is_a<GiNaC::constant>(e)) return cNumber(kPi);
-    if (GiNaC::is_a<GiNaC::add>(e)) return "(" + joinTerms(sortedTerms(e, *this)) + ")";
-    if (GiNaC::is_a<GiNaC::mul>(e)) return product(e);
+    if (GiNaC::is_a<GiNaC::symbol>(e)) return variables_[indexOf(e, symbols_)];
+    if (GiNaC::is_a<GiNaC::constant>(e)) return literal(kPi);
+    if (GiNaC::is_a<GiNaC::add>(e)) return sum(e).parenthesised();
+    if (GiNaC::is_a<GiNaC::mul>(e)) return mul(e);
     if (GiNaC::is_a<GiNaC::power>(e)) return power((*this)(e.op(0)), GiNaC::ex_to<GiNaC::numeric>(e.op(1)));
-    return macro(functionOf(e)) + "(" + (*this)(e.op(0)) + ")";
+    return CExpr::call(function(functionOf(e)), (*this)(e.op(0)));
   }
 
  private:
-  std::string product(const GiNaC::ex& e) const {
-    GiNaC::numeric c;
-    const std::vector<std::string> parts = factors(e, *this, c);
-    const std::string body = join(parts, " * ");
-    if (c == 1) return parts.size() == 1 ? body : "(" + body + ")";
-    if (c == -1) return "(-" + body + ")";
-    return "(" + cNumber(c.to_double()) + " * " + body + ")";
-  }
-
-  static std::string power(const std::string& base, const GiNaC::numeric& r) {
-    if (r == kHalf) return "OBSCTL_SQRT(" + base + ")";
-    if (r == -kHalf) return "(1.0f / OBSCTL_SQRT(" + base + "))";
-    const GiNaC::numeric magnitude = GiNaC::abs(r);
-    std::string positive;
-    if (r.is_integer() && magnitude <= 4) {
-      positive = base;
-      for (int i = 1; i < magnitude.to_int(); ++i) positive += " * " + base;
-      if (magnitude != 1) positive = "(" + positive + ")";
-    } else if (r.is_integer()) {
-      positive = "OBSCTL_POW(" + base + ", " + cNumber(magnitude.to_double()) + ")";
-    } else {
-      return "OBSCTL_POW(" + base + ", " + cNumber(r.to_double()) + ")";
+  // Added terms, subtracted terms, the constant, each group in the order of its text:
+  // "a - b" rather than "a + -b".
+  CExpr sum(const GiNaC::ex& e) const {
+    std::vector<CTerm> terms;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const GiNaC::ex& t = e.op(i);
+      const bool negative = isNegative(t);
+      terms.push_back({GiNaC::is_a<GiNaC::numeric>(t), (*this)(negative ? GiNaC::ex(-t) : t), negative});
     }
-    return r.is_negative() ? "(1.0f / " + positive + ")" : positive;
+    std::sort(terms.begin(), terms.end(), [](const CTerm& a, const CTerm& b) {
+      return std::tie(a.constant, a.negative, a.magnitude.text()) < std::tie(b.constant, b.negative, b.magnitude.text());
+    });
+    CExpr s = terms[0].negative ? terms[0].magnitude.negated() : terms[0].magnitude;
+    for (std::size_t i = 1; i < terms.size(); ++i) s = terms[i].negative ? s - terms[i].magnitude : s + terms[i].magnitude;
+    return s;
   }
 
-  static std::string macro(Function f) {
+  CExpr mul(const GiNaC::ex& e) const {
+    GiNaC::numeric c = 1;
+    std::vector<CExpr> parts;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      if (GiNaC::is_a<GiNaC::numeric>(e.op(i)))
+        c = GiNaC::ex_to<GiNaC::numeric>(e.op(i));
+      else
+        parts.push_back((*this)(e.op(i)));
+    }
+    if (c == 1) return parts.size() == 1 ? parts.front() : product(parts).parenthesised();
+    std::sort(parts.begin(), parts.end(), [](const CExpr& a, const CExpr& b) { return a.text() < b.text(); });
+    if (c == -1) parts.front() = parts.front().negated();
+    else parts.insert(parts.begin(), literal(c.to_double()));
+    CExpr body = parts.front();  // the coefficient first, then the sorted factors
+    for (std::size_t i = 1; i < parts.size(); ++i) body = body * parts[i];
+    return body.parenthesised();
+  }
+
+  static CExpr power(const CExpr& base, const GiNaC::numeric& r) {
+    const CExpr one = CExpr::floatLiteral("1.0f");
+    if (r == kHalf) return CExpr::call(CExpr::Function::Sqrt, base);
+    if (r == -kHalf) return (one / CExpr::call(CExpr::Function::Sqrt, base)).parenthesised();
+    const GiNaC::numeric magnitude = GiNaC::abs(r);
+    if (!r.is_integer()) return CExpr::pow(base, literal(r.to_double()));
+    CExpr positive = base;
+    if (magnitude <= 4) {
+      for (int i = 1; i < magnitude.to_int(); ++i) positive = positive * base;
+      if (magnitude != 1) positive = positive.parenthesised();
+    } else {
+      positive = CExpr::pow(base, literal(magnitude.to_double()));
+    }
+    return r.is_negative() ? (one / positive).parenthesised() : positive;
+  }
+
+  static CExpr::Function function(Function f) {
     switch (f) {
-      case Function::Sin: return "OBSCTL_SIN";
-      case Function::Cos: return "OBSCTL_COS";
-      case Function::Tan: return "OBSCTL_TAN";
-      case Function::Tanh: return "OBSCTL_TANH";
-      case Function::Exp: return "OBSCTL_EXP";
-      case Function::Abs: return "OBSCTL_FABS";
+      case Function::Sin: return CExpr::Function::Sin;
+      case Function::Cos: return CExpr::Function::Cos;
+      case Function::Tan: return CExpr::Function::Tan;
+      case Function::Tanh: return CExpr::Function::Tanh;
+      case Function::Exp: return CExpr::Function::Exp;
+      case Function::Abs: return CExpr::Function::Fabs;
     }
     throw std::logic_error("unreachable");
   }
 
   const Symbols& symbols_;
-  const std::vector<std::string>& names_;
+  const std::vector<CExpr>& variables_;
 };
 
 // Binding strength of the printed text, to decide where parentheses are needed.
@@ -217,7 +259,14 @@ class TextPrinter {
 std::string print(const GiNaC::ex& e, const Symbols& symbols, const std::vector<std::string>* cNames) {
   if (cNames == nullptr) return TextPrinter(symbols)(e);
   if (cNames->size() != symbols.size()) throw std::invalid_argument("toC needs one name per variable");
-  return CPrinter(symbols, *cNames)(e);
+  std::vector<CExpr> variables;
+  for (std::size_t k = 0; k < cNames->size(); ++k) variables.push_back(CExpr::variable((*cNames)[k], static_cast<int>(k)));
+  return CPrinter(symbols, variables)(e).text();
+}
+
+CExpr printC(const GiNaC::ex& e, const Symbols& symbols, const std::vector<CExpr>& variables) {
+  if (variables.size() != symbols.size()) throw std::invalid_argument("toCExpr needs one variable per symbol");
+  return CPrinter(symbols, variables)(e);
 }
 
 }  // namespace obsctl::symbolic::detail

@@ -40,11 +40,8 @@ std::size_t bitSize(const mpq_class& q) {
 // entry is zero, a 2x2 pivot [[0,b],[b,0]] that contributes one positive and one
 // negative eigenvalue. This is P A P^T = L D L^T with block-diagonal D, so by
 // Sylvester's law the inertia of A is that of D. mpq arithmetic keeps every entry in
-// lowest terms, which is what bounds the growth.
-//
-// With stopUnlessPositiveDefinite, the first sign of non-definiteness returns early:
-// a non-positive diagonal entry of a Schur complement rules out positive definiteness,
-// and this is most of the cost saved in the margin search, where most tries fail.
+// lowest terms, which is what bounds the growth. (A definiteness test needs no inertia:
+// positiveDefinite below.)
 class Ldlt {
  public:
   explicit Ldlt(const RationalMatrix& s) : n_(s.rows()), w_(static_cast<std::size_t>(n_) * n_) {
@@ -53,14 +50,13 @@ class Ldlt {
     for (int i = 0; i < n_; ++i) active_.push_back(i);
   }
 
-  Inertia run(bool stopUnlessPositiveDefinite) {
+  Inertia run() {
     Inertia in;
     while (!active_.empty()) {
       int p = -1;
       std::size_t best = 0;
       for (int i : active_) {
         const int s = sgn(at(i, i));
-        if (stopUnlessPositiveDefinite && s <= 0) return in;  // partial: positive < n
         if (s != 0 && (p < 0 || bitSize(at(i, i)) < best)) {
           p = i;
           best = bitSize(at(i, i));
@@ -178,8 +174,40 @@ long double toLongDoubleValue(const mpq_class& q) {
          std::ldexp(static_cast<long double>(d2), static_cast<int>(e2));
 }
 
+// Sylvester's criterion, fraction-free: S > 0 exactly when every leading principal minor of
+// the integer matrix D S (D > 0, the lcm of S's denominators) is positive, and Bareiss's
+// elimination produces those minors as its pivots with exact integer divisions, no gcd per
+// operation (what the rational LDL^T pays). A symmetric S, upper triangle read.
 bool positiveDefinite(const RationalMatrix& s) {
-  return Ldlt(s).run(true).positive == s.rows();
+  const int n = s.rows();
+  const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j); };
+  mpz_class d = 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), s(i, j).get_den_mpz_t());
+  std::vector<mpz_class> a(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  mpz_class t;
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      mpz_divexact(t.get_mpz_t(), d.get_mpz_t(), s(i, j).get_den_mpz_t());
+      a[at(i, j)] = s(i, j).get_num() * t;
+    }
+  mpz_class previous = 1, u;
+  for (int k = 0; k < n; ++k) {
+    const mpz_class& pivot = a[at(k, k)];
+    if (sgn(pivot) <= 0) return false;
+    for (int i = k + 1; i < n; ++i) {
+      const mpz_class& ki = a[at(k, i)];
+      for (int j = i; j < n; ++j) {
+        mpz_class& e = a[at(i, j)];
+        mpz_mul(t.get_mpz_t(), pivot.get_mpz_t(), e.get_mpz_t());
+        mpz_mul(u.get_mpz_t(), ki.get_mpz_t(), a[at(k, j)].get_mpz_t());
+        mpz_sub(t.get_mpz_t(), t.get_mpz_t(), u.get_mpz_t());
+        mpz_divexact(e.get_mpz_t(), t.get_mpz_t(), previous.get_mpz_t());
+      }
+    }
+    previous = pivot;
+  }
+  return true;
 }
 
 }  // namespace
@@ -251,21 +279,59 @@ RationalMatrix operator-(const RationalMatrix& a, const RationalMatrix& b) {
   return r;
 }
 
+namespace {
+
+// m = integers / denominator, the denominator the lcm of m's: the form in which a product
+// needs no gcd until each result entry is put in lowest terms once.
+struct IntegerForm {
+  mpz_class denominator = 1;
+  std::vector<mpz_class> numerators;  // row-major
+};
+
+IntegerForm integerForm(const RationalMatrix& m) {
+  IntegerForm f;
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j)
+      if (sgn(m(i, j)) != 0) mpz_lcm(f.denominator.get_mpz_t(), f.denominator.get_mpz_t(), m(i, j).get_den_mpz_t());
+  f.numerators.resize(static_cast<std::size_t>(m.rows()) * static_cast<std::size_t>(m.cols()));
+  mpz_class t;
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j) {
+      const mpq_class& q = m(i, j);
+      if (sgn(q) == 0) continue;
+      mpz_divexact(t.get_mpz_t(), f.denominator.get_mpz_t(), q.get_den_mpz_t());
+      mpz_mul(f.numerators[static_cast<std::size_t>(i * m.cols() + j)].get_mpz_t(), q.get_num_mpz_t(), t.get_mpz_t());
+    }
+  return f;
+}
+
+}  // namespace
+
 RationalMatrix operator*(const RationalMatrix& a, const RationalMatrix& b) {
   require(a.cols() == b.rows(), "operator*: dimension mismatch " + std::to_string(a.rows()) + "x" +
                                     std::to_string(a.cols()) + " times " +
                                     std::to_string(b.rows()) + "x" + std::to_string(b.cols()));
+  const IntegerForm fa = integerForm(a), fb = integerForm(b);
+  const mpz_class denominator = fa.denominator * fb.denominator;
   RationalMatrix r(a.rows(), b.cols());
-  mpq_class t;
-  for (int i = 0; i < a.rows(); ++i)
+  std::vector<mpz_class> row(static_cast<std::size_t>(b.cols()));
+  for (int i = 0; i < a.rows(); ++i) {
+    for (mpz_class& v : row) v = 0;
     for (int k = 0; k < a.cols(); ++k) {
-      if (sgn(a(i, k)) == 0) continue;  // LMI blocks are mostly structural zeros
+      const mpz_class& x = fa.numerators[static_cast<std::size_t>(i * a.cols() + k)];
+      if (sgn(x) == 0) continue;  // LMI blocks are mostly structural zeros
       for (int j = 0; j < b.cols(); ++j) {
-        if (sgn(b(k, j)) == 0) continue;
-        t = a(i, k) * b(k, j);
-        r(i, j) += t;
+        const mpz_class& y = fb.numerators[static_cast<std::size_t>(k * b.cols() + j)];
+        if (sgn(y) != 0) mpz_addmul(row[static_cast<std::size_t>(j)].get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
       }
     }
+    for (int j = 0; j < b.cols(); ++j) {
+      mpq_class& e = r(i, j);
+      mpz_swap(mpq_numref(e.get_mpq_t()), row[static_cast<std::size_t>(j)].get_mpz_t());
+      mpz_set(mpq_denref(e.get_mpq_t()), denominator.get_mpz_t());
+      e.canonicalize();
+    }
+  }
   return r;
 }
 
@@ -282,7 +348,7 @@ RationalMatrix hermitianPart(const RationalMatrix& x) {
 
 Inertia inertia(const RationalMatrix& symmetric) {
   requireSymmetric(symmetric, "inertia");
-  return Ldlt(symmetric).run(false);
+  return Ldlt(symmetric).run();
 }
 
 bool isPositiveDefinite(const RationalMatrix& symmetric) {
@@ -299,7 +365,7 @@ bool isPositiveDefinite(const RationalMatrix& symmetric) {
 //                                                   e.g. rounding in the solver or in the
 //                                                   floating eigenvalue),
 //   estimate * 2^-k       for k = 1, 2, ..., 30     (it was off by a factor),
-// then 0, which is already known to succeed. That is at most 1 + 57 factorizations.
+// then 0, which is already known to succeed.
 // Each candidate is the double actually computed and is converted exactly, so the
 // returned double is itself a proven margin (-S - m I > 0 for exactly that m), never
 // larger than the estimate.
@@ -310,20 +376,34 @@ double provenNegativeMargin(const RationalMatrix& symmetric, double estimate) {
   if (!positiveDefinite(negated)) return -1.0;
   if (!(estimate > 0.0)) return 0.0;
 
-  std::vector<double> candidates{estimate};
-  for (int k = 52; k >= 2; k -= 2) candidates.push_back(estimate * (1.0 - std::ldexp(1.0, -k)));
-  for (int k = 1; k <= 30; ++k) candidates.push_back(std::ldexp(estimate, -k));
-
+  std::vector<double> list{estimate};
+  for (int k = 52; k >= 2; k -= 2) list.push_back(estimate * (1.0 - std::ldexp(1.0, -k)));
+  for (int k = 1; k <= 30; ++k) list.push_back(std::ldexp(estimate, -k));
+  std::vector<double> candidates;  // strictly decreasing and positive: rounding can merge neighbours
   double previous = std::numeric_limits<double>::infinity();
-  RationalMatrix shifted = negated;
-  for (double m : candidates) {
-    if (!(m < previous) || !(m > 0.0)) continue;  // rounding can merge neighbours
+  for (double m : list) {
+    if (!(m < previous) || !(m > 0.0)) continue;
     previous = m;
+    candidates.push_back(m);
+  }
+
+  // Success is monotone along the decreasing list, so the first success is found by
+  // bisection: about 6 factorizations instead of up to 57, the same candidate returned.
+  RationalMatrix shifted = negated;
+  const auto proves = [&](double m) {
     const mpq_class mq(m);
     for (int i = 0; i < shifted.rows(); ++i) shifted(i, i) = negated(i, i) - mq;
-    if (positiveDefinite(shifted)) return m;
+    return positiveDefinite(shifted);
+  };
+  std::size_t lo = 0, hi = candidates.size();  // candidates[hi..] succeed (0 does), [..lo) fail
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (proves(candidates[mid]))
+      hi = mid;
+    else
+      lo = mid + 1;
   }
-  return 0.0;
+  return hi < candidates.size() ? candidates[hi] : 0.0;
 }
 
 long double largestEigenvalue(const RationalMatrix& symmetric) {

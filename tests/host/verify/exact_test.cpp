@@ -175,6 +175,58 @@ TEST(Inertia, RandomCongruences) {
   }
 }
 
+// The definiteness test (fraction-free, on the lcm of the denominators) against the
+// inertia of the rational LDL^T, on congruences with denominators that share no factor:
+// definite, semidefinite and indefinite, and one eigenvalue a hair from zero either way.
+TEST(IsPositiveDefinite, AgreesWithTheInertiaForMixedDenominators) {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> sign(-1, 1), magnitude(1, 1000), den(1, 5);
+  const int primes[] = {1, 3, 7, 11, 13, 1024};
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + trial % 10;
+    std::vector<mpq_class> d;
+    for (int i = 0; i < n; ++i) {
+      const int s = trial % 3 == 0 ? 1 : sign(rng);  // a third are definite
+      d.push_back(mpq_class(s * magnitude(rng), primes[den(rng)]));
+    }
+    if (trial % 5 == 0) d[0] = mpq_class(trial % 2 ? 1 : -1, 1000000007);
+    RationalMatrix q = unimodular(n, rng);
+    for (int i = 0; i < n; ++i) q(i, i) = mpq_class(1, primes[den(rng)]);  // fractional entries too
+    const RationalMatrix m = q * diagonal(d) * q.transpose();
+    SCOPED_TRACE(trial);
+    EXPECT_EQ(isPositiveDefinite(m), inertia(m).positive == n);
+  }
+}
+
+// The margin search bisects a list on which success is monotone: it must return the
+// first success of a plain scan of the same list.
+TEST(ProvenNegativeMargin, BisectionFindsTheFirstSuccessOfTheList) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 12; ++trial) {
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(6, 6);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) g(i, j) = u(rng);
+    Eigen::MatrixXd sd = -(g * g.transpose() + 0.01 * Eigen::MatrixXd::Identity(6, 6));
+    sd = 0.5 * (sd + sd.transpose()).eval();
+    const RationalMatrix s = RationalMatrix::fromDouble(sd);
+    const double truth = -static_cast<double>(largestEigenvalue(s));
+    // Estimates above, at and below the truth, by factors the list's two parts cover.
+    const double estimate = truth * (trial % 4 == 0 ? 1.0 : trial % 4 == 1 ? 1.0 + 1e-9 : trial % 4 == 2 ? 37.0 : 0.3);
+    std::vector<double> list{estimate};
+    for (int k = 52; k >= 2; k -= 2) list.push_back(estimate * (1.0 - std::ldexp(1.0, -k)));
+    for (int k = 1; k <= 30; ++k) list.push_back(std::ldexp(estimate, -k));
+    double scanned = 0.0;
+    for (double m : list)
+      if (isPositiveDefinite(mpq_class(-1) * s - mpq_class(m) * RationalMatrix::identity(6))) {
+        scanned = m;
+        break;
+      }
+    SCOPED_TRACE(trial);
+    EXPECT_EQ(provenNegativeMargin(s, estimate), scanned);
+  }
+}
+
 TEST(Inertia, NonSymmetricThrows) {
   const RationalMatrix m = fromRows({{1, 2}, {mpq_class(2) + mpq_class(1, 1000000), 1}});
   EXPECT_THROW(inertia(m), std::invalid_argument);
