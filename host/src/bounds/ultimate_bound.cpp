@@ -19,14 +19,31 @@ mpq_class maxOverBox(const Q& P, const std::vector<mpq_class>& lo, const std::ve
       for (int c = 0; c < n; ++c) best += w[static_cast<std::size_t>(r)] * abs(P(r, c)) * w[static_cast<std::size_t>(c)];
     return best;
   }
-  for (unsigned long mask = 0; mask < (1UL << n); ++mask) {
-    for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = (mask >> i) & 1UL ? hi[static_cast<std::size_t>(i)] : lo[static_cast<std::size_t>(i)];
-    mpq_class v = 0;
+  // The vertices in Gray-code order: each differs from the last in one coordinate i, so
+  // v = w^T P w moves by d ((P w)_i + (P^T w)_i) + d^2 P_ii and P w, P^T w by d times a
+  // column and a row of P: O(n) exact operations a vertex instead of O(n^2).
+  const auto k = [](int i) { return static_cast<std::size_t>(i); };
+  std::vector<mpq_class> pw(k(n)), ptw(k(n));
+  for (int i = 0; i < n; ++i) w[k(i)] = lo[k(i)];
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) {
+      pw[k(r)] += P(r, c) * w[k(c)];
+      ptw[k(c)] += P(r, c) * w[k(r)];
+    }
+  mpq_class v = 0, d, t;
+  for (int r = 0; r < n; ++r) v += w[k(r)] * pw[k(r)];
+  if (v > best) best = v;
+  for (unsigned long step = 1; step < (1UL << n); ++step) {
+    const int i = __builtin_ctzl(step);
+    const bool toHi = ((step ^ (step >> 1)) >> i) & 1UL;  // the Gray code's bit i after the flip
+    d = toHi ? hi[k(i)] - lo[k(i)] : lo[k(i)] - hi[k(i)];
+    if (sgn(d) == 0) continue;
+    t = pw[k(i)] + ptw[k(i)];
+    v += d * t;
+    v += d * d * P(i, i);
     for (int r = 0; r < n; ++r) {
-      if (w[static_cast<std::size_t>(r)] == 0) continue;
-      mpq_class row = 0;
-      for (int c = 0; c < n; ++c) row += P(r, c) * w[static_cast<std::size_t>(c)];
-      v += w[static_cast<std::size_t>(r)] * row;
+      if (sgn(P(r, i)) != 0) pw[k(r)] += d * P(r, i);
+      if (sgn(P(i, r)) != 0) ptw[k(r)] += d * P(i, r);
     }
     if (v > best) best = v;
   }

@@ -8,7 +8,7 @@
 namespace obsctl::symbolic {
 
 struct CExpr::Node {
-  enum class Kind { Literal, Variable, Neg, Binary, Call, Pow } kind;
+  enum class Kind { Literal, Variable, Neg, Binary, Call, Pow } kind = Kind::Literal;
   // In the double build an operation between two float operands (literals) is done in
   // float; anything touching a variable or a libm result is double.
   bool isFloat = false;
@@ -23,6 +23,16 @@ struct CExpr::Node {
 
 using Node = CExpr::Node;
 
+namespace {
+
+std::shared_ptr<Node> node(Node::Kind kind) {
+  auto n = std::make_shared<Node>();
+  n->kind = kind;
+  return n;
+}
+
+}  // namespace
+
 CExpr::CExpr(std::string text, Level level, std::shared_ptr<const Node> node)
     : text_(std::move(text)), level_(level), node_(std::move(node)) {}
 
@@ -33,7 +43,7 @@ CExpr CExpr::floatLiteral(const std::string& text) {
   // strtof rounds the decimal to the nearest float, as C does for a literal with an f suffix.
   const float v = std::strtof(digits.c_str(), &end);
   if (end != digits.c_str() + digits.size()) throw std::logic_error("CExpr: not a float literal: " + text);
-  auto n = std::make_shared<Node>(Node{Node::Kind::Literal});
+  auto n = node(Node::Kind::Literal);
   n->isFloat = true;
   n->value = static_cast<double>(v);
   // "-2.5f" is unary minus applied to a literal; the value is the same float.
@@ -41,7 +51,7 @@ CExpr CExpr::floatLiteral(const std::string& text) {
 }
 
 CExpr CExpr::variable(const std::string& text, int slot) {
-  auto n = std::make_shared<Node>(Node{Node::Kind::Variable});
+  auto n = node(Node::Kind::Variable);
   n->slot = slot;
   n->hasVariable = true;
   return CExpr(text, Level::Primary, n);
@@ -50,7 +60,7 @@ CExpr CExpr::variable(const std::string& text, int slot) {
 CExpr CExpr::call(Function f, const CExpr& arg) {
   static const char* const names[] = {"OBSCTL_SIN", "OBSCTL_COS", "OBSCTL_TAN", "OBSCTL_TANH",
                                       "OBSCTL_EXP", "OBSCTL_SQRT", "OBSCTL_FABS"};
-  auto n = std::make_shared<Node>(Node{Node::Kind::Call});
+  auto n = node(Node::Kind::Call);
   n->function = f;
   n->a = arg.node_;
   n->hasVariable = arg.node_->hasVariable;
@@ -60,7 +70,7 @@ CExpr CExpr::call(Function f, const CExpr& arg) {
 }
 
 CExpr CExpr::pow(const CExpr& base, const CExpr& exponent) {
-  auto n = std::make_shared<Node>(Node{Node::Kind::Pow});
+  auto n = node(Node::Kind::Pow);
   n->a = base.node_;
   n->b = exponent.node_;
   n->hasVariable = base.node_->hasVariable || exponent.node_->hasVariable;
@@ -73,7 +83,7 @@ CExpr CExpr::parenthesised() const { return CExpr("(" + text_ + ")", Level::Prim
 CExpr CExpr::negated() const {
   if (level_ < Level::Unary || text_.empty() || text_[0] == '-')
     throw std::logic_error("CExpr: '-" + text_ + "' would not read as the negation of " + text_);
-  auto n = std::make_shared<Node>(Node{Node::Kind::Neg});
+  auto n = node(Node::Kind::Neg);
   n->a = node_;
   n->isFloat = node_->isFloat;
   n->hasVariable = node_->hasVariable;
@@ -86,7 +96,7 @@ CExpr CExpr::binary(const CExpr& a, const CExpr& b, char op) {
   // Left-associative: the left operand may be at this level, the right one must bind tighter.
   if (a.level_ < level || b.level_ <= level)
     throw std::logic_error("CExpr: '" + a.text_ + " " + op + " " + b.text_ + "' needs parentheses");
-  auto n = std::make_shared<Node>(Node{Node::Kind::Binary});
+  auto n = node(Node::Kind::Binary);
   n->op = op;
   n->a = a.node_;
   n->b = b.node_;
@@ -153,6 +163,7 @@ void CProgram::emit(const CExpr::Node& n) {
 double CProgram::evaluate(const double* slots) const {
   // Deep enough for any expression of a spec; larger ones take the heap.
   double local[32];
+  local[0] = 0.0;  // an empty program (none is built) would read it
   std::vector<double> heap;
   double* stack = local;
   if (depth_ > 32) {
