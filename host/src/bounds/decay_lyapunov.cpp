@@ -51,11 +51,8 @@ std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, c
     for (int c = 0; c < r; ++c)
       if (P(r, c) != P(c, r)) return "P is not symmetric";
   if (!verify::isPositiveDefinite(P)) return "P is not positive definite (exact check)";
-  for (const LoopVertex& v : vertices) {
-    const Q pphi = P * v.phi;
-    const Q block = Q(P.rows(), P.cols()) - verify::hermitianPart(pphi) - h * (v.phi.transpose() * pphi) - lambda * P;
-    if (!verify::isPositiveDefinite(block)) return "the decay fails at vertex " + v.label + " (exact check)";
-  }
+  for (const LoopVertex& v : vertices)
+    if (!verify::decayBlockPositiveDefinite(P, v.phi, h, lambda)) return "the decay fails at vertex " + v.label + " (exact check)";
   return {};
 }
 

@@ -182,7 +182,8 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
   Eigen::VectorXd peaks;
   std::optional<codegen::FirmwareBuild> build;
   try {
-    // A fixed-point build's formats are sized from the double reference of every scenario.
+    // A fixed-point build's formats are sized from the double loop of every scenario, run
+    // in process (codegen/double_loop.hpp), bit for bit the compiled double reference.
     if (spec.firmware.arithmetic == "fixed") {
       peaks = codegen::fixedPointPeaks(spec, design.K, design.L);
       for (Eigen::Index k = 0; k < peaks.size(); ++k)
@@ -193,7 +194,7 @@ int runSynth(const std::string& specPath, const std::string& outDir, const Commo
           return exit_code::notCertified;
         }
     }
-    if (peaks.size()) lap("fixed-point peaks (compiled reference)");
+    if (peaks.size()) lap("fixed-point peaks (double loop, in process)");
     build = codegen::renderFirmwareBuild(spec, design.K, design.L, peaks.size() ? &peaks : nullptr, poly.warnings);
     lap("header and firmware.json rendered");
   } catch (const reference::CompileError& e) {

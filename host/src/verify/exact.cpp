@@ -174,24 +174,13 @@ long double toLongDoubleValue(const mpq_class& q) {
          std::ldexp(static_cast<long double>(d2), static_cast<int>(e2));
 }
 
-// Sylvester's criterion, fraction-free: S > 0 exactly when every leading principal minor of
-// the integer matrix D S (D > 0, the lcm of S's denominators) is positive, and Bareiss's
-// elimination produces those minors as its pivots with exact integer divisions, no gcd per
-// operation (what the rational LDL^T pays). A symmetric S, upper triangle read.
-bool positiveDefinite(const RationalMatrix& s) {
-  const int n = s.rows();
+// Sylvester's criterion, fraction-free: an integer symmetric matrix (row-major, n x n, the
+// upper triangle read and overwritten) is positive definite exactly when its leading
+// principal minors are positive, and Bareiss's elimination produces those minors as its
+// pivots with exact integer divisions, no gcd per operation (what the rational LDL^T pays).
+bool integerPositiveDefinite(std::vector<mpz_class>& a, int n) {
   const auto at = [n](int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(n) + static_cast<std::size_t>(j); };
-  mpz_class d = 1;
-  for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j) mpz_lcm(d.get_mpz_t(), d.get_mpz_t(), s(i, j).get_den_mpz_t());
-  std::vector<mpz_class> a(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
-  mpz_class t;
-  for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j) {
-      mpz_divexact(t.get_mpz_t(), d.get_mpz_t(), s(i, j).get_den_mpz_t());
-      a[at(i, j)] = s(i, j).get_num() * t;
-    }
-  mpz_class previous = 1, u;
+  mpz_class previous = 1, t, u;
   for (int k = 0; k < n; ++k) {
     const mpz_class& pivot = a[at(k, k)];
     if (sgn(pivot) <= 0) return false;
@@ -208,6 +197,54 @@ bool positiveDefinite(const RationalMatrix& s) {
     previous = pivot;
   }
   return true;
+}
+
+// m = integers / denominator, the denominator the lcm of m's: the form in which sums and
+// products need no gcd until a result is put in lowest terms once (if ever).
+struct IntegerForm {
+  mpz_class denominator = 1;
+  std::vector<mpz_class> numerators;  // row-major
+};
+
+IntegerForm integerForm(const RationalMatrix& m) {
+  IntegerForm f;
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j)
+      if (sgn(m(i, j)) != 0) mpz_lcm(f.denominator.get_mpz_t(), f.denominator.get_mpz_t(), m(i, j).get_den_mpz_t());
+  f.numerators.resize(static_cast<std::size_t>(m.rows()) * static_cast<std::size_t>(m.cols()));
+  mpz_class t;
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j) {
+      const mpq_class& q = m(i, j);
+      if (sgn(q) == 0) continue;
+      mpz_divexact(t.get_mpz_t(), f.denominator.get_mpz_t(), q.get_den_mpz_t());
+      mpz_mul(f.numerators[static_cast<std::size_t>(i * m.cols() + j)].get_mpz_t(), q.get_num_mpz_t(), t.get_mpz_t());
+    }
+  return f;
+}
+
+// Integer product of two integer forms' numerators (rows x inner times inner x cols).
+std::vector<mpz_class> integerProduct(const std::vector<mpz_class>& a, const std::vector<mpz_class>& b, int rows, int inner,
+                                      int cols) {
+  std::vector<mpz_class> r(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  for (int i = 0; i < rows; ++i)
+    for (int k = 0; k < inner; ++k) {
+      const mpz_class& x = a[static_cast<std::size_t>(i * inner + k)];
+      if (sgn(x) == 0) continue;  // LMI blocks are mostly structural zeros
+      for (int j = 0; j < cols; ++j) {
+        const mpz_class& y = b[static_cast<std::size_t>(k * cols + j)];
+        if (sgn(y) != 0) mpz_addmul(r[static_cast<std::size_t>(i * cols + j)].get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
+      }
+    }
+  return r;
+}
+
+// A symmetric S > 0, upper triangle read: the integer test on D S, D > 0 the lcm of the
+// denominators.
+bool positiveDefinite(const RationalMatrix& s) {
+  const IntegerForm f = integerForm(s);
+  std::vector<mpz_class> a = f.numerators;
+  return integerPositiveDefinite(a, s.rows());
 }
 
 }  // namespace
@@ -279,59 +316,21 @@ RationalMatrix operator-(const RationalMatrix& a, const RationalMatrix& b) {
   return r;
 }
 
-namespace {
-
-// m = integers / denominator, the denominator the lcm of m's: the form in which a product
-// needs no gcd until each result entry is put in lowest terms once.
-struct IntegerForm {
-  mpz_class denominator = 1;
-  std::vector<mpz_class> numerators;  // row-major
-};
-
-IntegerForm integerForm(const RationalMatrix& m) {
-  IntegerForm f;
-  for (int i = 0; i < m.rows(); ++i)
-    for (int j = 0; j < m.cols(); ++j)
-      if (sgn(m(i, j)) != 0) mpz_lcm(f.denominator.get_mpz_t(), f.denominator.get_mpz_t(), m(i, j).get_den_mpz_t());
-  f.numerators.resize(static_cast<std::size_t>(m.rows()) * static_cast<std::size_t>(m.cols()));
-  mpz_class t;
-  for (int i = 0; i < m.rows(); ++i)
-    for (int j = 0; j < m.cols(); ++j) {
-      const mpq_class& q = m(i, j);
-      if (sgn(q) == 0) continue;
-      mpz_divexact(t.get_mpz_t(), f.denominator.get_mpz_t(), q.get_den_mpz_t());
-      mpz_mul(f.numerators[static_cast<std::size_t>(i * m.cols() + j)].get_mpz_t(), q.get_num_mpz_t(), t.get_mpz_t());
-    }
-  return f;
-}
-
-}  // namespace
-
 RationalMatrix operator*(const RationalMatrix& a, const RationalMatrix& b) {
   require(a.cols() == b.rows(), "operator*: dimension mismatch " + std::to_string(a.rows()) + "x" +
                                     std::to_string(a.cols()) + " times " +
                                     std::to_string(b.rows()) + "x" + std::to_string(b.cols()));
   const IntegerForm fa = integerForm(a), fb = integerForm(b);
   const mpz_class denominator = fa.denominator * fb.denominator;
+  std::vector<mpz_class> p = integerProduct(fa.numerators, fb.numerators, a.rows(), a.cols(), b.cols());
   RationalMatrix r(a.rows(), b.cols());
-  std::vector<mpz_class> row(static_cast<std::size_t>(b.cols()));
-  for (int i = 0; i < a.rows(); ++i) {
-    for (mpz_class& v : row) v = 0;
-    for (int k = 0; k < a.cols(); ++k) {
-      const mpz_class& x = fa.numerators[static_cast<std::size_t>(i * a.cols() + k)];
-      if (sgn(x) == 0) continue;  // LMI blocks are mostly structural zeros
-      for (int j = 0; j < b.cols(); ++j) {
-        const mpz_class& y = fb.numerators[static_cast<std::size_t>(k * b.cols() + j)];
-        if (sgn(y) != 0) mpz_addmul(row[static_cast<std::size_t>(j)].get_mpz_t(), x.get_mpz_t(), y.get_mpz_t());
-      }
-    }
+  for (int i = 0; i < a.rows(); ++i)
     for (int j = 0; j < b.cols(); ++j) {
       mpq_class& e = r(i, j);
-      mpz_swap(mpq_numref(e.get_mpq_t()), row[static_cast<std::size_t>(j)].get_mpz_t());
+      mpz_swap(mpq_numref(e.get_mpq_t()), p[static_cast<std::size_t>(i * b.cols() + j)].get_mpz_t());
       mpz_set(mpq_denref(e.get_mpq_t()), denominator.get_mpz_t());
       e.canonicalize();
     }
-  }
   return r;
 }
 
@@ -354,6 +353,41 @@ Inertia inertia(const RationalMatrix& symmetric) {
 bool isPositiveDefinite(const RationalMatrix& symmetric) {
   requireSymmetric(symmetric, "isPositiveDefinite");
   return positiveDefinite(symmetric);
+}
+
+bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& phi, const mpq_class& h,
+                                const mpq_class& lambda) {
+  const int n = P.rows();
+  require(P.cols() == n && phi.rows() == n && phi.cols() == n, "decayBlockPositiveDefinite: P and Phi must be square, of one size");
+  require(sgn(h) >= 0, "decayBlockPositiveDefinite: negative h");
+  requireSymmetric(P, "decayBlockPositiveDefinite");
+  // With P = Pi / p, Phi = Fi / f, h = hn / hd, lambda = ln / ld, the block times
+  // s = p f^2 hd ld > 0 is the integer matrix
+  //   -(Pi Fi + Fi^T Pi) f hd ld - hn ld Fi^T Pi Fi - ln hd f^2 Pi,
+  // positive definite exactly when the block is.
+  const IntegerForm fp = integerForm(P), ff = integerForm(phi);
+  std::vector<mpz_class> fiT(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) fiT[static_cast<std::size_t>(j * n + i)] = ff.numerators[static_cast<std::size_t>(i * n + j)];
+  const std::vector<mpz_class> pf = integerProduct(fp.numerators, ff.numerators, n, n, n);
+  const std::vector<mpz_class> fpf = integerProduct(fiT, pf, n, n, n);
+  const mpz_class& f = ff.denominator;
+  const mpz_class cHe = f * h.get_den() * lambda.get_den();
+  const mpz_class cQuad = h.get_num() * lambda.get_den();
+  const mpz_class cP = lambda.get_num() * h.get_den() * f * f;
+  std::vector<mpz_class> a(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+  mpz_class he;
+  for (int i = 0; i < n; ++i)
+    for (int j = i; j < n; ++j) {
+      const auto ij = static_cast<std::size_t>(i * n + j), ji = static_cast<std::size_t>(j * n + i);
+      mpz_class& e = a[ij];
+      he = pf[ij] + pf[ji];  // (Pi Fi)_ij + (Fi^T Pi)_ij, Pi symmetric
+      mpz_mul(e.get_mpz_t(), he.get_mpz_t(), cHe.get_mpz_t());
+      mpz_addmul(e.get_mpz_t(), fpf[ij].get_mpz_t(), cQuad.get_mpz_t());
+      mpz_addmul(e.get_mpz_t(), fp.numerators[ij].get_mpz_t(), cP.get_mpz_t());
+      mpz_neg(e.get_mpz_t(), e.get_mpz_t());
+    }
+  return integerPositiveDefinite(a, n);
 }
 
 // The search. -S - m I is positive definite exactly when m < lambda_min(-S), so success

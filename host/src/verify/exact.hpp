@@ -49,6 +49,13 @@ struct Inertia {
 Inertia inertia(const RationalMatrix& symmetric);
 bool isPositiveDefinite(const RationalMatrix& symmetric);
 
+// -He(P Phi) - h Phi^T P Phi - lambda P > 0 exactly (P symmetric, P and Phi square of one
+// size, h >= 0): the decay condition of V = z^T P z for z+ = (I + h Phi) z, divided by h, or
+// with h = 0 for dz/dt = Phi z. The same answer as isPositiveDefinite of that block, from
+// integer products, without the rational matrices in between.
+bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& phi, const mpq_class& h,
+                                const mpq_class& lambda);
+
 // For a claim S < 0: the largest m >= 0, tried from the estimate downward, such that
 // -S - m I is proven positive definite exactly; a negative value when even m = 0 fails.
 // Used to report the margin that survives verification rather than the solver's.

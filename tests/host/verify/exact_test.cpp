@@ -227,6 +227,43 @@ TEST(ProvenNegativeMargin, BisectionFindsTheFirstSuccessOfTheList) {
   }
 }
 
+// The decay block from integer products against the same block built in rationals and
+// tested by the rational LDL^T, continuous (h = 0) and discrete, at lambdas either side of
+// the largest that holds, with Phi's denominators unlike P's.
+TEST(DecayBlockPositiveDefinite, AgreesWithTheBlockBuiltInRationals) {
+  using obsctl::verify::decayBlockPositiveDefinite;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int held = 0, failed = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const int n = 2 + trial % 5;
+    Eigen::MatrixXd g(n, n), a(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        g(i, j) = u(rng);
+        a(i, j) = u(rng);
+      }
+    Eigen::MatrixXd pd = g * g.transpose() + Eigen::MatrixXd::Identity(n, n);
+    pd = 0.5 * (pd + pd.transpose()).eval();
+    const RationalMatrix P = RationalMatrix::fromDouble(pd);
+    // A stable Phi with thirds in it: A - 3 I, divided by 3 exactly.
+    RationalMatrix phi = RationalMatrix::fromDouble(a - 3.0 * Eigen::MatrixXd::Identity(n, n));
+    phi = mpq_class(1, 3) * phi;
+    const mpq_class h = trial % 2 ? mpq_class(1, 1000) : mpq_class(0);
+    for (const mpq_class& lambda : {mpq_class(0), mpq_class(1, 2), mpq_class(2), mpq_class(5)}) {
+      const RationalMatrix pphi = P * phi;
+      const RationalMatrix block =
+          RationalMatrix(n, n) - hermitianPart(pphi) - h * (phi.transpose() * pphi) - lambda * P;
+      const bool rational = inertia(block).positive == n;
+      SCOPED_TRACE(trial);
+      EXPECT_EQ(decayBlockPositiveDefinite(P, phi, h, lambda), rational);
+      (rational ? held : failed) += 1;
+    }
+  }
+  EXPECT_GT(held, 0);  // both answers occur
+  EXPECT_GT(failed, 0);
+}
+
 TEST(Inertia, NonSymmetricThrows) {
   const RationalMatrix m = fromRows({{1, 2}, {mpq_class(2) + mpq_class(1, 1000000), 1}});
   EXPECT_THROW(inertia(m), std::invalid_argument);
