@@ -1,3 +1,3 @@
 obsctl_test(symbolic_test
-  SOURCES parse_test.cpp bound_test.cpp codegen_test.cpp
+  SOURCES parse_test.cpp bound_test.cpp codegen_test.cpp c_expr_test.cpp
   DEPS obsctl_symbolic)
