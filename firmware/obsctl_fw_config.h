@@ -80,6 +80,13 @@ typedef uint32_t obsctl_fw_cycles_t;
    with room for the main loop to be between reading the timer and granting. */
 #define OBSCTL_FW_TX_TICK_MARGIN_CYCLES 300UL
 
+/* The link's quiet window (obsctl_uart.h, obsctl_uart_quiet_ticks): about 1 ms, the time
+   a host that answers at once needs to send its next command after a reply (a command is
+   at most 10 byte times, 1.8k cycles), plus the main loop's pass that pops its bytes;
+   two ticks at least, since the current tick may have just begun. */
+#define OBSCTL_FW_LINK_QUIET_TICKS (OBSCTL_RATE_HZ / 1000UL + 1UL < 2UL ? 2UL : OBSCTL_RATE_HZ / 1000UL + 1UL)
+_Static_assert(OBSCTL_FW_LINK_QUIET_TICKS < 128u, "the quiet window is compared in a byte of ticks");
+
 /* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, a whole frame: the
    stuffer polls the UART between two bytes itself (obsctl_uart_poll.h), so the line is
    fed without the call's state saved and restored every few bytes (2-byte chunks cost

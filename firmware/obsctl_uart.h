@@ -47,6 +47,15 @@ void obsctl_uart_tx_commit_reply(uint8_t len);
    clears it. */
 extern volatile uint8_t obsctl_uart_tx_reply_coming;
 
+/* The link's quiet window, in ticks (0, the default: none). While the host is talking
+   (received bytes wait in the RX ring, or the last was popped under this many ticks ago)
+   and for as long after a reply's last byte, no TX slot starts: a sample that started
+   then would hold the line for its whole length ahead of the answer to the command the
+   host is sending (a SAMPLE is ~4 ms of the line at 5 kHz, where TX moves only while
+   the main loop runs). The main firmware sets it (obsctl_fw_config.h,
+   OBSCTL_FW_LINK_QUIET_TICKS); samples that wait meanwhile may be dropped, counted. */
+extern uint8_t obsctl_uart_quiet_ticks;
+
 /* One byte into UDR0 if it is empty and a committed frame has bytes left. */
 void obsctl_uart_tx_poll(void);
 
@@ -64,9 +73,11 @@ uint8_t obsctl_uart_rx_waiting(void);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* The same, and *after_loss = 1 when bytes were lost just before this one: the full ring
-   dropped its predecessor, or the UART overran (DOR0) before it. Of the overruns only the
-   latest one's place is kept, so one whose place a later one took before its byte was
-   popped goes unnoticed here (still counted below). */
+   dropped its predecessor, or the UART overran (DOR0) before it; or it was in the ring
+   when a pop found the ring had been full (the rest of a burst the ring overflowed with:
+   a frame of it is a flood's debris). Of the overruns only the latest one's place is
+   kept, so one whose place a later one took before its byte was popped goes unnoticed
+   here (still counted below). */
 uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
 
 /* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
