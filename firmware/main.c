@@ -126,10 +126,18 @@ static void feed_bytes(void)
   uint8_t lost;
   while (rx_event == OBSCTL_COBS_DEC_NONE) {
     const uint8_t got = obsctl_uart_rx_pop_checked(&b, &lost);
-    rx_damaged |= lost;
     if (!got) {
+      if (lost) {
+        /* The ring was shed (obsctl_uart.h): the frame in progress lost its bytes. One
+           error for it, and the decoder skips to the next delimiter, from which the next
+           frame starts whole. */
+        obsctl_app.rx.malformed++;
+        obsctl_cobs_decoder_resync(&obsctl_app.rx);
+        rx_damaged = 0;
+      }
       break;
     }
+    rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (rx_event != OBSCTL_COBS_DEC_NONE) {
       rx_event_damaged = rx_damaged;
@@ -263,9 +271,9 @@ int main(void)
     obsctl_uart_tx_service();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
-       taken between slices: the rest of this pass can wait that long, unless a command
-       has come in (its reply goes ahead of the samples not yet stuffed). */
-    while (rx_event == OBSCTL_COBS_DEC_NONE && !cmd_parsed && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+       taken between slices: the rest of this pass can wait that long, unless a frame has
+       been decoded (the command handler's, whose reply goes ahead of the samples). */
+    while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_service();
       feed_bytes();
     }

@@ -48,6 +48,15 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    OBSCTL_FW_STEP_RX_BURST_CYCLES below. */
 #define OBSCTL_FW_RX_STEP_BYTES 7u
 #define OBSCTL_FW_UART_RX_HELD 3u
+/* Of the step's budget, what the polled firmware's reply interrupt (obsctl_uart.h,
+   obsctl_uart_tx_hurry) leaves to the receiver: a TX interrupt costs no more than an RX
+   one, so the two together stay within OBSCTL_FW_STEP_RX_BURST_CYCLES. While a reply goes
+   out a step takes at least this plus what the UART holds, five bytes: the host waits
+   for a reply before its next command, and a command it sends meanwhile may lose bytes
+   (counted) and go unanswered. */
+#define OBSCTL_FW_RX_STEP_RESERVE_BYTES 2u
+_Static_assert(OBSCTL_FW_RX_STEP_RESERVE_BYTES >= 1u && OBSCTL_FW_RX_STEP_RESERVE_BYTES < OBSCTL_FW_RX_STEP_BYTES,
+               "the receiver keeps part of the step's budget");
 _Static_assert(OBSCTL_FW_RX_STEP_BYTES + OBSCTL_FW_UART_RX_HELD >= OBSCTL_PROTO_MAX_CMD_WIRE_BYTES + 1u,
                "a step must be able to receive a whole command and its leading delimiter");
 _Static_assert(OBSCTL_FW_RX_STEP_BYTES >= 1u && OBSCTL_FW_RX_STEP_BYTES <= 255u, "the step's RX budget is a byte, 0 = none");
@@ -87,12 +96,13 @@ typedef uint32_t obsctl_fw_cycles_t;
 #define OBSCTL_FW_LINK_QUIET_TICKS (OBSCTL_RATE_HZ / 1000UL + 1UL < 2UL ? 2UL : OBSCTL_RATE_HZ / 1000UL + 1UL)
 _Static_assert(OBSCTL_FW_LINK_QUIET_TICKS < 128u, "the quiet window is compared in a byte of ticks");
 
-/* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, a whole frame: the
+/* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, half a SAMPLE: the
    stuffer polls the UART between two bytes itself (obsctl_uart_poll.h), so the line is
    fed without the call's state saved and restored every few bytes (2-byte chunks cost
-   ~83 cycles a byte sent at 5 kHz, one call ~39: `make -f Makefile.avr profile`). With
-   the interrupt, 16 (the calls between chunks are overhead). 63: the call's count is a
-   byte, and main.c asks for four chunks. */
+   ~83 cycles a byte sent at 5 kHz, a whole frame in one call ~39: `make -f Makefile.avr
+   profile`), and between two chunks a sample gives way to a reply (a chunk is then the
+   longest a reply waits for the stuffer, ~1,300 cycles). With the interrupt, 16 (the calls
+   between chunks are overhead). main.c asks for four chunks a call (the count is a byte). */
 #define OBSCTL_FW_STUFF_CHUNK_BYTES (OBSCTL_FW_TX_INTERRUPT ? 16u : 63u)
 /* Ticks between two PWM channel updates (one channel at a time, round robin): updates
    at about 1 kHz whatever the loop's rate. The RC filters average over 129 ms; at 5 kHz

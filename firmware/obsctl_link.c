@@ -161,6 +161,9 @@ static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reas
   reply_frame.reason = reason;
   obsctl_uart_tx_reply_coming = 1;
   reply_frame.queued = 1;
+#if !OBSCTL_FW_TX_INTERRUPT
+  obsctl_uart_tx_hurry();
+#endif
 }
 
 void obsctl_link_ack(uint8_t cmd_type, uint16_t cmd_seq)
@@ -281,16 +284,23 @@ static uint8_t begin_stuffing(pipe_t *pp)
 }
 
 /* Up to `bytes` of a frame's stuffing, in chunks, the UART fed between them so that the
-   line does not go idle; 1 when the frame is complete (its length in *len). */
-static uint8_t stuff_chunks(pipe_t *pp, uint8_t bytes, size_t *len)
+   line does not go idle; 1 when the frame is complete (its length in *len). A sample's
+   stops between chunks when a reply is waiting or the host is talking (bytes received),
+   so that the answer goes first. */
+static inline __attribute__((always_inline)) uint8_t stuff_chunks(pipe_t *pp, uint8_t bytes, size_t *len)
 {
+  /* A reply in one call: nothing goes ahead of it. */
+  const uint8_t most = pp == &sample_pipe ? OBSCTL_FW_STUFF_CHUNK_BYTES : OBSCTL_FW_SLOT_BYTES;
   while (bytes != 0) {
-    const uint8_t chunk = bytes < OBSCTL_FW_STUFF_CHUNK_BYTES ? bytes : OBSCTL_FW_STUFF_CHUNK_BYTES;
+    const uint8_t chunk = bytes < most ? bytes : most;
     bytes = (uint8_t)(bytes - chunk);
     if (obsctl_proto_stuffer_run(&pp->stuffer, chunk, len)) {
       return 1;
     }
     obsctl_uart_tx_service();
+    if (pp == &sample_pipe && (reply_frame.queued || obsctl_uart_rx_waiting())) {
+      return 0;
+    }
   }
   return 0;
 }
@@ -325,6 +335,9 @@ static uint8_t stuff_reply(uint8_t bytes)
     default:
       if (stuff_chunks(&reply_pipe, bytes, &len)) {
         obsctl_uart_tx_commit_reply((uint8_t)len);
+#if !OBSCTL_FW_TX_INTERRUPT
+        obsctl_uart_tx_hurry();
+#endif
         reply_done();
       }
       return 1;
@@ -363,12 +376,38 @@ static uint8_t stuff_sample(uint8_t bytes)
   }
 }
 
+/* Whether the tick interrupt samples one of the next two steps (a consistent read). */
+static uint8_t sample_due_soon(void)
+{
+  uint8_t t;
+  uint16_t until;
+  do {
+    t = obsctl_app_tick8();
+    until = obsctl_app.until_sample;
+  } while (t != obsctl_app_tick8());
+  return until <= 2u;
+}
+
 uint8_t obsctl_link_stuff(uint8_t bytes)
 {
-  /* A reply first, even past a sample half built: a command is answered after the frame
-     on the line at most, and the sample carries on where it was afterwards. */
+  /* A sample whose record is still held is packed first when the next sample is due
+     within two ticks (packing releases the record, without which the tick interrupt would
+     drop that one: after a RESET, step 0's); otherwise a reply goes first, even past a
+     sample half built: a command is answered after the frame on the line at most, and
+     the sample carries on where it was afterwards. */
+  if (queue_len != 0 && sample_pipe.state != LINK_STUFFING && sample_due_soon()) {
+    return stuff_sample(bytes);
+  }
   if (reply_frame.queued && stuff_reply(bytes)) {
     return 1;
   }
-  return queue_len != 0 ? stuff_sample(bytes) : 0;
+  /* No sample is stuffed while the host talks or a reply is on its way (its slot could
+     not start then anyway): the main loop's time goes to the answer. It is still packed,
+     which releases its record for the next one; samples produced meanwhile wait in the
+     queue, then are dropped and counted. */
+  if (queue_len == 0 ||
+      (sample_pipe.state == LINK_STUFFING && (reply_frame.queued || obsctl_uart_tx_slots_held()))) {
+    return 0;
+  }
+  return stuff_sample(bytes);
 }

@@ -32,11 +32,18 @@ volatile uint8_t obsctl_uart_tx_reply_coming;
    transmitter (a reply's last byte in the UART): single bytes, last writer wins. */
 uint8_t obsctl_uart_quiet_ticks;
 static volatile uint8_t link_busy_at;
+/* Set with link_busy_at, cleared once the window has passed (so that the byte of ticks
+   cannot wrap back into it). */
+static volatile uint8_t link_busy;
 /* Set by the polled transmitter when it found nothing it may start; cleared when a frame
    is committed and by every obsctl_uart_tx_service() (the main loop's, which notices the
    quiet window's end), so that the stuffer's poll between two bytes skips the frame
    search while the slots are held (obsctl_uart_poll.h). */
 volatile uint8_t obsctl_uart_tx_parked;
+/* The polled firmware's hurry: set while a reply waits or goes out (the interrupt sends
+   then, the poll does nothing); what the step's end sets in UCSR0B for it. */
+static volatile uint8_t tx_hurry;
+volatile uint8_t obsctl_uart_tx_step_udrie;
 /* Transmitter state: the frame being sent, and whether it is the reply. */
 static const uint8_t *tx_p;
 static const uint8_t *tx_end;
@@ -91,7 +98,28 @@ static inline uint8_t slots_held(void)
   if (q == 0) {
     return 0;
   }
-  return rx_tail != obsctl_uart_rx_head || (uint8_t)(obsctl_app_tick8() - link_busy_at) < q;
+  if (rx_tail != obsctl_uart_rx_head) {
+    return 1;
+  }
+  if (link_busy) {
+    if ((uint8_t)(obsctl_app_tick8() - link_busy_at) < q) {
+      return 1;
+    }
+    link_busy = 0;
+  }
+  return 0;
+}
+
+/* The link was active just now (a byte popped, a reply's last byte in the UART). */
+static inline void link_activity(void)
+{
+  link_busy_at = obsctl_app_tick8();
+  link_busy = 1;
+}
+
+uint8_t obsctl_uart_tx_slots_held(void)
+{
+  return slots_held();
 }
 
 /* At a frame boundary: the next frame to send, the reply first; 0 when there is none.
@@ -119,12 +147,13 @@ static inline void frame_sent(void)
 {
   if (tx_is_reply) {
     reply_len = 0;
-    link_busy_at = obsctl_app_tick8();
+    link_activity();
   } else {
     tx_tail++;
   }
 }
 
+#if OBSCTL_FW_TX_INTERRUPT
 ISR(USART_UDRE_vect)
 {
   if (tx_budget == 0 || (tx_p == tx_end && !next_frame())) {
@@ -137,6 +166,52 @@ ISR(USART_UDRE_vect)
     frame_sent();
   }
 }
+#else
+/* The polled firmware's hurry (obsctl_uart.h): the interrupt sends while a reply waits
+   or goes out, also during a loop step (TIMSK1 clear), there from the receive
+   interrupt's budget for the step, of which it leaves OBSCTL_FW_RX_STEP_RESERVE_BYTES to
+   the receiver: the two together stay within the step's link allowance. */
+ISR(USART_UDRE_vect)
+{
+  if (tx_p == tx_end && !next_frame()) {
+    /* Nothing it may start yet (the reply being stuffed): committing it re-arms this. */
+    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    obsctl_uart_tx_step_udrie = 0;
+    return;
+  }
+  if (TIMSK1 == 0) {
+    const uint8_t b = obsctl_uart_rx_step_budget;
+    if (b <= OBSCTL_FW_RX_STEP_RESERVE_BYTES) {
+      UCSR0B &= (uint8_t)~(1u << UDRIE0); /* back at the step's end */
+      return;
+    }
+    obsctl_uart_rx_step_budget = (uint8_t)(b - 1u);
+  }
+  if (tx_is_reply && tx_p + 1 == tx_end) {
+    /* The reply's last byte is the main loop's to send (the poll again): the host's next
+       command can only start once it has left, so it never arrives in a step whose budget
+       this interrupt has drawn on. */
+    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    obsctl_uart_tx_step_udrie = 0;
+    tx_hurry = 0;
+    return;
+  }
+  UDR0 = *tx_p++;
+  if (tx_p == tx_end) {
+    frame_sent();
+  }
+}
+
+void obsctl_uart_tx_hurry(void)
+{
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    tx_hurry = 1;
+    obsctl_uart_tx_step_udrie = (uint8_t)(1u << UDRIE0);
+    UCSR0B |= (uint8_t)(1u << UDRIE0);
+  }
+}
+#endif
 
 /* At 1 Mbaud line-rate input this runs every 176 cycles, so every cycle of it is ~90
    cycles a tick at 1 kHz (~18 at 5 kHz). avr-gcc's version saves ten registers (~70
@@ -291,6 +366,10 @@ void obsctl_uart_tx_poll(void)
   if (!(UCSR0A & (1u << UDRE0))) {
     return;
   }
+  if (tx_hurry) {
+    obsctl_uart_tx_parked = 1; /* the interrupt sends: the stuffer need not look */
+    return;
+  }
   if (tx_p == tx_end && !next_frame()) {
     obsctl_uart_tx_parked = 1;
     return;
@@ -398,7 +477,7 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
     }
   }
   if (got | lost) {
-    link_busy_at = obsctl_app_tick8();
+    link_activity();
   }
   rx_taken += got;
   *after_loss = lost;

@@ -56,6 +56,22 @@ extern volatile uint8_t obsctl_uart_tx_reply_coming;
    OBSCTL_FW_LINK_QUIET_TICKS); samples that wait meanwhile may be dropped, counted. */
 extern uint8_t obsctl_uart_quiet_ticks;
 
+/* The polled firmware (OBSCTL_FW_TX_INTERRUPT 0) while a reply waits or goes out: the
+   data-register-empty interrupt sends instead of the poll, until the reply's last byte
+   is in the UART, and also during loop steps, each byte there taken from the step's link
+   budget (obsctl_uart_rx_step_budget, shared with the receiver, which keeps
+   OBSCTL_FW_RX_STEP_RESERVE_BYTES of it): a reply (and the frame on the line ahead of
+   it) goes at the line's rate instead of the main loop's ~4 bytes a tick. Called by the
+   link when a reply is produced and when it is committed. */
+void obsctl_uart_tx_hurry(void);
+/* (1 << UDRIE0) while the hurry's interrupt is armed, else 0: what obsctl_uart_rx_step_end
+   sets back in UCSR0B. */
+extern volatile uint8_t obsctl_uart_tx_step_udrie;
+
+/* Whether a TX slot that has not started may start now (0) or is held (1): a reply is on
+   its way, or the link is not quiet (obsctl_uart_quiet_ticks). */
+uint8_t obsctl_uart_tx_slots_held(void);
+
 /* One byte into UDR0 if it is empty and a committed frame has bytes left. */
 void obsctl_uart_tx_poll(void);
 
@@ -100,7 +116,11 @@ static inline uint8_t obsctl_uart_rx_step_received(void)
 static inline void obsctl_uart_rx_step_end(void)
 {
   obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+#if OBSCTL_FW_TX_INTERRUPT
   UCSR0B |= (uint8_t)(1u << RXCIE0);
+#else
+  UCSR0B |= (uint8_t)((1u << RXCIE0) | obsctl_uart_tx_step_udrie);
+#endif
 }
 
 #endif
