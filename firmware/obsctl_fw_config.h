@@ -49,12 +49,15 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
 #define OBSCTL_FW_RX_STEP_BYTES 7u
 #define OBSCTL_FW_UART_RX_HELD 3u
 /* Of the step's budget, what the polled firmware's reply interrupt (obsctl_uart.h,
-   obsctl_uart_tx_hurry) leaves to the receiver: a TX interrupt costs no more than an RX
-   one, so the two together stay within OBSCTL_FW_STEP_RX_BURST_CYCLES. While a reply goes
-   out a step takes at least this plus what the UART holds, five bytes: the host waits
-   for a reply before its next command, and a command it sends meanwhile may lose bytes
-   (counted) and go unanswered. */
-#define OBSCTL_FW_RX_STEP_RESERVE_BYTES 2u
+   obsctl_uart_tx_hurry) leaves to the receiver: with it, a step's link interrupts (up to
+   four TX and three RX, or seven RX) stay within OBSCTL_FW_STEP_RX_BURST_CYCLES (measured
+   under the flood with replies going out: the step with the link minus the step without,
+   593 cycles at 5 kHz, against 646 when the receiver kept only two). While a reply goes
+   out a step takes at least these plus what the UART holds, six bytes: the host waits for
+   a reply before its next command (whose bytes therefore arrive after the reply's last
+   one, which the poll sends, not this interrupt), and a command sent meanwhile may lose
+   bytes (counted) and go unanswered. */
+#define OBSCTL_FW_RX_STEP_RESERVE_BYTES 3u
 _Static_assert(OBSCTL_FW_RX_STEP_RESERVE_BYTES >= 1u && OBSCTL_FW_RX_STEP_RESERVE_BYTES < OBSCTL_FW_RX_STEP_BYTES,
                "the receiver keeps part of the step's budget");
 _Static_assert(OBSCTL_FW_RX_STEP_BYTES + OBSCTL_FW_UART_RX_HELD >= OBSCTL_PROTO_MAX_CMD_WIRE_BYTES + 1u,

@@ -709,17 +709,15 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // The host speaks after 1 ms of quiet (a tick at 1 kHz): bytes that follow the flood
   // within the step that has spent its RX budget on it are lost with the flood's.
   sim_->runSeconds(0.001);
-  // Both answers within 10 ms of the flood's last byte at 1 kHz, and the PING's at 5 kHz.
-  // At 5 kHz TX is polled by the main loop (~740-1,070 cycles a tick, ~4 bytes), except
-  // that a reply goes out through the data-register-empty interrupt, also during steps
-  // from their shared link budget (obsctl_uart.h, obsctl_uart_tx_hurry); during the flood
-  // no sample starts, the ring is shed at once and its debris gets no NAK. Measured
-  // PING 3.6-4.6 ms, STATUS 7.8 / 9.4 / 9.8 / 10.2 ms (docs/benchmarks.md, "Serial
-  // flood"): the sweep's STATUS misses 10 ms by 0.24 ms (the main loop is left the
-  // fewest cycles there), so at 5 kHz the STATUS is asserted at 10.5 ms, the bound it
-  // keeps, not at the 10 ms the issue asks.
+  // Both answers within 10 ms of the flood's last byte. At 5 kHz TX is polled by the main
+  // loop (~740-1,070 cycles a tick, ~4 bytes), except that a reply goes out through the
+  // data-register-empty interrupt, also during steps from their shared link budget
+  // (obsctl_uart.h, obsctl_uart_tx_hurry); during the flood no sample starts, the ring is
+  // shed at once and its debris gets no NAK. Measured at 5 kHz: PING 3.5-4.6 ms, STATUS
+  // 7.0 / 8.8 / 9.0 / 10.0 ms (docs/benchmarks.md, "Serial flood"): the sweep's STATUS
+  // meets 10 ms with no margin to speak of.
   const double pingDeadline = 0.010;
-  const double statusDeadline = rate_ <= 1000 ? 0.010 : 0.0105;
+  const double statusDeadline = 0.010;
   const link::Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, pingDeadline);
   const link::Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, statusDeadline);
   ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);
