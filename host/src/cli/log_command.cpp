@@ -15,7 +15,7 @@
 #include "link/sample_formats.hpp"
 #include "protocol/obsctl_protocol.h"
 #include "log/status_line.hpp"
-#include "cli/scope_session.hpp"
+#include "scope/scope_session.hpp"
 #include "serial/serial_port.hpp"
 #include "serial/stop_signals.hpp"
 #include "spec/input_error.hpp"
@@ -28,15 +28,10 @@ namespace {
 const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 std::string formatLogSummary(const link::LinkCounters& c, double seconds) {
-  char buf[384];
-  std::snprintf(buf, sizeof buf,
-                "log: %llu frames (%llu samples), %llu corrupt, %llu seq gaps, %lu overruns, %lu drops in %.3f s"
-                " (%.1f frames/s)",
-                static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.samples),
-                static_cast<unsigned long long>(c.corrupt), static_cast<unsigned long long>(c.seqGaps),
-                static_cast<unsigned long>(c.overruns), static_cast<unsigned long>(c.drops), seconds,
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " in %.3f s (%.1f frames/s)", seconds,
                 seconds > 0 ? static_cast<double>(c.frames) / seconds : 0.0);
-  std::string s = buf;
+  std::string s = "log: " + link::countsText(c) + buf;
   if (c.corruptAtAttach > 0)
     s += ", " + std::to_string(c.corruptAtAttach) + " partial frame(s) before the first good one ignored";
   return s;
@@ -71,9 +66,9 @@ int runLog(const LogOptions& o, const CommonOptions& /*common*/) {
   pwm.channels = firmware.pwm;
 
   // Before the port: a bad --scope-* is refused before the board is touched.
-  std::optional<ScopeSession> scopeSession;
+  std::optional<scope::ScopeSession> scopeSession;
   try {
-    scopeSession = startScope(o.scope, pwm, o.timeout + 1.0, true);
+    scopeSession = scope::startScope(o.scope, pwm, o.timeout + 1.0, true, std::cout);
   } catch (const InputError&) {
     throw;
   } catch (const std::runtime_error& e) {
