@@ -21,6 +21,30 @@ VectorXd values(const VectorXd& y, const std::vector<lmi::ScalarVar>& vars) {
 
 MatrixXd symmetric(const MatrixXd& m) { return 0.5 * (m + m.transpose()); }
 
+// P = diag(Pc, P0) and one multiplier per term; a block given a shape is that shape times one
+// positive scalar, so the search over it is a line instead of n(n+1)/2 variables.
+struct BlockLyapunovVars {
+  BlockLyapunovVars(Variables& v, int states, Eigen::Index terms, const MatrixXd* controllerShape,
+                    const MatrixXd* observerShape)
+      : n(states), shapeC(controllerShape), shapeO(observerShape), Pc(v.symmetric(shapeC ? 0 : n)),
+        P0(v.symmetric(shapeO ? 0 : n)), alpha(shapeC ? v.scalar() : lmi::ScalarVar{}),
+        beta(shapeO ? v.scalar() : lmi::ScalarVar{}) {
+    for (Eigen::Index k = 0; k < terms; ++k) dv.push_back(v.scalar());
+  }
+  MatrixXd p(const VectorXd& y) const {
+    MatrixXd out = MatrixXd::Zero(2 * n, 2 * n);
+    out.topLeftCorner(n, n) = shapeC ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
+    out.bottomRightCorner(n, n) = shapeO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
+    return out;
+  }
+  int n;
+  const MatrixXd* shapeC;
+  const MatrixXd* shapeO;
+  lmi::SymmetricVar Pc, P0;
+  lmi::ScalarVar alpha, beta;
+  std::vector<lmi::ScalarVar> dv;
+};
+
 }  // namespace
 
 RelaxedDiscreteSearch findDiscreteMultiplier(const DiscreteLft& loop, const MatrixXd& P, const solver::SdpSolver& solver,
@@ -75,20 +99,10 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
   const int n = loop.n;
   const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
   // Each block free, or its shape times a variable.
-  const bool fixC = shapeC != nullptr, fixO = shapeO != nullptr;
   Variables v;
-  const auto Pc = v.symmetric(fixC ? 0 : n);
-  const auto P0 = v.symmetric(fixO ? 0 : n);
-  const lmi::ScalarVar alpha = fixC ? v.scalar() : lmi::ScalarVar{};
-  const lmi::ScalarVar beta = fixO ? v.scalar() : lmi::ScalarVar{};
-  std::vector<lmi::ScalarVar> dv;
-  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
-  const auto pValue = [&](const VectorXd& y) {
-    MatrixXd p = MatrixXd::Zero(n2, n2);
-    p.topLeftCorner(n, n) = fixC ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
-    p.bottomRightCorner(n, n) = fixO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
-    return p;
-  };
+  const BlockLyapunovVars vars(v, n, nd, shapeC, shapeO);
+  const std::vector<lmi::ScalarVar>& dv = vars.dv;
+  const auto pValue = [&](const VectorXd& y) { return vars.p(y); };
   lmi::LmiBuilder lmi(v);
   lmi.requireNegativeDefinite(
       [&](const VectorXd& y) {
@@ -97,12 +111,14 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
         return blk;
       },
       0.0);
-  if (fixC) lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, alpha)); }, 1e-9);
-  if (fixO) lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, beta)); }, 1e-9);
-  if (!fixC)
-    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, Pc) - MatrixXd::Identity(n, n)); }, 0.0);
-  if (!fixO)
-    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, P0) - MatrixXd::Identity(n, n)); }, 0.0);
+  if (vars.shapeC)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, vars.alpha)); }, 1e-9);
+  if (vars.shapeO)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, vars.beta)); }, 1e-9);
+  if (!vars.shapeC)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, vars.Pc) - MatrixXd::Identity(n, n)); }, 0.0);
+  if (!vars.shapeO)
+    lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, vars.P0) - MatrixXd::Identity(n, n)); }, 0.0);
   for (Eigen::Index k = 0; k < nd; ++k)
     lmi.requirePositiveDefinite(
         [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
@@ -132,20 +148,10 @@ RelaxedDiscreteSearch findDecayLyapunovRelaxed(const DiscreteLft& loop, double l
   d.qt.setZero();
   const int n = loop.n;
   const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
-  const bool fixC = shapeC != nullptr, fixO = shapeO != nullptr;
   Variables v;
-  const auto Pc = v.symmetric(fixC ? 0 : n);
-  const auto P0 = v.symmetric(fixO ? 0 : n);
-  const lmi::ScalarVar alpha = fixC ? v.scalar() : lmi::ScalarVar{};
-  const lmi::ScalarVar beta = fixO ? v.scalar() : lmi::ScalarVar{};
-  std::vector<lmi::ScalarVar> dv;
-  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
-  const auto pValue = [&](const VectorXd& y) {
-    MatrixXd p = MatrixXd::Zero(n2, n2);
-    p.topLeftCorner(n, n) = fixC ? MatrixXd(Variables::value(y, alpha) * *shapeC) : Variables::value(y, Pc);
-    p.bottomRightCorner(n, n) = fixO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
-    return p;
-  };
+  const BlockLyapunovVars vars(v, n, nd, shapeC, shapeO);
+  const std::vector<lmi::ScalarVar>& dv = vars.dv;
+  const auto pValue = [&](const VectorXd& y) { return vars.p(y); };
   lmi::LmiBuilder lmi(v);
   lmi.requireNegativeDefinite(
       [&](const VectorXd& y) {
