@@ -37,6 +37,11 @@ struct BlockLyapunovVars {
     out.bottomRightCorner(n, n) = shapeO ? MatrixXd(Variables::value(y, beta) * *shapeO) : Variables::value(y, P0);
     return out;
   }
+  VectorXd multipliers(const VectorXd& y) const { return values(y, dv); }
+  void requirePositiveMultipliers(lmi::LmiBuilder& lmi) const {
+    for (const lmi::ScalarVar& d : dv)
+      lmi.requirePositiveDefinite([d](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, d)); }, 0.0);
+  }
   int n;
   const MatrixXd* shapeC;
   const MatrixXd* shapeO;
@@ -97,16 +102,14 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
                                                   const MatrixXd* shapeO) {
   const DiscreteLftDouble d = toDouble(loop);
   const int n = loop.n;
-  const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
+  const Eigen::Index n2 = 2 * n;
   // Each block free, or its shape times a variable.
   Variables v;
-  const BlockLyapunovVars vars(v, n, nd, shapeC, shapeO);
-  const std::vector<lmi::ScalarVar>& dv = vars.dv;
-  const auto pValue = [&](const VectorXd& y) { return vars.p(y); };
+  const BlockLyapunovVars vars(v, n, static_cast<Eigen::Index>(loop.terms()), shapeC, shapeO);
   lmi::LmiBuilder lmi(v);
   lmi.requireNegativeDefinite(
       [&](const VectorXd& y) {
-        MatrixXd blk = relaxationBlock(d, pValue(y), values(y, dv), d.h);
+        MatrixXd blk = relaxationBlock(d, vars.p(y), vars.multipliers(y), d.h);
         blk.topLeftCorner(n2, n2).diagonal().array() += 1.0;
         return blk;
       },
@@ -119,20 +122,18 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
     lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, vars.Pc) - MatrixXd::Identity(n, n)); }, 0.0);
   if (!vars.shapeO)
     lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(Variables::value(y, vars.P0) - MatrixXd::Identity(n, n)); }, 0.0);
-  for (Eigen::Index k = 0; k < nd; ++k)
-    lmi.requirePositiveDefinite(
-        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
+  vars.requirePositiveMultipliers(lmi);
   const VectorXd z0 = loop.z0.size() == n2 ? loop.z0 : VectorXd::Ones(n2);
   const double rho = 1e-3 * z0.squaredNorm() / static_cast<double>(n2);
   lmi.minimise([&](const VectorXd& y) {
-    const MatrixXd p = pValue(y);
+    const MatrixXd p = vars.p(y);
     return z0.dot(p * z0) + rho * p.trace();
   });
   RelaxedDiscreteSearch out;
   out.solve = solver.solve(lmi.problem(), options);
   if (out.solved()) {
-    out.P = symmetric(pValue(out.solve.y));
-    out.D = values(out.solve.y, dv);
+    out.P = symmetric(vars.p(out.solve.y));
+    out.D = vars.multipliers(out.solve.y);
   }
   return out;
 }
@@ -146,31 +147,26 @@ RelaxedDiscreteSearch findDecayLyapunovRelaxed(const DiscreteLft& loop, double l
                                                const solver::SdpOptions& options, const MatrixXd* shapeC, const MatrixXd* shapeO) {
   DiscreteLftDouble d = toDouble(loop);
   d.qt.setZero();
-  const int n = loop.n;
-  const Eigen::Index n2 = 2 * n, nd = static_cast<Eigen::Index>(loop.terms());
   Variables v;
-  const BlockLyapunovVars vars(v, n, nd, shapeC, shapeO);
-  const std::vector<lmi::ScalarVar>& dv = vars.dv;
-  const auto pValue = [&](const VectorXd& y) { return vars.p(y); };
+  const BlockLyapunovVars vars(v, loop.n, static_cast<Eigen::Index>(loop.terms()), shapeC, shapeO);
+  const Eigen::Index n2 = 2 * loop.n;
   lmi::LmiBuilder lmi(v);
   lmi.requireNegativeDefinite(
       [&](const VectorXd& y) {
-        const MatrixXd p = pValue(y);
-        MatrixXd blk = relaxationBlock(d, p, values(y, dv), d.h);
+        const MatrixXd p = vars.p(y);
+        MatrixXd blk = relaxationBlock(d, p, vars.multipliers(y), d.h);
         blk.topLeftCorner(n2, n2) += lambda * p;
         return blk;
       },
       1e-7);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(pValue(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
-  for (Eigen::Index k = 0; k < nd; ++k)
-    lmi.requirePositiveDefinite(
-        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
-  lmi.minimise([&](const VectorXd& y) { return pValue(y).trace(); });
+  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(vars.p(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
+  vars.requirePositiveMultipliers(lmi);
+  lmi.minimise([&](const VectorXd& y) { return vars.p(y).trace(); });
   RelaxedDiscreteSearch out;
   out.solve = solver.solve(lmi.problem(), options);
   if (out.solved()) {
-    out.P = symmetric(pValue(out.solve.y));
-    out.D = values(out.solve.y, dv);
+    out.P = symmetric(vars.p(out.solve.y));
+    out.D = vars.multipliers(out.solve.y);
   }
   return out;
 }
