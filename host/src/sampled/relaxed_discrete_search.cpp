@@ -42,6 +42,16 @@ struct BlockLyapunovVars {
     for (const lmi::ScalarVar& d : dv)
       lmi.requirePositiveDefinite([d](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, d)); }, 0.0);
   }
+  RelaxedDiscreteSearch solve(lmi::LmiBuilder& lmi, const solver::SdpSolver& solver,
+                              const solver::SdpOptions& options) const {
+    RelaxedDiscreteSearch out;
+    out.solve = solver.solve(lmi.problem(), options);
+    if (out.solved()) {
+      out.P = symmetric(p(out.solve.y));
+      out.D = multipliers(out.solve.y);
+    }
+    return out;
+  }
   int n;
   const MatrixXd* shapeC;
   const MatrixXd* shapeO;
@@ -129,13 +139,7 @@ RelaxedDiscreteSearch findDiscreteLyapunovRelaxed(const DiscreteLft& loop, const
     const MatrixXd p = vars.p(y);
     return z0.dot(p * z0) + rho * p.trace();
   });
-  RelaxedDiscreteSearch out;
-  out.solve = solver.solve(lmi.problem(), options);
-  if (out.solved()) {
-    out.P = symmetric(vars.p(out.solve.y));
-    out.D = vars.multipliers(out.solve.y);
-  }
-  return out;
+  return vars.solve(lmi, solver, options);
 }
 
 DiscreteLft withoutCost(DiscreteLft loop) {
@@ -162,13 +166,7 @@ RelaxedDiscreteSearch findDecayLyapunovRelaxed(const DiscreteLft& loop, double l
   lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd(vars.p(y) - MatrixXd::Identity(n2, n2)); }, 0.0);
   vars.requirePositiveMultipliers(lmi);
   lmi.minimise([&](const VectorXd& y) { return vars.p(y).trace(); });
-  RelaxedDiscreteSearch out;
-  out.solve = solver.solve(lmi.problem(), options);
-  if (out.solved()) {
-    out.P = symmetric(vars.p(out.solve.y));
-    out.D = vars.multipliers(out.solve.y);
-  }
-  return out;
+  return vars.solve(lmi, solver, options);
 }
 
 RateRange rangeOfRelaxedCertificate(const LftAtRate& loopAt, const MatrixXd& P, const VectorXd& D, double provenHz,
