@@ -6,6 +6,7 @@
 
 #include "lmi/lmi_builder.hpp"
 #include "relax/lft.hpp"
+#include "relax/multiplier_margin.hpp"
 
 namespace obsctl::relax {
 namespace {
@@ -268,39 +269,11 @@ Eigen::VectorXd findAugmentedMultiplier(const synth::DesignData& data, const Mat
     vCol[static_cast<std::size_t>(at)] = n + ge[k].col;
     vRadius[static_cast<std::size_t>(at)] = ge[k].radius;
   }
-  // Bounded: c is at most -N's largest eigenvalue, and D at most what that allows.
-  const double scale = std::max(1.0, N.cwiseAbs().maxCoeff());
-  Variables v;
-  std::vector<lmi::ScalarVar> dv;
-  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
-  const auto c = v.scalar();
-  lmi::LmiBuilder lmi(v);
-  lmi.requireNegativeDefinite(
-      [&](const VectorXd& y) {
-        const std::vector<double> d = diagonalValues(y, dv);
-        MatrixXd blk = MatrixXd::Zero(2 * n + nd, 2 * n + nd);
-        blk.topLeftCorner(2 * n, 2 * n) = N;
-        for (Eigen::Index k = 0; k < nd; ++k) {
-          const std::size_t kk = static_cast<std::size_t>(k);
-          blk(vCol[kk], vCol[kk]) += d[kk] * vRadius[kk] * vRadius[kk];
-          blk(2 * n + k, 2 * n + k) = -d[kk];
-        }
-        blk.topRightCorner(2 * n, nd) = U;
-        blk.bottomLeftCorner(nd, 2 * n) = U.transpose();
-        blk.topLeftCorner(2 * n, 2 * n).diagonal().array() += Variables::value(y, c);
-        return blk;
-      },
-      0.0);
-  for (Eigen::Index k = 0; k < nd; ++k)
-    lmi.requirePositiveDefinite(
-        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, scale - Variables::value(y, c)); }, 0.0);
-  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
-  const solver::SdpResult r = solver.solve(lmi.problem(), options);
-  if (r.status != solver::SdpStatus::Optimal && r.status != solver::SdpStatus::NearOptimal) return {};
-  VectorXd out(nd);
-  for (Eigen::Index k = 0; k < nd; ++k) out(k) = Variables::value(r.y, dv[static_cast<std::size_t>(k)]);
-  return out;
+  MatrixXd R0 = MatrixXd::Zero(2 * n + nd, 2 * n + nd);
+  R0.topLeftCorner(2 * n, 2 * n) = N;
+  R0.topRightCorner(2 * n, nd) = U;
+  R0.bottomLeftCorner(nd, 2 * n) = U.transpose();
+  return maximiseMarginOverMultipliers(R0, MultiplierTerms{vCol, vRadius, 2 * n, 2 * n}, solver, options).D;
 }
 
 // In solver coordinates (synth::Scaling: x = D xs, t = tau ts) a varying entry (i, j) of

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "lmi/lmi_builder.hpp"
+#include "relax/multiplier_margin.hpp"
 
 namespace obsctl::sampled {
 namespace {
@@ -78,32 +79,10 @@ RelaxedDiscreteSearch findDiscreteMultiplier(const DiscreteLft& loop, const Matr
     weight[static_cast<std::size_t>(k)] = d.V.row(k).cwiseAbs().maxCoeff(&col);
     at[static_cast<std::size_t>(k)] = col;
   }
-  const double scale = std::max(1.0, R0.topLeftCorner(n2, n2).cwiseAbs().maxCoeff());
-  Variables v;
-  std::vector<lmi::ScalarVar> dv;
-  for (Eigen::Index k = 0; k < nd; ++k) dv.push_back(v.scalar());
-  const auto c = v.scalar();
-  lmi::LmiBuilder lmi(v);
-  lmi.requireNegativeDefinite(
-      [&](const VectorXd& y) {
-        MatrixXd blk = R0;
-        for (Eigen::Index k = 0; k < nd; ++k) {
-          const std::size_t kk = static_cast<std::size_t>(k);
-          const double dk = Variables::value(y, dv[kk]);
-          blk(at[kk], at[kk]) += dk * weight[kk] * weight[kk];
-          blk(2 * n2 + k, 2 * n2 + k) = -dk;
-        }
-        blk.topLeftCorner(n2, n2).diagonal().array() += Variables::value(y, c);
-        return blk;
-      },
-      0.0);
-  for (Eigen::Index k = 0; k < nd; ++k)
-    lmi.requirePositiveDefinite(
-        [&, k](const VectorXd& y) { return MatrixXd::Constant(1, 1, Variables::value(y, dv[static_cast<std::size_t>(k)])); }, 0.0);
-  lmi.requirePositiveDefinite([&](const VectorXd& y) { return MatrixXd::Constant(1, 1, scale - Variables::value(y, c)); }, 0.0);
-  lmi.minimise([&](const VectorXd& y) { return -Variables::value(y, c); });
-  out.solve = solver.solve(lmi.problem(), options);
-  if (out.solved()) out.D = values(out.solve.y, dv);
+  const relax::MultiplierMargin found =
+      relax::maximiseMarginOverMultipliers(R0, relax::MultiplierTerms{at, weight, 2 * n2, n2}, solver, options);
+  out.solve = found.solve;
+  out.D = found.D;
   return out;
 }
 
