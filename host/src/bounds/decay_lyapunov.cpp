@@ -43,6 +43,36 @@ std::optional<Eigen::MatrixXd> solveFor(const std::vector<Eigen::MatrixXd>& phis
   return lmi::Variables::value(r.y, p);
 }
 
+// The loop matrices with near-copies left out: two vertices whose Phi differ by at most
+// 2^-40 of the larger entry give the solver the same constraint to far below its tolerance
+// (1e-8) and below the 2^-24 to which its P is rounded. That happens where a polytope
+// coordinate multiplies a gain the design left at zero, e.g. an observer column that the
+// solve drives to 1e-13: every such coordinate doubles the vertices and adds nothing. Only
+// the solve is smaller; every claim is still proven exactly at every vertex.
+std::vector<Eigen::MatrixXd> distinctPhis(const std::vector<Eigen::MatrixXd>& phis) {
+  std::vector<Eigen::MatrixXd> out;
+  for (const Eigen::MatrixXd& phi : phis) {
+    const double tolerance = std::ldexp(phi.cwiseAbs().maxCoeff(), -40);
+    const auto near = [&](const Eigen::MatrixXd& kept) { return (kept - phi).cwiseAbs().maxCoeff() <= tolerance; };
+    if (std::none_of(out.begin(), out.end(), near)) out.push_back(phi);
+  }
+  return out;
+}
+
+// Whether P meets solveFor's constraints at every Phi, in double (a Cholesky factorisation
+// each, the margin 1e-7 halved for the rounding of this test): the screen that sends a solve
+// over fewer vertices back to the full one. Not a proof.
+bool holdsAt(const std::vector<Eigen::MatrixXd>& phis, const Eigen::MatrixXd& P, double h, double lambda) {
+  const Eigen::Index n2 = P.rows();
+  for (const Eigen::MatrixXd& phi : phis) {
+    const Eigen::MatrixXd pphi = P * phi;
+    const Eigen::MatrixXd block = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi - lambda * P -
+                                  0.5e-7 * Eigen::MatrixXd::Identity(n2, n2);
+    if (Eigen::LLT<Eigen::MatrixXd>(0.5 * (block + block.transpose())).info() != Eigen::Success) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, const Q& P, const mpq_class& lambda) {
@@ -104,7 +134,16 @@ std::optional<Q> solveDecay(const std::vector<LoopVertex>& vertices, double rate
   if (vertices.empty()) return std::nullopt;
   std::vector<Eigen::MatrixXd> phis;
   for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
-  const auto P = solveFor(phis, rateHz > 0 ? 1.0 / rateHz : 0.0, lambda, solver, options);
+  const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
+  std::optional<Eigen::MatrixXd> P;
+  const std::vector<Eigen::MatrixXd> distinct = distinctPhis(phis);
+  if (distinct.size() < phis.size()) {
+    P = solveFor(distinct, h, lambda, solver, options);
+    // The merged vertices are held to the solver's own test in double, with the margin asked
+    // of the others; a P that fails it is not used, and the full problem is solved instead.
+    if (P && !holdsAt(phis, *P, h, lambda)) P.reset();
+  }
+  if (!P) P = solveFor(phis, h, lambda, solver, options);
   if (!P) return std::nullopt;
   // Rounded to 24 bits below its largest entry (P >= I leaves room for that): the exact
   // checks' rationals then share one short denominator, which makes them several times
