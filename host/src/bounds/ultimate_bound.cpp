@@ -1,18 +1,80 @@
 #include "bounds/ultimate_bound.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Dense>
 
 namespace obsctl::bounds {
 namespace {
 
 using Q = verify::RationalMatrix;
 
-// max of w^T P w over the box [lo, hi] (a convex function: a vertex attains it).
+mpq_class quadratic(const Q& P, const std::vector<mpq_class>& z) {
+  mpq_class v = 0;
+  for (int r = 0; r < P.rows(); ++r)
+    for (int c = 0; c < P.cols(); ++c) v += z[static_cast<std::size_t>(r)] * P(r, c) * z[static_cast<std::size_t>(c)];
+  return v;
+}
+
+// The vertices of [lo, hi] that can attain the max of w^T P w, found in double: with every
+// input rounded once to double and n^2 products of three summed, |fl(w^T P w) - w^T P w| <=
+// gamma_(n^2 + 4) |w|^T |P| |w| <= err (Higham's bound; err takes 2^-40 instead of about
+// n^2 2^-53, so it holds with room to spare). A vertex below the double maximum by more than
+// 2 err is below the true value at the double maximiser, so only the others need the exact
+// value. Empty when the data are outside the range where that bound holds (a nonzero entry
+// outside [1e-100, 1e100], so that a product of three could leave double's normal range):
+// then every vertex is evaluated exactly.
+std::vector<unsigned long> maximiserCandidates(const Q& P, const std::vector<mpq_class>& lo, const std::vector<mpq_class>& hi) {
+  const int n = P.rows();
+  const auto k = [](int i) { return static_cast<std::size_t>(i); };
+  const auto normal = [](const mpq_class& q, double& d) {
+    d = q.get_d();
+    return sgn(q) == 0 || (std::isfinite(d) && std::abs(d) > 1e-100 && std::abs(d) < 1e100);
+  };
+  Eigen::MatrixXd p(n, n);
+  std::vector<double> l(k(n)), u(k(n)), a(k(n));
+  for (int r = 0; r < n; ++r) {
+    if (!normal(lo[k(r)], l[k(r)]) || !normal(hi[k(r)], u[k(r)])) return {};
+    a[k(r)] = std::max(std::abs(l[k(r)]), std::abs(u[k(r)]));
+    for (int c = 0; c < n; ++c)
+      if (!normal(P(r, c), p(r, c))) return {};
+  }
+  double scale = 0.0;
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) scale += a[k(r)] * std::abs(p(r, c)) * a[k(c)];
+  const double err = std::ldexp(scale, -40);
+  std::vector<double> value(1UL << n);
+  std::vector<double> w(k(n));
+  for (unsigned long vertex = 0; vertex < value.size(); ++vertex) {
+    for (int i = 0; i < n; ++i) w[k(i)] = ((vertex >> i) & 1UL) ? u[k(i)] : l[k(i)];
+    double v = 0.0;
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) v += w[k(r)] * p(r, c) * w[k(c)];
+    value[vertex] = v;
+  }
+  const double top = *std::max_element(value.begin(), value.end());
+  std::vector<unsigned long> out;
+  for (unsigned long vertex = 0; vertex < value.size(); ++vertex)
+    if (value[vertex] >= top - 2 * err) out.push_back(vertex);
+  return out;
+}
+
+}  // namespace
+
 mpq_class maxOverBox(const Q& P, const std::vector<mpq_class>& lo, const std::vector<mpq_class>& hi) {
   const int n = P.rows();
   mpq_class best = 0;
   std::vector<mpq_class> w(static_cast<std::size_t>(n));
+  if (n <= 20) {
+    const std::vector<unsigned long> candidates = maximiserCandidates(P, lo, hi);
+    for (const unsigned long vertex : candidates) {
+      for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = ((vertex >> i) & 1UL) ? hi[static_cast<std::size_t>(i)] : lo[static_cast<std::size_t>(i)];
+      best = std::max(best, quadratic(P, w));
+    }
+    if (!candidates.empty()) return best;
+  }
   if (n > 20) {  // 2^n vertices would be too many: |w|^T |P| |w| is above every one
     for (int i = 0; i < n; ++i) w[static_cast<std::size_t>(i)] = std::max(abs(lo[static_cast<std::size_t>(i)]), abs(hi[static_cast<std::size_t>(i)]));
     for (int r = 0; r < n; ++r)
@@ -50,12 +112,7 @@ mpq_class maxOverBox(const Q& P, const std::vector<mpq_class>& lo, const std::ve
   return best;
 }
 
-mpq_class quadratic(const Q& P, const std::vector<mpq_class>& z) {
-  mpq_class v = 0;
-  for (int r = 0; r < P.rows(); ++r)
-    for (int c = 0; c < P.cols(); ++c) v += z[static_cast<std::size_t>(r)] * P(r, c) * z[static_cast<std::size_t>(c)];
-  return v;
-}
+namespace {
 
 // a^T M a for a = e_i (+ sign e_j when j >= 0).
 mpq_class along(const Q& M, int i, int j, int sign) {

@@ -39,6 +39,11 @@ struct UltimateBound {
 // Exact P^-1 (Gauss-Jordan in rationals); P must be invertible.
 verify::RationalMatrix inverse(const verify::RationalMatrix& P);
 
+// max(0, max of w^T P w over the box lo <= w <= hi), exact (w^T P w is convex, so a vertex
+// attains it). The vertices are screened in double first and only those that can attain the
+// maximum are evaluated exactly (up to 20 coordinates; above, |w|^T |P| |w|, an upper bound).
+mpq_class maxOverBox(const verify::RationalMatrix& P, const std::vector<mpq_class>& lo, const std::vector<mpq_class>& hi);
+
 // A rational r >= sqrt(v), v >= 0, within a few ulps of double.
 mpq_class sqrtAbove(const mpq_class& v);
 

@@ -151,6 +151,50 @@ TEST(UltimateBound, PerturbedPAndTooSmallRoundingAreRefused) {
   for (int i = 0; i < spec.n(); ++i) EXPECT_LT(b.bound[static_cast<std::size_t>(i)], 0.2 * peaks(i)) << "x" << i + 1;
 }
 
+// Every vertex, exactly: what maxOverBox must agree with.
+mpq_class maxOverEveryVertex(const verify::RationalMatrix& P, const std::vector<mpq_class>& lo, const std::vector<mpq_class>& hi) {
+  const int n = P.rows();
+  mpq_class best = 0;
+  for (unsigned long vertex = 0; vertex < (1UL << n); ++vertex) {
+    mpq_class v = 0;
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c)
+        v += (((vertex >> r) & 1UL) ? hi : lo)[static_cast<std::size_t>(r)] * P(r, c) *
+             (((vertex >> c) & 1UL) ? hi : lo)[static_cast<std::size_t>(c)];
+    best = std::max(best, v);
+  }
+  return best;
+}
+
+// The screen in double keeps every vertex that can attain the maximum: vertices whose
+// values differ by far less than double can tell apart (1e-30 relative) are all evaluated
+// exactly, and random boxes and P agree with the evaluation of every vertex.
+TEST(UltimateBound, MaxOverBoxIsTheExactMaximumEvenWhereDoubleCannotTellTheVerticesApart) {
+  const verify::RationalMatrix identity = verify::RationalMatrix::identity(2);
+  const mpq_class tiny(1, mpz_class("1000000000000000000000000000000"));
+  const std::vector<mpq_class> lo{-(1 + tiny), mpq_class(-1)}, hi{mpq_class(1), 1 + 2 * tiny};
+  EXPECT_EQ(bounds::maxOverBox(identity, lo, hi), (1 + tiny) * (1 + tiny) + (1 + 2 * tiny) * (1 + 2 * tiny));
+  const std::vector<mpq_class> loSwapped{mpq_class(-1), -(1 + 2 * tiny)}, hiSwapped{1 + tiny, mpq_class(1)};
+  EXPECT_EQ(bounds::maxOverBox(identity, loSwapped, hiSwapped), (1 + tiny) * (1 + tiny) + (1 + 2 * tiny) * (1 + 2 * tiny));
+
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> entry(-1000, 1000);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 2 + trial % 6;
+    verify::RationalMatrix M(n, n);
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) M(r, c) = mpq_class(entry(random), 1 + std::abs(entry(random)));
+    const verify::RationalMatrix P = M.transpose() * M;
+    std::vector<mpq_class> low(static_cast<std::size_t>(n)), high(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const mpq_class a(entry(random), 997), b(entry(random), 991);
+      low[static_cast<std::size_t>(i)] = std::min(a, b);
+      high[static_cast<std::size_t>(i)] = trial % 3 == 0 ? -low[static_cast<std::size_t>(i)] : std::max(a, b);
+    }
+    EXPECT_EQ(bounds::maxOverBox(P, low, high), maxOverEveryVertex(P, low, high)) << "trial " << trial;
+  }
+}
+
 // What synth runs: one common P for every scenario, each scenario's decay proven with it
 // (decayOf), the noise verdicts and the largest amplitude of that P, each proven exactly;
 // a perturbed P or gain is refused.
