@@ -121,12 +121,13 @@ AmplitudeRange largestWith(const Spec& spec, const Polytope& poly, const Eigen::
       }
     return true;
   };
-  if (!checkDecay(loopVertices(spec, poly, K, L, Noise{0.0, onF}), rateHz, P, 0).empty()) {
-    r.refused = 0.0;
-    return r;
-  }
   bisectThenProve(passes,
                   [&](double a) { return checkDecay(loopVertices(spec, poly, K, L, Noise{a, onF}), rateHz, P, 0).empty(); }, r);
+  // The clean loop needs its own exact check only when no amplitude was proven: at sigma = 0
+  // each Phi is the midpoint of its sigma = -a and +a vertices (Phi is affine in sigma, and
+  // b'' enters only times sigma), and the set of Phi that P certifies is convex, so a proof
+  // at any a > 0 proves a = 0.
+  if (r.proven == 0.0 && !checkDecay(loopVertices(spec, poly, K, L, Noise{0.0, onF}), rateHz, P, 0).empty()) r.refused = 0.0;
   return r;
 }
 

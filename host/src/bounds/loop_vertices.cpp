@@ -53,30 +53,50 @@ std::vector<LoopVertex> loopVertices(const Spec& spec, const Polytope& poly, con
   const std::vector<mpq_class> sigmas =
       noisy ? std::vector<mpq_class>{mpq_class(-noise.amplitudeY), mpq_class(noise.amplitudeY)} : std::vector<mpq_class>{0};
   const int outputMasks = noisy ? poly.gVertexCount() : 1;
+  const int fCount = poly.fVertexCount(), gCount = poly.gVertexCount();
+  // Each block depends on a few of the coordinates only, so it is formed once per value of
+  // those (exact arithmetic: the same rationals as forming it per vertex).
+  std::vector<Q> jfs, cleanPlant;  // per a_c: Jf(a_c), and A + Jf(a_c) - B K (sigma = 0)
+  std::vector<std::string> acLabels;
+  for (int ac = 0; ac < fCount; ++ac) {
+    jfs.push_back(withCoords(poly.A, poly.fCoords, static_cast<unsigned>(ac)) - a);
+    cleanPlant.push_back(a + jfs.back() - bk);
+    acLabels.push_back(labelOf("a_c", poly.fCoords, static_cast<unsigned>(ac)));
+  }
+  std::vector<Q> observers;  // per (a_o, b): A(a_o) - L C(b)
+  std::vector<std::string> aoLabels, bLabels, b2Labels;
+  std::vector<Q> lgs;  // per b'': L C(b'')
+  for (int b = 0; b < gCount; ++b) {
+    bLabels.push_back(labelOf("b", poly.gCoords, static_cast<unsigned>(b)));
+    b2Labels.push_back(noisy ? labelOf("b''", poly.gCoords, static_cast<unsigned>(b)) : std::string());
+    lgs.push_back(l * withCoords(poly.C, poly.gCoords, static_cast<unsigned>(b)));
+  }
+  for (int ao = 0; ao < fCount; ++ao) {
+    const Q aO = withCoords(poly.A, poly.fCoords, static_cast<unsigned>(ao));
+    aoLabels.push_back(labelOf("a_o", poly.fCoords, static_cast<unsigned>(ao)));
+    for (int b = 0; b < gCount; ++b) observers.push_back(aO - lgs[static_cast<std::size_t>(b)]);
+  }
+  const auto at = [](int i) { return static_cast<std::size_t>(i); };
   std::vector<LoopVertex> out;
-  for (int ac = 0; ac < poly.fVertexCount(); ++ac) {
-    const Q aC = withCoords(poly.A, poly.fCoords, static_cast<unsigned>(ac));
-    const Q jf = aC - a;  // the whole Jacobian of f at the controller's mean-value point
-    for (int ao = 0; ao < poly.fVertexCount(); ++ao) {
-      const Q aO = withCoords(poly.A, poly.fCoords, static_cast<unsigned>(ao));
-      for (int b = 0; b < poly.gVertexCount(); ++b) {
-        const Q observer = aO - l * withCoords(poly.C, poly.gCoords, static_cast<unsigned>(b));
+  for (int ac = 0; ac < fCount; ++ac) {
+    const Q& jf = jfs[at(ac)];  // the whole Jacobian of f at the controller's mean-value point
+    for (int ao = 0; ao < fCount; ++ao) {
+      for (int b = 0; b < gCount; ++b) {
+        const Q& observer = observers[at(ao * gCount + b)];
         for (int b2 = 0; b2 < outputMasks; ++b2) {
-          const Q lg = l * withCoords(poly.C, poly.gCoords, static_cast<unsigned>(b2));
+          const Q& lg = lgs[at(b2)];
           for (const mpq_class& sigma : sigmas) {
             const mpq_class sf = noise.onF ? sigma : mpq_class(0);
-            Q phi(2 * n, 2 * n);
-            phi.setBlock(0, 0, a + (1 + sf) * jf - bk);
+            LoopVertex v{Q(2 * n, 2 * n), {}};
+            Q& phi = v.phi;
+            // A + (1 + sf) Jf - B K, as the clean plant block plus sf Jf.
+            phi.setBlock(0, 0, sgn(sf) == 0 ? cleanPlant[at(ac)] : cleanPlant[at(ac)] + sf * jf);
             phi.setBlock(0, n, bk);
-            phi.setBlock(n, 0, sf * jf - sigma * lg);
+            if (noisy) phi.setBlock(n, 0, sf * jf - sigma * lg);
             phi.setBlock(n, n, observer);
-            LoopVertex v{phi, {}};
-            for (const std::string& part : {labelOf("a_c", poly.fCoords, static_cast<unsigned>(ac)),
-                                            labelOf("a_o", poly.fCoords, static_cast<unsigned>(ao)),
-                                            labelOf("b", poly.gCoords, static_cast<unsigned>(b)),
-                                            noisy ? labelOf("b''", poly.gCoords, static_cast<unsigned>(b2)) : std::string(),
-                                            noisy ? "sigma=" + std::to_string(sigma.get_d()) : std::string()})
-              if (!part.empty()) v.label += (v.label.empty() ? "" : " ") + part;
+            for (const std::string* part : {&acLabels[at(ac)], &aoLabels[at(ao)], &bLabels[at(b)], &b2Labels[at(b2)]})
+              if (!part->empty()) v.label += (v.label.empty() ? "" : " ") + *part;
+            if (noisy) v.label += (v.label.empty() ? "" : " ") + ("sigma=" + std::to_string(sigma.get_d()));
             if (v.label.empty()) v.label = "(single vertex)";
             out.push_back(std::move(v));
           }
