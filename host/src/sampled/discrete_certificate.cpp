@@ -49,8 +49,14 @@ bool provenDiscrete(const DiscreteLoop& loop, const Eigen::MatrixXd& P, double r
   if (P.rows() != loop.dimension || P.cols() != loop.dimension || !(P.array() == P.transpose().array()).all()) return false;
   if (loop.vertices.empty()) return false;
   const Q p = Q::fromDouble(P);
+  // The Schur form's blocks are not checked one by one: with P > 0 (its lower right block),
+  // S_v > 0 exactly when its Schur complement P - W - Ad^T P Ad = -h D_v is, i.e. D_v < 0,
+  // which -D_v - m I > 0 below proves for m >= 0. So P > 0 once and D_v at every vertex
+  // prove the same claim as S_v and D_v at every vertex.
+  const bool schurByComplement = required >= 0.0 && loop.h > 0;
+  if (schurByComplement && !verify::isPositiveDefinite(p)) return false;
   for (std::size_t v = 0; v < loop.vertices.size(); ++v) {
-    if (!verify::isPositiveDefinite(schurBlock(loop, p, v))) return false;
+    if (!schurByComplement && !verify::isPositiveDefinite(schurBlock(loop, p, v))) return false;
     Q d = mpq_class(-1) * decreaseBlock(loop, p, v);
     long double sum = 0.0L;
     for (int r = 0; r < d.rows(); ++r)
@@ -94,13 +100,18 @@ DiscreteCertificate certifyDiscrete(const DiscreteLoop& loop, const Eigen::Matri
     verify::VertexReport r;
     r.label = loop.vertices[v].label;
     r.parameters = loop.vertices[v].parameters;
-    // The Schur form itself, exactly; then the margin on D_v, whose scale does not shrink
-    // with h as S_v's Schur complement (O(h)) does.
-    if (!verify::isPositiveDefinite(schurBlock(loop, p, v))) {
-      out.check.failures.push_back("vertex " + r.label + ": [[P - W, Ad^T P], [P Ad, P]] not positive definite (exact check)");
+    // The margin on D_v, whose scale does not shrink with h as S_v's Schur complement (O(h))
+    // does; then the Schur form itself, exactly, unless D_v's proof already implies it: with
+    // P > 0 proven, S_v > 0 exactly when its Schur complement P - W - Ad^T P Ad = -h D_v is,
+    // and a proven margin >= 0 is D_v < 0.
+    const std::size_t failuresBefore = out.check.failures.size();
+    verify::judgeNegativeDefinite(r, decreaseBlock(loop, p, v), required, out.check);
+    const bool implied = positive && loop.h > 0 && out.check.vertices.back().margin >= 0.0;
+    if (!implied && !verify::isPositiveDefinite(schurBlock(loop, p, v))) {
+      out.check.failures.insert(out.check.failures.begin() + static_cast<std::ptrdiff_t>(failuresBefore),
+                                "vertex " + r.label + ": [[P - W, Ad^T P], [P Ad, P]] not positive definite (exact check)");
       out.check.worst = verify::CheckResult::NotDefinite;
     }
-    verify::judgeNegativeDefinite(r, decreaseBlock(loop, p, v), required, out.check);
     if (positive) {
       out.rho.push_back(provenDecreaseRate(p, loop.vertices[v].step));
       out.rhoMax = std::max(out.rhoMax, out.rho.back());

@@ -127,6 +127,29 @@ TEST(DiscreteCertificate, PerturbedLyapunovMatrixIsRefused) {
   EXPECT_FALSE(sampled::certifyDiscrete(loop, p, r.spec.design.verifyMargin).certified());
 }
 
+// V(z+) < V(z) alone is no certificate: the growing step Ad = 2 I with P = -I has
+// D = (Ad^T P Ad - P) / h = -3 I / h < 0, but P is not positive definite, and so neither is
+// the Schur form. Both checks, the full one and the one the rate searches use, refuse it.
+TEST(DiscreteCertificate, DecreasingButIndefiniteVIsRefused) {
+  DiscreteLoop loop;
+  loop.dimension = 2;
+  loop.h = mpq_class(1, 1000);
+  loop.costWeight = RationalMatrix(2, 2);
+  loop.vertices.push_back({"growing", {}, mpq_class(2) * RationalMatrix::identity(2)});
+  loop.z0 = Eigen::VectorXd::Ones(2);
+  const Eigen::MatrixXd negative = -Eigen::MatrixXd::Identity(2, 2);
+  EXPECT_FALSE(sampled::provenDiscrete(loop, negative, 1e-9));
+  const sampled::DiscreteCertificate cert = sampled::certifyDiscrete(loop, negative, 1e-9);
+  EXPECT_FALSE(cert.certified());
+  bool schurRefused = false;
+  for (const std::string& f : cert.check.failures) schurRefused = schurRefused || f.find("not positive definite (exact check)") != std::string::npos;
+  EXPECT_TRUE(schurRefused);
+  // The same step shrinking (Ad = I / 2) with P = I is proven by both.
+  loop.vertices.front().step = mpq_class(1, 2) * RationalMatrix::identity(2);
+  EXPECT_TRUE(sampled::provenDiscrete(loop, Eigen::MatrixXd::Identity(2, 2), 1e-9));
+  EXPECT_TRUE(sampled::certifyDiscrete(loop, Eigen::MatrixXd::Identity(2, 2), 1e-9).certified());
+}
+
 TEST(DiscreteCertificate, PerturbedGainIsRefused) {
   const Robot& r = robot();
   const DiscreteLoop good = robotLoop(r.design.K, r.design.L, 1000.0);
