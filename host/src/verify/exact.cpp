@@ -392,23 +392,26 @@ bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& p
 
 // The search. -S - m I is positive definite exactly when m < lambda_min(-S), so success
 // is monotone in m and the first success in a decreasing list is the largest proven
-// candidate. m = 0 is tried first: an invalid certificate then costs one factorization
-// instead of the whole list. The list, in decreasing order, is
+// candidate. The list, in decreasing order, is
 //   estimate,
 //   estimate * (1 - 2^-k) for k = 52, 50, ..., 2    (the estimate was slightly optimistic,
 //                                                   e.g. rounding in the solver or in the
 //                                                   floating eigenvalue),
 //   estimate * 2^-k       for k = 1, 2, ..., 30     (it was off by a factor),
-// then 0, which is already known to succeed.
+// then 0.
 // Each candidate is the double actually computed and is converted exactly, so the
 // returned double is itself a proven margin (-S - m I > 0 for exactly that m), never
 // larger than the estimate.
+// The estimate itself is tried first, since it usually holds (one factorization); then
+// m = 0, so that an invalid certificate costs two; then the first success is found by a
+// doubling search and a bisection (monotone success: the same candidate as a scan).
+// m = 0 needs no factorization of its own once any m > 0 succeeds: -S - m I > 0 with
+// m > 0 implies -S > 0.
 double provenNegativeMargin(const RationalMatrix& symmetric, double estimate) {
   requireSymmetric(symmetric, "provenNegativeMargin");
   require(std::isfinite(estimate), "provenNegativeMargin: non-finite estimate");
   const RationalMatrix negated = mpq_class(-1) * symmetric;
-  if (!positiveDefinite(negated)) return -1.0;
-  if (!(estimate > 0.0)) return 0.0;
+  if (!(estimate > 0.0)) return positiveDefinite(negated) ? 0.0 : -1.0;
 
   std::vector<double> list{estimate};
   for (int k = 52; k >= 2; k -= 2) list.push_back(estimate * (1.0 - std::ldexp(1.0, -k)));
@@ -421,15 +424,24 @@ double provenNegativeMargin(const RationalMatrix& symmetric, double estimate) {
     candidates.push_back(m);
   }
 
-  // Success is monotone along the decreasing list, so the first success is found by
-  // bisection: about 6 factorizations instead of up to 57, the same candidate returned.
   RationalMatrix shifted = negated;
   const auto proves = [&](double m) {
     const mpq_class mq(m);
     for (int i = 0; i < shifted.rows(); ++i) shifted(i, i) = negated(i, i) - mq;
     return positiveDefinite(shifted);
   };
-  std::size_t lo = 0, hi = candidates.size();  // candidates[hi..] succeed (0 does), [..lo) fail
+  if (proves(candidates.front())) return candidates.front();
+  if (!positiveDefinite(negated)) return -1.0;
+  // candidates[hi..] succeed (0 does), [..lo) fail.
+  std::size_t lo = 1, hi = candidates.size();
+  for (std::size_t step = 1; lo < candidates.size(); step *= 2) {
+    const std::size_t probe = std::min(candidates.size() - 1, lo + step - 1);
+    if (proves(candidates[probe])) {
+      hi = probe;
+      break;
+    }
+    lo = probe + 1;
+  }
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
     if (proves(candidates[mid]))

@@ -191,30 +191,38 @@ TEST(IsPositiveDefinite, AgreesWithTheInertiaForMixedDenominators) {
   }
 }
 
-// The margin search bisects a list on which success is monotone: it must return the
-// first success of a plain scan of the same list.
-TEST(ProvenNegativeMargin, BisectionFindsTheFirstSuccessOfTheList) {
+// The margin search tries the estimate, then 0, then searches a list on which success is
+// monotone: it must return the first success of a plain scan of the same list, 0 when
+// only m = 0 holds, and -1 for a matrix that is not negative definite.
+TEST(ProvenNegativeMargin, SearchFindsTheFirstSuccessOfTheList) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 12; ++trial) {
+  for (int trial = 0; trial < 24; ++trial) {
     Eigen::MatrixXd g = Eigen::MatrixXd::Zero(6, 6);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j) g(i, j) = u(rng);
-    Eigen::MatrixXd sd = -(g * g.transpose() + 0.01 * Eigen::MatrixXd::Identity(6, 6));
+    // Every sixth matrix is indefinite (a positive direction added).
+    const double shift = trial % 6 == 5 ? -3.0 : 0.01;
+    Eigen::MatrixXd sd = -(g * g.transpose() + shift * Eigen::MatrixXd::Identity(6, 6));
+    if (trial % 6 == 5) sd(0, 0) = 5.0;
     sd = 0.5 * (sd + sd.transpose()).eval();
     const RationalMatrix s = RationalMatrix::fromDouble(sd);
-    const double truth = -static_cast<double>(largestEigenvalue(s));
-    // Estimates above, at and below the truth, by factors the list's two parts cover.
-    const double estimate = truth * (trial % 4 == 0 ? 1.0 : trial % 4 == 1 ? 1.0 + 1e-9 : trial % 4 == 2 ? 37.0 : 0.3);
+    const double truth = std::abs(static_cast<double>(largestEigenvalue(s)));
+    // Estimates above, at and below the truth, by factors the list's two parts cover, and
+    // one far above (1e12 times: only m = 0 holds).
+    const int kind = trial % 6;
+    const double estimate = truth * (kind == 0 ? 1.0 : kind == 1 ? 1.0 + 1e-9 : kind == 2 ? 37.0 : kind == 3 ? 0.3 : kind == 4 ? 1e12 : 1.0);
     std::vector<double> list{estimate};
     for (int k = 52; k >= 2; k -= 2) list.push_back(estimate * (1.0 - std::ldexp(1.0, -k)));
     for (int k = 1; k <= 30; ++k) list.push_back(std::ldexp(estimate, -k));
-    double scanned = 0.0;
+    double scanned = isPositiveDefinite(mpq_class(-1) * s) ? 0.0 : -1.0;
     for (double m : list)
       if (isPositiveDefinite(mpq_class(-1) * s - mpq_class(m) * RationalMatrix::identity(6))) {
         scanned = m;
         break;
       }
+    if (kind == 4) EXPECT_EQ(scanned, 0.0);
+    if (kind == 5) EXPECT_EQ(scanned, -1.0);
     SCOPED_TRACE(trial);
     EXPECT_EQ(provenNegativeMargin(s, estimate), scanned);
   }
