@@ -48,7 +48,8 @@ std::optional<Eigen::MatrixXd> solveFor(const std::vector<Eigen::MatrixXd>& phis
 // (1e-8) and below the 2^-24 to which its P is rounded. That happens where a polytope
 // coordinate multiplies a gain the design left at zero, e.g. an observer column that the
 // solve drives to 1e-13: every such coordinate doubles the vertices and adds nothing. Only
-// the solve is smaller; every claim is still proven exactly at every vertex.
+// the solve is smaller (solveDecay screens its P at every vertex); every claim is still
+// proven exactly at every vertex.
 std::vector<Eigen::MatrixXd> distinctPhis(const std::vector<Eigen::MatrixXd>& phis) {
   std::vector<Eigen::MatrixXd> out;
   for (const Eigen::MatrixXd& phi : phis) {
@@ -59,18 +60,20 @@ std::vector<Eigen::MatrixXd> distinctPhis(const std::vector<Eigen::MatrixXd>& ph
   return out;
 }
 
-// Whether P meets solveFor's constraints at every Phi, in double (a Cholesky factorisation
-// each, the margin 1e-7 halved for the rounding of this test): the screen that sends a solve
-// over fewer vertices back to the full one. Not a proof.
-bool holdsAt(const std::vector<Eigen::MatrixXd>& phis, const Eigen::MatrixXd& P, double h, double lambda) {
+// The Phi at which P misses solveFor's constraints, in double (a Cholesky factorisation
+// each, the margin 1e-7 halved for the rounding of this test): what a solve over part of
+// the vertices is screened with. Not a proof.
+std::vector<Eigen::MatrixXd> violatedAt(const std::vector<Eigen::MatrixXd>& phis, const Eigen::MatrixXd& P, double h,
+                                        double lambda) {
   const Eigen::Index n2 = P.rows();
+  std::vector<Eigen::MatrixXd> out;
   for (const Eigen::MatrixXd& phi : phis) {
     const Eigen::MatrixXd pphi = P * phi;
     const Eigen::MatrixXd block = -(pphi + pphi.transpose()) - h * phi.transpose() * pphi - lambda * P -
                                   0.5e-7 * Eigen::MatrixXd::Identity(n2, n2);
-    if (Eigen::LLT<Eigen::MatrixXd>(0.5 * (block + block.transpose())).info() != Eigen::Success) return false;
+    if (Eigen::LLT<Eigen::MatrixXd>(0.5 * (block + block.transpose())).info() != Eigen::Success) out.push_back(phi);
   }
-  return true;
+  return out;
 }
 
 }  // namespace
@@ -130,18 +133,33 @@ DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz,
 }
 
 std::optional<Q> solveDecay(const std::vector<LoopVertex>& vertices, double rateHz, double lambda,
-                            const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+                            const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                            const std::vector<bool>& first) {
   if (vertices.empty()) return std::nullopt;
-  std::vector<Eigen::MatrixXd> phis;
-  for (const LoopVertex& v : vertices) phis.push_back(toDouble(v.phi));
+  std::vector<Eigen::MatrixXd> phis, seed;
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    phis.push_back(toDouble(vertices[k].phi));
+    if (k < first.size() && first[k]) seed.push_back(phis.back());
+  }
   const double h = rateHz > 0 ? 1.0 / rateHz : 0.0;
-  std::optional<Eigen::MatrixXd> P;
   const std::vector<Eigen::MatrixXd> distinct = distinctPhis(phis);
-  if (distinct.size() < phis.size()) {
-    P = solveFor(distinct, h, lambda, solver, options);
-    // The merged vertices are held to the solver's own test in double, with the margin asked
-    // of the others; a P that fails it is not used, and the full problem is solved instead.
-    if (P && !holdsAt(phis, *P, h, lambda)) P.reset();
+  // The least-trace P over part of the vertices, when it meets the constraints at all of
+  // them, is the least-trace P over all of them: the part's problem is a relaxation of the
+  // whole one (fewer constraints, the same objective), and a relaxation's minimiser that is
+  // feasible for the whole problem minimises it too. So the solve starts from `first` (or
+  // the distinct vertices), adds the vertices the screen finds violated, and solves the
+  // whole problem only when two rounds of that do not settle it.
+  std::vector<Eigen::MatrixXd> part = seed.empty() ? distinct : distinctPhis(seed);
+  std::optional<Eigen::MatrixXd> P;
+  for (int round = 0; round < 2 && part.size() < phis.size(); ++round) {
+    P = solveFor(part, h, lambda, solver, options);
+    if (!P) break;
+    const std::vector<Eigen::MatrixXd> violated = violatedAt(phis, *P, h, lambda);
+    if (violated.empty()) break;
+    P.reset();
+    if (part.size() >= distinct.size()) break;  // nothing left to add but the near-copies
+    for (const Eigen::MatrixXd& phi : violated) part.push_back(phi);
+    part = distinctPhis(part);
   }
   if (!P) P = solveFor(phis, h, lambda, solver, options);
   if (!P) return std::nullopt;

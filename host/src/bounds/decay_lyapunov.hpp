@@ -35,10 +35,14 @@ DecayCertificate fastestDecay(const std::vector<LoopVertex>& vertices, double ra
 // (at worst lambda = 0, still rho < 1 strictly). Not proven when even lambda = 0 fails.
 DecayCertificate decayOf(const std::vector<LoopVertex>& vertices, double rateHz, const verify::RationalMatrix& P);
 
-// One solve for P at a given lambda over vertices (least trace, P >= I); nothing when the
-// solver finds none. No exact check: decayOf or checkDecay proves what is claimed.
+// P at a given lambda over vertices (least trace, P >= I); nothing when the solver finds
+// none. Solved first over the vertices marked in `first` (all when empty), near-copies left
+// out, then with the vertices its P misses in double added (the same minimiser when it
+// meets them all), then over every vertex: usually one solve of a part. No exact check:
+// decayOf or checkDecay proves what is claimed.
 std::optional<verify::RationalMatrix> solveDecay(const std::vector<LoopVertex>& vertices, double rateHz, double lambda,
-                                                 const solver::SdpSolver& solver, const solver::SdpOptions& options);
+                                                 const solver::SdpSolver& solver, const solver::SdpOptions& options,
+                                                 const std::vector<bool>& first = {});
 
 // Whether the solver finds P for lambda = 0 (no exact check: for searches).
 bool solvedDecay(const std::vector<LoopVertex>& vertices, double rateHz, const solver::SdpSolver& solver,

@@ -63,18 +63,31 @@ AmplitudeRange largest(const Spec& spec, const Polytope& poly, const Eigen::Matr
 // alone, on y and f) the largest amplitude's vertices (a smaller amplitude's vertices are
 // convex combinations of them, and the decay condition is concave in Phi), and the clean
 // loop's when there is no noise. One P for their union serves every noise of the list.
-std::vector<LoopVertex> coveringVertices(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K,
-                                         const Eigen::MatrixXd& L, const std::vector<Noise>& noises) {
+// first marks the vertices of the shape with the larger amplitude: where the solve starts
+// (solveDecay), as the likelier to bind.
+struct Covering {
+  std::vector<LoopVertex> vertices;
+  std::vector<bool> first;
+};
+Covering coveringVertices(const Spec& spec, const Polytope& poly, const Eigen::MatrixXd& K, const Eigen::MatrixXd& L,
+                          const std::vector<Noise>& noises) {
   Noise largestY{0.0, false}, largestYF{0.0, true};
   for (const Noise& n : noises) {
     Noise& to = n.onF ? largestYF : largestY;
     to.amplitudeY = std::max(to.amplitudeY, n.amplitudeY);
   }
-  std::vector<LoopVertex> out;
+  const bool yfFirst = largestYF.amplitudeY >= largestY.amplitudeY;
+  Covering out;
   for (const Noise& n : {largestY, largestYF})
     if (n.amplitudeY > 0)
-      for (LoopVertex& v : loopVertices(spec, poly, K, L, n)) out.push_back(std::move(v));
-  if (out.empty()) out = loopVertices(spec, poly, K, L, Noise{});
+      for (LoopVertex& v : loopVertices(spec, poly, K, L, n)) {
+        out.vertices.push_back(std::move(v));
+        out.first.push_back(n.onF == yfFirst);
+      }
+  if (out.vertices.empty()) {
+    out.vertices = loopVertices(spec, poly, K, L, Noise{});
+    out.first.clear();
+  }
   return out;
 }
 
@@ -82,8 +95,9 @@ std::vector<LoopVertex> coveringVertices(const Spec& spec, const Polytope& poly,
 // bisection: V cannot decay faster than e^(-2 alpha t) where alpha is the slowest vertex's
 // distance of its eigenvalues from the imaginary axis, so the solve asks for half of
 // that, then a quarter, then none.
-std::optional<verify::RationalMatrix> commonDecayP(const std::vector<LoopVertex>& vertices, double rateHz,
-                                                   const solver::SdpSolver& solver, const solver::SdpOptions& options) {
+std::optional<verify::RationalMatrix> commonDecayP(const Covering& covering, double rateHz, const solver::SdpSolver& solver,
+                                                   const solver::SdpOptions& options) {
+  const std::vector<LoopVertex>& vertices = covering.vertices;
   double alpha = std::numeric_limits<double>::infinity();
   for (const LoopVertex& v : vertices) {
     const Eigen::MatrixXd phi = v.phi.toLongDouble().cast<double>();
@@ -91,7 +105,7 @@ std::optional<verify::RationalMatrix> commonDecayP(const std::vector<LoopVertex>
   }
   if (!(alpha > 0)) return std::nullopt;
   for (const double fraction : {1.0, 0.5, 0.0})
-    if (auto P = solveDecay(vertices, rateHz, fraction * alpha, solver, options)) return P;
+    if (auto P = solveDecay(vertices, rateHz, fraction * alpha, solver, options, covering.first)) return P;
   return std::nullopt;
 }
 

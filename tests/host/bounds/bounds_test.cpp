@@ -243,6 +243,40 @@ TEST(LoopBounds, OneCommonPProvesEveryScenarioAndRefusesAPerturbedOne) {
   EXPECT_FALSE(bounds::decayOf(bounds::loopVertices(spec, d.poly, d.run.design.K, L2, bounds::Noise{}), rate, common).proven);
 }
 
+// solveDecay over part of the vertices: the robot's y-only and y-and-f noise vertices (and
+// their b'' near-copies, the observer's second column being ~1e-13). A P solved over the
+// y-only part alone misses the y-and-f vertices, so the screen must catch it and add them:
+// started from either part, the P returned holds exactly at every vertex, counted in solves.
+// The solve asks for a decay (lambda = 2) and the exact check for none, which leaves room for
+// the P's rounding to 24 bits, as synth's decayOf does.
+TEST(DecayLyapunov, SolveOverAPartIsScreenedAtEveryVertex) {
+  const Designed& d = robot();
+  ASSERT_TRUE(d.run.certified());
+  const double rate = d.spec.firmware.rateHz;
+  std::vector<bounds::LoopVertex> all = bounds::loopVertices(d.spec, d.poly, d.run.design.K, d.run.design.L, {0.1, false});
+  const std::size_t yOnly = all.size();
+  for (bounds::LoopVertex& v : bounds::loopVertices(d.spec, d.poly, d.run.design.K, d.run.design.L, {0.45, true})) all.push_back(std::move(v));
+  const std::vector<bounds::LoopVertex> yPart(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(yOnly));
+  const auto csdp = solver::makeCsdpSolver();
+  const solver::CountingSolver counted(*csdp);
+  // The y-only part's own P does not serve the y-and-f vertices.
+  const auto alone = bounds::solveDecay(yPart, rate, 2.0, counted, {});
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_EQ(bounds::checkDecay(yPart, rate, *alone, 0), "");
+  EXPECT_NE(bounds::checkDecay(all, rate, *alone, 0), "");
+  for (const bool yFirst : {true, false}) {
+    std::vector<bool> first(all.size(), false);
+    for (std::size_t k = 0; k < all.size(); ++k) first[k] = (k < yOnly) == yFirst;
+    const int before = counted.solves();
+    const auto P = bounds::solveDecay(all, rate, 2.0, counted, {}, first);
+    ASSERT_TRUE(P.has_value()) << yFirst;
+    EXPECT_EQ(bounds::checkDecay(all, rate, *P, 0), "") << yFirst;
+    // From the y-and-f part: one solve settles it; from the y-only part, a second with the
+    // violated vertices added.
+    EXPECT_EQ(counted.solves() - before, yFirst ? 2 : 1) << yFirst;
+  }
+}
+
 // A design on the D-scaled relaxation (three robots in a chain): the clean scenario's
 // bound comes from the sampled-data certificate proven on the relaxation (its P and rho),
 // and holds up as the vertex version does (a quarter of the rounding is refused); the
