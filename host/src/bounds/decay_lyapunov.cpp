@@ -84,8 +84,9 @@ std::string checkDecay(const std::vector<LoopVertex>& vertices, double rateHz, c
     for (int c = 0; c < r; ++c)
       if (P(r, c) != P(c, r)) return "P is not symmetric";
   if (!verify::isPositiveDefinite(P)) return "P is not positive definite (exact check)";
+  const verify::DecayBlocks blocks(P);
   for (const LoopVertex& v : vertices)
-    if (!verify::decayBlockPositiveDefinite(P, v.phi, h, lambda)) return "the decay fails at vertex " + v.label + " (exact check)";
+    if (!blocks.positiveDefinite(v.phi, h, lambda)) return "the decay fails at vertex " + v.label + " (exact check)";
   return {};
 }
 

@@ -355,21 +355,25 @@ bool isPositiveDefinite(const RationalMatrix& symmetric) {
   return positiveDefinite(symmetric);
 }
 
-bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& phi, const mpq_class& h,
-                                const mpq_class& lambda) {
-  const int n = P.rows();
-  require(P.cols() == n && phi.rows() == n && phi.cols() == n, "decayBlockPositiveDefinite: P and Phi must be square, of one size");
-  require(sgn(h) >= 0, "decayBlockPositiveDefinite: negative h");
+DecayBlocks::DecayBlocks(const RationalMatrix& P) : n_(P.rows()) {
+  require(P.cols() == n_, "decayBlockPositiveDefinite: P must be square");
   requireSymmetric(P, "decayBlockPositiveDefinite");
+  pNumerators_ = integerForm(P).numerators;
+}
+
+bool DecayBlocks::positiveDefinite(const RationalMatrix& phi, const mpq_class& h, const mpq_class& lambda) const {
+  const int n = n_;
+  require(phi.rows() == n && phi.cols() == n, "decayBlockPositiveDefinite: P and Phi must be square, of one size");
+  require(sgn(h) >= 0, "decayBlockPositiveDefinite: negative h");
   // With P = Pi / p, Phi = Fi / f, h = hn / hd, lambda = ln / ld, the block times
   // s = p f^2 hd ld > 0 is the integer matrix
   //   -(Pi Fi + Fi^T Pi) f hd ld - hn ld Fi^T Pi Fi - ln hd f^2 Pi,
   // positive definite exactly when the block is.
-  const IntegerForm fp = integerForm(P), ff = integerForm(phi);
+  const IntegerForm ff = integerForm(phi);
   std::vector<mpz_class> fiT(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) fiT[static_cast<std::size_t>(j * n + i)] = ff.numerators[static_cast<std::size_t>(i * n + j)];
-  const std::vector<mpz_class> pf = integerProduct(fp.numerators, ff.numerators, n, n, n);
+  const std::vector<mpz_class> pf = integerProduct(pNumerators_, ff.numerators, n, n, n);
   const std::vector<mpz_class> fpf = integerProduct(fiT, pf, n, n, n);
   const mpz_class& f = ff.denominator;
   const mpz_class cHe = f * h.get_den() * lambda.get_den();
@@ -384,10 +388,15 @@ bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& p
       he = pf[ij] + pf[ji];  // (Pi Fi)_ij + (Fi^T Pi)_ij, Pi symmetric
       mpz_mul(e.get_mpz_t(), he.get_mpz_t(), cHe.get_mpz_t());
       mpz_addmul(e.get_mpz_t(), fpf[ij].get_mpz_t(), cQuad.get_mpz_t());
-      mpz_addmul(e.get_mpz_t(), fp.numerators[ij].get_mpz_t(), cP.get_mpz_t());
+      mpz_addmul(e.get_mpz_t(), pNumerators_[ij].get_mpz_t(), cP.get_mpz_t());
       mpz_neg(e.get_mpz_t(), e.get_mpz_t());
     }
   return integerPositiveDefinite(a, n);
+}
+
+bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& phi, const mpq_class& h,
+                                const mpq_class& lambda) {
+  return DecayBlocks(P).positiveDefinite(phi, h, lambda);
 }
 
 // The search. -S - m I is positive definite exactly when m < lambda_min(-S), so success

@@ -56,6 +56,17 @@ bool isPositiveDefinite(const RationalMatrix& symmetric);
 bool decayBlockPositiveDefinite(const RationalMatrix& P, const RationalMatrix& phi, const mpq_class& h,
                                 const mpq_class& lambda);
 
+// The same test for one P at many Phi: P's symmetry and integer form are taken once.
+class DecayBlocks {
+ public:
+  explicit DecayBlocks(const RationalMatrix& P);  // throws std::invalid_argument unless square and symmetric
+  bool positiveDefinite(const RationalMatrix& phi, const mpq_class& h, const mpq_class& lambda) const;
+
+ private:
+  int n_;
+  std::vector<mpz_class> pNumerators_;  // P times the lcm of its denominators, row-major
+};
+
 // For a claim S < 0: the largest m >= 0, tried from the estimate downward, such that
 // -S - m I is proven positive definite exactly; a negative value when even m = 0 fails.
 // Used to report the margin that survives verification rather than the solver's.

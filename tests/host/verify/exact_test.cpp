@@ -221,8 +221,12 @@ TEST(ProvenNegativeMargin, SearchFindsTheFirstSuccessOfTheList) {
         scanned = m;
         break;
       }
-    if (kind == 4) EXPECT_EQ(scanned, 0.0);
-    if (kind == 5) EXPECT_EQ(scanned, -1.0);
+    if (kind == 4) {
+      EXPECT_EQ(scanned, 0.0);
+    }
+    if (kind == 5) {
+      EXPECT_EQ(scanned, -1.0);
+    }
     SCOPED_TRACE(trial);
     EXPECT_EQ(provenNegativeMargin(s, estimate), scanned);
   }
