@@ -8,6 +8,11 @@ if(OBSCTL_SANITIZE)
   set(OBSCTL_TEST_TIME_FACTOR 3)
 endif()
 
+# Every test has a hang guard, so that a test that can hang fails by its name instead of
+# holding the suite until CI's own limit ends it unnamed. The longest GoogleTest case takes
+# about 50 s in the sanitized build; a case that needs more sets its own TIMEOUT.
+math(EXPR OBSCTL_GTEST_TIMEOUT "180 * ${OBSCTL_TEST_TIME_FACTOR}")
+
 # One GoogleTest executable per module keeps a failing build of one module from
 # hiding the results of the others.
 function(obsctl_test name)
@@ -17,7 +22,7 @@ function(obsctl_test name)
   target_compile_definitions(${name} PRIVATE
     OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OBSCTL_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${OBSCTL_GTEST_TIMEOUT})
 endfunction()
 
 # A suite that runs the obsctl executable on the real firmware: it gets the ELF's path

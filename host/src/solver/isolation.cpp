@@ -1,5 +1,6 @@
 #include "solver/isolation.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <csignal>
+#include <memory>
 #include <system_error>
 
 #include <fcntl.h>
@@ -134,74 +137,154 @@ bool writeAll(int fd, const void* data, std::size_t size) {
   return true;
 }
 
+namespace {
+
+// One child from fork to reaping. The destructor kills and reaps a child that was never
+// reaped, so an exception between fork and waitpid leaves neither a zombie nor a runaway.
+class Child {
+ public:
+  Child(const std::vector<std::pair<std::string, std::string>>& files, const std::function<void(int)>& body,
+        bool forwardOutput)
+      : forward_(forwardOutput) {
+    for (const auto& [name, content] : files) {
+      std::ofstream file(dir_.path() + "/" + name, std::ios::binary);
+      file << content;
+      if (!file) throw std::system_error(EIO, std::generic_category(), "writing " + name);
+    }
+    Pipe out = makePipe();
+    Pipe result = makePipe();
+    // Whatever the parent has buffered would otherwise be written a second time by the child.
+    std::fflush(nullptr);
+    start_ = std::chrono::steady_clock::now();
+    pid_ = ::fork();
+    if (pid_ < 0) throwErrno("fork");
+    if (pid_ == 0) runChild(dir_.path(), out, result, body);
+    out_ = std::move(out.read);
+    result_ = std::move(result.read);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+
+  // The descriptors still open, for poll().
+  void addFds(std::vector<pollfd>& fds) const {
+    if (out_.valid()) fds.push_back(pollfd{out_.get(), POLLIN, 0});
+    if (result_.valid()) fds.push_back(pollfd{result_.get(), POLLIN, 0});
+  }
+  // Reads what poll() reported ready on one of this child's descriptors.
+  void readReady(const pollfd& ready) {
+    if (ready.revents == 0) return;
+    const bool isOut = out_.valid() && ready.fd == out_.get();
+    if (!isOut && !(result_.valid() && ready.fd == result_.get())) return;
+    char buffer[4096];
+    const ssize_t n = ::read(ready.fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) return;
+    if (n <= 0) {
+      (isOut ? out_ : result_).reset();
+      return;
+    }
+    const std::size_t size = static_cast<std::size_t>(n);
+    if (isOut) {
+      run_.output.append(buffer, size);
+      if (forward_) writeAll(STDERR_FILENO, buffer, size);
+    } else {
+      run_.result.append(buffer, size);
+    }
+  }
+  // Both pipes are drained together: a child blocked on a full stdout pipe would never close
+  // the result pipe, and the other way round. Done when the child has closed both.
+  bool drained() const { return !out_.valid() && !result_.valid(); }
+
+  IsolatedRun reap() {
+    out_.reset();
+    result_.reset();
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0) {
+      if (errno != EINTR) throwErrno("waitpid");
+    }
+    pid_ = 0;
+    run_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (WIFEXITED(status)) {
+      run_.exited = true;
+      run_.exitCode = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+      run_.signal = WTERMSIG(status);
+    }
+    return std::move(run_);
+  }
+
+ private:
+  TempDir dir_;
+  bool forward_;
+  pid_t pid_ = 0;
+  Fd out_;
+  Fd result_;
+  IsolatedRun run_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Waits for output from any of the children and reads it; a poll() error other than EINTR
+// closes nothing and is left to the caller's next round, since each child is reaped anyway.
+void pollOnce(std::vector<std::unique_ptr<Child>>& children) {
+  std::vector<pollfd> fds;
+  for (const auto& child : children) child->addFds(fds);
+  if (fds.empty()) return;
+  if (::poll(fds.data(), fds.size(), -1) < 0) {
+    if (errno == EINTR) return;
+    throwErrno("poll");
+  }
+  for (const pollfd& ready : fds)
+    for (auto& child : children) child->readReady(ready);
+}
+
+}  // namespace
+
 IsolatedRun runIsolated(const std::vector<std::pair<std::string, std::string>>& files,
                         const std::function<void(int resultFd)>& body, bool forwardOutput) {
-  TempDir dir;
-  for (const auto& [name, content] : files) {
-    std::ofstream file(dir.path() + "/" + name, std::ios::binary);
-    file << content;
-    if (!file) throw std::system_error(EIO, std::generic_category(), "writing " + name);
-  }
-  Pipe out = makePipe();
-  Pipe result = makePipe();
+  std::vector<std::unique_ptr<Child>> children;
+  children.push_back(std::make_unique<Child>(files, body, forwardOutput));
+  while (!children.front()->drained()) pollOnce(children);
+  return children.front()->reap();
+}
 
-  // Whatever the parent has buffered would otherwise be written a second time by the child.
-  std::fflush(nullptr);
-
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid < 0) throwErrno("fork");
-  if (pid == 0) runChild(dir.path(), out, result, body);
-
-  out.write.reset();
-  result.write.reset();
-
-  IsolatedRun run;
-  // Both pipes are drained together: a child blocked on a full stdout pipe would never
-  // close the result pipe, and the other way round.
-  char buffer[4096];
-  while (out.read.valid() || result.read.valid()) {
-    pollfd fds[2];
-    nfds_t count = 0;
-    if (out.read.valid()) fds[count++] = pollfd{out.read.get(), POLLIN, 0};
-    if (result.read.valid()) fds[count++] = pollfd{result.read.get(), POLLIN, 0};
-    if (::poll(fds, count, -1) < 0) {
-      if (errno == EINTR) continue;
-      break;  // the child is still reaped below; whatever arrived so far is kept
+std::vector<IsolatedRun> runIsolatedMany(std::size_t count, std::size_t jobs,
+                                         const std::function<void(std::size_t index, int resultFd)>& body,
+                                         const std::function<void(std::size_t index, std::size_t finished)>& onStart,
+                                         bool forwardOutput) {
+  std::vector<IsolatedRun> runs(count);
+  std::vector<std::unique_ptr<Child>> running;
+  std::vector<std::size_t> indices;  // indices[k] is the index of running[k]
+  std::size_t next = 0;
+  std::size_t finished = 0;
+  jobs = std::max<std::size_t>(jobs, 1);
+  while (next < count || !running.empty()) {
+    while (next < count && running.size() < jobs) {
+      const std::size_t index = next++;
+      if (onStart) onStart(index, finished);
+      running.push_back(std::make_unique<Child>(
+          std::vector<std::pair<std::string, std::string>>{}, [&body, index](int fd) { body(index, fd); },
+          forwardOutput));
+      indices.push_back(index);
     }
-    for (nfds_t i = 0; i < count; ++i) {
-      if (fds[i].revents == 0) continue;
-      const bool isOut = out.read.valid() && fds[i].fd == out.read.get();
-      const ssize_t n = ::read(fds[i].fd, buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        (isOut ? out.read : result.read).reset();
+    pollOnce(running);
+    for (std::size_t k = 0; k < running.size();) {
+      if (!running[k]->drained()) {
+        ++k;
         continue;
       }
-      const std::size_t size = static_cast<std::size_t>(n);
-      if (isOut) {
-        run.output.append(buffer, size);
-        if (forwardOutput) writeAll(STDERR_FILENO, buffer, size);
-      } else {
-        run.result.append(buffer, size);
-      }
+      runs[indices[k]] = running[k]->reap();
+      ++finished;
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      indices.erase(indices.begin() + static_cast<std::ptrdiff_t>(k));
     }
   }
-  out.read.reset();
-  result.read.reset();
-
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throwErrno("waitpid");
-  }
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (WIFEXITED(status)) {
-    run.exited = true;
-    run.exitCode = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    run.signal = WTERMSIG(status);
-  }
-  return run;
+  return runs;
 }
 
 std::string describeEnd(const IsolatedRun& run) {

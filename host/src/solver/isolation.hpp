@@ -32,8 +32,24 @@ inline constexpr int kChildBodyThrew = 123;
 // exit() inside body is turned into _exit() with the same code, so the parent's atexit
 // handlers, static destructors and stdio buffers never run twice. The directory is removed
 // in every case. Throws std::system_error when the child cannot be started.
+//
+// Call it only where no other thread of the process is working: fork() copies whatever
+// lock another thread holds at that instant (a malloc arena, the sanitizer's allocator, a
+// library's mutex) into a child that can then never take it, and the child, which runs a
+// whole solve rather than exec(), hangs. Parallel runs go through runIsolatedMany.
 IsolatedRun runIsolated(const std::vector<std::pair<std::string, std::string>>& files,
                         const std::function<void(int resultFd)>& body, bool forwardOutput);
+
+// Runs body(i, resultFd) for each i in [0, count), each in a child of its own as runIsolated
+// does, at most `jobs` at a time, and returns the runs in index order. Parallel without
+// threads: the calling thread forks every child and drains them all in one poll loop.
+// onStart(i, finished) is called just before child i is forked, with the number of runs
+// finished by then. If a child cannot be started, the
+// children still running are killed and reaped before the std::system_error propagates.
+std::vector<IsolatedRun> runIsolatedMany(std::size_t count, std::size_t jobs,
+                                         const std::function<void(std::size_t index, int resultFd)>& body,
+                                         const std::function<void(std::size_t index, std::size_t finished)>& onStart,
+                                         bool forwardOutput);
 
 // "exited with code 206 (...)" or "killed by signal 9 (Killed)", for messages.
 std::string describeEnd(const IsolatedRun& run);

@@ -4,10 +4,8 @@
 #include <chrono>
 #include <exception>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
 #include "polytope/polytope.hpp"
 #include "spec/input_error.hpp"
@@ -33,10 +31,6 @@ MethodOutcome notApplicable(const std::string& method, const std::string& step, 
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
-
-// One value in a child process (sweep/point_wire.hpp says why), its point sent back as bytes.
-SweepPoint isolatedPoint(const Spec& spec, double value, const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                         const SweepSettings& settings);
 
 }  // namespace
 
@@ -90,23 +84,6 @@ SweepPoint sweepPoint(const Spec& spec, double value, const solver::SdpSolver& s
   return point;
 }
 
-namespace {
-
-SweepPoint isolatedPoint(const Spec& spec, double value, const solver::SdpSolver& solver, const solver::SdpOptions& options,
-                         const SweepSettings& settings) {
-  const solver::detail::IsolatedRun run = solver::detail::runIsolated(
-      {},
-      [&](int fd) {
-        const std::string bytes = encodePoint(sweepPoint(spec, value, solver, options, settings));
-        solver::detail::writeAll(fd, bytes.data(), bytes.size());
-      },
-      options.verbose);
-  if (!run.exited || run.exitCode != 0)
-    throw std::runtime_error("sweep: the child for " + std::to_string(value) + " " + solver::detail::describeEnd(run));
-  return decodePoint(run.result);
-}
-
-}  // namespace
 
 SweepResult runSweep(const std::string& specPath, const std::string& parameter, const std::vector<double>& values,
                      const solver::SdpSolver& solver, const solver::SdpOptions& options, const Progress& progress,
@@ -120,39 +97,34 @@ SweepResult runSweep(const std::string& specPath, const std::string& parameter, 
   std::vector<Spec> specs;
   for (double v : values) specs.push_back(loadSpec(specPath, {{parameter, v}}));
   result.points.resize(values.size());
-  // Workers take the next value; each writes only its own slot, so the output order is the
-  // order of the values whatever finishes first.
-  std::mutex lock;
-  std::size_t next = 0, done = 0;
-  std::exception_ptr failure;
   const std::size_t jobs = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, settings.jobs)), values.size());
-  const bool parallel = jobs > 1;
-  const auto work = [&]() {
-    for (;;) {
-      std::size_t i = 0;
-      {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (next == values.size() || failure) return;
-        i = next++;
-        if (progress) progress(done, values.size(), values[i], seconds(start));
-      }
-      try {
-        SweepPoint point = parallel ? isolatedPoint(specs[i], values[i], solver, options, settings)
-                                    : sweepPoint(specs[i], values[i], solver, options, settings);
-        const std::lock_guard<std::mutex> guard(lock);
-        result.points[i] = std::move(point);
-        ++done;
-      } catch (...) {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-      }
+  if (jobs == 1) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (progress) progress(i, values.size(), values[i], seconds(start));
+      result.points[i] = sweepPoint(specs[i], values[i], solver, options, settings);
     }
-  };
-  std::vector<std::thread> workers;
-  for (std::size_t k = 1; k < jobs; ++k) workers.emplace_back(work);
-  work();
-  for (auto& t : workers) t.join();
-  if (failure) std::rethrow_exception(failure);
+  } else {
+    // Children, not threads: each value's solves fork children of their own, which is only
+    // safe from a single-threaded process (solver/isolation.hpp). The runs come back in the
+    // values' order whatever finishes first.
+    const std::vector<solver::detail::IsolatedRun> runs = solver::detail::runIsolatedMany(
+        values.size(), jobs,
+        [&](std::size_t i, int fd) {
+          const std::string bytes = encodePoint(sweepPoint(specs[i], values[i], solver, options, settings));
+          solver::detail::writeAll(fd, bytes.data(), bytes.size());
+        },
+        [&](std::size_t i, std::size_t finished) {
+          if (progress) progress(finished, values.size(), values[i], seconds(start));
+        },
+        options.verbose);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const solver::detail::IsolatedRun& run = runs[i];
+      if (!run.exited || run.exitCode != 0)
+        throw std::runtime_error("sweep: the child for " + std::to_string(values[i]) + " " +
+                                 solver::detail::describeEnd(run));
+      result.points[i] = decodePoint(run.result);
+    }
+  }
   if (progress) progress(values.size(), values.size(), values.back(), seconds(start));
   return result;
 }

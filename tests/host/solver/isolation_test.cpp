@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -131,6 +132,64 @@ TEST(Isolation, ParentStdoutBufferIsNotDuplicated) {
   const std::string printed = out.text();
   EXPECT_EQ(run.output, "child line\n");
   EXPECT_EQ(printed, "parent line\n");
+}
+
+// Threads in the parent that forks are how a child hangs (solver/isolation.hpp): the runs
+// are parallel children of one single-threaded parent, and each result keeps its index.
+TEST(IsolationMany, RunsInParallelFromOneThreadAndKeepsTheOrder) {
+  const std::filesystem::path meet = std::filesystem::path(OBSCTL_BINARY_DIR) / "isolation_many_meet";
+  std::filesystem::remove_all(meet);
+  std::filesystem::create_directories(meet);
+  std::vector<std::size_t> started;
+  const std::vector<IsolatedRun> runs = runIsolatedMany(
+      5, 2,
+      [&meet](std::size_t i, int fd) {
+        std::size_t threads = 0;
+        for ([[maybe_unused]] const auto& task :
+             std::filesystem::directory_iterator("/proc/" + std::to_string(::getppid()) + "/task"))
+          ++threads;
+        if (i == 1) std::ofstream(meet / "one") << "here";
+        bool metOne = false;
+        // Child 0 waits (at most 20 s) for child 1, which can only start beside it if two
+        // children run at once.
+        for (int k = 0; i == 0 && k < 2000 && !(metOne = std::filesystem::exists(meet / "one")); ++k)
+          ::usleep(10000);
+        if (i == 3) std::exit(7);
+        if (i == 4) std::raise(SIGKILL);
+        std::printf("child %zu\n", i);
+        send(fd, std::to_string(i) + " threads " + std::to_string(threads) + (metOne ? " met" : ""));
+      },
+      [&started](std::size_t i, std::size_t finished) {
+        EXPECT_LE(finished, i);
+        started.push_back(i);
+      },
+      false);
+  ASSERT_EQ(runs.size(), 5u);
+  EXPECT_EQ(started, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  expectExited(runs[0], 0, "child 0\n", "0 threads 1 met", "");
+  expectExited(runs[1], 0, "child 1\n", "1 threads 1", "");
+  expectExited(runs[2], 0, "child 2\n", "2 threads 1", "");
+  expectExited(runs[3], 7, "", "", "");
+  EXPECT_FALSE(runs[4].exited);
+  EXPECT_EQ(runs[4].signal, SIGKILL);
+  std::filesystem::remove_all(meet);
+}
+
+TEST(IsolationMany, LargeOutputsOfSeveralChildrenDoNotDeadlock) {
+  const std::vector<IsolatedRun> runs = runIsolatedMany(
+      3, 3,
+      [](std::size_t i, int fd) {
+        const std::string line(1000, static_cast<char>('a' + i));
+        for (int k = 0; k < 500; ++k) std::printf("%s\n", line.c_str());
+        send(fd, std::string(100000 + i, 'r'));
+      },
+      {}, false);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    ASSERT_TRUE(runs[i].exited && runs[i].exitCode == 0) << describeEnd(runs[i]);
+    EXPECT_EQ(runs[i].output.size(), 500u * 1001u);
+    EXPECT_EQ(runs[i].output.front(), static_cast<char>('a' + i));
+    EXPECT_EQ(runs[i].result.size(), 100000u + i);
+  }
 }
 
 }  // namespace
