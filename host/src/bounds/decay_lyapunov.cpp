@@ -149,12 +149,13 @@ std::optional<Q> solveDecay(const std::vector<LoopVertex>& vertices, double rate
   // whole one (fewer constraints, the same objective), and a relaxation's minimiser that is
   // feasible for the whole problem minimises it too. So the solve starts from `first` (or
   // the distinct vertices), adds the vertices the screen finds violated, and solves the
-  // whole problem only when two rounds of that do not settle it.
+  // whole problem only when two rounds of that do not settle it. A part the solver finds no
+  // P for ends the search: the whole problem has more constraints.
   std::vector<Eigen::MatrixXd> part = seed.empty() ? distinct : distinctPhis(seed);
   std::optional<Eigen::MatrixXd> P;
   for (int round = 0; round < 2 && part.size() < phis.size(); ++round) {
     P = solveFor(part, h, lambda, solver, options);
-    if (!P) break;
+    if (!P) return std::nullopt;
     const std::vector<Eigen::MatrixXd> violated = violatedAt(phis, *P, h, lambda);
     if (violated.empty()) break;
     P.reset();
