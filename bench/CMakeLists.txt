@@ -21,7 +21,7 @@ target_link_libraries(scope_soak PRIVATE obsctl_scope obsctl_warnings obsctl_pro
 
 # obsctl synth phase by phase (docs/benchmarks.md, "Synthesis by phase").
 add_executable(synth_phases synth_phases.cpp)
-target_link_libraries(synth_phases PRIVATE obsctl_cli obsctl_warnings obsctl_program)
+target_link_libraries(synth_phases PRIVATE obsctl_synth_run obsctl_warnings obsctl_program)
 target_compile_definitions(synth_phases PRIVATE OBSCTL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(thin_cells thin_cells.cpp)
 target_link_libraries(thin_cells PRIVATE obsctl_synth obsctl_verify obsctl_spec obsctl_warnings obsctl_program)

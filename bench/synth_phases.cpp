@@ -1,6 +1,6 @@
 // Where `obsctl synth` spends its time on a spec (default: the robot), phase by phase:
-// runs the command N times (its output discarded, its files written to a temporary
-// directory) and prints each phase's median wall and CPU time (CPU including the solver's
+// runs its stages (synth_run::synthesize) N times (their text discarded, the files written
+// to a temporary directory) and prints each phase's median wall and CPU time (CPU including the solver's
 // child processes) and its LMI solves. Figures in docs/benchmarks.md, "Synthesis by phase".
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/commands.hpp"
+#include "synth_run/synth_run.hpp"
 
 namespace {
 
@@ -37,13 +37,10 @@ int main(int argc, char** argv) {
   std::map<std::string, int> solves;
   std::vector<double> totalWall, totalCpu;
   for (int r = 0; r < runs; ++r) {
-    obsctl::cli::SynthSummary summary;
     std::ostringstream discard;
-    std::streambuf* const saved = std::cout.rdbuf(discard.rdbuf());
-    const int code = obsctl::cli::runSynth(spec, dir, {}, &summary);
-    std::cout.rdbuf(saved);
-    if (code != 0) {
-      std::cerr << "synth_phases: obsctl synth " << spec << " exited " << code << "\n";
+    const obsctl::synth_run::SynthResult summary = obsctl::synth_run::synthesize({spec, dir, {}, false}, discard);
+    if (summary.status != obsctl::synth_run::SynthStatus::written) {
+      std::cerr << "synth_phases: obsctl synth " << spec << ": " << summary.refusal << "\n";
       return 1;
     }
     double w = 0.0, c = 0.0;

@@ -11,7 +11,7 @@
 #include "report/report.hpp"
 #include "scope/scope_session.hpp"
 #include "sampled/verdict.hpp"
-#include "util/phase_clock.hpp"
+#include "synth_run/synth_run.hpp"
 
 namespace obsctl::cli {
 
@@ -19,14 +19,6 @@ struct CommonOptions {
   bool verbose = false;
 };
 
-// What the main job's summary repeats of each stage.
-struct SynthSummary {
-  Eigen::MatrixXd K, L;
-  double costBound = 0.0;
-  double minRelativeMargin = 0.0;
-  int vertices = 0;
-  std::vector<util::PhaseTime> phases;  // where the command's time went (bench/synth_phases.cpp)
-};
 struct VerifySummary {
   bool controller = false;
   bool observer = false;
@@ -36,10 +28,11 @@ struct VerifySummary {
   sampled::SampledVerdict sampled;  // the gains' sampled-data verdict at the spec's rate
 };
 
-// sets: --set KEY=VALUE edits of the spec (spec/spec_edits.hpp); with any, the edited
-// spec is written beside the outputs as spec.toml, and its bytes are what the hash covers.
+// synth_run::synthesize on the spec, its refusal on stderr. sets: --set KEY=VALUE edits of
+// the spec (spec/spec_edits.hpp); with any, the edited spec is written beside the outputs as
+// spec.toml, and its bytes are what the hash covers. result: what the run found, for the main job.
 int runSynth(const std::string& specPath, const std::string& outDir, const CommonOptions& common,
-             SynthSummary* summary = nullptr, const std::vector<std::string>& sets = {});
+             synth_run::SynthResult* result = nullptr, const std::vector<std::string>& sets = {});
 int runVerify(const std::string& specPath, const std::string& gainsPath, const CommonOptions& common,
               VerifySummary* summary = nullptr);
 // The firmware build's rate policy: exit 0 when gains.json's sampled-data certificate holds

@@ -14,7 +14,7 @@ namespace obsctl::cli {
 
 namespace {
 
-void printDesign(int synth, const SynthSummary& designed, const VerifySummary& audited, const std::string& outDir) {
+void printDesign(int synth, const synth_run::SynthResult& designed, const VerifySummary& audited, const std::string& outDir) {
   if (synth == exit_code::ok) {
     std::cout << "  synthesis: certified at all " << designed.vertices << " vertices (smallest proven relative margin "
               << designed.minRelativeMargin << "), written to " << outDir << "\n"
@@ -40,7 +40,7 @@ int runDemo(const std::string& specPath, const std::string& auditGainsPath, cons
             const DemoOptions& options, const CommonOptions& common) {
   if (!options.elf.empty()) checkSeconds(options.seconds);
   std::cout << "== 1. synthesis and exact verification of new gains\n";
-  SynthSummary designed;
+  synth_run::SynthResult designed;
   const int synth = runSynth(specPath, outDir, common, &designed);
   std::cout << "\n== 2. audit of the published gains (" << auditGainsPath << ")\n";
   VerifySummary audited;
