@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../run_command.hpp"
+#include "spec/noise_scenarios.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -30,7 +31,7 @@ TEST(Demo, RunsTheWholePathOnTheFirmware) {
   EXPECT_NE(r.output.find("observer NOT certified"), std::string::npos) << "the paper's observer fails its audit";
   EXPECT_EQ(r.output.find("not yet part of this run"), std::string::npos);
   EXPECT_NE(r.output.find("everything is in " + out.string()), std::string::npos) << r.output;
-  for (const char* scenario : {"clean", "sine140", "sine240", "sweep"}) {
+  for (const std::string& scenario : obsctl::noiseScenarioNames()) {
     SCOPED_TRACE(scenario);
     const fs::path dir = out / scenario;
     for (const char* f : {"firmware.csv", "pins.csv", "reference.csv", "reference_float.csv"}) {

@@ -1,0 +1,1 @@
+obsctl_test(synth_run_test SOURCES synth_run_test.cpp DEPS obsctl_synth_run obsctl_spec)
