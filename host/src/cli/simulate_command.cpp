@@ -6,12 +6,10 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "spec/run_length.hpp"
-#include "hil/simulate_hil.hpp"
 #include "hil/timing_csv.hpp"
+#include "host_trajectory/host_trajectory.hpp"
 #include "io/gains_file.hpp"
 #include "reference/c_compiler.hpp"
-#include "reference/continuous_reference.hpp"
-#include "codegen/host_reference.hpp"
 #include "spec/noise_scenarios.hpp"
 #include "spec/input_error.hpp"
 #include "spec/spec.hpp"
@@ -40,50 +38,29 @@ int runSimulate(const std::string& specPath, const SimulateOptions& options, con
   const std::uint32_t steps = stepsFor(options.seconds, spec.firmware.rateHz);
   const auto decimation = static_cast<std::uint32_t>(options.decimation > 0 ? options.decimation : spec.firmware.decimation);
 
-  trajectory::Trajectory t;
-  std::string what;
-  if (options.hil) {
-    try {
-      std::vector<std::uint32_t> ySteps;
-      if (!options.hilReplayPath.empty()) ySteps = hil::readYSteps(options.hilReplayPath);
-      const hil::HilRun run = hil::simulateHil(spec, gains.K, gains.L, scenario, steps, options.compiler, ySteps);
-      for (const trajectory::Sample& s : run.trajectory.samples)
-        if (s.step % decimation == 0) t.samples.push_back(s);
-      t.n = run.trajectory.n;
-      t.m = run.trajectory.m;
-      t.p = run.trajectory.p;
-      for (std::size_t i = 0; i < t.samples.size(); ++i) t.samples[i].seq = static_cast<std::uint32_t>(i);
-    } catch (const reference::CompileError& e) {
-      std::cerr << "obsctl: simulate: " << e.what() << "\n";
-      return exit_code::internal;
-    }
-    what = "HIL timing (plant double, observer and controller float as on the chip, y as f32; docs/hil.md)";
-  } else if (options.continuous) {
-    reference::ContinuousOptions c;
-    c.scenario = scenario;
-    c.steps = steps;
-    c.decimation = decimation;
-    reference::Dopri5Stats stats;
-    t = reference::runContinuous(spec, gains.K, gains.L, c, &stats);
-    what = "continuous (DOPRI5, rtol = atol = 1e-10, " + std::to_string(stats.accepted) + " steps, " +
-           std::to_string(stats.rejected) + " rejected)";
-  } else {
-    const auto precision = options.precision == "float"   ? reference::Precision::Float
-                           : options.precision == "fixed" ? reference::Precision::Fixed
-                                                          : reference::Precision::Double;
-    try {
-      const reference::DiscreteReference ref = codegen::hostReference(spec, gains.K, gains.L, precision, options.compiler);
-      t = ref.run(scenario, steps, decimation);
-    } catch (const reference::CompileError& e) {
-      std::cerr << "obsctl: simulate: " << e.what() << "\n";
-      return exit_code::internal;
-    }
-    what = "discrete " + options.precision + " (common/loop, " + spec.firmware.integrator + " at " +
-           std::to_string(static_cast<long>(spec.firmware.rateHz)) + " Hz)";
+  host_trajectory::Request request;
+  request.model = options.hil          ? host_trajectory::Model::HilTiming
+                  : options.continuous ? host_trajectory::Model::Continuous
+                                       : host_trajectory::Model::Discrete;
+  request.precision = options.precision == "float"   ? reference::Precision::Float
+                      : options.precision == "fixed" ? reference::Precision::Fixed
+                                                     : reference::Precision::Double;
+  request.scenario = scenario;
+  request.steps = steps;
+  request.decimation = decimation;
+  if (!options.hilReplayPath.empty()) request.heldYSteps = hil::readYSteps(options.hilReplayPath);
+  request.compiler = options.compiler;
+  host_trajectory::HostTrajectory run;
+  try {
+    run = host_trajectory::simulate(spec, gains.K, gains.L, request);
+  } catch (const reference::CompileError& e) {
+    std::cerr << "obsctl: simulate: " << e.what() << "\n";
+    return exit_code::internal;
   }
+  const trajectory::Trajectory& t = run.trajectory;
   trajectory::writeCsv(options.csvPath, t);
   std::cout << "simulate: " << spec.name << ", scenario " << noiseScenarios()[static_cast<std::size_t>(scenario)].name
-            << ", " << steps << " steps, every " << decimation << ": " << t.samples.size() << " rows, " << what << " -> "
+            << ", " << steps << " steps, every " << decimation << ": " << t.samples.size() << " rows, " << run.model << " -> "
             << options.csvPath << "\n";
   return exit_code::ok;
 }
