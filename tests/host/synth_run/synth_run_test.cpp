@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "../run_command.hpp"
 #include "../test_specs.hpp"
 #include "synth_run/synth_run.hpp"
 
@@ -18,21 +19,15 @@ using obsctl::synth_run::SynthRequest;
 using obsctl::synth_run::SynthResult;
 using obsctl::synth_run::SynthStatus;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(OBSCTL_BINARY_DIR) / "synth_run_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const fs::path& dir, const std::string& text) {
+// The spec text as DIR/s.toml; returns its path.
+std::string specIn(const fs::path& dir, const std::string& text) {
   std::ofstream(dir / "s.toml") << text;
   return (dir / "s.toml").string();
 }
 
 TEST(SynthRun, AnInfeasibleSpecStopsAtStepOneAndWritesNothing) {
-  const fs::path dir = scratch("infeasible");
-  const std::string spec = write(dir, obsctl::test::robotWith("[-10.0, 1.0, 0.0, 0.0]", "[1.0, 0.0, 0.0, 0.0]"));
+  const fs::path dir = obsctl::test::scratchDir("synth_run_test", "infeasible");
+  const std::string spec = specIn(dir, obsctl::test::robotWith("[-10.0, 1.0, 0.0, 0.0]", "[1.0, 0.0, 0.0, 0.0]"));
   std::ostringstream out;
   const SynthResult r = obsctl::synth_run::synthesize(SynthRequest{spec, (dir / "out").string(), {}, false}, out);
   EXPECT_EQ(r.status, SynthStatus::notCertified);
@@ -46,8 +41,8 @@ TEST(SynthRun, AnInfeasibleSpecStopsAtStepOneAndWritesNothing) {
 // The edit is what the stages run on: the robot, certified as it is, is refused for its
 // edited gain bound, and the refusal names the edited spec.
 TEST(SynthRun, TheEditedSpecIsWhatTheStagesCheck) {
-  const fs::path dir = scratch("edited");
-  const std::string spec = write(dir, obsctl::test::robotSpecText());
+  const fs::path dir = obsctl::test::scratchDir("synth_run_test", "edited");
+  const std::string spec = specIn(dir, obsctl::test::robotSpecText());
   std::ostringstream out;
   const SynthResult r = obsctl::synth_run::synthesize(
       SynthRequest{spec, (dir / "out").string(), {obsctl::parseSpecEdit("design.K_max=1e-20")}, false}, out);
