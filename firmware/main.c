@@ -124,11 +124,27 @@ static void feed_bytes(void)
 {
   uint8_t b;
   uint8_t lost;
-  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop_checked(&b, &lost)) {
+  while (rx_event == OBSCTL_COBS_DEC_NONE) {
+    const uint8_t got = obsctl_uart_rx_pop_checked(&b, &lost);
+    if (!got) {
+      if (lost) {
+        /* The ring was shed (obsctl_uart.h): the frame in progress lost its bytes. One
+           error for it, and the decoder skips to the next delimiter, from which the next
+           frame starts whole. */
+        obsctl_app.rx.malformed++;
+        obsctl_cobs_decoder_resync(&obsctl_app.rx);
+        rx_damaged = 0;
+      }
+      break;
+    }
     rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (rx_event != OBSCTL_COBS_DEC_NONE) {
       rx_event_damaged = rx_damaged;
+    }
+    if (b == 0) {
+      /* A delimiter ends the frame a loss was in, whether or not it made an event (an
+         empty frame makes none): the next frame starts whole. */
       rx_damaged = 0;
     }
   }
@@ -240,6 +256,7 @@ int main(void)
     obsctl_pwm_set(i, obsctl_pwm_duty(i, obsctl_loop_state(&obsctl_app.loop)));
   }
   obsctl_uart_init();
+  obsctl_uart_quiet_ticks = (uint8_t)OBSCTL_FW_LINK_QUIET_TICKS;
   obsctl_tick_init();
   sei();
 
@@ -254,8 +271,9 @@ int main(void)
     obsctl_uart_tx_service();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
-       taken between slices: the rest of this pass can wait that long. */
-    while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+       taken between slices: the rest of this pass can wait that long, unless a frame has
+       been decoded (the command handler's, whose reply goes ahead of the samples). */
+    while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_service();
       feed_bytes();
     }

@@ -48,6 +48,18 @@ _Static_assert(OBSCTL_SAMPLE_FITS(OBSCTL_N, OBSCTL_M, OBSCTL_P), "a SAMPLE of th
    OBSCTL_FW_STEP_RX_BURST_CYCLES below. */
 #define OBSCTL_FW_RX_STEP_BYTES 7u
 #define OBSCTL_FW_UART_RX_HELD 3u
+/* Of the step's budget, what the polled firmware's reply interrupt (obsctl_uart.h,
+   obsctl_uart_tx_hurry) leaves to the receiver: with it, a step's link interrupts (up to
+   four TX and three RX, or seven RX) stay within OBSCTL_FW_STEP_RX_BURST_CYCLES (measured
+   under the flood with replies going out: the step with the link minus the step without,
+   593 cycles at 5 kHz, against 646 when the receiver kept only two). While a reply goes
+   out a step takes at least these plus what the UART holds, six bytes: the host waits for
+   a reply before its next command (whose bytes therefore arrive after the reply's last
+   one, which the poll sends, not this interrupt), and a command sent meanwhile may lose
+   bytes (counted) and go unanswered. */
+#define OBSCTL_FW_RX_STEP_RESERVE_BYTES 3u
+_Static_assert(OBSCTL_FW_RX_STEP_RESERVE_BYTES >= 1u && OBSCTL_FW_RX_STEP_RESERVE_BYTES < OBSCTL_FW_RX_STEP_BYTES,
+               "the receiver keeps part of the step's budget");
 _Static_assert(OBSCTL_FW_RX_STEP_BYTES + OBSCTL_FW_UART_RX_HELD >= OBSCTL_PROTO_MAX_CMD_WIRE_BYTES + 1u,
                "a step must be able to receive a whole command and its leading delimiter");
 _Static_assert(OBSCTL_FW_RX_STEP_BYTES >= 1u && OBSCTL_FW_RX_STEP_BYTES <= 255u, "the step's RX budget is a byte, 0 = none");
@@ -80,12 +92,20 @@ typedef uint32_t obsctl_fw_cycles_t;
    with room for the main loop to be between reading the timer and granting. */
 #define OBSCTL_FW_TX_TICK_MARGIN_CYCLES 300UL
 
-/* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, a whole frame: the
+/* The link's quiet window (obsctl_uart.h, obsctl_uart_quiet_ticks): about 1 ms, the time
+   a host that answers at once needs to send its next command after a reply (a command is
+   at most 10 byte times, 1.8k cycles), plus the main loop's pass that pops its bytes;
+   two ticks at least, since the current tick may have just begun. */
+#define OBSCTL_FW_LINK_QUIET_TICKS (OBSCTL_RATE_HZ / 1000UL + 1UL < 2UL ? 2UL : OBSCTL_RATE_HZ / 1000UL + 1UL)
+_Static_assert(OBSCTL_FW_LINK_QUIET_TICKS < 128u, "the quiet window is compared in a byte of ticks");
+
+/* Bytes stuffed in one call of the stuffer (obsctl_link.c). Polled, half a SAMPLE: the
    stuffer polls the UART between two bytes itself (obsctl_uart_poll.h), so the line is
    fed without the call's state saved and restored every few bytes (2-byte chunks cost
-   ~83 cycles a byte sent at 5 kHz, one call ~39: `make -f Makefile.avr profile`). With
-   the interrupt, 16 (the calls between chunks are overhead). 63: the call's count is a
-   byte, and main.c asks for four chunks. */
+   ~83 cycles a byte sent at 5 kHz, a whole frame in one call ~39: `make -f Makefile.avr
+   profile`), and between two chunks a sample gives way to a reply (a chunk is then the
+   longest a reply waits for the stuffer, ~1,300 cycles). With the interrupt, 16 (the calls
+   between chunks are overhead). main.c asks for four chunks a call (the count is a byte). */
 #define OBSCTL_FW_STUFF_CHUNK_BYTES (OBSCTL_FW_TX_INTERRUPT ? 16u : 63u)
 /* Ticks between two PWM channel updates (one channel at a time, round robin): updates
    at about 1 kHz whatever the loop's rate. The RC filters average over 129 ms; at 5 kHz

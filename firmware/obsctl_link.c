@@ -30,13 +30,23 @@ typedef struct {
   uint8_t reason;
 } frame_t;
 
-/* Where the oldest frame, queue[0], is. */
+/* Where a frame being built is. */
 typedef enum {
-  LINK_WAITING,  /* no TX slot yet */
-  LINK_PACKING,  /* packed into the TX slot it claimed (not committed: the UART does not
+  LINK_WAITING,  /* no TX buffer yet */
+  LINK_PACKING,  /* packed into the buffer it claimed (not committed: the UART does not
                     see it), slice by slice */
   LINK_STUFFING  /* packed: CRC'd and COBS-stuffed there in place, chunk by chunk */
 } link_state_t;
+
+/* One frame being built: samples and replies each have one, so that a reply never waits
+   for a sample's packing and stuffing (they go to different buffers: the TX slots and
+   the UART's reply buffer). */
+typedef struct {
+  link_state_t state;
+  uint8_t *slot;
+  obsctl_proto_writer_t writer;
+  obsctl_proto_stuffer_t stuffer;
+} pipe_t;
 
 /* The record's x, xhat, u, y are the SAMPLE's signals in wire order, 32-bit words with
    nothing between them: one copy packs them all. */
@@ -60,13 +70,11 @@ static uint8_t computed_when_read(uint8_t j)
 static frame_t samples[2];
 static uint8_t sample_next;
 static frame_t reply_frame;
-/* Produced frames, oldest first. */
-static frame_t *queue[3];
+/* Samples produced, oldest first (the reply is reply_frame.queued). */
+static frame_t *queue[2];
 static uint8_t queue_len;
-static link_state_t state = LINK_WAITING;
-static uint8_t *slot;
-static obsctl_proto_writer_t writer;
-static obsctl_proto_stuffer_t stuffer;
+static pipe_t sample_pipe;
+static pipe_t reply_pipe;
 
 /* The seqs of samples the tick interrupt dropped are skipped first, so that the host
    sees the gap. */
@@ -92,37 +100,25 @@ static void release(frame_t *f)
   }
 }
 
-static void enqueue(frame_t *f)
+static void enqueue_sample(frame_t *f)
 {
   f->queued = 1;
   queue[queue_len++] = f;
 }
 
-static void dequeue(void)
+static void dequeue_sample(void)
 {
   release(queue[0]);
   queue[0]->queued = 0;
   queue[0] = queue[1];
-  queue[1] = queue[2];
   queue_len--;
-  state = LINK_WAITING;
+  sample_pipe.state = LINK_WAITING;
 }
 
-/* Before a frame starts: a reply goes first, ahead of the samples produced before it, so
-   that a command is answered after the frame on the line at most (the replies' buffer
-   goes out ahead of the TX slots, obsctl_uart.h); the samples keep their order. */
-static void reply_first(void)
+static void reply_done(void)
 {
-  uint8_t i;
-  for (i = 1; i < queue_len; i++) {
-    if (queue[i] == &reply_frame) {
-      for (; i > 0; i--) {
-        queue[i] = queue[i - 1];
-      }
-      queue[0] = &reply_frame;
-      return;
-    }
-  }
+  reply_frame.queued = 0;
+  reply_pipe.state = LINK_WAITING;
 }
 
 void obsctl_link_drop(void)
@@ -144,7 +140,7 @@ uint8_t obsctl_link_sample(obsctl_loop_record_t *r)
   f->next_y = 0;
   f->type = OBSCTL_PROTO_MSG_SAMPLE;
   f->seq = next_seq();
-  enqueue(f);
+  enqueue_sample(f);
   sample_next ^= 1u;
   return 1;
 }
@@ -164,7 +160,10 @@ static void reply(uint8_t type, uint16_t cmd_seq, uint8_t cmd_type, uint8_t reas
   reply_frame.cmd_type = cmd_type;
   reply_frame.reason = reason;
   obsctl_uart_tx_reply_coming = 1;
-  enqueue(&reply_frame);
+  reply_frame.queued = 1;
+#if !OBSCTL_FW_TX_INTERRUPT
+  obsctl_uart_tx_hurry();
+#endif
 }
 
 void obsctl_link_ack(uint8_t cmd_type, uint16_t cmd_seq)
@@ -209,16 +208,17 @@ static void status_figures(obsctl_proto_status_reply_t *r)
    STATUS_REPLY's figures are taken here, all of one tick. */
 static uint8_t pack_reply_begin(const frame_t *f)
 {
-  obsctl_proto_writer_begin(&writer, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+  obsctl_proto_writer_t *const w = &reply_pipe.writer;
+  obsctl_proto_writer_begin(w, reply_pipe.slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
   switch (f->type) {
     case OBSCTL_PROTO_MSG_ACK: {
       const obsctl_proto_ack_t a = {f->cmd_type, f->cmd_seq};
-      obsctl_proto_writer_ack(&writer, &a);
+      obsctl_proto_writer_ack(w, &a);
       return 1;
     }
     case OBSCTL_PROTO_MSG_NAK: {
       const obsctl_proto_nak_t n = {f->cmd_type, f->cmd_seq, f->reason};
-      obsctl_proto_writer_nak(&writer, &n);
+      obsctl_proto_writer_nak(w, &n);
       return 1;
     }
     case OBSCTL_PROTO_MSG_STATUS_REPLY: {
@@ -248,9 +248,9 @@ static void pack_reply_body(const frame_t *f)
                                                    OBSCTL_SPEC_HASH_BYTES};
     obsctl_proto_ping_reply_t r = ping;
     r.cmd_seq = f->cmd_seq;
-    obsctl_proto_writer_ping_reply(&writer, &r);
+    obsctl_proto_writer_ping_reply(&reply_pipe.writer, &r);
   } else {
-    obsctl_proto_writer_status_reply(&writer, &status);
+    obsctl_proto_writer_status_reply(&reply_pipe.writer, &status);
   }
 }
 
@@ -267,81 +267,147 @@ static uint8_t pack_sample(frame_t *f)
     }
   }
 #endif
-  obsctl_proto_writer_sample_words(&writer, f->rec->x, OBSCTL_SAMPLE_SIGNALS);
-  obsctl_proto_writer_sample_tail(&writer, f->cycles, f->overruns, f->drops);
+  obsctl_proto_writer_sample_words(&sample_pipe.writer, f->rec->x, OBSCTL_SAMPLE_SIGNALS);
+  obsctl_proto_writer_sample_tail(&sample_pipe.writer, f->cycles, f->overruns, f->drops);
   release(f);
   return 1;
 }
 
-static void begin_stuffing(void)
+/* 1 when it cannot fail: every frame fits a buffer (obsctl_fw_config.h). */
+static uint8_t begin_stuffing(pipe_t *pp)
 {
-  if (obsctl_proto_stuffer_begin(&stuffer, &writer, slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
-    dequeue(); /* cannot happen: every frame fits a slot (obsctl_fw_config.h) */
-    return;
+  if (obsctl_proto_stuffer_begin(&pp->stuffer, &pp->writer, pp->slot, OBSCTL_FW_SLOT_BYTES) != OBSCTL_PROTO_OK) {
+    return 0;
   }
-  state = LINK_STUFFING;
+  pp->state = LINK_STUFFING;
+  return 1;
+}
+
+/* Up to `bytes` of a frame's stuffing, in chunks, the UART fed between them so that the
+   line does not go idle; 1 when the frame is complete (its length in *len). A sample's
+   stops between chunks when a reply is waiting or the host is talking (bytes received),
+   so that the answer goes first. */
+static inline __attribute__((always_inline)) uint8_t stuff_chunks(pipe_t *pp, uint8_t bytes, size_t *len)
+{
+  /* A reply in one call: nothing goes ahead of it. */
+  const uint8_t most = pp == &sample_pipe ? OBSCTL_FW_STUFF_CHUNK_BYTES : OBSCTL_FW_SLOT_BYTES;
+  while (bytes != 0) {
+    const uint8_t chunk = bytes < most ? bytes : most;
+    bytes = (uint8_t)(bytes - chunk);
+    if (obsctl_proto_stuffer_run(&pp->stuffer, chunk, len)) {
+      return 1;
+    }
+    obsctl_uart_tx_service();
+    if (pp == &sample_pipe && (reply_frame.queued || obsctl_uart_rx_waiting())) {
+      return 0;
+    }
+  }
+  return 0;
 }
 
 uint8_t obsctl_link_pending(void)
 {
-  return queue_len != 0;
+  return queue_len != 0 || reply_frame.queued;
 }
 
-uint8_t obsctl_link_stuff(uint8_t bytes)
+/* The reply's next slice; 0 while it waits for the UART's reply buffer. */
+static uint8_t stuff_reply(uint8_t bytes)
 {
   size_t len = 0;
-  frame_t *f;
-  if (queue_len == 0) {
-    return 0;
-  }
-  if (state == LINK_WAITING) {
-    reply_first();
-  }
-  f = queue[0];
-  switch (state) {
+  switch (reply_pipe.state) {
     case LINK_WAITING:
-      slot = f->type == OBSCTL_PROTO_MSG_SAMPLE ? obsctl_uart_tx_claim(0) : obsctl_uart_tx_claim_reply();
-      if (slot == NULL) {
-        if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
-          return 0; /* a reply waits for the line to free a slot */
-        }
-        obsctl_app_count_drop(); /* its seq is already used: the host sees the gap */
-        dequeue();
-        return 1;
+      reply_pipe.slot = obsctl_uart_tx_claim_reply();
+      if (reply_pipe.slot == NULL) {
+        return 0;
       }
-      state = LINK_PACKING;
-      if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
-        obsctl_proto_writer_begin(&writer, slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
-        obsctl_proto_writer_sample_head(&writer, f->rec->step);
-      } else if (pack_reply_begin(f)) {
-        begin_stuffing();
+      reply_pipe.state = LINK_PACKING;
+      if (pack_reply_begin(&reply_frame) && !begin_stuffing(&reply_pipe)) {
+        reply_done();
       }
       return 1;
     case LINK_PACKING:
-      if (f->type != OBSCTL_PROTO_MSG_SAMPLE) {
-        pack_reply_body(f);
-        begin_stuffing();
-      } else if (pack_sample(f)) {
-        begin_stuffing();
+      pack_reply_body(&reply_frame);
+      if (!begin_stuffing(&reply_pipe)) {
+        reply_done();
       }
       return 1;
     case LINK_STUFFING:
     default:
-      /* In chunks, the UART fed between them, so that the line does not go idle. */
-      while (bytes != 0) {
-        const uint8_t chunk = bytes < OBSCTL_FW_STUFF_CHUNK_BYTES ? bytes : OBSCTL_FW_STUFF_CHUNK_BYTES;
-        bytes = (uint8_t)(bytes - chunk);
-        if (obsctl_proto_stuffer_run(&stuffer, chunk, &len)) {
-          if (f->type == OBSCTL_PROTO_MSG_SAMPLE) {
-            obsctl_uart_tx_commit((uint8_t)len);
-          } else {
-            obsctl_uart_tx_commit_reply((uint8_t)len);
-          }
-          dequeue();
-          break;
-        }
-        obsctl_uart_tx_service();
+      if (stuff_chunks(&reply_pipe, bytes, &len)) {
+        obsctl_uart_tx_commit_reply((uint8_t)len);
+#if !OBSCTL_FW_TX_INTERRUPT
+        obsctl_uart_tx_hurry();
+#endif
+        reply_done();
       }
       return 1;
   }
+}
+
+/* The oldest sample's next slice. */
+static uint8_t stuff_sample(uint8_t bytes)
+{
+  size_t len = 0;
+  frame_t *const f = queue[0];
+  switch (sample_pipe.state) {
+    case LINK_WAITING:
+      sample_pipe.slot = obsctl_uart_tx_claim(0);
+      if (sample_pipe.slot == NULL) {
+        obsctl_app_count_drop(); /* its seq is already used: the host sees the gap */
+        dequeue_sample();
+        return 1;
+      }
+      sample_pipe.state = LINK_PACKING;
+      obsctl_proto_writer_begin(&sample_pipe.writer, sample_pipe.slot, OBSCTL_FW_SLOT_BYTES, f->type, f->seq);
+      obsctl_proto_writer_sample_head(&sample_pipe.writer, f->rec->step);
+      return 1;
+    case LINK_PACKING:
+      if (pack_sample(f) && !begin_stuffing(&sample_pipe)) {
+        dequeue_sample();
+      }
+      return 1;
+    case LINK_STUFFING:
+    default:
+      if (stuff_chunks(&sample_pipe, bytes, &len)) {
+        obsctl_uart_tx_commit((uint8_t)len);
+        dequeue_sample();
+      }
+      return 1;
+  }
+}
+
+/* Whether the tick interrupt samples one of the next two steps (a consistent read). */
+static uint8_t sample_due_soon(void)
+{
+  uint8_t t;
+  uint16_t until;
+  do {
+    t = obsctl_app_tick8();
+    until = obsctl_app.until_sample;
+  } while (t != obsctl_app_tick8());
+  return until <= 2u;
+}
+
+uint8_t obsctl_link_stuff(uint8_t bytes)
+{
+  /* A sample whose record is still held is packed first when the next sample is due
+     within two ticks (packing releases the record, without which the tick interrupt would
+     drop that one: after a RESET, step 0's); otherwise a reply goes first, even past a
+     sample half built: a command is answered after the frame on the line at most, and
+     the sample carries on where it was afterwards. */
+  if (queue_len != 0 && sample_pipe.state != LINK_STUFFING && sample_due_soon()) {
+    return stuff_sample(bytes);
+  }
+  if (reply_frame.queued && stuff_reply(bytes)) {
+    return 1;
+  }
+  /* No sample is stuffed while the host talks or a reply is on its way (its slot could
+     not start then anyway): the main loop's time goes to the answer. It is still packed,
+     which releases its record for the next one; samples produced meanwhile wait in the
+     queue, then are dropped and counted. */
+  if (queue_len == 0 ||
+      (sample_pipe.state == LINK_STUFFING && (reply_frame.queued || obsctl_uart_tx_slots_held()))) {
+    return 0;
+  }
+  return stuff_sample(bytes);
 }

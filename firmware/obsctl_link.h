@@ -4,15 +4,18 @@
   A frame is described when it is produced (a sample: the loop's record of its step,
   which the tick interrupt held for it; a reply: its type and arguments): two samples
   and one reply can wait (a command waits while the last reply has not gone to the
-  UART). Then obsctl_link_stuff(), one slice per call, packs the oldest into a claimed
-  TX slot (a sample's signals in one copy of the record's raw words, the protocol's w32,
-  after a slice per output computed when read; the record is released then), CRCs and
-  COBS-stuffs it there in place as many bytes per call as the caller asks (feeding the
-  UART between chunks), and commits the slot when complete. Slices keep the UART fed
-  between them, and kept the HIL firmware's jobs short. A reply is packed before the
-  samples produced ahead of it and goes out through the UART's reply buffer, ahead of
-  the samples already in TX slots; samples reach the UART in the order they were
-  produced, which is their seq order.
+  UART). Then obsctl_link_stuff(), one slice per call, packs a frame into its buffer (a
+  sample into a claimed TX slot: its signals in one copy of the record's raw words, the
+  protocol's w32, after a slice per output computed when read, and the record released;
+  a reply into the UART's reply buffer), CRCs and COBS-stuffs it there in place as many
+  bytes per call as the caller asks (feeding the UART between chunks), and commits it
+  when complete. Samples and the reply are built in two pipelines: a reply goes ahead of
+  a sample half built (which carries on afterwards), except that a sample still holding
+  its record is packed first when the next sample is due; a sample is not stuffed while
+  the host talks or a reply is on its way (obsctl_uart.h: its slot could not start). The
+  reply goes out through the UART's reply buffer, ahead of the samples already in TX
+  slots; samples reach the UART in the order they were produced, which is their seq
+  order.
 
   Samples and replies are two sequences (protocol: seq). A sample takes the stream's
   next seq when it is produced, also one dropped, so the host sees a loss as a gap as

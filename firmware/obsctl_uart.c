@@ -27,6 +27,23 @@ static volatile uint8_t tx_budget;
 static uint8_t reply_buf[OBSCTL_FW_SLOT_BYTES];
 static volatile uint8_t reply_len;
 volatile uint8_t obsctl_uart_tx_reply_coming;
+/* The link's quiet window (obsctl_uart.h): 0 = none (the HIL firmware); the tick count's low
+   byte at the link's last activity, written by the main loop (a byte popped) and by the
+   transmitter (a reply's last byte in the UART): single bytes, last writer wins. */
+uint8_t obsctl_uart_quiet_ticks;
+static volatile uint8_t link_busy_at;
+/* Set with link_busy_at, cleared once the window has passed (so that the byte of ticks
+   cannot wrap back into it). */
+static volatile uint8_t link_busy;
+/* Set by the polled transmitter when it found nothing it may start; cleared when a frame
+   is committed and by every obsctl_uart_tx_service() (the main loop's, which notices the
+   quiet window's end), so that the stuffer's poll between two bytes skips the frame
+   search while the slots are held (obsctl_uart_poll.h). */
+volatile uint8_t obsctl_uart_tx_parked;
+/* The polled firmware's hurry: set while a reply waits or goes out (the interrupt sends
+   then, the poll does nothing); what the step's end sets in UCSR0B for it. */
+static volatile uint8_t tx_hurry;
+volatile uint8_t obsctl_uart_tx_step_udrie;
 /* Transmitter state: the frame being sent, and whether it is the reply. */
 static const uint8_t *tx_p;
 static const uint8_t *tx_end;
@@ -69,6 +86,42 @@ void obsctl_uart_init(void)
   UCSR0B = (uint8_t)((1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0));
 }
 
+/* Whether no TX slot may start now: a reply is on its way, or the link is not quiet
+   (obsctl_uart.h: bytes wait in the RX ring, or the last activity was under
+   obsctl_uart_quiet_ticks ticks ago). */
+static inline uint8_t slots_held(void)
+{
+  const uint8_t q = obsctl_uart_quiet_ticks;
+  if (obsctl_uart_tx_reply_coming) {
+    return 1;
+  }
+  if (q == 0) {
+    return 0;
+  }
+  if (rx_tail != obsctl_uart_rx_head) {
+    return 1;
+  }
+  if (link_busy) {
+    if ((uint8_t)(obsctl_app_tick8() - link_busy_at) < q) {
+      return 1;
+    }
+    link_busy = 0;
+  }
+  return 0;
+}
+
+/* The link was active just now (a byte popped, a reply's last byte in the UART). */
+static inline void link_activity(void)
+{
+  link_busy_at = obsctl_app_tick8();
+  link_busy = 1;
+}
+
+uint8_t obsctl_uart_tx_slots_held(void)
+{
+  return slots_held();
+}
+
 /* At a frame boundary: the next frame to send, the reply first; 0 when there is none.
    Transmitter context only (the interrupt, or the main loop that polls). */
 static inline uint8_t next_frame(void)
@@ -80,7 +133,7 @@ static inline uint8_t next_frame(void)
     tx_is_reply = 1;
     return 1;
   }
-  if (t == tx_head || obsctl_uart_tx_reply_coming) {
+  if (t == tx_head || slots_held()) {
     return 0;
   }
   tx_p = slots[t & SLOT_MASK].buf;
@@ -94,11 +147,13 @@ static inline void frame_sent(void)
 {
   if (tx_is_reply) {
     reply_len = 0;
+    link_activity();
   } else {
     tx_tail++;
   }
 }
 
+#if OBSCTL_FW_TX_INTERRUPT
 ISR(USART_UDRE_vect)
 {
   if (tx_budget == 0 || (tx_p == tx_end && !next_frame())) {
@@ -111,6 +166,52 @@ ISR(USART_UDRE_vect)
     frame_sent();
   }
 }
+#else
+/* The polled firmware's hurry (obsctl_uart.h): the interrupt sends while a reply waits
+   or goes out, also during a loop step (TIMSK1 clear), there from the receive
+   interrupt's budget for the step, of which it leaves OBSCTL_FW_RX_STEP_RESERVE_BYTES to
+   the receiver: the two together stay within the step's link allowance. */
+ISR(USART_UDRE_vect)
+{
+  if (tx_p == tx_end && !next_frame()) {
+    /* Nothing it may start yet (the reply being stuffed): committing it re-arms this. */
+    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    obsctl_uart_tx_step_udrie = 0;
+    return;
+  }
+  if (TIMSK1 == 0) {
+    const uint8_t b = obsctl_uart_rx_step_budget;
+    if (b <= OBSCTL_FW_RX_STEP_RESERVE_BYTES) {
+      UCSR0B &= (uint8_t)~(1u << UDRIE0); /* back at the step's end */
+      return;
+    }
+    obsctl_uart_rx_step_budget = (uint8_t)(b - 1u);
+  }
+  if (tx_is_reply && tx_p + 1 == tx_end) {
+    /* The reply's last byte is the main loop's to send (the poll again): the host's next
+       command can only start once it has left, so it never arrives in a step whose budget
+       this interrupt has drawn on. */
+    UCSR0B &= (uint8_t)~(1u << UDRIE0);
+    obsctl_uart_tx_step_udrie = 0;
+    tx_hurry = 0;
+    return;
+  }
+  UDR0 = *tx_p++;
+  if (tx_p == tx_end) {
+    frame_sent();
+  }
+}
+
+void obsctl_uart_tx_hurry(void)
+{
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+  {
+    tx_hurry = 1;
+    obsctl_uart_tx_step_udrie = (uint8_t)(1u << UDRIE0);
+    UCSR0B |= (uint8_t)(1u << UDRIE0);
+  }
+}
+#endif
 
 /* At 1 Mbaud line-rate input this runs every 176 cycles, so every cycle of it is ~90
    cycles a tick at 1 kHz (~18 at 5 kHz). avr-gcc's version saves ten registers (~70
@@ -243,6 +344,7 @@ void obsctl_uart_tx_commit(uint8_t len)
   const uint8_t h = tx_head;
   slots[h & SLOT_MASK].len = len;
   tx_head = (uint8_t)(h + 1u);
+  obsctl_uart_tx_parked = 0;
 }
 
 uint8_t *obsctl_uart_tx_claim_reply(void)
@@ -254,6 +356,7 @@ void obsctl_uart_tx_commit_reply(uint8_t len)
 {
   reply_len = len;
   obsctl_uart_tx_reply_coming = 0;
+  obsctl_uart_tx_parked = 0;
 }
 
 /* The UDRE interrupt's job without the interrupt: ~20 cycles a byte against the
@@ -263,7 +366,12 @@ void obsctl_uart_tx_poll(void)
   if (!(UCSR0A & (1u << UDRE0))) {
     return;
   }
+  if (tx_hurry) {
+    obsctl_uart_tx_parked = 1; /* the interrupt sends: the stuffer need not look */
+    return;
+  }
   if (tx_p == tx_end && !next_frame()) {
+    obsctl_uart_tx_parked = 1;
     return;
   }
   UDR0 = *tx_p++;
@@ -287,7 +395,7 @@ void obsctl_uart_tx_service(void)
   uint32_t left;
   uint8_t n;
   if ((UCSR0B & (1u << UDRIE0)) ||
-      (tx_p == tx_end && reply_len == 0 && (tx_head == tx_tail || obsctl_uart_tx_reply_coming))) {
+      (tx_p == tx_end && reply_len == 0 && (tx_head == tx_tail || slots_held()))) {
     return;
   }
   t = obsctl_app_tick8();
@@ -312,6 +420,7 @@ void obsctl_uart_tx_service(void)
 #else
 void obsctl_uart_tx_service(void)
 {
+  obsctl_uart_tx_parked = 0;
   obsctl_uart_tx_poll();
 }
 #endif
@@ -341,17 +450,23 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     const uint8_t t = rx_tail;
-    if (t != obsctl_uart_rx_head) {
+    const uint8_t h = obsctl_uart_rx_head;
+    const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
+    if (t != h && d != rx_loss_seen_dropped) {
+      /* The ring was full since the last pop (it dropped its oldest bytes for newer ones):
+         what it holds now is the rest of a burst the main loop could not keep up with,
+         the middle of a frame that lost bytes. Shed all of it at once (counted with the
+         ring's drops) instead of decoding it byte by byte: the host's next command,
+         after the burst, is then decoded as soon as it arrives. */
+      const uint8_t n = (uint8_t)(h - t);
+      rx_tail = h;
+      obsctl_uart_rx_dropped += n;
+      rx_loss_seen_dropped = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
+      lost = 1;
+    } else if (t != h) {
       *b = rx_ring[t & RX_MASK];
       rx_tail = (uint8_t)(t + 1u);
       got = 1;
-      /* A full ring drops its oldest byte, the one this pop would have taken: any drop
-         since the last pop is just before this byte. */
-      const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
-      if (d != rx_loss_seen_dropped) {
-        rx_loss_seen_dropped = d;
-        lost = 1;
-      }
       if (t == rx_loss_at) {
         const uint8_t o = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
         if (o != rx_loss_seen_overruns) {
@@ -360,6 +475,9 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
         }
       }
     }
+  }
+  if (got | lost) {
+    link_activity();
   }
   rx_taken += got;
   *after_loss = lost;

@@ -47,6 +47,31 @@ void obsctl_uart_tx_commit_reply(uint8_t len);
    clears it. */
 extern volatile uint8_t obsctl_uart_tx_reply_coming;
 
+/* The link's quiet window, in ticks (0, the default: none). While the host is talking
+   (received bytes wait in the RX ring, or the last was popped under this many ticks ago)
+   and for as long after a reply's last byte, no TX slot starts: a sample that started
+   then would hold the line for its whole length ahead of the answer to the command the
+   host is sending (a SAMPLE is ~4 ms of the line at 5 kHz, where TX moves only while
+   the main loop runs). The main firmware sets it (obsctl_fw_config.h,
+   OBSCTL_FW_LINK_QUIET_TICKS); samples that wait meanwhile may be dropped, counted. */
+extern uint8_t obsctl_uart_quiet_ticks;
+
+/* The polled firmware (OBSCTL_FW_TX_INTERRUPT 0) while a reply waits or goes out: the
+   data-register-empty interrupt sends instead of the poll, until the reply's last byte
+   is in the UART, and also during loop steps, each byte there taken from the step's link
+   budget (obsctl_uart_rx_step_budget, shared with the receiver, which keeps
+   OBSCTL_FW_RX_STEP_RESERVE_BYTES of it): a reply (and the frame on the line ahead of
+   it) goes at the line's rate instead of the main loop's ~4 bytes a tick. Called by the
+   link when a reply is produced and when it is committed. */
+void obsctl_uart_tx_hurry(void);
+/* (1 << UDRIE0) while the hurry's interrupt is armed, else 0: what obsctl_uart_rx_step_end
+   sets back in UCSR0B. */
+extern volatile uint8_t obsctl_uart_tx_step_udrie;
+
+/* Whether a TX slot that has not started may start now (0) or is held (1): a reply is on
+   its way, or the link is not quiet (obsctl_uart_quiet_ticks). */
+uint8_t obsctl_uart_tx_slots_held(void);
+
 /* One byte into UDR0 if it is empty and a committed frame has bytes left. */
 void obsctl_uart_tx_poll(void);
 
@@ -64,9 +89,11 @@ uint8_t obsctl_uart_rx_waiting(void);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* The same, and *after_loss = 1 when bytes were lost just before this one: the full ring
-   dropped its predecessor, or the UART overran (DOR0) before it. Of the overruns only the
-   latest one's place is kept, so one whose place a later one took before its byte was
-   popped goes unnoticed here (still counted below). */
+   dropped its predecessor, or the UART overran (DOR0) before it; or it was in the ring
+   when a pop found the ring had been full (the rest of a burst the ring overflowed with:
+   a frame of it is a flood's debris). Of the overruns only the latest one's place is
+   kept, so one whose place a later one took before its byte was popped goes unnoticed
+   here (still counted below). */
 uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
 
 /* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
@@ -89,7 +116,11 @@ static inline uint8_t obsctl_uart_rx_step_received(void)
 static inline void obsctl_uart_rx_step_end(void)
 {
   obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
+#if OBSCTL_FW_TX_INTERRUPT
   UCSR0B |= (uint8_t)(1u << RXCIE0);
+#else
+  UCSR0B |= (uint8_t)((1u << RXCIE0) | obsctl_uart_tx_step_udrie);
+#endif
 }
 
 #endif

@@ -288,9 +288,13 @@ typedef struct {
    loop rate the firmware could sustain with its worst whole tick at 80 % of the tick:
    0.8 F_CPU / (max_cycles + what the firmware's tick spends after the step's figure,
    a measured constant of its build), rounded down; 0 before the first step.
+   overruns and drops are totals since power-up (RESET keeps them): drops counts SAMPLEs
+   asked for (one every `decimation` steps) and not sent, one per sample lost, so a run's
+   drops are the difference of two replies.
    What the receiver shed, since power-up (RESET keeps them): every byte read from the
    UART is either in rx_bytes (handed to the frame decoder) or in rx_dropped (discarded
-   because the receive buffer was full: exact); rx_overruns counts the UART's data
+   because the receive buffer was full, or shed with it once it had overflowed: exact);
+   rx_overruns counts the UART's data
    overruns, each one or more bytes the UART itself lost before the firmware read them
    (the firmware takes at most a bounded number of bytes during a loop step, so under a
    flood the rest of the step's bytes overrun). Every byte a frame lost shows as well in

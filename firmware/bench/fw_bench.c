@@ -242,6 +242,7 @@ int main(int argc, char **argv)
   avr_irq_t *rx_irq;
   uint16_t decimation;
   uint8_t s;
+  uint32_t overruns_before = 0, drops_before = 0;
   if (argc < 2) {
     fprintf(stderr, "usage: %s ELF [SECONDS] [DECIMATION]\n", argv[0]);
     return 2;
@@ -290,6 +291,8 @@ int main(int argc, char **argv)
     const uint8_t d[2] = {(uint8_t)decimation, (uint8_t)(decimation >> 8)};
     send_cmd(OBSCTL_PROTO_MSG_SET_DECIMATION, d, 2);
   }
+  /* STATUS overruns and drops are totals since power-up (RESET keeps them): a scenario's
+     are the difference from the STATUS after the one before. */
   printf("scenario  samples  min    median max    all-in    overruns drops gaps bad  bytes/s  line%%  step\n");
   for (s = 0; s < 4; s++) {
     avr_cycle_count_t t0;
@@ -332,12 +335,18 @@ int main(int argc, char **argv)
     qsort(cycles, n_samples, sizeof cycles[0], cmp_u32);
     printf("%-9s %-8zu %-6u %-6u %-6u %-9u %-8u %-5u %-4u %-4u %-8.0f %-6.1f %u\n", names[s], n_samples,
            n_samples ? cycles[0] : 0, n_samples ? cycles[n_samples / 2] : 0, n_samples ? cycles[n_samples - 1] : 0,
-           tick_all_in_max, got_status ? status.overruns : 0xFFFFFFFFu, got_status ? status.drops : 0xFFFFFFFFu,
-           seq_gaps, bad_frames, rate, line, got_status ? status.step : 0);
+           tick_all_in_max, got_status ? status.overruns - overruns_before : 0xFFFFFFFFu,
+           got_status ? status.drops - drops_before : 0xFFFFFFFFu, seq_gaps, bad_frames, rate, line,
+           got_status ? status.step : 0);
     if (got_status) {
-      printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, rx bytes %u dropped %u overruns %u, last sample step %u (overruns %u drops %u)\n",
+      overruns_before = status.overruns;
+      drops_before = status.drops;
+    }
+    if (got_status) {
+      printf("          STATUS: min %u max %u cycles (%u in a step that received bytes), max rate %u Hz, crc_errors %u rx_errors %u, rx bytes %u dropped %u overruns %u, drops since power-up %u, last sample step %u (overruns %u drops %u)\n",
              status.min_cycles, status.max_cycles, status.max_cycles_rx, status.max_rate_hz, status.crc_errors,
-             status.rx_errors, status.rx_bytes, status.rx_dropped, status.rx_overruns, last_step, last_overruns, last_drops);
+             status.rx_errors, status.rx_bytes, status.rx_dropped, status.rx_overruns, status.drops, last_step,
+             last_overruns, last_drops);
     }
     printf("          all-in (simavr, compare match to RETI) over the %u ticks streamed: worst %u cycles, %u in "
            "a tick that received bytes\n",

@@ -591,15 +591,15 @@ TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
 
 // The densest stream the firmware carries whole: every step at 1 kHz (the line's ~69 %),
-// one step in 19 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
-// and the line carries ~3-5 bytes a tick (docs/benchmarks.md, "The dense stream", and
+// one step in 22 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
+// and the line carries ~3 bytes a tick (docs/benchmarks.md, "The dense stream", and
 // "Where a 5 kHz tick's cycles go"). 10 s of every scenario, no drop, no gap, no overrun,
 // every step of the decimation there.
 class FirmwareDenseStreamTest : public FirmwareTest, public testing::WithParamInterface<int> {};
 
 TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
   const auto scenario = static_cast<std::uint8_t>(GetParam());
-  const std::uint16_t dense = rate_ <= 1000 ? 1 : 19;
+  const std::uint16_t dense = rate_ <= 1000 ? 1 : 22;
   expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
   expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(dense)), OBSCTL_PROTO_MSG_SET_DECIMATION);
   const obsctl_proto_status_reply_t before = status();
@@ -621,6 +621,39 @@ TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareDenseStreamTest, testing::Values(0, 1, 2, 3));
+
+// STATUS drops counts samples lost, one per sample asked for and not sent, whatever lost
+// it (the tick interrupt with no record to hold, the link with no TX slot): over a run
+// from RESET to STOP, samples received plus the drops of the run are the samples asked
+// for (steps k < steps run with k % decimation == 0), exactly, and every drop the host
+// could see is a seq gap. The drops counter is a total since power-up (RESET keeps it),
+// so a run's drops are its difference. Every step sampled: past what the link carries at
+// 5 kHz, so samples are lost there; at 1 kHz none are.
+TEST_F(FirmwareTest, DropsCountTheSamplesLost) {
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  sim_->runSeconds(0.05);  // whatever was in the TX queue goes out
+  expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(1)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+  expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
+  const obsctl_proto_status_reply_t before = status();
+  ASSERT_EQ(before.step, 0u);
+  const std::uint64_t gapsBefore = sim_->frameStats().seqGaps;
+  const std::size_t mark = sim_->frames().size();
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(1.0);
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  sim_->runSeconds(0.05);  // the samples already produced go out, or are dropped
+  const obsctl_proto_status_reply_t after = status();
+  const auto s = samplesSince(mark);
+  const std::uint64_t asked = after.step;  // decimation 1: every step run
+  const std::uint64_t drops = after.drops - before.drops;
+  EXPECT_EQ(s.size() + drops, asked) << s.size() << " received, " << drops << " dropped";
+  EXPECT_LE(sim_->frameStats().seqGaps - gapsBefore, drops);
+  if (rate_ > 1000) EXPECT_GT(drops, 0u) << "every step at 5 kHz is past what the link carries";
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] every step for 1 s at %ld Hz: %llu asked, %zu received, %llu dropped, %llu seq gaps\n", rate_,
+              static_cast<unsigned long long>(asked), s.size(), static_cast<unsigned long long>(drops),
+              static_cast<unsigned long long>(sim_->frameStats().seqGaps - gapsBefore));
+}
 
 // A serial flood: 10 s of random bytes at line rate on RX while the loop runs a scenario,
 // delivered as a line delivers them (Simulator::sendAtLineRate: what the chip's receiver
@@ -676,18 +709,15 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // The host speaks after 1 ms of quiet (a tick at 1 kHz): bytes that follow the flood
   // within the step that has spent its RX budget on it are lost with the flood's.
   sim_->runSeconds(0.001);
-  // Both answers within 10 ms of the flood's last byte at 1 kHz. At 5 kHz that is not met
-  // yet: TX is polled by the main loop, which a 5 kHz tick leaves ~740-1,070 cycles, so the
-  // line moves ~3-5 bytes a tick. The sample on the line when the flood ends (63 bytes, up
-  // to ~4 ms) goes first, then the PING's reply (45 bytes, ~3 ms); the STATUS is sent once
-  // that is in, a sample may start right after it, and the STATUS's reply (61 bytes) takes
-  // ~3-4 ms more. A frame that lost bytes on the way in gets no NAK now, so the ring's
-  // debris queues fewer NAKs (and samples between them) ahead of the PING's reply:
-  // measured 6.0-10.4 ms (PING) and 11.3-18.6 ms (STATUS), from 6.9-14.6 and 12.9-23.4
-  // (docs/benchmarks.md, "Serial flood"). Asserted at 5 kHz as the bounds they keep, 12
-  // and 25 ms (40 before), not as the 10 ms the link should reach.
-  const double pingDeadline = rate_ <= 1000 ? 0.010 : 0.012;
-  const double statusDeadline = rate_ <= 1000 ? 0.010 : 0.025;
+  // Both answers within 10 ms of the flood's last byte. At 5 kHz TX is polled by the main
+  // loop (~740-1,070 cycles a tick, ~4 bytes), except that a reply goes out through the
+  // data-register-empty interrupt, also during steps from their shared link budget
+  // (obsctl_uart.h, obsctl_uart_tx_hurry); during the flood no sample starts, the ring is
+  // shed at once and its debris gets no NAK. Measured at 5 kHz: PING 3.5-4.6 ms, STATUS
+  // 7.0 / 8.8 / 9.0 / 10.0 ms (docs/benchmarks.md, "Serial flood"): the sweep's STATUS
+  // meets 10 ms with no margin to speak of.
+  const double pingDeadline = 0.010;
+  const double statusDeadline = 0.010;
   const link::Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, pingDeadline);
   const link::Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, statusDeadline);
   ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);

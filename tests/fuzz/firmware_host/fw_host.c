@@ -52,6 +52,19 @@ void obsctl_uart_tx_commit_reply(uint8_t len)
 
 volatile uint8_t obsctl_uart_tx_reply_coming;
 
+/* No quiet window (the HIL firmware's setting, obsctl_uart.h): a slot is held only while a
+   reply is on its way. */
+uint8_t obsctl_uart_tx_slots_held(void)
+{
+  return obsctl_uart_tx_reply_coming;
+}
+/* The polled firmware's reply interrupt: the line here sends everything at commit. */
+void obsctl_uart_tx_hurry(void) {}
+uint8_t obsctl_uart_rx_waiting(void)
+{
+  return 0;
+}
+
 void obsctl_uart_tx_poll(void) {}
 void obsctl_uart_tx_service(void) {}
 void obsctl_uart_tx_grant(uint8_t bytes) { (void)bytes; }
