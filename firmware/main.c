@@ -124,19 +124,7 @@ static void feed_bytes(void)
 {
   uint8_t b;
   uint8_t lost;
-  while (rx_event == OBSCTL_COBS_DEC_NONE) {
-    const uint8_t got = obsctl_uart_rx_pop_checked(&b, &lost);
-    if (!got) {
-      if (lost) {
-        /* The ring was shed (obsctl_uart.h): the frame in progress lost its bytes. One
-           error for it, and the decoder skips to the next delimiter, from which the next
-           frame starts whole. */
-        obsctl_app.rx.malformed++;
-        obsctl_cobs_decoder_resync(&obsctl_app.rx);
-        rx_damaged = 0;
-      }
-      break;
-    }
+  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop_checked(&b, &lost)) {
     rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (rx_event != OBSCTL_COBS_DEC_NONE) {
@@ -148,6 +136,20 @@ static void feed_bytes(void)
       rx_damaged = 0;
     }
   }
+}
+
+/* Whether command_job can act on what was decoded now. A command waits while the last
+   reply is still being built (the handler sends exactly one frame per command), and what
+   frees the reply is the stuffing loop of the main loop: so that loop gives way to the
+   handler only when it can act, never to a command that waits for the reply it would be
+   building (the host that sends a burst of commands would otherwise get none answered). */
+static uint8_t command_ready(void)
+{
+  if (cmd_parsed) {
+    return 1;
+  }
+  return rx_event != OBSCTL_COBS_DEC_NONE &&
+         (rx_event_damaged || rx_event != OBSCTL_COBS_DEC_FRAME || obsctl_link_reply_free());
 }
 
 static void command_job(void)
@@ -271,9 +273,9 @@ int main(void)
     obsctl_uart_tx_service();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
-       taken between slices: the rest of this pass can wait that long, unless a frame has
-       been decoded (the command handler's, whose reply goes ahead of the samples). */
-    while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+       taken between slices: the rest of this pass can wait that long, unless the command
+       handler can act on a frame decoded meanwhile (its reply goes ahead of the samples). */
+    while (!command_ready() && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_service();
       feed_bytes();
     }

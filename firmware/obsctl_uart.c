@@ -49,11 +49,19 @@ static const uint8_t *tx_p;
 static const uint8_t *tx_end;
 static uint8_t tx_is_reply;
 
+/* The ring holds OBSCTL_FW_RX_RING_BYTES - 1 bytes: the slot at the head is always free,
+   and its loss mark (rx_lost) is the full ring's to write. */
 static uint8_t rx_ring[OBSCTL_FW_RX_RING_BYTES];
 static volatile uint8_t obsctl_uart_rx_head; /* interrupt */
-/* Main loop, and the interrupt when the ring is full (it drops the oldest byte): the
-   main loop pops with interrupts off. */
-static volatile uint8_t rx_tail;
+static volatile uint8_t rx_tail;             /* main loop */
+/* Per slot, what was lost just before the byte stored there, by the full ring: 0 nothing,
+   RX_LOST_BYTES bytes, RX_LOST_FRAME_END bytes of which the last was a delimiter (the
+   frame they cut ended there, and this byte starts a whole one). Written by the interrupt
+   into the free slot at the head while the ring is full, cleared by the main loop as it
+   pops the slot. */
+#define RX_LOST_BYTES 1u
+#define RX_LOST_FRAME_END 2u
+static volatile uint8_t rx_lost[OBSCTL_FW_RX_RING_BYTES];
 /* Bytes the interrupt may still take in the loop step running or the next one (counted
    only while TIMSK1 is clear, i.e. in a step; refilled at each step's end). */
 volatile uint8_t obsctl_uart_rx_step_budget = OBSCTL_FW_RX_STEP_BYTES;
@@ -64,10 +72,9 @@ volatile uint32_t obsctl_uart_rx_overruns;
 static uint32_t rx_taken;
 /* Where the UART last lost bytes (DOR0): the ring index (head count) of the byte read
    with the flag, written on that rare path only; the low byte of the overrun count tells
-   the main loop that it is a new loss. (A full ring's drops need no mark: the byte
-   dropped is always the next one the main loop would pop.) */
+   the main loop that it is a new loss. (A full ring's drops are marked per slot,
+   rx_lost.) */
 static volatile uint8_t rx_loss_at;
-static uint8_t rx_loss_seen_dropped;
 static uint8_t rx_loss_seen_overruns;
 
 #define SLOT_MASK (OBSCTL_FW_TX_SLOTS - 1u)
@@ -224,9 +231,11 @@ void obsctl_uart_tx_hurry(void)
      the rest of the step wait in the UART's two-byte buffer and shift register, and the
      ones after those are lost by the UART (DOR0). So a step pays for at most
      OBSCTL_FW_RX_STEP_BYTES of these, whatever the line carries;
-   - the byte goes into the ring; a full ring drops its oldest byte for it (counted in
-     obsctl_uart_rx_dropped), so that after a flood the ring holds the newest bytes, a
-     host's command among them, not the stale start of the flood;
+   - the byte goes into the ring; a full ring drops it instead (counted in
+     obsctl_uart_rx_dropped) and marks the free slot at the head, where the next byte
+     will be stored, with the loss and whether the byte dropped was a delimiter: nothing
+     that reached the ring is lost, so a burst that overflows it loses only the frames
+     with a byte that did not fit;
    - DOR0 also notes where it is in the stream (rx_loss_at, 6 cycles on that path), so
      that the main loop knows which frame lost bytes. */
 ISR(USART_RX_vect, ISR_NAKED)
@@ -258,7 +267,7 @@ ISR(USART_RX_vect, ISR_NAKED)
       "lds  r24, %[tail]\n\t"
       "mov  r31, r30\n\t"
       "sub  r31, r24\n\t"
-      "cpi  r31, %[size]\n\t"
+      "cpi  r31, %[size] - 1\n\t"
       "brsh 6f\n"
       "3:\n\t"
       "mov  r24, r30\n\t"
@@ -277,27 +286,35 @@ ISR(USART_RX_vect, ISR_NAKED)
       "out  __SREG__, r24\n\t"
       "pop  r24\n\t"
       "reti\n"
-      /* Ring full: drop the oldest byte (tail + 1), count it, store as usual. */
+      /* Ring full: the byte is dropped, the free slot at the head marked (RX_LOST_BYTES,
+         or RX_LOST_FRAME_END when the byte was a delimiter), the drop counted. */
       "6:\n\t"
-      "lds  r24, %[tail]\n\t"
-      "subi r24, 0xFF\n\t"
-      "sts  %[tail], r24\n\t"
+      "ldi  r24, %[lostbytes]\n\t"
+      "cpse r25, __zero_reg__\n\t"
+      "rjmp 7f\n\t"
+      "ldi  r24, %[lostend]\n"
+      "7:\n\t"
+      "andi r30, %[mask]\n\t"
+      "ldi  r31, 0\n\t"
+      "subi r30, lo8(-(%[lost]))\n\t"
+      "sbci r31, hi8(-(%[lost]))\n\t"
+      "st   Z, r24\n\t"
       "lds  r24, %[drop]\n\t"
       "inc  r24\n\t"
       "sts  %[drop], r24\n\t"
-      "brne 3b\n\t"
+      "brne 4b\n\t"
       "lds  r24, %[drop]+1\n\t"
       "inc  r24\n\t"
       "sts  %[drop]+1, r24\n\t"
-      "brne 3b\n\t"
+      "brne 4b\n\t"
       "lds  r24, %[drop]+2\n\t"
       "inc  r24\n\t"
       "sts  %[drop]+2, r24\n\t"
-      "brne 3b\n\t"
+      "brne 4b\n\t"
       "lds  r24, %[drop]+3\n\t"
       "inc  r24\n\t"
       "sts  %[drop]+3, r24\n\t"
-      "rjmp 3b\n"
+      "rjmp 4b\n"
       /* DOR0: the byte read follows the ones lost; one more overrun (32 bits, the carry
          by hand), then on as usual (after the full ring's path, which is the flood's:
          its branches stay short, these go through 9). */
@@ -326,7 +343,8 @@ ISR(USART_RX_vect, ISR_NAKED)
         [ucsrb] "n"(_SFR_MEM_ADDR(UCSR0B)), [timsk] "n"(_SFR_MEM_ADDR(TIMSK1)), [norxcie] "M"((uint8_t)~(1u << RXCIE0)),
         [budget] "i"(&obsctl_uart_rx_step_budget), [head] "i"(&obsctl_uart_rx_head), [tail] "i"(&rx_tail),
         [ovr] "i"(&obsctl_uart_rx_overruns), [drop] "i"(&obsctl_uart_rx_dropped), [ring] "i"(rx_ring),
-        [lossat] "i"(&rx_loss_at),
+        [lossat] "i"(&rx_loss_at), [lost] "i"(rx_lost), [lostbytes] "M"(RX_LOST_BYTES),
+        [lostend] "M"(RX_LOST_FRAME_END),
         [size] "M"(OBSCTL_FW_RX_RING_BYTES), [mask] "M"(RX_MASK));
 }
 
@@ -445,29 +463,27 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
 {
   uint8_t got = 0;
   uint8_t lost = 0;
-  /* Interrupts off for these few cycles: the interrupt moves the tail too (full ring).
-     The counters' low bytes: a byte each, read as such (little-endian). */
+  /* Interrupts off for these few cycles, so that the overrun mark and its count are read
+     together (the counter's low byte: a byte, read as such, little-endian). A slot's loss
+     mark is not the interrupt's to write while the slot holds a byte. */
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
   {
     const uint8_t t = rx_tail;
-    const uint8_t h = obsctl_uart_rx_head;
-    const uint8_t d = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
-    if (t != h && d != rx_loss_seen_dropped) {
-      /* The ring was full since the last pop (it dropped its oldest bytes for newer ones):
-         what it holds now is the rest of a burst the main loop could not keep up with,
-         the middle of a frame that lost bytes. Shed all of it at once (counted with the
-         ring's drops) instead of decoding it byte by byte: the host's next command,
-         after the burst, is then decoded as soon as it arrives. */
-      const uint8_t n = (uint8_t)(h - t);
-      rx_tail = h;
-      obsctl_uart_rx_dropped += n;
-      rx_loss_seen_dropped = *(const volatile uint8_t *)&obsctl_uart_rx_dropped;
-      lost = 1;
-    } else if (t != h) {
-      *b = rx_ring[t & RX_MASK];
-      rx_tail = (uint8_t)(t + 1u);
-      got = 1;
-      if (t == rx_loss_at) {
+    if (t != obsctl_uart_rx_head) {
+      const uint8_t mark = rx_lost[t & RX_MASK];
+      rx_lost[t & RX_MASK] = 0;
+      if (mark == RX_LOST_FRAME_END) {
+        /* The delimiter the ring dropped last, in its place: it ends the frame the loss
+           cut, and the byte stored after it, popped next, starts a whole frame. */
+        *b = 0;
+        lost = 1;
+      } else {
+        *b = rx_ring[t & RX_MASK];
+        rx_tail = (uint8_t)(t + 1u);
+        got = 1;
+        lost = mark;
+      }
+      if (t == rx_loss_at && got) {
         const uint8_t o = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
         if (o != rx_loss_seen_overruns) {
           rx_loss_seen_overruns = o;
@@ -481,7 +497,7 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
   }
   rx_taken += got;
   *after_loss = lost;
-  return got;
+  return got | lost;
 }
 
 uint8_t obsctl_uart_rx_pop(uint8_t *b)

@@ -89,15 +89,16 @@ uint8_t obsctl_uart_rx_waiting(void);
 /* 1 and *b when a received byte is waiting. */
 uint8_t obsctl_uart_rx_pop(uint8_t *b);
 /* The same, and *after_loss = 1 when bytes were lost just before this one: the full ring
-   dropped its predecessor, or the UART overran (DOR0) before it; or it was in the ring
-   when a pop found the ring had been full (the rest of a burst the ring overflowed with:
-   a frame of it is a flood's debris). Of the overruns only the latest one's place is
-   kept, so one whose place a later one took before its byte was popped goes unnoticed
-   here (still counted below). */
+   dropped the bytes that came after its predecessor, or the UART overran (DOR0) before
+   it. Where the last byte the ring dropped was a delimiter, a 0 stands in its place
+   first (after_loss = 1, not counted as a byte taken): the frame the loss cut ends there
+   and the next one decodes whole. Of the overruns only the latest one's place is kept,
+   so one whose place a later one took before its byte was popped goes unnoticed here
+   (still counted below; the frame it cut then fails its CRC). */
 uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
 
-/* Totals since init: bytes popped, bytes the full ring dropped (its oldest, for a new one)
-   and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
+/* Totals since init: bytes popped, bytes the full ring dropped (those that came while it
+   was full) and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
 void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns);
 
 /* A loop step's bound on receiving. The tick interrupt clears TIMSK1 (its own vector)

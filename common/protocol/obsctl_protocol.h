@@ -293,11 +293,12 @@ typedef struct {
    drops are the difference of two replies.
    What the receiver shed, since power-up (RESET keeps them): every byte read from the
    UART is either in rx_bytes (handed to the frame decoder) or in rx_dropped (discarded
-   because the receive buffer was full, or shed with it once it had overflowed: exact);
-   rx_overruns counts the UART's data
-   overruns, each one or more bytes the UART itself lost before the firmware read them
-   (the firmware takes at most a bounded number of bytes during a loop step, so under a
-   flood the rest of the step's bytes overrun). Every byte a frame lost shows as well in
+   when the receive buffer was full: its oldest, for the byte arriving; exact; nothing
+   else is thrown away, so a burst that overflows it loses only as many bytes as did not
+   fit, and the frames they were in);
+   rx_overruns counts the UART's data overruns, each one or more bytes the UART itself
+   lost before the firmware read them (the firmware takes at most a bounded number of
+   bytes during a loop step, so under a flood the rest of the step's bytes overrun). Every byte a frame lost shows as well in
    crc_errors or rx_errors, or as a missing reply. */
 typedef struct {
   uint16_t cmd_seq;

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -648,11 +649,110 @@ TEST_F(FirmwareTest, DropsCountTheSamplesLost) {
   const std::uint64_t drops = after.drops - before.drops;
   EXPECT_EQ(s.size() + drops, asked) << s.size() << " received, " << drops << " dropped";
   EXPECT_LE(sim_->frameStats().seqGaps - gapsBefore, drops);
-  if (rate_ > 1000) EXPECT_GT(drops, 0u) << "every step at 5 kHz is past what the link carries";
+  if (rate_ > 1000) {
+    EXPECT_GT(drops, 0u) << "every step at 5 kHz is past what the link carries";
+  }
   EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
   std::printf("[ fw  ] every step for 1 s at %ld Hz: %llu asked, %zu received, %llu dropped, %llu seq gaps\n", rate_,
               static_cast<unsigned long long>(asked), s.size(), static_cast<unsigned long long>(drops),
               static_cast<unsigned long long>(sim_->frameStats().seqGaps - gapsBefore));
+}
+
+// Bursts of commands sent back to back, as a host's write delivers them (Simulator::send:
+// simavr's FIFO holds what the firmware has not read yet, the bytes then come one a byte
+// time). The firmware's RX ring holds 63 bytes (obsctl_fw_config.h, OBSCTL_FW_RX_RING_BYTES,
+// less the free slot of obsctl_uart.c) and it answers a command more slowly than the next
+// arrives.
+class FirmwareBurstTest : public FirmwareTest {
+ protected:
+  static constexpr std::size_t kRxRingBytes = 63;
+
+  // `commands` commands of `type` (7 wire bytes each with an empty payload) in one write;
+  // the seqs of those answered within 50 ms of the write, and the STATUS after.
+  struct Burst {
+    std::vector<std::uint16_t> sent;
+    std::set<std::uint16_t> answered;
+    std::size_t bytes = 0;
+    obsctl_proto_status_reply_t before{}, after{};
+  };
+  Burst burst(std::uint8_t type, std::size_t commands) {
+    Burst b;
+    b.before = status();
+    std::vector<std::uint8_t> wire;
+    for (std::size_t i = 0; i < commands; ++i) {
+      const auto seq = static_cast<std::uint16_t>(0x7000 + i);
+      const std::vector<std::uint8_t> w = stuff(unstuffed(type, seq, {}));
+      wire.insert(wire.end(), w.begin(), w.end());
+      b.sent.push_back(seq);
+    }
+    b.bytes = wire.size();
+    const std::size_t mark = sim_->frames().size();
+    sim_->send(wire);
+    sim_->runUntil([&] { return sim_->pendingInput() == 0; }, sim_->cyclesFor(0.05));
+    EXPECT_EQ(sim_->pendingInput(), 0u) << "the firmware stopped reading";
+    sim_->runSeconds(0.05);
+    for (std::size_t i = mark; i < sim_->frames().size(); ++i)
+      if (const auto seq = answeredSeq(sim_->frames()[i]); seq && *seq >= 0x7000 && *seq < 0x7000 + commands) {
+        EXPECT_TRUE(b.answered.insert(*seq).second) << "seq " << *seq << " answered twice";
+      }
+    b.after = status();
+    return b;
+  }
+};
+
+// A burst within the ring is answered whole, command by command, whether the loop runs or
+// not (a firmware whose handler waited for the reply that its stuffing loop, which it had
+// stopped for the handler, was to build answered none of it).
+TEST_F(FirmwareBurstTest, ABurstThatFitsTheRxRingIsAnsweredWhole) {
+  for (const bool running : {false, true}) {
+    if (running) expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+    for (const std::uint8_t type : {OBSCTL_PROTO_MSG_STOP, OBSCTL_PROTO_MSG_PING, OBSCTL_PROTO_MSG_STATUS}) {
+      if (running && type == OBSCTL_PROTO_MSG_STOP) continue;
+      const Burst b = burst(type, kRxRingBytes / 7);
+      ASSERT_LE(b.bytes, kRxRingBytes);
+      EXPECT_EQ(b.answered.size(), b.sent.size()) << "type 0x" << std::hex << int(type) << (running ? ", running" : "");
+      EXPECT_EQ(b.after.rx_dropped, b.before.rx_dropped);
+      EXPECT_EQ(b.after.rx_errors, b.before.rx_errors);
+      EXPECT_EQ(b.after.crc_errors, b.before.crc_errors);
+    }
+  }
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+}
+
+// A burst past the ring loses only what did not fit, and says so: a full ring drops the
+// byte arriving, never one it holds, so the commands the ring held when it filled are all
+// answered; a command is unanswered only where bytes were dropped (a run of them costs the
+// commands inside it and the two it cuts, which the decoder sees as one damaged frame: one
+// rx_error, no NAK); the dropped bytes are counted exactly; and the host's next command is
+// answered as it comes, with no delimiter sent ahead of it (the burst's last delimiter,
+// dropped, stands in its place).
+TEST_F(FirmwareBurstTest, ABurstPastTheRxRingLosesOnlyWhatDidNotFit) {
+  if (firmware_->specName == "protocol_fixture")
+    GTEST_SKIP() << "the stand-in's ring overwrites unread bytes, uncounted (protocol_fixture.c): an overflow is the firmware's";
+  const std::uint64_t injected = sim_->injectedBytes();
+  const std::size_t commands = 40;  // 280 bytes
+  const Burst b = burst(OBSCTL_PROTO_MSG_STOP, commands);
+  const std::uint32_t dropped = b.after.rx_dropped - b.before.rx_dropped;
+  const std::uint32_t cut = b.after.rx_errors - b.before.rx_errors;
+  const std::size_t unanswered = b.sent.size() - b.answered.size();
+  // Every byte the UART received was decoded or dropped (the STATUS reads the count once
+  // its own bytes are in).
+  EXPECT_EQ(static_cast<std::uint64_t>(b.after.rx_bytes - b.before.rx_bytes) + dropped,
+            sim_->injectedBytes() - injected - (/* the STATUS after */ 7u));
+  EXPECT_EQ(b.after.rx_overruns, b.before.rx_overruns);
+  EXPECT_EQ(b.after.crc_errors, b.before.crc_errors) << "a cut frame was decoded as whole";
+  for (std::size_t i = 0; i < kRxRingBytes / 7; ++i) EXPECT_TRUE(b.answered.count(b.sent[i])) << "command " << i << " fit";
+  if (dropped == 0) {
+    EXPECT_EQ(unanswered, 0u);  // a firmware that keeps up
+  } else {
+    EXPECT_GE(cut, 1u);
+    EXPECT_GE(unanswered, 1u);
+    EXPECT_LE(unanswered, dropped / 7 + 2 * cut) << dropped << " bytes dropped, " << cut << " frames cut";
+  }
+  EXPECT_EQ(command(OBSCTL_PROTO_MSG_PING).type, OBSCTL_PROTO_MSG_PING_REPLY);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] burst of %zu commands (%zu bytes): %zu answered, %u bytes dropped, %u frames cut\n", commands,
+              b.bytes, b.answered.size(), dropped, cut);
 }
 
 // A serial flood: 10 s of random bytes at line rate on RX while the loop runs a scenario,
@@ -765,3 +865,4 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareFloodTest, testing::Values(0, 1, 2, 
 
 }  // namespace
 }  // namespace obsctl::sim
+
