@@ -124,7 +124,16 @@ static void feed_bytes(void)
 {
   uint8_t b;
   uint8_t lost;
-  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop_checked(&b, &lost)) {
+  while (rx_event == OBSCTL_COBS_DEC_NONE) {
+    if (rx_damaged || obsctl_cobs_decoder_skipping(&obsctl_app.rx)) {
+      /* The frame lost bytes, or is already too long: the rest of it up to its delimiter
+         is not decoded, only taken (obsctl_uart.h), which after a flood is most of the
+         ring; the delimiter ends it below as the decoder would have. */
+      obsctl_uart_rx_skip_frame();
+    }
+    if (!obsctl_uart_rx_pop_checked(&b, &lost)) {
+      break;
+    }
     rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (rx_event != OBSCTL_COBS_DEC_NONE) {

@@ -344,8 +344,10 @@ static uint8_t stuff_reply(uint8_t bytes)
   }
 }
 
-/* The oldest sample's next slice. */
-static uint8_t stuff_sample(uint8_t bytes)
+/* The oldest sample's next slice. Flattened: the stuffer (which replies call too) inlined
+   here costs a sample ~36 cycles a byte instead of ~50 called (`make -f Makefile.avr
+   profile`, 5 kHz), which at 5 kHz is what the densest decimation rests on. */
+__attribute__((flatten)) static uint8_t stuff_sample(uint8_t bytes)
 {
   size_t len = 0;
   frame_t *const f = queue[0];

@@ -500,6 +500,37 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss)
   return got | lost;
 }
 
+void obsctl_uart_rx_skip_frame(void)
+{
+  uint8_t t = rx_tail;
+  uint8_t n = 0;
+  /* No lock: the interrupt writes only the slot at the head (its byte, then the head; a
+     full ring's mark into the free one), never one this reads; the tail is a byte, so it
+     sees the slot freed at once. Only the overrun mark and its count go together. */
+  while (t != obsctl_uart_rx_head) {
+    const uint8_t i = (uint8_t)(t & RX_MASK);
+    if (rx_ring[i] == 0 || rx_lost[i] == RX_LOST_FRAME_END) {
+      break;
+    }
+    rx_lost[i] = 0;
+    if (t == rx_loss_at) {
+      ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+      {
+        if (t == rx_loss_at) {
+          rx_loss_seen_overruns = *(const volatile uint8_t *)&obsctl_uart_rx_overruns;
+        }
+      }
+    }
+    t++;
+    rx_tail = t;
+    n++;
+  }
+  if (n != 0) {
+    rx_taken += n;
+    link_activity();
+  }
+}
+
 uint8_t obsctl_uart_rx_pop(uint8_t *b)
 {
   uint8_t lost;

@@ -97,6 +97,13 @@ uint8_t obsctl_uart_rx_pop(uint8_t *b);
    (still counted below; the frame it cut then fails its CRC). */
 uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
 
+/* Takes the waiting bytes up to the next delimiter or loss, whichever comes first (that
+   one stays, for the next pop), without handing them over: the rest of a frame already
+   known to have lost bytes, which would be decoded only to be thrown away (~8 cycles a
+   byte against ~70: after a flood the ring is full of such debris, and the host's command
+   comes after it). Counted as bytes taken. */
+void obsctl_uart_rx_skip_frame(void);
+
 /* Totals since init: bytes popped, bytes the full ring dropped (those that came while it
    was full) and the UART's data overruns (DOR0: one or more bytes lost each); consistent reads. */
 void obsctl_uart_rx_counts(uint32_t *taken, uint32_t *dropped, uint32_t *overruns);

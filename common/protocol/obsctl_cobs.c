@@ -121,6 +121,11 @@ void obsctl_cobs_decoder_resync(obsctl_cobs_decoder_t *dec)
   dec->state = DEC_SKIP_RESYNC;
 }
 
+uint8_t obsctl_cobs_decoder_skipping(const obsctl_cobs_decoder_t *dec)
+{
+  return dec->state == DEC_SKIP_OVERLONG || dec->state == DEC_SKIP_RESYNC;
+}
+
 /* Returns 0 and switches to skipping once the frame no longer fits. */
 static uint8_t decoder_append(obsctl_cobs_decoder_t *dec, uint8_t byte)
 {

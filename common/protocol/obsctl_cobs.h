@@ -87,6 +87,11 @@ void obsctl_cobs_decoder_init(obsctl_cobs_decoder_t *dec, uint8_t *buf, size_t c
    skipped partial frame is not counted. */
 void obsctl_cobs_decoder_resync(obsctl_cobs_decoder_t *dec);
 
+/* Whether the decoder only waits for the next 0x00 (the frame in progress is already
+   too long, or it is resynchronising): the bytes up to it change nothing but counts of
+   bytes, so a caller may skip them unfed. */
+uint8_t obsctl_cobs_decoder_skipping(const obsctl_cobs_decoder_t *dec);
+
 /* Returns one of OBSCTL_COBS_DEC_*. After FRAME, buf[0..len) stays valid until
    the next feed. */
 uint8_t obsctl_cobs_decoder_feed(obsctl_cobs_decoder_t *dec, uint8_t byte);
