@@ -507,7 +507,8 @@ void obsctl_uart_rx_skip_frame(void)
   /* No lock: the interrupt writes only the slot at the head (its byte, then the head; a
      full ring's mark into the free one), never one this reads; the tail is a byte, so it
      sees the slot freed at once. Only the overrun mark and its count go together. */
-  while (t != obsctl_uart_rx_head) {
+  /* At most a ring's worth a call (the count is a byte; the ring refills as it goes). */
+  while (t != obsctl_uart_rx_head && n < OBSCTL_FW_RX_RING_BYTES) {
     const uint8_t i = (uint8_t)(t & RX_MASK);
     if (rx_ring[i] == 0 || rx_lost[i] == RX_LOST_FRAME_END) {
       break;

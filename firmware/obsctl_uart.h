@@ -101,7 +101,7 @@ uint8_t obsctl_uart_rx_pop_checked(uint8_t *b, uint8_t *after_loss);
    one stays, for the next pop), without handing them over: the rest of a frame already
    known to have lost bytes, which would be decoded only to be thrown away (~8 cycles a
    byte against ~70: after a flood the ring is full of such debris, and the host's command
-   comes after it). Counted as bytes taken. */
+   comes after it). Counted as bytes taken; a ring's worth at most a call. */
 void obsctl_uart_rx_skip_frame(void);
 
 /* Totals since init: bytes popped, bytes the full ring dropped (those that came while it

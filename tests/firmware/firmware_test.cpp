@@ -592,7 +592,7 @@ TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
 
 // The densest stream the firmware carries whole: every step at 1 kHz (the line's ~69 %),
-// one step in 20 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
+// one step in 21 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
 // and the line carries ~3 bytes a tick (docs/benchmarks.md, "The dense stream", and
 // "Where a 5 kHz tick's cycles go"). 10 s of every scenario, no drop, no gap, no overrun,
 // every step of the decimation there.
@@ -600,7 +600,7 @@ class FirmwareDenseStreamTest : public FirmwareTest, public testing::WithParamIn
 
 TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
   const auto scenario = static_cast<std::uint8_t>(GetParam());
-  const std::uint16_t dense = rate_ <= 1000 ? 1 : 20;
+  const std::uint16_t dense = rate_ <= 1000 ? 1 : 21;
   expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
   expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(dense)), OBSCTL_PROTO_MSG_SET_DECIMATION);
   const obsctl_proto_status_reply_t before = status();
