@@ -124,14 +124,41 @@ static void feed_bytes(void)
 {
   uint8_t b;
   uint8_t lost;
-  while (rx_event == OBSCTL_COBS_DEC_NONE && obsctl_uart_rx_pop_checked(&b, &lost)) {
+  while (rx_event == OBSCTL_COBS_DEC_NONE) {
+    if (rx_damaged || obsctl_cobs_decoder_skipping(&obsctl_app.rx)) {
+      /* The frame lost bytes, or is already too long: the rest of it up to its delimiter
+         is not decoded, only taken (obsctl_uart.h), which after a flood is most of the
+         ring; the delimiter ends it below as the decoder would have. */
+      obsctl_uart_rx_skip_frame();
+    }
+    if (!obsctl_uart_rx_pop_checked(&b, &lost)) {
+      break;
+    }
     rx_damaged |= lost;
     rx_event = obsctl_cobs_decoder_feed(&obsctl_app.rx, b);
     if (rx_event != OBSCTL_COBS_DEC_NONE) {
       rx_event_damaged = rx_damaged;
+    }
+    if (b == 0) {
+      /* A delimiter ends the frame a loss was in, whether or not it made an event (an
+         empty frame makes none): the next frame starts whole. */
       rx_damaged = 0;
     }
   }
+}
+
+/* Whether command_job can act on what was decoded now. A command waits while the last
+   reply is still being built (the handler sends exactly one frame per command), and what
+   frees the reply is the stuffing loop of the main loop: so that loop gives way to the
+   handler only when it can act, never to a command that waits for the reply it would be
+   building (the host that sends a burst of commands would otherwise get none answered). */
+static uint8_t command_ready(void)
+{
+  if (cmd_parsed) {
+    return 1;
+  }
+  return rx_event != OBSCTL_COBS_DEC_NONE &&
+         (rx_event_damaged || rx_event != OBSCTL_COBS_DEC_FRAME || obsctl_link_reply_free());
 }
 
 static void command_job(void)
@@ -240,6 +267,7 @@ int main(void)
     obsctl_pwm_set(i, obsctl_pwm_duty(i, obsctl_loop_state(&obsctl_app.loop)));
   }
   obsctl_uart_init();
+  obsctl_uart_quiet_ticks = (uint8_t)OBSCTL_FW_LINK_QUIET_TICKS;
   obsctl_tick_init();
   sei();
 
@@ -254,8 +282,9 @@ int main(void)
     obsctl_uart_tx_service();
     /* The waiting frames through to the UART, slice after slice while they make progress
        (a reply waiting for a free TX slot does not), the line fed and received bytes
-       taken between slices: the rest of this pass can wait that long. */
-    while (obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
+       taken between slices: the rest of this pass can wait that long, unless the command
+       handler can act on a frame decoded meanwhile (its reply goes ahead of the samples). */
+    while (!command_ready() && obsctl_link_stuff(OBSCTL_FW_STUFF_CHUNK_BYTES * 4u)) {
       obsctl_uart_tx_service();
       feed_bytes();
     }

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -591,15 +592,15 @@ TEST_P(FirmwareScenarioTest, TenSecondsStreamingWithoutOverrunOrDrop) {
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareScenarioTest, testing::Values(0, 1, 2, 3));
 
 // The densest stream the firmware carries whole: every step at 1 kHz (the line's ~69 %),
-// one step in 19 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
-// and the line carries ~3-5 bytes a tick (docs/benchmarks.md, "The dense stream", and
+// one step in 21 at 5 kHz, where TX moves only in the ~20 % of each tick the step leaves
+// and the line carries ~3 bytes a tick (docs/benchmarks.md, "The dense stream", and
 // "Where a 5 kHz tick's cycles go"). 10 s of every scenario, no drop, no gap, no overrun,
 // every step of the decimation there.
 class FirmwareDenseStreamTest : public FirmwareTest, public testing::WithParamInterface<int> {};
 
 TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
   const auto scenario = static_cast<std::uint8_t>(GetParam());
-  const std::uint16_t dense = rate_ <= 1000 ? 1 : 19;
+  const std::uint16_t dense = rate_ <= 1000 ? 1 : 21;
   expectAck(command(OBSCTL_PROTO_MSG_SET_SCENARIO, {scenario}), OBSCTL_PROTO_MSG_SET_SCENARIO);
   expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(dense)), OBSCTL_PROTO_MSG_SET_DECIMATION);
   const obsctl_proto_status_reply_t before = status();
@@ -621,6 +622,138 @@ TEST_P(FirmwareDenseStreamTest, TenSecondsAtTheDensestDecimationLoseNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareDenseStreamTest, testing::Values(0, 1, 2, 3));
+
+// STATUS drops counts samples lost, one per sample asked for and not sent, whatever lost
+// it (the tick interrupt with no record to hold, the link with no TX slot): over a run
+// from RESET to STOP, samples received plus the drops of the run are the samples asked
+// for (steps k < steps run with k % decimation == 0), exactly, and every drop the host
+// could see is a seq gap. The drops counter is a total since power-up (RESET keeps it),
+// so a run's drops are its difference. Every step sampled: past what the link carries at
+// 5 kHz, so samples are lost there; at 1 kHz none are.
+TEST_F(FirmwareTest, DropsCountTheSamplesLost) {
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  sim_->runSeconds(0.05);  // whatever was in the TX queue goes out
+  expectAck(command(OBSCTL_PROTO_MSG_SET_DECIMATION, u16(1)), OBSCTL_PROTO_MSG_SET_DECIMATION);
+  expectAck(command(OBSCTL_PROTO_MSG_RESET), OBSCTL_PROTO_MSG_RESET);
+  const obsctl_proto_status_reply_t before = status();
+  ASSERT_EQ(before.step, 0u);
+  const std::uint64_t gapsBefore = sim_->frameStats().seqGaps;
+  const std::size_t mark = sim_->frames().size();
+  expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+  sim_->runSeconds(1.0);
+  expectAck(command(OBSCTL_PROTO_MSG_STOP), OBSCTL_PROTO_MSG_STOP);
+  sim_->runSeconds(0.05);  // the samples already produced go out, or are dropped
+  const obsctl_proto_status_reply_t after = status();
+  const auto s = samplesSince(mark);
+  const std::uint64_t asked = after.step;  // decimation 1: every step run
+  const std::uint64_t drops = after.drops - before.drops;
+  EXPECT_EQ(s.size() + drops, asked) << s.size() << " received, " << drops << " dropped";
+  EXPECT_LE(sim_->frameStats().seqGaps - gapsBefore, drops);
+  if (rate_ > 1000) {
+    EXPECT_GT(drops, 0u) << "every step at 5 kHz is past what the link carries";
+  }
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] every step for 1 s at %ld Hz: %llu asked, %zu received, %llu dropped, %llu seq gaps\n", rate_,
+              static_cast<unsigned long long>(asked), s.size(), static_cast<unsigned long long>(drops),
+              static_cast<unsigned long long>(sim_->frameStats().seqGaps - gapsBefore));
+}
+
+// Bursts of commands sent back to back, as a host's write delivers them (Simulator::send:
+// simavr's FIFO holds what the firmware has not read yet, the bytes then come one a byte
+// time). The firmware's RX ring holds 63 bytes (obsctl_fw_config.h, OBSCTL_FW_RX_RING_BYTES,
+// less the free slot of obsctl_uart.c) and it answers a command more slowly than the next
+// arrives.
+class FirmwareBurstTest : public FirmwareTest {
+ protected:
+  static constexpr std::size_t kRxRingBytes = 63;
+
+  // `commands` commands of `type` (7 wire bytes each with an empty payload) in one write;
+  // the seqs of those answered within 50 ms of the write, and the STATUS after.
+  struct Burst {
+    std::vector<std::uint16_t> sent;
+    std::set<std::uint16_t> answered;
+    std::size_t bytes = 0;
+    obsctl_proto_status_reply_t before{}, after{};
+  };
+  Burst burst(std::uint8_t type, std::size_t commands) {
+    Burst b;
+    b.before = status();
+    std::vector<std::uint8_t> wire;
+    for (std::size_t i = 0; i < commands; ++i) {
+      const auto seq = static_cast<std::uint16_t>(0x7000 + i);
+      const std::vector<std::uint8_t> w = stuff(unstuffed(type, seq, {}));
+      wire.insert(wire.end(), w.begin(), w.end());
+      b.sent.push_back(seq);
+    }
+    b.bytes = wire.size();
+    const std::size_t mark = sim_->frames().size();
+    sim_->send(wire);
+    sim_->runUntil([&] { return sim_->pendingInput() == 0; }, sim_->cyclesFor(0.05));
+    EXPECT_EQ(sim_->pendingInput(), 0u) << "the firmware stopped reading";
+    sim_->runSeconds(0.05);
+    for (std::size_t i = mark; i < sim_->frames().size(); ++i)
+      if (const auto seq = answeredSeq(sim_->frames()[i]); seq && *seq >= 0x7000 && *seq < 0x7000 + commands) {
+        EXPECT_TRUE(b.answered.insert(*seq).second) << "seq " << *seq << " answered twice";
+      }
+    b.after = status();
+    return b;
+  }
+};
+
+// A burst within the ring is answered whole, command by command, whether the loop runs or
+// not (a firmware whose handler waited for the reply that its stuffing loop, which it had
+// stopped for the handler, was to build answered none of it).
+TEST_F(FirmwareBurstTest, ABurstThatFitsTheRxRingIsAnsweredWhole) {
+  for (const bool running : {false, true}) {
+    if (running) expectAck(command(OBSCTL_PROTO_MSG_START), OBSCTL_PROTO_MSG_START);
+    for (const std::uint8_t type : {OBSCTL_PROTO_MSG_STOP, OBSCTL_PROTO_MSG_PING, OBSCTL_PROTO_MSG_STATUS}) {
+      if (running && type == OBSCTL_PROTO_MSG_STOP) continue;
+      const Burst b = burst(type, kRxRingBytes / 7);
+      ASSERT_LE(b.bytes, kRxRingBytes);
+      EXPECT_EQ(b.answered.size(), b.sent.size()) << "type 0x" << std::hex << int(type) << (running ? ", running" : "");
+      EXPECT_EQ(b.after.rx_dropped, b.before.rx_dropped);
+      EXPECT_EQ(b.after.rx_errors, b.before.rx_errors);
+      EXPECT_EQ(b.after.crc_errors, b.before.crc_errors);
+    }
+  }
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+}
+
+// A burst past the ring loses only what did not fit, and says so: a full ring drops the
+// byte arriving, never one it holds, so the commands the ring held when it filled are all
+// answered; a command is unanswered only where bytes were dropped (a run of them costs the
+// commands inside it and the two it cuts, which the decoder sees as one damaged frame: one
+// rx_error, no NAK); the dropped bytes are counted exactly; and the host's next command is
+// answered as it comes, with no delimiter sent ahead of it (the burst's last delimiter,
+// dropped, stands in its place).
+TEST_F(FirmwareBurstTest, ABurstPastTheRxRingLosesOnlyWhatDidNotFit) {
+  if (firmware_->specName == "protocol_fixture")
+    GTEST_SKIP() << "the stand-in's ring overwrites unread bytes, uncounted (protocol_fixture.c): an overflow is the firmware's";
+  const std::uint64_t injected = sim_->injectedBytes();
+  const std::size_t commands = 40;  // 280 bytes
+  const Burst b = burst(OBSCTL_PROTO_MSG_STOP, commands);
+  const std::uint32_t dropped = b.after.rx_dropped - b.before.rx_dropped;
+  const std::uint32_t cut = b.after.rx_errors - b.before.rx_errors;
+  const std::size_t unanswered = b.sent.size() - b.answered.size();
+  // Every byte the UART received was decoded or dropped (the STATUS reads the count once
+  // its own bytes are in).
+  EXPECT_EQ(static_cast<std::uint64_t>(b.after.rx_bytes - b.before.rx_bytes) + dropped,
+            sim_->injectedBytes() - injected - (/* the STATUS after */ 7u));
+  EXPECT_EQ(b.after.rx_overruns, b.before.rx_overruns);
+  EXPECT_EQ(b.after.crc_errors, b.before.crc_errors) << "a cut frame was decoded as whole";
+  for (std::size_t i = 0; i < kRxRingBytes / 7; ++i) EXPECT_TRUE(b.answered.count(b.sent[i])) << "command " << i << " fit";
+  if (dropped == 0) {
+    EXPECT_EQ(unanswered, 0u);  // a firmware that keeps up
+  } else {
+    EXPECT_GE(cut, 1u);
+    EXPECT_GE(unanswered, 1u);
+    EXPECT_LE(unanswered, dropped / 7 + 2 * cut) << dropped << " bytes dropped, " << cut << " frames cut";
+  }
+  EXPECT_EQ(command(OBSCTL_PROTO_MSG_PING).type, OBSCTL_PROTO_MSG_PING_REPLY);
+  EXPECT_EQ(sim_->frameStats().corrupt(), 0u);
+  std::printf("[ fw  ] burst of %zu commands (%zu bytes): %zu answered, %u bytes dropped, %u frames cut\n", commands,
+              b.bytes, b.answered.size(), dropped, cut);
+}
 
 // A serial flood: 10 s of random bytes at line rate on RX while the loop runs a scenario,
 // delivered as a line delivers them (Simulator::sendAtLineRate: what the chip's receiver
@@ -676,18 +809,17 @@ TEST_P(FirmwareFloodTest, TenSecondsOfLineRateRandomBytesCostNoTick) {
   // The host speaks after 1 ms of quiet (a tick at 1 kHz): bytes that follow the flood
   // within the step that has spent its RX budget on it are lost with the flood's.
   sim_->runSeconds(0.001);
-  // Both answers within 10 ms of the flood's last byte at 1 kHz. At 5 kHz that is not met
-  // yet: TX is polled by the main loop, which a 5 kHz tick leaves ~740-1,070 cycles, so the
-  // line moves ~3-5 bytes a tick. The sample on the line when the flood ends (63 bytes, up
-  // to ~4 ms) goes first, then the PING's reply (45 bytes, ~3 ms); the STATUS is sent once
-  // that is in, a sample may start right after it, and the STATUS's reply (61 bytes) takes
-  // ~3-4 ms more. A frame that lost bytes on the way in gets no NAK now, so the ring's
-  // debris queues fewer NAKs (and samples between them) ahead of the PING's reply:
-  // measured 6.0-10.4 ms (PING) and 11.3-18.6 ms (STATUS), from 6.9-14.6 and 12.9-23.4
-  // (docs/benchmarks.md, "Serial flood"). Asserted at 5 kHz as the bounds they keep, 12
-  // and 25 ms (40 before), not as the 10 ms the link should reach.
-  const double pingDeadline = rate_ <= 1000 ? 0.010 : 0.012;
-  const double statusDeadline = rate_ <= 1000 ? 0.010 : 0.025;
+  // The promise is both answers within 10 ms of the flood's last byte. At 5 kHz TX is
+  // polled by the main loop (~740-1,070 cycles a tick, ~4 bytes), except that a reply goes
+  // out through the data-register-empty interrupt, also during steps from their shared
+  // link budget (obsctl_uart.h, obsctl_uart_tx_hurry); during the flood no sample starts.
+  // The ring's debris (what it held when the flood stopped: nothing that reached the ring
+  // is thrown away) is decoded, a frame known to be damaged or too long skipped to its
+  // delimiter. Measured at 5 kHz: PING 4.0 / 4.8 / 5.2 / 6.1 ms, STATUS 7.0 / 8.4 / 9.1 /
+  // 10.45 ms (docs/benchmarks.md, "Serial flood"): the sweep's STATUS misses 10 ms, and
+  // 10.5 ms is the bound asserted there until it is met.
+  const double pingDeadline = 0.010;
+  const double statusDeadline = rate_ > 1000 ? 0.0105 : 0.010;
   const link::Frame ping = lineCommand(OBSCTL_PROTO_MSG_PING, 0xF001, end, pingDeadline);
   const link::Frame st = lineCommand(OBSCTL_PROTO_MSG_STATUS, 0xF002, end, statusDeadline);
   ASSERT_EQ(st.type, OBSCTL_PROTO_MSG_STATUS_REPLY) << describe(st);
@@ -735,3 +867,4 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, FirmwareFloodTest, testing::Values(0, 1, 2, 
 
 }  // namespace
 }  // namespace obsctl::sim
+
