@@ -584,8 +584,8 @@ std::pair<std::size_t, std::size_t> sectionRange(const std::string& image, const
 // The program itself damaged: 4 bits flipped at random in .text and .data, copy after
 // copy in a fixed sequence. The tables stay sound, so each copy loads and runs, and what
 // it does is anyone's guess: it may still work (exit 0), stop answering (refused: exit 2,
-// one line, nothing left behind), or crash, garble its frames or overrun, which is the
-// run's verdict (exit 1, each line saying which). It must never take obsctl down with
+// one line, nothing left behind), or crash, refuse a command it should take, garble its
+// frames or overrun, which is the run's verdict (exit 1, each line saying which). It must never take obsctl down with
 // it: before the simulator guarded simavr's flash, about 1 copy in 400 did (an ELPM
 // reading 16 MiB past it, SIGSEGV); tests/firmware's Harness tests hold that class
 // exactly, this one whatever else a damaged program finds.
@@ -632,6 +632,7 @@ TEST(HostileInput, DamagedCodeNeverCrashesObsctl) {
       std::istringstream err(r.err);
       for (std::string line; std::getline(err, line);)
         EXPECT_TRUE(line.find("the firmware stopped") != std::string::npos ||
+                    line.find("the firmware refused") != std::string::npos ||
                     line.find("corrupt frame") != std::string::npos || line.find("overrun") != std::string::npos)
             << line << "\n" << show(args, r);
     } else {
