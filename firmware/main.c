@@ -225,10 +225,7 @@ static void pwm_job(void)
   if ((uint8_t)(t - pwm_tick) < OBSCTL_FW_PWM_TICKS) {
     return;
   }
-  do {
-    t = obsctl_app_tick8();
-    duty = obsctl_pwm_duty(pwm_next, obsctl_app.last);
-  } while (t != obsctl_app_tick8());
+  OBSCTL_APP_READ_IN_ONE_TICK(t, duty = obsctl_pwm_duty(pwm_next, obsctl_app.last));
   obsctl_pwm_set(pwm_next, duty);
   pwm_tick = t;
   if (++pwm_next >= OBSCTL_PWM_COUNT) {

@@ -13,10 +13,7 @@ static obsctl_fw_cycles_t max_cycles_now(void)
 {
   uint8_t t;
   obsctl_fw_cycles_t c;
-  do {
-    t = obsctl_app_tick8();
-    c = obsctl_app.max_cycles;
-  } while (t != obsctl_app_tick8());
+  OBSCTL_APP_READ_IN_ONE_TICK(t, c = obsctl_app.max_cycles);
   return c;
 }
 
@@ -24,10 +21,7 @@ uint32_t obsctl_app_next_step(void)
 {
   uint8_t t;
   uint32_t k;
-  do {
-    t = obsctl_app_tick8();
-    k = obsctl_loop_state(&obsctl_app.loop)->step;
-  } while (t != obsctl_app_tick8());
+  OBSCTL_APP_READ_IN_ONE_TICK(t, k = obsctl_loop_state(&obsctl_app.loop)->step);
   return k;
 }
 

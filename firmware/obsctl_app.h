@@ -84,6 +84,14 @@ static inline uint8_t obsctl_app_tick8(void)
   return t;
 }
 
+/* Runs `read` (statements reading what the tick interrupt writes) until no tick fell
+   between its start and its end, leaving in `tick` the count its values belong to. */
+#define OBSCTL_APP_READ_IN_ONE_TICK(tick, read) \
+  do {                                          \
+    (tick) = obsctl_app_tick8();                \
+    read;                                       \
+  } while ((tick) != obsctl_app_tick8())
+
 /* The step the next tick runs (a consistent read of the loop's step index). */
 uint32_t obsctl_app_next_step(void);
 

@@ -224,10 +224,7 @@ static uint8_t pack_reply_begin(const frame_t *f)
     case OBSCTL_PROTO_MSG_STATUS_REPLY: {
       obsctl_proto_status_reply_t *r = &status;
       uint8_t t;
-      do {
-        t = obsctl_app_tick8();
-        status_figures(r);
-      } while (t != obsctl_app_tick8());
+      OBSCTL_APP_READ_IN_ONE_TICK(t, status_figures(r));
       r->cmd_seq = f->cmd_seq;
       obsctl_uart_rx_counts(&r->rx_bytes, &r->rx_dropped, &r->rx_overruns);
       /* As of the last refresh: a few ticks behind max_cycles while the loop runs, none
@@ -383,10 +380,7 @@ static uint8_t sample_due_soon(void)
 {
   uint8_t t;
   uint16_t until;
-  do {
-    t = obsctl_app_tick8();
-    until = obsctl_app.until_sample;
-  } while (t != obsctl_app_tick8());
+  OBSCTL_APP_READ_IN_ONE_TICK(t, until = obsctl_app.until_sample);
   return until <= 2u;
 }
 
